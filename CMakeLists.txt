@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.16)
+project(TetraVolume VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(BUILD_SHARED_LIBS "Build shared libraries (the ParaView plugin needs them)" ON)
+option(TETRAVOLUME_WRAP_PYTHON "Python wrapping (package tetravolume)" ON)
+option(TETRAVOLUME_BUILD_PLUGIN "ParaView plugin" ON)
+option(TETRAVOLUME_BUILD_TESTING "Unit, image and scripted tests" ON)
+
+# VTK: ParaView's own (Debian's paraview-dev) or any VTK >= 9.1 through VTK_DIR.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
+  FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOImage IOParallel ImagingCore
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 glew
+  ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
+  RenderingFreeType InteractionStyle FiltersSources CommonComputationalGeometry)
+message(STATUS "TetraVolume: VTK ${VTK_VERSION} from ${VTK_DIR}")
+
+# TetGen (Debian libtet1.5-dev): library built with TETLIBRARY.
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+include(GNUInstallDirs)
+
+# vtk_module_build adds a module's own folder with add_subdirectory, so the module that the
+# top-level vtk.module declares is built from a generated folder that includes
+# cmake/TetraVolumeModule.cmake (the real list of sources).
+set(_tv_module_dir "${CMAKE_BINARY_DIR}/module")
+configure_file(vtk.module "${_tv_module_dir}/vtk.module" COPYONLY)
+file(WRITE "${_tv_module_dir}/CMakeLists.txt.in"
+  "set(TETRAVOLUME_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\")\ninclude(\"${CMAKE_SOURCE_DIR}/cmake/TetraVolumeModule.cmake\")\n")
+configure_file("${_tv_module_dir}/CMakeLists.txt.in" "${_tv_module_dir}/CMakeLists.txt" COPYONLY)
+
+vtk_module_scan(
+  MODULE_FILES "${_tv_module_dir}/vtk.module"
+  REQUEST_MODULES TetraVolume::TetraVolume
+  PROVIDES_MODULES _tv_modules
+  HIDE_MODULES_FROM_CACHE ON)
+vtk_module_build(
+  MODULES ${_tv_modules}
+  INSTALL_EXPORT TetraVolume
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TetraVolume"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TetraVolume"
+  VERSION "${PROJECT_VERSION}")
+
+if (TETRAVOLUME_WRAP_PYTHON)
+  include(cmake/TetraVolumePython.cmake OPTIONAL)
+endif ()
+if (TETRAVOLUME_BUILD_PLUGIN)
+  include(Module/Plugin.cmake OPTIONAL)
+endif ()
+if (TETRAVOLUME_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

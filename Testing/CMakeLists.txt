@@ -1,0 +1,40 @@
+# Tests, the scene registry, the benchmark and the demo.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(TETRAVOLUME_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+set(TETRAVOLUME_CACHE_DIR "${CMAKE_BINARY_DIR}/cache")
+file(MAKE_DIRECTORY "${TETRAVOLUME_CACHE_DIR}")
+
+# The named scenes of the design (section 3), one definition for tests, benchmark and demo.
+file(GLOB _tv_scene_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Scenes/*.cxx")
+add_library(TetraVolumeScenes STATIC ${_tv_scene_sources})
+target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes")
+target_compile_definitions(TetraVolumeScenes PUBLIC
+  TETRAVOLUME_DATA_DIR="${TETRAVOLUME_DATA_DIR}"
+  TETRAVOLUME_CACHE_DIR="${TETRAVOLUME_CACHE_DIR}")
+target_link_libraries(TetraVolumeScenes PUBLIC TetraVolume::TetraVolume
+  VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
+  VTK::IOParallel VTK::IOLegacy VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
+  VTK::CommonComputationalGeometry)
+target_compile_options(TetraVolumeScenes PRIVATE -Wall -Wextra)
+
+# GoogleTest: each Testing/Cxx/Test*.cxx is one executable; ctest counts every TEST.
+file(GLOB _tv_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
+foreach (_t IN LISTS _tv_tests)
+  get_filename_component(_name "${_t}" NAME_WE)
+  add_executable(${_name} "${_t}")
+  target_link_libraries(${_name} PRIVATE TetraVolumeScenes TetraVolume::TetraVolume
+    GTest::gtest GTest::gtest_main
+    VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
+    VTK::IOImage)
+  target_compile_options(${_name} PRIVATE -Wall -Wextra)
+  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endforeach ()
+
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/CMakeLists.txt")
+  add_subdirectory(Benchmark)
+endif ()
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
+  add_subdirectory(Python)
+endif ()

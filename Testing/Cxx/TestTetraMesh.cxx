@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTetraMesh: adjacency, boundary, gradients, validation report.
+#include "tvScenes.h"
+#include "vtkTetraMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace
+{
+vtkSmartPointer<vtkUnstructuredGrid> SingleTet(bool inverted)
+{
+  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> p;
+  p->InsertNextPoint(0, 0, 0);
+  p->InsertNextPoint(1, 0, 0);
+  p->InsertNextPoint(0, 1, 0);
+  p->InsertNextPoint(0, 0, 1);
+  g->SetPoints(p);
+  vtkIdType ids[4] = { 0, 1, 2, 3 };
+  if (inverted)
+  {
+    std::swap(ids[1], ids[2]);
+  }
+  g->InsertNextCell(VTK_TETRA, 4, ids);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (int i = 0; i < 4; ++i)
+  {
+    double x[3];
+    p->GetPoint(i, x);
+    s->InsertNextValue(1.0 + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]);
+  }
+  g->GetPointData()->SetScalars(s);
+  return g;
+}
+}
+
+TEST(TetraMesh, GridAdjacencyIsSymmetric)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(4)));
+  const vtkIdType nt = mesh->GetNumberOfTets();
+  ASSERT_EQ(nt, 6 * 64);
+  const int32_t* nb = mesh->GetNeighbors();
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const int32_t n = nb[4 * t + f];
+      if (n < 0)
+        continue;
+      int back = 0;
+      for (int g = 0; g < 4; ++g)
+        back += nb[4 * n + g] == t ? 1 : 0;
+      EXPECT_EQ(back, 1) << "tet " << t << " face " << f;
+    }
+  }
+}
+
+TEST(TetraMesh, BoundaryFacesAreTheCubeFaces)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(4)));
+  // 6 cube sides x 16 quads x 2 triangles.
+  EXPECT_EQ(mesh->GetReport().BoundaryFaces, 6 * 16 * 2);
+  for (int64_t bf : mesh->GetBoundaryFaces())
+  {
+    double n[3], d;
+    mesh->GetFacePlane(bf >> 2, static_cast<int>(bf & 3), n, d);
+    // Outward unit normal of a cube side: one axis, +-1, and the plane at 0 or 1.
+    int axis = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(std::fabs(n[k]) - 1.0) < 1e-12)
+        axis = k;
+    ASSERT_GE(axis, 0);
+    EXPECT_NEAR(d, n[axis] > 0 ? 1.0 : 0.0, 1e-12);
+  }
+}
+
+TEST(TetraMesh, InteriorFacesHaveExactlyTwoTets)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(3)));
+  std::map<std::set<int32_t>, int> count;
+  const int32_t* T = mesh->GetTets();
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+    for (int f = 0; f < 4; ++f)
+    {
+      std::set<int32_t> k;
+      for (int v = 0; v < 3; ++v)
+        k.insert(T[4 * t + vtkTetraMesh::FaceVertex[f][v]]);
+      ++count[k];
+    }
+  vtkIdType once = 0;
+  for (auto& kv : count)
+  {
+    EXPECT_LE(kv.second, 2);
+    once += kv.second == 1 ? 1 : 0;
+  }
+  EXPECT_EQ(once, mesh->GetReport().BoundaryFaces);
+  EXPECT_EQ(mesh->GetReport().NonManifoldFaces, 0);
+}
+
+TEST(TetraMesh, GradientReproducesLinearField)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(SingleTet(false)));
+  double g[3], g0;
+  mesh->GetTetGradient(0, g, g0);
+  EXPECT_NEAR(g[0], 2.0, 1e-12);
+  EXPECT_NEAR(g[1], -3.0, 1e-12);
+  EXPECT_NEAR(g[2], 0.5, 1e-12);
+  EXPECT_NEAR(g0, 1.0, 1e-12);
+  const float* gf = mesh->GetGradients();
+  EXPECT_FLOAT_EQ(gf[0], 2.0f);
+  EXPECT_FLOAT_EQ(gf[3], 1.0f);
+}
+
+TEST(TetraMesh, InvertedTetIsReorientedAndReported)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(SingleTet(true)));
+  EXPECT_EQ(mesh->GetReport().InvertedTets, 1);
+  EXPECT_EQ(mesh->GetReport().FirstInvertedTet, 0);
+  EXPECT_GT(mesh->GetTetSignedVolume(0), 0.0);
+  // Outward planes: the opposite vertex is behind each face.
+  for (int f = 0; f < 4; ++f)
+  {
+    double n[3], d, x[3];
+    mesh->GetFacePlane(0, f, n, d);
+    mesh->GetTetPoint(0, f, x);
+    EXPECT_LT(n[0] * x[0] + n[1] * x[1] + n[2] * x[2] - d, 0.0);
+  }
+}
+
+TEST(TetraMesh, HostBytesPerTetWithinBudget)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(16)));
+  EXPECT_EQ(mesh->GetNumberOfTets(), 24576);
+  EXPECT_LE(mesh->GetHostBytesPerTet(), 64.0);
+}

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The builders behind the scene table of tvScenes.cxx; one function per scene, grouped by file.
+#ifndef tvSceneBuilders_h
+#define tvSceneBuilders_h
+
+#include "tvScenes.h"
+
+namespace tv
+{
+// tvScenes.cxx: grids and the PLOT3D data sets.
+bool BuildGrid16(Scene&, std::string&);
+bool BuildGrid32(Scene&, std::string&);
+bool BuildGrid64(Scene&, std::string&);
+bool BuildBig(Scene&, std::string&);
+bool BuildBluntFin(Scene&, std::string&);
+bool BuildLoxPost(Scene&, std::string&);
+bool BuildCombustion(Scene&, std::string&);
+// tvSceneTorus.cxx: TetGen meshes.
+bool BuildTorus(Scene&, std::string&);
+}
+
+#endif

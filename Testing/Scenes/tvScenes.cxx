@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvScenes.h"
+#include "tvSceneBuilders.h"
+
+#include "vtkStructuredToTetrahedra.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetReader.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkMultiBlockPLOT3DReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkStructuredGrid.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#if __has_include("vtkTetGenReader.h")
+#include "vtkTetGenReader.h"
+#define TV_HAVE_TETGEN_READER 1
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace tv
+{
+namespace
+{
+struct Entry
+{
+  const char* Name;
+  SceneBuilder Build;
+  bool Standard;
+  const char* Description;
+};
+
+// The scene table: adding a scene is one entry here and its builder.
+const Entry Table[] = {
+  { "grid16", BuildGrid16, true, "16^3 cubes, 6 tets each, analytic field" },
+  { "grid32", BuildGrid32, true, "32^3 cubes, 6 tets each, analytic field" },
+  { "bluntfin", BuildBluntFin, true, "NASA Blunt Fin (PLOT3D), density" },
+  { "loxpost", BuildLoxPost, true, "NASA Liquid Oxygen Post (PLOT3D), pressure" },
+  { "combustion", BuildCombustion, true, "NASA Combustion Chamber (PLOT3D), density" },
+  { "torus", BuildTorus, true, "non-convex torus meshed by TetGen, analytic field" },
+  { "grid64", BuildGrid64, false, "64^3 cubes, 6 tets each, analytic field" },
+  { "big", BuildBig, false, "a 64^3-cube grid, 1,572,864 tets" },
+};
+
+double Field(double x, double y, double z)
+{
+  const double dx = x - 0.5, dy = y - 0.5, dz = z - 0.5;
+  return std::exp(-6.0 * (dx * dx + dy * dy + dz * dz)) +
+    0.35 * std::sin(3.0 * M_PI * x) * std::cos(2.0 * M_PI * y) + 0.25 * z;
+}
+
+bool ReadPlot3D(Scene& s, const std::string& dir, const std::string& xyz, const std::string& q,
+  int function, const char* array, bool iblank, std::string& error)
+{
+  vtkNew<vtkMultiBlockPLOT3DReader> reader;
+  reader->SetXYZFileName(DataFile(dir + "/" + xyz).c_str());
+  reader->SetQFileName(DataFile(dir + "/" + q).c_str());
+  reader->SetBinaryFile(1);
+  reader->SetByteOrderToBigEndian();
+  reader->SetHasByteCount(0);
+  reader->SetMultiGrid(0);
+  reader->SetIBlanking(iblank ? 1 : 0);
+  reader->SetForceRead(1);
+  reader->SetScalarFunctionNumber(function);
+  reader->SetVectorFunctionNumber(-1);
+  reader->Update();
+  auto* mb = reader->GetOutput();
+  auto* sg = mb && mb->GetNumberOfBlocks() > 0 ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(0)) : nullptr;
+  if (!sg || sg->GetNumberOfPoints() == 0)
+  {
+    error = "cannot read PLOT3D files " + xyz + " / " + q + " in " + DataFile(dir);
+    return false;
+  }
+  vtkNew<vtkStructuredGrid> only;
+  only->CopyStructure(sg);
+  vtkDataArray* a = sg->GetPointData()->GetArray(array);
+  if (!a)
+  {
+    error = std::string("PLOT3D output has no array ") + array;
+    return false;
+  }
+  only->GetPointData()->AddArray(a);
+  vtkNew<vtkStructuredToTetrahedra> split;
+  split->SetInputData(only);
+  split->Update();
+  s.Grid = split->GetOutput();
+  s.Array = array;
+  return true;
+}
+
+bool BuildGrid(Scene& s, int n)
+{
+  s.Grid = MakeGridMesh(n);
+  s.Array = "scalar";
+  return true;
+}
+} // namespace
+
+std::string DataFile(const std::string& relative)
+{
+  return std::string(TETRAVOLUME_DATA_DIR) + "/" + relative;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n)
+{
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(n + 1, n + 1, n + 1);
+  img->SetSpacing(1.0 / n, 1.0 / n, 1.0 / n);
+  img->SetOrigin(0, 0, 0);
+  vtkNew<vtkDoubleArray> f;
+  f->SetName("scalar");
+  f->SetNumberOfTuples(img->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < img->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    img->GetPoint(p, x);
+    f->SetValue(p, Field(x[0], x[1], x[2]));
+  }
+  img->GetPointData()->SetScalars(f);
+  vtkNew<vtkStructuredToTetrahedra> split;
+  split->SetInputData(img);
+  split->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> out = split->GetOutput();
+  return out;
+}
+
+bool BuildGrid16(Scene& s, std::string&) { return BuildGrid(s, 16); }
+bool BuildGrid32(Scene& s, std::string&) { return BuildGrid(s, 32); }
+bool BuildGrid64(Scene& s, std::string&) { return BuildGrid(s, 64); }
+bool BuildBig(Scene& s, std::string&) { return BuildGrid(s, 64); }
+
+bool BuildBluntFin(Scene& s, std::string& e)
+{
+  return ReadPlot3D(s, "bluntfin", "bluntfinxyz.bin", "bluntfinq.bin", 100, "Density", false, e);
+}
+bool BuildLoxPost(Scene& s, std::string& e)
+{
+  return ReadPlot3D(s, "lox_post", "postxyz.bin", "postq.bin", 110, "Pressure", true, e);
+}
+bool BuildCombustion(Scene& s, std::string& e)
+{
+  return ReadPlot3D(s, "combustion", "combxyz.bin", "combq.bin", 100, "Density", false, e);
+}
+
+std::vector<std::string> StandardSceneNames()
+{
+  std::vector<std::string> names;
+  for (const auto& e : Table)
+  {
+    if (e.Standard)
+    {
+      names.emplace_back(e.Name);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> AllSceneNames()
+{
+  std::vector<std::string> names;
+  for (const auto& e : Table)
+  {
+    names.emplace_back(e.Name);
+  }
+  return names;
+}
+
+vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance)
+{
+  if (!(hi > lo))
+  {
+    hi = lo + 1.0;
+  }
+  const double w = hi - lo;
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(lo, 0.10, 0.20, 0.90);
+  ctf->AddRGBPoint(lo + 0.30 * w, 0.10, 0.80, 0.90);
+  ctf->AddRGBPoint(lo + 0.50 * w, 0.20, 0.90, 0.20);
+  ctf->AddRGBPoint(lo + 0.65 * w, 1.00, 1.00, 0.20);
+  ctf->AddRGBPoint(lo + 0.80 * w, 1.00, 0.50, 0.10);
+  ctf->AddRGBPoint(hi, 0.90, 0.10, 0.10);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->AddPoint(lo, 0.0);
+  pwf->AddPoint(lo + 0.15 * w, 0.0);
+  pwf->AddPoint(lo + 0.35 * w, 0.25);
+  pwf->AddPoint(lo + 0.50 * w, 0.05);
+  pwf->AddPoint(lo + 0.62 * w, 0.05);
+  pwf->AddPoint(lo + 0.64 * w, 0.90); // a narrow spike: integration quality shows here
+  pwf->AddPoint(lo + 0.66 * w, 0.05);
+  pwf->AddPoint(lo + 0.85 * w, 0.40);
+  pwf->AddPoint(hi, 0.60);
+  vtkSmartPointer<vtkVolumeProperty> p = vtkSmartPointer<vtkVolumeProperty>::New();
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(unitDistance);
+  p->SetInterpolationTypeToLinear();
+  p->ShadeOff();
+  return p;
+}
+
+void FrameScene(Scene& s)
+{
+  double b[6];
+  s.Grid->GetBounds(b);
+  for (int k = 0; k < 3; ++k)
+  {
+    s.Center[k] = 0.5 * (b[2 * k] + b[2 * k + 1]);
+  }
+  const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
+  s.Radius = 0.5 * std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (!(s.Radius > 0.0))
+  {
+    s.Radius = 1.0;
+  }
+  s.Distance = s.Radius / std::sin(15.0 * M_PI / 180.0) * 0.95;
+}
+
+CameraPose Scene::Pose(int k) const
+{
+  if (!this->Poses.empty())
+  {
+    return this->Poses[static_cast<size_t>(k) % this->Poses.size()];
+  }
+  CameraPose p;
+  const double a = (this->Azimuth0 + k * this->AzimuthStep) * M_PI / 180.0;
+  const double e = this->Elevation * M_PI / 180.0;
+  const double d[3] = { std::cos(e) * std::sin(a), std::sin(e), std::cos(e) * std::cos(a) };
+  for (int i = 0; i < 3; ++i)
+  {
+    p.FocalPoint[i] = this->Center[i];
+    p.Position[i] = this->Center[i] + this->Distance * d[i];
+  }
+  p.ViewUp[0] = 0.0;
+  p.ViewUp[1] = 1.0;
+  p.ViewUp[2] = 0.0;
+  p.ViewAngle = 30.0;
+  p.Parallel = this->Parallel;
+  p.ParallelScale = this->Radius;
+  p.Near = std::max(this->Distance - 1.05 * this->Radius, 1e-3 * this->Radius);
+  p.Far = this->Distance + 1.05 * this->Radius;
+  return p;
+}
+
+void ApplyPose(const CameraPose& p, vtkCamera* c)
+{
+  c->SetPosition(p.Position[0], p.Position[1], p.Position[2]);
+  c->SetFocalPoint(p.FocalPoint[0], p.FocalPoint[1], p.FocalPoint[2]);
+  c->SetViewUp(p.ViewUp[0], p.ViewUp[1], p.ViewUp[2]);
+  c->SetViewAngle(p.ViewAngle);
+  c->SetParallelProjection(p.Parallel ? 1 : 0);
+  c->SetParallelScale(p.ParallelScale);
+  c->OrthogonalizeViewUp();
+  c->SetClippingRange(p.Near, p.Far);
+}
+
+bool MakeScene(const std::string& name, Scene& s, std::string& error)
+{
+  for (const auto& e : Table)
+  {
+    if (name == e.Name)
+    {
+      s = Scene();
+      s.Name = name;
+      s.Description = e.Description;
+      if (!e.Build(s, error))
+      {
+        return false;
+      }
+      if (!s.Grid || s.Grid->GetNumberOfCells() == 0)
+      {
+        error = "scene " + name + " built no cells";
+        return false;
+      }
+      FrameScene(s);
+      if (!s.Property)
+      {
+        double r[2];
+        vtkDataArray* a = s.CellScalars ? s.Grid->GetCellData()->GetArray(s.Array.c_str())
+                                        : s.Grid->GetPointData()->GetArray(s.Array.c_str());
+        if (!a)
+        {
+          error = "scene " + name + " has no array " + s.Array;
+          return false;
+        }
+        a->GetRange(r, -1 + (a->GetNumberOfComponents() == 1 ? 1 : 0));
+        s.Property = MakeRecipeProperty(r[0], r[1], 0.5 * s.Radius);
+      }
+      return true;
+    }
+  }
+  error = "unknown scene '" + name + "'";
+  return false;
+}
+
+bool MakeMeshScene(const std::string& file, const std::string& array, Scene& s, std::string& error)
+{
+  s = Scene();
+  if (!std::ifstream(file).good())
+  {
+    error = "cannot open mesh file " + file;
+    return false;
+  }
+  auto ends = [&](const char* x) {
+    const std::string e(x);
+    return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends(".vtu"))
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    s.Grid = r->GetOutput();
+  }
+  else if (ends(".vtk"))
+  {
+    vtkNew<vtkDataSetReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    s.Grid = vtkUnstructuredGrid::SafeDownCast(r->GetOutput());
+  }
+#ifdef TV_HAVE_TETGEN_READER
+  else if (ends(".node") || ends(".ele"))
+  {
+    vtkNew<vtkTetGenReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    s.Grid = r->GetOutput();
+  }
+#endif
+  else
+  {
+    error = "unsupported mesh file type: " + file + " (use .vtu, .vtk or .node)";
+    return false;
+  }
+  if (!s.Grid || s.Grid->GetNumberOfCells() == 0)
+  {
+    error = "no unstructured cells in " + file;
+    return false;
+  }
+  s.Name = file.substr(file.find_last_of('/') + 1);
+  s.Description = "mesh file " + file;
+  vtkDataArray* a = nullptr;
+  if (!array.empty())
+  {
+    a = s.Grid->GetPointData()->GetArray(array.c_str());
+    if (!a && (a = s.Grid->GetCellData()->GetArray(array.c_str())))
+    {
+      s.CellScalars = true;
+    }
+  }
+  else if (s.Grid->GetPointData()->GetNumberOfArrays() > 0)
+  {
+    a = s.Grid->GetPointData()->GetArray(0);
+  }
+  else if (s.Grid->GetCellData()->GetNumberOfArrays() > 0)
+  {
+    a = s.Grid->GetCellData()->GetArray(0);
+    s.CellScalars = true;
+  }
+  if (!a)
+  {
+    error = array.empty() ? "no point or cell array in " + file
+                          : "no array named '" + array + "' in " + file;
+    return false;
+  }
+  s.Array = a->GetName() ? a->GetName() : "";
+  FrameScene(s);
+  double r[2];
+  a->GetRange(r, a->GetNumberOfComponents() == 1 ? 0 : -1);
+  s.Property = MakeRecipeProperty(r[0], r[1], 0.5 * s.Radius);
+  return true;
+}
+
+} // namespace tv

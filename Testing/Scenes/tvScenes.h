@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file  tvScenes.h
+ * @brief The named scenes of the design (section 3), defined once for the
+ *        benchmark, the demo and the image tests.
+ *
+ * A scene is a mesh, the scalar array to render, a volume property (colour
+ * TF, opacity TF with real structure, unit distance), a camera path and an
+ * image size. The TF recipe depends only on the array's range, so any mesh
+ * file gets the same kind of TF (MakeMeshScene).
+ */
+#ifndef tvScenes_h
+#define tvScenes_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkUnstructuredGrid;
+class vtkVolumeProperty;
+
+namespace tv
+{
+
+struct CameraPose
+{
+  double Position[3] = { 0, 0, 1 };
+  double FocalPoint[3] = { 0, 0, 0 };
+  double ViewUp[3] = { 0, 1, 0 };
+  double ViewAngle = 30.0;
+  bool Parallel = false;
+  double ParallelScale = 1.0;
+  double Near = 0.01, Far = 100.0; // clipping range
+};
+
+struct Scene
+{
+  std::string Name;
+  std::string Description;
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  std::string Array;        // scalar array (point data unless CellScalars)
+  bool CellScalars = false;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  int Width = 512, Height = 512;
+  // Camera path: an orbit about Center at Distance, starting at Azimuth0 (degrees).
+  double Center[3] = { 0, 0, 0 };
+  double Radius = 1.0;        // bounding-sphere radius of the mesh
+  double Distance = 3.0;      // eye distance from Center
+  double Elevation = 20.0;    // degrees
+  double Azimuth0 = 30.0;     // degrees
+  double AzimuthStep = 15.0;  // degrees per frame
+  bool Parallel = false;
+  bool Inside = false;        // the eye stays inside the mesh (near plane small)
+  std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
+
+  /// Pose k of the path.
+  CameraPose Pose(int k) const;
+};
+
+/// The standard scenes of the design, in order.
+std::vector<std::string> StandardSceneNames();
+/// Every scene the registry knows (standard and extra).
+std::vector<std::string> AllSceneNames();
+
+/// Build scene `name`; false with `error` set when it cannot be built.
+bool MakeScene(const std::string& name, Scene& scene, std::string& error);
+
+/// A scene from a mesh file (.vtu, .vtk, .node) with the TF recipe on `array`.
+bool MakeMeshScene(const std::string& file, const std::string& array, Scene& scene,
+  std::string& error);
+
+/// The TF recipe (several nodes and a narrow spike) over [lo, hi]; unit distance from the mesh size.
+vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance);
+
+/// Set a VTK camera to a pose (including its clipping range).
+void ApplyPose(const CameraPose& pose, vtkCamera* camera);
+
+/// Fill the scene's framing (center, radius, distance) from its grid's bounds.
+void FrameScene(Scene& scene);
+
+/// Path of a data file shipped in Testing/Data.
+std::string DataFile(const std::string& relative);
+
+/// Structured grids: (n+1)^3 points over [0,1]^3 with the analytic field, 6 tets per cube.
+vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n);
+
+/// A scene builder: fills the grid, array and property of a scene (see tvSceneBuilders.h).
+using SceneBuilder = bool (*)(Scene&, std::string&);
+
+} // namespace tv
+
+#endif
