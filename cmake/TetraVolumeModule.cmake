@@ -1,38 +1,19 @@
 # The sources of the TetraVolume::TetraVolume module (included from the generated module folder).
 set(_tv "${TETRAVOLUME_SOURCE_DIR}")
 
-# Public classes: one header and one source each.
-set(_tv_core_classes
-  vtkTetraMesh
-  vtkTetraTransferFunction
-  vtkTetraImageMetrics
-)
-set(_tv_io_classes
-  vtkStructuredToTetrahedra
-)
-set(_tv_opengl_classes
-)
-# Plain (non-VTK) kernels shared by several classes: headers only, not wrapped.
-set(_tv_private_headers
-  "${_tv}/Rendering/Core/tvSegmentIntegration.h"
-)
-include("${_tv}/cmake/TetraVolumeSources.cmake" OPTIONAL)
-
+# Public classes: one header and one source each, named after the class (vtk*.h / vtk*.cxx).
+# Plain kernels shared by several classes (tv*.h / tv*.cxx) are private and not wrapped.
 set(_tv_sources)
 set(_tv_headers)
-foreach (_c IN LISTS _tv_core_classes)
-  list(APPEND _tv_sources "${_tv}/Rendering/Core/${_c}.cxx")
-  list(APPEND _tv_headers "${_tv}/Rendering/Core/${_c}.h")
+set(_tv_private_headers)
+foreach (_dir IN ITEMS Rendering/Core IO Rendering/OpenGL)
+  file(GLOB _cxx CONFIGURE_DEPENDS "${_tv}/${_dir}/vtk*.cxx" "${_tv}/${_dir}/tv*.cxx")
+  file(GLOB _h CONFIGURE_DEPENDS "${_tv}/${_dir}/vtk*.h")
+  file(GLOB _ph CONFIGURE_DEPENDS "${_tv}/${_dir}/tv*.h")
+  list(APPEND _tv_sources ${_cxx})
+  list(APPEND _tv_headers ${_h})
+  list(APPEND _tv_private_headers ${_ph})
 endforeach ()
-foreach (_c IN LISTS _tv_io_classes)
-  list(APPEND _tv_sources "${_tv}/IO/${_c}.cxx")
-  list(APPEND _tv_headers "${_tv}/IO/${_c}.h")
-endforeach ()
-foreach (_c IN LISTS _tv_opengl_classes)
-  list(APPEND _tv_sources "${_tv}/Rendering/OpenGL/${_c}.cxx")
-  list(APPEND _tv_headers "${_tv}/Rendering/OpenGL/${_c}.h")
-endforeach ()
-list(APPEND _tv_sources ${_tv_extra_sources})
 
 # Shaders: embedded as strings with vtk_encode_string.
 file(GLOB _tv_shader_files CONFIGURE_DEPENDS "${_tv}/Rendering/OpenGL/shaders/*.glsl")
