@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file  tvBenchMethod.h
+ * @brief One rendering method of tetra-bench (and of the image tests): the
+ *        interface every method implements, and the method table.
+ *
+ * A method is set up once on a scene and on an offscreen render window that
+ * the harness owns (Setup), then renders frames for camera poses of the
+ * scene's path (RenderFrame), reads its last image back (ReadImage) and
+ * re-renders after a transfer-function edit (ChangeTransferFunction + a
+ * frame). The harness (tvBenchRun.h) does the timing, the accuracy against the
+ * reference and the JSON; a method only renders.
+ *
+ * Images are premultiplied RGBA floats in [0, 1], width x height, row 0 at
+ * the bottom (the project's image convention). A method tells whether its
+ * image came from a float buffer or from an 8-bit framebuffer (ReadbackIsFloat).
+ *
+ * The method table is in tvBenchMethods.cxx (one entry per method).
+ */
+#ifndef tvBenchMethod_h
+#define tvBenchMethod_h
+
+#include "tvScenes.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkTetraMesh;
+class vtkPiecewiseFunction;
+
+namespace tv
+{
+
+/// What the harness hands to a method's Setup.
+struct BenchContext
+{
+  const tv::Scene* Scene = nullptr;
+  /// The scene's mesh model, built once by the harness (the same tets for every method).
+  vtkTetraMesh* Mesh = nullptr;
+  vtkRenderWindow* Window = nullptr; // offscreen, Width x Height, alpha bit planes
+  vtkRenderer* Renderer = nullptr;   // black background, alpha 0
+  int Width = 0, Height = 0;
+};
+
+/// A memory figure: a value, or none with the reason why it is not known.
+struct BytesFigure
+{
+  bool Known = false;
+  double BytesPerTet = 0.0;
+  std::string Note; // how it was obtained, or why it is unknown
+};
+
+class BenchMethod
+{
+public:
+  virtual ~BenchMethod() = default;
+
+  /// The method's name as in DESIGN section 6 (e.g. "vtk-bunyk").
+  virtual std::string Name() const = 0;
+
+  /// False (with `reason`) when the method cannot run on this scene or window.
+  virtual bool Supported(const BenchContext& ctx, std::string& reason) = 0;
+
+  /// Build the pipeline (mapper, volume) in ctx.Renderer; no rendering yet.
+  virtual bool Setup(const BenchContext& ctx, std::string& error) = 0;
+
+  /// Render one frame for `pose` and wait until it is finished (glFinish).
+  virtual bool RenderFrame(const CameraPose& pose, std::string& error) = 0;
+
+  /// The last frame's image: w*h*4 premultiplied floats, row 0 bottom.
+  virtual bool ReadImage(std::vector<float>& rgba, std::string& error) = 0;
+
+  /// True when ReadImage reads a float buffer, false when it reads 8-bit values.
+  virtual bool ReadbackIsFloat() const = 0;
+
+  /**
+   * Edit the transfer function slightly (step 0) or restore it (step 1), so
+   * that the next frame pays for whatever a TF change costs. False when the
+   * method has no TF-dependent state to time (with `why`).
+   */
+  virtual bool ChangeTransferFunction(int step, std::string& why) = 0;
+
+  /// GPU and host memory for the mesh, per tet (what is allocated, or unknown with a reason).
+  virtual BytesFigure GpuBytesPerTet() const = 0;
+  virtual BytesFigure HostBytesPerTet() const = 0;
+
+  /// Extra facts for the JSON (e.g. "integrator"), as key/value strings.
+  virtual std::vector<std::pair<std::string, std::string>> Notes() const { return {}; }
+
+  /// True for the exact reference (its images are the ground truth, cached; see tvBenchReference.h).
+  virtual bool IsReference() const { return false; }
+
+  /// Remove what Setup added to the renderer.
+  virtual void TearDown() {}
+};
+
+using BenchMethodFactory = std::function<std::unique_ptr<BenchMethod>()>;
+
+struct BenchMethodEntry
+{
+  const char* Name;
+  BenchMethodFactory Make;
+  bool InAll;          // part of "--method all"
+  const char* Summary; // one line for --help
+};
+
+/// The method table, in the order "all" runs it.
+const std::vector<BenchMethodEntry>& BenchMethods();
+
+/// The entry named `name`, or nullptr.
+const BenchMethodEntry* FindBenchMethod(const std::string& name);
+
+///@{
+/// Factories of the methods (one per class; see tvBenchMethods.cxx).
+std::unique_ptr<BenchMethod> MakeReferenceMethod();
+std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMethod();
+std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator);
+std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
+std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
+///@}
+
+/// A small edit of one interior opacity node, and its exact undo.
+class OpacityNudge
+{
+public:
+  void Apply(vtkVolumeProperty* property);
+  void Restore();
+  ~OpacityNudge() { this->Restore(); }
+
+private:
+  vtkPiecewiseFunction* Function = nullptr;
+  int Node = -1;
+  double Saved[4] = { 0, 0, 0, 0 };
+};
+
+} // namespace tv
+
+#endif

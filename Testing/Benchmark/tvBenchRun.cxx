@@ -1,0 +1,387 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvBenchRun.h"
+#include "tvBenchMethod.h"
+#include "tvBenchReference.h"
+
+#include "vtkTetraImageMetrics.h"
+#include "vtkTetraMesh.h"
+
+#include "vtkAbstractMapper.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSetGet.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace tv
+{
+using nlohmann::json;
+
+namespace
+{
+double Now()
+{
+  return vtkTimerLog::GetUniversalTime();
+}
+
+double Median(std::vector<double> v)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// "OpenGL renderer string:  X" from vtkOpenGLRenderWindow::ReportCapabilities.
+std::string Capability(const std::string& report, const std::string& what)
+{
+  const std::string tag = "OpenGL " + what + " string:";
+  const size_t p = report.find(tag);
+  if (p == std::string::npos)
+  {
+    return "unknown";
+  }
+  size_t b = p + tag.size();
+  const size_t e = report.find('\n', b);
+  std::string s = report.substr(b, e == std::string::npos ? std::string::npos : e - b);
+  s.erase(0, s.find_first_not_of(" \t"));
+  return s;
+}
+
+json Metrics(const vtkTetraImageMetrics::Result& r)
+{
+  return { { "rmse", r.RMSE }, { "max_abs", r.MaxAbs }, { "bad_pixels", r.BadPixels },
+    { "nan_pixels", r.NaNPixels } };
+}
+
+/// Fill the accuracy fields of `res` from two views against the reference's.
+void Accuracy(json& res, const std::vector<float>* img, const ReferenceImages& ref, int w, int h)
+{
+  json views = json::array();
+  double rmse = 0, maxAbs = 0, bad = 0;
+  long long nan = 0;
+  for (int k = 0; k < 2; ++k)
+  {
+    const auto m = vtkTetraImageMetrics::Compare(
+      img[k].data(), ref.Image[k].data(), static_cast<long long>(w) * h);
+    views.push_back(Metrics(m));
+    rmse = std::max(rmse, m.RMSE);
+    maxAbs = std::max(maxAbs, m.MaxAbs);
+    bad = std::max(bad, m.BadPixels);
+    nan += m.NaNPixels;
+  }
+  res["rmse"] = rmse;
+  res["max_abs"] = maxAbs;
+  res["bad_pixels"] = bad;
+  res["nan_pixels"] = nan;
+  res["views"] = views;
+  res["accuracy"] = "worst of views 0 and 1 against the reference (nan_pixels: sum)";
+}
+
+void Progress(const BenchOptions& o, const Scene& s, const std::string& m, const std::string& what)
+{
+  if (o.Progress)
+  {
+    std::cerr << "tetra-bench: " << s.Name << " " << m << ": " << what << "\n";
+  }
+}
+
+void SaveImage(const BenchOptions& o, const Scene& s, const std::string& m,
+  const std::vector<float>& img, int w, int h)
+{
+  if (!o.ImagesDir.empty())
+  {
+    WriteCompositedPNG(img, w, h, o.ImagesDir + "/" + s.Name + "-" + m + ".png");
+  }
+}
+
+json RunReference(const Scene& scene, vtkTetraMesh* mesh, const BenchOptions& o)
+{
+  json res = EmptyResult("reference", "ok");
+  ReferenceImages ref;
+  std::string error;
+  if (!GetReferenceImages(scene, mesh, o.Width, o.Height, ref, error, o.Progress))
+  {
+    return EmptyResult("reference", "error", error);
+  }
+  const double tets = static_cast<double>(mesh->GetNumberOfTets());
+  res["readback"] = "float";
+  res["first_frame_ms"] = ref.RenderMs[0];
+  res["ms_per_frame"] = ref.RenderMs[1];
+  res["frames_timed"] = 1;
+  res["timing"] = "the reference renders views 0 and 1 only: first_frame_ms = view 0, "
+                  "ms_per_frame = view 1, tf_change_ms = view 1 after a TF edit";
+  res["tf_change_ms"] = ref.TFChangeMs >= 0 ? json(ref.TFChangeMs) : json(nullptr);
+  res["tets_per_s"] = ref.RenderMs[1] > 0 ? json(tets / (ref.RenderMs[1] / 1000.0)) : json(nullptr);
+  res["bytes_per_tet"] = 0.0;
+  res["bytes_per_tet_note"] = "CPU renderer: no GPU memory";
+  res["host_bytes_per_tet"] = ref.HostBytesPerTet >= 0 ? json(ref.HostBytesPerTet) : json(nullptr);
+  res["host_bytes_per_tet_note"] = "resident-set growth over the first reference render / tets";
+  res["broken_walks"] = ref.BrokenWalks;
+  res["cached"] = ref.FromCache;
+  res["cache_key"] = ref.Key;
+  // Compared with itself through the same code as every other method: 0 by construction.
+  Accuracy(res, ref.Image, ref, o.Width, o.Height);
+  SaveImage(o, scene, "reference", ref.Image[0], o.Width, o.Height);
+  return res;
+}
+} // namespace
+
+const std::vector<std::string>& ResultFields()
+{
+  static const std::vector<std::string> f = { "method", "status", "ms_per_frame",
+    "first_frame_ms", "tf_change_ms", "tets_per_s", "rmse", "max_abs", "bad_pixels",
+    "nan_pixels", "bytes_per_tet", "host_bytes_per_tet" };
+  return f;
+}
+
+json EmptyResult(const std::string& method, const std::string& status, const std::string& reason)
+{
+  json r = json::object();
+  for (const auto& f : ResultFields())
+  {
+    r[f] = nullptr;
+  }
+  r["method"] = method;
+  r["status"] = status;
+  if (!reason.empty())
+  {
+    r["reason"] = reason;
+  }
+  return r;
+}
+
+bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh, std::string& error)
+{
+  mesh->SetScalarMode(scene.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+                                        : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(scene.Array.c_str());
+  if (!mesh->Build(scene.Grid))
+  {
+    error = "vtkTetraMesh::Build failed on scene " + scene.Name + " (array " + scene.Array + ")";
+    return false;
+  }
+  return true;
+}
+
+json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string& name,
+  const BenchOptions& o, json* machine)
+{
+  const BenchMethodEntry* entry = FindBenchMethod(name);
+  if (!entry)
+  {
+    return EmptyResult(name, "error", "unknown method '" + name + "'");
+  }
+  const int w = o.Width, h = o.Height;
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  window->SetOffScreenRendering(1);
+  window->SetSize(w, h);
+  window->SetAlphaBitPlanes(1);
+  window->SetMultiSamples(0);
+  renderer->SetBackground(0, 0, 0);
+  renderer->SetBackgroundAlpha(0.0);
+  window->AddRenderer(renderer);
+  window->Render(); // creates the context
+  if (machine)
+  {
+    const std::string caps = window->ReportCapabilities() ? window->ReportCapabilities() : "";
+    (*machine)["gl_renderer"] = Capability(caps, "renderer");
+    (*machine)["gl_version"] = Capability(caps, "version");
+    (*machine)["gl_vendor"] = Capability(caps, "vendor");
+    (*machine)["cpus"] = std::thread::hardware_concurrency();
+  }
+
+  std::unique_ptr<BenchMethod> method = entry->Make();
+  BenchContext ctx;
+  ctx.Scene = &scene;
+  ctx.Mesh = mesh;
+  ctx.Window = window;
+  ctx.Renderer = renderer;
+  ctx.Width = w;
+  ctx.Height = h;
+  std::string reason;
+  if (!method->Supported(ctx, reason))
+  {
+    return EmptyResult(name, "unsupported", reason);
+  }
+  if (method->IsReference())
+  {
+    return RunReference(scene, mesh, o);
+  }
+
+  // The reference's images first (cached; rendered here if missing).
+  ReferenceImages ref;
+  std::string refError;
+  const bool haveRef = GetReferenceImages(scene, mesh, w, h, ref, refError, o.Progress);
+
+  json res = EmptyResult(name, "ok");
+  std::string error;
+  auto fail = [&](const std::string& what) {
+    method->TearDown();
+    return EmptyResult(name, "error", what + (error.empty() ? "" : ": " + error));
+  };
+  Progress(o, scene, name, "setup and first frame");
+  const double rss0 = ResidentBytes();
+  double t0 = Now();
+  if (!method->Setup(ctx, error))
+  {
+    return fail("setup failed");
+  }
+  if (!method->RenderFrame(scene.Pose(0), error))
+  {
+    return fail("first frame failed");
+  }
+  res["first_frame_ms"] = 1000.0 * (Now() - t0);
+  const double rss1 = ResidentBytes();
+
+  std::vector<float> img[2];
+  if (!method->ReadImage(img[0], error) || !method->RenderFrame(scene.Pose(1), error) ||
+    !method->ReadImage(img[1], error))
+  {
+    return fail("reading views 0 and 1 failed");
+  }
+  for (auto& i : img)
+  {
+    if (i.size() != 4 * static_cast<size_t>(w) * h)
+    {
+      return fail("image of the wrong size");
+    }
+  }
+  res["readback"] = method->ReadbackIsFloat() ? "float" : "8bit";
+  SaveImage(o, scene, name, img[0], w, h);
+
+  // One warm-up frame, then the timed path.
+  if (!method->RenderFrame(scene.Pose(0), error))
+  {
+    return fail("warm-up frame failed");
+  }
+  const int frames = std::max(1, o.Frames);
+  std::vector<double> times;
+  for (int k = 0; k < frames; ++k)
+  {
+    t0 = Now();
+    if (!method->RenderFrame(scene.Pose(k), error))
+    {
+      return fail("frame " + std::to_string(k) + " failed");
+    }
+    times.push_back(1000.0 * (Now() - t0));
+    std::ostringstream os;
+    os << "frame " << k + 1 << " of " << frames << " (" << times.back() << " ms)";
+    Progress(o, scene, name, os.str());
+  }
+  const double ms = Median(times);
+  const double tets = static_cast<double>(mesh->GetNumberOfTets());
+  res["ms_per_frame"] = ms;
+  res["frames_timed"] = frames;
+  res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
+
+  // TF change: edit, frame, undo, frame.
+  std::vector<double> tf;
+  for (int step = 0; step < 2; ++step)
+  {
+    std::string why;
+    if (!method->ChangeTransferFunction(step, why))
+    {
+      res["tf_change_note"] = why;
+      break;
+    }
+    t0 = Now();
+    if (!method->RenderFrame(scene.Pose(0), error))
+    {
+      return fail("frame after a TF change failed");
+    }
+    tf.push_back(1000.0 * (Now() - t0));
+  }
+  if (tf.size() == 2)
+  {
+    res["tf_change_ms"] = 0.5 * (tf[0] + tf[1]);
+  }
+
+  const BytesFigure gpu = method->GpuBytesPerTet();
+  res["bytes_per_tet"] = gpu.Known ? json(gpu.BytesPerTet) : json(nullptr);
+  res["bytes_per_tet_note"] = gpu.Note;
+  const BytesFigure host = method->HostBytesPerTet();
+  if (host.Known)
+  {
+    res["host_bytes_per_tet"] = host.BytesPerTet;
+    res["host_bytes_per_tet_note"] = host.Note;
+  }
+  else
+  {
+    res["host_bytes_per_tet"] = tets > 0 ? (rss1 - rss0) / tets : 0.0;
+    res["host_bytes_per_tet_note"] = "resident-set growth over setup + first frame / tets "
+                                     "(includes the GL driver's memory; " + host.Note + ")";
+  }
+  for (const auto& kv : method->Notes())
+  {
+    res[kv.first] = kv.second;
+  }
+
+  if (haveRef)
+  {
+    Accuracy(res, img, ref, w, h);
+  }
+  else
+  {
+    // No reference: no accuracy figure, but NaNs are still counted.
+    long long nan = 0;
+    for (auto& i : img)
+    {
+      nan += vtkTetraImageMetrics::Compare(i.data(), i.data(), static_cast<long long>(w) * h).NaNPixels;
+    }
+    res["nan_pixels"] = nan;
+    res["accuracy"] = "no reference images: " + refError;
+  }
+  method->TearDown();
+  return res;
+}
+
+bool WriteCompositedPNG(const std::vector<float>& rgba, int w, int h, const std::string& file)
+{
+  if (rgba.size() != 4 * static_cast<size_t>(w) * h)
+  {
+    return false;
+  }
+  const float bg[3] = { 0.10f, 0.10f, 0.13f };
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(w, h, 1);
+  vtkNew<vtkUnsignedCharArray> px;
+  px->SetNumberOfComponents(3);
+  px->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(w) * h; ++i)
+  {
+    const float* p = rgba.data() + 4 * i;
+    const float a = std::isfinite(p[3]) ? std::min(1.0f, std::max(0.0f, p[3])) : 0.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      // Premultiplied colour over the background; NaN shows as magenta.
+      float v = std::isfinite(p[c]) ? p[c] + (1.0f - a) * bg[c] : (c == 1 ? 0.0f : 1.0f);
+      v = std::min(1.0f, std::max(0.0f, v));
+      px->SetComponent(i, c, std::lround(255.0f * v));
+    }
+  }
+  img->GetPointData()->SetScalars(px);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(img);
+  writer->Write();
+  return writer->GetErrorCode() == 0;
+}
+
+} // namespace tv
