@@ -22,7 +22,6 @@ set(_tv_shader_headers)
 foreach (_s IN LISTS _tv_shader_files)
   vtk_encode_string(
     INPUT "${_s}"
-    EXPORT_SYMBOL "VTKTETRAVOLUME_NO_EXPORT"
     HEADER_OUTPUT _h
     SOURCE_OUTPUT _c)
   list(APPEND _tv_shader_sources "${_c}")

@@ -100,6 +100,7 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
   this->LastInput = input;
   this->LastInputMTime = input->GetMTime();
   this->LastSettingsMTime = this->GetMTime();
+  this->BuildStamp.Modified();
   return true;
 }
 

@@ -31,6 +31,7 @@
 #define vtkTetraMesh_h
 
 #include "vtkObject.h"
+#include "vtkTimeStamp.h" // for BuildStamp
 #include "vtkTetraVolumeModule.h" // for export macro
 
 #include <cstdint>
@@ -82,6 +83,9 @@ public:
    * has not changed (and the same settings) does nothing.
    */
   bool Build(vtkDataSet* input);
+
+  /// Stamp of the last successful Build (changes whenever the model's data change).
+  vtkMTimeType GetBuildTime() const { return this->BuildStamp.GetMTime(); }
 
   /// True when Build would redo work for this input.
   bool NeedsRebuild(vtkDataSet* input) const;
@@ -172,6 +176,7 @@ protected:
   Report Info;
   vtkUnstructuredGrid* TetGrid = nullptr;
 
+  vtkTimeStamp BuildStamp;
   vtkDataSet* LastInput = nullptr;
   vtkMTimeType LastInputMTime = 0;
   vtkMTimeType LastSettingsMTime = 0;

@@ -63,6 +63,12 @@ public:
   const std::vector<double>& GetNodeAttenuations() const { return this->Tau; }
   ///@}
 
+  ///@{
+  /// Whether the functions hold their end values beyond the first and last node.
+  bool GetClampLow() const { return this->ClampLow; }
+  bool GetClampHigh() const { return this->ClampHigh; }
+  ///@}
+
   /// Colour and attenuation at s (NaN: zero).
   void Evaluate(double s, double rgb[3], double& tau) const;
 

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvOpenGLMeshBuffers.h
+ * @brief  the GPU-resident copy of a vtkTetraMesh, shared by the GPU mappers
+ *
+ * One declared layout (tvGPULayout.h, mirrored in shaders/tvMesh.glsl), as
+ * buffer textures:
+ *   tvPoints     RGBA32F per point: x, y, z (shifted by GetShift()), point scalar
+ *   tvTets       RGBA32I per tet: the 4 point ids (positively oriented)
+ *   tvNeighbors  RGBA32I per tet: the tet across face f (opposite vertex f), -1 on the boundary
+ *                (uploaded only when asked: the ray caster needs it, cell projection does not)
+ *   tvCellScalars R32F per tet (only for cell scalars)
+ * Coordinates are stored relative to the mesh's centre (GetShift) so that a
+ * mesh far from the origin keeps its float precision; shaders work in that
+ * shifted frame. Uploads happen only when the mesh (or its scalars) changed.
+ * The limits of the GL (GL_MAX_TEXTURE_BUFFER_SIZE) are checked before any
+ * upload and reported with the counts that exceed them.
+ */
+#ifndef tvOpenGLMeshBuffers_h
+#define tvOpenGLMeshBuffers_h
+
+#include "vtkNew.h"
+#include "vtkType.h"
+
+#include <string>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTetraMesh;
+class vtkTextureObject;
+class vtkWindow;
+
+class tvOpenGLMeshBuffers
+{
+public:
+  tvOpenGLMeshBuffers();
+  ~tvOpenGLMeshBuffers();
+
+  /**
+   * Upload the mesh when it changed since the last call (its MTime), with the
+   * neighbour table when withNeighbors. Returns false and sets `error` when
+   * the mesh exceeds the GL's buffer-texture limit or an upload failed.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors,
+    std::string& error);
+
+  /// Activate the textures and set tvPoints, tvTets, tvNeighbors, tvCellScalars,
+  /// tvUseCellScalars on the bound program.
+  void Bind(vtkShaderProgram* program);
+  void Unbind();
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  /// The offset subtracted from every point (the mesh centre).
+  const double* GetShift() const { return this->Shift; }
+
+  /// GPU bytes allocated for the mesh (all buffers).
+  size_t GetGPUBytes() const { return this->Bytes; }
+
+  /// The GL's largest buffer texture, in texels.
+  static long long GetMaxTextureBufferSize();
+
+private:
+  tvOpenGLMeshBuffers(const tvOpenGLMeshBuffers&) = delete;
+  void operator=(const tvOpenGLMeshBuffers&) = delete;
+
+  vtkNew<vtkOpenGLBufferObject> PointBuffer;
+  vtkNew<vtkOpenGLBufferObject> TetBuffer;
+  vtkNew<vtkOpenGLBufferObject> NeighborBuffer;
+  vtkNew<vtkOpenGLBufferObject> CellScalarBuffer;
+  vtkNew<vtkTextureObject> PointTexture;
+  vtkNew<vtkTextureObject> TetTexture;
+  vtkNew<vtkTextureObject> NeighborTexture;
+  vtkNew<vtkTextureObject> CellScalarTexture;
+  vtkTetraMesh* LastMesh = nullptr;
+  vtkMTimeType LastMeshTime = 0;
+  bool HaveNeighbors = false;
+  bool CellScalars = false;
+  double Shift[3] = { 0, 0, 0 };
+  size_t Bytes = 0;
+};
+
+#endif
