@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTetraGPUVolumeMapper.h"
+
+#include "vtkTetraMesh.h"
+#include "vtkTetraTransferFunction.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cstring>
+
+vtkTetraGPUVolumeMapper::vtkTetraGPUVolumeMapper() = default;
+vtkTetraGPUVolumeMapper::~vtkTetraGPUVolumeMapper() = default;
+
+const char* vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(int mode)
+{
+  switch (mode)
+  {
+    case Auto:
+      return "Auto";
+    case Constant:
+      return "Constant";
+    case PreIntegrated:
+      return "PreIntegrated";
+    case PartialPreIntegrated:
+      return "PartialPreIntegrated";
+    case Exact:
+      return "Exact";
+    default:
+      return "Unknown";
+  }
+}
+
+void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)
+{
+  this->LastError = message;
+  if (message != this->LastReportedError)
+  {
+    vtkErrorMacro(<< message);
+    this->LastReportedError = message;
+  }
+}
+
+bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
+{
+  this->LastError.clear();
+  vtkUnstructuredGridBase* input = this->GetInput();
+  if (!input)
+  {
+    this->ReportError("No input.");
+    return false;
+  }
+  vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
+  if (!property)
+  {
+    this->ReportError("The volume has no vtkVolumeProperty.");
+    return false;
+  }
+  this->Mesh->SetScalarMode(this->ScalarMode);
+  this->Mesh->SetArrayAccessMode(this->ArrayAccessMode);
+  this->Mesh->SetArrayId(this->ArrayId);
+  this->Mesh->SetArrayName(this->ArrayName);
+  if (this->Mesh->NeedsRebuild(input))
+  {
+    // vtkTetraMesh reports its own errors; keep the message for GetLastError().
+    if (!this->Mesh->Build(input))
+    {
+      this->LastError = "the input cannot be rendered (see the vtkTetraMesh error)";
+      return false;
+    }
+  }
+  vtkMTimeType tfTime = std::max(property->GetMTime(), this->Mesh->GetBuildTime());
+  if (auto* c = property->GetRGBTransferFunction(0))
+  {
+    tfTime = std::max(tfTime, c->GetMTime());
+  }
+  if (auto* o = property->GetScalarOpacity(0))
+  {
+    tfTime = std::max(tfTime, o->GetMTime());
+  }
+  if (tfTime != this->TransferFunctionTime || this->TransferFunction->GetNumberOfNodes() == 0)
+  {
+    if (!this->TransferFunction->Build(property, this->Mesh->GetScalarRange()))
+    {
+      this->LastError = "the volume property cannot be used (see the transfer-function error)";
+      this->TransferFunctionTime = 0;
+      return false;
+    }
+    this->TransferFunctionTime = tfTime;
+  }
+  this->LastIntegrationMode = this->ResolveIntegrationMode();
+  return true;
+}
+
+int vtkTetraGPUVolumeMapper::ResolveIntegrationMode() const
+{
+  if (this->IntegrationMode != Auto)
+  {
+    return this->IntegrationMode;
+  }
+  const double* r = this->Mesh->GetScalarRange();
+  return this->TransferFunction->IsConstantOver(r[0], r[1]) ? Constant : Exact;
+}
+
+bool vtkTetraGPUVolumeMapper::UpdateVisibility()
+{
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  if (this->VisibilityMeshTime == this->Mesh->GetBuildTime() &&
+    this->VisibilityTFTime == this->TransferFunctionTime &&
+    static_cast<vtkIdType>(this->Visible.size()) == nt)
+  {
+    return false;
+  }
+  this->Visible.assign(nt, 1);
+  this->CulledTets = 0;
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    double r[2];
+    this->Mesh->GetTetScalarRange(t, r);
+    if (!(this->TransferFunction->MaxAttenuation(r[0], r[1]) > 0.0))
+    {
+      this->Visible[t] = 0;
+      ++this->CulledTets;
+    }
+  }
+  this->VisibilityMeshTime = this->Mesh->GetBuildTime();
+  this->VisibilityTFTime = this->TransferFunctionTime;
+  return true;
+}
+
+bool vtkTetraGPUVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const
+{
+  if (!rgba || this->CapturedImage.empty())
+  {
+    return false;
+  }
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(this->CapturedImage.size() / 4));
+  std::memcpy(rgba->GetPointer(0), this->CapturedImage.data(),
+    this->CapturedImage.size() * sizeof(float));
+  size[0] = this->CapturedSize[0];
+  size[1] = this->CapturedSize[1];
+  return true;
+}
+
+double vtkTetraGPUVolumeMapper::GetHostBytesPerTet() const
+{
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  return nt ? this->Mesh->GetHostBytesPerTet() + this->Visible.capacity() / static_cast<double>(nt)
+            : 0.0;
+}
+
+void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntegrationMode: " << GetIntegrationModeAsString(this->IntegrationMode) << "\n";
+  os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
+  os << indent << "CulledTets: " << this->CulledTets << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTetraGPUVolumeMapper
+ * @brief   what the GPU tetrahedral mappers share: input validation, mesh, transfer function
+ *
+ * The base of vtkOpenGLCellProjectionMapper and vtkOpenGLTetraRayCastMapper.
+ * It validates the input in one place (PrepareInput): the vtkUnstructuredGrid
+ * becomes a vtkTetraMesh with the scalars that the mapper's scalar mode /
+ * array selection picks (as vtkUnstructuredGridVolumeMapper does), component
+ * 0 of the vtkVolumeProperty becomes a vtkTetraTransferFunction (colour,
+ * attenuation = opacity / unit distance); both are rebuilt only when their
+ * sources change. A failure is reported once per cause with vtkErrorMacro and
+ * kept in GetLastError(), and nothing is drawn.
+ *
+ * It also holds what both report: the integration mode, the tets the current
+ * transfer function makes fully transparent (culled: attenuation 0 over the
+ * tet's scalar range), the float image of the last frame for measurements,
+ * and bytes per tet on the GPU and the host.
+ */
+#ifndef vtkTetraGPUVolumeMapper_h
+#define vtkTetraGPUVolumeMapper_h
+
+#include "vtkNew.h"
+#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <string>
+#include <vector>
+
+class vtkFloatArray;
+class vtkTetraMesh;
+class vtkTetraTransferFunction;
+
+class VTKTETRAVOLUME_EXPORT vtkTetraGPUVolumeMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  vtkTypeMacro(vtkTetraGPUVolumeMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How a ray segment (s_front, s_back, length) is integrated (values shared with the shaders).
+  enum IntegrationModes
+  {
+    Auto = 0,                 ///< the cheapest exact-enough mode (Exact unless the TF is constant)
+    Constant = 1,             ///< colour and attenuation averaged at the segment's ends
+    PreIntegrated = 2,        ///< Roettger et al. 2000 (s_f, s_b, l) table
+    PartialPreIntegrated = 3, ///< Moreland & Angel 2004 psi table
+    Exact = 4                 ///< split at every TF node, closed form per piece
+  };
+
+  ///@{
+  /// Integration mode (default Exact).
+  vtkSetClampMacro(IntegrationMode, int, Auto, Exact);
+  vtkGetMacro(IntegrationMode, int);
+  static const char* GetIntegrationModeAsString(int mode);
+  ///@}
+
+  /// The mode the last frame used (Auto resolved).
+  vtkGetMacro(LastIntegrationMode, int);
+
+  ///@{
+  /// Keep a float copy of the volume's premultiplied RGBA image of each frame (default off).
+  vtkSetMacro(CaptureFloatImage, bool);
+  vtkGetMacro(CaptureFloatImage, bool);
+  vtkBooleanMacro(CaptureFloatImage, bool);
+  ///@}
+
+  /**
+   * The last captured frame: width x height RGBA floats, premultiplied, row 0
+   * at the bottom, the volume alone (before it is blended into the window).
+   * Returns false when nothing was captured.
+   */
+  bool GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const;
+
+  /// Why the last frame drew nothing (empty when it drew).
+  const std::string& GetLastError() const { return this->LastError; }
+
+  /// The mesh model of the current input (after a frame).
+  vtkTetraMesh* GetMesh() const { return this->Mesh; }
+
+  ///@{
+  /// Tets skipped because the TF makes them fully transparent (last frame).
+  vtkGetMacro(CulledTets, vtkIdType);
+  ///@}
+
+  /// GPU bytes this mapper allocated for the mesh, per tet (last frame).
+  virtual double GetGPUBytesPerTet() const = 0;
+  /// Host bytes of the mesh model and this mapper's own per-tet data, per tet.
+  virtual double GetHostBytesPerTet() const;
+
+protected:
+  vtkTetraGPUVolumeMapper();
+  ~vtkTetraGPUVolumeMapper() override;
+
+  /**
+   * Validate and (re)build the mesh and the transfer function for this frame.
+   * Returns false (error reported once, LastError set) when nothing can be drawn.
+   */
+  bool PrepareInput(vtkVolume* volume);
+
+  /// Resolve Auto for the current TF over the mesh's scalar range.
+  int ResolveIntegrationMode() const;
+
+  /**
+   * Rebuild the culled set when the mesh or the TF changed; Visible[t] is 1
+   * when tet t can contribute. Returns true when it was rebuilt.
+   */
+  bool UpdateVisibility();
+
+  /// Report an error once per distinct message (a mapper renders every frame).
+  void ReportError(const std::string& message);
+
+  vtkNew<vtkTetraMesh> Mesh;
+  vtkNew<vtkTetraTransferFunction> TransferFunction;
+  std::vector<unsigned char> Visible;
+  vtkIdType CulledTets = 0;
+  int IntegrationMode = Exact;
+  int LastIntegrationMode = Exact;
+  bool CaptureFloatImage = false;
+  std::vector<float> CapturedImage;
+  int CapturedSize[2] = { 0, 0 };
+  std::string LastError;
+  std::string LastReportedError;
+  vtkMTimeType TransferFunctionTime = 0;
+  vtkMTimeType VisibilityMeshTime = 0;
+  vtkMTimeType VisibilityTFTime = 0;
+
+private:
+  vtkTetraGPUVolumeMapper(const vtkTetraGPUVolumeMapper&) = delete;
+  void operator=(const vtkTetraGPUVolumeMapper&) = delete;
+};
+
+#endif
