@@ -38,3 +38,7 @@ endif ()
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
   add_subdirectory(Python)
 endif ()
+
+# Layout rule: Rendering/Core and IO include nothing from GL, Rendering/OpenGL or Module.
+add_test(NAME Layout.CoreAndIOAreGLFree
+  COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckGLFree.cmake")
