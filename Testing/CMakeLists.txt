@@ -9,7 +9,7 @@ file(MAKE_DIRECTORY "${TETRAVOLUME_CACHE_DIR}")
 # The named scenes of the design (section 3), one definition for tests, benchmark and demo.
 file(GLOB _tv_scene_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Scenes/*.cxx")
 add_library(TetraVolumeScenes STATIC ${_tv_scene_sources})
-target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes")
+target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes" "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_compile_definitions(TetraVolumeScenes PUBLIC
   TETRAVOLUME_DATA_DIR="${TETRAVOLUME_DATA_DIR}"
   TETRAVOLUME_CACHE_DIR="${TETRAVOLUME_CACHE_DIR}")
