@@ -17,6 +17,19 @@ bool BuildLoxPost(Scene&, std::string&);
 bool BuildCombustion(Scene&, std::string&);
 // tvSceneTorus.cxx: TetGen meshes.
 bool BuildTorus(Scene&, std::string&);
+// tvSceneStability.cxx: the adversarial scenes of the stability suite.
+bool BuildCyclic(Scene&, std::string&);
+bool BuildDisjoint(Scene&, std::string&);
+bool BuildCavity(Scene&, std::string&);
+bool BuildSlivers(Scene&, std::string&);
+bool BuildScales(Scene&, std::string&);
+bool BuildInside(Scene&, std::string&);
+bool BuildGrazing(Scene&, std::string&);
+bool BuildStepTF(Scene&, std::string&);
+bool BuildOpaque(Scene&, std::string&);
+bool BuildThin(Scene&, std::string&);
+bool BuildMixed(Scene&, std::string&);
+bool BuildNaNScalars(Scene&, std::string&);
 }
 
 #endif

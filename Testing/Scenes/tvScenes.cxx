@@ -33,24 +33,43 @@ namespace tv
 {
 namespace
 {
+enum Kind
+{
+  Standard,  // the design's benchmark scenes
+  Extra,     // larger scenes for scaling curves
+  Stability  // adversarial scenes of the stability suite
+};
+
 struct Entry
 {
   const char* Name;
   SceneBuilder Build;
-  bool Standard;
+  Kind Group;
   const char* Description;
 };
 
 // The scene table: adding a scene is one entry here and its builder.
 const Entry Table[] = {
-  { "grid16", BuildGrid16, true, "16^3 cubes, 6 tets each, analytic field" },
-  { "grid32", BuildGrid32, true, "32^3 cubes, 6 tets each, analytic field" },
-  { "bluntfin", BuildBluntFin, true, "NASA Blunt Fin (PLOT3D), density" },
-  { "loxpost", BuildLoxPost, true, "NASA Liquid Oxygen Post (PLOT3D), pressure" },
-  { "combustion", BuildCombustion, true, "NASA Combustion Chamber (PLOT3D), density" },
-  { "torus", BuildTorus, true, "non-convex torus meshed by TetGen, analytic field" },
-  { "grid64", BuildGrid64, false, "64^3 cubes, 6 tets each, analytic field" },
-  { "big", BuildBig, false, "a 64^3-cube grid, 1,572,864 tets" },
+  { "grid16", BuildGrid16, Standard, "16^3 cubes, 6 tets each, analytic field" },
+  { "grid32", BuildGrid32, Standard, "32^3 cubes, 6 tets each, analytic field" },
+  { "bluntfin", BuildBluntFin, Standard, "NASA Blunt Fin (PLOT3D), density" },
+  { "loxpost", BuildLoxPost, Standard, "NASA Liquid Oxygen Post (PLOT3D), pressure" },
+  { "combustion", BuildCombustion, Standard, "NASA Combustion Chamber (PLOT3D), density" },
+  { "torus", BuildTorus, Standard, "non-convex torus meshed by TetGen, analytic field" },
+  { "grid64", BuildGrid64, Extra, "64^3 cubes, 6 tets each, analytic field" },
+  { "big", BuildBig, Extra, "a 64^3-cube grid, 1,572,864 tets" },
+  { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
+  { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
+  { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
+  { "slivers", BuildSlivers, Stability, "zero-volume, sliver and needle tets among normal ones" },
+  { "scales", BuildScales, Stability, "cells from 1e-6 to 0.2 of the mesh, 1e6 from the origin" },
+  { "inside", BuildInside, Stability, "bluntfin with the camera inside the mesh" },
+  { "grazing", BuildGrazing, Stability, "grid16 seen along its grid lines and face diagonals" },
+  { "steptf", BuildStepTF, Stability, "grid32 with a step and very narrow spikes in the TF" },
+  { "opaque", BuildOpaque, Stability, "alpha saturates within one tet" },
+  { "thin", BuildThin, Stability, "rays through > 1000 nearly transparent tets" },
+  { "mixed", BuildMixed, Stability, "hexahedra, wedges, pyramids and 2D cells" },
+  { "nanscalars", BuildNaNScalars, Stability, "2% of the point scalars NaN" },
 };
 
 double Field(double x, double y, double z)
@@ -158,7 +177,20 @@ std::vector<std::string> StandardSceneNames()
   std::vector<std::string> names;
   for (const auto& e : Table)
   {
-    if (e.Standard)
+    if (e.Group == Standard)
+    {
+      names.emplace_back(e.Name);
+    }
+  }
+  return names;
+}
+
+std::vector<std::string> StabilitySceneNames()
+{
+  std::vector<std::string> names;
+  for (const auto& e : Table)
+  {
+    if (e.Group == Stability)
     {
       names.emplace_back(e.Name);
     }
@@ -281,6 +313,10 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
       {
         error = "scene " + name + " built no cells";
         return false;
+      }
+      if (s.Array.empty())
+      {
+        s.Array = "scalar";
       }
       FrameScene(s);
       if (!s.Property)

@@ -61,7 +61,9 @@ struct Scene
 
 /// The standard scenes of the design, in order.
 std::vector<std::string> StandardSceneNames();
-/// Every scene the registry knows (standard and extra).
+/// The adversarial scenes of the stability suite.
+std::vector<std::string> StabilitySceneNames();
+/// Every scene the registry knows (standard, extra and stability).
 std::vector<std::string> AllSceneNames();
 
 /// Build scene `name`; false with `error` set when it cannot be built.
