@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -266,12 +267,16 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   res["readback"] = method->ReadbackIsFloat() ? "float" : "8bit";
   SaveImage(o, scene, name, img[0], w, h);
 
+  if (o.AccuracyOnly)
+  {
+    res["timing"] = "not measured (accuracy only)";
+  }
   // One warm-up frame, then the timed path.
-  if (!method->RenderFrame(scene.Pose(0), error))
+  else if (!method->RenderFrame(scene.Pose(0), error))
   {
     return fail("warm-up frame failed");
   }
-  const int frames = std::max(1, o.Frames);
+  const int frames = o.AccuracyOnly ? 0 : std::max(1, o.Frames);
   std::vector<double> times;
   for (int k = 0; k < frames; ++k)
   {
@@ -285,15 +290,18 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     os << "frame " << k + 1 << " of " << frames << " (" << times.back() << " ms)";
     Progress(o, scene, name, os.str());
   }
-  const double ms = Median(times);
   const double tets = static_cast<double>(mesh->GetNumberOfTets());
-  res["ms_per_frame"] = ms;
-  res["frames_timed"] = frames;
-  res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
+  if (frames > 0)
+  {
+    const double ms = Median(times);
+    res["ms_per_frame"] = ms;
+    res["frames_timed"] = frames;
+    res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
+  }
 
   // TF change: edit, frame, undo, frame.
   std::vector<double> tf;
-  for (int step = 0; step < 2; ++step)
+  for (int step = 0; step < (o.AccuracyOnly ? 0 : 2); ++step)
   {
     std::string why;
     if (!method->ChangeTransferFunction(step, why))
@@ -333,6 +341,18 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     res[kv.first] = kv.second;
   }
 
+  // Debugging aid: TETRA_BENCH_DUMP=DIR writes view 0 of the method and of the reference as
+  // raw premultiplied float RGBA (w*h*4, row 0 bottom): DIR/<method>.raw, DIR/ref.raw.
+  if (const char* dump = getenv("TETRA_BENCH_DUMP"))
+  {
+    std::ofstream(std::string(dump) + "/" + name + ".raw", std::ios::binary)
+      .write(reinterpret_cast<const char*>(img[0].data()), img[0].size() * sizeof(float));
+    if (haveRef)
+    {
+      std::ofstream(std::string(dump) + "/ref.raw", std::ios::binary)
+        .write(reinterpret_cast<const char*>(ref.Image[0].data()), ref.Image[0].size() * sizeof(float));
+    }
+  }
   if (haveRef)
   {
     Accuracy(res, img, ref, w, h);

@@ -40,6 +40,8 @@ struct BenchOptions
   int Frames = 8;
   std::string ImagesDir; // when set: pose 0 of each method as <dir>/<scene>-<method>.png
   bool Progress = true;  // progress lines on stderr
+  /// Only views 0 and 1 and their accuracy (no warm-up, timed path or TF change): for tests.
+  bool AccuracyOnly = false;
 };
 
 /// Build the mesh model of a scene (the tets every method renders).
