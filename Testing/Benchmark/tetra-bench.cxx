@@ -33,6 +33,19 @@ using nlohmann::json;
 
 namespace
 {
+/// The worker running now: killed with its group when the parent is interrupted.
+volatile sig_atomic_t CurrentChild = 0;
+
+void OnSignal(int sig)
+{
+  if (CurrentChild > 0)
+  {
+    kill(-static_cast<pid_t>(CurrentChild), SIGKILL);
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
 struct Args
 {
   std::vector<std::string> Scenes;
@@ -164,6 +177,7 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
     execv(exe.c_str(), argv.data());
     _exit(127);
   }
+  CurrentChild = pid;
   int status = 0;
   bool timedOut = false;
   for (;;)
@@ -185,6 +199,7 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  CurrentChild = 0;
   const double elapsed =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json result;
@@ -332,6 +347,8 @@ int main(int argc, char* argv[])
   }
 
   const std::string exe = SelfExe(argv[0]);
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
   json machine = json::object();
   json doc;
   doc["scenes"] = json::array();

@@ -155,7 +155,8 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
   view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);
-  std::string title = "tetra-bench: speed against accuracy (one mark per method and scene)";
+  std::string title = "tetra-bench: speed against accuracy (one mark per method and scene; grey "
+                      "line: Pareto front of a scene with 2 or more non-dominated marks)";
   if (!zero.empty())
   {
     title += "\nnot shown (rmse 0 cannot sit on a log axis):";

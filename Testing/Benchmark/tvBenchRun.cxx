@@ -63,6 +63,17 @@ std::string Capability(const std::string& report, const std::string& what)
   return s;
 }
 
+/// Fraction of pixels with alpha above 1/255 (what a method covers).
+double Coverage(const std::vector<float>& img)
+{
+  size_t n = 0;
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    n += img[i] > 1.0f / 255.0f ? 1 : 0;
+  }
+  return img.empty() ? 0.0 : static_cast<double>(n) / (img.size() / 4);
+}
+
 json Metrics(const vtkTetraImageMetrics::Result& r)
 {
   return { { "rmse", r.RMSE }, { "max_abs", r.MaxAbs }, { "bad_pixels", r.BadPixels },
@@ -79,7 +90,10 @@ void Accuracy(json& res, const std::vector<float>* img, const ReferenceImages& r
   {
     const auto m = vtkTetraImageMetrics::Compare(
       img[k].data(), ref.Image[k].data(), static_cast<long long>(w) * h);
-    views.push_back(Metrics(m));
+    json v = Metrics(m);
+    v["coverage"] = Coverage(img[k]);
+    v["reference_coverage"] = Coverage(ref.Image[k]);
+    views.push_back(v);
     rmse = std::max(rmse, m.RMSE);
     maxAbs = std::max(maxAbs, m.MaxAbs);
     bad = std::max(bad, m.BadPixels);

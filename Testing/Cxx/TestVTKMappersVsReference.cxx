@@ -58,8 +58,14 @@ void Check(tv::Scene& scene, const Case& c)
     r["nan_pixels"].get<long long>());
   EXPECT_EQ(r["nan_pixels"].get<long long>(), 0) << c.Scene << " " << c.Method;
   EXPECT_LE(rmse, c.MaxRmse) << c.Scene << " " << c.Method;
-  // The mapper drew something: an empty image against a non-empty reference would not be
-  // near 0, but neither would it exceed the bounds on scenes that are mostly background.
+  // The mapper covers what the reference covers (an empty image could pass an rmse bound on
+  // a faint scene): coverage = fraction of pixels with alpha > 1/255, view 0.
+  const double cov = r["views"][0]["coverage"].get<double>();
+  const double refCov = r["views"][0]["reference_coverage"].get<double>();
+  std::printf("  coverage %.3f, reference %.3f\n", cov, refCov);
+  EXPECT_GT(refCov, 0.05) << "reference image nearly empty";
+  EXPECT_NEAR(cov, refCov, 0.1 * refCov + 0.01) << c.Scene << " " << c.Method;
+  // An 8-bit image can never equal the float reference exactly: 0 would mean no comparison.
   EXPECT_GT(rmse, 0.0) << c.Scene << " " << c.Method << " identical to the reference?";
 }
 
@@ -97,16 +103,19 @@ protected:
   }
 };
 
+// Measured on Mesa llvmpipe 22.3.6 (Xvfb), 96x96, worst of views 0 and 1; bound = measured
+// value plus the margin given. vtk-projected-tetra's error changes from run to run (its
+// images are not deterministic here: 0.0021 to 0.0059 on the constant case in three runs),
+// hence its wider margins.
 TEST_F(VTKMappersVsReference, Grid16)
 {
   tv::Scene scene;
   std::string error;
   ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
-  // measured (96x96, worst of views 0 and 1): see Testing/Benchmark/README section in README.md
   const Case cases[] = {
-    { "grid16", "vtk-projected-tetra", 0.020 }, // measured 0.0133
-    { "grid16", "vtk-bunyk", 0.045 },           // measured 0.0342
-    { "grid16", "vtk-zsweep", 0.045 },          // measured 0.0337
+    { "grid16", "vtk-projected-tetra", 0.020 }, // measured 0.0132 (+50%)
+    { "grid16", "vtk-bunyk", 0.045 },           // measured 0.0359 (+25%)
+    { "grid16", "vtk-zsweep", 0.045 },          // measured 0.0340 (+30%)
   };
   for (const auto& c : cases)
   {
@@ -120,9 +129,8 @@ TEST_F(VTKMappersVsReference, BluntFin)
   std::string error;
   ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
   const Case cases[] = {
-    { "bluntfin", "vtk-projected-tetra", 0.05 }, // measured
-    { "bluntfin", "vtk-bunyk", 0.05 },           // measured
-    { "bluntfin", "vtk-zsweep", 0.05 },          // measured
+    { "bluntfin", "vtk-projected-tetra", 0.005 }, // measured 0.0022 (x2.3)
+    { "bluntfin", "vtk-bunyk", 0.035 },           // measured 0.0263 (+33%)
   };
   for (const auto& c : cases)
   {
@@ -130,6 +138,21 @@ TEST_F(VTKMappersVsReference, BluntFin)
   }
 }
 
+// VTK's ZSweep takes about a minute per frame on bluntfin here (224,874 tets, whatever the
+// image size): its own test, so that its time shows in ctest's report.
+TEST_F(VTKMappersVsReference, ZSweepBluntFin)
+{
+  tv::Scene scene;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
+  Check(scene, { "bluntfin", "vtk-zsweep", 0.075 }); // measured 0.0571 (+31%)
+}
+
+// Constant colour (1, 0.5, 0.25) and opacity 0.4: no integration error, so what is left is the
+// framebuffer's semantics and readback (premultiplied RGB, "over" alpha, 8 bits, row 0 at the
+// bottom) and each mapper's own artifacts. Bunyk's error is a column of wrong pixels through
+// the middle of the grid (rays along the grid's x = 0.5 faces; max_abs 0.68), ZSweep's a
+// speckle of small ones.
 TEST_F(VTKMappersVsReference, ConstantTransferFunction)
 {
   tv::Scene scene;
@@ -137,9 +160,9 @@ TEST_F(VTKMappersVsReference, ConstantTransferFunction)
   ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
   MakeConstant(scene);
   const Case cases[] = {
-    { "grid16-constant", "vtk-projected-tetra", 0.05 }, // measured
-    { "grid16-constant", "vtk-bunyk", 0.05 },           // measured
-    { "grid16-constant", "vtk-zsweep", 0.05 },          // measured
+    { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0021 .. 0.0059 (x2)
+    { "grid16-constant", "vtk-bunyk", 0.045 },           // measured 0.0339 (+33%)
+    { "grid16-constant", "vtk-zsweep", 0.014 },          // measured 0.0092 (+50%)
   };
   for (const auto& c : cases)
   {
