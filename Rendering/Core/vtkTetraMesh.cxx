@@ -97,6 +97,7 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
                     << "' (first: index " << this->Info.FirstNaNScalar
                     << "); they are rendered transparent.");
   }
+  this->Modified(); // a new model: whoever caches structures of it rebuilds them
   this->LastInput = input;
   this->LastInputMTime = input->GetMTime();
   this->LastSettingsMTime = this->GetMTime();

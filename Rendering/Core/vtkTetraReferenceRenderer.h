@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTetraReferenceRenderer
+ * @brief   exact CPU ray caster of a tetrahedral mesh: the ground truth of the project
+ *
+ * Renders the emission-absorption model of the design (section 1) per pixel,
+ * in double precision, with no GPU and no GL:
+ *
+ * 1. Rays: pixel (i, j) is the ray through the pixel centre, from the near to
+ *    the far clipping plane, obtained by unprojecting NDC z = -1 and z = +1
+ *    with the inverse of the camera's composite projection matrix (aspect
+ *    w / h), so that perspective and parallel cameras give the span OpenGL
+ *    rasterizes. Row 0 of the output is the bottom row.
+ * 2. Entry: the nearest boundary face that the ray enters through (a BVH over
+ *    the boundary faces, built once per mesh); a near point inside the mesh
+ *    starts in the tet that contains it (a BVH over the tets' boxes).
+ * 3. Walk: from tet to tet through face adjacency. The exit face is chosen
+ *    with Plücker-coordinate side tests (Platis & Theoharis, "Fast
+ *    Ray-Tetrahedron Intersection Using Plücker Coordinates", JGT 2003): the
+ *    side of the ray with respect to each edge is computed once per edge
+ *    orientation (by global point ids), so two tets sharing a face always
+ *    agree and no segment is lost or doubled at edges and vertices. Zero-length
+ *    steps (rays through an edge or a vertex, degenerate tets) are walked
+ *    through without revisiting a tet at the same ray parameter; the walk is
+ *    bounded by MaxStepsPerRay and a walk that hits the bound or gets lost is
+ *    counted (GetBrokenWalks).
+ * 4. Re-entry: after leaving a non-convex mesh, the next boundary face the ray
+ *    enters through is found with the same BVH.
+ * 5. Integration: in each tet the scalar is linear (point scalars) or constant
+ *    (cell scalars); the segment (s_f, s_b, L) is integrated exactly by
+ *    vtkTetraTransferFunction::IntegrateSegment (split at every TF node, each
+ *    piece in closed form through psi, Moreland & Angel 2004) and composited
+ *    front to back. NaN scalars are transparent.
+ *
+ * Pixels are rendered in parallel with vtkSMPTools over rows; every pixel is
+ * independent, so the image does not depend on the thread count.
+ */
+#ifndef vtkTetraReferenceRenderer_h
+#define vtkTetraReferenceRenderer_h
+
+#include "vtkObject.h"
+#include "vtkSmartPointer.h"       // for members
+#include "vtkTetraVolumeModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkCamera;
+class vtkImageData;
+class vtkTetraMesh;
+class vtkTetraTransferFunction;
+class vtkVolumeProperty;
+
+class VTKTETRAVOLUME_EXPORT vtkTetraReferenceRenderer : public vtkObject
+{
+public:
+  static vtkTetraReferenceRenderer* New();
+  vtkTypeMacro(vtkTetraReferenceRenderer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// A built vtkTetraMesh (point or cell scalars).
+  void SetMesh(vtkTetraMesh* mesh);
+  /// Component 0: colour TF, scalar opacity, unit distance.
+  void SetProperty(vtkVolumeProperty* p);
+  /// Perspective or parallel; its clipping range bounds the rays.
+  void SetCamera(vtkCamera* camera);
+  void SetSize(int width, int height);
+
+  ///@{
+  /**
+   * Quadrature tolerance for pieces without a closed form (default 1e-9).
+   * With the piecewise-linear model every piece has one (psi), so the
+   * present integration does not depend on it.
+   */
+  vtkSetMacro(Tolerance, double);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /// Bound on the steps of one ray's walk; <= 0 (default): 4 * tets + 1000.
+  vtkSetMacro(MaxStepsPerRay, vtkIdType);
+  vtkGetMacro(MaxStepsPerRay, vtkIdType);
+  ///@}
+
+  /// Render the image; false with an error on bad input (no mesh, TF error...).
+  bool Render();
+
+  /// width x height x 1, 4-component vtkFloatArray, premultiplied RGBA, row 0 at the bottom.
+  vtkImageData* GetOutput();
+
+  /// Rays of the last Render whose walk hit the step bound or got lost.
+  vtkIdType GetBrokenWalks() const;
+
+  /// One tet's piece of a ray: parameters and scalars at its front and back.
+  struct RaySegment
+  {
+    vtkIdType Tet;
+    double T0, T1;
+    double S0, S1;
+  };
+
+  /**
+   * Integrate one ray origin + t * dir (dir need not be unit; t in ray units)
+   * over t in [tmin, tmax]; fills the segments (in order; may be null) and
+   * the premultiplied RGBA. Returns false if the walk broke.
+   */
+  bool TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,
+    std::vector<RaySegment>* segments, double rgba[4]) const;
+
+  /// The tet that contains x (-1 when outside).
+  vtkIdType FindContainingTet(const double x[3]) const;
+
+protected:
+  vtkTetraReferenceRenderer();
+  ~vtkTetraReferenceRenderer() override;
+
+  bool Prepare() const; // structures for the current mesh, TF for the current property
+
+  vtkSmartPointer<vtkTetraMesh> Mesh;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkCamera> Camera;
+  vtkSmartPointer<vtkImageData> Output;
+  int Width = 256;
+  int Height = 256;
+  double Tolerance = 1e-9;
+  vtkIdType MaxStepsPerRay = 0;
+  vtkIdType BrokenWalks = 0;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
+private:
+  vtkTetraReferenceRenderer(const vtkTetraReferenceRenderer&) = delete;
+  void operator=(const vtkTetraReferenceRenderer&) = delete;
+};
+
+#endif
