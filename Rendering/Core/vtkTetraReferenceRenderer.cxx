@@ -203,6 +203,19 @@ struct Walker
         side[j][i] = -side[i][j];
       }
     }
+    // The ray leaves through the other layer of faces than the one it entered by: for a
+    // positively oriented tet the entry is Entering and the exit Leaving; a flat or
+    // inverted tet has its windings reversed, so the entry face's own class decides.
+    tv::Crossing out = tv::Crossing::Leaving;
+    if (entry >= 0)
+    {
+      const int* fv = vtkTetraMesh::FaceVertex[entry];
+      if (tv::Classify(side[fv[0]][fv[1]], side[fv[1]][fv[2]], side[fv[2]][fv[0]]) ==
+        tv::Crossing::Leaving)
+      {
+        out = tv::Crossing::Entering;
+      }
+    }
     int best = -1;
     double bestKey[4] = { 0, 0, 0, 0 };
     double bestE[3] = { 0, 0, 0 };
@@ -223,21 +236,16 @@ struct Walker
       const double mn = std::min(e[0], std::min(e[1], e[2]));
       const double mx = std::max(e[0], std::max(e[1], e[2]));
       const double sum = e[0] + e[1] + e[2];
-      // Lexicographic key, smaller is better: leaving, then entering (only degenerate or
-      // inverted tets), then a near miss; a crossing through the face's interior; an
-      // interior face; the most frontal face.
+      // Lexicographic key, smaller is better: the exit layer, then the entry layer (a
+      // zero-length step around an edge or a vertex), then a near miss; a crossing through
+      // the face's interior; an interior face; the most frontal face.
       double key[4];
-      if (cr == tv::Crossing::Leaving)
+      if (cr != tv::Crossing::None)
       {
-        key[0] = 0;
-        key[1] = mn > 0 ? 0 : 1;
-        key[3] = -sum;
-      }
-      else if (cr == tv::Crossing::Entering)
-      {
-        key[0] = 1;
-        key[1] = mx < 0 ? 0 : 1;
-        key[3] = sum;
+        const bool leaving = cr == tv::Crossing::Leaving;
+        key[0] = cr == out ? 0 : 1;
+        key[1] = (leaving ? mn > 0 : mx < 0) ? 0 : 1;
+        key[3] = leaving ? -sum : sum;
       }
       else
       {
@@ -378,7 +386,10 @@ struct Walker
       {
         ue += w[k] * U(C.Pt(ids[k]));
       }
-      ue = std::max(ue, ucur);
+      if (ue <= ucur + this->Eps)
+      {
+        ue = ucur; // through an edge or a vertex, or a flat tet: a zero-length step
+      }
       double se = C.ScalarAt(cur, ids, w, 3);
       const bool last = ue >= umax;
       if (last)
@@ -407,7 +418,7 @@ struct Walker
       {
         return ok;
       }
-      if (ue > ucur + this->Eps)
+      if (ue > ucur)
       {
         this->NChain = 0;
       }
