@@ -16,13 +16,17 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkSMP.h"
 #include "vtkSMPTools.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
+#include <string>
 
 vtkStandardNewMacro(vtkTetraReferenceRenderer);
 
@@ -710,7 +714,7 @@ bool vtkTetraReferenceRenderer::Render()
   float* img = rgbaArray->GetPointer(0);
   const Context& ctx = this->Impl->Ctx;
   std::atomic<vtkIdType> broken{ 0 };
-  vtkSMPTools::For(0, h, [&](vtkIdType j0, vtkIdType j1) {
+  auto rows = [&](vtkIdType j0, vtkIdType j1) {
     Walker walker(ctx);
     vtkIdType localBroken = 0;
     for (vtkIdType j = j0; j < j1; ++j)
@@ -747,7 +751,21 @@ bool vtkTetraReferenceRenderer::Render()
       }
     }
     broken += localBroken;
-  });
+  };
+  auto run = [&]() { vtkSMPTools::For(0, h, rows); };
+#if VTK_SMP_ENABLE_STDTHREAD && VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  // A build whose default backend is Sequential (Debian's ParaView) would render on one
+  // core; use its thread backend unless the user chose one (VTK_SMP_BACKEND_IN_USE).
+  if (std::string(vtkSMPTools::GetBackend()) == "Sequential" &&
+    !std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::string("STDThread") }, run);
+  }
+  else
+#endif
+  {
+    run();
+  }
   this->BrokenWalks = broken;
   out->GetPointData()->SetScalars(rgbaArray);
   if (this->BrokenWalks > 0)
