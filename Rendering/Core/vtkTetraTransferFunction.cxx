@@ -114,6 +114,32 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
       color->GetNodeValue(i, v);
       xs.push_back(v[0]);
     }
+    // A function that does not clamp drops to zero just beyond its end nodes; where the
+    // other function's nodes reach further, a node one ulp outside keeps that step.
+    auto steps = [&xs](double lo, double hi) {
+      const double ulo = std::nextafter(lo, -HUGE_VAL), uhi = std::nextafter(hi, HUGE_VAL);
+      const auto [mn, mx] = std::minmax_element(xs.begin(), xs.end());
+      const double first = *mn, last = *mx;
+      if (first < lo)
+      {
+        xs.push_back(ulo);
+      }
+      if (last > hi)
+      {
+        xs.push_back(uhi);
+      }
+    };
+    double r[2];
+    if (!opacity->GetClamping())
+    {
+      opacity->GetRange(r);
+      steps(r[0], r[1]);
+    }
+    if (color && !color->GetClamping())
+    {
+      color->GetRange(r);
+      steps(r[0], r[1]);
+    }
     std::sort(xs.begin(), xs.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   }
@@ -132,13 +158,40 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
       xs.push_back(lo + (hi - lo) * i / (FineSamples - 1));
     }
   }
+  // At a function's own node take the node's value: VTK's evaluation at exactly the first
+  // node of a function that does not clamp returns 0, not the node's value.
+  auto opacityAt = [opacity](double x) {
+    double v[4];
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      opacity->GetNodeValue(i, v);
+      if (v[0] == x)
+      {
+        return v[1];
+      }
+    }
+    return opacity->GetValue(x);
+  };
+  auto colorOrNode = [&](double x, double rgb[3]) {
+    double v[6];
+    for (int i = 0; color && i < color->GetSize(); ++i)
+    {
+      color->GetNodeValue(i, v);
+      if (v[0] == x)
+      {
+        std::copy(v + 1, v + 4, rgb);
+        return;
+      }
+    }
+    colorAt(x, rgb);
+  };
   for (double x : xs)
   {
     double rgb[3];
-    colorAt(x, rgb);
+    colorOrNode(x, rgb);
     this->S.push_back(x);
     this->RGB.insert(this->RGB.end(), rgb, rgb + 3);
-    this->Tau.push_back(std::max(opacity->GetValue(x), 0.0) / unitDistance);
+    this->Tau.push_back(std::max(opacityAt(x), 0.0) / unitDistance);
   }
   this->Modified();
   return true;

@@ -233,7 +233,7 @@ void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, int ste
     {
       const double z = za + i * h;
       double k1[4], k2[4], k3[4], k4[4], t[4];
-      rhs(z + 1e-14 * h, y, k1);
+      rhs(z + 1e-9 * h, y, k1);
       for (int k = 0; k < 4; ++k)
         t[k] = y[k] + 0.5 * h * k1[k];
       rhs(z + 0.5 * h, t, k2);
@@ -242,7 +242,7 @@ void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, int ste
       rhs(z + 0.5 * h, t, k3);
       for (int k = 0; k < 4; ++k)
         t[k] = y[k] + h * k3[k];
-      rhs(z + h - 1e-14 * h, t, k4);
+      rhs(z + h - 1e-9 * h, t, k4);
       for (int k = 0; k < 4; ++k)
         y[k] += h / 6.0 * (k1[k] + 2 * k2[k] + 2 * k3[k] + k4[k]);
     }
