@@ -4,10 +4,7 @@
 #include "tvBenchReference.h"
 
 #include "vtkTetraMesh.h"
-#if __has_include("vtkTetraReferenceRenderer.h")
 #include "vtkTetraReferenceRenderer.h"
-#define TV_HAVE_REFERENCE 1
-#endif
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -102,7 +99,7 @@ std::string CacheDir()
   return std::string(TETRAVOLUME_CACHE_DIR) + "/reference";
 }
 
-[[maybe_unused]] bool LoadCache(const std::string& key, int w, int h, ReferenceImages& out)
+bool LoadCache(const std::string& key, int w, int h, ReferenceImages& out)
 {
   const std::string base = CacheDir() + "/" + key;
   std::ifstream bin(base + ".bin", std::ios::binary);
@@ -143,7 +140,7 @@ std::string CacheDir()
   return true;
 }
 
-[[maybe_unused]] void SaveCache(const Scene& scene, int w, int h, const ReferenceImages& r)
+void SaveCache(const Scene& scene, int w, int h, const ReferenceImages& r)
 {
   vtksys::SystemTools::MakeDirectory(CacheDir());
   const std::string base = CacheDir() + "/" + r.Key;
@@ -205,12 +202,6 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
     }
   }
   return key;
-}
-
-#ifdef TV_HAVE_REFERENCE
-bool ReferenceAvailable()
-{
-  return true;
 }
 
 namespace
@@ -293,19 +284,6 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
   SaveCache(scene, w, h, out);
   return true;
 }
-#else
-bool ReferenceAvailable()
-{
-  return false;
-}
-
-bool GetReferenceImages(const Scene&, vtkTetraMesh*, int, int, ReferenceImages&,
-  std::string& error, bool)
-{
-  error = "this build has no vtkTetraReferenceRenderer";
-  return false;
-}
-#endif
 
 namespace
 {
@@ -316,15 +294,7 @@ class ReferenceMethod : public BenchMethod
 public:
   std::string Name() const override { return "reference"; }
   bool IsReference() const override { return true; }
-  bool Supported(const BenchContext&, std::string& reason) override
-  {
-    if (!ReferenceAvailable())
-    {
-      reason = "this build has no vtkTetraReferenceRenderer";
-      return false;
-    }
-    return true;
-  }
+  bool Supported(const BenchContext&, std::string&) override { return true; }
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;

@@ -36,9 +36,6 @@ struct ReferenceImages
   std::string Key;
 };
 
-/// True when this build has the reference renderer.
-bool ReferenceAvailable();
-
 /// The cache key of a scene's reference images at w x h.
 std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int h);
 

@@ -63,15 +63,20 @@ std::string Capability(const std::string& report, const std::string& what)
   return s;
 }
 
-/// Fraction of pixels with alpha above 1/255 (what a method covers).
-double Coverage(const std::vector<float>& img)
+/// Mean alpha over the image (finite pixels): how much a method covers, in one number.
+double MeanAlpha(const std::vector<float>& img)
 {
+  double sum = 0.0;
   size_t n = 0;
   for (size_t i = 3; i < img.size(); i += 4)
   {
-    n += img[i] > 1.0f / 255.0f ? 1 : 0;
+    if (std::isfinite(img[i]))
+    {
+      sum += img[i];
+      ++n;
+    }
   }
-  return img.empty() ? 0.0 : static_cast<double>(n) / (img.size() / 4);
+  return n ? sum / static_cast<double>(n) : 0.0;
 }
 
 json Metrics(const vtkTetraImageMetrics::Result& r)
@@ -91,8 +96,8 @@ void Accuracy(json& res, const std::vector<float>* img, const ReferenceImages& r
     const auto m = vtkTetraImageMetrics::Compare(
       img[k].data(), ref.Image[k].data(), static_cast<long long>(w) * h);
     json v = Metrics(m);
-    v["coverage"] = Coverage(img[k]);
-    v["reference_coverage"] = Coverage(ref.Image[k]);
+    v["mean_alpha"] = MeanAlpha(img[k]);
+    v["reference_mean_alpha"] = MeanAlpha(ref.Image[k]);
     views.push_back(v);
     rmse = std::max(rmse, m.RMSE);
     maxAbs = std::max(maxAbs, m.MaxAbs);

@@ -58,13 +58,13 @@ void Check(tv::Scene& scene, const Case& c)
     r["nan_pixels"].get<long long>());
   EXPECT_EQ(r["nan_pixels"].get<long long>(), 0) << c.Scene << " " << c.Method;
   EXPECT_LE(rmse, c.MaxRmse) << c.Scene << " " << c.Method;
-  // The mapper covers what the reference covers (an empty image could pass an rmse bound on
-  // a faint scene): coverage = fraction of pixels with alpha > 1/255, view 0.
-  const double cov = r["views"][0]["coverage"].get<double>();
-  const double refCov = r["views"][0]["reference_coverage"].get<double>();
-  std::printf("  coverage %.3f, reference %.3f\n", cov, refCov);
-  EXPECT_GT(refCov, 0.05) << "reference image nearly empty";
-  EXPECT_NEAR(cov, refCov, 0.1 * refCov + 0.01) << c.Scene << " " << c.Method;
+  // The mapper drew about as much as the reference (an empty image could pass an rmse bound
+  // on a faint scene): mean alpha of view 0 within 20% of the reference's.
+  const double a = r["views"][0]["mean_alpha"].get<double>();
+  const double refA = r["views"][0]["reference_mean_alpha"].get<double>();
+  std::printf("  mean alpha %.4f, reference %.4f\n", a, refA);
+  EXPECT_GT(refA, 0.01) << "reference image nearly empty";
+  EXPECT_NEAR(a, refA, 0.2 * refA) << c.Scene << " " << c.Method;
   // An 8-bit image can never equal the float reference exactly: 0 would mean no comparison.
   EXPECT_GT(rmse, 0.0) << c.Scene << " " << c.Method << " identical to the reference?";
 }
@@ -93,14 +93,6 @@ void MakeConstant(tv::Scene& scene)
 
 class VTKMappersVsReference : public ::testing::Test
 {
-protected:
-  void SetUp() override
-  {
-    if (!tv::ReferenceAvailable())
-    {
-      GTEST_SKIP() << "this build has no vtkTetraReferenceRenderer";
-    }
-  }
 };
 
 // Measured on Mesa llvmpipe 22.3.6 (Xvfb), 96x96, worst of views 0 and 1; bound = measured
@@ -150,9 +142,8 @@ TEST_F(VTKMappersVsReference, ZSweepBluntFin)
 
 // Constant colour (1, 0.5, 0.25) and opacity 0.4: no integration error, so what is left is the
 // framebuffer's semantics and readback (premultiplied RGB, "over" alpha, 8 bits, row 0 at the
-// bottom) and each mapper's own artifacts. Bunyk's error is a column of wrong pixels through
-// the middle of the grid (rays along the grid's x = 0.5 faces; max_abs 0.68), ZSweep's a
-// speckle of small ones.
+// bottom) and each mapper's own artifacts. Bunyk's error is mostly a one-pixel column of
+// wrong pixels through the middle of the image (max_abs 0.68), ZSweep's a speckle of small ones.
 TEST_F(VTKMappersVsReference, ConstantTransferFunction)
 {
   tv::Scene scene;
