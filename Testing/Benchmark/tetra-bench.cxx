@@ -374,6 +374,10 @@ int main(int argc, char* argv[])
       sj["tets"] = mesh->GetNumberOfTets();
       sj["points"] = mesh->GetNumberOfPoints();
       sj["description"] = scene.Description;
+      const auto& rep = mesh->GetReport();
+      sj["mesh_report"] = { { "degenerate_tets", rep.DegenerateTets },
+        { "inverted_tets", rep.InvertedTets }, { "non_manifold_faces", rep.NonManifoldFaces },
+        { "boundary_faces", rep.BoundaryFaces }, { "non_tetra_cells", rep.NonTetraCells } };
       sj["array"] = scene.Array;
     }
     sj["results"] = json::array();
