@@ -1,0 +1,444 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTetGenTetrahedralize.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "tetgen.h"
+
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <unordered_map>
+#include <vector>
+
+#ifndef _WIN32
+#include <unistd.h>
+#endif
+
+vtkStandardNewMacro(vtkTetGenTetrahedralize);
+
+vtkTetGenTetrahedralize::vtkTetGenTetrahedralize() = default;
+
+vtkTetGenTetrahedralize::~vtkTetGenTetrahedralize()
+{
+  this->SetExtraSwitches(nullptr);
+}
+
+int vtkTetGenTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+namespace
+{
+// TetGen keeps global state (its exact predicates) and prints to stdout: one run at a time.
+std::mutex TetGenMutex;
+
+/// Sends stdout to a temporary file while alive; Finish() returns what was printed.
+class StdoutCapture
+{
+public:
+  StdoutCapture()
+  {
+#ifndef _WIN32
+    std::fflush(stdout);
+    this->Tmp = std::tmpfile();
+    if (this->Tmp)
+    {
+      this->Saved = dup(fileno(stdout));
+      if (this->Saved < 0 || dup2(fileno(this->Tmp), fileno(stdout)) < 0)
+      {
+        this->Restore();
+      }
+    }
+#endif
+  }
+  ~StdoutCapture() { this->Finish(); }
+
+  std::string Finish()
+  {
+    std::string text;
+    this->Restore();
+    if (this->Tmp)
+    {
+      std::rewind(this->Tmp);
+      char buf[4096];
+      size_t n;
+      while ((n = std::fread(buf, 1, sizeof(buf), this->Tmp)) > 0)
+      {
+        text.append(buf, n);
+      }
+      std::fclose(this->Tmp);
+      this->Tmp = nullptr;
+    }
+    return text;
+  }
+
+private:
+  void Restore()
+  {
+#ifndef _WIN32
+    if (this->Saved >= 0)
+    {
+      std::fflush(stdout);
+      dup2(this->Saved, fileno(stdout));
+      close(this->Saved);
+      this->Saved = -1;
+    }
+#endif
+  }
+  FILE* Tmp = nullptr;
+  int Saved = -1;
+};
+
+const char* TetGenFailure(int code)
+{
+  switch (code)
+  {
+    case 1: return "out of memory";
+    case 2: return "internal error";
+    case 3: return "the surface intersects itself";
+    case 4: return "a very small input feature size (see switch T)";
+    case 5: return "two very close input facets";
+    case 10: return "an input error";
+    default: return "an unknown failure";
+  }
+}
+
+/// The last lines of TetGen's output, for an error message.
+std::string Tail(const std::string& text, int lines)
+{
+  size_t at = text.size();
+  while (at > 0 && (text[at - 1] == '\n' || text[at - 1] == ' '))
+  {
+    --at;
+  }
+  const size_t end = at;
+  for (int n = 0; n < lines && at > 0; ++n)
+  {
+    at = text.rfind('\n', at - 1);
+    if (at == std::string::npos)
+    {
+      at = 0;
+      break;
+    }
+  }
+  std::string t = text.substr(at, end - at);
+  while (!t.empty() && t[0] == '\n')
+  {
+    t.erase(0, 1);
+  }
+  return t;
+}
+} // namespace
+
+int vtkTetGenTetrahedralize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  this->TetGenOutput.clear();
+  if (!input || input->GetNumberOfPoints() < 4)
+  {
+    vtkErrorMacro("The input has " << (input ? input->GetNumberOfPoints() : 0)
+                                   << " points; at least 4 are needed.");
+    return 0;
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  if (np > 0x7fffffff / 3)
+  {
+    vtkErrorMacro("The input has " << np << " points, more than TetGen can index.");
+    return 0;
+  }
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    const double* x = input->GetPoint(p);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      vtkErrorMacro("Point " << p << " has a non-finite coordinate.");
+      return 0;
+    }
+  }
+  vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
+  const bool plc = surface && surface->GetNumberOfPolys() > 0;
+
+  tetgenio in, out;
+  in.firstnumber = 0;
+  std::vector<vtkIdType> local(static_cast<size_t>(np), plc ? -1 : 0);
+  if (plc)
+  {
+    if (surface->GetNumberOfStrips() > 0)
+    {
+      vtkErrorMacro("The surface has " << surface->GetNumberOfStrips()
+                                       << " triangle strips; convert them first (vtkTriangleFilter).");
+      return 0;
+    }
+    // Closedness: every (undirected) edge is used by exactly two polygons.
+    struct EdgeUse
+    {
+      int Count = 0;
+      vtkIdType Poly = -1;
+    };
+    std::unordered_map<uint64_t, EdgeUse> edges;
+    edges.reserve(static_cast<size_t>(3 * surface->GetNumberOfPolys()));
+    vtkCellArray* polys = surface->GetPolys();
+    vtkNew<vtkIdList> ids;
+    vtkIdType poly = 0;
+    for (polys->InitTraversal(); polys->GetNextCell(ids); ++poly)
+    {
+      const vtkIdType n = ids->GetNumberOfIds();
+      if (n < 3)
+      {
+        vtkErrorMacro("Polygon " << poly << " has " << n << " points; a facet needs at least 3.");
+        return 0;
+      }
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % n);
+        if (a < 0 || a >= np || b < 0 || b >= np)
+        {
+          vtkErrorMacro("Polygon " << poly << " refers to point " << (a < 0 || a >= np ? a : b)
+                                   << ", out of range [0, " << np - 1 << "].");
+          return 0;
+        }
+        if (a == b)
+        {
+          vtkErrorMacro("Polygon " << poly << " repeats point " << a << " (a degenerate edge).");
+          return 0;
+        }
+        if (a > b)
+        {
+          std::swap(a, b);
+        }
+        EdgeUse& e = edges[(static_cast<uint64_t>(a) << 32) | static_cast<uint64_t>(b)];
+        ++e.Count;
+        e.Poly = poly;
+        local[static_cast<size_t>(a)] = 0;
+        local[static_cast<size_t>(b)] = 0;
+      }
+    }
+    vtkIdType open = 0, nonManifold = 0;
+    uint64_t firstOpen = 0, firstNonManifold = 0;
+    vtkIdType openPoly = -1, nonManifoldPoly = -1;
+    for (const auto& e : edges)
+    {
+      if (e.second.Count == 1 && open++ == 0)
+      {
+        firstOpen = e.first;
+        openPoly = e.second.Poly;
+      }
+      else if (e.second.Count > 2 && nonManifold++ == 0)
+      {
+        firstNonManifold = e.first;
+        nonManifoldPoly = e.second.Poly;
+      }
+    }
+    if (open > 0 || nonManifold > 0)
+    {
+      std::ostringstream msg;
+      msg << "The surface is not closed: ";
+      if (open > 0)
+      {
+        msg << open << " edges belong to one polygon only (first: edge " << (firstOpen >> 32)
+            << "-" << (firstOpen & 0xffffffffu) << " of polygon " << openPoly << ")";
+      }
+      if (nonManifold > 0)
+      {
+        msg << (open > 0 ? "; " : "") << nonManifold
+            << " edges belong to more than two polygons (first: edge " << (firstNonManifold >> 32)
+            << "-" << (firstNonManifold & 0xffffffffu) << " of polygon " << nonManifoldPoly << ")";
+      }
+      msg << ". Every edge must be shared by exactly two polygons (merge duplicate points with "
+             "vtkCleanPolyData, fill holes with vtkFillHolesFilter).";
+      vtkErrorMacro(<< msg.str());
+      return 0;
+    }
+  }
+  // Points: all of a point set, those used by the polygons of a surface.
+  std::vector<vtkIdType> used;
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    if (local[static_cast<size_t>(p)] == 0)
+    {
+      local[static_cast<size_t>(p)] = static_cast<vtkIdType>(used.size());
+      used.push_back(p);
+    }
+  }
+  in.numberofpoints = static_cast<int>(used.size());
+  in.pointlist = new REAL[3 * used.size()];
+  for (size_t i = 0; i < used.size(); ++i)
+  {
+    input->GetPoint(used[i], in.pointlist + 3 * i);
+  }
+  if (plc)
+  {
+    vtkCellArray* polys = surface->GetPolys();
+    in.numberoffacets = static_cast<int>(polys->GetNumberOfCells());
+    in.facetlist = new tetgenio::facet[in.numberoffacets];
+    vtkNew<vtkIdList> ids;
+    int f = 0;
+    for (polys->InitTraversal(); polys->GetNextCell(ids); ++f)
+    {
+      tetgenio::facet& facet = in.facetlist[f];
+      facet.numberofpolygons = 1;
+      facet.polygonlist = new tetgenio::polygon[1];
+      facet.numberofholes = 0;
+      facet.holelist = nullptr;
+      tetgenio::polygon& pg = facet.polygonlist[0];
+      pg.numberofvertices = static_cast<int>(ids->GetNumberOfIds());
+      pg.vertexlist = new int[pg.numberofvertices];
+      for (int k = 0; k < pg.numberofvertices; ++k)
+      {
+        pg.vertexlist[k] = static_cast<int>(local[static_cast<size_t>(ids->GetId(k))]);
+      }
+    }
+  }
+
+  std::ostringstream sw;
+  sw.precision(17);
+  sw << (plc ? "pzQ" : "zQ");
+  if (this->QualityRatio > 0.0)
+  {
+    sw << "q" << this->QualityRatio;
+    if (this->MinDihedralAngle > 0.0)
+    {
+      sw << "/" << this->MinDihedralAngle;
+    }
+  }
+  if (this->MaxVolume > 0.0)
+  {
+    sw << "a" << this->MaxVolume;
+  }
+  if (this->ExtraSwitches)
+  {
+    sw << this->ExtraSwitches;
+  }
+  this->Switches = sw.str();
+  std::vector<char> switches(this->Switches.begin(), this->Switches.end());
+  switches.push_back('\0');
+
+  std::string failure;
+  {
+    std::lock_guard<std::mutex> lock(TetGenMutex);
+    StdoutCapture capture;
+    try
+    {
+      tetgenbehavior b;
+      if (!b.parse_commandline(switches.data()))
+      {
+        failure = "TetGen rejected the switches '" + this->Switches + "'";
+      }
+      else
+      {
+        tetrahedralize(&b, &in, &out);
+      }
+    }
+    catch (int code)
+    {
+      failure = std::string("TetGen failed (code ") + std::to_string(code) + ": " +
+        TetGenFailure(code) + ")";
+    }
+    catch (const std::bad_alloc&)
+    {
+      failure = "TetGen ran out of memory";
+    }
+    catch (...)
+    {
+      failure = "TetGen failed with an exception";
+    }
+    this->TetGenOutput = capture.Finish();
+  }
+  if (failure.empty() && out.numberoftetrahedra <= 0)
+  {
+    failure = "TetGen produced no tetrahedra";
+  }
+  if (!failure.empty())
+  {
+    const std::string said = Tail(this->TetGenOutput, 4);
+    vtkErrorMacro(<< failure << " with switches '" << this->Switches << "' on "
+                  << (plc ? "a surface of " : "a point set of ") << used.size() << " points"
+                  << (said.empty() ? std::string(".") : ". TetGen said:\n" + said));
+    return 0;
+  }
+
+  // Output: TetGen's points (the input's first, then Steiner points) and positive tets.
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(out.numberofpoints);
+  for (int p = 0; p < out.numberofpoints; ++p)
+  {
+    pts->SetPoint(p, out.pointlist + 3 * p);
+  }
+  const int base = out.firstnumber;
+  const int corners = out.numberofcorners > 0 ? out.numberofcorners : 4;
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(out.numberoftetrahedra, 4 * static_cast<vtkIdType>(out.numberoftetrahedra));
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    vtkIdType v[4];
+    double x[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      v[k] = out.tetrahedronlist[static_cast<size_t>(t) * corners + k] - base;
+      if (v[k] < 0 || v[k] >= out.numberofpoints)
+      {
+        vtkErrorMacro("TetGen returned tetrahedron " << t << " with point " << v[k]
+                                                     << " out of range.");
+        return 0;
+      }
+      pts->GetPoint(v[k], x[k]);
+    }
+    double a[3], b[3], c[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      a[i] = x[1][i] - x[0][i];
+      b[i] = x[2][i] - x[0][i];
+      c[i] = x[3][i] - x[0][i];
+    }
+    const double vol6 = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+      a[2] * (b[0] * c[1] - b[1] * c[0]);
+    if (vol6 < 0.0)
+    {
+      std::swap(v[2], v[3]);
+    }
+    cells->InsertNextCell(4, v);
+  }
+  output->SetPoints(pts);
+  output->SetCells(VTK_TETRA, cells);
+  if (out.numberoftetrahedronattributes > 0 && out.tetrahedronattributelist)
+  {
+    vtkNew<vtkDoubleArray> region;
+    region->SetName("region");
+    region->SetNumberOfTuples(out.numberoftetrahedra);
+    for (int t = 0; t < out.numberoftetrahedra; ++t)
+    {
+      region->SetValue(t, out.tetrahedronattributelist[static_cast<size_t>(t) * out.numberoftetrahedronattributes]);
+    }
+    output->GetCellData()->AddArray(region);
+  }
+  return 1;
+}
+
+void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "QualityRatio: " << this->QualityRatio << "\n";
+  os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
+  os << indent << "MaxVolume: " << this->MaxVolume << "\n";
+  os << indent << "ExtraSwitches: " << (this->ExtraSwitches ? this->ExtraSwitches : "(none)") << "\n";
+  os << indent << "Switches (last run): " << this->Switches << "\n";
+}

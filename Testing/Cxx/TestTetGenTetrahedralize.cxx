@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTetGenTetrahedralize: closed surfaces and point sets to tets; open and self-intersecting
+// surfaces are errors.
+#include "vtkTetGenTetrahedralize.h"
+#include "vtkTetraMesh.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
+#include "vtkCommand.h"
+#include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkMassProperties.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace
+{
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
+      data ? static_cast<const char*>(data) : "";
+  }
+  void Watch(vtkObject* o)
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, this);
+    o->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  std::string Errors, Warnings;
+};
+
+/// A closed triangulated box (shared corner points), centred at c with edge lengths s.
+vtkSmartPointer<vtkPolyData> Box(double cx, double cy, double cz, double sx, double sy, double sz)
+{
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(cx, cy, cz);
+  cube->SetXLength(sx);
+  cube->SetYLength(sy);
+  cube->SetZLength(sz);
+  vtkNew<vtkCleanPolyData> clean; // vtkCubeSource gives each side its own points
+  clean->SetInputConnection(cube->GetOutputPort());
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(clean->GetOutputPort());
+  tri->Update();
+  vtkSmartPointer<vtkPolyData> out = tri->GetOutput();
+  out->GetPointData()->Initialize();
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere()
+{
+  vtkNew<vtkSphereSource> s;
+  s->SetRadius(0.8);
+  s->SetThetaResolution(24);
+  s->SetPhiResolution(16);
+  s->Update();
+  vtkSmartPointer<vtkPolyData> out = s->GetOutput();
+  out->GetPointData()->Initialize();
+  return out;
+}
+
+struct Result
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Grid;
+  std::string Errors;
+  double Seconds = 0.0;
+};
+
+Result Tetrahedralize(vtkPointSet* input, double ratio, double maxVolume, const char* extra = nullptr)
+{
+  vtkNew<vtkTetGenTetrahedralize> tg;
+  vtkNew<MessageCatcher> m;
+  m->Watch(tg);
+  m->Watch(tg->GetExecutive());
+  tg->SetInputData(input);
+  tg->SetQualityRatio(ratio);
+  tg->SetMaxVolume(maxVolume);
+  tg->SetExtraSwitches(extra);
+  const auto t0 = std::chrono::steady_clock::now();
+  tg->Update();
+  Result r;
+  r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.Grid = tg->GetOutput();
+  r.Errors = m->Errors;
+  return r;
+}
+
+/// Builds a vtkTetraMesh (with a dummy scalar) and checks orientation; returns the total volume.
+double CheckTets(vtkUnstructuredGrid* g)
+{
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("x");
+  s->SetNumberOfTuples(g->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
+  {
+    s->SetValue(p, g->GetPoint(p)[0]);
+  }
+  g->GetPointData()->SetScalars(s);
+  vtkNew<vtkTetraMesh> mesh;
+  EXPECT_TRUE(mesh->Build(g));
+  const auto& rep = mesh->GetReport();
+  EXPECT_EQ(rep.InvertedTets, 0) << "the filter must emit positively oriented tets";
+  EXPECT_EQ(rep.DegenerateTets, 0);
+  EXPECT_EQ(rep.NonManifoldFaces, 0);
+  EXPECT_EQ(rep.NonTetraCells, 0);
+  double volume = 0.0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    const double v = mesh->GetTetSignedVolume(t);
+    EXPECT_GT(v, 0.0) << "tet " << t;
+    volume += v;
+  }
+  g->GetPointData()->RemoveArray("x");
+  return volume;
+}
+
+double EnclosedVolume(vtkPolyData* surface)
+{
+  vtkNew<vtkMassProperties> mp;
+  mp->SetInputData(surface);
+  mp->Update();
+  return mp->GetVolume();
+}
+} // namespace
+
+TEST(TetGenTetrahedralize, ClosedBoxGivesPositiveTetsFillingItsVolume)
+{
+  vtkSmartPointer<vtkPolyData> box = Box(0.1, -0.2, 0.3, 1.0, 0.7, 1.3);
+  const double maxVolume = 0.002;
+  Result r = Tetrahedralize(box, 1.5, maxVolume);
+  ASSERT_EQ(r.Errors, "");
+  // The volume bound forces refinement (TetGen's final optimisation may leave a few tets a
+  // little above it, so the bound is checked on the count, not on each tet).
+  ASSERT_GT(r.Grid->GetNumberOfCells(), 0.91 / maxVolume);
+  const double expected = EnclosedVolume(box);
+  EXPECT_NEAR(expected, 1.0 * 0.7 * 1.3, 1e-6); // vtkCubeSource's points are floats
+  EXPECT_NEAR(CheckTets(r.Grid), expected, 1e-6 * expected);
+}
+
+TEST(TetGenTetrahedralize, ClosedSphereGivesPositiveTetsFillingItsVolume)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  Result r = Tetrahedralize(sphere, 1.5, 0.0);
+  ASSERT_EQ(r.Errors, "");
+  ASSERT_GT(r.Grid->GetNumberOfCells(), 100);
+  const double expected = EnclosedVolume(sphere);
+  EXPECT_NEAR(CheckTets(r.Grid), expected, 1e-6 * expected);
+  // The input points come first and unchanged.
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(r.Grid->GetPoint(p)[k], sphere->GetPoint(p)[k]);
+    }
+  }
+}
+
+TEST(TetGenTetrahedralize, PointSetGivesItsDelaunayTetrahedra)
+{
+  // The 8 corners of the unit cube and random points inside: the convex hull is the cube.
+  vtkNew<vtkPoints> pts;
+  for (int i = 0; i < 8; ++i)
+  {
+    pts->InsertNextPoint(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  }
+  vtkNew<vtkMinimalStandardRandomSequence> rng;
+  rng->SetSeed(7);
+  for (int i = 0; i < 300; ++i)
+  {
+    double x[3];
+    for (double& c : x)
+    {
+      c = 0.05 + 0.9 * rng->GetNextValue();
+    }
+    pts->InsertNextPoint(x);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  Result r = Tetrahedralize(cloud, 0.0, 0.0);
+  ASSERT_EQ(r.Errors, "");
+  EXPECT_EQ(r.Grid->GetNumberOfPoints(), 308); // no Steiner points without -q / -a
+  EXPECT_NEAR(CheckTets(r.Grid), 1.0, 1e-9);
+}
+
+TEST(TetGenTetrahedralize, OpenSurfaceIsAnError)
+{
+  vtkSmartPointer<vtkPolyData> box = Box(0, 0, 0, 1, 1, 1);
+  // Drop the two triangles of one side: 4 edges become open.
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 2; c < box->GetNumberOfPolys(); ++c)
+  {
+    box->GetCellPoints(c, ids);
+    polys->InsertNextCell(ids);
+  }
+  vtkNew<vtkPolyData> open;
+  open->SetPoints(box->GetPoints());
+  open->SetPolys(polys);
+  Result r = Tetrahedralize(open, 1.5, 0.0);
+  EXPECT_NE(r.Errors.find("The surface is not closed: 4 edges belong to one polygon only"),
+    std::string::npos)
+    << r.Errors;
+  EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
+}
+
+TEST(TetGenTetrahedralize, UnmergedPointsAreReportedAsOpen)
+{
+  // vtkCubeSource alone: every side has its own points, so no edge is shared.
+  vtkNew<vtkCubeSource> cube;
+  vtkNew<vtkTriangleFilter> tri;
+  tri->SetInputConnection(cube->GetOutputPort());
+  tri->Update();
+  Result r = Tetrahedralize(tri->GetOutput(), 1.5, 0.0);
+  EXPECT_NE(r.Errors.find("not closed"), std::string::npos) << r.Errors;
+  EXPECT_NE(r.Errors.find("vtkCleanPolyData"), std::string::npos) << r.Errors;
+}
+
+TEST(TetGenTetrahedralize, NonManifoldEdgeIsAnError)
+{
+  // Two boxes sharing one edge (merged points): that edge has four triangles.
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputData(Box(0.5, 0.5, 0.5, 1, 1, 1));
+  both->AddInputData(Box(1.5, 1.5, 0.5, 1, 1, 1));
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(both->GetOutputPort());
+  clean->Update();
+  Result r = Tetrahedralize(clean->GetOutput(), 1.5, 0.0);
+  EXPECT_NE(r.Errors.find("edges belong to more than two polygons"), std::string::npos) << r.Errors;
+}
+
+class SelfIntersecting : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(SelfIntersecting, IsAnErrorNotACrashOrAHang)
+{
+  // Closed surfaces (every edge has two triangles) that intersect themselves. TetGen detects
+  // it; the filter reports it and returns (TetGen's own failure path used to crash, see
+  // IO/tvTetGenTerminate.cxx).
+  vtkSmartPointer<vtkPolyData> surface;
+  if (GetParam() < 2)
+  {
+    // 0: two overlapping boxes in one polydata; 1: the same with coplanar top and bottom sides.
+    vtkNew<vtkAppendPolyData> both;
+    both->AddInputData(Box(0, 0, 0, 1, 1, 1));
+    both->AddInputData(GetParam() == 0 ? Box(0.4, 0.3, 0.2, 1, 1, 1) : Box(0.5, 0.3, 0, 1, 1, 1));
+    both->Update();
+    surface = both->GetOutput();
+  }
+  else
+  {
+    // 2: one box with a corner pushed through the opposite side.
+    surface = Box(0, 0, 0, 1, 1, 1);
+    vtkIdType corner = 0;
+    double x[3];
+    surface->GetPoint(corner, x);
+    surface->GetPoints()->SetPoint(corner, -2.0 * x[0], -2.0 * x[1], -2.0 * x[2]);
+  }
+  Result r = Tetrahedralize(surface, 1.5, 0.01);
+  EXPECT_NE(r.Errors.find("TetGen failed (code 3: the surface intersects itself)"), std::string::npos)
+    << r.Errors;
+  EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
+  EXPECT_LT(r.Seconds, 10.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(TetGenTetrahedralize, SelfIntersecting, ::testing::Values(0, 1, 2));
+
+TEST(TetGenTetrahedralize, BadInputsAreErrors)
+{
+  vtkSmartPointer<vtkPolyData> box = Box(0, 0, 0, 1, 1, 1);
+  box->GetPoints()->SetPoint(3, 0.5, std::nan(""), 0.5);
+  Result r = Tetrahedralize(box, 1.5, 0.0);
+  EXPECT_NE(r.Errors.find("Point 3 has a non-finite coordinate"), std::string::npos) << r.Errors;
+
+  vtkNew<vtkPolyData> few;
+  vtkNew<vtkPoints> pts;
+  pts->InsertNextPoint(0, 0, 0);
+  pts->InsertNextPoint(1, 0, 0);
+  few->SetPoints(pts);
+  r = Tetrahedralize(few, 1.5, 0.0);
+  EXPECT_NE(r.Errors.find("The input has 2 points; at least 4 are needed"), std::string::npos)
+    << r.Errors;
+}
+
+TEST(TetGenTetrahedralize, SwitchesAreTheOnesAsked)
+{
+  vtkNew<vtkTetGenTetrahedralize> tg;
+  tg->SetInputData(Box(0, 0, 0, 1, 1, 1));
+  tg->SetQualityRatio(1.8);
+  tg->SetMinDihedralAngle(12);
+  tg->SetMaxVolume(0.05);
+  tg->SetExtraSwitches("A");
+  tg->Update();
+  EXPECT_EQ(tg->GetSwitches(), "pzQq1.8/12a0.050000000000000003A");
+  // -A gives region attributes: one region here.
+  ASSERT_NE(tg->GetOutput()->GetCellData()->GetArray("region"), nullptr);
+  EXPECT_GE(tg->GetOutput()->GetNumberOfCells(), 20);
+}
