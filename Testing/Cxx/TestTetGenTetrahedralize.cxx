@@ -4,6 +4,8 @@
 #include "vtkTetGenTetrahedralize.h"
 #include "vtkTetraMesh.h"
 
+#include "tvScenes.h"
+#include "vtkAbstractMapper.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -313,4 +315,71 @@ TEST(TetGenTetrahedralize, SwitchesAreTheOnesAsked)
   // -A gives region attributes: one region here.
   ASSERT_NE(tg->GetOutput()->GetCellData()->GetArray("region"), nullptr);
   EXPECT_GE(tg->GetOutput()->GetNumberOfCells(), 20);
+}
+
+TEST(TorusScene, IsANonConvexTetGenMeshOfAtLeast100kPositiveTets)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("torus", s, error)) << error;
+  ASSERT_EQ(s.Array, "scalar");
+  vtkUnstructuredGrid* g = s.Grid;
+  ASSERT_GE(g->GetNumberOfCells(), 100000);
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName("scalar");
+  ASSERT_TRUE(mesh->Build(g));
+  const auto& rep = mesh->GetReport();
+  EXPECT_EQ(rep.InvertedTets, 0);
+  EXPECT_EQ(rep.DegenerateTets, 0);
+  EXPECT_EQ(rep.NonManifoldFaces, 0);
+  double volume = 0.0;
+  vtkIdType nonPositive = 0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    const double v = mesh->GetTetSignedVolume(t);
+    nonPositive += v > 0.0 ? 0 : 1;
+    volume += v;
+  }
+  EXPECT_EQ(nonPositive, 0);
+  // A torus of ring radius 1 and tube radius 0.4 (2 pi^2 R r^2), less the faceting of its surface.
+  const double exact = 2.0 * M_PI * M_PI * 1.0 * 0.4 * 0.4;
+  EXPECT_LT(volume, exact);
+  EXPECT_GT(volume, 0.99 * exact);
+  // The scalar has real variation.
+  const double* r = mesh->GetScalarRange();
+  EXPECT_GT(r[1] - r[0], 0.5);
+  // Non-convex: some boundary face's plane has boundary vertices on its outer side.
+  const int32_t* tets = mesh->GetTets();
+  std::vector<char> onBoundary(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  for (int64_t bf : mesh->GetBoundaryFaces())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      onBoundary[tets[4 * (bf / 4) + vtkTetraMesh::FaceVertex[bf % 4][k]]] = 1;
+    }
+  }
+  vtkIdType concaveFaces = 0;
+  const double* pts = mesh->GetPoints();
+  for (int64_t bf : mesh->GetBoundaryFaces())
+  {
+    double n[3], d;
+    mesh->GetFacePlane(bf / 4, static_cast<int>(bf % 4), n, d);
+    for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); p += 97)
+    {
+      const double* x = pts + 3 * p;
+      if (onBoundary[p] && n[0] * x[0] + n[1] * x[1] + n[2] * x[2] - d > 1e-3)
+      {
+        ++concaveFaces;
+        break;
+      }
+    }
+    if (concaveFaces > 10)
+    {
+      break;
+    }
+  }
+  EXPECT_GT(concaveFaces, 10);
+  EXPECT_EQ(s.Elevation, 35.0);
 }
