@@ -284,7 +284,8 @@ std::string vtkTetGenReader::GetBaseName() const
   return name;
 }
 
-int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkTetGenReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   if (!this->FileName || !*this->FileName)
@@ -310,7 +311,8 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
     const long long np = node.Count(0, 0, 0, std::numeric_limits<int>::max() - 1, "#points");
     if (np == 0)
     {
-      node.FailHere("0 points: the points are in a .poly or .smesh file, which this reader does not read");
+      node.FailHere(
+        "0 points: the points are in a .poly or .smesh file, which this reader does not read");
     }
     node.Count(1, 3, 3, 3, "dimension");
     const long long na = node.Count(2, 0, 0, 1000, "#attributes");
@@ -346,8 +348,8 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
                       << " points announced in the header are ignored.");
     }
     grid->SetPoints(pts);
-    AddAttributes(grid->GetPointData(), attr, na, ArrayNames(node.Comments, "point_arrays:", na),
-      "attribute");
+    AddAttributes(
+      grid->GetPointData(), attr, na, ArrayNames(node.Comments, "point_arrays:", na), "attribute");
     if (nm)
     {
       grid->GetPointData()->AddArray(markers);
@@ -413,11 +415,12 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
       }
       if (nc == 10)
       {
-        vtkWarningMacro(<< ele.Path << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
+        vtkWarningMacro(<< ele.Path
+                        << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
       }
       grid->SetCells(VTK_TETRA, cells);
-      AddAttributes(grid->GetCellData(), region, nr, ArrayNames(ele.Comments, "cell_arrays:", nr),
-        "region");
+      AddAttributes(
+        grid->GetCellData(), region, nr, ArrayNames(ele.Comments, "cell_arrays:", nr), "region");
     }
 
     // .face (optional)
@@ -441,7 +444,8 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
         if (face.Tokens.size() != static_cast<size_t>(4 + fm) &&
           face.Tokens.size() != static_cast<size_t>(6 + fm))
         {
-          face.ExpectCount(static_cast<size_t>(4 + fm), fm ? "index, 3 nodes, marker" : "index, 3 nodes");
+          face.ExpectCount(
+            static_cast<size_t>(4 + fm), fm ? "index, 3 nodes, marker" : "index, 3 nodes");
         }
         face.Index(f, fbase, "face");
         vtkIdType ids[3];
@@ -450,9 +454,9 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
           const long long v = face.Int(static_cast<size_t>(1 + k), "(node index)");
           if (v < pbase || v >= pbase + np)
           {
-            face.FailHere("node index " + std::to_string(v) + " of face " + std::to_string(f + fbase) +
-              " is out of range: expected " + std::to_string(pbase) + " to " +
-              std::to_string(pbase + np - 1));
+            face.FailHere("node index " + std::to_string(v) + " of face " +
+              std::to_string(f + fbase) + " is out of range: expected " + std::to_string(pbase) +
+              " to " + std::to_string(pbase + np - 1));
           }
           ids[k] = static_cast<vtkIdType>(v - pbase);
         }

@@ -67,7 +67,10 @@ public:
     }
 #endif
   }
-  ~StdoutCapture() { this->Finish(); }
+  ~StdoutCapture()
+  {
+    this->Finish();
+  }
 
   std::string Finish()
   {
@@ -109,13 +112,20 @@ const char* TetGenFailure(int code)
 {
   switch (code)
   {
-    case 1: return "out of memory";
-    case 2: return "internal error";
-    case 3: return "the surface intersects itself";
-    case 4: return "a very small input feature size (see switch T)";
-    case 5: return "two very close input facets";
-    case 10: return "an input error";
-    default: return "an unknown failure";
+    case 1:
+      return "out of memory";
+    case 2:
+      return "internal error";
+    case 3:
+      return "the surface intersects itself";
+    case 4:
+      return "a very small input feature size (see switch T)";
+    case 5:
+      return "two very close input facets";
+    case 10:
+      return "an input error";
+    default:
+      return "an unknown failure";
   }
 }
 
@@ -183,8 +193,9 @@ int vtkTetGenTetrahedralize::RequestData(
   {
     if (surface->GetNumberOfStrips() > 0)
     {
-      vtkErrorMacro("The surface has " << surface->GetNumberOfStrips()
-                                       << " triangle strips; convert them first (vtkTriangleFilter).");
+      vtkErrorMacro("The surface has "
+        << surface->GetNumberOfStrips()
+        << " triangle strips; convert them first (vtkTriangleFilter).");
       return 0;
     }
     // Closedness: every (undirected) edge is used by exactly two polygons.
@@ -253,8 +264,8 @@ int vtkTetGenTetrahedralize::RequestData(
       msg << "The surface is not closed: ";
       if (open > 0)
       {
-        msg << open << " edges belong to one polygon only (first: edge " << (firstOpen >> 32)
-            << "-" << (firstOpen & 0xffffffffu) << " of polygon " << openPoly << ")";
+        msg << open << " edges belong to one polygon only (first: edge " << (firstOpen >> 32) << "-"
+            << (firstOpen & 0xffffffffu) << " of polygon " << openPoly << ")";
       }
       if (nonManifold > 0)
       {
@@ -396,8 +407,8 @@ int vtkTetGenTetrahedralize::RequestData(
       v[k] = out.tetrahedronlist[static_cast<size_t>(t) * corners + k] - base;
       if (v[k] < 0 || v[k] >= out.numberofpoints)
       {
-        vtkErrorMacro("TetGen returned tetrahedron " << t << " with point " << v[k]
-                                                     << " out of range.");
+        vtkErrorMacro(
+          "TetGen returned tetrahedron " << t << " with point " << v[k] << " out of range.");
         return 0;
       }
       pts->GetPoint(v[k], x[k]);
@@ -426,7 +437,8 @@ int vtkTetGenTetrahedralize::RequestData(
     region->SetNumberOfTuples(out.numberoftetrahedra);
     for (int t = 0; t < out.numberoftetrahedra; ++t)
     {
-      region->SetValue(t, out.tetrahedronattributelist[static_cast<size_t>(t) * out.numberoftetrahedronattributes]);
+      region->SetValue(t,
+        out.tetrahedronattributelist[static_cast<size_t>(t) * out.numberoftetrahedronattributes]);
     }
     output->GetCellData()->AddArray(region);
   }
@@ -439,6 +451,7 @@ void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "QualityRatio: " << this->QualityRatio << "\n";
   os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
-  os << indent << "ExtraSwitches: " << (this->ExtraSwitches ? this->ExtraSwitches : "(none)") << "\n";
+  os << indent << "ExtraSwitches: " << (this->ExtraSwitches ? this->ExtraSwitches : "(none)")
+     << "\n";
   os << indent << "Switches (last run): " << this->Switches << "\n";
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTetGenTetrahedralize
- * @brief   quality tetrahedral mesh of a closed surface, or Delaunay tetrahedra of a point set, by TetGen
+ * @brief   quality tetrahedral mesh of a closed surface, or Delaunay tetrahedra of a point set, by
+ * TetGen
  *
  * A filter over TetGen 1.5 (libtet; H. Si, "TetGen, a Delaunay-based quality
  * tetrahedral mesh generator", ACM TOMS 41(2), 2015): constrained Delaunay

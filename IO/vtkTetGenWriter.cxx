@@ -77,7 +77,8 @@ struct FileCloser
 using File = std::unique_ptr<FILE, FileCloser>;
 
 /// The numeric arrays of a point or cell data, and the comment that names them.
-std::vector<vtkDataArray*> Attributes(vtkFieldData* fd, const char* key, std::string& comment, int& count)
+std::vector<vtkDataArray*> Attributes(
+  vtkFieldData* fd, const char* key, std::string& comment, int& count)
 {
   std::vector<vtkDataArray*> arrays;
   comment = std::string("# ") + key;
@@ -194,7 +195,8 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
   {
     double x[3];
     pts->GetPoint(p, x);
-    std::fprintf(node.get(), "%lld %.17g %.17g %.17g", static_cast<long long>(p) + b, x[0], x[1], x[2]);
+    std::fprintf(
+      node.get(), "%lld %.17g %.17g %.17g", static_cast<long long>(p) + b, x[0], x[1], x[2]);
     WriteValues(node.get(), parrays, p);
     std::fputc('\n', node.get());
   }

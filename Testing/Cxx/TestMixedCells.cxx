@@ -2,6 +2,7 @@
 // vtkTetraMesh::Build on mixed-cell and bad input: non-tet 3D cells are tetrahedralized (with a
 // report), 2D cells dropped with a warning, the volume kept; bad ids, coordinates and arrays are
 // errors that name what is wrong.
+#include "tvErrorCapture.h"
 #include "tvScenes.h"
 #include "vtkTetraMesh.h"
 
@@ -27,25 +28,20 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
-class MessageCatcher : public vtkCommand
+/// All messages of one kind, one per line.
+std::string Text(const std::vector<std::string>& messages)
 {
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  std::string s;
+  for (const auto& m : messages)
   {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
-      data ? static_cast<const char*>(data) : "";
+    s += m + "\n";
   }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  std::string Errors, Warnings;
-};
+  return s;
+}
 
 vtkSmartPointer<vtkUnstructuredGrid> ReadLegacy(const std::string& file)
 {
@@ -83,7 +79,8 @@ double CellVolume(vtkCell* cell)
       pts->GetPoint(t + 1, b);
       pts->GetPoint(t + 2, c);
       v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-             a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+             a[2] * (b[0] * c[1] - b[1] * c[0])) /
+        6.0;
     }
   }
   return std::fabs(v);
@@ -111,7 +108,8 @@ double QuadraticTetVolume(vtkCell* cell)
         for (int k = 0; k < 10; ++k)
           J[a][b] += derivs[10 * a + k] * x[k][b];
     const double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-      J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) + J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+      J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+      J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
     v += q[3] * det / 6.0;
   }
   return v;
@@ -176,20 +174,22 @@ TEST(MixedCells, UGridExIsTetrahedralizedWithAReport)
   ASSERT_EQ(other3D, 2); // two hexahedra
   ASSERT_EQ(lower, 8);   // polygon, strip, quad, triangles, lines, vertex
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors;
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors);
   const auto& rep = mesh->GetReport();
   EXPECT_EQ(rep.InputCells, 12);
   EXPECT_EQ(rep.NonTetraCells, 2);
   EXPECT_EQ(rep.FirstNonTetraCell, 0);
   EXPECT_EQ(rep.DroppedLowerDimCells, 8);
   EXPECT_EQ(rep.FirstDroppedCell, 4);
-  EXPECT_NE(m->Warnings.find("2 non-tetrahedral 3D cells (first: cell 0) were split into tetrahedra"),
+  EXPECT_NE(
+    Text(m->Warnings).find("2 non-tetrahedral 3D cells (first: cell 0) were split into tetrahedra"),
     std::string::npos)
-    << m->Warnings;
-  EXPECT_NE(m->Warnings.find("8 cells of dimension < 3 were dropped (first: cell 4)"), std::string::npos)
-    << m->Warnings;
+    << Text(m->Warnings);
+  EXPECT_NE(Text(m->Warnings).find("8 cells of dimension < 3 were dropped (first: cell 4)"),
+    std::string::npos)
+    << Text(m->Warnings);
   EXPECT_GE(mesh->GetNumberOfTets(), 2 + 2 * 5);
   EXPECT_NEAR(MeshVolume(mesh), volume, 1e-12 * volume);
   // Only tets are left; the points used only by 2D cells are reported as unused.
@@ -216,13 +216,14 @@ TEST(MixedCells, QuadraticTetIsSplitAndQuadraticTrianglesDropped)
   ASSERT_EQ(g->GetNumberOfCells(), 3);
   ASSERT_EQ(g->GetCellType(0), VTK_QUADRATIC_TETRA);
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors;
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors);
   EXPECT_EQ(mesh->GetReport().NonTetraCells, 1);
   EXPECT_EQ(mesh->GetReport().DroppedLowerDimCells, 2);
-  EXPECT_NE(m->Warnings.find("were split into tetrahedra"), std::string::npos) << m->Warnings;
-  EXPECT_NE(m->Warnings.find("were dropped"), std::string::npos) << m->Warnings;
+  EXPECT_NE(Text(m->Warnings).find("were split into tetrahedra"), std::string::npos)
+    << Text(m->Warnings);
+  EXPECT_NE(Text(m->Warnings).find("were dropped"), std::string::npos) << Text(m->Warnings);
   // This tet is curved (a mid-edge node is 0.2 off its edge): the linear split approximates
   // the isoparametric volume, 0.1284, which the corner tet alone misses by 3.8 %.
   const double curved = QuadraticTetVolume(g->GetCell(0));
@@ -238,11 +239,12 @@ TEST(MixedCells, QuadraticTetIsSplitAndQuadraticTrianglesDropped)
     double a[3], b[3];
     g->GetPoint(cell->GetPointId(edge[e][0]), a);
     g->GetPoint(cell->GetPointId(edge[e][1]), b);
-    g->GetPoints()->SetPoint(cell->GetPointId(4 + e), 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+    g->GetPoints()->SetPoint(
+      cell->GetPointId(4 + e), 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
   }
   g->GetPoints()->Modified();
   g->Modified();
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors;
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors);
   const double straight = CellVolume(g->GetCell(0));
   EXPECT_NEAR(QuadraticTetVolume(g->GetCell(0)), straight, 1e-8 * straight);
   EXPECT_NEAR(MeshVolume(mesh), straight, 1e-8 * straight);
@@ -258,9 +260,9 @@ TEST(MixedCells, PureTetFileBuildsWithoutNotes)
   mesh->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName("Polynomial");
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors;
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors);
   EXPECT_EQ(mesh->GetNumberOfTets(), 96);
   EXPECT_EQ(mesh->GetReport().NonTetraCells, 0);
   EXPECT_EQ(mesh->GetReport().DroppedLowerDimCells, 0);
@@ -279,10 +281,11 @@ TEST(MixedCells, OutOfRangePointIdIsAnErrorNamingTheCell)
   s->FillValue(1.0);
   g->GetPointData()->SetScalars(s);
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(m->Errors.find("Cell 2 refers to point 99, outside [0, 5)"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("Cell 2 refers to point 99, outside [0, 5)"), std::string::npos)
+    << Text(m->Errors);
   EXPECT_EQ(mesh->GetNumberOfTets(), 0);
 }
 
@@ -296,10 +299,11 @@ TEST(MixedCells, NaNCoordinateIsAnErrorNamingThePoint)
   s->FillValue(1.0);
   g->GetPointData()->SetScalars(s);
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(m->Errors.find("Point 3 has a non-finite coordinate"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("Point 3 has a non-finite coordinate"), std::string::npos)
+    << Text(m->Errors);
 }
 
 TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
@@ -317,12 +321,12 @@ TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
   g->GetCellData()->AddArray(material);
 
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(m->Errors.find("No scalars to render"), std::string::npos) << m->Errors;
-  EXPECT_NE(m->Errors.find("'temperature'"), std::string::npos) << m->Errors;
-  EXPECT_NE(m->Errors.find("'material'"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("No scalars to render"), std::string::npos) << Text(m->Errors);
+  EXPECT_NE(Text(m->Errors).find("'temperature'"), std::string::npos) << Text(m->Errors);
+  EXPECT_NE(Text(m->Errors).find("'material'"), std::string::npos) << Text(m->Errors);
 
   // A name that is not there: the error says so and lists the arrays.
   m->Errors.clear();
@@ -330,14 +334,15 @@ TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName("pressure");
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(m->Errors.find("No scalar array named 'pressure'"), std::string::npos) << m->Errors;
-  EXPECT_NE(m->Errors.find("'temperature'"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("No scalar array named 'pressure'"), std::string::npos)
+    << Text(m->Errors);
+  EXPECT_NE(Text(m->Errors).find("'temperature'"), std::string::npos) << Text(m->Errors);
 
   // The right name works, and categorical cell data is recognised as such.
   mesh->SetScalarMode(VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
   mesh->SetArrayName("material");
   m->Errors.clear();
-  EXPECT_TRUE(mesh->Build(g)) << m->Errors;
+  EXPECT_TRUE(mesh->Build(g)) << Text(m->Errors);
   EXPECT_FALSE(mesh->HasPointScalars());
   EXPECT_TRUE(mesh->GetReport().IntegerCellScalars);
   EXPECT_EQ(mesh->GetScalars()[1], 3.0);
@@ -346,7 +351,7 @@ TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
   vtkNew<vtkUnstructuredGrid> empty;
   m->Errors.clear();
   EXPECT_FALSE(mesh->Build(empty));
-  EXPECT_NE(m->Errors.find("Empty input"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("Empty input"), std::string::npos) << Text(m->Errors);
 }
 
 TEST(MixedCells, VectorArrayIsReducedToItsMagnitudeOrAComponent)
@@ -356,23 +361,23 @@ TEST(MixedCells, VectorArrayIsReducedToItsMagnitudeOrAComponent)
   ASSERT_NE(v, nullptr);
   ASSERT_EQ(v->GetNumberOfComponents(), 3);
   vtkNew<vtkTetraMesh> mesh;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
   mesh->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName("vectors");
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors; // magnitude by default
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors); // magnitude by default
   for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
   {
     const double* x = v->GetTuple3(p);
     EXPECT_NEAR(mesh->GetScalars()[p], std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]), 1e-12);
   }
-  EXPECT_DOUBLE_EQ(mesh->GetScalars()[2], 2.0); // (0, 2, 0)
+  EXPECT_DOUBLE_EQ(mesh->GetScalars()[2], 2.0);            // (0, 2, 0)
   EXPECT_DOUBLE_EQ(mesh->GetScalars()[1], std::sqrt(2.0)); // (1, 1, 0)
 
   mesh->SetVectorMode(vtkScalarsToColors::COMPONENT);
   mesh->SetVectorComponent(1);
-  ASSERT_TRUE(mesh->Build(g)) << m->Errors;
+  ASSERT_TRUE(mesh->Build(g)) << Text(m->Errors);
   for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
   {
     EXPECT_EQ(mesh->GetScalars()[p], v->GetComponent(p, 1));
@@ -381,7 +386,7 @@ TEST(MixedCells, VectorArrayIsReducedToItsMagnitudeOrAComponent)
   mesh->SetVectorComponent(5);
   m->Errors.clear();
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(m->Errors.find("Array 'vectors' has 3 components; component 5 does not exist"),
+  EXPECT_NE(Text(m->Errors).find("Array 'vectors' has 3 components; component 5 does not exist"),
     std::string::npos)
-    << m->Errors;
+    << Text(m->Errors);
 }

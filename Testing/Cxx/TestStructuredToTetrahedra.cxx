@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkStructuredToTetrahedra: 6 tets per hex, conforming (every face seen once is on the block's
 // boundary), the seed's tet counts, every grid kind, multiblock merging, data kept.
+#include "tvErrorCapture.h"
 #include "tvScenes.h"
 #include "vtkStructuredToTetrahedra.h"
 #include "vtkTetraMesh.h"
@@ -26,21 +27,10 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
-class MessageCatcher : public vtkCommand
-{
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
-  {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
-      data ? static_cast<const char*>(data) : "";
-  }
-  std::string Errors, Warnings;
-};
-
 /// A model of the tets with the first point (or cell) array as scalars.
 vtkSmartPointer<vtkTetraMesh> Model(vtkUnstructuredGrid* g)
 {
@@ -54,9 +44,11 @@ vtkSmartPointer<vtkTetraMesh> Model(vtkUnstructuredGrid* g)
     g->GetPointData()->AddArray(s);
   }
   const bool point = g->GetPointData()->GetNumberOfArrays() > 0;
-  mesh->SetScalarMode(point ? VTK_SCALAR_MODE_USE_POINT_FIELD_DATA : VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
+  mesh->SetScalarMode(
+    point ? VTK_SCALAR_MODE_USE_POINT_FIELD_DATA : VTK_SCALAR_MODE_USE_CELL_FIELD_DATA);
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(point ? g->GetPointData()->GetArrayName(0) : g->GetCellData()->GetArrayName(0));
+  mesh->SetArrayName(
+    point ? g->GetPointData()->GetArrayName(0) : g->GetCellData()->GetArrayName(0));
   EXPECT_TRUE(mesh->Build(g));
   return mesh;
 }
@@ -83,7 +75,8 @@ void CheckConformingBlock(
     for (int v = 0; v < 3; ++v)
     {
       const vtkIdType p = tets[4 * (bf / 4) + vtkTetraMesh::FaceVertex[bf % 4][v]];
-      const vtkIdType ijk[3] = { p % dims[0], (p / dims[0]) % dims[1], p / (static_cast<vtkIdType>(dims[0]) * dims[1]) };
+      const vtkIdType ijk[3] = { p % dims[0], (p / dims[0]) % dims[1],
+        p / (static_cast<vtkIdType>(dims[0]) * dims[1]) };
       for (int a = 0; a < 3; ++a)
       {
         lo[a] &= ijk[a] == 0 ? 1 : 0;
@@ -143,7 +136,9 @@ void AddIndexArrays(vtkDataSet* ds, const int dims[3])
   p->SetNumberOfTuples(ds->GetNumberOfPoints());
   for (vtkIdType i = 0; i < ds->GetNumberOfPoints(); ++i)
   {
-    p->SetValue(i, static_cast<double>(i % dims[0] + 10 * ((i / dims[0]) % dims[1]) + 100 * (i / (dims[0] * dims[1]))));
+    p->SetValue(i,
+      static_cast<double>(
+        i % dims[0] + 10 * ((i / dims[0]) % dims[1]) + 100 * (i / (dims[0] * dims[1]))));
   }
   ds->GetPointData()->AddArray(p);
   vtkNew<vtkIntArray> c;
@@ -178,13 +173,15 @@ void CheckDataKept(vtkDataSet* in, vtkUnstructuredGrid* out, const int dims[3])
     vtkIdType lo[3] = { dims[0], dims[1], dims[2] };
     for (vtkIdType k = 0; k < n; ++k)
     {
-      const vtkIdType ijk[3] = { ids[k] % dims[0], (ids[k] / dims[0]) % dims[1], ids[k] / (static_cast<vtkIdType>(dims[0]) * dims[1]) };
+      const vtkIdType ijk[3] = { ids[k] % dims[0], (ids[k] / dims[0]) % dims[1],
+        ids[k] / (static_cast<vtkIdType>(dims[0]) * dims[1]) };
       for (int a = 0; a < 3; ++a)
       {
         lo[a] = std::min(lo[a], ijk[a]);
       }
     }
-    const vtkIdType hex = lo[0] + (dims[0] - 1) * (lo[1] + static_cast<vtkIdType>(dims[1] - 1) * lo[2]);
+    const vtkIdType hex =
+      lo[0] + (dims[0] - 1) * (lo[1] + static_cast<vtkIdType>(dims[1] - 1) * lo[2]);
     ASSERT_EQ(cout->GetComponent(t, 0), static_cast<double>(hex)) << "tet " << t;
   }
 }
@@ -223,9 +220,12 @@ TEST(StructuredToTetrahedra, RectilinearGrid)
   rg->SetDimensions(dims[0], dims[1], dims[2]);
   const double xs[4] = { 0, 0.1, 0.5, 2.0 }, ys[3] = { -1, 0, 3 }, zs[5] = { 0, 1, 1.5, 1.75, 4 };
   vtkNew<vtkDoubleArray> x, y, z;
-  for (double v : xs) x->InsertNextValue(v);
-  for (double v : ys) y->InsertNextValue(v);
-  for (double v : zs) z->InsertNextValue(v);
+  for (double v : xs)
+    x->InsertNextValue(v);
+  for (double v : ys)
+    y->InsertNextValue(v);
+  for (double v : zs)
+    z->InsertNextValue(v);
   rg->SetXCoordinates(x);
   rg->SetYCoordinates(y);
   rg->SetZCoordinates(z);
@@ -278,7 +278,7 @@ TEST(StructuredToTetrahedra, UnstructuredInputIsAnError)
 {
   vtkNew<vtkPolyData> pd;
   vtkNew<vtkStructuredToTetrahedra> split;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   split->AddObserver(vtkCommand::ErrorEvent, m);
   split->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, m);
   split->SetInputData(pd);
@@ -328,7 +328,8 @@ TEST(StructuredToTetrahedra, MultiBlockOfTwoAdjacentBlocksIsMerged)
   {
     double n[3], d;
     mesh->GetFacePlane(bf / 4, static_cast<int>(bf % 4), n, d);
-    const bool side = (std::abs(std::abs(n[0]) - 1) < 1e-12 && (std::abs(d) < 1e-12 || std::abs(d - 4) < 1e-12)) ||
+    const bool side =
+      (std::abs(std::abs(n[0]) - 1) < 1e-12 && (std::abs(d) < 1e-12 || std::abs(d - 4) < 1e-12)) ||
       (std::abs(std::abs(n[1]) - 1) < 1e-12 && (std::abs(d) < 1e-12 || std::abs(d - 2) < 1e-12)) ||
       (std::abs(std::abs(n[2]) - 1) < 1e-12 && (std::abs(d) < 1e-12 || std::abs(d - 2) < 1e-12));
     EXPECT_TRUE(side) << "boundary face with normal (" << n[0] << ", " << n[1] << ", " << n[2]
@@ -349,7 +350,7 @@ struct SceneCount
 {
   const char* Name;
   vtkIdType Tets;
-  int Dims[3]; // of the single structured block the scene is split from
+  int Dims[3];    // of the single structured block the scene is split from
   bool Collapsed; // the grid has coincident points (Blunt Fin: j = 0 and 1 meet at k = 0)
 };
 
@@ -366,7 +367,8 @@ TEST_P(SceneTetCount, MatchesTheSeedTableAndIsConforming)
   ASSERT_TRUE(tv::MakeScene(c.Name, s, error)) << error;
   EXPECT_EQ(s.Grid->GetNumberOfCells(), c.Tets);
   CheckConformingBlock(s.Grid, c.Dims, -1.0, c.Collapsed);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(seconds, 10.0) << c.Name;
 }
 

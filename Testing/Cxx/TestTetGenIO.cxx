@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkTetGenReader / vtkTetGenWriter: round trips, TetGen's own file variants, malformed files.
+#include "tvErrorCapture.h"
 #include "tvScenes.h"
 #include "vtkTetGenReader.h"
 #include "vtkTetGenWriter.h"
@@ -27,26 +28,20 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace
 {
-/// Collects the error and warning messages of one VTK object (and keeps them off stderr).
-class MessageCatcher : public vtkCommand
+/// All messages of one kind, one per line.
+std::string Text(const std::vector<std::string>& messages)
 {
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  std::string s;
+  for (const auto& m : messages)
   {
-    const char* text = data ? static_cast<const char*>(data) : "";
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += text;
+    s += m + "\n";
   }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  std::string Errors, Warnings;
-};
+  return s;
+}
 
 std::string Dir()
 {
@@ -84,18 +79,18 @@ vtkSmartPointer<vtkUnstructuredGrid> Read(
   const std::string& file, std::string* errors = nullptr, std::string* warnings = nullptr)
 {
   vtkNew<vtkTetGenReader> r;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(r);
   m->Watch(r->GetExecutive());
   r->SetFileName(file.c_str());
   r->Update();
   if (errors)
   {
-    *errors = m->Errors;
+    *errors = Text(m->Errors);
   }
   if (warnings)
   {
-    *warnings = m->Warnings;
+    *warnings = Text(m->Warnings);
   }
   vtkSmartPointer<vtkUnstructuredGrid> out = r->GetOutput();
   return out;
@@ -201,7 +196,8 @@ TEST_P(TetGenRoundTrip, WriteThenReadGivesTheSameMesh)
     EXPECT_EQ(errors, "");
     ExpectSameMesh(g, r);
     ExpectSameArray(g->GetPointData()->GetArray("scalar"), r->GetPointData()->GetArray("scalar"));
-    ExpectSameArray(g->GetPointData()->GetArray("velocity"), r->GetPointData()->GetArray("velocity"));
+    ExpectSameArray(
+      g->GetPointData()->GetArray("velocity"), r->GetPointData()->GetArray("velocity"));
     ExpectSameArray(g->GetCellData()->GetArray("material"), r->GetCellData()->GetArray("material"));
     EXPECT_EQ(r->GetPointData()->GetNumberOfArrays(), 2);
     EXPECT_EQ(r->GetCellData()->GetNumberOfArrays(), 1);
@@ -313,15 +309,15 @@ TEST_P(TetGenMalformed, ErrorNamesFileAndLine)
   std::string errors;
   vtkSmartPointer<vtkUnstructuredGrid> g = Read(base, &errors);
   EXPECT_NE(errors.find(base + c.File), std::string::npos) << errors;
-  EXPECT_NE(errors.find(c.Expected), std::string::npos) << "expected '" << c.Expected << "' in: " << errors;
+  EXPECT_NE(errors.find(c.Expected), std::string::npos)
+    << "expected '" << c.Expected << "' in: " << errors;
   EXPECT_EQ(g->GetNumberOfCells(), 0);
   EXPECT_EQ(g->GetNumberOfPoints(), 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Files, TetGenMalformed,
-  ::testing::Values(
-    Malformed{ "wrongcount", "4 3 0 0\n1 0 0 0\n2 1 0\n3 0 1 0\n4 0 0 1\n", GoodEle, "", ".node",
-      "line 3: expected 4 values (index, x, y, z), found 3" },
+  ::testing::Values(Malformed{ "wrongcount", "4 3 0 0\n1 0 0 0\n2 1 0\n3 0 1 0\n4 0 0 1\n", GoodEle,
+                      "", ".node", "line 3: expected 4 values (index, x, y, z), found 3" },
     Malformed{ "notanumber", "# header next\n4 3 0 0\n1 0 0 0\n2 1 zero 0\n3 0 1 0\n4 0 0 1\n",
       GoodEle, "", ".node", "line 4: expected a number (y), found 'zero'" },
     Malformed{ "nancoord", "4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 nan 0\n4 0 0 1\n", GoodEle, "", ".node",
@@ -337,8 +333,8 @@ INSTANTIATE_TEST_SUITE_P(Files, TetGenMalformed,
     Malformed{ "emptynode", "", GoodEle, "", ".node", "after line 0: expected the header" },
     Malformed{ "dimension2", "4 2 0 0\n1 0 0\n", GoodEle, "", ".node",
       "line 1: expected dimension in [3, 3], found 2" },
-    Malformed{ "negativecount", "-4 3 0 0\n", GoodEle, "", ".node",
-      "line 1: expected #points in [0, " },
+    Malformed{
+      "negativecount", "-4 3 0 0\n", GoodEle, "", ".node", "line 1: expected #points in [0, " },
     Malformed{ "hugecount", "99999999999999999999 3 0 0\n", GoodEle, "", ".node",
       "line 1: expected an integer #points, found '99999999999999999999'" },
     Malformed{ "badfirstindex", "4 3 0 0\n5 0 0 0\n", GoodEle, "", ".node",
@@ -395,9 +391,15 @@ TEST(TetGenReader, GarbageNeverCrashes)
       const size_t at = rng() % target.size();
       switch (rng() % 3)
       {
-        case 0: target[at] = alphabet[rng() % (sizeof(alphabet) - 1)]; break;
-        case 1: target.erase(at, 1 + rng() % 40); break;
-        default: target.resize(at); break; // truncation
+        case 0:
+          target[at] = alphabet[rng() % (sizeof(alphabet) - 1)];
+          break;
+        case 1:
+          target.erase(at, 1 + rng() % 40);
+          break;
+        default:
+          target.resize(at);
+          break; // truncation
       }
       if (target.empty())
       {
@@ -446,25 +448,25 @@ TEST(TetGenWriter, NonTetCellIsAnErrorAndWritesNothing)
   const std::string base = Dir() + "/nontet";
   std::filesystem::remove(base + ".node");
   vtkNew<vtkTetGenWriter> w;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(w);
   w->SetInputData(g);
   w->SetFileName(base.c_str());
   EXPECT_EQ(w->Write(), 0);
-  EXPECT_NE(m->Errors.find("Cell 1 is of VTK type 12, not a tetrahedron"), std::string::npos)
-    << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("Cell 1 is of VTK type 12, not a tetrahedron"), std::string::npos)
+    << Text(m->Errors);
   EXPECT_FALSE(std::filesystem::exists(base + ".node"));
 }
 
 TEST(TetGenWriter, UnwritablePathIsAnError)
 {
   vtkNew<vtkTetGenWriter> w;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(w);
   w->SetInputData(tv::MakeGridMesh(1));
   w->SetFileName((Dir() + "/no/such/dir/mesh").c_str());
   EXPECT_EQ(w->Write(), 0);
-  EXPECT_NE(m->Errors.find("Cannot open"), std::string::npos) << m->Errors;
+  EXPECT_NE(Text(m->Errors).find("Cannot open"), std::string::npos) << Text(m->Errors);
 }
 
 TEST(TetGenReader, ReadsTetGensOwnOutput)

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkTetGenTetrahedralize: closed surfaces and point sets to tets; open and self-intersecting
 // surfaces are errors.
+#include "tvErrorCapture.h"
+#include "tvScenes.h"
 #include "vtkTetGenTetrahedralize.h"
 #include "vtkTetraMesh.h"
 
-#include "tvScenes.h"
 #include "vtkAbstractMapper.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
@@ -29,25 +30,20 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace
 {
-class MessageCatcher : public vtkCommand
+/// All messages of one kind, one per line.
+std::string Text(const std::vector<std::string>& messages)
 {
-public:
-  static MessageCatcher* New() { return new MessageCatcher; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  std::string s;
+  for (const auto& m : messages)
   {
-    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) +=
-      data ? static_cast<const char*>(data) : "";
+    s += m + "\n";
   }
-  void Watch(vtkObject* o)
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, this);
-    o->AddObserver(vtkCommand::WarningEvent, this);
-  }
-  std::string Errors, Warnings;
-};
+  return s;
+}
 
 /// A closed triangulated box (shared corner points), centred at c with edge lengths s.
 vtkSmartPointer<vtkPolyData> Box(double cx, double cy, double cz, double sx, double sy, double sz)
@@ -86,10 +82,11 @@ struct Result
   double Seconds = 0.0;
 };
 
-Result Tetrahedralize(vtkPointSet* input, double ratio, double maxVolume, const char* extra = nullptr)
+Result Tetrahedralize(
+  vtkPointSet* input, double ratio, double maxVolume, const char* extra = nullptr)
 {
   vtkNew<vtkTetGenTetrahedralize> tg;
-  vtkNew<MessageCatcher> m;
+  vtkNew<tv::ErrorCapture> m;
   m->Watch(tg);
   m->Watch(tg->GetExecutive());
   tg->SetInputData(input);
@@ -101,7 +98,7 @@ Result Tetrahedralize(vtkPointSet* input, double ratio, double maxVolume, const 
   Result r;
   r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.Grid = tg->GetOutput();
-  r.Errors = m->Errors;
+  r.Errors = Text(m->Errors);
   return r;
 }
 
@@ -277,7 +274,8 @@ TEST_P(SelfIntersecting, IsAnErrorNotACrashOrAHang)
     surface->GetPoints()->SetPoint(corner, -2.0 * x[0], -2.0 * x[1], -2.0 * x[2]);
   }
   Result r = Tetrahedralize(surface, 1.5, 0.01);
-  EXPECT_NE(r.Errors.find("TetGen failed (code 3: the surface intersects itself)"), std::string::npos)
+  EXPECT_NE(
+    r.Errors.find("TetGen failed (code 3: the surface intersects itself)"), std::string::npos)
     << r.Errors;
   EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
   EXPECT_LT(r.Seconds, 10.0);

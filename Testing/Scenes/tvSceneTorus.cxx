@@ -41,19 +41,18 @@ constexpr int Version = 1; // bump when the recipe changes in a way the numbers 
 /// twist around the tube, so the TF's features cut the solid along curved surfaces.
 double TorusField(const double x[3])
 {
-  const double phi = std::atan2(x[2], x[0]);               // around the ring
+  const double phi = std::atan2(x[2], x[0]); // around the ring
   const double q = std::sqrt(x[0] * x[0] + x[2] * x[2]) - RingRadius;
   const double t = std::sqrt(q * q + x[1] * x[1]) / TubeRadius; // 0 on the core, 1 on the skin
-  const double theta = std::atan2(x[1], q);                 // around the tube
+  const double theta = std::atan2(x[1], q);                     // around the tube
   return (1.0 - t * t) * (0.6 + 0.4 * std::cos(3.0 * phi)) + 0.25 * t * std::sin(2.0 * theta + phi);
 }
 
 std::string CacheFile()
 {
   std::ostringstream name;
-  name << TETRAVOLUME_CACHE_DIR << "/torus_R" << RingRadius << "_r" << TubeRadius << "_"
-       << SurfaceU << "x" << SurfaceV << "_q" << Quality << "_a" << MaxVolume << "_v" << Version
-       << ".vtu";
+  name << TETRAVOLUME_CACHE_DIR << "/torus_R" << RingRadius << "_r" << TubeRadius << "_" << SurfaceU
+       << "x" << SurfaceV << "_q" << Quality << "_a" << MaxVolume << "_v" << Version << ".vtu";
   return name.str();
 }
 
