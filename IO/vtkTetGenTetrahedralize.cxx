@@ -16,17 +16,12 @@
 #include "vtkUnstructuredGrid.h"
 
 #include "tetgen.h"
+#include "tvTetGenRun.h"
 
 #include <cmath>
-#include <cstdio>
-#include <mutex>
 #include <sstream>
 #include <unordered_map>
 #include <vector>
-
-#ifndef _WIN32
-#include <unistd.h>
-#endif
 
 vtkStandardNewMacro(vtkTetGenTetrahedralize);
 
@@ -45,90 +40,6 @@ int vtkTetGenTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
 
 namespace
 {
-// TetGen keeps global state (its exact predicates) and prints to stdout: one run at a time.
-std::mutex TetGenMutex;
-
-/// Sends stdout to a temporary file while alive; Finish() returns what was printed.
-class StdoutCapture
-{
-public:
-  StdoutCapture()
-  {
-#ifndef _WIN32
-    std::fflush(stdout);
-    this->Tmp = std::tmpfile();
-    if (this->Tmp)
-    {
-      this->Saved = dup(fileno(stdout));
-      if (this->Saved < 0 || dup2(fileno(this->Tmp), fileno(stdout)) < 0)
-      {
-        this->Restore();
-      }
-    }
-#endif
-  }
-  ~StdoutCapture()
-  {
-    this->Finish();
-  }
-
-  std::string Finish()
-  {
-    std::string text;
-    this->Restore();
-    if (this->Tmp)
-    {
-      std::rewind(this->Tmp);
-      char buf[4096];
-      size_t n;
-      while ((n = std::fread(buf, 1, sizeof(buf), this->Tmp)) > 0)
-      {
-        text.append(buf, n);
-      }
-      std::fclose(this->Tmp);
-      this->Tmp = nullptr;
-    }
-    return text;
-  }
-
-private:
-  void Restore()
-  {
-#ifndef _WIN32
-    if (this->Saved >= 0)
-    {
-      std::fflush(stdout);
-      dup2(this->Saved, fileno(stdout));
-      close(this->Saved);
-      this->Saved = -1;
-    }
-#endif
-  }
-  FILE* Tmp = nullptr;
-  int Saved = -1;
-};
-
-const char* TetGenFailure(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "out of memory";
-    case 2:
-      return "internal error";
-    case 3:
-      return "the surface intersects itself";
-    case 4:
-      return "a very small input feature size (see switch T)";
-    case 5:
-      return "two very close input facets";
-    case 10:
-      return "an input error";
-    default:
-      return "an unknown failure";
-  }
-}
-
 /// The last lines of TetGen's output, for an error message.
 std::string Tail(const std::string& text, int lines)
 {
@@ -183,10 +94,21 @@ int vtkTetGenTetrahedralize::RequestData(
       return 0;
     }
   }
+  double bounds[6];
+  input->GetBounds(bounds);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(bounds[2 * a + 1] > bounds[2 * a]))
+    {
+      vtkErrorMacro("The points have no extent along "
+        << "xyz"[a] << ": they enclose no volume.");
+      return 0;
+    }
+  }
   vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
   const bool plc = surface && surface->GetNumberOfPolys() > 0;
 
-  tetgenio in, out;
+  tetgenio in;
   in.firstnumber = 0;
   std::vector<vtkIdType> local(static_cast<size_t>(np), plc ? -1 : 0);
   if (plc)
@@ -339,41 +261,13 @@ int vtkTetGenTetrahedralize::RequestData(
     sw << this->ExtraSwitches;
   }
   this->Switches = sw.str();
-  std::vector<char> switches(this->Switches.begin(), this->Switches.end());
-  switches.push_back('\0');
-
+  tv::TetGenRunOptions options;
+  options.Isolate = this->Isolate;
+  options.TimeLimit = this->TimeLimit;
+  tv::TetGenMesh out;
   std::string failure;
-  {
-    std::lock_guard<std::mutex> lock(TetGenMutex);
-    StdoutCapture capture;
-    try
-    {
-      tetgenbehavior b;
-      if (!b.parse_commandline(switches.data()))
-      {
-        failure = "TetGen rejected the switches '" + this->Switches + "'";
-      }
-      else
-      {
-        tetrahedralize(&b, &in, &out);
-      }
-    }
-    catch (int code)
-    {
-      failure = std::string("TetGen failed (code ") + std::to_string(code) + ": " +
-        TetGenFailure(code) + ")";
-    }
-    catch (const std::bad_alloc&)
-    {
-      failure = "TetGen ran out of memory";
-    }
-    catch (...)
-    {
-      failure = "TetGen failed with an exception";
-    }
-    this->TetGenOutput = capture.Finish();
-  }
-  if (failure.empty() && out.numberoftetrahedra <= 0)
+  if (tv::RunTetGen(in, this->Switches, options, out, failure, this->TetGenOutput) &&
+    out.Tets.empty())
   {
     failure = "TetGen produced no tetrahedra";
   }
@@ -387,25 +281,25 @@ int vtkTetGenTetrahedralize::RequestData(
   }
 
   // Output: TetGen's points (the input's first, then Steiner points) and positive tets.
+  const vtkIdType np2 = static_cast<vtkIdType>(out.Points.size() / 3);
+  const vtkIdType nt = static_cast<vtkIdType>(out.Tets.size() / static_cast<size_t>(out.Corners));
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(out.numberofpoints);
-  for (int p = 0; p < out.numberofpoints; ++p)
+  pts->SetNumberOfPoints(np2);
+  for (vtkIdType p = 0; p < np2; ++p)
   {
-    pts->SetPoint(p, out.pointlist + 3 * p);
+    pts->SetPoint(p, out.Points.data() + 3 * p);
   }
-  const int base = out.firstnumber;
-  const int corners = out.numberofcorners > 0 ? out.numberofcorners : 4;
   vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(out.numberoftetrahedra, 4 * static_cast<vtkIdType>(out.numberoftetrahedra));
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  cells->AllocateExact(nt, 4 * nt);
+  for (vtkIdType t = 0; t < nt; ++t)
   {
     vtkIdType v[4];
     double x[4][3];
     for (int k = 0; k < 4; ++k)
     {
-      v[k] = out.tetrahedronlist[static_cast<size_t>(t) * corners + k] - base;
-      if (v[k] < 0 || v[k] >= out.numberofpoints)
+      v[k] = out.Tets[static_cast<size_t>(t * out.Corners + k)];
+      if (v[k] < 0 || v[k] >= np2)
       {
         vtkErrorMacro(
           "TetGen returned tetrahedron " << t << " with point " << v[k] << " out of range.");
@@ -430,15 +324,14 @@ int vtkTetGenTetrahedralize::RequestData(
   }
   output->SetPoints(pts);
   output->SetCells(VTK_TETRA, cells);
-  if (out.numberoftetrahedronattributes > 0 && out.tetrahedronattributelist)
+  if (out.NumberOfAttributes > 0)
   {
     vtkNew<vtkDoubleArray> region;
     region->SetName("region");
-    region->SetNumberOfTuples(out.numberoftetrahedra);
-    for (int t = 0; t < out.numberoftetrahedra; ++t)
+    region->SetNumberOfTuples(nt);
+    for (vtkIdType t = 0; t < nt; ++t)
     {
-      region->SetValue(t,
-        out.tetrahedronattributelist[static_cast<size_t>(t) * out.numberoftetrahedronattributes]);
+      region->SetValue(t, out.Attributes[static_cast<size_t>(t * out.NumberOfAttributes)]);
     }
     output->GetCellData()->AddArray(region);
   }
@@ -453,5 +346,7 @@ void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
   os << indent << "ExtraSwitches: " << (this->ExtraSwitches ? this->ExtraSwitches : "(none)")
      << "\n";
+  os << indent << "Isolate: " << this->Isolate << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "Switches (last run): " << this->Switches << "\n";
 }

@@ -18,8 +18,10 @@
  *   MinDihedralAngle), MaxVolume (-a) and ExtraSwitches; (3) the volume it
  *   encloses is meshed. A self-intersecting surface is detected by TetGen;
  *   its failure (libtet throws an int from terminatetetgen) is caught and
- *   reported as an error with TetGen's own message. TetGen's console output is
- *   captured, not printed (it is in GetTetGenOutput()).
+ *   reported as an error with TetGen's own message. TetGen runs in a child
+ *   process (Isolate), so its assertions (a flat point set trips one) and
+ *   memory errors are errors too, and a run past TimeLimit is stopped.
+ *   TetGen's console output is captured, not printed (GetTetGenOutput()).
  * - Input any other vtkPointSet (or a vtkPolyData with no polygons): the
  *   Delaunay tetrahedralization of its points (switches `zQ` plus the
  *   same options; with QualityRatio > 0 the convex hull is refined).
@@ -60,6 +62,20 @@ public:
   vtkSetStringMacro(ExtraSwitches);
   vtkGetStringMacro(ExtraSwitches);
 
+  ///@{
+  /**
+   * Run TetGen in a child process (default on, where fork exists), so that an assertion or a
+   * memory error inside libtet is an error of this filter rather than the end of the program;
+   * TimeLimit (seconds, default 300; 0 for none) stops a run that does not finish. Off, or
+   * without fork, TetGen runs in this process and only its thrown failures are contained.
+   */
+  vtkSetMacro(Isolate, bool);
+  vtkGetMacro(Isolate, bool);
+  vtkBooleanMacro(Isolate, bool);
+  vtkSetClampMacro(TimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TimeLimit, double);
+  ///@}
+
   /// The switch string of the last run, e.g. "pzQq2a0.01".
   const std::string& GetSwitches() const { return this->Switches; }
   /// What TetGen printed during the last run.
@@ -76,6 +92,8 @@ protected:
   double MinDihedralAngle = 0.0;
   double MaxVolume = 0.0;
   char* ExtraSwitches = nullptr;
+  bool Isolate = true;
+  double TimeLimit = 300.0;
   std::string Switches;
   std::string TetGenOutput;
 

@@ -82,8 +82,8 @@ struct Result
   double Seconds = 0.0;
 };
 
-Result Tetrahedralize(
-  vtkPointSet* input, double ratio, double maxVolume, const char* extra = nullptr)
+Result Tetrahedralize(vtkPointSet* input, double ratio, double maxVolume,
+  const char* extra = nullptr, bool isolate = true, double timeLimit = 300.0)
 {
   vtkNew<vtkTetGenTetrahedralize> tg;
   vtkNew<tv::ErrorCapture> m;
@@ -93,6 +93,8 @@ Result Tetrahedralize(
   tg->SetQualityRatio(ratio);
   tg->SetMaxVolume(maxVolume);
   tg->SetExtraSwitches(extra);
+  tg->SetIsolate(isolate);
+  tg->SetTimeLimit(timeLimit);
   const auto t0 = std::chrono::steady_clock::now();
   tg->Update();
   Result r;
@@ -298,6 +300,24 @@ TEST(TetGenTetrahedralize, BadInputsAreErrors)
   r = Tetrahedralize(few, 1.5, 0.0);
   EXPECT_NE(r.Errors.find("The input has 2 points; at least 4 are needed"), std::string::npos)
     << r.Errors;
+
+  // Points in a plane have no tetrahedra: an error, not a crash (in a tilted plane TetGen
+  // itself fails: an assertion in its predicates, contained by running it in a child process).
+  for (int tilted = 0; tilted < 2; ++tilted)
+  {
+    vtkNew<vtkPolyData> flat;
+    vtkNew<vtkPoints> fp;
+    for (int k = 0; k < 20; ++k)
+    {
+      fp->InsertNextPoint(k % 5, k / 5, tilted ? 0.5 * (k % 5) + 0.25 * (k / 5) : 0.0);
+    }
+    flat->SetPoints(fp);
+    r = Tetrahedralize(flat, 0.0, 0.0);
+    EXPECT_NE(
+      r.Errors.find(tilted ? "TetGen" : "The points have no extent along z"), std::string::npos)
+      << r.Errors;
+    EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
+  }
 }
 
 TEST(TetGenTetrahedralize, SwitchesAreTheOnesAsked)
@@ -380,4 +400,34 @@ TEST(TorusScene, IsANonConvexTetGenMeshOfAtLeast100kPositiveTets)
   }
   EXPECT_GT(concaveFaces, 10);
   EXPECT_EQ(s.Elevation, 35.0);
+}
+
+TEST(TetGenTetrahedralize, InProcessRunGivesTheSameMeshAndContainsFailures)
+{
+  // Isolate off: TetGen runs in this process; the result is the same, and a failure is still
+  // an error (its thrown code is caught; see IO/tvTetGenTerminate.cxx).
+  vtkSmartPointer<vtkPolyData> sphere = Sphere();
+  Result isolated = Tetrahedralize(sphere, 1.5, 0.01, nullptr, true);
+  Result here = Tetrahedralize(sphere, 1.5, 0.01, nullptr, false);
+  ASSERT_EQ(here.Errors, "");
+  ASSERT_GT(here.Grid->GetNumberOfCells(), 0);
+  EXPECT_EQ(here.Grid->GetNumberOfCells(), isolated.Grid->GetNumberOfCells());
+  EXPECT_EQ(here.Grid->GetNumberOfPoints(), isolated.Grid->GetNumberOfPoints());
+
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputData(Box(0, 0, 0, 1, 1, 1));
+  both->AddInputData(Box(0.4, 0.3, 0.2, 1, 1, 1));
+  both->Update();
+  Result bad = Tetrahedralize(both->GetOutput(), 1.5, 0.01, nullptr, false);
+  EXPECT_NE(
+    bad.Errors.find("TetGen failed (code 3: the surface intersects itself)"), std::string::npos)
+    << bad.Errors;
+}
+
+TEST(TetGenTetrahedralize, RunPastTheTimeLimitIsStopped)
+{
+  Result r = Tetrahedralize(Sphere(), 1.2, 1e-6, nullptr, true, 0.05);
+  EXPECT_NE(r.Errors.find("TetGen did not finish within"), std::string::npos) << r.Errors;
+  EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
+  EXPECT_LT(r.Seconds, 5.0);
 }
