@@ -13,6 +13,7 @@
 #include <thread>
 
 #ifndef _WIN32
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -151,6 +152,8 @@ bool WriteAll(int fd, const void* data, size_t size)
 {
   dup2(outFd, STDOUT_FILENO);
   dup2(outFd, STDERR_FILENO);
+  const rlimit noCore = { 0, 0 }; // an abort here is reported, not dumped
+  setrlimit(RLIMIT_CORE, &noCore);
   tetgenio out;
   int header[5] = { Call(in, switches, out), 0, 0, 0, 0 };
   TetGenMesh mesh;

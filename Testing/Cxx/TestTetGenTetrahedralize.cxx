@@ -25,6 +25,10 @@
 #include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 
+#define TETLIBRARY // as the module compiles tetgen.h
+#include "tetgen.h"
+#include "tvTetGenRun.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -430,4 +434,28 @@ TEST(TetGenTetrahedralize, RunPastTheTimeLimitIsStopped)
   EXPECT_NE(r.Errors.find("TetGen did not finish within"), std::string::npos) << r.Errors;
   EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
   EXPECT_LT(r.Seconds, 5.0);
+}
+
+TEST(TetGenRun, AnAssertionInsideTetGenIsAFailureNotTheEndOfTheProcess)
+{
+  // A point set flat in z trips `assert(maxz > 0)` in TetGen's predicates (an abort). The
+  // filter rejects such input before TetGen sees it; here TetGen is called directly to show
+  // that the abort stays in the child process.
+  tetgenio in;
+  in.firstnumber = 0;
+  in.numberofpoints = 20;
+  in.pointlist = new REAL[60];
+  for (int k = 0; k < 20; ++k)
+  {
+    in.pointlist[3 * k] = k % 5;
+    in.pointlist[3 * k + 1] = k / 5;
+    in.pointlist[3 * k + 2] = 0.0;
+  }
+  tv::TetGenRunOptions options;
+  tv::TetGenMesh mesh;
+  std::string failure, output;
+  EXPECT_FALSE(tv::RunTetGen(in, "zQ", options, mesh, failure, output));
+  EXPECT_NE(failure.find("TetGen crashed (signal 6"), std::string::npos) << failure;
+  EXPECT_NE(output.find("maxz > 0"), std::string::npos) << output;
+  EXPECT_TRUE(mesh.Tets.empty());
 }
