@@ -18,7 +18,8 @@
  * lines are skipped; (2) the header is checked (counts, dimension); (3) the
  * indices are 0- or 1-based, as the first point's index says (TetGen's
  * rule), and every later index must follow on; (4) every number is parsed
- * in full and checked (finite coordinates, node references in range).
+ * in full and checked (finite coordinates, node references in range;
+ * attributes may be nan or inf, which vtkTetGenWriter writes for NaN scalars).
  * Any problem is a vtkErrorMacro naming the file, the line number and what
  * was expected, and the output is left empty; nothing is read past the end.
  *
