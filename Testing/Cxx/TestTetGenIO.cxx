@@ -24,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -381,7 +382,9 @@ TEST(TetGenReader, GarbageNeverCrashes)
   std::mt19937 rng(12345);
   const char alphabet[] = "0123456789 -+.e#\nxnai\t\0\xff";
   int failures = 0;
-  for (int trial = 0; trial < 120; ++trial)
+  const char* env = std::getenv("TV_FUZZ_ITERATIONS"); // ./run fuzz style: more when asked
+  const int trials = env && std::atoi(env) > 120 ? std::atoi(env) : 120;
+  for (int trial = 0; trial < trials; ++trial)
   {
     std::string n = node, e = ele;
     std::string& target = trial % 2 ? n : e;
@@ -429,7 +432,7 @@ TEST(TetGenReader, GarbageNeverCrashes)
       }
     }
   }
-  EXPECT_GT(failures, 60); // most corruptions must be caught, not read as a different mesh
+  EXPECT_GT(failures, trials / 2); // most corruptions must be caught, not read as a different mesh
 }
 
 TEST(TetGenWriter, NonTetCellIsAnErrorAndWritesNothing)
