@@ -92,7 +92,6 @@ bool ReadPlot3D(Scene& s, const std::string& dir, const std::string& xyz, const 
   reader->SetIBlanking(iblank ? 1 : 0);
   reader->SetForceRead(1);
   reader->SetScalarFunctionNumber(function);
-  reader->SetVectorFunctionNumber(-1);
   reader->Update();
   auto* mb = reader->GetOutput();
   auto* sg = mb && mb->GetNumberOfBlocks() > 0 ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(0)) : nullptr;
