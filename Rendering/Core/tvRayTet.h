@@ -28,6 +28,7 @@
 #define tvRayTet_h
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace tv
@@ -39,13 +40,109 @@ struct PluckerRay
   double D[3]; // its direction
 };
 
-/// D . ((a - O) x (b - O)) as computed for a -> b with a first.
+namespace detail
+{
+// Exact sign of a sum of doubles: grow a nonoverlapping expansion (Shewchuk, "Adaptive
+// Precision Floating-Point Arithmetic and Fast Robust Geometric Predicates", 1997) and take
+// the sign of its largest component.
+inline int ExactSumSign(const double* terms, int n)
+{
+  double e[128];
+  int m = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    double q = terms[i];
+    int k = 0;
+    for (int j = 0; j < m; ++j)
+    {
+      const double x = q + e[j];
+      const double bv = x - q;
+      const double av = x - bv;
+      const double y = (q - av) + (e[j] - bv);
+      q = x;
+      if (y != 0.0)
+      {
+        e[k++] = y;
+      }
+    }
+    if (q != 0.0)
+    {
+      e[k++] = q;
+    }
+    m = k;
+  }
+  return m == 0 ? 0 : (e[m - 1] > 0.0 ? 1 : -1);
+}
+
+// Exact sign of D . ((a - O) x (b - O)) for the doubles O, D, a, b: each difference is
+// split exactly into two doubles, each product exactly into two with fma, which gives
+// 96 doubles whose exact sum is the determinant.
+inline int ExactSideSign(const double* O, const double* D, const double* a, const double* b)
+{
+  double A[3][2], B[3][2];
+  for (int k = 0; k < 3; ++k)
+  {
+    // two_diff: a - O = A0 + A1 exactly.
+    A[k][0] = a[k] - O[k];
+    const double x = A[k][0], bv = a[k] - x, av = x + bv;
+    A[k][1] = (a[k] - av) + (bv - O[k]);
+    const double y = b[k] - O[k], bw = b[k] - y, aw = y + bw;
+    B[k][0] = y;
+    B[k][1] = (b[k] - aw) + (bw - O[k]);
+  }
+  double terms[96];
+  int n = 0;
+  // Levi-Civita: D_i A_j B_k with sign of (i, j, k).
+  static const int perm[6][4] = { { 0, 1, 2, 1 }, { 0, 2, 1, -1 }, { 1, 2, 0, 1 }, { 1, 0, 2, -1 },
+    { 2, 0, 1, 1 }, { 2, 1, 0, -1 } };
+  for (const auto& p : perm)
+  {
+    const double d = p[3] * D[p[0]];
+    for (int u = 0; u < 2; ++u)
+    {
+      for (int v = 0; v < 2; ++v)
+      {
+        const double x = A[p[1]][u] * B[p[2]][v];
+        const double xe = std::fma(A[p[1]][u], B[p[2]][v], -x);
+        const double y0 = x * d, y1 = xe * d;
+        terms[n++] = y0;
+        terms[n++] = std::fma(x, d, -y0);
+        terms[n++] = y1;
+        terms[n++] = std::fma(xe, d, -y1);
+      }
+    }
+  }
+  return ExactSumSign(terms, n);
+}
+} // namespace detail
+
+/**
+ * D . ((a - O) x (b - O)) as computed for a -> b with a first. The magnitude is the
+ * floating-point value; the sign is exact for the line O + t D of the given doubles
+ * (exact arithmetic where the floating-point value is within its error bound of zero), so
+ * that the signs along a ray are those of a real line and a walk never meets a tet that
+ * the ray enters but cannot leave.
+ */
 inline double RawSide(const PluckerRay& r, const double* a, const double* b)
 {
   const double ax = a[0] - r.O[0], ay = a[1] - r.O[1], az = a[2] - r.O[2];
   const double bx = b[0] - r.O[0], by = b[1] - r.O[1], bz = b[2] - r.O[2];
-  return r.D[0] * (ay * bz - az * by) + r.D[1] * (az * bx - ax * bz) +
-    r.D[2] * (ax * by - ay * bx);
+  const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+  const double v = r.D[0] * cx + r.D[1] * cy + r.D[2] * cz;
+  const double perm = std::fabs(r.D[0]) * (std::fabs(ay * bz) + std::fabs(az * by)) +
+    std::fabs(r.D[1]) * (std::fabs(az * bx) + std::fabs(ax * bz)) +
+    std::fabs(r.D[2]) * (std::fabs(ax * by) + std::fabs(ay * bx));
+  if (std::fabs(v) > 1e-14 * perm)
+  {
+    return v;
+  }
+  const int sign = detail::ExactSideSign(r.O, r.D, a, b);
+  if (sign == 0)
+  {
+    return 0.0;
+  }
+  const double tiny = 1e-300;
+  return (sign > 0 && v > 0.0) || (sign < 0 && v < 0.0) ? v : sign * tiny;
 }
 
 /// side(a -> b), exactly antisymmetric: evaluated with the smaller global id first.

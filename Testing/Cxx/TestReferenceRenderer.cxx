@@ -10,12 +10,14 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDelaunay3D.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
@@ -778,4 +780,166 @@ TEST(ReferenceRenderer, BadInputAndRebuild)
   ASSERT_TRUE(mesh->Build(Box(b, 2, [](const double*) { return 0.0; })));
   EXPECT_GE(ref->FindContainingTet(far), 0);
   EXPECT_GE(ref->FindContainingTet(mid), 0);
+}
+
+// A perspective camera outside (the scene's first pose): every pixel is the ray through its
+// centre from the near to the far plane; two renders are identical.
+TEST(ReferenceRenderer, PerspectivePixelsAreCameraRays)
+{
+  tv::Scene scene;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
+  RefSetup st(scene.Grid, scene.Property);
+  vtkNew<vtkCamera> cam;
+  tv::ApplyPose(scene.Pose(0), cam);
+  CheckImageAgainstRays(st.Ref, cam, 32, 24, false);
+  vtkNew<vtkFloatArray> first;
+  first->DeepCopy(st.Ref->GetOutput()->GetPointData()->GetScalars());
+  ASSERT_TRUE(st.Ref->Render());
+  auto* second = vtkFloatArray::SafeDownCast(st.Ref->GetOutput()->GetPointData()->GetScalars());
+  ASSERT_EQ(first->GetNumberOfValues(), second->GetNumberOfValues());
+  for (vtkIdType i = 0; i < first->GetNumberOfValues(); ++i)
+    ASSERT_EQ(first->GetValue(i), second->GetValue(i)) << "value " << i;
+}
+
+// Cell scalars: each segment is homogeneous, alpha_i = 1 - exp(-tau(s) L_i), composited.
+TEST(ReferenceRenderer, CellScalarsAreHomogeneousSegments)
+{
+  auto g = tv::MakeGridMesh(4);
+  vtkNew<vtkDoubleArray> cs;
+  cs->SetName("cs");
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+    cs->InsertNextValue(0.05 + 0.9 * std::fmod(0.618034 * c, 1.0));
+  g->GetPointData()->SetScalars(nullptr);
+  g->GetCellData()->SetScalars(cs);
+  auto prop = tv::MakeRecipeProperty(0.0, 1.0, 0.2);
+  RefSetup st(g, prop);
+  ASSERT_FALSE(st.Mesh->HasPointScalars());
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> U(0.05, 0.95);
+  auto* ctf = prop->GetRGBTransferFunction(0);
+  auto* pwf = prop->GetScalarOpacity(0);
+  for (int r = 0; r < 50; ++r)
+  {
+    const double o[3] = { U(rng), U(rng), -0.5 }, q[3] = { U(rng), U(rng), 1.5 };
+    const double d[3] = { q[0] - o[0], q[1] - o[1], q[2] - o[2] };
+    Segments segs;
+    double rgba[4], acc[4] = { 0, 0, 0, 0 };
+    ASSERT_TRUE(st.Ref->TraceRay(o, d, 0.0, 1.0, &segs, rgba));
+    ASSERT_FALSE(segs.empty());
+    for (auto& s : segs)
+    {
+      ASSERT_EQ(s.S0, s.S1);
+      ASSERT_EQ(s.S0, cs->GetValue(s.Tet));
+      double c[3];
+      ctf->GetColor(s.S0, c);
+      const double L = (s.T1 - s.T0) * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double a = -std::expm1(-pwf->GetValue(s.S0) / 0.2 * L);
+      const double t = 1.0 - acc[3];
+      for (int k = 0; k < 3; ++k)
+        acc[k] += t * c[k] * a;
+      acc[3] += t * a;
+    }
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(rgba[k], acc[k], 1e-13);
+  }
+}
+
+// Length of the line o + t d inside the union of the tets, tet by tet (no walk).
+double BruteForceLength(const vtkTetraMesh* mesh, const double o[3], const double d[3])
+{
+  double sum = 0.0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    double t0 = -1e300, t1 = 1e300;
+    for (int f = 0; f < 4 && t0 < t1; ++f)
+    {
+      double n[3], off;
+      mesh->GetFacePlane(t, f, n, off); // inside: n.x < off
+      const double nd = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+      const double no = n[0] * o[0] + n[1] * o[1] + n[2] * o[2];
+      if (nd == 0.0)
+      {
+        if (no > off)
+          t1 = t0;
+        continue;
+      }
+      const double tc = (off - no) / nd;
+      if (nd > 0)
+        t1 = std::min(t1, tc);
+      else
+        t0 = std::max(t0, tc);
+    }
+    if (t1 > t0)
+      sum += (t1 - t0);
+  }
+  return sum * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+// Irregular tets (Delaunay of random points and the cube's corners, slivers included): rays
+// through pairs of mesh vertices (exact zeros in the side tests) and random rays are watertight.
+TEST(ReferenceRenderer, IrregularMeshRaysThroughVertices)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int c = 0; c < 8; ++c)
+    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  for (int i = 0; i < 400; ++i)
+    pts->InsertNextPoint(U(rng), U(rng), U(rng));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+    s->InsertNextValue(pts->GetPoint(i)[0]);
+  cloud->GetPointData()->SetScalars(s);
+  vtkNew<vtkDelaunay3D> del;
+  del->SetInputData(cloud);
+  del->Update();
+  RefSetup st(del->GetOutput());
+  ASSERT_GT(st.Mesh->GetNumberOfTets(), 1000);
+  const vtkIdType np = st.Mesh->GetNumberOfPoints();
+  std::uniform_int_distribution<vtkIdType> P(0, np - 1);
+  // Pairs of vertices of one tet: the line along their edge lies on faces, where the
+  // brute-force clip below is ambiguous (it lies in the closure of several tets).
+  std::set<std::pair<int32_t, int32_t>> edges;
+  for (vtkIdType t = 0; t < st.Mesh->GetNumberOfTets(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        edges.insert({ st.Mesh->GetTets()[4 * t + i], st.Mesh->GetTets()[4 * t + j] });
+  int n = 0;
+  for (int r = 0; r < 600; ++r)
+  {
+    double o[3], d[3];
+    if (r % 2 == 0)
+    {
+      const vtkIdType ia = P(rng), ib = P(rng);
+      if (edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
+        continue;
+      const double* a = st.Mesh->GetPoints() + 3 * ia;
+      const double* b = st.Mesh->GetPoints() + 3 * ib;
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = a[k];
+        d[k] = b[k] - a[k];
+      }
+    }
+    else
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = U(rng);
+        d[k] = U(rng) - o[k];
+      }
+    }
+    // The whole line: from far before to far after.
+    Segments segs;
+    double rgba[4];
+    const std::string what = "ray " + std::to_string(n++);
+    ASSERT_TRUE(st.Ref->TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
+    EXPECT_NEAR(Length(segs, d), BruteForceLength(st.Mesh, o, d), 1e-9) << what;
+    CheckWalk(st.Mesh, segs, o, d, false, what);
+  }
 }
