@@ -281,6 +281,8 @@ int main(int argc, char* argv[])
   app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
   app.add_option("--timeout-s", a.TimeoutS, "wall-clock bound per scene and method (seconds)")
     ->check(CLI::PositiveNumber);
+  std::string replot;
+  app.add_option("--replot", replot, "draw --chart from an existing tetra-bench JSON file (no run)");
   app.add_flag("--worker", a.Worker)->group("");
   app.add_option("--worker-out", a.WorkerOut)->group("");
   CLI11_PARSE(app, argc, argv);
@@ -296,6 +298,27 @@ int main(int argc, char* argv[])
   if (!a.Suite.empty())
   {
     return NotBuilt("--suite " + a.Suite);
+  }
+  if (!replot.empty())
+  {
+    std::string error;
+    try
+    {
+      std::ifstream f(replot);
+      const json doc = json::parse(f);
+      if (a.Chart.empty() || !tv::WriteChart(doc, a.Chart, error))
+      {
+        std::cerr << "tetra-bench: --replot needs --chart FILE.png " << error << "\n";
+        return 1;
+      }
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
+      return 1;
+    }
+    std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
+    return 0;
   }
   a.Scenes = Split(scenes);
   a.Methods = Split(methods);

@@ -54,15 +54,33 @@ public:
     tp->SetBold(false);
     const bool lx = this->GetXAxis() && this->GetXAxis()->GetLogScaleActive();
     const bool ly = this->GetYAxis() && this->GetYAxis()->GetLogScaleActive();
+    const double xr = this->GetXAxis()
+      ? this->GetXAxis()->GetMaximum() - this->GetXAxis()->GetMinimum()
+      : 1.0;
+    const double yr = this->GetYAxis()
+      ? this->GetYAxis()->GetMaximum() - this->GetYAxis()->GetMinimum()
+      : 1.0;
+    std::vector<std::pair<double, double>> placed;
     for (const auto& it : this->Items)
     {
-      const double x = lx ? std::log10(it.X) : it.X;
-      const double y = ly ? std::log10(it.Y) : it.Y;
-      // A small offset to the right of the mark, in data units of the (log) axis.
-      const double dx = this->GetXAxis()
-        ? 0.012 * (this->GetXAxis()->GetMaximum() - this->GetXAxis()->GetMinimum())
-        : 0.0;
-      painter->DrawString(static_cast<float>(x + dx), static_cast<float>(y), it.Text);
+      // A small offset to the right of the mark, in data units of the (log) axis; a label that
+      // would overlap one already drawn moves down a line.
+      const double x = (lx ? std::log10(it.X) : it.X) + 0.012 * xr;
+      double y = ly ? std::log10(it.Y) : it.Y;
+      for (bool moved = true; moved;)
+      {
+        moved = false;
+        for (const auto& p : placed)
+        {
+          if (std::fabs(p.first - x) < 0.09 * xr && std::fabs(p.second - y) < 0.022 * yr)
+          {
+            y = p.second - 0.025 * yr;
+            moved = true;
+          }
+        }
+      }
+      placed.emplace_back(x, y);
+      painter->DrawString(static_cast<float>(x), static_cast<float>(y), it.Text);
     }
     return true;
   }

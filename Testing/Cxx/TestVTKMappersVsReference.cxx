@@ -100,7 +100,7 @@ class VTKMappersVsReference : public ::testing::Test
 
 // Measured on Mesa llvmpipe 22.3.6 (Xvfb), 96x96, worst of views 0 and 1; bound = measured
 // value plus the margin given. vtk-projected-tetra's error changes from run to run (its
-// images are not deterministic here: 0.0021 to 0.0059 on the constant case in three runs),
+// images are not deterministic here: 0.0012 to 0.0059 on the constant case in four runs),
 // hence its wider margins.
 TEST_F(VTKMappersVsReference, Grid16)
 {
@@ -156,7 +156,7 @@ TEST_F(VTKMappersVsReference, ConstantTransferFunction)
   ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
   MakeConstant(scene);
   const Case cases[] = {
-    { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0021 .. 0.0059 (x2)
+    { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0012 .. 0.0059 (x2)
     { "grid16-constant", "vtk-bunyk", 0.045 },           // measured 0.0339 (+33%)
     { "grid16-constant", "vtk-zsweep", 0.014 },          // measured 0.0092 (+50%)
   };
