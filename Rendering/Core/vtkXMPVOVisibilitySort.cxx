@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkXMPVOVisibilitySort.h"
+
+#include "tvScreenGeometry.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+vtkStandardNewMacro(vtkXMPVOVisibilitySort);
+
+vtkXMPVOVisibilitySort::vtkXMPVOVisibilitySort()
+{
+  this->NonConvex = 1; // depth-seeded sources; only ties depend on it
+}
+
+vtkXMPVOVisibilitySort::~vtkXMPVOVisibilitySort() = default;
+
+namespace
+{
+struct ProjectedFace
+{
+  int32_t Tet;
+  double Plane[4];
+  double Tri[6]; // counter-clockwise screen triangle
+  double Area2;
+  double Box[4];
+};
+} // namespace
+
+void vtkXMPVOVisibilitySort::AddViewConstraints()
+{
+  this->BoundaryConstraints = 0;
+  this->SkippedFaces = 0;
+  if (this->MeshConvex)
+  {
+    return;
+  }
+  const std::vector<int64_t>& boundary = this->Mesh->GetBoundaryFaces();
+  const bool par = this->ViewParallel;
+  tv::ViewFrame frame;
+  frame.Set(this->ViewEye, this->ViewForward, nullptr, par);
+  double bounds[6];
+  this->Mesh->GetBounds(bounds);
+  double scale = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    scale = std::max({ scale, std::fabs(bounds[2 * k] - this->ViewEye[k]),
+      std::fabs(bounds[2 * k + 1] - this->ViewEye[k]), bounds[2 * k + 1] - bounds[2 * k] });
+  }
+
+  // Classify and project the boundary faces (0: skipped, 1: entry, 2: exit).
+  const vtkIdType nb = static_cast<vtkIdType>(boundary.size());
+  std::vector<ProjectedFace> faces(nb);
+  std::vector<uint8_t> kind(nb, 0);
+  vtkSMPTools::For(0, nb, [&](vtkIdType b0, vtkIdType b1) {
+    for (vtkIdType i = b0; i < b1; ++i)
+    {
+      const int32_t t = static_cast<int32_t>(boundary[i] / 4);
+      const int f = static_cast<int>(boundary[i] % 4);
+      ProjectedFace& pf = faces[i];
+      pf.Tet = t;
+      double n[3], d;
+      this->Mesh->GetFacePlane(t, f, n, d);
+      pf.Plane[0] = n[0];
+      pf.Plane[1] = n[1];
+      pf.Plane[2] = n[2];
+      pf.Plane[3] = d;
+      const double* k = this->ViewKey;
+      const double s = par ? -(n[0] * k[0] + n[1] * k[1] + n[2] * k[2])
+                           : n[0] * k[0] + n[1] * k[1] + n[2] * k[2] - d;
+      if (s == 0.0)
+      {
+        continue;
+      }
+      bool ok = true;
+      for (int v = 0; v < 3 && ok; ++v)
+      {
+        double x[3];
+        this->Mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
+        ok = frame.Project(x, pf.Tri + 2 * v, 1e-9 * scale);
+      }
+      if (!ok)
+      {
+        kind[i] = 3;
+        continue;
+      }
+      tv::MakeCounterClockwise(pf.Tri, 3);
+      pf.Area2 = tv::PolygonArea2(pf.Tri, 3);
+      if (!(pf.Area2 > 0.0))
+      {
+        continue;
+      }
+      pf.Box[0] = std::min({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
+      pf.Box[1] = std::max({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
+      pf.Box[2] = std::min({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
+      pf.Box[3] = std::max({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
+      kind[i] = s > 0.0 ? 1 : 2;
+    }
+  });
+  std::vector<int32_t> entry, exits;
+  double box[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType i = 0; i < nb; ++i)
+  {
+    if (kind[i] == 3)
+    {
+      ++this->SkippedFaces;
+    }
+    else if (kind[i] == 1)
+    {
+      entry.push_back(static_cast<int32_t>(i));
+      box[0] = std::min(box[0], faces[i].Box[0]);
+      box[1] = std::max(box[1], faces[i].Box[1]);
+      box[2] = std::min(box[2], faces[i].Box[2]);
+      box[3] = std::max(box[3], faces[i].Box[3]);
+    }
+    else if (kind[i] == 2)
+    {
+      exits.push_back(static_cast<int32_t>(i));
+    }
+  }
+  if (entry.empty() || exits.empty())
+  {
+    return;
+  }
+
+  // Screen grid of the entry faces' boxes (CSR).
+  const int g = std::max(1, std::min(1024, static_cast<int>(std::sqrt(static_cast<double>(entry.size())))));
+  const double wx = std::max((box[1] - box[0]) / g, 1e-300), wy = std::max((box[3] - box[2]) / g, 1e-300);
+  auto cellX = [&](double x) { return std::min(g - 1, std::max(0, static_cast<int>((x - box[0]) / wx))); };
+  auto cellY = [&](double y) { return std::min(g - 1, std::max(0, static_cast<int>((y - box[2]) / wy))); };
+  std::vector<int64_t> start(static_cast<size_t>(g) * g + 1, 0);
+  for (int32_t e : entry)
+  {
+    const ProjectedFace& pf = faces[e];
+    for (int y = cellY(pf.Box[2]); y <= cellY(pf.Box[3]); ++y)
+    {
+      for (int x = cellX(pf.Box[0]); x <= cellX(pf.Box[1]); ++x)
+      {
+        ++start[static_cast<size_t>(y) * g + x + 1];
+      }
+    }
+  }
+  for (size_t b = 1; b < start.size(); ++b)
+  {
+    start[b] += start[b - 1];
+  }
+  std::vector<int32_t> items(start.back());
+  {
+    std::vector<int64_t> fill(start.begin(), start.end() - 1);
+    for (int32_t e : entry)
+    {
+      const ProjectedFace& pf = faces[e];
+      for (int y = cellY(pf.Box[2]); y <= cellY(pf.Box[3]); ++y)
+      {
+        for (int x = cellX(pf.Box[0]); x <= cellX(pf.Box[1]); ++x)
+        {
+          items[fill[static_cast<size_t>(y) * g + x]++] = e;
+        }
+      }
+    }
+  }
+
+  // Exit faces against the entry faces they overlap on screen.
+  const double eps = 1e-9 * scale;
+  vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> local;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(exits.size()), [&](vtkIdType i0, vtkIdType i1) {
+    auto& edges = local.Local();
+    double clip[2 * 16];
+    for (vtkIdType i = i0; i < i1; ++i)
+    {
+      const ProjectedFace& B = faces[exits[i]];
+      if (B.Box[1] < box[0] || B.Box[0] > box[1] || B.Box[3] < box[2] || B.Box[2] > box[3])
+      {
+        continue;
+      }
+      for (int y = cellY(B.Box[2]); y <= cellY(B.Box[3]); ++y)
+      {
+        for (int x = cellX(B.Box[0]); x <= cellX(B.Box[1]); ++x)
+        {
+          const size_t bin = static_cast<size_t>(y) * g + x;
+          for (int64_t k = start[bin]; k < start[bin + 1]; ++k)
+          {
+            const ProjectedFace& F = faces[items[k]];
+            if (F.Tet == B.Tet)
+            {
+              continue;
+            }
+            const double lx = std::max(B.Box[0], F.Box[0]), ly = std::max(B.Box[2], F.Box[2]);
+            if (lx > std::min(B.Box[1], F.Box[1]) || ly > std::min(B.Box[3], F.Box[3]) ||
+              cellX(lx) != x || cellY(ly) != y)
+            {
+              continue;
+            }
+            const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
+            if (m < 3 || !(tv::PolygonArea2(clip, m) > 1e-9 * std::min(B.Area2, F.Area2)))
+            {
+              continue;
+            }
+            double c[2], o[3], d[3];
+            tv::PolygonCentroid(clip, m, c);
+            frame.Ray(c, o, d);
+            const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            const double tb = tv::RayPlane(o, d, B.Plane, B.Plane[3]);
+            const double tf = tv::RayPlane(o, d, F.Plane, F.Plane[3]);
+            if (std::isfinite(tb) && std::isfinite(tf) && (tf - tb) * len >= -eps)
+            {
+              edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
+            }
+          }
+        }
+      }
+    }
+  });
+
+  // CSR by source tet.
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  this->ExtraOffsets.assign(nt + 1, 0);
+  for (auto& edges : local)
+  {
+    for (const auto& e : edges)
+    {
+      ++this->ExtraOffsets[e.first + 1];
+    }
+    this->BoundaryConstraints += static_cast<vtkIdType>(edges.size());
+  }
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    this->ExtraOffsets[t + 1] += this->ExtraOffsets[t];
+  }
+  this->ExtraTargets.resize(this->ExtraOffsets[nt]);
+  std::vector<int64_t> fill(this->ExtraOffsets.begin(), this->ExtraOffsets.end() - 1);
+  for (auto& edges : local)
+  {
+    for (const auto& e : edges)
+    {
+      this->ExtraTargets[fill[e.first]++] = e.second;
+    }
+  }
+}
+
+void vtkXMPVOVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BoundaryConstraints: " << this->BoundaryConstraints << "\n";
+  os << indent << "SkippedBoundaryFaces: " << this->SkippedFaces << "\n";
+}
