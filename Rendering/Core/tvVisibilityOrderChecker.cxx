@@ -300,6 +300,24 @@ void VisibilityOrderChecker::FindPairs()
   this->PairsValid = true;
 }
 
+std::vector<std::pair<vtkIdType, vtkIdType>> VisibilityOrderChecker::GetFrontBackPairs()
+{
+  std::vector<std::pair<vtkIdType, vtkIdType>> out;
+  if (!this->HaveCamera || this->Tets.empty() || static_cast<int64_t>(this->Tets.size()) > this->MaxCells)
+  {
+    return out;
+  }
+  if (!this->PairsValid)
+  {
+    this->FindPairs();
+  }
+  for (const auto& fb : this->FrontBack)
+  {
+    out.emplace_back(this->Tets[fb.first].Id, this->Tets[fb.second].Id);
+  }
+  return out;
+}
+
 OrderCheck VisibilityOrderChecker::Check(const std::vector<vtkIdType>& order, bool backToFront)
 {
   OrderCheck r;

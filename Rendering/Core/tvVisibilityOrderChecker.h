@@ -61,6 +61,9 @@ public:
   /// Check an order of input cell ids, back to front (or front to back).
   OrderCheck Check(const std::vector<vtkIdType>& order, bool backToFront = true);
 
+  /// The overlapping pairs of the view as (front, back) input cell ids.
+  std::vector<std::pair<vtkIdType, vtkIdType>> GetFrontBackPairs();
+
   int64_t MaxCells = 60000;
 
 private:

@@ -431,6 +431,7 @@ void vtkMPVOVisibilitySort::Sort()
   this->CycleCandidates.clear();
   this->NextCandidate = 0;
   this->CyclesFound = this->CellsInCycles = this->CycleBreaks = 0;
+  this->CycleCells.clear();
   std::vector<int32_t> stack;
   stack.reserve(1024);
   size_t nextSeed = 0;
@@ -556,6 +557,15 @@ int32_t vtkMPVOVisibilitySort::BreakCycle()
   {
     this->CyclesFound = g.NontrivialComponents;
     this->CellsInCycles = g.CellsInNontrivialComponents;
+    this->CycleCells.clear();
+    for (size_t i = 0; i < g.Cells.size(); ++i)
+    {
+      if (g.ComponentSize[g.Component[i]] > 1)
+      {
+        const int32_t t = g.Cells[i];
+        this->CycleCells.push_back(this->InputId.empty() ? t : this->InputId[t]);
+      }
+    }
   }
   std::vector<std::pair<double, int32_t>> cand;
   for (int32_t t : g.SourceComponentCells())

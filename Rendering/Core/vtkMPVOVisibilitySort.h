@@ -97,6 +97,8 @@ public:
   vtkIdType GetNumberOfCyclesFound() const { return this->CyclesFound; }
   /// Tets in those components.
   vtkIdType GetNumberOfCellsInCycles() const { return this->CellsInCycles; }
+  /// Those tets, as input cell ids.
+  const std::vector<vtkIdType>& GetCellsInCycles() const { return this->CycleCells; }
   /// Cells emitted ahead of a predecessor to break a cycle.
   vtkIdType GetNumberOfCycleBreaks() const { return this->CycleBreaks; }
   /// How many times the order was computed (a view or mesh change), for tests.
@@ -164,6 +166,7 @@ protected:
   std::vector<int64_t> ExtraOffsets; // CSR of the subclass's constraints (empty: none)
   std::vector<int32_t> ExtraTargets;
   std::vector<int32_t> CycleCandidates;
+  std::vector<vtkIdType> CycleCells;
   size_t NextCandidate = 0;
   bool UsedSeeding = false;
   vtkIdType CyclesFound = 0;

@@ -26,10 +26,64 @@ struct ProjectedFace
 {
   int32_t Tet;
   double Plane[4];
+  double X[9];   // the triangle (object space)
+  double Side;   // sign of the eye's side of the plane (+1 entry, -1 exit)
   double Tri[6]; // counter-clockwise screen triangle
   double Area2;
   double Box[4];
 };
+// Which side of p's plane the triangle x lies: +1 all on the eye's side, -1 all
+// on the far side, 0 on the plane (within tol), 2 across it.
+int SideOf(const ProjectedFace& p, const double* x, double tol)
+{
+  bool nearSide = false, farSide = false;
+  for (int v = 0; v < 3; ++v)
+  {
+    const double* y = x + 3 * v;
+    const double h = p.Side * (p.Plane[0] * y[0] + p.Plane[1] * y[1] + p.Plane[2] * y[2] - p.Plane[3]);
+    nearSide = nearSide || h > tol;
+    farSide = farSide || h < -tol;
+  }
+  return nearSide && farSide ? 2 : nearSide ? 1 : farSide ? -1 : 0;
+}
+
+/**
+ * Whether the entry face F is behind the exit face B (their projections overlap):
+ * decided by the planes where one separates them (Newell's tests, robust for the
+ * thin, nearly edge-on faces of boundary layers), by the ray through the centroid
+ * of the overlap otherwise. Coplanar faces (a crack) count as F behind B.
+ */
+bool FaceIsBehind(const ProjectedFace& B, const ProjectedFace& F, double eps,
+  const tv::ViewFrame& frame)
+{
+  const int fb = SideOf(B, F.X, eps);
+  if (fb <= 0)
+  {
+    return true; // F on the far side of B's plane
+  }
+  if (fb == 1)
+  {
+    return false;
+  }
+  const int bf = SideOf(F, B.X, eps);
+  if (bf == 1 || bf == 0)
+  {
+    return true; // B on the eye's side of F's plane
+  }
+  if (bf == -1)
+  {
+    return false;
+  }
+  double clip[2 * 16];
+  const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
+  double c[2], o[3], d[3];
+  tv::PolygonCentroid(clip, m, c);
+  frame.Ray(c, o, d);
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double tb = tv::RayPlane(o, d, B.Plane, B.Plane[3]);
+  const double tf = tv::RayPlane(o, d, F.Plane, F.Plane[3]);
+  return std::isfinite(tb) && std::isfinite(tf) && (tf - tb) * len >= -eps;
+}
 } // namespace
 
 void vtkXMPVOVisibilitySort::AddViewConstraints()
@@ -82,6 +136,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       {
         double x[3];
         this->Mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
+        std::copy(x, x + 3, pf.X + 3 * v);
         ok = frame.Project(x, pf.Tri + 2 * v, 1e-9 * scale);
       }
       if (!ok)
@@ -100,6 +155,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       pf.Box[2] = std::min({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
       pf.Box[3] = std::max({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
       kind[i] = s > 0.0 ? 1 : 2;
+      pf.Side = s > 0.0 ? 1.0 : -1.0;
     }
   });
   std::vector<int32_t> entry, exits;
@@ -201,13 +257,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
             {
               continue;
             }
-            double c[2], o[3], d[3];
-            tv::PolygonCentroid(clip, m, c);
-            frame.Ray(c, o, d);
-            const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-            const double tb = tv::RayPlane(o, d, B.Plane, B.Plane[3]);
-            const double tf = tv::RayPlane(o, d, F.Plane, F.Plane[3]);
-            if (std::isfinite(tb) && std::isfinite(tf) && (tf - tb) * len >= -eps)
+            if (FaceIsBehind(B, F, eps, frame))
             {
               edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
             }
