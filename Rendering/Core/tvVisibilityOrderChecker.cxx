@@ -31,6 +31,7 @@ void VisibilityOrderChecker::SetGrid(vtkUnstructuredGrid* grid, vtkMatrix4x4* mo
 {
   this->Tets.clear();
   this->World.clear();
+  this->Degenerate = 0;
   this->PairsValid = false;
   this->InputCells = grid ? grid->GetNumberOfCells() : 0;
   if (!grid)
@@ -45,9 +46,7 @@ void VisibilityOrderChecker::SetGrid(vtkUnstructuredGrid* grid, vtkMatrix4x4* mo
       continue;
     }
     grid->GetCellPoints(c, ids);
-    Tet t{};
-    t.Id = c;
-    this->Tets.push_back(t);
+    double w[4][3];
     for (int v = 0; v < 4; ++v)
     {
       double x[4] = { 0, 0, 0, 1 };
@@ -59,7 +58,39 @@ void VisibilityOrderChecker::SetGrid(vtkUnstructuredGrid* grid, vtkMatrix4x4* mo
         x[1] /= x[3];
         x[2] /= x[3];
       }
-      this->World.insert(this->World.end(), { x[0], x[1], x[2] });
+      std::copy(x, x + 3, w[v]);
+    }
+    // Flat tets have no volume to order (vtkTetraMesh's degenerate criterion).
+    double e[3][3], longest = 0.0;
+    for (int v = 1; v < 4; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        e[v - 1][k] = w[v][k] - w[0][k];
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double dx = w[a][0] - w[b][0], dy = w[a][1] - w[b][1], dz = w[a][2] - w[b][2];
+        longest = std::max(longest, std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
+    }
+    double n[3];
+    ViewFrame::Cross(e[0], e[1], n);
+    const double vol6 = std::fabs(n[0] * e[2][0] + n[1] * e[2][1] + n[2] * e[2][2]);
+    if (!(vol6 > this->DegenerateTolerance * longest * longest * longest))
+    {
+      ++this->Degenerate;
+      continue;
+    }
+    Tet t{};
+    t.Id = c;
+    this->Tets.push_back(t);
+    for (int v = 0; v < 4; ++v)
+    {
+      this->World.insert(this->World.end(), { w[v][0], w[v][1], w[v][2] });
     }
   }
   // Outward face planes.
@@ -332,6 +363,7 @@ OrderCheck VisibilityOrderChecker::Check(const std::vector<vtkIdType>& order, bo
   r.Checked = true;
   r.Cells = static_cast<int64_t>(this->Tets.size());
   r.SkippedCells = this->Skipped;
+  r.DegenerateCells = this->Degenerate;
   r.Unresolved = this->UnresolvedPairs;
   r.OverlappingPairs = static_cast<int64_t>(this->FrontBack.size());
   // Position (back to front) of each input cell.

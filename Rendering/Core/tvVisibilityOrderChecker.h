@@ -15,7 +15,8 @@
  * meshes of up to some tens of thousands of tets (MaxCells).
  *
  * Tets with a vertex at or behind the eye plane (perspective) are skipped and
- * counted. Non-tetrahedral cells are ignored.
+ * counted, and so are flat tets (no volume, nothing to order: the degenerate
+ * criterion of vtkTetraMesh). Non-tetrahedral cells are ignored.
  */
 #ifndef tvVisibilityOrderChecker_h
 #define tvVisibilityOrderChecker_h
@@ -48,6 +49,7 @@ struct OrderCheck
   int64_t Duplicates = 0;        // ids given more than once (or out of range)
   int64_t Unresolved = 0;        // overlapping pairs the ray did not resolve
   int64_t SkippedCells = 0;      // tets crossing the eye plane
+  int64_t DegenerateCells = 0;   // flat tets (no volume to order), left out
   std::vector<std::pair<vtkIdType, vtkIdType>> Examples; // (front, back) of some violations
 };
 
@@ -65,6 +67,8 @@ public:
   std::vector<std::pair<vtkIdType, vtkIdType>> GetFrontBackPairs();
 
   int64_t MaxCells = 60000;
+  /// A tet with |6 V| / (longest edge)^3 below this is flat and left out (as vtkTetraMesh).
+  double DegenerateTolerance = 1e-10;
 
 private:
   void FindPairs();
@@ -86,6 +90,7 @@ private:
   bool HaveCamera = false;
   bool PairsValid = false;
   int64_t Skipped = 0;
+  int64_t Degenerate = 0;
   int64_t UnresolvedPairs = 0;
   std::vector<std::pair<int32_t, int32_t>> FrontBack; // (front, back) indices into Tets
   std::vector<int32_t> BinItems;

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -108,6 +109,10 @@ int tvRunSortBench(const std::vector<std::string>& scenes, int frames, const std
   long checkLimit)
 {
   frames = std::max(frames, 1);
+  if (!getenv("VTK_SMP_BACKEND_IN_USE") && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  {
+    vtkSMPTools::SetBackend("STDThread"); // the threaded figures need threads
+  }
   nlohmann::json out;
   out["sorts"] = nlohmann::json::array();
   out["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
