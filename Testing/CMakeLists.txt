@@ -9,7 +9,7 @@ file(MAKE_DIRECTORY "${TETRAVOLUME_CACHE_DIR}")
 # The named scenes of the design (section 3), one definition for tests, benchmark and demo.
 file(GLOB _tv_scene_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Scenes/*.cxx")
 add_library(TetraVolumeScenes STATIC ${_tv_scene_sources})
-target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes")
+target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes" "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_compile_definitions(TetraVolumeScenes PUBLIC
   TETRAVOLUME_DATA_DIR="${TETRAVOLUME_DATA_DIR}"
   TETRAVOLUME_CACHE_DIR="${TETRAVOLUME_CACHE_DIR}")
@@ -38,3 +38,7 @@ endif ()
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
   add_subdirectory(Python)
 endif ()
+
+# Layout rule: Rendering/Core and IO include nothing from GL, Rendering/OpenGL or Module.
+add_test(NAME Layout.CoreAndIOAreGLFree
+  COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckGLFree.cmake")
