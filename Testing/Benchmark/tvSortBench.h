@@ -10,7 +10,10 @@
  * measured on poses 1..frames of the scene's camera path, after a warm-up on pose 0
  * (which builds the sort's mesh), and the median is reported. The order of pose 1
  * is checked by tv::VisibilityOrderChecker when the mesh has at most
- * `checkLimit` tets (else "violations" is null).
+ * `checkLimit` tets (else "violations" is null): "violations" counts the
+ * overlapping pairs in the wrong order plus cells missing or repeated, and
+ * "overlapping_pairs" says how many pairs were checked. The brute-force check
+ * costs minutes above ~100,000 tets (about 8 minutes for bluntfin on 2 busy cores).
  *
  * JSON: {"sorts": [{"scene", "sort", "ms_per_sort", "cells", "violations",
  * "cycles_found"}]}; our sorts also give "ms_per_sort_single_thread" (the same
