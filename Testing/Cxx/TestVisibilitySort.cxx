@@ -590,6 +590,7 @@ TEST(VisibilitySort, TorusSceneXMPVOIsExact)
     t *= 0.7;
   } while (part->GetNumberOfCells() > 40000 && t > 0.01);
   ASSERT_GT(part->GetNumberOfCells(), 100);
+  std::cout << "torus sector: " << part->GetNumberOfCells() << " of " << scene.Grid->GetNumberOfCells() << " tets\n";
   vtkNew<vtkXMPVOVisibilitySort> x;
   for (int k = 0; k < 2; ++k)
   {
