@@ -45,7 +45,8 @@
  * tetrahedra only); cells of lower dimension are skipped.
  *
  * Limits: MPVO is exact only for convex meshes whose "behind" relation has no
- * cycle (true of Delaunay meshes). MPVONC is a heuristic: two pieces that are
+ * cycle (true of Delaunay meshes) and no flat (zero-volume) tets, whose faces
+ * give no usable direction. MPVONC is a heuristic: two pieces that are
  * not connected through the mesh come out in the order of their boundary
  * faces' centroids, which is wrong when a large, slanted boundary face has its
  * centroid behind a cell that it covers on screen (see TestVisibilitySort,

@@ -22,10 +22,14 @@
  *    (in parallel, vtkSMPTools) the entry faces of the bins its box covers are
  *    tested: a pair is tested once (in the bin of the low corner of the boxes'
  *    overlap), their projected triangles are intersected (convex clipping), and
- *    when the intersection has an area above 1e-9 of the smaller triangle the
- *    ray through its centroid is shot: when the entry face is behind the exit
- *    face along it (or at the same depth, a crack), the entry face's tet must
- *    come before the exit face's tet (back to front): one more DAG edge.
+ *    when the intersection has an area above 1e-9 of the smaller triangle,
+ *    which face is nearer is decided by their planes where one separates them
+ *    (Newell's tests: the entry face wholly beyond the exit face's plane, or
+ *    the exit face wholly on the eye's side of the entry face's plane; robust
+ *    for the thin, nearly edge-on faces of boundary layers), else by the ray
+ *    through the overlap's centroid. When the entry face is behind the exit
+ *    face (or coplanar with it, a crack), the entry face's tet must come
+ *    before the exit face's tet (back to front): one more DAG edge.
  *    Every ray that leaves the mesh through an exit face and enters again
  *    through an entry face gives such an edge, so with the face edges every
  *    pair of cells met along any ray is ordered (transitively): the order is
@@ -40,7 +44,10 @@
  * A convex mesh (one component, locally convex boundary) has no exit/entry pair
  * and skips step 2-3.
  *
- * Limits: perspective boundary faces that reach the plane of the eye (a vertex
+ * Limits: flat (zero-volume) tets give no usable face directions, so the order
+ * through them is not guaranteed: on bluntfin (115 flat tets) the brute-force
+ * checker finds 25 wrong pairs of 35.7 million at pose 1, every one between
+ * two tets meeting at a vertex where flat tets meet. Perspective boundary faces that reach the plane of the eye (a vertex
  * at or behind it) are left out of step 3 (GetNumberOfSkippedBoundaryFaces);
  * their cells are not visible in the image anyway unless the camera is inside
  * the mesh. Slivers of overlap below the area threshold give no edge. The order
