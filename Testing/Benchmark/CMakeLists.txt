@@ -17,8 +17,10 @@ target_link_libraries(TetraVolumeBench PUBLIC TetraVolumeScenes TetraVolume::Tet
   nlohmann_json::nlohmann_json ${_tv_bench_vtk})
 target_compile_options(TetraVolumeBench PRIVATE -Wall -Wextra)
 
+include("${CMAKE_CURRENT_LIST_DIR}/SortBench.cmake")
+
 add_executable(tetra-bench tetra-bench.cxx)
-target_link_libraries(tetra-bench PRIVATE TetraVolumeBench)
+target_link_libraries(tetra-bench PRIVATE TetraVolumeBench TetraVolumeSortBench)
 target_compile_options(tetra-bench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS TetraVolumeBench tetra-bench MODULES ${_tv_bench_vtk})
 

@@ -9,6 +9,7 @@
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
+#include "tvSortBench.h"
 #include "tvScenes.h"
 
 #include "vtkNew.h"
@@ -293,7 +294,12 @@ int main(int argc, char* argv[])
   }
   if (a.Sort)
   {
-    return NotBuilt("--sort (the visibility-sort benchmark)");
+    if (a.Json.empty())
+    {
+      std::cerr << "tetra-bench: --sort needs --json FILE\n";
+      return 2;
+    }
+    return tvRunSortBench(scenes.empty() ? tv::StandardSceneNames() : scenes, a.Frames, a.Json);
   }
   if (!a.Suite.empty())
   {

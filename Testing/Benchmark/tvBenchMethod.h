@@ -118,6 +118,7 @@ const BenchMethodEntry* FindBenchMethod(const std::string& name);
 /// Factories of the methods (one per class; see tvBenchMethods.cxx).
 std::unique_ptr<BenchMethod> MakeReferenceMethod();
 std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMethod();
+std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMPVOMethod();
 std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator);
 std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
 std::unique_ptr<BenchMethod> MakeVTKResampleMethod();

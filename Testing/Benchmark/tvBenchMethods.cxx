@@ -27,6 +27,8 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "vtkTetraReferenceRenderer: exact CPU reference (views 0 and 1, cached)" },
     { "vtk-projected-tetra", MakeVTKProjectedTetraMethod, true,
       "vtkProjectedTetrahedraMapper (cell-centre sort)" },
+    { "vtk-projected-tetra-mpvo", MakeVTKProjectedTetraMPVOMethod, true,
+      "vtkProjectedTetrahedraMapper with vtkMPVOVisibilitySort (MPVONC if non-convex)" },
     { "vtk-bunyk", [] { return MakeVTKBunykMethod(true); }, true,
       "vtkUnstructuredGridVolumeRayCastMapper + vtkUnstructuredGridLinearRayIntegrator" },
     { "vtk-bunyk-default", [] { return MakeVTKBunykMethod(false); }, false,

@@ -42,6 +42,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkMPVOVisibilitySort.h"
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -176,7 +177,15 @@ protected:
 class ProjectedTetraMethod : public VTKVolumeMethod
 {
 public:
-  std::string Name() const override { return "vtk-projected-tetra"; }
+  /// withMPVO: vtkMPVOVisibilitySort (MPVONC on a non-convex mesh) instead of VTK's sort.
+  explicit ProjectedTetraMethod(bool withMPVO = false)
+    : WithMPVO(withMPVO)
+  {
+  }
+  std::string Name() const override
+  {
+    return this->WithMPVO ? "vtk-projected-tetra-mpvo" : "vtk-projected-tetra";
+  }
 
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
@@ -195,6 +204,10 @@ public:
 
   std::vector<std::pair<std::string, std::string>> Notes() const override
   {
+    if (this->WithMPVO)
+    {
+      return { { "sort", "vtkMPVOVisibilitySort (MPVO; MPVONC when the mesh is not convex)" } };
+    }
     return { { "sort", "vtkCellCenterDepthSort (VTK's default)" } };
   }
 
@@ -203,8 +216,14 @@ protected:
   {
     auto m = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
+    if (this->WithMPVO)
+    {
+      vtkNew<vtkMPVOVisibilitySort> sort;
+      m->SetVisibilitySort(sort);
+    }
     return m;
   }
+  bool WithMPVO;
   std::string GpuNote() const override
   {
     return "VTK's mapper streams sorted tets to the GPU every frame and does not report its "
@@ -386,7 +405,11 @@ private:
 
 std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMethod()
 {
-  return std::make_unique<ProjectedTetraMethod>();
+  return std::make_unique<ProjectedTetraMethod>(false);
+}
+std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMPVOMethod()
+{
+  return std::make_unique<ProjectedTetraMethod>(true);
 }
 std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator)
 {
