@@ -53,6 +53,7 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TetraVolume"
   VERSION "${PROJECT_VERSION}")
 
+include(cmake/TetraVolumeInstall.cmake OPTIONAL)
 if (TETRAVOLUME_WRAP_PYTHON)
   include(cmake/TetraVolumePython.cmake OPTIONAL)
 endif ()
