@@ -122,7 +122,7 @@ public:
   /// Per point (HasPointScalars) or per tet; NaN marks a transparent value.
   const double* GetScalars() const { return this->Scalars.data(); }
   bool HasPointScalars() const { return this->Info.PointScalars; }
-  const double* GetScalarRange() const { return this->ScalarRange; }
+  const double* GetScalarRange() const VTK_SIZEHINT(2) { return this->ScalarRange; }
   /// Per tet: gx, gy, gz, g0 in float (s(x) = g.x + g0).
   const float* GetGradients() const { return this->Gradients.data(); }
   /// Boundary faces, as tet * 4 + face.

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""tetravolume imports beside vtkmodules (the same VTK), its classes are VTK classes that
+interoperate with vtkmodules objects, and the members the wrapper cannot express (the nested
+vtkTetraMesh::Report, std::vector returns) are left out without losing the class."""
+
+import tetravolume
+from vtkmodules.test import Testing
+from vtkmodules.vtkCommonCore import vtkObject, vtkVersion
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
+
+# Public classes every build has (the mappers come and go with the build; see
+# tetravolume.available_mappers and TestTetraVolumeRender.py).
+CORE_CLASSES = ("vtkTetraMesh", "vtkTetraTransferFunction", "vtkTetraImageMetrics",
+                "vtkStructuredToTetrahedra")
+
+
+class TestTetraVolumeImport(Testing.vtkTest):
+    def testClassesAreVTKObjects(self):
+        for name in CORE_CLASSES + tuple(tetravolume.available_mappers()):
+            cls = getattr(tetravolume, name)
+            obj = cls()
+            self.assertTrue(isinstance(obj, vtkObject), name)
+            self.assertEqual(obj.GetClassName(), name)
+            # The wrapped module belongs to the package, not to vtkmodules.
+            self.assertEqual(cls.__module__, "tetravolume.vtkTetraVolume")
+
+    def testSameVTK(self):
+        # A tetravolume algorithm accepts a vtkmodules algorithm's port and its output is a
+        # vtkmodules data object: one VTK in the process, not two.
+        src = vtkRTAnalyticSource()
+        src.SetWholeExtent(0, 2, 0, 2, 0, 2)
+        f = tetravolume.vtkStructuredToTetrahedra()
+        self.assertTrue(isinstance(f, vtkAlgorithm))
+        f.SetInputConnection(src.GetOutputPort())
+        f.Update()
+        self.assertEqual(f.GetOutput().GetNumberOfCells(), 6 * 2 * 2 * 2)
+        self.assertEqual(vtkVersion.GetVTKMajorVersion(), 9)
+
+    def testNestedTypesSkipped(self):
+        mesh = tetravolume.vtkTetraMesh()
+        for m in ("Build", "NeedsRebuild", "GetNumberOfTets", "GetFacePlane",
+                  "GetTetGradient", "SetArrayName", "GetHostBytesPerTet"):
+            self.assertTrue(hasattr(mesh, m), m)
+        # const Report& GetReport() and std::vector returns are not wrappable: skipped.
+        self.assertFalse(hasattr(mesh, "GetReport"))
+        self.assertFalse(hasattr(mesh, "GetBoundaryFaces"))
+
+    def testMapperList(self):
+        names = tetravolume.available_mappers()
+        for n in tetravolume.MAPPER_CLASS_NAMES:
+            self.assertEqual(n in names, hasattr(tetravolume, n), n)
+
+
+if __name__ == "__main__":
+    Testing.main([(TestTetraVolumeImport, "test")])
