@@ -1,0 +1,58 @@
+# Headless rendering with OSMesa (DESIGN section 7): the TetraVolumeOSMesa static library
+# (tvMakeOSMesaWindow + the GLX shim) and its test.
+find_path(TETRAVOLUME_OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(TETRAVOLUME_OSMESA_LIBRARY NAMES OSMesa)
+if (NOT TETRAVOLUME_OSMESA_INCLUDE_DIR OR NOT TETRAVOLUME_OSMESA_LIBRARY)
+  message(STATUS "TetraVolume: OSMesa not found (libosmesa6-dev); no headless backend")
+  return ()
+endif ()
+
+add_library(TetraVolumeOSMesa STATIC tvOSMesaWindow.cxx)
+target_include_directories(TetraVolumeOSMesa
+  PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  PRIVATE "${TETRAVOLUME_OSMESA_INCLUDE_DIR}")
+# libOSMesa first: an executable linking this library gets libOSMesa ahead of VTK's GL
+# libraries (libGL/libOpenGL), so direct GL calls bind to OSMesa too.
+target_link_libraries(TetraVolumeOSMesa PUBLIC
+  "${TETRAVOLUME_OSMESA_LIBRARY}" VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
+# The shim must be in the executable's dynamic symbol table to take precedence over
+# libGLX's definitions for libGLEW (which is not on the executable's own link line).
+target_link_options(TetraVolumeOSMesa INTERFACE
+  "LINKER:--export-dynamic-symbol=glXGetProcAddressARB"
+  "LINKER:--export-dynamic-symbol=glXGetProcAddress"
+  "LINKER:--export-dynamic-symbol=glXGetCurrentDisplay"
+  "LINKER:--export-dynamic-symbol=glXQueryVersion"
+  "LINKER:--export-dynamic-symbol=glXGetClientString")
+target_compile_options(TetraVolumeOSMesa PRIVATE -Wall -Wextra)
+
+set(_tv_render_libs TetraVolumeScenes TetraVolume::TetraVolume
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::IOImage)
+
+# The same render through GLX (under Xvfb): the reference the OSMesa image is compared with.
+add_executable(tvRenderXReference TestOSMesaRender.cxx)
+target_link_libraries(tvRenderXReference PRIVATE ${_tv_render_libs})
+vtk_module_autoinit(TARGETS tvRenderXReference MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+target_compile_options(tvRenderXReference PRIVATE -Wall -Wextra)
+
+add_executable(TestOSMesaRender TestOSMesaRender.cxx)
+target_compile_definitions(TestOSMesaRender PRIVATE TV_OSMESA)
+target_link_libraries(TestOSMesaRender PRIVATE TetraVolumeOSMesa ${_tv_render_libs})
+vtk_module_autoinit(TARGETS TestOSMesaRender MODULES VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2)
+target_compile_options(TestOSMesaRender PRIVATE -Wall -Wextra)
+
+set(_tv_tmp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${_tv_tmp}")
+add_test(NAME Headless.XReference
+  COMMAND tvRenderXReference --scene grid16 --size 256
+    --out "${_tv_tmp}/headless_grid16_x.raw" --png "${_tv_tmp}/headless_grid16_x.png")
+set_tests_properties(Headless.XReference PROPERTIES
+  FIXTURES_SETUP tvHeadlessReference TIMEOUT 120 LABELS "headless")
+# DISPLAY= : no X server for this one (ctest itself runs under xvfb-run).
+add_test(NAME Headless.OSMesaRender
+  COMMAND TestOSMesaRender --scene grid16 --size 256
+    --reference "${_tv_tmp}/headless_grid16_x.raw" --png "${_tv_tmp}/headless_grid16_osmesa.png")
+set_tests_properties(Headless.OSMesaRender PROPERTIES
+  FIXTURES_REQUIRED tvHeadlessReference ENVIRONMENT "DISPLAY=" TIMEOUT 120
+  LABELS "headless")

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// OSMesa render window and GLX shim; see tvOSMesaWindow.h.
+#include "tvOSMesaWindow.h"
+
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkObjectFactory.h"
+
+#include <GL/osmesa.h>
+
+#include <cstring>
+#include <vector>
+
+namespace
+{
+std::string LastError;
+
+/**
+ * vtkGenericOpenGLRenderWindow on an OSMesa context that draws into Buffer (RGBA8, row 0 at
+ * the bottom). VTK renders into its own framebuffer objects and blits into the default
+ * framebuffer (the buffer) in Frame, as with any generic window.
+ */
+class tvOSMesaRenderWindow : public vtkGenericOpenGLRenderWindow
+{
+public:
+  static tvOSMesaRenderWindow* New();
+  vtkTypeMacro(tvOSMesaRenderWindow, vtkGenericOpenGLRenderWindow);
+
+  bool CreateContext(int w, int h)
+  {
+    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
+      OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+      OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+    this->Context = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!this->Context)
+    {
+      LastError = "OSMesaCreateContextAttribs failed (no OSMesa core profile >= 3.2)";
+      return false;
+    }
+    this->Superclass::SetSize(w, h);
+    this->Allocate(w, h);
+    if (!this->Bind())
+    {
+      LastError = "OSMesaMakeCurrent failed";
+      return false;
+    }
+    this->SetScreenSize(w, h);
+    this->OpenGLInit();
+    if (!this->Initialized)
+    {
+      LastError = "VTK could not initialise OpenGL on the OSMesa context";
+      return false;
+    }
+    return true;
+  }
+
+  OSMesaContext GetOSMesaContext() const { return this->Context; }
+
+  void MakeCurrent() override { this->Bind(); }
+  bool IsCurrent() override { return this->Context && OSMesaGetCurrentContext() == this->Context; }
+  int SupportsOpenGL() override { return this->Context ? 1 : 0; }
+  vtkTypeBool IsDirect() override { return 1; }
+  void* GetGenericContext() override { return this->Context; }
+
+  void SetSize(int w, int h) override
+  {
+    this->Superclass::SetSize(w, h);
+    if (this->Context && (w != this->BufferSize[0] || h != this->BufferSize[1]))
+    {
+      this->Allocate(w, h);
+      this->Bind();
+    }
+  }
+  using vtkGenericOpenGLRenderWindow::SetSize;
+
+  void Frame() override
+  {
+    this->Superclass::Frame();
+    if (this->IsCurrent())
+    {
+      glFinish();
+    }
+  }
+
+protected:
+  tvOSMesaRenderWindow()
+  {
+    this->SetMapped(1);
+    this->SetIsDirect(1);
+    this->SetSupportsOpenGL(1);
+    this->SetOwnContext(1);
+    this->SetReadyForRendering(true);
+    this->SetWindowName("TetraVolume OSMesa");
+  }
+  ~tvOSMesaRenderWindow() override
+  {
+    if (this->Context)
+    {
+      this->Bind();
+      this->ReleaseGraphicsResources(this);
+      OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      OSMesaDestroyContext(this->Context);
+      this->Context = nullptr;
+    }
+  }
+
+  void Allocate(int w, int h)
+  {
+    this->BufferSize[0] = w > 0 ? w : 1;
+    this->BufferSize[1] = h > 0 ? h : 1;
+    this->Buffer.assign(static_cast<size_t>(this->BufferSize[0]) * this->BufferSize[1] * 4, 0);
+  }
+
+  bool Bind()
+  {
+    return this->Context &&
+      OSMesaMakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE,
+        this->BufferSize[0], this->BufferSize[1]) == GL_TRUE;
+  }
+
+  OSMesaContext Context = nullptr;
+  std::vector<unsigned char> Buffer;
+  int BufferSize[2] = { 0, 0 };
+
+private:
+  tvOSMesaRenderWindow(const tvOSMesaRenderWindow&) = delete;
+  void operator=(const tvOSMesaRenderWindow&) = delete;
+};
+vtkStandardNewMacro(tvOSMesaRenderWindow);
+} // namespace
+
+vtkSmartPointer<vtkRenderWindow> tvMakeOSMesaWindow(int w, int h)
+{
+  LastError.clear();
+  vtkNew<tvOSMesaRenderWindow> win;
+  if (!win->CreateContext(w, h))
+  {
+    return nullptr;
+  }
+  return vtkSmartPointer<vtkRenderWindow>(win.GetPointer());
+}
+
+std::string tvOSMesaLastError()
+{
+  return LastError;
+}
+
+bool tvIsOSMesaWindow(vtkRenderWindow* window)
+{
+  return tvOSMesaRenderWindow::SafeDownCast(window) != nullptr;
+}
+
+// ---- GLX shim -------------------------------------------------------------------------------
+// GLEW (linked by VTK) looks every GL function up through glXGetProcAddressARB; these
+// definitions, exported from the executable, take precedence over libGLX's in the global
+// symbol scope. No GLX function is called. glewInit then checks the GLX side
+// (glXGetCurrentDisplay, looked up the same way, then glXQueryVersion and glXGetClientString
+// called directly): they report a GLX 1.4 with no extensions, which GLEW only records, so
+// glewInit succeeds and VTK initialises its GL state on the OSMesa context.
+namespace
+{
+struct tvNoDisplay
+{
+  int Unused = 0;
+} NoDisplay;
+
+void* tvGetCurrentDisplay()
+{
+  return OSMesaGetCurrentContext() ? &NoDisplay : nullptr;
+}
+} // namespace
+
+extern "C"
+{
+  using tvGLXProc = void (*)();
+
+  __attribute__((visibility("default"))) tvGLXProc glXGetProcAddressARB(const unsigned char* name)
+  {
+    const char* n = reinterpret_cast<const char*>(name);
+    if (std::strcmp(n, "glXGetCurrentDisplay") == 0)
+    {
+      return reinterpret_cast<tvGLXProc>(&tvGetCurrentDisplay);
+    }
+    return reinterpret_cast<tvGLXProc>(OSMesaGetProcAddress(n));
+  }
+
+  __attribute__((visibility("default"))) tvGLXProc glXGetProcAddress(const unsigned char* name)
+  {
+    return glXGetProcAddressARB(name);
+  }
+
+  __attribute__((visibility("default"))) void* glXGetCurrentDisplay()
+  {
+    return tvGetCurrentDisplay();
+  }
+
+  __attribute__((visibility("default"))) int glXQueryVersion(void* display, int* major, int* minor)
+  {
+    if (display != &NoDisplay)
+    {
+      return 0;
+    }
+    *major = 1;
+    *minor = 4;
+    return 1;
+  }
+
+  __attribute__((visibility("default"))) const char* glXGetClientString(void* display, int)
+  {
+    return display == &NoDisplay ? "" : nullptr;
+  }
+}
