@@ -1,0 +1,81 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="representations">
+    <!-- ParaView's unstructured-grid volume representation (all its properties, subproxies
+         and its SI class) with the TetraVolume mapper and two more properties. -->
+    <RepresentationProxy name="TetraVolumeRepresentation"
+                         class="vtkTetraVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIUnstructuredGridVolumeRepresentationProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UnstructuredGridVolumeRepresentation">
+      <Documentation>
+        Direct volume rendering of tetrahedral meshes with TetraVolume. Non-tetrahedral
+        cells are tetrahedralized first, as for the Volume representation.
+      </Documentation>
+      <IntVectorProperty name="Method"
+                         command="SetMethod"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Ray Cast" />
+          <Entry value="2" text="Cell Projection" />
+        </EnumerationDomain>
+        <Documentation>
+          Auto: GPU ray casting where it can run, cell projection with a visibility sort
+          otherwise. Ray Cast: ray casting through face adjacency (Weiler et al. 2003).
+          Cell Projection: view-independent cell projection (Weiler et al. 2003).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Integration"
+                         command="SetIntegrationMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Constant" />
+          <Entry value="2" text="Pre-Integrated" />
+          <Entry value="3" text="Partial Pre-Integrated" />
+          <Entry value="4" text="Exact" />
+        </EnumerationDomain>
+        <Documentation>
+          How each cell's ray segment is integrated: Constant (averaged scalar),
+          Pre-Integrated (Roettger et al. 2000 table), Partial Pre-Integrated (Moreland and
+          Angel 2004), Exact (per transfer-function segment); Auto picks the cheapest that
+          the transfer function needs.
+        </Documentation>
+      </IntVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UnstructuredGridRepresentation">
+      <RepresentationType subproxy="TetraVolumeRepresentation" text="Tetra Volume" />
+      <SubProxy>
+        <Proxy name="TetraVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="TetraVolumeRepresentation" />
+        <!-- Colouring (array, LookupTable, MapScalars, transform) as the surface... -->
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <!-- ...and the volume's opacity function and unit distance as "Volume". -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Tetra Volume">
+            <Property name="Method" />
+            <Property name="Integration" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Tetra Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,281 @@
+#!/usr/bin/env pvbatch
+"""The ParaView plugin under pvbatch (serial, or `mpirun -np 2 pvbatch` with --parallel).
+
+Serial (the default):
+ 1. LoadPlugin, read Blunt Fin (PLOT3D), Tetrahedralize + MergeBlocks, Show, switch the
+    representation to 'Tetra Volume' (it must be offered for unstructured grids);
+ 2. set Method and Integration, check the proxy and the VTK object hold them and that a
+    value outside the enumeration is refused;
+ 3. colour by Density, edit the colour map and the opacity function (a narrow spike), render:
+    the edit must change the image; screenshot -> --out;
+ 4. compare: while the representation falls back on ParaView's mapper, with ParaView's own
+    'Volume' representation of the same data in the same view (the same mapper: the images
+    must agree to 1/255); in every case with the baseline --baseline (vtkImageDifference);
+ 5. a grid of voxels (non-tetrahedral cells) renders through the representation's
+    tetrahedralization, as ParaView's 'Volume' does (the same image while on the fallback).
+Parallel (--parallel --reference SERIAL.png): the same scene as steps 1-3 with the data
+distributed over the ranks and ordered compositing; compared with the serial screenshot
+(max per-channel difference and mean difference, limits below).
+Autoload (no --plugin): PV_PLUGIN_PATH loads the plugin at start-up; tetraMesh.vtk renders
+with 'Tetra Volume' (the README's way of making the plugin always available).
+Exit status 0 pass, 1 fail (the script raises).
+"""
+
+import argparse
+import os
+import time
+
+from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction,
+                             GetOpacityTransferFunction, Hide, LegacyVTKReader, LoadPlugin,
+                             MergeBlocks, PLOT3DReader, Render, ResetCamera, SaveScreenshot,
+                             Show, Tetrahedralize, Wavelet)
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+SIZE = [300, 300]
+# Serial against 2 ranks. ParaView's ordered compositing of unstructured volumes
+# (vtkPVRenderView: kd-tree redistribution, boundary cells assigned to one rank, not clipped;
+# each rank sorts and projects its own cells, IceT blends the ranks in kd-tree order) is not
+# exact where cells straddle the split: measured here, for this plugin and for ParaView's own
+# 'Volume' alike, max 38/255, mean 0.16/255, 1.2% of the pixels off by more than 2/255.
+SERIAL_TO_PARALLEL_MAX = 48.0 / 255.0      # largest per-channel difference allowed
+SERIAL_TO_PARALLEL_MEAN = 0.5 / 255.0      # mean absolute difference allowed
+SERIAL_TO_PARALLEL_BAD = 0.03              # fraction of pixels off by > 2/255 allowed
+BASELINE_THRESHOLD = 0.05              # vtkImageDifference thresholded error
+
+
+def parse():
+    p = argparse.ArgumentParser()
+    p.add_argument("--plugin", help="plugin to LoadPlugin (else PV_PLUGIN_PATH must load it)")
+    p.add_argument("--data", required=True, help="Testing/Data")
+    p.add_argument("--out", required=True, help="screenshot to write")
+    p.add_argument("--baseline", help="baseline PNG (serial)")
+    p.add_argument("--parallel", action="store_true")
+    p.add_argument("--reference", help="serial screenshot (parallel)")
+    return p.parse_args()
+
+
+T0 = time.time()
+
+
+def check(cond, msg):
+    if not cond:
+        raise AssertionError(msg)
+    print("ok [%5.1f s]: %s" % (time.time() - T0, msg))
+
+
+def read_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    d = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[1], d[0], -1)
+    return r, a[:, :, :3].astype("float64") / 255.0
+
+
+def image_difference(test_png, valid_png):
+    rt, _ = read_png(test_png)
+    rv, _ = read_png(valid_png)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(rt.GetOutputPort())
+    diff.SetImageConnection(rv.GetOutputPort())
+    diff.Update()
+    return diff.GetThresholdedError()
+
+
+def make_view():
+    view = CreateRenderView()
+    view.ViewSize = SIZE
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    return view
+
+
+def set_camera(view):
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraPosition = [-1.0, 0.55, 0.75]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30.0
+    view.CameraParallelProjection = 0
+    ResetCamera(view)
+
+
+def bluntfin(data):
+    d = os.path.join(data, "bluntfin")
+    reader = PLOT3DReader(FileName=os.path.join(d, "bluntfinxyz.bin"),
+                          QFileName=[os.path.join(d, "bluntfinq.bin")])
+    return MergeBlocks(Input=Tetrahedralize(Input=reader))
+
+
+def edit_colour_map(unit_distance):
+    """The edit a user makes in the colour map editor: colours, and an opacity spike."""
+    lut = GetColorTransferFunction("Density")
+    lut.RGBPoints = [0.19, 0.05, 0.1, 0.6, 1.0, 0.1, 0.7, 0.9, 2.2, 1.0, 0.9, 0.2,
+                     2.6, 0.9, 0.3, 0.1, 4.98, 1.0, 1.0, 1.0]
+    pwf = GetOpacityTransferFunction("Density")
+    pwf.Points = [0.19, 0.0, 0.5, 0.0, 0.9, 0.02, 0.5, 0.0, 2.0, 0.05, 0.5, 0.0,
+                  2.2, 0.8, 0.5, 0.0, 2.4, 0.05, 0.5, 0.0, 4.98, 0.3, 0.5, 0.0]
+    return lut, pwf
+
+
+def show_tetra(source, view, unit_distance):
+    rep = Show(source, view)
+    types = rep.GetProperty("Representation").Available
+    check("Tetra Volume" in types, "'Tetra Volume' offered for unstructured grids: %s" % types)
+    rep.Representation = "Tetra Volume"
+    ColorBy(rep, ("POINTS", "Density"))
+    rep.ScalarOpacityUnitDistance = unit_distance
+    return rep
+
+
+def vtk_representation(rep):
+    """The vtkTetraVolumeRepresentation behind the proxy (this process's)."""
+    return rep.GetClientSideObject().GetActiveRepresentation()
+
+
+def screenshot(view, path):
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=SIZE, TransparentBackground=0)
+    return read_png(path)[1]
+
+
+def serial(args):
+    view = make_view()
+    data = bluntfin(args.data)
+    rep = show_tetra(data, view, 0.5)
+    set_camera(view)
+
+    # Method / Integration: the proxy's enumerations and the VTK object's state.
+    rep.Method = "Cell Projection"
+    rep.Integration = "Pre-Integrated"
+    check(rep.Method == "Cell Projection" and rep.Integration == "Pre-Integrated",
+          "Method / Integration set on the proxy")
+    for prop, bad in (("Method", "Bogus"), ("Integration", "Quadratic")):
+        try:
+            setattr(rep, prop, bad)
+            refused = False
+        except ValueError:
+            refused = True
+        check(refused, "%s refuses %r" % (prop, bad))
+    Render(view)
+    obj = vtk_representation(rep)
+    text = str(obj)
+    check(obj.GetClassName() == "vtkTetraVolumeRepresentation",
+          "the view renders a vtkTetraVolumeRepresentation")
+    check("Method: 2" in text and "IntegrationMode: 2" in text,
+          "the representation holds Method=2 (Cell Projection), IntegrationMode=2")
+    mapper = obj.GetActiveVolumeMapper().GetClassName()
+    uses_tetra = "UsesTetraVolumeMapper: 1" in text
+    print("volume mapper:", mapper, "(TetraVolume)" if uses_tetra else "(ParaView's fallback)")
+
+    before = screenshot(view, args.out + ".before.png")
+    edit_colour_map(0.5)
+    after = screenshot(view, args.out)
+    change = abs(after - before).mean()
+    check(change > 2.0 / 255.0, "the colour-map edit changes the image (mean %.4f)" % change)
+    lit = (after.max(axis=2) > 4.0 / 255.0).mean()
+    check(lit > 0.15, "the volume covers %.3f of the image" % lit)
+
+    if not uses_tetra:
+        # The fallback must be ParaView's own unstructured volume rendering, exactly: the
+        # same display switched to ParaView's 'Volume' (it shares the colour map, opacity
+        # function and unit distance).
+        rep.Representation = "Volume"
+        pv = screenshot(view, args.out + ".paraview-volume.png")
+        check(abs(pv - after).max() <= 1.0 / 255.0,
+              "same image as ParaView's 'Volume' (max diff %.4f)" % abs(pv - after).max())
+        rep.Representation = "Tetra Volume"
+    if args.baseline:
+        check(os.path.exists(args.baseline),
+              "baseline %s exists (review %s and copy it there)" % (args.baseline, args.out))
+        err = image_difference(args.out, args.baseline)
+        check(err <= BASELINE_THRESHOLD, "matches the baseline (error %.4f <= %.2f)"
+              % (err, BASELINE_THRESHOLD))
+
+    # Voxels (a wavelet merged into an unstructured grid, not tetrahedralized): the
+    # representation's preprocessor splits them into tets, as for ParaView's 'Volume'.
+    Hide(data, view)
+    voxels = MergeBlocks(Input=Wavelet(WholeExtent=[-6, 6, -6, 6, -6, 6]))
+    vrep = Show(voxels, view)
+    vrep.Representation = "Tetra Volume"
+    ColorBy(vrep, ("POINTS", "RTData"))
+    GetOpacityTransferFunction("RTData").Points = [37.0, 0.0, 0.5, 0.0, 280.0, 0.6, 0.5, 0.0]
+    vrep.ScalarOpacityUnitDistance = 2.0
+    ResetCamera(view)
+    vox_img = screenshot(view, args.out + ".voxels.png")
+    lit = (vox_img.max(axis=2) > 4.0 / 255.0).mean()
+    check(lit > 0.15, "a grid of voxels renders (%.3f of the image)" % lit)
+    if not uses_tetra:
+        vrep.Representation = "Volume"
+        pv = screenshot(view, args.out + ".voxels.paraview-volume.png")
+        check(abs(pv - vox_img).max() <= 1.0 / 255.0,
+              "voxels: same image as ParaView's 'Volume' (max diff %.4f)"
+              % abs(pv - vox_img).max())
+
+
+def parallel(args):
+    ranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
+    check(ranks >= 2, "running on %d ranks" % ranks)
+    view = make_view()
+    data = bluntfin(args.data)
+    rep = show_tetra(data, view, 0.5)
+    set_camera(view)
+    rep.Method = "Cell Projection"
+    rep.Integration = "Pre-Integrated"
+    edit_colour_map(0.5)
+    img = screenshot(view, args.out)
+    _, ref = read_png(args.reference)
+    d = abs(img - ref)
+    print("parallel vs serial: max %.4f (%d/255) mean %.5f, pixels off by > 2/255: %.4f"
+          % (d.max(), round(d.max() * 255), d.mean(), (d.max(axis=2) > 2.0 / 255.0).mean()))
+    obj = vtk_representation(rep)
+    check(obj.GetClassName() == "vtkTetraVolumeRepresentation" and "Method: 2" in str(obj),
+          "rank 0 renders a vtkTetraVolumeRepresentation with Method=2")
+    bad = (d.max(axis=2) > 2.0 / 255.0).mean()
+    check(d.max() <= SERIAL_TO_PARALLEL_MAX and d.mean() <= SERIAL_TO_PARALLEL_MEAN
+          and bad <= SERIAL_TO_PARALLEL_BAD,
+          "%d-rank image matches the serial one (max <= %d/255, mean <= %.1f/255, "
+          "<= %.0f%% of pixels off by > 2/255)"
+          % (ranks, round(SERIAL_TO_PARALLEL_MAX * 255), SERIAL_TO_PARALLEL_MEAN * 255,
+             SERIAL_TO_PARALLEL_BAD * 100))
+    lit = (img.max(axis=2) > 4.0 / 255.0).mean()
+    check(lit > 0.15, "the volume covers %.3f of the image" % lit)
+
+
+def autoload(args):
+    check(bool(os.environ.get("PV_PLUGIN_PATH")), "PV_PLUGIN_PATH is set")
+    view = make_view()
+    mesh = LegacyVTKReader(FileNames=[os.path.join(args.data, "tetraMesh", "tetraMesh.vtk")])
+    rep = Show(mesh, view)
+    types = rep.GetProperty("Representation").Available
+    check("Tetra Volume" in types, "PV_PLUGIN_PATH loaded the plugin: 'Tetra Volume' offered")
+    rep.Representation = "Tetra Volume"
+    ColorBy(rep, ("POINTS", "scalars"))
+    GetOpacityTransferFunction("scalars").Points = [0.0, 0.2, 0.5, 0.0, 4.0, 0.9, 0.5, 0.0]
+    rep.ScalarOpacityUnitDistance = 2.0
+    ResetCamera(view)
+    img = screenshot(view, args.out)
+    lit = (img.max(axis=2) > 4.0 / 255.0).mean()
+    check(lit > 0.05, "tetraMesh.vtk renders (%.3f of the image)" % lit)
+
+
+def main():
+    args = parse()
+    if not args.plugin:
+        autoload(args)
+        print("PASS")
+        return
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+    if args.parallel:
+        parallel(args)
+    else:
+        serial(args)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
