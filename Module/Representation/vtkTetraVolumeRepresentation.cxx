@@ -6,10 +6,12 @@
 
 // ============================================================================================
 // Switching to vtkTetraVolumeMapper: the only change needed is in the two functions below.
-// Replace their bodies with the code in the comments (include "vtkTetraVolumeMapper.h"; the
-// enumerator names are those of vtkTetraVolumeMapper's SetMethod / SetIntegrationMode).
-// Nothing else (XML, CMake, tests) changes: the plugin tests then compare against their own
-// baselines instead of against ParaView's "Volume" representation.
+// Replace their bodies with the code in the comments and include "vtkTetraVolumeMapper.h".
+// Integration: the property's values 0..4 are vtkTetraGPUVolumeMapper::IntegrationModes
+// (Auto, Constant, PreIntegrated, PartialPreIntegrated, Exact), so they pass unchanged.
+// Method: 0 Auto, 1 Ray Cast, 2 Cell Projection; map them onto vtkTetraVolumeMapper's
+// enumerators if its values differ. Nothing else (XML, CMake, tests) changes: the plugin
+// tests then compare against their baseline instead of against ParaView's 'Volume'.
 // ============================================================================================
 vtkAbstractVolumeMapper* vtkTetraVolumeRepresentation::CreateTetraVolumeMapper()
 {
@@ -23,14 +25,11 @@ void vtkTetraVolumeRepresentation::ApplyTetraVolumeSettings(
   (void)mapper;
   (void)method;
   (void)mode;
-  // auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper);
-  // static const int methods[] = { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::RayCast,
-  //   vtkTetraVolumeMapper::CellProjection };
-  // static const int modes[] = { vtkTetraVolumeMapper::AutoIntegration,
-  //   vtkTetraVolumeMapper::Constant, vtkTetraVolumeMapper::PreIntegrated,
-  //   vtkTetraVolumeMapper::PartialPreIntegrated, vtkTetraVolumeMapper::Exact };
-  // m->SetMethod(methods[method]);
-  // m->SetIntegrationMode(modes[mode]);
+  // if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
+  // {
+  //   m->SetMethod(method);
+  //   m->SetIntegrationMode(mode);
+  // }
 }
 // ============================================================================================
 

@@ -190,9 +190,14 @@ def serial(args):
               "same image as ParaView's 'Volume' (max diff %.4f)" % abs(pv - after).max())
         rep.Representation = "Tetra Volume"
     if args.baseline:
-        check(os.path.exists(args.baseline),
-              "baseline %s exists (review %s and copy it there)" % (args.baseline, args.out))
-        err = image_difference(args.out, args.baseline)
+        # One baseline per mapper: the fallback's is --baseline itself.
+        baseline = args.baseline
+        if uses_tetra:
+            root, ext = os.path.splitext(baseline)
+            baseline = "%s_%s%s" % (root, mapper, ext)
+        check(os.path.exists(baseline),
+              "baseline %s exists (review %s and copy it there)" % (baseline, args.out))
+        err = image_difference(args.out, baseline)
         check(err <= BASELINE_THRESHOLD, "matches the baseline (error %.4f <= %.2f)"
               % (err, BASELINE_THRESHOLD))
 
