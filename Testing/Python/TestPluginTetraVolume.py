@@ -137,8 +137,12 @@ def vtk_representation(rep):
     return rep.GetClientSideObject().GetActiveRepresentation()
 
 
-def screenshot(view, path):
-    Render(view)
+def screenshot(view, path, warm=False):
+    """Render (SaveScreenshot renders) and read the image back. warm: render once before,
+    as the frame before the screenshot was (VTK's projected-tetra mapper can differ by
+    2/255 between the first frame after a representation switch and the next)."""
+    if warm:
+        Render(view)
     SaveScreenshot(path, view, ImageResolution=SIZE, TransparentBackground=0)
     return read_png(path)[1]
 
@@ -161,7 +165,7 @@ def serial(args):
         except ValueError:
             refused = True
         check(refused, "%s refuses %r" % (prop, bad))
-    Render(view)
+    before = screenshot(view, args.out + ".before.png")
     obj = vtk_representation(rep)
     text = str(obj)
     check(obj.GetClassName() == "vtkTetraVolumeRepresentation",
@@ -172,7 +176,6 @@ def serial(args):
     uses_tetra = "UsesTetraVolumeMapper: 1" in text
     print("volume mapper:", mapper, "(TetraVolume)" if uses_tetra else "(ParaView's fallback)")
 
-    before = screenshot(view, args.out + ".before.png")
     edit_colour_map(0.5)
     after = screenshot(view, args.out)
     change = abs(after - before).mean()
@@ -185,7 +188,7 @@ def serial(args):
         # same display switched to ParaView's 'Volume' (it shares the colour map, opacity
         # function and unit distance).
         rep.Representation = "Volume"
-        pv = screenshot(view, args.out + ".paraview-volume.png")
+        pv = screenshot(view, args.out + ".paraview-volume.png", warm=True)
         check(abs(pv - after).max() <= 1.0 / 255.0,
               "same image as ParaView's 'Volume' (max diff %.4f)" % abs(pv - after).max())
         rep.Representation = "Tetra Volume"
@@ -216,7 +219,7 @@ def serial(args):
     check(lit > 0.15, "a grid of voxels renders (%.3f of the image)" % lit)
     if not uses_tetra:
         vrep.Representation = "Volume"
-        pv = screenshot(view, args.out + ".voxels.paraview-volume.png")
+        pv = screenshot(view, args.out + ".voxels.paraview-volume.png", warm=True)
         check(abs(pv - vox_img).max() <= 1.0 / 255.0,
               "voxels: same image as ParaView's 'Volume' (max diff %.4f)"
               % abs(pv - vox_img).max())
