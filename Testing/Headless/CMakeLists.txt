@@ -37,7 +37,7 @@ target_compile_options(tvRenderXReference PRIVATE -Wall -Wextra)
 
 add_executable(TestOSMesaRender TestOSMesaRender.cxx)
 target_compile_definitions(TestOSMesaRender PRIVATE TV_OSMESA)
-target_link_libraries(TestOSMesaRender PRIVATE TetraVolumeOSMesa ${_tv_render_libs})
+target_link_libraries(TestOSMesaRender PRIVATE TetraVolumeOSMesa ${_tv_render_libs} ${CMAKE_DL_LIBS})
 vtk_module_autoinit(TARGETS TestOSMesaRender MODULES VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2)
 target_compile_options(TestOSMesaRender PRIVATE -Wall -Wextra)

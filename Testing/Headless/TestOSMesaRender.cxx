@@ -9,13 +9,19 @@
  *    the bottom) and a PNG beside it;
  *  - TestOSMesaRender (TV_OSMESA defined, linked with TetraVolumeOSMesa): refuses to run
  *    when DISPLAY is set (so it cannot fall back on X), renders with tvMakeOSMesaWindow,
- *    checks the image is not empty, and compares it with --reference (the Xvfb image of the
- *    same run) by vtkTetraImageMetrics: max_abs <= --max-abs, rmse <= --rmse.
+ *    checks that GL really resolves through OSMesa (the process's glXGetProcAddressARB is
+ *    the shim, glGetString is libOSMesa's), that the image is not empty, and compares it
+ *    with --reference (the Xvfb image of the same run) by vtkTetraImageMetrics:
+ *    max_abs <= --max-abs, rmse <= --rmse.
  * Exit status: 0 pass, 1 fail, 2 usage.
  */
 #include "tvScenes.h"
 #ifdef TV_OSMESA
 #include "tvOSMesaWindow.h"
+
+#include <dlfcn.h>
+
+extern "C" void (*glXGetProcAddressARB(const unsigned char* name))();
 #endif
 
 #include "vtkCamera.h"
@@ -145,6 +151,19 @@ int main(int argc, char* argv[])
   if (!win)
   {
     std::cerr << "tvMakeOSMesaWindow: " << tvOSMesaLastError() << "\n";
+    return 1;
+  }
+  // How GL resolves in this process (what every other library sees).
+  void* gpa = dlsym(RTLD_DEFAULT, "glXGetProcAddressARB");
+  Dl_info where{};
+  const bool glFromOSMesa = dladdr(dlsym(RTLD_DEFAULT, "glGetString"), &where) != 0 &&
+    where.dli_fname && std::string(where.dli_fname).find("OSMesa") != std::string::npos;
+  const bool shim = gpa == reinterpret_cast<void*>(&glXGetProcAddressARB);
+  std::cout << "glXGetProcAddressARB: " << (shim ? "the shim" : "not the shim")
+            << ", glGetString from " << (where.dli_fname ? where.dli_fname : "?") << "\n";
+  if (!shim || !glFromOSMesa)
+  {
+    std::cerr << "GL does not resolve through OSMesa in this process\n";
     return 1;
   }
 #else
