@@ -32,14 +32,15 @@ foreach (_t IN LISTS _tv_tests)
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endforeach ()
 
+# Headless (OSMesa) before the benchmark, which links TetraVolumeOSMesa for --backend osmesa.
+if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Headless/CMakeLists.txt")
+  add_subdirectory(Headless)
+endif ()
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/CMakeLists.txt")
   add_subdirectory(Benchmark)
 endif ()
 if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
   add_subdirectory(Python)
-endif ()
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Headless/CMakeLists.txt")
-  add_subdirectory(Headless)
 endif ()
 include(Downstream/DownstreamTest.cmake OPTIONAL)
 
