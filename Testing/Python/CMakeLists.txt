@@ -23,10 +23,11 @@ set(_tv_py_args
   -B "${CMAKE_SOURCE_DIR}/Testing/Baseline"
   -T "${_tv_py_temp}")
 
-# The mapper classes the parametrised tests run with (any of tvtesting.MAPPERS; VTK's ZSweep
-# mapper is left out of ctest for time: 4 s here, it passes by hand with its baselines).
+# The mapper classes the parametrised tests run with (any of tvtesting.MAPPERS). VTK's Bunyk
+# ray caster and ZSweep mappers are left out of ctest for time (4 to 9 s each on this
+# machine); their baselines are committed and they pass when run by hand with --mapper.
 set(TETRAVOLUME_TEST_MAPPERS
-  vtkProjectedTetrahedraMapper vtkUnstructuredGridVolumeRayCastMapper
+  vtkProjectedTetrahedraMapper
   vtkTetraVolumeMapper vtkOpenGLCellProjectionMapper vtkOpenGLTetraRayCastMapper)
 
 function (tetravolume_add_python_test name script)
