@@ -9,20 +9,50 @@ set(_tv_bench_vtk
   VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingFreeType VTK::IOImage VTK::InteractionStyle)
 
-# The methods (one class each, tvBench*.cxx) and the harness: a small static library.
+# The methods (one class each, tvBench*.cxx) and the harness, in two static libraries:
+# TetraVolumeBenchMethods (the method table, the methods, the reference cache, the suite) and
+# TetraVolumeBench (the harness tvBenchRun.cxx and the chart tvBenchChart.cxx, which make the
+# render windows). The harness is compiled a second time with TV_OSMESA into
+# TetraVolumeBenchOSMesa for tetra-bench-osmesa (windows from tvMakeOSMesaWindow).
 file(GLOB _tv_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tvBench*.cxx")
-add_library(TetraVolumeBench STATIC ${_tv_bench_sources})
-target_include_directories(TetraVolumeBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CLI11_INCLUDE_DIR}")
-target_link_libraries(TetraVolumeBench PUBLIC TetraVolumeScenes TetraVolume::TetraVolume
+set(_tv_bench_window_sources
+  "${CMAKE_CURRENT_SOURCE_DIR}/tvBenchRun.cxx" "${CMAKE_CURRENT_SOURCE_DIR}/tvBenchChart.cxx")
+list(REMOVE_ITEM _tv_bench_sources ${_tv_bench_window_sources})
+add_library(TetraVolumeBenchMethods STATIC ${_tv_bench_sources})
+target_include_directories(TetraVolumeBenchMethods PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CLI11_INCLUDE_DIR}")
+target_link_libraries(TetraVolumeBenchMethods PUBLIC TetraVolumeScenes TetraVolume::TetraVolume
   nlohmann_json::nlohmann_json ${_tv_bench_vtk})
+target_compile_options(TetraVolumeBenchMethods PRIVATE -Wall -Wextra)
+
+add_library(TetraVolumeBench STATIC ${_tv_bench_window_sources})
+target_link_libraries(TetraVolumeBench PUBLIC TetraVolumeBenchMethods)
 target_compile_options(TetraVolumeBench PRIVATE -Wall -Wextra)
 
 include("${CMAKE_CURRENT_LIST_DIR}/SortBench.cmake")
+target_link_libraries(TetraVolumeBenchMethods PUBLIC TetraVolumeSortBench)
 
 add_executable(tetra-bench tetra-bench.cxx)
 target_link_libraries(tetra-bench PRIVATE TetraVolumeBench TetraVolumeSortBench)
 target_compile_options(tetra-bench PRIVATE -Wall -Wextra)
-vtk_module_autoinit(TARGETS TetraVolumeBench tetra-bench MODULES ${_tv_bench_vtk})
+vtk_module_autoinit(TARGETS TetraVolumeBenchMethods TetraVolumeBench tetra-bench MODULES ${_tv_bench_vtk})
+
+# tetra-bench-osmesa (tetra-bench --backend osmesa execs it): the same sources, rendering with
+# no X server (DESIGN section 7). TetraVolumeOSMesa comes FIRST on its link line so that
+# libOSMesa resolves GL ahead of VTK's GL libraries; tetra-bench itself never links it.
+if (TARGET TetraVolumeOSMesa)
+  add_library(TetraVolumeBenchOSMesa STATIC ${_tv_bench_window_sources})
+  target_compile_definitions(TetraVolumeBenchOSMesa PRIVATE TV_OSMESA)
+  target_link_libraries(TetraVolumeBenchOSMesa PUBLIC TetraVolumeOSMesa TetraVolumeBenchMethods)
+  target_compile_options(TetraVolumeBenchOSMesa PRIVATE -Wall -Wextra)
+  add_executable(tetra-bench-osmesa tetra-bench.cxx)
+  target_compile_definitions(tetra-bench-osmesa PRIVATE TV_OSMESA)
+  target_link_libraries(tetra-bench-osmesa PRIVATE TetraVolumeOSMesa TetraVolumeBenchOSMesa
+    TetraVolumeSortBench ${CMAKE_DL_LIBS})
+  target_compile_options(tetra-bench-osmesa PRIVATE -Wall -Wextra)
+  vtk_module_autoinit(TARGETS TetraVolumeBenchOSMesa tetra-bench-osmesa MODULES ${_tv_bench_vtk})
+  # tetra-bench finds it beside itself.
+  add_dependencies(tetra-bench tetra-bench-osmesa)
+endif ()
 
 # The image tests of VTK's mappers against the reference reuse the method classes.
 if (TARGET TestVTKMappersVsReference)
@@ -37,3 +67,25 @@ add_test(NAME tetra-bench.json
     "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-test.json"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake")
 set_tests_properties(tetra-bench.json PROPERTIES TIMEOUT 300)
+
+# --backend osmesa renders the same images as the X backend (Xvfb here) with no X server.
+if (TARGET tetra-bench-osmesa)
+  add_executable(tetra-bench-compare tetra-bench-compare.cxx)
+  target_link_libraries(tetra-bench-compare PRIVATE TetraVolume::TetraVolume nlohmann_json::nlohmann_json)
+  target_compile_options(tetra-bench-compare PRIVATE -Wall -Wextra)
+  set(_tv_osm "${CMAKE_CURRENT_BINARY_DIR}/osmesa-vs-x")
+  file(MAKE_DIRECTORY "${_tv_osm}")
+  add_test(NAME tetra-bench.osmesa.XRun
+    COMMAND "${CMAKE_COMMAND}" -DMODE=x "-DBENCH=$<TARGET_FILE:tetra-bench>" "-DDIR=${_tv_osm}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_osmesa_bench.cmake")
+  set_tests_properties(tetra-bench.osmesa.XRun PROPERTIES
+    FIXTURES_SETUP tvBenchOSMesaX TIMEOUT 120 LABELS "headless")
+  add_test(NAME tetra-bench.osmesa
+    COMMAND "${CMAKE_COMMAND}" -DMODE=osmesa "-DBENCH=$<TARGET_FILE:tetra-bench>"
+      "-DCOMPARE=$<TARGET_FILE:tetra-bench-compare>" "-DDIR=${_tv_osm}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_osmesa_bench.cmake")
+  set_tests_properties(tetra-bench.osmesa PROPERTIES
+    FIXTURES_REQUIRED tvBenchOSMesaX ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 120
+    LABELS "headless")
+endif ()
+

@@ -5,10 +5,20 @@
 // (scene, method) pair in a child process: tetra-bench itself, re-executed with the hidden
 // --worker option, which writes its result to a temporary JSON file. The parent waits at most
 // --timeout-s seconds: a child that runs longer is killed ("timeout"), one that dies by a
-// signal is "crashed", and the parent goes on with the next pair.
+// signal is "crashed", and the parent goes on with the next pair (tvBenchChild.h).
+//
+// --suite stability: every method on every adversarial scene (tv::StabilitySceneNames()) at a
+// moderate size (default 128, 2 frames, 120 s per cell), plus the visibility sorts' order
+// checked on each scene (a "sorts" section; tvBenchSuite.h); --markdown F.md writes the
+// failure table (tvBenchMarkdown.cxx).
+//
+// --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
+// compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset.
+#include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
+#include "tvBenchSuite.h"
 #include "tvSortBench.h"
 #include "tvScenes.h"
 
@@ -19,6 +29,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -34,19 +46,6 @@ using nlohmann::json;
 
 namespace
 {
-/// The worker running now: killed with its group when the parent is interrupted.
-volatile sig_atomic_t CurrentChild = 0;
-
-void OnSignal(int sig)
-{
-  if (CurrentChild > 0)
-  {
-    kill(-static_cast<pid_t>(CurrentChild), SIGKILL);
-  }
-  signal(sig, SIG_DFL);
-  raise(sig);
-}
-
 struct Args
 {
   std::vector<std::string> Scenes;
@@ -65,6 +64,10 @@ struct Args
   // hidden: one (scene, method) pair in this process
   bool Worker = false;
   std::string WorkerOut;
+  bool SortWorker = false; // hidden: the sorts of one scene in this process
+  long CheckLimit = 60000; // order check of the sorts up to this many tets
+  std::string Markdown;
+  std::string Command; // the command line, for the suite's report
 };
 
 std::vector<std::string> Split(const std::vector<std::string>& in)
@@ -91,18 +94,6 @@ bool LoadScene(const Args& a, const std::string& name, tv::Scene& scene, std::st
                                  : tv::MakeMeshScene(a.Mesh, a.Array, scene, error);
   scene.Width = scene.Height = a.Size;
   return ok;
-}
-
-std::string SelfExe(const char* argv0)
-{
-  char buf[4096];
-  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  if (n > 0)
-  {
-    buf[n] = 0;
-    return buf;
-  }
-  return argv0;
 }
 
 int RunWorker(const Args& a)
@@ -132,20 +123,33 @@ int RunWorker(const Args& a)
   return f ? 0 : 1;
 }
 
+/// The sorts of one scene on the tets the mappers render (worker side of the suite).
+int RunSortWorker(const Args& a)
+{
+  json out;
+  tv::Scene scene;
+  std::string error;
+  vtkNew<vtkTetraMesh> mesh;
+  if (!LoadScene(a, a.Scenes.empty() ? "" : a.Scenes[0], scene, error) ||
+    !tv::BuildSceneMesh(scene, mesh, error))
+  {
+    out["error"] = error;
+  }
+  else
+  {
+    out["sorts"] = tvSortBenchScene(scene, mesh->GetTetrahedralGrid(), a.Frames, a.CheckLimit, false);
+  }
+  std::ofstream f(a.WorkerOut);
+  f << out.dump() << "\n";
+  return f ? 0 : 1;
+}
+
 /// Run one (scene, method) pair in a child process; the result, whatever happens.
 json RunChild(const std::string& exe, const Args& a, const std::string& scene,
   const std::string& method, json& machine)
 {
-  char tmpl[] = "/tmp/tetra-bench-XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd < 0)
-  {
-    return tv::EmptyResult(method, "error", "cannot create a temporary file");
-  }
-  close(fd);
-  const std::string out = tmpl;
-  std::vector<std::string> args = { exe, "--worker", "--worker-out", out, "--method", method,
-    "--size", std::to_string(a.Size), "--frames", std::to_string(a.Frames) };
+  std::vector<std::string> args = { "--worker", "--method", method, "--size",
+    std::to_string(a.Size), "--frames", std::to_string(a.Frames) };
   if (a.Mesh.empty())
   {
     args.insert(args.end(), { "--scene", scene });
@@ -158,230 +162,81 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
   {
     args.insert(args.end(), { "--images", a.Images });
   }
-  std::vector<char*> argv;
-  for (auto& s : args)
-  {
-    argv.push_back(const_cast<char*>(s.c_str()));
-  }
-  argv.push_back(nullptr);
-
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid < 0)
-  {
-    std::remove(out.c_str());
-    return tv::EmptyResult(method, "error", "fork failed");
-  }
-  if (pid == 0)
-  {
-    setpgid(0, 0); // its own group: a timeout kills whatever it started too
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  CurrentChild = pid;
-  int status = 0;
-  bool timedOut = false;
-  for (;;)
-  {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid)
-    {
-      break;
-    }
-    const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed > a.TimeoutS)
-    {
-      timedOut = true;
-      kill(-pid, SIGKILL);
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  CurrentChild = 0;
-  const double elapsed =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const tv::WorkerOutcome o = tv::RunWorkerProcess(exe, args, a.TimeoutS);
   json result;
-  if (timedOut)
+  if (o.Status != "ok")
   {
-    result = tv::EmptyResult(method, "timeout",
-      "no result within --timeout-s " + std::to_string(static_cast<int>(a.TimeoutS)) + " s");
-  }
-  else if (WIFSIGNALED(status))
-  {
-    const int sig = WTERMSIG(status);
-    result = tv::EmptyResult(method, "crashed",
-      std::string("worker died of signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")");
+    result = tv::EmptyResult(method, o.Status, o.Reason);
   }
   else
   {
     try
     {
-      std::ifstream f(out);
-      json j = json::parse(f);
+      const json& j = o.Document;
       result = j.at("result");
       if (j.contains("machine") && !j["machine"].empty() &&
         (machine.empty() || machine.value("gl_renderer", "") == "unknown"))
       {
         machine = j["machine"];
       }
-      if (WEXITSTATUS(status) != 0 && result.value("status", "") == "ok")
+      if (o.ExitCode != 0 && result.value("status", "") == "ok")
       {
         result["status"] = "error";
-        result["reason"] = "worker exited with status " + std::to_string(WEXITSTATUS(status));
+        result["reason"] = "worker exited with status " + std::to_string(o.ExitCode);
       }
     }
     catch (const std::exception&)
     {
       result = tv::EmptyResult(method, "error",
-        "worker exited with status " + std::to_string(WEXITSTATUS(status)) + " and no result");
+        "worker exited with status " + std::to_string(o.ExitCode) + " and no result");
     }
   }
-  result["wall_s"] = elapsed;
-  std::remove(out.c_str());
+  result["wall_s"] = o.WallS;
   return result;
 }
 
-int NotBuilt(const std::string& what)
+/// The sorts section of the suite: each scene's sorts in a child process.
+json RunSortsChildren(const std::string& exe, const Args& a)
 {
-  std::cerr << "tetra-bench: " << what << " is not built in this version\n";
-  return 3;
+  json rows = json::array();
+  for (const auto& name : a.Scenes)
+  {
+    std::cerr << "tetra-bench: sorts on " << name << "\n";
+    const tv::WorkerOutcome o = tv::RunWorkerProcess(exe,
+      { "--worker", "--sort-worker", "--scene", name, "--size", std::to_string(a.Size), "--frames",
+        std::to_string(a.Frames), "--check-limit", std::to_string(a.CheckLimit) },
+      a.TimeoutS);
+    std::string status = o.Status, reason = o.Reason;
+    if (o.Status == "ok" && o.Document.contains("sorts"))
+    {
+      for (json r : o.Document["sorts"])
+      {
+        r["status"] = "ok";
+        r["wall_s"] = o.WallS;
+        rows.push_back(r);
+      }
+      continue;
+    }
+    if (o.Status == "ok")
+    {
+      status = "error";
+      reason = o.Document.value("error", "no sorts in the worker's result");
+    }
+    for (const auto& sort : tvSortBenchSortNames())
+    {
+      rows.push_back({ { "scene", name }, { "sort", sort }, { "status", status },
+        { "reason", reason }, { "violations", nullptr }, { "cycles_found", nullptr },
+        { "ms_per_sort", nullptr } });
+    }
+  }
+  return rows;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+/// Every (scene, method) pair of `list` in child processes: the "scenes" array.
+json RunScenes(const std::string& exe, const Args& a, const std::vector<std::string>& list,
+  json& machine, int& failures)
 {
-  Args a;
-  std::vector<std::string> scenes, methods;
-  CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
-                "(TetraVolume DESIGN section 6)" };
-  std::string methodHelp = "methods, comma-separated, or 'all':";
-  for (const auto& e : tv::BenchMethods())
-  {
-    methodHelp += std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
-  }
-  std::string sceneHelp = "scenes, comma-separated:";
-  for (const auto& s : tv::AllSceneNames())
-  {
-    sceneHelp += " " + s;
-  }
-  app.add_option("--scene", scenes, sceneHelp)->delimiter(',');
-  app.add_option("--method", methods, methodHelp)->delimiter(',');
-  app.add_option("--size", a.Size, "image width and height")->check(CLI::Range(8, 8192));
-  app.add_option("--frames", a.Frames, "timed frames over the camera path (after one warm-up)")
-    ->check(CLI::Range(1, 100000));
-  app.add_option("--json", a.Json, "output JSON file");
-  app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
-  auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .vtk, .node)");
-  app.add_option("--array", a.Array, "scalar array of --mesh")->needs(meshOpt);
-  app.add_option("--backend", a.Backend, "x (Xvfb/GLX) or osmesa")->check(CLI::IsMember({ "x", "osmesa" }));
-  app.add_flag("--sort", a.Sort, "time the visibility sorts alone");
-  app.add_option("--suite", a.Suite, "run a suite (stability)")->check(CLI::IsMember({ "stability" }));
-  app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
-  app.add_option("--timeout-s", a.TimeoutS, "wall-clock bound per scene and method (seconds)")
-    ->check(CLI::PositiveNumber);
-  std::string replot;
-  app.add_option("--replot", replot, "draw --chart from an existing tetra-bench JSON file (no run)");
-  app.add_flag("--worker", a.Worker)->group("");
-  app.add_option("--worker-out", a.WorkerOut)->group("");
-  CLI11_PARSE(app, argc, argv);
-
-  if (a.Backend == "osmesa")
-  {
-    return NotBuilt("--backend osmesa");
-  }
-  if (a.Sort)
-  {
-    if (a.Json.empty())
-    {
-      std::cerr << "tetra-bench: --sort needs --json FILE\n";
-      return 2;
-    }
-    return tvRunSortBench(scenes.empty() ? tv::StandardSceneNames() : scenes, a.Frames, a.Json);
-  }
-  if (!a.Suite.empty())
-  {
-    return NotBuilt("--suite " + a.Suite);
-  }
-  if (!replot.empty())
-  {
-    std::string error;
-    try
-    {
-      std::ifstream f(replot);
-      const json doc = json::parse(f);
-      if (a.Chart.empty() || !tv::WriteChart(doc, a.Chart, error))
-      {
-        std::cerr << "tetra-bench: --replot needs --chart FILE.png " << error << "\n";
-        return 1;
-      }
-    }
-    catch (const std::exception& e)
-    {
-      std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
-      return 1;
-    }
-    std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
-    return 0;
-  }
-  a.Scenes = Split(scenes);
-  a.Methods = Split(methods);
-  if (a.Worker)
-  {
-    return RunWorker(a);
-  }
-
-  if (!a.Mesh.empty())
-  {
-    a.Scenes = { a.Mesh };
-  }
-  if (a.Scenes.empty() || a.Methods.empty() || a.Json.empty())
-  {
-    std::cerr << "tetra-bench: --scene (or --mesh), --method and --json are required\n"
-              << app.help();
-    return 2;
-  }
-  std::vector<std::string> list;
-  for (const auto& m : a.Methods)
-  {
-    if (m == "all")
-    {
-      for (const auto& e : tv::BenchMethods())
-      {
-        if (e.InAll)
-        {
-          list.emplace_back(e.Name);
-        }
-      }
-    }
-    else if (tv::FindBenchMethod(m))
-    {
-      list.push_back(m);
-    }
-    else
-    {
-      std::cerr << "tetra-bench: unknown method '" << m << "'\n" << methodHelp << "\n";
-      return 2;
-    }
-  }
-  // The reference first: it fills the image cache the others compare against.
-  std::stable_partition(list.begin(), list.end(), [](const std::string& m) { return m == "reference"; });
-  list.erase(std::unique(list.begin(), list.end()), list.end());
-  if (!a.Mesh.empty() && !std::ifstream(a.Mesh).good())
-  {
-    std::cerr << "tetra-bench: cannot open --mesh " << a.Mesh << "\n";
-    return 2;
-  }
-
-  const std::string exe = SelfExe(argv[0]);
-  signal(SIGINT, OnSignal);
-  signal(SIGTERM, OnSignal);
-  json machine = json::object();
-  json doc;
-  doc["scenes"] = json::array();
-  int failures = 0;
+  json scenesOut = json::array();
   for (const auto& name : a.Scenes)
   {
     json sj = { { "size", { a.Size, a.Size } } };
@@ -440,25 +295,260 @@ int main(int argc, char* argv[])
       failures += (st == "ok" || st == "unsupported") ? 0 : 1;
       sj["results"].push_back(r);
     }
-    doc["scenes"].push_back(sj);
+    scenesOut.push_back(sj);
   }
+  return scenesOut;
+}
+
+bool WriteJson(const json& doc, const std::string& file)
+{
+  std::ofstream f(file);
+  f << doc.dump(1) << "\n";
+  if (!f)
+  {
+    std::cerr << "tetra-bench: cannot write " << file << "\n";
+    return false;
+  }
+  std::cerr << "tetra-bench: wrote " << file << "\n";
+  return true;
+}
+
+#ifndef TV_OSMESA
+/// --backend osmesa in tetra-bench: exec tetra-bench-osmesa (beside this executable) with
+/// the same arguments and no DISPLAY. Returns only when that cannot be done.
+int ExecOSMesa(const char* argv0, char* argv[])
+{
+  std::string exe = tv::SelfExe(argv0);
+  exe = exe.substr(0, exe.find_last_of('/') + 1) + "tetra-bench-osmesa";
+  if (access(exe.c_str(), X_OK) != 0)
+  {
+    std::cerr << "tetra-bench: --backend osmesa needs " << exe
+              << ", which is not built (configure found no OSMesa: libosmesa6-dev)\n";
+    return 3;
+  }
+  unsetenv("DISPLAY");
+  argv[0] = const_cast<char*>(exe.c_str());
+  execv(exe.c_str(), argv);
+  std::cerr << "tetra-bench: cannot exec " << exe << ": " << strerror(errno) << "\n";
+  return 3;
+}
+#endif
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Args a;
+  for (int i = 0; i < argc; ++i)
+  {
+    a.Command += (i ? " " : "") + std::string(i ? argv[i] : "tetra-bench");
+  }
+#ifdef TV_OSMESA
+  a.Backend = "osmesa";
+#endif
+  std::vector<std::string> scenes, methods;
+  CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
+                "(TetraVolume DESIGN section 6)" };
+  std::string methodHelp = "methods, comma-separated, or 'all':";
+  for (const auto& e : tv::BenchMethods())
+  {
+    methodHelp += std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
+  }
+  std::string sceneHelp = "scenes, comma-separated:";
+  for (const auto& s : tv::AllSceneNames())
+  {
+    sceneHelp += " " + s;
+  }
+  app.add_option("--scene", scenes, sceneHelp)->delimiter(',');
+  app.add_option("--method", methods, methodHelp)->delimiter(',');
+  auto* sizeOpt = app.add_option("--size", a.Size, "image width and height (suite: 128)")
+    ->check(CLI::Range(8, 8192));
+  auto* framesOpt = app.add_option("--frames", a.Frames,
+    "timed frames over the camera path, after one warm-up (suite: 2)")->check(CLI::Range(1, 100000));
+  app.add_option("--json", a.Json, "output JSON file");
+  app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
+  auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .vtk, .node)");
+  app.add_option("--array", a.Array, "scalar array of --mesh")->needs(meshOpt);
+  app.add_option("--backend", a.Backend, "x (GLX offscreen; Xvfb here) or osmesa (no X server)")
+    ->check(CLI::IsMember({ "x", "osmesa" }));
+  app.add_flag("--sort", a.Sort, "time the visibility sorts alone");
+  app.add_option("--suite", a.Suite,
+    "stability: every method (or --method) on every adversarial scene (or --scene), "
+    "plus the sorts' order on each; see --markdown")->check(CLI::IsMember({ "stability" }));
+  app.add_option("--markdown", a.Markdown,
+    "suite: the failure table as Markdown (with --replot: from an existing suite JSON)");
+  app.add_option("--check-limit", a.CheckLimit,
+    "suite: check the sorts' order on meshes of at most this many tets")->check(CLI::NonNegativeNumber);
+  app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
+  auto* timeoutOpt = app.add_option("--timeout-s", a.TimeoutS,
+    "wall-clock bound per scene and method (seconds; default 600, suite 120)")
+    ->check(CLI::PositiveNumber);
+  std::string replot;
+  app.add_option("--replot", replot,
+    "draw --chart and/or --markdown from an existing tetra-bench JSON file (no run)");
+  app.add_flag("--worker", a.Worker)->group("");
+  app.add_option("--worker-out", a.WorkerOut)->group("");
+  app.add_flag("--sort-worker", a.SortWorker)->group("");
+  CLI11_PARSE(app, argc, argv);
+
+#ifdef TV_OSMESA
+  if (a.Backend != "osmesa")
+  {
+    std::cerr << "tetra-bench-osmesa: renders with OSMesa only (--backend x is tetra-bench's)\n";
+    return 2;
+  }
+  if (const char* d = getenv("DISPLAY"); d && *d)
+  {
+    std::cerr << "tetra-bench-osmesa: DISPLAY is set (" << d << "); this executable renders "
+              << "with no X server only: unset DISPLAY, or run tetra-bench --backend osmesa\n";
+    return 2;
+  }
+  if (std::string(tv::BenchBackend()) != "osmesa")
+  {
+    std::cerr << "tetra-bench-osmesa: linked with the X harness (build error)\n";
+    return 3;
+  }
+#else
+  if (a.Backend == "osmesa")
+  {
+    return ExecOSMesa(argv[0], argv);
+  }
+#endif
+  if (a.Sort)
+  {
+    if (a.Json.empty())
+    {
+      std::cerr << "tetra-bench: --sort needs --json FILE\n";
+      return 2;
+    }
+    return tvRunSortBench(scenes.empty() ? tv::StandardSceneNames() : scenes, a.Frames, a.Json);
+  }
+  if (!replot.empty())
+  {
+    std::string error;
+    try
+    {
+      std::ifstream f(replot);
+      const json doc = json::parse(f);
+      if (a.Chart.empty() && a.Markdown.empty())
+      {
+        std::cerr << "tetra-bench: --replot needs --chart FILE.png and/or --markdown FILE.md\n";
+        return 2;
+      }
+      if (!a.Chart.empty() && !tv::WriteChart(doc, a.Chart, error))
+      {
+        std::cerr << "tetra-bench: chart: " << error << "\n";
+        return 1;
+      }
+      if (!a.Markdown.empty() && !tv::WriteSuiteMarkdown(doc, a.Markdown, error))
+      {
+        std::cerr << "tetra-bench: markdown: " << error << "\n";
+        return 1;
+      }
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
+      return 1;
+    }
+    std::cerr << "tetra-bench: wrote " << a.Chart << (a.Chart.empty() ? "" : " ") << a.Markdown << "\n";
+    return 0;
+  }
+  a.Scenes = Split(scenes);
+  a.Methods = Split(methods);
+  if (a.Worker)
+  {
+    return a.SortWorker ? RunSortWorker(a) : RunWorker(a);
+  }
+  const bool suite = !a.Suite.empty();
+  if (suite)
+  {
+    // The suite's defaults: a moderate size and few frames, so it runs in minutes on llvmpipe.
+    a.Size = sizeOpt->count() ? a.Size : 128;
+    a.Frames = framesOpt->count() ? a.Frames : 2;
+    a.TimeoutS = timeoutOpt->count() ? a.TimeoutS : 120;
+    if (a.Scenes.empty())
+    {
+      a.Scenes = tv::StabilitySceneNames();
+    }
+    if (a.Methods.empty())
+    {
+      a.Methods = { "all" };
+    }
+    if (!a.Mesh.empty())
+    {
+      std::cerr << "tetra-bench: --suite runs the registry's adversarial scenes, not --mesh\n";
+      return 2;
+    }
+  }
+
+  if (!a.Mesh.empty())
+  {
+    a.Scenes = { a.Mesh };
+  }
+  if (a.Scenes.empty() || a.Methods.empty() || a.Json.empty())
+  {
+    std::cerr << "tetra-bench: --scene (or --mesh), --method and --json are required\n"
+              << app.help();
+    return 2;
+  }
+  std::vector<std::string> list;
+  for (const auto& m : a.Methods)
+  {
+    if (m == "all")
+    {
+      for (const auto& e : tv::BenchMethods())
+      {
+        if (e.InAll)
+        {
+          list.emplace_back(e.Name);
+        }
+      }
+    }
+    else if (tv::FindBenchMethod(m))
+    {
+      list.push_back(m);
+    }
+    else
+    {
+      std::cerr << "tetra-bench: unknown method '" << m << "'\n" << methodHelp << "\n";
+      return 2;
+    }
+  }
+  // The reference first: it fills the image cache the others compare against.
+  std::stable_partition(list.begin(), list.end(), [](const std::string& m) { return m == "reference"; });
+  list.erase(std::unique(list.begin(), list.end()), list.end());
+  if (!a.Mesh.empty() && !std::ifstream(a.Mesh).good())
+  {
+    std::cerr << "tetra-bench: cannot open --mesh " << a.Mesh << "\n";
+    return 2;
+  }
+
+  const std::string exe = tv::SelfExe(argv[0]);
+  tv::KillWorkersOnSignal();
+  json machine = json::object();
+  json doc;
+  int failures = 0;
+  doc["scenes"] = RunScenes(exe, a, list, machine, failures);
   if (machine.empty())
   {
     machine = { { "gl_renderer", nullptr }, { "gl_version", nullptr } };
   }
   machine["cpus"] = std::thread::hardware_concurrency();
+  machine["backend"] = a.Backend;
   doc["machine"] = machine;
   doc["frames"] = a.Frames;
+  if (suite)
   {
-    std::ofstream f(a.Json);
-    f << doc.dump(1) << "\n";
-    if (!f)
-    {
-      std::cerr << "tetra-bench: cannot write " << a.Json << "\n";
-      return 1;
-    }
+    doc["sorts"] = RunSortsChildren(exe, a);
+    tv::AnnotateSortFigures(doc);
+    doc["suite"] = { { "name", a.Suite }, { "size", a.Size }, { "frames", a.Frames },
+      { "timeout_s", a.TimeoutS }, { "check_limit", a.CheckLimit },
+      { "rmse_limit", tv::SuiteRmseLimit() }, { "methods", list }, { "command", a.Command } };
   }
-  std::cerr << "tetra-bench: wrote " << a.Json << "\n";
+  if (!WriteJson(doc, a.Json))
+  {
+    return 1;
+  }
   if (!a.Chart.empty())
   {
     std::string error;
@@ -468,6 +558,16 @@ int main(int argc, char* argv[])
       return 1;
     }
     std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
+  }
+  if (!a.Markdown.empty())
+  {
+    std::string error;
+    if (!tv::WriteSuiteMarkdown(doc, a.Markdown, error))
+    {
+      std::cerr << "tetra-bench: markdown: " << error << "\n";
+      return 1;
+    }
+    std::cerr << "tetra-bench: wrote " << a.Markdown << "\n";
   }
   // Failures (timeout, crashed, error) are results in the JSON, not a failure of the tool.
   if (failures)

@@ -168,8 +168,15 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
   }
 
   vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetSize(1100, 780);
+  {
+    // The harness's window backend (offscreen GLX, or OSMesa in tetra-bench-osmesa).
+    vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(1100, 780, error);
+    if (!window)
+    {
+      return false;
+    }
+    view->SetRenderWindow(window);
+  }
   view->GetRenderer()->SetBackground(1, 1, 1);
   vtkNew<vtkChartXY> chart;
   view->GetScene()->AddItem(chart);

@@ -2,6 +2,9 @@
 #include "tvBenchRun.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
+#ifdef TV_OSMESA
+#include "tvOSMesaWindow.h"
+#endif
 
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
@@ -161,6 +164,35 @@ json RunReference(const Scene& scene, vtkTetraMesh* mesh, const BenchOptions& o)
 }
 } // namespace
 
+const char* BenchBackend()
+{
+#ifdef TV_OSMESA
+  return "osmesa";
+#else
+  return "x";
+#endif
+}
+
+vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error)
+{
+#ifdef TV_OSMESA
+  // OSMesa (DESIGN section 7): no X server; the context draws into host memory, so there is
+  // nothing to make offscreen.
+  vtkSmartPointer<vtkRenderWindow> window = tvMakeOSMesaWindow(w, h);
+  if (!window)
+  {
+    error = "no OSMesa window: " + tvOSMesaLastError();
+    return nullptr;
+  }
+#else
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+#endif
+  window->SetSize(w, h);
+  error.clear();
+  return window;
+}
+
 const std::vector<std::string>& ResultFields()
 {
   static const std::vector<std::string> f = { "method", "status", "ms_per_frame",
@@ -208,10 +240,13 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     return EmptyResult(name, "error", "unknown method '" + name + "'");
   }
   const int w = o.Width, h = o.Height;
-  vtkNew<vtkRenderWindow> window;
+  std::string windowError;
+  vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(w, h, windowError);
+  if (!window)
+  {
+    return EmptyResult(name, "error", windowError);
+  }
   vtkNew<vtkRenderer> renderer;
-  window->SetOffScreenRendering(1);
-  window->SetSize(w, h);
   window->SetAlphaBitPlanes(1);
   window->SetMultiSamples(0);
   renderer->SetBackground(0, 0, 0);
@@ -225,6 +260,7 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     (*machine)["gl_version"] = Capability(caps, "version");
     (*machine)["gl_vendor"] = Capability(caps, "vendor");
     (*machine)["cpus"] = std::thread::hardware_concurrency();
+    (*machine)["backend"] = BenchBackend();
   }
 
   std::unique_ptr<BenchMethod> method = entry->Make();

@@ -25,10 +25,13 @@
 
 #include "tvScenes.h"
 
+#include "vtkSmartPointer.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
 
+class vtkRenderWindow;
 class vtkTetraMesh;
 
 namespace tv
@@ -61,6 +64,16 @@ const std::vector<std::string>& ResultFields();
  */
 nlohmann::json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string& method,
   const BenchOptions& options, nlohmann::json* machine = nullptr);
+
+/// The window backend this harness was compiled for: "x" (GLX, offscreen; Xvfb here) or
+/// "osmesa" (compiled with TV_OSMESA into tetra-bench-osmesa: no X server).
+const char* BenchBackend();
+
+/**
+ * A w x h render window of the backend: an offscreen vtkRenderWindow (GLX), or under
+ * TV_OSMESA tvMakeOSMesaWindow's; nullptr with `error` when none can be made.
+ */
+vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error);
 
 /// Write a premultiplied RGBA float image as an 8-bit PNG over a dark background.
 bool WriteCompositedPNG(const std::vector<float>& rgba, int w, int h, const std::string& file);

@@ -75,12 +75,12 @@ double Median(std::vector<double> v)
 }
 
 // Median ms over poses 1..frames (pose 0 warms up); max cycles seen.
-double TimeSort(const tv::Scene& scene, const std::string& name, bool threads, int frames,
-  long long& cycles)
+double TimeSort(const tv::Scene& scene, vtkUnstructuredGrid* grid, const std::string& name,
+  bool threads, int frames, long long& cycles, int* convex = nullptr)
 {
   vtkSmartPointer<vtkVisibilitySort> sort = MakeSort(name, threads);
   vtkNew<vtkCamera> cam;
-  sort->SetInput(scene.Grid);
+  sort->SetInput(grid);
   sort->SetCamera(cam);
   sort->SetMaxCellsReturned(1000);
   tv::ApplyPose(scene.Pose(0), cam);
@@ -94,11 +94,83 @@ double TimeSort(const tv::Scene& scene, const std::string& name, bool threads, i
     if (auto* m = vtkMPVOVisibilitySort::SafeDownCast(sort))
     {
       cycles = std::max<long long>(cycles, m->GetNumberOfCyclesFound());
+      if (convex)
+      {
+        *convex = m->GetMeshIsConvex() ? 1 : 0;
+      }
     }
   }
   return Median(ms);
 }
 } // namespace
+
+nlohmann::json tvSortBenchScene(const tv::Scene& scene, vtkUnstructuredGrid* grid, int frames,
+  long checkLimit, bool singleThreadTimes)
+{
+  frames = std::max(frames, 1);
+  nlohmann::json rows = nlohmann::json::array();
+  const std::string name = scene.Name;
+  const vtkIdType cells = grid->GetNumberOfCells();
+  const bool check = cells <= checkLimit;
+  tv::VisibilityOrderChecker checker;
+  checker.MaxCells = checkLimit;
+  vtkNew<vtkCamera> cam1;
+  tv::ApplyPose(scene.Pose(1), cam1);
+  if (check)
+  {
+    checker.SetGrid(grid);
+    checker.SetCamera(cam1);
+  }
+  for (const std::string& sortName : tvSortBenchSortNames())
+  {
+    const bool ours = sortName != "vtk-cell-center";
+    long long cycles = 0, cyclesSingle = 0;
+    int convex = -1;
+    const double ms = TimeSort(scene, grid, sortName, true, frames, cycles, &convex);
+    nlohmann::json r = { { "scene", name }, { "sort", sortName }, { "ms_per_sort", ms },
+      { "cells", cells } };
+    if (convex >= 0)
+    {
+      r["mesh_convex"] = convex == 1; // as vtkMPVOVisibilitySort found it
+    }
+    if (ours && singleThreadTimes)
+    {
+      r["ms_per_sort_single_thread"] = TimeSort(scene, grid, sortName, false, frames, cyclesSingle);
+      r["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
+    }
+    if (check)
+    {
+      vtkSmartPointer<vtkVisibilitySort> sort = MakeSort(sortName, true);
+      sort->SetInput(grid);
+      sort->SetCamera(cam1);
+      std::vector<vtkIdType> order;
+      RunOnce(sort, &order);
+      const tv::OrderCheck c = checker.Check(order, true);
+      r["violations"] = c.Violations + c.Missing + c.Duplicates;
+      r["overlapping_pairs"] = c.OverlappingPairs;
+    }
+    else
+    {
+      r["violations"] = nullptr;
+    }
+    if (ours)
+    {
+      r["cycles_found"] = cycles;
+    }
+    else
+    {
+      r["cycles_found"] = nullptr;
+    }
+    std::cerr << name << " " << sortName << ": " << ms << " ms/sort"
+              << (r.contains("ms_per_sort_single_thread")
+                     ? " (" + std::to_string(r["ms_per_sort_single_thread"].get<double>()) +
+                       " single-threaded)"
+                     : std::string())
+              << ", violations " << r["violations"].dump() << "\n";
+    rows.push_back(r);
+  }
+  return rows;
+}
 
 std::vector<std::string> tvSortBenchSortNames()
 {
@@ -129,57 +201,8 @@ int tvRunSortBench(const std::vector<std::string>& scenes, int frames, const std
       status = 1;
       continue;
     }
-    const vtkIdType cells = scene.Grid->GetNumberOfCells();
-    const bool check = cells <= checkLimit;
-    tv::VisibilityOrderChecker checker;
-    checker.MaxCells = checkLimit;
-    vtkNew<vtkCamera> cam1;
-    tv::ApplyPose(scene.Pose(1), cam1);
-    if (check)
+    for (auto& r : tvSortBenchScene(scene, scene.Grid, frames, checkLimit, true))
     {
-      checker.SetGrid(scene.Grid);
-      checker.SetCamera(cam1);
-    }
-    for (const std::string& sortName : tvSortBenchSortNames())
-    {
-      const bool ours = sortName != "vtk-cell-center";
-      long long cycles = 0, cyclesSingle = 0;
-      const double ms = TimeSort(scene, sortName, true, frames, cycles);
-      nlohmann::json r = { { "scene", name }, { "sort", sortName }, { "ms_per_sort", ms },
-        { "cells", cells } };
-      if (ours)
-      {
-        r["ms_per_sort_single_thread"] = TimeSort(scene, sortName, false, frames, cyclesSingle);
-        r["threads"] = vtkSMPTools::GetEstimatedNumberOfThreads();
-      }
-      if (check)
-      {
-        vtkSmartPointer<vtkVisibilitySort> sort = MakeSort(sortName, true);
-        sort->SetInput(scene.Grid);
-        sort->SetCamera(cam1);
-        std::vector<vtkIdType> order;
-        RunOnce(sort, &order);
-        const tv::OrderCheck c = checker.Check(order, true);
-        r["violations"] = c.Violations + c.Missing + c.Duplicates;
-        r["overlapping_pairs"] = c.OverlappingPairs;
-      }
-      else
-      {
-        r["violations"] = nullptr;
-      }
-      if (ours)
-      {
-        r["cycles_found"] = cycles;
-      }
-      else
-      {
-        r["cycles_found"] = nullptr;
-      }
-      std::cerr << name << " " << sortName << ": " << ms << " ms/sort"
-                << (ours ? " (" + std::to_string(r["ms_per_sort_single_thread"].get<double>()) +
-                        " single-threaded)"
-                         : std::string())
-                << ", violations " << r["violations"].dump() << "\n";
       out["sorts"].push_back(r);
     }
   }

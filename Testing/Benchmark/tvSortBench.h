@@ -23,12 +23,28 @@
 #ifndef tvSortBench_h
 #define tvSortBench_h
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
+
+class vtkUnstructuredGrid;
+namespace tv
+{
+struct Scene;
+}
 
 /// Run the sort benchmark; writes jsonPath ("-" for stdout). Returns 0 on success.
 int tvRunSortBench(const std::vector<std::string>& scenes, int frames, const std::string& jsonPath,
   long checkLimit = 60000);
+
+/**
+ * The rows of one scene (one per sort, as in tvRunSortBench's "sorts") for the tets of `grid`
+ * (the scene's grid, or the tetrahedral grid the mappers render) on the scene's poses.
+ * singleThreadTimes: also time our sorts with vtkSMPTools off.
+ */
+nlohmann::json tvSortBenchScene(const tv::Scene& scene, vtkUnstructuredGrid* grid, int frames,
+  long checkLimit, bool singleThreadTimes);
 
 /// The sort names the benchmark knows.
 std::vector<std::string> tvSortBenchSortNames();
