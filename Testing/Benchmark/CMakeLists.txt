@@ -54,11 +54,13 @@ if (TARGET TetraVolumeOSMesa)
   add_dependencies(tetra-bench tetra-bench-osmesa)
 endif ()
 
-# The image tests of VTK's mappers against the reference reuse the method classes.
-if (TARGET TestVTKMappersVsReference)
-  target_link_libraries(TestVTKMappersVsReference PRIVATE TetraVolumeBench)
-  vtk_module_autoinit(TARGETS TestVTKMappersVsReference MODULES ${_tv_bench_vtk})
-endif ()
+# The image tests of VTK's mappers against the reference and the soak reuse the method classes.
+foreach (_t IN ITEMS TestVTKMappersVsReference TestSoak)
+  if (TARGET ${_t})
+    target_link_libraries(${_t} PRIVATE TetraVolumeBench VTK::opengl)
+    vtk_module_autoinit(TARGETS ${_t} MODULES ${_tv_bench_vtk})
+  endif ()
+endforeach ()
 
 # tetra-bench end to end: a small run, then the JSON checked for the design's fields,
 # status ok, nan_pixels 0, the tet count and the reference's rmse 0 (check_bench_json.cmake).
