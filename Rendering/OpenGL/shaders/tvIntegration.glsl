@@ -188,6 +188,119 @@ vec4 tvIntegrateExact(float sf, float sb, float L)
 }
 
 //TV::Integration::Modes
+// PreIntegrated and PartialPreIntegrated need the tables bound by tvOpenGLIntegrationTables;
+// a program that binds them defines TV_INTEGRATION_TABLES before this file (otherwise both
+// modes fall back to Exact and the samplers stay inactive).
+#ifdef TV_INTEGRATION_TABLES
+// Roettger et al. 2000: the (s_f, s_b, l) table, texel centres at the grid points.
+vec4 tvPreIntLookup(float sf, float sb, float L)
+{
+  vec3 n = vec3(textureSize(tvPreIntTable, 0));
+  vec3 x = clamp(vec3((sf - tvPreIntRange.x) * tvPreIntRange.y,
+                   (sb - tvPreIntRange.x) * tvPreIntRange.y, L * tvPreIntRange.z),
+    0.0, 1.0);
+  return texture(tvPreIntTable, (x * (n - 1.0) + 0.5) / n);
+}
+
+// A segment longer than the table's length axis is cut into equal parts (equal parts of a
+// linear segment are linear segments), composited front to back.
+vec4 tvIntegratePreIntegrated(float sf, float sb, float L)
+{
+  if (!(L > 0.0))
+  {
+    return vec4(0.0);
+  }
+  int parts = int(ceil(L * tvPreIntRange.z));
+  if (parts <= 1)
+  {
+    return tvPreIntLookup(sf, sb, L);
+  }
+  parts = min(parts, 16);
+  vec4 acc = vec4(0.0);
+  float ds = (sb - sf) / float(parts);
+  for (int k = 0; k < parts; ++k)
+  {
+    acc = tvCompositeFrontToBack(
+      acc, tvPreIntLookup(sf + ds * float(k), sf + ds * float(k + 1), L / float(parts)));
+  }
+  return acc;
+}
+
+// Moreland & Angel 2004: psi(gamma_f, gamma_b), gamma = D / (1 + D).
+float tvPsiLookup(float Df, float Db)
+{
+  vec2 g = vec2(Df / (1.0 + Df), Db / (1.0 + Db));
+  float n = float(textureSize(tvPsiTable, 0).x);
+  return texture(tvPsiTable, (g * (n - 1.0) + 0.5) / n).r;
+}
+
+vec4 tvPartialPiece(vec3 cf, vec3 cb, float tf, float tb, float L)
+{
+  if (!(L > 0.0))
+  {
+    return vec4(0.0);
+  }
+  float Df = max(tf, 0.0) * L;
+  float Db = max(tb, 0.0) * L;
+  float zeta = exp(-0.5 * (Df + Db));
+  float psi = clamp(tvPsiLookup(Df, Db), zeta, 1.0);
+  return tvPieceFromPsi(cf, cb, Df, Db, psi);
+}
+
+// Split at the nodes like tvIntegrateExact; psi of each piece from the table.
+vec4 tvIntegratePartial(float sf, float sb, float L)
+{
+  vec4 acc = vec4(0.0);
+  if (!(L > 0.0) || tvNumNodes <= 0)
+  {
+    return acc;
+  }
+  float ds = sb - sf;
+  int i = tvFindInterval(sf);
+  if (ds == 0.0)
+  {
+    vec4 v = tvAt(i, sf);
+    return tvPartialPiece(v.rgb, v.rgb, v.a, v.a, L);
+  }
+  float perScalar = L / abs(ds);
+  int dir = ds > 0.0 ? 1 : -1;
+  if (dir < 0 && i >= 0 && texelFetch(tvNodeScalar, i).r == sf)
+  {
+    i -= 1;
+  }
+  float s0 = sf;
+  for (int k = 0; k < 64; ++k)
+  {
+    float edge;
+    if (dir > 0)
+    {
+      edge = (i + 1 < tvNumNodes) ? min(texelFetch(tvNodeScalar, i + 1).r, sb) : sb;
+    }
+    else
+    {
+      edge = (i >= 0) ? max(texelFetch(tvNodeScalar, i).r, sb) : sb;
+    }
+    if (k == 63)
+    {
+      edge = sb;
+    }
+    float pl = abs(edge - s0) * perScalar;
+    if (pl > 0.0)
+    {
+      vec4 a = tvAt(i, s0);
+      vec4 b = tvAt(i, edge);
+      acc = tvCompositeFrontToBack(acc, tvPartialPiece(a.rgb, b.rgb, a.a, b.a, pl));
+    }
+    if (edge == sb || acc.a > 0.9999)
+    {
+      break;
+    }
+    s0 = edge;
+    i += dir;
+  }
+  return acc;
+}
+#endif
 
 vec4 tvIntegrate(float sf, float sb, float L)
 {
@@ -196,6 +309,16 @@ vec4 tvIntegrate(float sf, float sb, float L)
     return vec4(0.0);
   }
   //TV::Integration::Dispatch
+#ifdef TV_INTEGRATION_TABLES
+  if (tvIntegrationMode == 2)
+  {
+    return tvIntegratePreIntegrated(sf, sb, L);
+  }
+  if (tvIntegrationMode == 3)
+  {
+    return tvIntegratePartial(sf, sb, L);
+  }
+#endif
   if (tvIntegrationMode == 1)
   {
     return tvIntegrateConstant(sf, sb, L);

@@ -1,0 +1,69 @@
+//VTK::System::Dec
+// TetraVolume cell projection, fragment stage (one fragment per pixel of a tet's
+// projection, on its exit face). The ray runs from the near plane (t = 0) through the pixel
+// centre. Along it lambda_i(t) = A_i + B_i t; the entry is the largest root of the planes
+// the ray enters (B_i > 0) and never before the near plane, the exit the smallest root of
+// the planes it leaves, clipped at the far plane and at the opaque scene's depth. The
+// scalars follow from the barycentric coordinates at both ends, and the segment
+// (s_f, s_b, l) is integrated by the integration mode (tvIntegration.glsl). Output:
+// premultiplied RGBA, composited back to front by blending (ONE, ONE_MINUS_SRC_ALPHA).
+//TV::Mesh
+//TV::Integration
+uniform mat4 tvInvVCDC;    // clip -> eye
+uniform vec2 tvViewportSize;
+uniform sampler2D tvDepth; // the opaque scene's depth (1 where nothing)
+flat in vec4 vPlane0;
+flat in vec4 vPlane1;
+flat in vec4 vPlane2;
+flat in vec4 vPlane3;
+flat in vec4 vScalars;
+//VTK::Output::Dec
+
+vec3 tvUnproject(vec2 ndc, float z)
+{
+  vec4 p = tvInvVCDC * vec4(ndc, z, 1.0);
+  return p.xyz / p.w;
+}
+
+void main()
+{
+  vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
+  vec3 o = tvUnproject(ndc, -1.0);
+  vec3 d = normalize(tvUnproject(ndc, 0.0) - o);
+  float farT = (tvUnproject(ndc, 1.0).z - o.z) / d.z;
+  float depth = texelFetch(tvDepth, ivec2(gl_FragCoord.xy), 0).r;
+  float tOut = farT;
+  if (depth < 1.0)
+  {
+    tOut = min(tOut, (tvUnproject(ndc, 2.0 * depth - 1.0).z - o.z) / d.z);
+  }
+  vec4 A = vec4(dot(vPlane0.xyz, o) + vPlane0.w, dot(vPlane1.xyz, o) + vPlane1.w,
+    dot(vPlane2.xyz, o) + vPlane2.w, dot(vPlane3.xyz, o) + vPlane3.w);
+  vec4 B = vec4(dot(vPlane0.xyz, d), dot(vPlane1.xyz, d), dot(vPlane2.xyz, d),
+    dot(vPlane3.xyz, d));
+  float tIn = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (B[i] > 0.0)
+    {
+      tIn = max(tIn, -A[i] / B[i]);
+    }
+    else if (B[i] < 0.0)
+    {
+      tOut = min(tOut, -A[i] / B[i]);
+    }
+    else if (A[i] < 0.0)
+    {
+      discard; // parallel to a face and outside it
+    }
+  }
+  if (!(tOut > tIn))
+  {
+    discard;
+  }
+  vec4 lIn = A + B * tIn;
+  vec4 lOut = A + B * tOut;
+  float sf = dot(lIn, vScalars) / max(dot(lIn, vec4(1.0)), 1e-30);
+  float sb = dot(lOut, vScalars) / max(dot(lOut, vec4(1.0)), 1e-30);
+  gl_FragData[0] = tvIntegrate(sf, sb, tOut - tIn);
+}

@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvCellProjectionResources.h"
+
+#include "tvCellProjectionBlendFS.h"
+#include "tvCellProjectionFS.h"
+#include "tvCellProjectionVS.h"
+
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+tvCellProjectionResources::tvCellProjectionResources() = default;
+tvCellProjectionResources::~tvCellProjectionResources() = default;
+
+bool tvCellProjectionResources::UploadOrder(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (this->Order.empty())
+  {
+    return true;
+  }
+  if (!this->OrderBuffer->Upload(this->Order, vtkOpenGLBufferObject::TextureBuffer))
+  {
+    error = "uploading the visibility order failed";
+    return false;
+  }
+  if (this->OrderTexels != this->Order.size() || this->OrderTexture->GetHandle() == 0)
+  {
+    this->OrderTexture->SetContext(window);
+    this->OrderTexture->SetInternalFormat(GL_R32I);
+    this->OrderTexture->SetFormat(GL_RED_INTEGER);
+    this->OrderTexture->SetDataType(GL_INT);
+    if (!this->OrderTexture->CreateTextureBuffer(
+          static_cast<unsigned int>(this->Order.size()), 1, VTK_INT, this->OrderBuffer))
+    {
+      error = "creating the order buffer texture failed";
+      return false;
+    }
+    this->OrderTexels = this->Order.size();
+  }
+  this->OrderBytes = this->Order.size() * sizeof(int32_t);
+  return true;
+}
+
+bool tvCellProjectionResources::EnsureTargets(
+  vtkOpenGLRenderWindow* window, const int size[2], std::string& error)
+{
+  if (size[0] == this->TargetSize[0] && size[1] == this->TargetSize[1] &&
+    this->Color->GetHandle() != 0 && this->Color->GetContext() == window)
+  {
+    return true;
+  }
+  this->Color->SetContext(window);
+  this->Color->SetInternalFormat(GL_RGBA32F);
+  this->Color->SetFormat(GL_RGBA);
+  this->Color->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Color->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->Depth->SetContext(window);
+  this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (!this->Color->Allocate2D(size[0], size[1], 4, VTK_FLOAT) ||
+    !this->Depth->AllocateDepth(size[0], size[1], vtkTextureObject::Float32))
+  {
+    error = "allocating the float target failed";
+    return false;
+  }
+  this->Framebuffer->SetContext(window);
+  window->GetState()->PushFramebufferBindings();
+  this->Framebuffer->Bind();
+  this->Framebuffer->AddColorAttachment(0, this->Color);
+  this->Framebuffer->ActivateDrawBuffers(1);
+  const bool complete = this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  window->GetState()->PopFramebufferBindings();
+  if (!complete)
+  {
+    error = "the RGBA32F framebuffer is incomplete";
+    return false;
+  }
+  this->TargetSize[0] = size[0];
+  this->TargetSize[1] = size[1];
+  return true;
+}
+
+bool tvCellProjectionResources::Project(
+  vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
+{
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglViewport(0, 0, frame.Size[0], frame.Size[1]);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  if (this->Order.empty())
+  {
+    return true;
+  }
+  if (this->VS.empty())
+  {
+    this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
+    this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
+  }
+  vtkShaderProgram* program =
+    window->GetShaderCache()->ReadyShaderProgram(this->VS.c_str(), this->FS.c_str(), "");
+  if (!program)
+  {
+    error = "the cell projection shaders did not compile or link";
+    return false;
+  }
+  this->Mesh.Bind(program);
+  this->TF.Bind(program, frame.Mode);
+  this->Tables.Bind(program);
+  this->OrderTexture->Activate();
+  this->Depth->Activate();
+  program->SetUniformi("tvOrder", this->OrderTexture->GetTextureUnit());
+  program->SetUniformi("tvDepth", this->Depth->GetTextureUnit());
+  program->SetUniformMatrix4x4("tvMCVC", const_cast<float*>(frame.MCVC));
+  program->SetUniformMatrix4x4("tvVCDC", const_cast<float*>(frame.VCDC));
+  program->SetUniformMatrix4x4("tvInvVCDC", const_cast<float*>(frame.InvVCDC));
+  const float viewport[2] = { static_cast<float>(frame.Size[0]), static_cast<float>(frame.Size[1]) };
+  program->SetUniform2f("tvViewportSize", viewport);
+
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglEnable(GL_CULL_FACE);
+  state->vtkglCullFace(GL_FRONT);
+  glEnable(GL_DEPTH_CLAMP);
+  this->VAO->Bind();
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(12 * this->Order.size()));
+  this->VAO->Release();
+  glDisable(GL_DEPTH_CLAMP);
+  state->vtkglDisable(GL_CULL_FACE);
+  this->Depth->Deactivate();
+  this->OrderTexture->Deactivate();
+  this->Tables.Unbind();
+  this->TF.Unbind();
+  this->Mesh.Unbind();
+  return true;
+}
+
+void tvCellProjectionResources::Blend(vtkOpenGLRenderWindow* window, const Frame& frame)
+{
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(window, nullptr, tvCellProjectionBlendFS, ""));
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  if (!this->Quad->Program)
+  {
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglViewport(frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1]);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->Color->Activate();
+  this->Quad->Program->SetUniformi("tvColor", this->Color->GetTextureUnit());
+  this->Quad->Render();
+  this->Color->Deactivate();
+}
+
+bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Frame& frame,
+  std::vector<float>* capture, std::string& error)
+{
+  if (!this->UploadOrder(window, error) || !this->EnsureTargets(window, frame.Size, error))
+  {
+    return false;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglViewport savedViewport(state);
+  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
+  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
+  vtkOpenGLState::ScopedglClearColor savedClear(state);
+  vtkOpenGLState::ScopedglEnableDisable savedBlendOn(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+
+  // The opaque scene's depth, from the framebuffer the renderer draws into.
+  this->Depth->CopyFromFrameBuffer(
+    frame.Origin[0], frame.Origin[1], 0, 0, frame.Size[0], frame.Size[1]);
+
+  state->PushFramebufferBindings();
+  this->Framebuffer->Bind();
+  this->Framebuffer->ActivateDrawBuffers(1);
+  const bool ok = this->Project(window, frame, error);
+  if (ok && capture)
+  {
+    capture->resize(static_cast<size_t>(frame.Size[0]) * frame.Size[1] * 4);
+    this->Framebuffer->ActivateReadBuffer(0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, frame.Size[0], frame.Size[1], GL_RGBA, GL_FLOAT, capture->data());
+  }
+  state->PopFramebufferBindings();
+  if (ok)
+  {
+    this->Blend(window, frame);
+  }
+  return ok;
+}
+
+void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Mesh.ReleaseGraphicsResources(window);
+  this->TF.ReleaseGraphicsResources(window);
+  this->Tables.ReleaseGraphicsResources(window);
+  this->OrderTexture->ReleaseGraphicsResources(window);
+  this->OrderBuffer->ReleaseGraphicsResources();
+  this->OrderTexels = 0;
+  this->Color->ReleaseGraphicsResources(window);
+  this->Depth->ReleaseGraphicsResources(window);
+  this->Framebuffer->ReleaseGraphicsResources(window);
+  this->TargetSize[0] = this->TargetSize[1] = 0;
+  this->VAO->ReleaseGraphicsResources();
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(window);
+    this->Quad.reset();
+  }
+}

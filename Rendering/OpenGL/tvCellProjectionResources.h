@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvCellProjectionResources.h
+ * @brief  the GPU objects and passes of vtkOpenGLCellProjectionMapper
+ *
+ * - the visibility order as an R32I buffer texture (re-uploaded each frame,
+ *   re-created only when its length changes);
+ * - the RGBA32F target and a depth texture holding a copy of the scene's
+ *   depth (the opaque geometry drawn before the volume);
+ * - the projection pass (tvCellProjectionVS/FS: 12 attribute-less vertices
+ *   per tet, front faces culled, depth clamp, back-to-front premultiplied
+ *   blending), the readback of the float image, and the final blend onto the
+ *   window with a full-screen quad.
+ */
+#ifndef tvCellProjectionResources_h
+#define tvCellProjectionResources_h
+
+#include "tvOpenGLIntegrationTables.h"
+#include "tvOpenGLMeshBuffers.h"
+#include "tvOpenGLTransferFunction.h"
+
+#include "vtkNew.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkTextureObject;
+class vtkWindow;
+
+class tvCellProjectionResources
+{
+public:
+  tvCellProjectionResources();
+  ~tvCellProjectionResources();
+
+  tvOpenGLMeshBuffers Mesh;
+  tvOpenGLTransferFunction TF;
+  tvOpenGLIntegrationTables Tables;
+  std::vector<int32_t> Order; // back to front, tet ids
+
+  /// Matrices (column-major floats) of one frame.
+  struct Frame
+  {
+    float MCVC[16];    // shifted model -> eye
+    float VCDC[16];    // eye -> clip
+    float InvVCDC[16]; // clip -> eye
+    int Origin[2];     // renderer's lower-left pixel in the window
+    int Size[2];       // renderer's size in pixels
+    int Mode;          // integration mode
+  };
+
+  /**
+   * Copy the scene's depth, draw Order into the float target, read it back
+   * into `capture` when non-null, and blend it onto the current framebuffer.
+   */
+  bool Render(vtkOpenGLRenderWindow* window, const Frame& frame, std::vector<float>* capture,
+    std::string& error);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  /// GPU bytes of the order buffer.
+  size_t GetOrderBytes() const { return this->OrderBytes; }
+
+private:
+  tvCellProjectionResources(const tvCellProjectionResources&) = delete;
+  void operator=(const tvCellProjectionResources&) = delete;
+
+  bool UploadOrder(vtkOpenGLRenderWindow* window, std::string& error);
+  bool EnsureTargets(vtkOpenGLRenderWindow* window, const int size[2], std::string& error);
+  bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
+  void Blend(vtkOpenGLRenderWindow* window, const Frame& frame);
+
+  vtkNew<vtkOpenGLBufferObject> OrderBuffer;
+  vtkNew<vtkTextureObject> OrderTexture;
+  size_t OrderTexels = 0;
+  size_t OrderBytes = 0;
+  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkNew<vtkTextureObject> Color;
+  vtkNew<vtkTextureObject> Depth;
+  int TargetSize[2] = { 0, 0 };
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::string VS;
+  std::string FS;
+};
+
+#endif

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkOpenGLCellProjectionMapper.h"
+
+#include "tvCellProjectionResources.h"
+#include "vtkPreIntegrationTable.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraTransferFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkCellCenterDepthSort.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+
+#if __has_include("vtkMPVOVisibilitySort.h") && __has_include("vtkXMPVOVisibilitySort.h")
+#include "vtkMPVOVisibilitySort.h"
+#include "vtkXMPVOVisibilitySort.h"
+#define TV_HAVE_MPVO 1
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+vtkStandardNewMacro(vtkOpenGLCellProjectionMapper);
+
+vtkOpenGLCellProjectionMapper::vtkOpenGLCellProjectionMapper()
+  : Resources(new tvCellProjectionResources)
+{
+}
+
+vtkOpenGLCellProjectionMapper::~vtkOpenGLCellProjectionMapper() = default;
+
+void vtkOpenGLCellProjectionMapper::SetVisibilitySort(vtkVisibilitySort* sort)
+{
+  if (this->UserSort != sort)
+  {
+    this->UserSort = sort;
+    this->Modified();
+  }
+}
+
+const char* vtkOpenGLCellProjectionMapper::GetLastSortName() const
+{
+  return this->LastSort ? this->LastSort->GetClassName() : "none";
+}
+
+double vtkOpenGLCellProjectionMapper::GetLastTableBuildSeconds() const
+{
+  return this->Resources->Tables.GetPreIntegrationTable()->GetLastBuildSeconds();
+}
+
+double vtkOpenGLCellProjectionMapper::GetGPUBytesPerTet() const
+{
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  if (nt == 0)
+  {
+    return 0.0;
+  }
+  // The mesh (points, tets, cell scalars) and the per-frame order.
+  return static_cast<double>(this->Resources->Mesh.GetGPUBytes() +
+           this->Resources->GetOrderBytes()) /
+    static_cast<double>(nt);
+}
+
+void vtkOpenGLCellProjectionMapper::UpdateMeshDerived()
+{
+  if (this->DerivedMeshTime == this->Mesh->GetBuildTime())
+  {
+    return;
+  }
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  const int32_t* tets = this->Mesh->GetTets();
+  const double* p = this->Mesh->GetPoints();
+  double longest = 0.0;
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double* pa = p + 3 * tets[4 * t + a];
+        const double* pb = p + 3 * tets[4 * t + b];
+        const double d = (pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
+          (pa[2] - pb[2]) * (pa[2] - pb[2]);
+        longest = std::max(longest, d);
+      }
+    }
+  }
+  this->LongestEdge = std::sqrt(longest);
+  this->ConvexBoundary = true; // decided by the MPVO sort's convexity test on the first frame
+  this->AutoSort = nullptr;
+  this->DerivedMeshTime = this->Mesh->GetBuildTime();
+}
+
+bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkUnstructuredGrid* grid = this->Mesh->GetTetrahedralGrid();
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  if (!grid || grid->GetNumberOfCells() != nt)
+  {
+    this->ReportError("the mesh's tetrahedral grid does not match its tets; cannot sort");
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  vtkVisibilitySort* sort = this->UserSort;
+  if (!sort)
+  {
+    if (!this->AutoSort)
+    {
+#ifdef TV_HAVE_MPVO
+      if (this->ConvexBoundary)
+      {
+        auto mpvo = vtkSmartPointer<vtkMPVOVisibilitySort>::New();
+        mpvo->SetNonConvexOff();
+        this->AutoSort = mpvo;
+      }
+      else
+      {
+        this->AutoSort = vtkSmartPointer<vtkXMPVOVisibilitySort>::New();
+      }
+#else
+      this->AutoSort = vtkSmartPointer<vtkCellCenterDepthSort>::New();
+#endif
+    }
+    sort = this->AutoSort;
+  }
+  auto run = [&](vtkVisibilitySort* s) {
+    s->SetInput(grid);
+    s->SetCamera(ren->GetActiveCamera());
+    s->SetModelTransform(vol->GetMatrix());
+    s->SetDirectionToBackToFront();
+    s->SetMaxCellsReturned(1 << 20);
+    s->InitTraversal();
+  };
+  run(sort);
+#ifdef TV_HAVE_MPVO
+  // MPVO is exact for convex meshes only: switch to XMPVO once the mesh shows it is not.
+  if (auto* mpvo = vtkMPVOVisibilitySort::SafeDownCast(sort))
+  {
+    if (sort == this->AutoSort && !mpvo->GetMeshIsConvex() &&
+      !vtkXMPVOVisibilitySort::SafeDownCast(sort))
+    {
+      this->ConvexBoundary = false;
+      this->AutoSort = vtkSmartPointer<vtkXMPVOVisibilitySort>::New();
+      sort = this->AutoSort;
+      run(sort);
+    }
+  }
+#endif
+  std::vector<int32_t>& order = this->Resources->Order;
+  order.clear();
+  order.reserve(static_cast<size_t>(nt - this->CulledTets));
+  while (vtkIdTypeArray* cells = sort->GetNextCells())
+  {
+    const vtkIdType n = cells->GetNumberOfTuples();
+    if (n == 0)
+    {
+      break;
+    }
+    const vtkIdType* ids = cells->GetPointer(0);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType t = ids[k];
+      if (t >= 0 && t < nt && this->Visible[t])
+      {
+        order.push_back(static_cast<int32_t>(t));
+      }
+    }
+  }
+  this->LastSort = sort;
+  this->LastSortSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+namespace
+{
+void ToColumnMajor(vtkMatrix4x4* m, float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+}
+
+void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
+  if (!window)
+  {
+    this->ReportError("vtkOpenGLCellProjectionMapper needs an OpenGL render window.");
+    return;
+  }
+  this->CapturedImage.clear();
+  if (!this->PrepareInput(vol))
+  {
+    return;
+  }
+  this->UpdateVisibility();
+  this->UpdateMeshDerived();
+  std::string error;
+  tvCellProjectionResources& res = *this->Resources;
+  const int mode = this->LastIntegrationMode;
+  if (!res.Mesh.Update(window, this->Mesh, false, error) ||
+    !res.TF.Update(window, *this->TransferFunction) ||
+    !res.Tables.Update(window, mode, this->TransferFunction, this->Mesh->GetScalarRange(),
+      this->LongestEdge > 0 ? this->LongestEdge : 1.0, error))
+  {
+    this->ReportError(error.empty() ? "uploading the transfer function failed" : error);
+    return;
+  }
+  this->LastTableRebuilt = res.Tables.GetLastUpdateRebuilt();
+  if (!this->UpdateOrder(ren, vol))
+  {
+    return;
+  }
+  this->LastDrawnTets = static_cast<vtkIdType>(res.Order.size());
+
+  tvCellProjectionResources::Frame frame;
+  ren->GetTiledSizeAndOrigin(&frame.Size[0], &frame.Size[1], &frame.Origin[0], &frame.Origin[1]);
+  if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
+  {
+    return;
+  }
+  frame.Mode = mode;
+  vtkCamera* cam = ren->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> shift, modelShift, mcvc, vcdc, inv;
+  const double* sh = res.Mesh.GetShift();
+  for (int k = 0; k < 3; ++k)
+  {
+    shift->SetElement(k, 3, sh[k]);
+  }
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), shift, modelShift);
+  vtkMatrix4x4::Multiply4x4(cam->GetModelViewTransformMatrix(), modelShift, mcvc);
+  const double aspect = static_cast<double>(frame.Size[0]) / frame.Size[1];
+  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(aspect, -1, 1));
+  vtkMatrix4x4::Invert(vcdc, inv);
+  ToColumnMajor(mcvc, frame.MCVC);
+  ToColumnMajor(vcdc, frame.VCDC);
+  ToColumnMajor(inv, frame.InvVCDC);
+
+  if (!res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error))
+  {
+    this->CapturedImage.clear();
+    this->ReportError(error);
+    return;
+  }
+  if (this->CaptureFloatImage)
+  {
+    this->CapturedSize[0] = frame.Size[0];
+    this->CapturedSize[1] = frame.Size[1];
+  }
+}
+
+void vtkOpenGLCellProjectionMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Resources->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VisibilitySort: " << (this->UserSort ? this->UserSort->GetClassName() : "auto")
+     << "\n";
+  os << indent << "LastSort: " << this->GetLastSortName() << "\n";
+  os << indent << "LongestEdge: " << this->LongestEdge << "\n";
+  os << indent << "LastDrawnTets: " << this->LastDrawnTets << "\n";
+}

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkOpenGLCellProjectionMapper
+ * @brief   GPU cell projection of tetrahedra with the mesh resident on the GPU
+ *
+ * A drop-in replacement for vtkProjectedTetrahedraMapper (a
+ * vtkUnstructuredGridVolumeMapper taking vtkColorTransferFunction +
+ * vtkPiecewiseFunction through vtkVolumeProperty), after Weiler, Kraus, Merz &
+ * Ertl, "Hardware-based view-independent cell projection" (IEEE TVCG 2003):
+ *
+ * 1. Mesh on the GPU (tvOpenGLMeshBuffers: points + scalars, 4 ids per tet,
+ *    buffer textures), uploaded when the mesh changes; the transfer function's
+ *    nodes (tvOpenGLTransferFunction) when it changes; the integration tables
+ *    (tvOpenGLIntegrationTables) when the mode needs them.
+ * 2. Visibility order, back to front, of the tets the TF does not cull
+ *    (vtkTetraGPUVolumeMapper::Visible): by default MPVO (Williams 1992) for
+ *    a convex mesh and XMPVO (Silva et al. 1998) for a non-convex one where
+ *    those sorts are available, VTK's vtkCellCenterDepthSort otherwise, or
+ *    the sort set with SetVisibilitySort. Per frame only this order (4 bytes
+ *    per drawn tet) is uploaded.
+ * 3. One draw of 12 vertices per tet with no vertex attributes: gl_VertexID
+ *    gives (slot, face, corner), the vertex shader fetches the tet and its
+ *    points and computes the tet's four barycentric planes and vertex scalars
+ *    as flat varyings. Front faces are culled, so each pixel of a tet's
+ *    projection gets one fragment, on its exit face; depth clamping keeps
+ *    faces beyond the far plane. This is what survives a camera inside the
+ *    mesh or a tet cut by the near plane: the entry is max(near plane,
+ *    entering planes), nothing is dropped (vtkProjectedTetrahedraMapper drops
+ *    such tets).
+ * 4. Fragment stage: the ray from the near plane through the pixel centre,
+ *    entry and exit through the four planes (perspective or parallel), exit
+ *    clipped at the far plane and at the depth of the opaque geometry already
+ *    drawn (a copy of the scene's depth); s_f and s_b from the linear field
+ *    (or the cell scalar); (s_f, s_b, l) integrated by the integration mode:
+ *    - Constant: colour and attenuation averaged at the ends; loses accuracy
+ *      wherever the TF varies inside a segment (sharp features, large cells);
+ *    - PreIntegrated (Roettger et al. 2000, vtkPreIntegrationTable): limited
+ *      by the table's resolution (trilinear interpolation across TF features
+ *      narrower than a few samples), rebuilt on every TF edit;
+ *    - PartialPreIntegrated (Moreland & Angel 2004, vtkPartialPreIntegrationTable):
+ *      split at TF nodes, psi from a TF-independent table; loses ~1e-4 only
+ *      where a piece's optical depth is large (psi's table interpolation);
+ *    - Exact: split at TF nodes, psi by quadrature on the GPU; float rounding only.
+ *    Segments are blended back to front (premultiplied over) into an RGBA32F
+ *    framebuffer.
+ * 5. The float image is blended onto the render window (premultiplied over)
+ *    with a full-screen quad, and optionally kept (CaptureFloatImage).
+ *
+ * Categorical cell data (integer cell scalars with an indexed-lookup
+ * vtkColorTransferFunction) is drawn per cell with the colour and attenuation
+ * of its own value, in Constant mode (exact for a constant field).
+ */
+#ifndef vtkOpenGLCellProjectionMapper_h
+#define vtkOpenGLCellProjectionMapper_h
+
+#include "vtkTetraGPUVolumeMapper.h"
+
+#include "vtkSmartPointer.h"   // for members
+#include "vtkVisibilitySort.h" // for vtkSmartPointer members
+
+#include <memory> // for std::unique_ptr
+
+class vtkRenderer;
+class vtkVisibilitySort;
+class vtkWindow;
+class tvCellProjectionResources;
+
+class VTKTETRAVOLUME_EXPORT vtkOpenGLCellProjectionMapper : public vtkTetraGPUVolumeMapper
+{
+public:
+  static vtkOpenGLCellProjectionMapper* New();
+  vtkTypeMacro(vtkOpenGLCellProjectionMapper, vtkTetraGPUVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  ///@{
+  /**
+   * The visibility sort; nullptr (default) picks one from the mesh (see the
+   * class description). A sort set here is used as given (back to front).
+   */
+  void SetVisibilitySort(vtkVisibilitySort* sort);
+  vtkVisibilitySort* GetVisibilitySort() const { return this->UserSort; }
+  ///@}
+
+  /// The class name of the sort the last frame used.
+  const char* GetLastSortName() const;
+
+  double GetGPUBytesPerTet() const override;
+
+  ///@{
+  /// Last frame: tets drawn, seconds spent sorting, and whether the pre-integration
+  /// table was rebuilt (with its build time).
+  vtkGetMacro(LastDrawnTets, vtkIdType);
+  vtkGetMacro(LastSortSeconds, double);
+  vtkGetMacro(LastTableRebuilt, bool);
+  double GetLastTableBuildSeconds() const;
+  ///@}
+
+  /// Longest edge of the current mesh (the longest segment inside a tet).
+  vtkGetMacro(LongestEdge, double);
+
+protected:
+  vtkOpenGLCellProjectionMapper();
+  ~vtkOpenGLCellProjectionMapper() override;
+
+  bool UpdateOrder(vtkRenderer* ren, vtkVolume* vol);
+  void UpdateMeshDerived();
+
+  std::unique_ptr<tvCellProjectionResources> Resources;
+  vtkSmartPointer<vtkVisibilitySort> UserSort;
+  vtkSmartPointer<vtkVisibilitySort> AutoSort;
+  vtkVisibilitySort* LastSort = nullptr;
+  vtkMTimeType DerivedMeshTime = 0;
+  double LongestEdge = 0.0;
+  bool ConvexBoundary = true;
+  vtkIdType LastDrawnTets = 0;
+  double LastSortSeconds = 0.0;
+  bool LastTableRebuilt = false;
+
+private:
+  vtkOpenGLCellProjectionMapper(const vtkOpenGLCellProjectionMapper&) = delete;
+  void operator=(const vtkOpenGLCellProjectionMapper&) = delete;
+};
+
+#endif
