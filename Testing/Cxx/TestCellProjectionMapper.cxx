@@ -1,0 +1,537 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkOpenGLCellProjectionMapper against the exact reference (vtkTetraReferenceRenderer) and
+// VTK's vtkProjectedTetrahedraMapper, on grid16, bluntfin, torus and a camera inside the mesh.
+#include "tvScenes.h"
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkTetraImageMetrics.h"
+#include "vtkTetraMesh.h"
+#if __has_include("vtkTetraReferenceRenderer.h")
+#include "vtkTetraReferenceRenderer.h"
+#define TV_HAVE_REFERENCE 1
+#endif
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProjectedTetrahedraMapper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#ifndef TV_HAVE_REFERENCE
+TEST(CellProjection, NeedsTheReferenceRenderer)
+{
+  GTEST_SKIP() << "vtkTetraReferenceRenderer is not in this build: nothing to compare against";
+}
+#else
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <vector>
+
+namespace
+{
+constexpr int W = 128;
+constexpr int H = 128;
+
+using Image = std::vector<float>;
+
+/// The named scene, built once per process (test speed); nullptr with `error` when it cannot be.
+const tv::Scene* FindScene(const std::string& name, std::string& error)
+{
+  static std::map<std::string, tv::Scene> scenes;
+  static std::map<std::string, std::string> errors;
+  auto it = scenes.find(name);
+  if (it == scenes.end())
+  {
+    if (errors.count(name))
+    {
+      error = errors[name];
+      return nullptr;
+    }
+    tv::Scene s;
+    if (!tv::MakeScene(name, s, error))
+    {
+      errors[name] = error;
+      return nullptr;
+    }
+    it = scenes.emplace(name, s).first;
+  }
+  return &it->second;
+}
+
+const tv::Scene& GetScene(const std::string& name)
+{
+  std::string error;
+  const tv::Scene* s = FindScene(name, error);
+  if (!s)
+  {
+    ADD_FAILURE() << error;
+    static tv::Scene empty;
+    return empty;
+  }
+  return *s;
+}
+
+/// grid16 with a slot cut out of it (x in [0.3, 0.7], y > 0.35): rays leave and re-enter.
+tv::Scene NotchedGrid()
+{
+  tv::Scene s = GetScene("grid16");
+  vtkNew<vtkUnstructuredGrid> g;
+  g->SetPoints(s.Grid->GetPoints());
+  g->GetPointData()->ShallowCopy(s.Grid->GetPointData());
+  g->Allocate(s.Grid->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
+  {
+    s.Grid->GetCellPoints(c, ids);
+    double centre[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      s.Grid->GetPoint(ids->GetId(k), x);
+      for (int a = 0; a < 3; ++a)
+      {
+        centre[a] += x[a] / ids->GetNumberOfIds();
+      }
+    }
+    if (centre[0] > 0.3 && centre[0] < 0.7 && centre[1] > 0.35)
+    {
+      continue;
+    }
+    g->InsertNextCell(s.Grid->GetCellType(c), ids);
+  }
+  s.Grid = g;
+  s.Name = "notched";
+  return s;
+}
+
+void SelectArray(vtkUnstructuredGridVolumeMapper* m, const tv::Scene& s)
+{
+  m->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+                                 : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  m->SelectScalarArray(s.Array.c_str());
+}
+
+/// A window with one renderer and the scene's volume under mapper `m`.
+struct Viewer
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+
+  Viewer(const tv::Scene& s, vtkAbstractVolumeMapper* m, int w = W, int h = H)
+  {
+    this->Window->SetSize(w, h);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Volume->SetMapper(m);
+    this->Volume->SetProperty(s.Property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+  void Pose(const tv::Scene& s, int k) { tv::ApplyPose(s.Pose(k), this->Renderer->GetActiveCamera()); }
+};
+
+Image Capture(vtkOpenGLCellProjectionMapper* m)
+{
+  vtkNew<vtkFloatArray> a;
+  int size[2] = { 0, 0 };
+  Image img;
+  if (m->GetLastFloatImage(a, size))
+  {
+    img.assign(a->GetPointer(0), a->GetPointer(0) + 4 * size[0] * size[1]);
+  }
+  return img;
+}
+
+Image Reference(const tv::Scene& s, int pose, int w = W, int h = H)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+                                    : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(s.Array.c_str());
+  EXPECT_TRUE(mesh->Build(s.Grid));
+  vtkNew<vtkCamera> cam;
+  tv::ApplyPose(s.Pose(pose), cam);
+  vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetMesh(mesh);
+  ref->SetProperty(s.Property);
+  ref->SetCamera(cam);
+  ref->SetSize(w, h);
+  EXPECT_TRUE(ref->Render());
+  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
+  return Image(a->GetPointer(0), a->GetPointer(0) + 4 * w * h);
+}
+
+vtkTetraImageMetrics::Result Compare(const Image& test, const Image& ref)
+{
+  EXPECT_EQ(test.size(), ref.size());
+  if (test.size() != ref.size() || test.empty())
+  {
+    return {};
+  }
+  return vtkTetraImageMetrics::Compare(test.data(), ref.data(), static_cast<long long>(test.size() / 4));
+}
+
+double Coverage(const Image& img)
+{
+  size_t n = 0;
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    n += img[i] > 1e-3f;
+  }
+  return img.empty() ? 0.0 : static_cast<double>(n) / (img.size() / 4);
+}
+
+void Print(const std::string& what, const vtkTetraImageMetrics::Result& r)
+{
+  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
+            << r.BadPixels << " nan_pixels " << r.NaNPixels << "\n";
+}
+
+/// rmse of each mode against the reference on pose 0 of a scene.
+void CheckModes(const tv::Scene& s, const double bounds[4])
+{
+  const std::string name = s.Name;
+  const Image ref = Reference(s, 0);
+  ASSERT_GT(Coverage(ref), 0.05) << "the reference sees the volume";
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  const int modes[4] = { vtkTetraGPUVolumeMapper::Constant, vtkTetraGPUVolumeMapper::PreIntegrated,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated, vtkTetraGPUVolumeMapper::Exact };
+  for (int k = 0; k < 4; ++k)
+  {
+    m->SetIntegrationMode(modes[k]);
+    const auto t0 = std::chrono::steady_clock::now();
+    v.Window->Render();
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+    const Image img = Capture(m);
+    const auto r = Compare(img, ref);
+    Print(name + " " + vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(modes[k]) + " (" +
+        std::to_string(ms) + " ms, sort " + m->GetLastSortName() + ")",
+      r);
+    EXPECT_TRUE(r.Valid);
+    EXPECT_EQ(r.NaNPixels, 0);
+    EXPECT_LT(r.RMSE, bounds[k]) << name << " mode " << modes[k];
+  }
+}
+}
+
+// Bounds: twice the rmse measured on llvmpipe at 128x128 (Constant, PreIntegrated,
+// PartialPreIntegrated, Exact), floor 1e-5 for the modes that are exact up to float.
+TEST(CellProjection, Grid16ModesAgainstReference)
+{
+  // measured 4.7e-3, 8.8e-5, 6.3e-6, 6.3e-6
+  const double bounds[4] = { 1e-2, 2e-4, 1.3e-5, 1.3e-5 };
+  CheckModes(GetScene("grid16"), bounds);
+}
+
+TEST(CellProjection, BluntfinModesAgainstReference)
+{
+  // measured 8.4e-5, 2.2e-5, 2.0e-6, 2.0e-6
+  const double bounds[4] = { 2e-4, 5e-5, 1e-5, 1e-5 };
+  CheckModes(GetScene("bluntfin"), bounds);
+}
+
+TEST(CellProjection, TorusModesAgainstReference)
+{
+  // Not measured yet (the torus scene is not built here): notched-grid figures times 4.
+  const double bounds[4] = { 2.5e-2, 5e-4, 5e-5, 5e-5 };
+  std::string error;
+  const tv::Scene* s = FindScene("torus", error);
+  if (!s)
+  {
+    GTEST_SKIP() << "no torus scene in this build: " << error;
+  }
+  CheckModes(*s, bounds);
+}
+
+// A non-convex mesh (rays leave and re-enter) in the meantime.
+TEST(CellProjection, NotchedGridModesAgainstReference)
+{
+  // measured 2.7e-3, 5.4e-5, 6.3e-6, 6.3e-6
+  const double bounds[4] = { 6e-3, 1.2e-4, 1.3e-5, 1.3e-5 };
+  CheckModes(NotchedGrid(), bounds);
+}
+
+// The camera inside the mesh: tets cut by the near plane are clipped, not dropped.
+TEST(CellProjection, CameraInsideLosesNoCells)
+{
+  const tv::Scene& s = GetScene("inside");
+  const Image ref = Reference(s, 0);
+  ASSERT_GT(Coverage(ref), 0.5);
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  const auto r = Compare(Capture(m), ref);
+  Print("inside, cp-exact", r);
+  EXPECT_EQ(r.NaNPixels, 0);
+  EXPECT_LT(r.RMSE, 1e-5); // measured 3.4e-6
+  // VTK's projected tetrahedra drop the tets cut by the near plane.
+  vtkNew<vtkProjectedTetrahedraMapper> pt;
+  pt->SetInputData(s.Grid);
+  SelectArray(pt, s);
+  Viewer vp(s, pt);
+  vp.Pose(s, 0);
+  vp.Window->Render();
+  vtkNew<vtkFloatArray> rgba;
+  vp.Window->GetRGBAPixelData(0, 0, W - 1, H - 1, 0, rgba);
+  const Image ptImg(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * W * H);
+  Print("inside, vtk-projected-tetra (window readback)", Compare(ptImg, ref));
+}
+
+// Perspective and parallel projection agree with the reference.
+TEST(CellProjection, ParallelProjection)
+{
+  tv::Scene s = GetScene("grid16");
+  s.Parallel = true;
+  const Image ref = Reference(s, 1);
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 1);
+  v.Window->Render();
+  const auto r = Compare(Capture(m), ref);
+  Print("grid16 parallel, cp-exact", r);
+  EXPECT_LT(r.RMSE, 1e-5); // measured 7.7e-7
+}
+
+namespace
+{
+Image WindowRGB(vtkRenderWindow* w, int width, int height)
+{
+  vtkNew<vtkFloatArray> rgba;
+  w->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, rgba);
+  Image img(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * width * height);
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    img[i] = 0.0f; // the window's alpha is not the volume's: compare colour only
+  }
+  return img;
+}
+
+Image DropAlpha(Image img)
+{
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    img[i] = 0.0f;
+  }
+  return img;
+}
+}
+
+// Where VTK's projected tetrahedra are accurate (a fine grid, a smooth TF), both agree
+// within PT's own error, and ours is closer to the reference.
+TEST(CellProjection, AgreesWithProjectedTetraOnASmoothScene)
+{
+  tv::Scene s = GetScene("grid32");
+  double r[2];
+  s.Grid->GetPointData()->GetArray(s.Array.c_str())->GetRange(r);
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(r[0], 0.2, 0.3, 0.8);
+  ctf->AddRGBPoint(r[1], 0.9, 0.6, 0.2);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->AddPoint(r[0], 0.0);
+  pwf->AddPoint(r[1], 0.5);
+  vtkNew<vtkVolumeProperty> p;
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(s.Radius);
+  s.Property = p;
+  const Image refRGBA = Reference(s, 0);
+  ASSERT_GT(Coverage(refRGBA), 0.2);
+  const Image ref = DropAlpha(refRGBA);
+
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  const Image ours = DropAlpha(Capture(m));
+  const Image oursWindow = WindowRGB(v.Window, W, H);
+
+  vtkNew<vtkProjectedTetrahedraMapper> pt;
+  pt->SetInputData(s.Grid);
+  SelectArray(pt, s);
+  Viewer vp(s, pt);
+  vp.Pose(s, 0);
+  vp.Window->Render();
+  const Image ptImg = WindowRGB(vp.Window, W, H);
+
+  const auto ptErr = Compare(ptImg, ref);
+  const auto ourErr = Compare(ours, ref);
+  const auto ourWinErr = Compare(oursWindow, ref);
+  const auto between = Compare(oursWindow, ptImg);
+  Print("smooth grid32 (RGB), vtk-projected-tetra vs reference", ptErr);
+  Print("smooth grid32 (RGB), cp-exact float vs reference", ourErr);
+  Print("smooth grid32 (RGB), cp-exact window (8-bit) vs reference", ourWinErr);
+  Print("smooth grid32 (RGB), cp-exact window vs vtk-projected-tetra", between);
+  // Measured (128x128): PT 1.07e-3, ours (float) 5.0e-5, ours (8-bit window) 7.4e-4,
+  // ours vs PT 1.16e-3 (PT's error plus the 8-bit readback's 1/510 rounding).
+  EXPECT_LT(between.RMSE, 1.5 * ptErr.RMSE + 1.0 / 255.0);
+  EXPECT_LT(ourErr.RMSE, ptErr.RMSE);
+}
+
+// A TF edit re-renders correctly; Exact needs no table.
+TEST(CellProjection, TransferFunctionEdit)
+{
+  tv::Scene s = GetScene("grid16");
+  vtkNew<vtkVolumeProperty> p;
+  p->DeepCopy(s.Property);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->DeepCopy(s.Property->GetScalarOpacity());
+  p->SetScalarOpacity(pwf);
+  s.Property = p;
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  m->SetIntegrationMode(vtkTetraGPUVolumeMapper::Exact);
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  const Image before = Capture(m);
+  double range[2];
+  pwf->GetRange(range);
+  pwf->AddPoint(range[0] + 0.25 * (range[1] - range[0]), 0.8);
+  v.Window->Render();
+  EXPECT_FALSE(m->GetLastTableRebuilt());
+  const Image after = Capture(m);
+  const auto r = Compare(after, Reference(s, 0));
+  Print("after a TF edit, cp-exact", r);
+  EXPECT_LT(r.RMSE, 5e-5);
+  EXPECT_GT(Compare(after, before).RMSE, 1e-3); // the edit shows
+  // PreIntegrated rebuilds its table once per TF, not per frame.
+  m->SetIntegrationMode(vtkTetraGPUVolumeMapper::PreIntegrated);
+  v.Window->Render();
+  EXPECT_TRUE(m->GetLastTableRebuilt());
+  v.Window->Render();
+  EXPECT_FALSE(m->GetLastTableRebuilt());
+  pwf->AddPoint(range[0] + 0.3 * (range[1] - range[0]), 0.1);
+  v.Window->Render();
+  EXPECT_TRUE(m->GetLastTableRebuilt());
+  std::cout << "pre-integration table rebuild: " << m->GetLastTableBuildSeconds() << " s\n";
+}
+
+// Opaque geometry inside the volume clips the segments behind it.
+TEST(CellProjection, OpaqueGeometryClipsTheVolume)
+{
+  const tv::Scene& s = GetScene("grid16");
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  const Image without = Capture(m);
+  const double radius = 0.15;
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(s.Center);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(64);
+  sphere->SetPhiResolution(64);
+  vtkNew<vtkPolyDataMapper> pm;
+  pm->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(pm);
+  v.Renderer->AddActor(actor);
+  v.Window->Render();
+  const Image with = Capture(m);
+  ASSERT_EQ(with.size(), without.size());
+  // The centre pixel's ray ends on the sphere: the reference with the far plane there.
+  // (W and H are even: the view axis passes between pixels; take the 2x2 average.)
+  tv::Scene clipped = s;
+  tv::CameraPose pose = s.Pose(0);
+  const double dist = std::sqrt(std::pow(pose.Position[0] - s.Center[0], 2) +
+    std::pow(pose.Position[1] - s.Center[1], 2) + std::pow(pose.Position[2] - s.Center[2], 2));
+  pose.Far = dist - radius;
+  clipped.Poses = { pose };
+  const Image ref = Reference(clipped, 0);
+  double a = 0, aref = 0, afull = 0;
+  for (int j = H / 2 - 1; j <= H / 2; ++j)
+  {
+    for (int i = W / 2 - 1; i <= W / 2; ++i)
+    {
+      const size_t k = 4 * (static_cast<size_t>(j) * W + i) + 3;
+      a += with[k] / 4;
+      aref += ref[k] / 4;
+      afull += without[k] / 4;
+    }
+  }
+  std::cout << "centre alpha: with sphere " << a << ", reference clipped " << aref
+            << ", without sphere " << afull << "\n";
+  EXPECT_NEAR(a, aref, 2e-3);
+  EXPECT_LT(a, afull - 0.01);
+  // Away from the sphere nothing changes.
+  for (int k = 0; k < 4; ++k)
+  {
+    const size_t idx = 4 * (static_cast<size_t>(H / 8) * W + W / 8) + k;
+    EXPECT_FLOAT_EQ(with[idx], without[idx]);
+  }
+}
+
+// Tets the TF makes transparent are not drawn; all transparent draws nothing.
+TEST(CellProjection, CulledTetsAreNotDrawn)
+{
+  tv::Scene s = GetScene("bluntfin");
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(s.Grid);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  const vtkIdType nt = m->GetMesh()->GetNumberOfTets();
+  std::cout << "bluntfin: " << m->GetCulledTets() << " of " << nt << " tets culled; drawn "
+            << m->GetLastDrawnTets() << "; GPU bytes per tet " << m->GetGPUBytesPerTet() << "\n";
+  EXPECT_EQ(m->GetLastDrawnTets(), nt - m->GetCulledTets());
+  EXPECT_GT(m->GetCulledTets(), 0);
+  EXPECT_LE(m->GetGPUBytesPerTet(), 64.0);
+  vtkNew<vtkVolumeProperty> p;
+  p->DeepCopy(s.Property);
+  vtkNew<vtkPiecewiseFunction> zero;
+  zero->AddPoint(0.0, 0.0);
+  zero->AddPoint(1.0, 0.0);
+  p->SetScalarOpacity(zero);
+  v.Volume->SetProperty(p);
+  v.Window->Render();
+  EXPECT_EQ(m->GetLastDrawnTets(), 0);
+  const Image img = Capture(m);
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(*std::max_element(img.begin(), img.end()), 0.0f);
+}
+#endif
