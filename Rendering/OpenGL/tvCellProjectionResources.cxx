@@ -61,11 +61,7 @@ bool tvCellProjectionResources::EnsureTargets(
   this->Color->SetFormat(GL_RGBA);
   this->Color->SetMinificationFilter(vtkTextureObject::Nearest);
   this->Color->SetMagnificationFilter(vtkTextureObject::Nearest);
-  this->Depth->SetContext(window);
-  this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (!this->Color->Allocate2D(size[0], size[1], 4, VTK_FLOAT) ||
-    !this->Depth->AllocateDepth(size[0], size[1], vtkTextureObject::Float32))
+  if (!this->Color->Allocate2D(size[0], size[1], 4, VTK_FLOAT))
   {
     error = "allocating the float target failed";
     return false;
@@ -84,6 +80,89 @@ bool tvCellProjectionResources::EnsureTargets(
   }
   this->TargetSize[0] = size[0];
   this->TargetSize[1] = size[1];
+  return true;
+}
+
+bool tvCellProjectionResources::CopySceneDepth(
+  vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
+{
+  // The opaque scene's depth, from the framebuffer the renderer draws into. A single-sample
+  // source is copied depth to depth (glCopyTexSubImage2D converts formats); a multisampled
+  // one is resolved by a depth blit, which needs the source's exact depth format.
+  vtkOpenGLState* state = window->GetState();
+  GLint source = 0, samples = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
+  state->PushReadFramebufferBinding();
+  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(source));
+  int format = 0; // 0: float 32, 1: fixed 24, 2: fixed 16, 3: depth 24 + stencil 8, 4: fixed 32
+  if (samples > 0)
+  {
+    const GLenum attachment = source == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
+    const GLenum stencilAttachment = source == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT;
+    GLint bits = 0, type = 0, stencil = 0, stencilObject = GL_NONE;
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+    // Sizes of an absent attachment may not be queried (GL_INVALID_OPERATION).
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, stencilAttachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &stencilObject);
+    if (stencilObject != GL_NONE)
+    {
+      glGetFramebufferAttachmentParameteriv(
+        GL_READ_FRAMEBUFFER, stencilAttachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+    }
+    format = type == GL_FLOAT ? 0 : (stencil > 0 ? 3 : (bits <= 16 ? 2 : (bits <= 24 ? 1 : 4)));
+  }
+  if (format != this->DepthFormat || this->DepthSize[0] != frame.Size[0] ||
+    this->DepthSize[1] != frame.Size[1] || this->Depth->GetHandle() == 0)
+  {
+    this->Depth->SetContext(window);
+    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    const bool ok = format == 3
+      ? this->Depth->AllocateDepthStencil(frame.Size[0], frame.Size[1])
+      : this->Depth->AllocateDepth(frame.Size[0], frame.Size[1],
+          format == 0 ? vtkTextureObject::Float32
+                      : (format == 1 ? vtkTextureObject::Fixed24
+                                     : (format == 2 ? vtkTextureObject::Fixed16
+                                                    : vtkTextureObject::Fixed32)));
+    if (!ok)
+    {
+      state->PopReadFramebufferBinding();
+      error = "allocating the depth copy failed";
+      return false;
+    }
+    this->DepthFormat = format;
+    this->DepthSize[0] = frame.Size[0];
+    this->DepthSize[1] = frame.Size[1];
+    if (samples > 0)
+    {
+      this->DepthFramebuffer->SetContext(window);
+      state->PushDrawFramebufferBinding();
+      this->DepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+      this->DepthFramebuffer->AddDepthAttachment(this->Depth);
+      state->PopDrawFramebufferBinding();
+    }
+  }
+  if (samples == 0)
+  {
+    this->Depth->Activate();
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, frame.Origin[0], frame.Origin[1], frame.Size[0],
+      frame.Size[1]);
+    this->Depth->Deactivate();
+  }
+  else
+  {
+    state->PushDrawFramebufferBinding();
+    this->DepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    state->vtkglBlitFramebuffer(frame.Origin[0], frame.Origin[1], frame.Origin[0] + frame.Size[0],
+      frame.Origin[1] + frame.Size[1], 0, 0, frame.Size[0], frame.Size[1], GL_DEPTH_BUFFER_BIT,
+      GL_NEAREST);
+    state->PopDrawFramebufferBinding();
+  }
+  state->PopReadFramebufferBinding();
   return true;
 }
 
@@ -131,10 +210,12 @@ bool tvCellProjectionResources::Project(
   state->vtkglEnable(GL_CULL_FACE);
   state->vtkglCullFace(GL_FRONT);
   glEnable(GL_DEPTH_CLAMP);
+  glProvokingVertex(GL_LAST_VERTEX_CONVENTION); // the VS fills the flat outputs of corner 2 only
   this->VAO->Bind();
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(12 * this->Order.size()));
   this->VAO->Release();
   glDisable(GL_DEPTH_CLAMP);
+  state->vtkglCullFace(GL_BACK);
   state->vtkglDisable(GL_CULL_FACE);
   this->Depth->Deactivate();
   this->OrderTexture->Deactivate();
@@ -187,9 +268,10 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
 
-  // The opaque scene's depth, from the framebuffer the renderer draws into.
-  this->Depth->CopyFromFrameBuffer(
-    frame.Origin[0], frame.Origin[1], 0, 0, frame.Size[0], frame.Size[1]);
+  if (!this->CopySceneDepth(window, frame, error))
+  {
+    return false;
+  }
 
   state->PushFramebufferBindings();
   this->Framebuffer->Bind();
@@ -220,6 +302,8 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->OrderTexels = 0;
   this->Color->ReleaseGraphicsResources(window);
   this->Depth->ReleaseGraphicsResources(window);
+  this->DepthFramebuffer->ReleaseGraphicsResources(window);
+  this->DepthSize[0] = this->DepthSize[1] = 0;
   this->Framebuffer->ReleaseGraphicsResources(window);
   this->TargetSize[0] = this->TargetSize[1] = 0;
   this->VAO->ReleaseGraphicsResources();

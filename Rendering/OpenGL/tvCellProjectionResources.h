@@ -74,6 +74,7 @@ private:
 
   bool UploadOrder(vtkOpenGLRenderWindow* window, std::string& error);
   bool EnsureTargets(vtkOpenGLRenderWindow* window, const int size[2], std::string& error);
+  bool CopySceneDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   void Blend(vtkOpenGLRenderWindow* window, const Frame& frame);
 
@@ -84,6 +85,9 @@ private:
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkTextureObject> Color;
   vtkNew<vtkTextureObject> Depth;
+  vtkNew<vtkOpenGLFramebufferObject> DepthFramebuffer; // resolves a multisampled depth
+  int DepthFormat = -1;
+  int DepthSize[2] = { 0, 0 };
   int TargetSize[2] = { 0, 0 };
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;

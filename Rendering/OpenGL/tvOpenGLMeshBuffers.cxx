@@ -115,15 +115,25 @@ void tvOpenGLMeshBuffers::Bind(vtkShaderProgram* program)
   this->TetTexture->Activate();
   program->SetUniformi("tvPoints", this->PointTexture->GetTextureUnit());
   program->SetUniformi("tvTets", this->TetTexture->GetTextureUnit());
+  // A sampler that is not uploaded still points at a texture of its own type: two samplers
+  // of different types on one unit make the draw fail (GL_INVALID_OPERATION).
   if (this->HaveNeighbors)
   {
     this->NeighborTexture->Activate();
     program->SetUniformi("tvNeighbors", this->NeighborTexture->GetTextureUnit());
   }
+  else
+  {
+    program->SetUniformi("tvNeighbors", this->TetTexture->GetTextureUnit());
+  }
   if (this->CellScalars)
   {
     this->CellScalarTexture->Activate();
     program->SetUniformi("tvCellScalars", this->CellScalarTexture->GetTextureUnit());
+  }
+  else
+  {
+    program->SetUniformi("tvCellScalars", this->PointTexture->GetTextureUnit());
   }
   program->SetUniformi("tvUseCellScalars", this->CellScalars ? 1 : 0);
 }

@@ -136,11 +136,11 @@ struct Viewer
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkVolume> Volume;
 
-  Viewer(const tv::Scene& s, vtkAbstractVolumeMapper* m, int w = W, int h = H)
+  Viewer(const tv::Scene& s, vtkAbstractVolumeMapper* m, int w = W, int h = H, int samples = 0)
   {
     this->Window->SetSize(w, h);
     this->Window->SetOffScreenRendering(1);
-    this->Window->SetMultiSamples(0);
+    this->Window->SetMultiSamples(samples);
     this->Window->AddRenderer(this->Renderer);
     this->Renderer->SetBackground(0, 0, 0);
     this->Volume->SetMapper(m);
@@ -446,15 +446,16 @@ TEST(CellProjection, TransferFunctionEdit)
   std::cout << "pre-integration table rebuild: " << m->GetLastTableBuildSeconds() << " s\n";
 }
 
-// Opaque geometry inside the volume clips the segments behind it.
-TEST(CellProjection, OpaqueGeometryClipsTheVolume)
+namespace
+{
+void CheckOpaqueClipping(int samples)
 {
   const tv::Scene& s = GetScene("grid16");
   vtkNew<vtkOpenGLCellProjectionMapper> m;
   m->SetInputData(s.Grid);
   SelectArray(m, s);
   m->CaptureFloatImageOn();
-  Viewer v(s, m);
+  Viewer v(s, m, W, H, samples);
   v.Pose(s, 0);
   v.Window->Render();
   const Image without = Capture(m);
@@ -492,7 +493,7 @@ TEST(CellProjection, OpaqueGeometryClipsTheVolume)
       afull += without[k] / 4;
     }
   }
-  std::cout << "centre alpha: with sphere " << a << ", reference clipped " << aref
+  std::cout << samples << " samples, centre alpha: with sphere " << a << ", reference clipped " << aref
             << ", without sphere " << afull << "\n";
   EXPECT_NEAR(a, aref, 2e-3);
   EXPECT_LT(a, afull - 0.01);
@@ -502,6 +503,19 @@ TEST(CellProjection, OpaqueGeometryClipsTheVolume)
     const size_t idx = 4 * (static_cast<size_t>(H / 8) * W + W / 8) + k;
     EXPECT_FLOAT_EQ(with[idx], without[idx]);
   }
+}
+}
+
+// Opaque geometry inside the volume clips the segments behind it (a single-sample window:
+// the depth is copied; a multisampled one: resolved by a depth blit).
+TEST(CellProjection, OpaqueGeometryClipsTheVolume)
+{
+  CheckOpaqueClipping(0);
+}
+
+TEST(CellProjection, OpaqueGeometryClipsTheVolumeMultisampled)
+{
+  CheckOpaqueClipping(4);
 }
 
 // Tets the TF makes transparent are not drawn; all transparent draws nothing.

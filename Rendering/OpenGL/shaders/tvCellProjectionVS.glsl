@@ -26,6 +26,13 @@ vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
   return vec4(n * inv, d * inv);
 }
 
+// The same expression for every vertex, so that a point shared by two faces lands on the
+// same clip position in both (watertight rasterization).
+vec4 tvClipPosition(vec3 q)
+{
+  return tvVCDC * vec4((tvMCVC * vec4(q, 1.0)).xyz, 1.0);
+}
+
 void main()
 {
   int slot = gl_VertexID / 12;
@@ -34,6 +41,15 @@ void main()
   int corner = r - 3 * face;
   int tet = texelFetch(tvOrder, slot).r;
   ivec4 ids = tvTetPoints(tet);
+  int v = tvFaceVertex[face][corner];
+  if (corner != 2)
+  {
+    // Not the provoking vertex (the last one of the triangle): its flat outputs are unused,
+    // so only its position is computed.
+    gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
+    vPlane0 = vPlane1 = vPlane2 = vPlane3 = vScalars = vec4(0.0);
+    return;
+  }
   vec4 q0 = tvPoint(ids.x);
   vec4 q1 = tvPoint(ids.y);
   vec4 q2 = tvPoint(ids.z);
@@ -49,6 +65,5 @@ void main()
   vPlane3 = tvBarycentricPlane(p[0], p[2], p[1], p[3]);
   vScalars = tvUseCellScalars != 0 ? vec4(texelFetch(tvCellScalars, tet).r)
                                    : vec4(q0.w, q1.w, q2.w, q3.w);
-  int v = tvFaceVertex[face][corner];
-  gl_Position = tvVCDC * vec4(p[v], 1.0);
+  gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
 }
