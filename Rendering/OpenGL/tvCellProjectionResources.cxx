@@ -48,6 +48,28 @@ bool tvCellProjectionResources::UploadOrder(vtkOpenGLRenderWindow* window, std::
   return true;
 }
 
+bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, std::string& error)
+{
+  if (!this->CellColorsDirty && this->CellColorTexture->GetHandle() != 0)
+  {
+    return true;
+  }
+  // Not categorical: one texel, so that the sampler always has a texture of its type.
+  const std::vector<float> placeholder(4, 0.0f);
+  const std::vector<float>& data = this->CellColors.empty() ? placeholder : this->CellColors;
+  this->CellColorTexture->SetContext(window);
+  if (!this->CellColorBuffer->Upload(data, vtkOpenGLBufferObject::TextureBuffer) ||
+    !this->CellColorTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(data.size() / 4), 4, VTK_FLOAT, this->CellColorBuffer))
+  {
+    error = "uploading the categorical cell colours failed";
+    return false;
+  }
+  this->CellColorBytes = this->CellColors.size() * sizeof(float);
+  this->CellColorsDirty = false;
+  return true;
+}
+
 bool tvCellProjectionResources::EnsureTargets(
   vtkOpenGLRenderWindow* window, const int size[2], std::string& error)
 {
@@ -195,6 +217,9 @@ bool tvCellProjectionResources::Project(
   this->Tables.Bind(program);
   this->OrderTexture->Activate();
   this->Depth->Activate();
+  this->CellColorTexture->Activate();
+  program->SetUniformi("tvCellColors", this->CellColorTexture->GetTextureUnit());
+  program->SetUniformi("tvCategorical", this->CellColors.empty() ? 0 : 1);
   program->SetUniformi("tvOrder", this->OrderTexture->GetTextureUnit());
   program->SetUniformi("tvDepth", this->Depth->GetTextureUnit());
   program->SetUniformMatrix4x4("tvMCVC", const_cast<float*>(frame.MCVC));
@@ -217,6 +242,7 @@ bool tvCellProjectionResources::Project(
   glDisable(GL_DEPTH_CLAMP);
   state->vtkglCullFace(GL_BACK);
   state->vtkglDisable(GL_CULL_FACE);
+  this->CellColorTexture->Deactivate();
   this->Depth->Deactivate();
   this->OrderTexture->Deactivate();
   this->Tables.Unbind();
@@ -254,7 +280,8 @@ void tvCellProjectionResources::Blend(vtkOpenGLRenderWindow* window, const Frame
 bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Frame& frame,
   std::vector<float>* capture, std::string& error)
 {
-  if (!this->UploadOrder(window, error) || !this->EnsureTargets(window, frame.Size, error))
+  if (!this->UploadOrder(window, error) || !this->UploadCellColors(window, error) ||
+    !this->EnsureTargets(window, frame.Size, error))
   {
     return false;
   }
@@ -300,6 +327,9 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->OrderTexture->ReleaseGraphicsResources(window);
   this->OrderBuffer->ReleaseGraphicsResources();
   this->OrderTexels = 0;
+  this->CellColorTexture->ReleaseGraphicsResources(window);
+  this->CellColorBuffer->ReleaseGraphicsResources();
+  this->CellColorsDirty = true;
   this->Color->ReleaseGraphicsResources(window);
   this->Depth->ReleaseGraphicsResources(window);
   this->DepthFramebuffer->ReleaseGraphicsResources(window);

@@ -45,6 +45,11 @@ public:
   tvOpenGLIntegrationTables Tables;
   std::vector<int32_t> Order; // back to front, tet ids
 
+  /// Per-tet colour and attenuation for categorical cell data (empty: not categorical).
+  std::vector<float> CellColors;
+  /// Call after CellColors changed.
+  void CellColorsModified() { this->CellColorsDirty = true; }
+
   /// Matrices (column-major floats) of one frame.
   struct Frame
   {
@@ -67,12 +72,15 @@ public:
 
   /// GPU bytes of the order buffer.
   size_t GetOrderBytes() const { return this->OrderBytes; }
+  /// GPU bytes of the categorical colours (16 per tet when in use).
+  size_t GetCellColorBytes() const { return this->CellColorBytes; }
 
 private:
   tvCellProjectionResources(const tvCellProjectionResources&) = delete;
   void operator=(const tvCellProjectionResources&) = delete;
 
   bool UploadOrder(vtkOpenGLRenderWindow* window, std::string& error);
+  bool UploadCellColors(vtkOpenGLRenderWindow* window, std::string& error);
   bool EnsureTargets(vtkOpenGLRenderWindow* window, const int size[2], std::string& error);
   bool CopySceneDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
@@ -82,6 +90,10 @@ private:
   vtkNew<vtkTextureObject> OrderTexture;
   size_t OrderTexels = 0;
   size_t OrderBytes = 0;
+  vtkNew<vtkOpenGLBufferObject> CellColorBuffer;
+  vtkNew<vtkTextureObject> CellColorTexture;
+  bool CellColorsDirty = true;
+  size_t CellColorBytes = 0;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkTextureObject> Color;
   vtkNew<vtkTextureObject> Depth;

@@ -7,6 +7,9 @@
 #include "vtkTetraTransferFunction.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
 #include "vtkCellCenterDepthSort.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
@@ -61,9 +64,9 @@ double vtkOpenGLCellProjectionMapper::GetGPUBytesPerTet() const
   {
     return 0.0;
   }
-  // The mesh (points, tets, cell scalars) and the per-frame order.
+  // The mesh (points, tets, cell scalars), the per-frame order and categorical colours.
   return static_cast<double>(this->Resources->Mesh.GetGPUBytes() +
-           this->Resources->GetOrderBytes()) /
+           this->Resources->GetOrderBytes() + this->Resources->GetCellColorBytes()) /
     static_cast<double>(nt);
 }
 
@@ -178,6 +181,55 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
   return true;
 }
 
+bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
+{
+  // Categorical: integer cell scalars through an indexed-lookup colour function. Each tet
+  // gets the colour of its own value (the annotation's) and attenuation opacity / unit
+  // distance; the segment is then integrated exactly as a constant (Constant mode).
+  vtkVolumeProperty* p = vol->GetProperty();
+  vtkColorTransferFunction* ctf = p->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* pwf = p->GetScalarOpacity(0);
+  const bool categorical = !this->Mesh->HasPointScalars() &&
+    this->Mesh->GetReport().IntegerCellScalars && ctf && ctf->GetIndexedLookup() && pwf;
+  std::vector<float>& colors = this->Resources->CellColors;
+  if (!categorical)
+  {
+    if (!colors.empty())
+    {
+      colors.clear();
+      this->Resources->CellColorsModified();
+    }
+    return false;
+  }
+  if (!colors.empty() && this->CategoricalMeshTime == this->Mesh->GetBuildTime() &&
+    this->CategoricalTFTime == this->TransferFunctionTime)
+  {
+    return true;
+  }
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  const double* s = this->Mesh->GetScalars();
+  const double unit = p->GetScalarOpacityUnitDistance(0);
+  colors.assign(static_cast<size_t>(4 * nt), 0.0f);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (std::isnan(s[t]))
+    {
+      continue; // transparent
+    }
+    double rgb[3];
+    ctf->GetColor(s[t], rgb);
+    for (int c = 0; c < 3; ++c)
+    {
+      colors[4 * t + c] = static_cast<float>(rgb[c]);
+    }
+    colors[4 * t + 3] = static_cast<float>(std::max(pwf->GetValue(s[t]), 0.0) / unit);
+  }
+  this->Resources->CellColorsModified();
+  this->CategoricalMeshTime = this->Mesh->GetBuildTime();
+  this->CategoricalTFTime = this->TransferFunctionTime;
+  return true;
+}
+
 namespace
 {
 void ToColumnMajor(vtkMatrix4x4* m, float out[16])
@@ -209,6 +261,11 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->UpdateMeshDerived();
   std::string error;
   tvCellProjectionResources& res = *this->Resources;
+  this->LastCategorical = this->UpdateCategorical(vol);
+  if (this->LastCategorical)
+  {
+    this->LastIntegrationMode = Constant;
+  }
   const int mode = this->LastIntegrationMode;
   if (!res.Mesh.Update(window, this->Mesh, false, error) ||
     !res.TF.Update(window, *this->TransferFunction) ||

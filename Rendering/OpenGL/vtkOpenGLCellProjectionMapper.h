@@ -101,11 +101,15 @@ public:
   /// Longest edge of the current mesh (the longest segment inside a tet).
   vtkGetMacro(LongestEdge, double);
 
+  /// Whether the last frame drew categorical cell data (per-cell colours, Constant mode).
+  vtkGetMacro(LastCategorical, bool);
+
 protected:
   vtkOpenGLCellProjectionMapper();
   ~vtkOpenGLCellProjectionMapper() override;
 
   bool UpdateOrder(vtkRenderer* ren, vtkVolume* vol);
+  bool UpdateCategorical(vtkVolume* vol);
   void UpdateMeshDerived();
 
   std::unique_ptr<tvCellProjectionResources> Resources;
@@ -118,6 +122,9 @@ protected:
   vtkIdType LastDrawnTets = 0;
   double LastSortSeconds = 0.0;
   bool LastTableRebuilt = false;
+  bool LastCategorical = false;
+  vtkMTimeType CategoricalMeshTime = 0;
+  vtkMTimeType CategoricalTFTime = 0;
 
 private:
   vtkOpenGLCellProjectionMapper(const vtkOpenGLCellProjectionMapper&) = delete;

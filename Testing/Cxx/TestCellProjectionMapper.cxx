@@ -16,6 +16,9 @@
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkCellData.h"
+#include "vtkVariant.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
@@ -547,5 +550,86 @@ TEST(CellProjection, CulledTetsAreNotDrawn)
   const Image img = Capture(m);
   ASSERT_FALSE(img.empty());
   EXPECT_EQ(*std::max_element(img.begin(), img.end()), 0.0f);
+}
+
+// Categorical cell data (material ids through an indexed colour function): each cell in its
+// own colour, integrated exactly as a constant.
+TEST(CellProjection, CategoricalCellData)
+{
+  tv::Scene s = GetScene("grid16");
+  vtkNew<vtkUnstructuredGrid> g;
+  g->ShallowCopy(s.Grid);
+  vtkNew<vtkIntArray> material;
+  material->SetName("material");
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+  {
+    g->GetCellPoints(c, ids);
+    double xc = 0.0;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      xc += g->GetPoint(ids->GetId(k))[0] / ids->GetNumberOfIds();
+    }
+    material->InsertNextValue(std::min(3, static_cast<int>(4.0 * xc))); // slabs along x
+  }
+  g->GetCellData()->AddArray(material);
+  const double colors[4][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 } };
+  const double opacity[4] = { 0.2, 0.5, 0.0, 0.9 };
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->IndexedLookupOn();
+  vtkNew<vtkPiecewiseFunction> pwf;
+  for (int m = 0; m < 4; ++m)
+  {
+    ctf->AddRGBPoint(m, colors[m][0], colors[m][1], colors[m][2]);
+    ctf->SetAnnotation(vtkVariant(m), "material " + std::to_string(m));
+    pwf->AddPoint(m, opacity[m]);
+  }
+  vtkNew<vtkVolumeProperty> p;
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(1.0);
+  s.Property = p;
+  s.CellScalars = true;
+  s.Array = "material";
+  s.Grid = g;
+  tv::CameraPose pose;
+  const double eye[3] = { 0.5, 0.5, 3.0 }, focal[3] = { 0.5, 0.5, 0.5 };
+  std::copy(eye, eye + 3, pose.Position);
+  std::copy(focal, focal + 3, pose.FocalPoint);
+  pose.Parallel = true;
+  pose.ParallelScale = 0.6;
+  pose.Near = 1.0;
+  pose.Far = 5.0;
+  s.Poses = { pose };
+
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
+  m->SetInputData(g);
+  SelectArray(m, s);
+  m->CaptureFloatImageOn();
+  Viewer v(s, m);
+  v.Pose(s, 0);
+  v.Window->Render();
+  ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+  EXPECT_TRUE(m->GetLastCategorical());
+  EXPECT_EQ(m->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Constant);
+  const Image img = Capture(m);
+  ASSERT_EQ(img.size(), 4u * W * H);
+  // A ray at x in slab k crosses the unit cube along z: length 1 in material k.
+  double worst = 0.0;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double x = (k + 0.5) / 4.0;
+    const int i = static_cast<int>((x - 0.5) / 0.6 * (H / 2.0) + W / 2.0);
+    const int j = H / 2 + 5;
+    const double alpha = 1.0 - std::exp(-opacity[k]);
+    const float* px = &img[4 * (static_cast<size_t>(j) * W + i)];
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::fabs(px[c] - colors[k][c] * alpha));
+    }
+    worst = std::max(worst, std::fabs(px[3] - alpha));
+  }
+  std::cout << "categorical: max abs error against the closed form " << worst << "\n";
+  EXPECT_LT(worst, 1e-5);
 }
 #endif

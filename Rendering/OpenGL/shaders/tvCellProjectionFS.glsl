@@ -7,6 +7,7 @@
 // scalars follow from the barycentric coordinates at both ends, and the segment
 // (s_f, s_b, l) is integrated by the integration mode (tvIntegration.glsl). Output:
 // premultiplied RGBA, composited back to front by blending (ONE, ONE_MINUS_SRC_ALPHA).
+// Categorical cell data (tvCategorical) takes the cell's colour and attenuation instead.
 //TV::Mesh
 //TV::Integration
 uniform mat4 tvInvVCDC;    // clip -> eye
@@ -17,6 +18,8 @@ flat in vec4 vPlane1;
 flat in vec4 vPlane2;
 flat in vec4 vPlane3;
 flat in vec4 vScalars;
+flat in vec4 vCellColor;
+uniform int tvCategorical;
 //VTK::Output::Dec
 
 vec3 tvUnproject(vec2 ndc, float z)
@@ -60,6 +63,14 @@ void main()
   if (!(tOut > tIn))
   {
     discard;
+  }
+  if (tvCategorical != 0)
+  {
+    // Categorical cell data: the cell's own colour and attenuation, constant over the
+    // segment, integrated in closed form.
+    float alpha = 1.0 - exp(-max(vCellColor.a, 0.0) * (tOut - tIn));
+    gl_FragData[0] = vec4(vCellColor.rgb * alpha, alpha);
+    return;
   }
   vec4 lIn = A + B * tIn;
   vec4 lOut = A + B * tOut;

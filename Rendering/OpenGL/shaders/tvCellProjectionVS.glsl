@@ -11,11 +11,14 @@
 uniform isamplerBuffer tvOrder;
 uniform mat4 tvMCVC; // shifted model coordinates -> eye
 uniform mat4 tvVCDC; // eye -> clip
+uniform int tvCategorical;         // 1: per-cell colour and attenuation (categorical data)
+uniform samplerBuffer tvCellColors; // RGBA32F per tet: colour, attenuation
 flat out vec4 vPlane0;
 flat out vec4 vPlane1;
 flat out vec4 vPlane2;
 flat out vec4 vPlane3;
 flat out vec4 vScalars;
+flat out vec4 vCellColor;
 
 vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
 {
@@ -47,7 +50,7 @@ void main()
     // Not the provoking vertex (the last one of the triangle): its flat outputs are unused,
     // so only its position is computed.
     gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
-    vPlane0 = vPlane1 = vPlane2 = vPlane3 = vScalars = vec4(0.0);
+    vPlane0 = vPlane1 = vPlane2 = vPlane3 = vScalars = vCellColor = vec4(0.0);
     return;
   }
   vec4 q0 = tvPoint(ids.x);
@@ -65,5 +68,6 @@ void main()
   vPlane3 = tvBarycentricPlane(p[0], p[2], p[1], p[3]);
   vScalars = tvUseCellScalars != 0 ? vec4(texelFetch(tvCellScalars, tet).r)
                                    : vec4(q0.w, q1.w, q2.w, q3.w);
+  vCellColor = tvCategorical != 0 ? texelFetch(tvCellColors, tet) : vec4(0.0);
   gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
 }
