@@ -227,6 +227,9 @@ bool tvCellProjectionResources::Project(
   program->SetUniformMatrix4x4("tvInvVCDC", const_cast<float*>(frame.InvVCDC));
   const float viewport[2] = { static_cast<float>(frame.Size[0]), static_cast<float>(frame.Size[1]) };
   program->SetUniform2f("tvViewportSize", viewport);
+  program->SetUniformi("tvParallel", frame.Parallel);
+  program->SetUniform3f("tvRayDir", frame.RayDir);
+  program->SetUniform2f("tvClipRange", frame.ClipRange);
 
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);

@@ -59,6 +59,9 @@ public:
     int Origin[2];     // renderer's lower-left pixel in the window
     int Size[2];       // renderer's size in pixels
     int Mode;          // integration mode
+    int Parallel;      // parallel projection
+    float RayDir[3];   // eye-space direction of projection (parallel)
+    float ClipRange[2]; // near, far
   };
 
   /**

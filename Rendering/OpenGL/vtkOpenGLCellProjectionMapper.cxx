@@ -301,6 +301,27 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double aspect = static_cast<double>(frame.Size[0]) / frame.Size[1];
   vcdc->DeepCopy(cam->GetProjectionTransformMatrix(aspect, -1, 1));
   vtkMatrix4x4::Invert(vcdc, inv);
+  frame.Parallel = cam->GetParallelProjection() ? 1 : 0;
+  double range[2];
+  cam->GetClippingRange(range);
+  frame.ClipRange[0] = static_cast<float>(range[0]);
+  frame.ClipRange[1] = static_cast<float>(range[1]);
+  {
+    // Direction of projection in eye space: from the near to the far plane at the centre.
+    double a[4] = { 0, 0, -1, 1 }, b[4] = { 0, 0, 1, 1 };
+    inv->MultiplyPoint(a, a);
+    inv->MultiplyPoint(b, b);
+    double d[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = b[k] / b[3] - a[k] / a[3];
+    }
+    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      frame.RayDir[k] = static_cast<float>(n > 0 ? d[k] / n : (k == 2 ? -1.0 : 0.0));
+    }
+  }
   ToColumnMajor(mcvc, frame.MCVC);
   ToColumnMajor(vcdc, frame.VCDC);
   ToColumnMajor(inv, frame.InvVCDC);

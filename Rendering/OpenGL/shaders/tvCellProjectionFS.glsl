@@ -12,6 +12,9 @@
 //TV::Integration
 uniform mat4 tvInvVCDC;    // clip -> eye
 uniform vec2 tvViewportSize;
+uniform int tvParallel;    // 1: parallel projection along tvRayDir
+uniform vec3 tvRayDir;     // eye-space direction of projection (parallel)
+uniform vec2 tvClipRange;  // near, far (eye-space distances along -z)
 uniform sampler2D tvDepth; // the opaque scene's depth (1 where nothing)
 flat in vec4 vPlane0;
 flat in vec4 vPlane1;
@@ -19,26 +22,30 @@ flat in vec4 vPlane2;
 flat in vec4 vPlane3;
 flat in vec4 vScalars;
 flat in vec4 vCellColor;
+in vec3 vEye;
 uniform int tvCategorical;
 //VTK::Output::Dec
 
-vec3 tvUnproject(vec2 ndc, float z)
+// Eye-space depth (z) of window depth `depth` at this pixel: two rows of clip -> eye.
+float tvEyeZ(vec2 ndc, float depth)
 {
-  vec4 p = tvInvVCDC * vec4(ndc, z, 1.0);
-  return p.xyz / p.w;
+  vec4 c = vec4(ndc, 2.0 * depth - 1.0, 1.0);
+  return dot(vec4(tvInvVCDC[0][2], tvInvVCDC[1][2], tvInvVCDC[2][2], tvInvVCDC[3][2]), c) /
+    dot(vec4(tvInvVCDC[0][3], tvInvVCDC[1][3], tvInvVCDC[2][3], tvInvVCDC[3][3]), c);
 }
 
 void main()
 {
-  vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
-  vec3 o = tvUnproject(ndc, -1.0);
-  vec3 d = normalize(tvUnproject(ndc, 0.0) - o);
-  float farT = (tvUnproject(ndc, 1.0).z - o.z) / d.z;
+  // The ray through the pixel centre: this fragment's point on the (exit) face, the eye
+  // (perspective) or the direction of projection (parallel); t = 0 on the near plane.
+  vec3 d = tvParallel != 0 ? tvRayDir : normalize(vEye);
+  vec3 o = vEye + ((-tvClipRange.x - vEye.z) / d.z) * d;
+  float tOut = (-tvClipRange.y - o.z) / d.z;
   float depth = texelFetch(tvDepth, ivec2(gl_FragCoord.xy), 0).r;
-  float tOut = farT;
   if (depth < 1.0)
   {
-    tOut = min(tOut, (tvUnproject(ndc, 2.0 * depth - 1.0).z - o.z) / d.z);
+    vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
+    tOut = min(tOut, (tvEyeZ(ndc, depth) - o.z) / d.z);
   }
   vec4 A = vec4(dot(vPlane0.xyz, o) + vPlane0.w, dot(vPlane1.xyz, o) + vPlane1.w,
     dot(vPlane2.xyz, o) + vPlane2.w, dot(vPlane3.xyz, o) + vPlane3.w);

@@ -19,6 +19,7 @@ flat out vec4 vPlane2;
 flat out vec4 vPlane3;
 flat out vec4 vScalars;
 flat out vec4 vCellColor;
+out vec3 vEye; // eye-space position on the face: the fragment's exit point
 
 vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
 {
@@ -33,7 +34,8 @@ vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
 // same clip position in both (watertight rasterization).
 vec4 tvClipPosition(vec3 q)
 {
-  return tvVCDC * vec4((tvMCVC * vec4(q, 1.0)).xyz, 1.0);
+  vEye = (tvMCVC * vec4(q, 1.0)).xyz;
+  return tvVCDC * vec4(vEye, 1.0);
 }
 
 void main()
