@@ -30,6 +30,19 @@ float tvPsi(float Df, float Db)
   Df = max(Df, 0.0);
   Db = max(Db, 0.0);
   float q = Db - Df;
+  if (max(Df, Db) < 0.1)
+  {
+    // Thin pieces (most of a fine mesh): exp(-phi) to 4th order, phi = a u + b u^2;
+    // the remainder is below max(D)^5 / 720 < 1.4e-8.
+    float a = Df, b = 0.5 * q;
+    float a2 = a * a, b2 = b * b;
+    float m1 = a / 2.0 + b / 3.0;
+    float m2 = a2 / 3.0 + a * b / 2.0 + b2 / 5.0;
+    float m3 = a2 * a / 4.0 + 3.0 * a2 * b / 5.0 + a * b2 / 2.0 + b2 * b / 7.0;
+    float m4 = a2 * a2 / 5.0 + 2.0 * a2 * a * b / 3.0 + 6.0 * a2 * b2 / 7.0 + a * b2 * b / 2.0 +
+      b2 * b2 / 9.0;
+    return 1.0 - m1 + m2 / 2.0 - m3 / 6.0 + m4 / 24.0;
+  }
   float qq = max(q, 0.0);
   const float x0 = 0.3399810436, x1 = 0.8611363116;
   const float w0 = 0.6521451549, w1 = 0.3478548451;
