@@ -28,7 +28,7 @@ const std::vector<BenchMethodEntry>& BenchMethods()
     { "vtk-projected-tetra", MakeVTKProjectedTetraMethod, true,
       "vtkProjectedTetrahedraMapper (cell-centre sort)" },
     { "vtk-projected-tetra-mpvo", MakeVTKProjectedTetraMPVOMethod, true,
-      "vtkProjectedTetrahedraMapper with vtkMPVOVisibilitySort (MPVONC if non-convex)" },
+      "vtkProjectedTetrahedraMapper with our exact order (MPVO; XMPVO if non-convex)" },
     { "vtk-bunyk", [] { return MakeVTKBunykMethod(true); }, true,
       "vtkUnstructuredGridVolumeRayCastMapper + vtkUnstructuredGridLinearRayIntegrator" },
     { "vtk-bunyk-default", [] { return MakeVTKBunykMethod(false); }, false,

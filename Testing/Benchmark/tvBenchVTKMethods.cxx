@@ -42,7 +42,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkMPVOVisibilitySort.h"
+#include "vtkXMPVOVisibilitySort.h"
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -177,7 +177,8 @@ protected:
 class ProjectedTetraMethod : public VTKVolumeMethod
 {
 public:
-  /// withMPVO: vtkMPVOVisibilitySort (MPVONC on a non-convex mesh) instead of VTK's sort.
+  /// withMPVO: our exact order instead of VTK's sort: vtkXMPVOVisibilitySort, which is plain
+  /// MPVO on a convex mesh and adds XMPVO's boundary-face ordering on a non-convex one.
   explicit ProjectedTetraMethod(bool withMPVO = false)
     : WithMPVO(withMPVO)
   {
@@ -206,7 +207,7 @@ public:
   {
     if (this->WithMPVO)
     {
-      return { { "sort", "vtkMPVOVisibilitySort (MPVO; MPVONC when the mesh is not convex)" } };
+      return { { "sort", "vtkXMPVOVisibilitySort (MPVO on convex meshes, XMPVO otherwise)" } };
     }
     return { { "sort", "vtkCellCenterDepthSort (VTK's default)" } };
   }
@@ -218,7 +219,7 @@ protected:
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
     if (this->WithMPVO)
     {
-      vtkNew<vtkMPVOVisibilitySort> sort;
+      vtkNew<vtkXMPVOVisibilitySort> sort;
       m->SetVisibilitySort(sort);
     }
     return m;
