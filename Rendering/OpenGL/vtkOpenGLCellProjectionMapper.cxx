@@ -10,7 +10,6 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
-#include "vtkCellCenterDepthSort.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -19,11 +18,8 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 
-#if __has_include("vtkMPVOVisibilitySort.h") && __has_include("vtkXMPVOVisibilitySort.h")
 #include "vtkMPVOVisibilitySort.h"
 #include "vtkXMPVOVisibilitySort.h"
-#define TV_HAVE_MPVO 1
-#endif
 
 #include <algorithm>
 #include <chrono>
@@ -115,7 +111,6 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
   {
     if (!this->AutoSort)
     {
-#ifdef TV_HAVE_MPVO
       if (this->ConvexBoundary)
       {
         auto mpvo = vtkSmartPointer<vtkMPVOVisibilitySort>::New();
@@ -126,9 +121,6 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
       {
         this->AutoSort = vtkSmartPointer<vtkXMPVOVisibilitySort>::New();
       }
-#else
-      this->AutoSort = vtkSmartPointer<vtkCellCenterDepthSort>::New();
-#endif
     }
     sort = this->AutoSort;
   }
@@ -141,7 +133,6 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
     s->InitTraversal();
   };
   run(sort);
-#ifdef TV_HAVE_MPVO
   // MPVO is exact for convex meshes only: switch to XMPVO once the mesh shows it is not.
   if (auto* mpvo = vtkMPVOVisibilitySort::SafeDownCast(sort))
   {
@@ -154,7 +145,6 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
       run(sort);
     }
   }
-#endif
   std::vector<int32_t>& order = this->Resources->Order;
   order.clear();
   order.reserve(static_cast<size_t>(nt - this->CulledTets));

@@ -13,11 +13,11 @@
  *    nodes (tvOpenGLTransferFunction) when it changes; the integration tables
  *    (tvOpenGLIntegrationTables) when the mode needs them.
  * 2. Visibility order, back to front, of the tets the TF does not cull
- *    (vtkTetraGPUVolumeMapper::Visible): by default MPVO (Williams 1992) for
- *    a convex mesh and XMPVO (Silva et al. 1998) for a non-convex one where
- *    those sorts are available, VTK's vtkCellCenterDepthSort otherwise, or
- *    the sort set with SetVisibilitySort. Per frame only this order (4 bytes
- *    per drawn tet) is uploaded.
+ *    (vtkTetraGPUVolumeMapper::Visible): by default MPVO (Williams 1992,
+ *    vtkMPVOVisibilitySort) while the mesh is convex and XMPVO (Silva et al.
+ *    1998, vtkXMPVOVisibilitySort) once MPVO's boundary test finds it is not,
+ *    or the sort set with SetVisibilitySort. Per frame only this order (4
+ *    bytes per drawn tet) is uploaded.
  * 3. One draw of 12 vertices per tet with no vertex attributes: gl_VertexID
  *    gives (slot, face, corner), the vertex shader fetches the tet and its
  *    points and computes the tet's four barycentric planes and vertex scalars

@@ -122,6 +122,8 @@ std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMPVOMethod();
 std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator);
 std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
 std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
+/// vtkOpenGLCellProjectionMapper in integration mode `mode` (vtkTetraGPUVolumeMapper::IntegrationModes).
+std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode);
 ///@}
 
 /// A small edit of one interior opacity node, and its exact undo.

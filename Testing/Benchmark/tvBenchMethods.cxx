@@ -37,6 +37,14 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "vtkUnstructuredGridVolumeZSweepMapper + vtkUnstructuredGridLinearRayIntegrator" },
     { "vtk-resample", MakeVTKResampleMethod, true,
       "vtkResampleToImage 128^3 + vtkGPUVolumeRayCastMapper (ParaView's Resample To Image)" },
+    { "cp-constant", [] { return MakeCellProjectionMethod(1); }, true,
+      "vtkOpenGLCellProjectionMapper, Constant (colour and attenuation averaged at the ends)" },
+    { "cp-preint", [] { return MakeCellProjectionMethod(2); }, true,
+      "vtkOpenGLCellProjectionMapper, PreIntegrated (Roettger et al. 2000 table)" },
+    { "cp-partial", [] { return MakeCellProjectionMethod(3); }, true,
+      "vtkOpenGLCellProjectionMapper, PartialPreIntegrated (Moreland & Angel 2004 psi table)" },
+    { "cp-exact", [] { return MakeCellProjectionMethod(4); }, true,
+      "vtkOpenGLCellProjectionMapper, Exact (split at every TF node on the GPU)" },
   };
   return table;
 }

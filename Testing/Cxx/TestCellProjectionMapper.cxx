@@ -249,22 +249,22 @@ void CheckModes(const tv::Scene& s, const double bounds[4])
 // PartialPreIntegrated, Exact), floor 1e-5 for the modes that are exact up to float.
 TEST(CellProjection, Grid16ModesAgainstReference)
 {
-  // measured 4.7e-3, 8.8e-5, 6.3e-6, 6.3e-6
+  // measured 4.7e-3, 8.8e-5, 6.3e-6, 6.3e-6 (MPVO order)
   const double bounds[4] = { 1e-2, 2e-4, 1.3e-5, 1.3e-5 };
   CheckModes(GetScene("grid16"), bounds);
 }
 
 TEST(CellProjection, BluntfinModesAgainstReference)
 {
-  // measured 8.4e-5, 2.2e-5, 2.0e-6, 2.0e-6
+  // measured 8.4e-5, 2.2e-5, 2.0e-6, 2.0e-6 (XMPVO order: the fin makes it non-convex)
   const double bounds[4] = { 2e-4, 5e-5, 1e-5, 1e-5 };
   CheckModes(GetScene("bluntfin"), bounds);
 }
 
 TEST(CellProjection, TorusModesAgainstReference)
 {
-  // Not measured yet (the torus scene is not built here): notched-grid figures times 4.
-  const double bounds[4] = { 2.5e-2, 5e-4, 5e-5, 5e-5 };
+  // measured 2.0e-3, 8.0e-5, 1.15e-5, 1.15e-5 (XMPVO order: the torus is not convex)
+  const double bounds[4] = { 4e-3, 1.6e-4, 2.3e-5, 2.3e-5 };
   std::string error;
   const tv::Scene* s = FindScene("torus", error);
   if (!s)

@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkOpenGLCellProjectionMapper (GPU cell projection, Weiler et al. 2003) as tetra-bench
+// methods, one per integration mode:
+//   cp-constant  Constant             colour and attenuation averaged at the segment's ends
+//   cp-preint    PreIntegrated        Roettger et al. 2000 (s_f, s_b, l) table
+//   cp-partial   PartialPreIntegrated Moreland & Angel 2004 psi table, split at TF nodes
+//   cp-exact     Exact                split at TF nodes, closed form per piece on the GPU
+// The image is the mapper's own float capture (its RGBA32F target: the volume alone,
+// premultiplied, row 0 at the bottom), so no 8-bit quantisation enters its error.
+#include "tvBenchMethod.h"
+
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkTetraMesh.h"
+
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <sstream>
+
+namespace tv
+{
+namespace
+{
+class CellProjectionMethod : public BenchMethod
+{
+public:
+  explicit CellProjectionMethod(int mode)
+    : Mode(mode)
+  {
+  }
+
+  std::string Name() const override
+  {
+    switch (this->Mode)
+    {
+      case vtkTetraGPUVolumeMapper::Constant:
+        return "cp-constant";
+      case vtkTetraGPUVolumeMapper::PreIntegrated:
+        return "cp-preint";
+      case vtkTetraGPUVolumeMapper::PartialPreIntegrated:
+        return "cp-partial";
+      default:
+        return "cp-exact";
+    }
+  }
+
+  bool Supported(const BenchContext& ctx, std::string& reason) override
+  {
+    if (!ctx.Scene || !ctx.Scene->Grid)
+    {
+      reason = "no mesh";
+      return false;
+    }
+    return true;
+  }
+
+  bool Setup(const BenchContext& ctx, std::string& error) override
+  {
+    this->Ctx = ctx;
+    this->Mapper->SetInputData(ctx.Scene->Grid);
+    this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
+    if (ctx.Scene->CellScalars)
+    {
+      this->Mapper->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      this->Mapper->SetScalarModeToUsePointFieldData();
+    }
+    this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->CaptureFloatImageOn();
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(ctx.Scene->Property);
+    ctx.Renderer->AddVolume(this->Volume);
+    error.clear();
+    return true;
+  }
+
+  bool RenderFrame(const CameraPose& pose, std::string& error) override
+  {
+    ApplyPose(pose, this->Ctx.Renderer->GetActiveCamera());
+    this->Ctx.Window->Render();
+    this->Ctx.Window->WaitForCompletion();
+    if (!this->Mapper->GetLastError().empty())
+    {
+      error = this->Mapper->GetLastError();
+      return false;
+    }
+    return true;
+  }
+
+  bool ReadImage(std::vector<float>& rgba, std::string& error) override
+  {
+    vtkNew<vtkFloatArray> data;
+    int size[2] = { 0, 0 };
+    if (!this->Mapper->GetLastFloatImage(data, size) || size[0] != this->Ctx.Width ||
+      size[1] != this->Ctx.Height)
+    {
+      error = "the mapper captured no float image of the window's size";
+      return false;
+    }
+    rgba.assign(data->GetPointer(0), data->GetPointer(0) + 4 * static_cast<size_t>(size[0]) * size[1]);
+    return true;
+  }
+
+  bool ReadbackIsFloat() const override { return true; }
+
+  bool ChangeTransferFunction(int step, std::string&) override
+  {
+    if (step == 0)
+    {
+      this->Nudge.Apply(this->Ctx.Scene->Property);
+    }
+    else
+    {
+      this->Nudge.Restore();
+    }
+    return true;
+  }
+
+  BytesFigure GpuBytesPerTet() const override
+  {
+    BytesFigure f;
+    f.Known = this->Mapper->GetMesh()->GetNumberOfTets() > 0;
+    f.BytesPerTet = this->Mapper->GetGPUBytesPerTet();
+    f.Note = "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated";
+    return f;
+  }
+
+  BytesFigure HostBytesPerTet() const override
+  {
+    BytesFigure f;
+    f.Known = this->Mapper->GetMesh()->GetNumberOfTets() > 0;
+    f.BytesPerTet = this->Mapper->GetHostBytesPerTet();
+    f.Note = "vtkTetraMesh model + visibility flags";
+    return f;
+  }
+
+  std::vector<std::pair<std::string, std::string>> Notes() const override
+  {
+    std::vector<std::pair<std::string, std::string>> notes;
+    const vtkIdType nt = this->Mapper->GetMesh()->GetNumberOfTets();
+    notes.emplace_back("sort", this->Mapper->GetLastSortName());
+    notes.emplace_back("culled_tets", std::to_string(this->Mapper->GetCulledTets()));
+    notes.emplace_back("drawn_tets", std::to_string(this->Mapper->GetLastDrawnTets()));
+    notes.emplace_back("tets", std::to_string(nt));
+    std::ostringstream s;
+    s << this->Mapper->GetLastSortSeconds() * 1000.0;
+    notes.emplace_back("sort_ms", s.str());
+    if (this->Mode == vtkTetraGPUVolumeMapper::PreIntegrated)
+    {
+      std::ostringstream t;
+      t << this->Mapper->GetLastTableBuildSeconds() * 1000.0;
+      notes.emplace_back("preint_table_build_ms", t.str());
+    }
+    return notes;
+  }
+
+  void TearDown() override
+  {
+    if (this->Ctx.Renderer)
+    {
+      this->Ctx.Renderer->RemoveVolume(this->Volume);
+    }
+    this->Mapper->ReleaseGraphicsResources(this->Ctx.Window);
+  }
+
+private:
+  int Mode;
+  BenchContext Ctx;
+  OpacityNudge Nudge;
+  vtkNew<vtkOpenGLCellProjectionMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+};
+}
+
+std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode)
+{
+  return std::unique_ptr<BenchMethod>(new CellProjectionMethod(mode));
+}
+} // namespace tv
