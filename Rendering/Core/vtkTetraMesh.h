@@ -32,6 +32,7 @@
 
 #include "vtkObject.h"
 #include "vtkTimeStamp.h" // for BuildStamp
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
 #include "vtkTetraVolumeModule.h" // for export macro
 
 #include <cstdint>
@@ -115,20 +116,22 @@ public:
     std::string Summary() const;
   };
   const Report& GetReport() const { return this->Info; }
+  /// The report as one line of text (for scripts and logs).
+  std::string GetReportSummary() const { return this->Info.Summary(); }
 
   ///@{
   /// The model (valid after a successful Build).
   vtkIdType GetNumberOfTets() const { return static_cast<vtkIdType>(this->Tets.size() / 4); }
   vtkIdType GetNumberOfPoints() const { return static_cast<vtkIdType>(this->Points.size() / 3); }
-  const double* GetPoints() const { return this->Points.data(); }
-  const int32_t* GetTets() const { return this->Tets.data(); }
-  const int32_t* GetNeighbors() const { return this->Neighbors.data(); }
+  VTK_WRAPEXCLUDE const double* GetPoints() const { return this->Points.data(); }
+  VTK_WRAPEXCLUDE const int32_t* GetTets() const { return this->Tets.data(); }
+  VTK_WRAPEXCLUDE const int32_t* GetNeighbors() const { return this->Neighbors.data(); }
   /// Per point (HasPointScalars) or per tet; NaN marks a transparent value.
-  const double* GetScalars() const { return this->Scalars.data(); }
+  VTK_WRAPEXCLUDE const double* GetScalars() const { return this->Scalars.data(); }
   bool HasPointScalars() const { return this->Info.PointScalars; }
   const double* GetScalarRange() const VTK_SIZEHINT(2) { return this->ScalarRange; }
   /// Per tet: gx, gy, gz, g0 in float (s(x) = g.x + g0).
-  const float* GetGradients() const { return this->Gradients.data(); }
+  VTK_WRAPEXCLUDE const float* GetGradients() const { return this->Gradients.data(); }
   /// Boundary faces, as tet * 4 + face.
   const std::vector<int64_t>& GetBoundaryFaces() const { return this->Boundary; }
   /// The grid of tetrahedra the model was built from (the input, or its tetrahedralization).
