@@ -46,6 +46,12 @@
  * 5. The float image is blended onto the render window (premultiplied over)
  *    with a full-screen quad, and optionally kept (CaptureFloatImage).
  *
+ * Cost: per frame one sort, 12 vertex invocations per drawn tet (the full per-tet setup
+ * only on each triangle's provoking vertex) and one fragment per tet per covered pixel.
+ * On Mesa's llvmpipe the fragment stage's transfer-function lookups (buffer-texture
+ * fetches, binary search over the nodes) dominate at 512x512; tets the TF culls cost
+ * nothing.
+ *
  * Categorical cell data (integer cell scalars with an indexed-lookup
  * vtkColorTransferFunction) is drawn per cell with the colour and attenuation
  * of its own value, in Constant mode (exact for a constant field).
