@@ -1,0 +1,11 @@
+//VTK::System::Dec
+// TetraVolume ray casting: the float image (premultiplied RGBA), or one of its debug
+// channels, onto the window, blended "over" by the mapper (ONE, ONE_MINUS_SRC_ALPHA).
+uniform sampler2D tvColor;
+uniform vec2 tvViewportOffset;
+//VTK::Output::Dec
+
+void main()
+{
+  gl_FragData[0] = texelFetch(tvColor, ivec2(gl_FragCoord.xy - tvViewportOffset), 0);
+}

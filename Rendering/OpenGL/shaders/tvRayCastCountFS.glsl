@@ -1,0 +1,14 @@
+//VTK::System::Dec
+// TetraVolume ray casting: keeps the pixels whose walk hit the step bound or got lost
+// (state status >= 2); the mapper counts them with an occlusion query.
+uniform sampler2D tvStateIn;
+//VTK::Output::Dec
+
+void main()
+{
+  if (texelFetch(tvStateIn, ivec2(gl_FragCoord.xy), 0).y < 2.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(0.0);
+}

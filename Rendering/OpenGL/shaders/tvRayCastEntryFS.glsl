@@ -1,0 +1,46 @@
+//VTK::System::Dec
+// TetraVolume ray casting: where each pixel's ray starts (Weiler et al. 2003, step 1), and
+// the depth peeling of boundary faces for non-convex meshes.
+//
+// Entry pass (tvPeel == 0): every boundary face is drawn, both orientations; the depth test
+// keeps the nearest crossing with t >= 0. A front face (the ray enters the mesh) starts an
+// ordinary walk; a back face nearest means the pixel's near-plane point is inside the mesh
+// (camera inside, or the near plane cutting the mesh), and the walk first goes backwards
+// from that face to the tet that holds t = 0.
+// Peel pass (tvPeel == 1): only front faces, only for pixels whose last walk left the mesh
+// (state status 1), and only crossings strictly behind that exit; the nearest is kept.
+// Output: (t, tet, face + 4 if back face, 0); depth t / (1 + t) (monotone in t, t >= 0).
+//TV::Mesh
+//TV::RayCommon
+uniform int tvPeel;
+uniform sampler2D tvStateIn;
+flat in int vFaceCode;
+//VTK::Output::Dec
+
+void main()
+{
+  tvSetupRay(gl_FragCoord.xy);
+  int tet = vFaceCode / 4;
+  int f = vFaceCode - 4 * tet;
+  ivec4 ids;
+  vec4 p[4];
+  tvLoadTet(tet, ids, p);
+  tvFace F = tvMakeFace(ids, p, f);
+  float dn;
+  float t = tvFaceCrossing(F, dn);
+  if (dn == 0.0 || !(t >= 0.0) || isinf(t))
+  {
+    discard;
+  }
+  bool back = dn > 0.0;
+  if (tvPeel != 0)
+  {
+    vec4 st = texelFetch(tvStateIn, ivec2(gl_FragCoord.xy), 0);
+    if (back || st.y != 1.0 || !(t > st.x))
+    {
+      discard;
+    }
+  }
+  gl_FragData[0] = vec4(t, float(tet), float(f) + (back ? 4.0 : 0.0), 0.0);
+  gl_FragDepth = t / (1.0 + t);
+}

@@ -1,0 +1,288 @@
+//VTK::System::Dec
+// TetraVolume ray casting: the walk (Weiler, Kraus, Merz, Ertl 2003, "Hardware-based ray
+// casting for tetrahedral meshes", with the compact data of Espinha & Celes 2005: 4 point ids
+// and 4 neighbours per tet, positions and scalars shared per point). One full-screen pass per
+// boundary layer; each pixel continues from the entry its layer found:
+//  1. Exit face = the smallest crossing t over the tet's faces that the ray leaves through
+//     (outward rate > 0), never before the current t; the face planes are computed the same
+//     way on both sides of a face (tvMakeFace), so a ray that leaves one tet enters the next
+//     at the same t, and ties on edges and vertices go to a face the ray really leaves through.
+//  2. The segment (s_front, s_back, length) is integrated with tvIntegrate and composited front
+//     to back in float; tets the transfer function makes fully transparent cost one step.
+//  3. Step into the neighbour through that face (its entry face found by searching its
+//     neighbours); stop at the boundary (status 1: the peel pass looks for a re-entry), at
+//     alpha >= tvTermination, at the far plane or an opaque surface (status 0), or at the step
+//     bound (status 2, counted by the mapper).
+// A pixel whose entry is a back face starts inside the mesh: walk backwards from that face
+// (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
+// Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
+// tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, layers, 0),
+// statistics (steps, integrated steps, summed segment length, backward steps).
+//TV::Mesh
+//TV::Integration
+//TV::RayCommon
+uniform sampler2D tvEntry;
+uniform sampler2D tvColorIn;
+uniform sampler2D tvStateIn;
+uniform sampler2D tvStatsIn;
+uniform sampler2D tvOpaqueDepth;
+uniform samplerBuffer tvVisible; // 1 when the tet can contribute
+uniform int tvUseVisible;
+uniform int tvMaxSteps;
+uniform float tvTermination;
+uniform mat4 tvWorldToClip;
+uniform vec2 tvViewportOffset; // where the target's pixel (0, 0) lies in the opaque depth
+//VTK::Output::Dec
+
+// Ray parameter of the opaque depth at this pixel (1 when nothing is there).
+float tvOpaqueT(ivec2 px)
+{
+  float z = texelFetch(tvOpaqueDepth, px, 0).r;
+  if (!(z < 1.0))
+  {
+    return 1.0;
+  }
+  float zn = 2.0 * z - 1.0;
+  vec4 c0 = tvWorldToClip * vec4(tvRayOrigin, 1.0);
+  vec4 c1 = tvWorldToClip * vec4(tvRayOrigin + tvRayDir, 1.0);
+  float den = (c1.z - c0.z) - zn * (c1.w - c0.w);
+  if (den == 0.0)
+  {
+    return 1.0;
+  }
+  return clamp((zn * c0.w - c0.z) / den, 0.0, 1.0);
+}
+
+// Scalar at point X inside the tet (barycentric from signed volumes).
+float tvTetScalar(vec4 p[4], vec3 X)
+{
+  vec3 a = p[0].xyz, b = p[1].xyz, c = p[2].xyz, d = p[3].xyz;
+  float v = dot(b - a, cross(c - a, d - a));
+  if (!(abs(v) > 0.0))
+  {
+    return 0.25 * (p[0].w + p[1].w + p[2].w + p[3].w);
+  }
+  float w0 = dot(b - X, cross(c - X, d - X)) / v;
+  float w1 = dot(X - a, cross(c - a, d - a)) / v;
+  float w2 = dot(b - a, cross(X - a, d - a)) / v;
+  float w3 = 1.0 - w0 - w1 - w2;
+  vec4 w = clamp(vec4(w0, w1, w2, w3), 0.0, 1.0);
+  w /= max(w.x + w.y + w.z + w.w, 1e-30);
+  return dot(w, vec4(p[0].w, p[1].w, p[2].w, p[3].w));
+}
+
+// The face of `tet` across which `from` lies (-1 if none).
+int tvFaceTowards(ivec4 nb, int from)
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    if (nb[k] == from)
+    {
+      return k;
+    }
+  }
+  return -1;
+}
+
+void main()
+{
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec4 acc = texelFetch(tvColorIn, px, 0);
+  vec4 state = texelFetch(tvStateIn, px, 0);
+  vec4 stats = texelFetch(tvStatsIn, px, 0);
+  vec4 entry = texelFetch(tvEntry, px, 0);
+  // No entry in this layer: the pixel is finished (keeping a step-bound or lost flag).
+  float prevStatus = state.y >= 2.0 ? state.y : 0.0;
+  gl_FragData[0] = acc;
+  gl_FragData[1] = vec4(state.x, prevStatus, state.z, 0.0);
+  gl_FragData[2] = stats;
+  if (entry.y < 0.0 || acc.a >= tvTermination)
+  {
+    return;
+  }
+  tvSetupRay(gl_FragCoord.xy);
+  float tEnd = tvOpaqueT(px + ivec2(tvViewportOffset));
+  float rayLength = length(tvRayDir);
+  float tCur = entry.x;
+  int tet = int(entry.y + 0.5);
+  int entryFace = int(entry.z + 0.5);
+  bool inside = entryFace >= 4;
+  entryFace -= inside ? 4 : 0;
+
+  ivec4 ids;
+  vec4 p[4];
+  tvLoadTet(tet, ids, p);
+  ivec4 nb = texelFetch(tvNeighbors, tet);
+  float sCur = 0.0;
+  float status = 2.0;
+  int steps = 0;
+  int backSteps = 0;
+  int integrated = 0;
+  float lengthSum = 0.0;
+
+  if (inside)
+  {
+    // Backwards from the exit face to the tet holding t = 0: leave each tet through the face
+    // the ray enters it by (largest crossing), until that crossing is at or before t = 0.
+    int cameFrom = entryFace;
+    bool found = false;
+    for (; backSteps < tvMaxSteps; ++backSteps)
+    {
+      float best = -1e30;
+      int bestFace = -1;
+      for (int f = 0; f < 4; ++f)
+      {
+        if (f == cameFrom)
+        {
+          continue;
+        }
+        float dn;
+        float t = tvFaceCrossing(tvMakeFace(ids, p, f), dn);
+        if (dn < 0.0 && t > best)
+        {
+          best = t;
+          bestFace = f;
+        }
+      }
+      if (bestFace < 0 || best <= 0.0)
+      {
+        tCur = 0.0;
+        entryFace = -1;
+        sCur = tvTetScalar(p, tvRayOrigin);
+        found = true;
+        break;
+      }
+      int next = nb[bestFace];
+      if (next < 0)
+      {
+        // The ray enters the mesh at t > 0 after all: start there.
+        tCur = best;
+        entryFace = bestFace;
+        tvFace F = tvMakeFace(ids, p, bestFace);
+        sCur = tvFaceScalar(F, tvRayOrigin + best * tvRayDir);
+        found = true;
+        break;
+      }
+      ivec4 nnb = texelFetch(tvNeighbors, next);
+      cameFrom = tvFaceTowards(nnb, tet);
+      tet = next;
+      nb = nnb;
+      tvLoadTet(tet, ids, p);
+    }
+    if (!found)
+    {
+      gl_FragData[1] = vec4(tCur, 2.0, state.z + 1.0, 0.0);
+      gl_FragData[2] = stats + vec4(0.0, 0.0, 0.0, float(backSteps));
+      return;
+    }
+  }
+  else
+  {
+    sCur = tvFaceScalar(tvMakeFace(ids, p, entryFace), tvRayOrigin + tCur * tvRayDir);
+  }
+
+  if (tCur >= tEnd)
+  {
+    gl_FragData[1] = vec4(tCur, 0.0, state.z + 1.0, 0.0);
+    return;
+  }
+
+  vec4 layer = vec4(0.0);
+  float alphaIn = acc.a;
+  for (; steps < tvMaxSteps; ++steps)
+  {
+    // 1. exit face
+    float best = 1e30;
+    int bestFace = -1;
+    tvFace exitF;
+    for (int f = 0; f < 4; ++f)
+    {
+      if (f == entryFace)
+      {
+        continue;
+      }
+      tvFace F = tvMakeFace(ids, p, f);
+      float dn;
+      float t = tvFaceCrossing(F, dn);
+      if (dn > 0.0 && t < best)
+      {
+        best = t;
+        bestFace = f;
+        exitF = F;
+      }
+    }
+    if (bestFace < 0)
+    {
+      status = 3.0; // lost: no face to leave through (degenerate tet)
+      break;
+    }
+    float tExit = max(best, tCur);
+    bool clipped = tExit >= tEnd;
+    float tBack = min(tExit, tEnd);
+    float sExit = tvUseCellScalars != 0 ? p[0].w : tvFaceScalar(exitF, tvRayOrigin + tExit * tvRayDir);
+    float sBack = sExit;
+    if (clipped && tExit > tCur)
+    {
+      sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
+    }
+    // 2. integrate
+    float L = (tBack - tCur) * rayLength;
+    lengthSum += L;
+    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.5)
+    {
+      layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
+      ++integrated;
+    }
+    if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
+    {
+      status = 0.0;
+      tCur = tBack;
+      ++steps;
+      break;
+    }
+    // 3. step to the neighbour
+    int next = nb[bestFace];
+    tCur = tExit;
+    if (next < 0)
+    {
+      status = 1.0;
+      ++steps;
+      break;
+    }
+    ivec4 nnb = texelFetch(tvNeighbors, next);
+    int back = tvFaceTowards(nnb, tet);
+    // Reuse the three shared corners; fetch only the one opposite the entry face.
+    ivec4 nids = tvTetPoints(next);
+    vec4 np[4];
+    float cs = tvUseCellScalars != 0 ? texelFetch(tvCellScalars, next).r : 0.0;
+    for (int j = 0; j < 4; ++j)
+    {
+      bool have = false;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (!have && ids[i] == nids[j])
+        {
+          np[j] = p[i];
+          have = true;
+        }
+      }
+      if (!have)
+      {
+        np[j] = tvPoint(nids[j]);
+      }
+      if (tvUseCellScalars != 0)
+      {
+        np[j].w = cs;
+      }
+    }
+    ids = nids;
+    p = np;
+    nb = nnb;
+    tet = next;
+    entryFace = back;
+    sCur = tvUseCellScalars != 0 ? cs : sExit;
+  }
+  gl_FragData[0] = tvCompositeFrontToBack(acc, layer);
+  gl_FragData[1] = vec4(tCur, status, state.z + 1.0, 0.0);
+  gl_FragData[2] = stats + vec4(float(steps), float(integrated), lengthSum, float(backSteps));
+}

@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvRayCastPrograms.h"
+
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkShaderProgram.h"
+#include "vtk_glew.h"
+
+#include "tvIntegration.h"
+#include "tvMesh.h"
+#include "tvRayCastBlendFS.h"
+#include "tvRayCastCommon.h"
+#include "tvRayCastCountFS.h"
+#include "tvRayCastEntryFS.h"
+#include "tvRayCastEntryVS.h"
+#include "tvRayCastWalkFS.h"
+
+tvRayCastPrograms::tvRayCastPrograms() = default;
+tvRayCastPrograms::~tvRayCastPrograms() = default;
+
+namespace
+{
+std::string Compose(const char* main)
+{
+  std::string s = main;
+  vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh);
+  vtkShaderProgram::Substitute(s, "//TV::Integration", tvIntegration, false);
+  vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
+  return s;
+}
+
+bool MakeQuad(vtkOpenGLRenderWindow* window, std::unique_ptr<vtkOpenGLQuadHelper>& quad,
+  const std::string& fs, const char* name, std::string* error)
+{
+  if (quad && quad->Program)
+  {
+    return true;
+  }
+  quad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
+  if (!quad->Program)
+  {
+    if (error)
+    {
+      *error = std::string("the ") + name + " shader program does not compile or link";
+    }
+    quad.reset();
+    return false;
+  }
+  return true;
+}
+}
+
+std::string tvRayCastPrograms::WalkSource()
+{
+  return Compose(tvRayCastWalkFS);
+}
+
+bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error)
+{
+  if (this->SpareUnitBase < 0)
+  {
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS, &units);
+    this->SpareUnitBase = units - 4;
+  }
+  if (!this->Entry)
+  {
+    const std::string vs = Compose(tvRayCastEntryVS);
+    const std::string fs = Compose(tvRayCastEntryFS);
+    this->Entry = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
+    if (!this->Entry)
+    {
+      if (error)
+      {
+        *error = "the entry/peel shader program does not compile or link";
+      }
+      return false;
+    }
+  }
+  return MakeQuad(window, this->Walk, WalkSource(), "walk", error) &&
+    MakeQuad(window, this->Count, tvRayCastCountFS, "count", error) &&
+    MakeQuad(window, this->Blend, tvRayCastBlendFS, "blend", error);
+}
+
+void tvRayCastPrograms::SetSpareSamplers(vtkShaderProgram* program, bool pointScalars)
+{
+  const char* names[3] = { "tvCellScalars", "tvPreIntTable", "tvPsiTable" };
+  for (int k = 0; k < 3; ++k)
+  {
+    if (k == 0 && !pointScalars)
+    {
+      continue;
+    }
+    if (program->IsUniformUsed(names[k]))
+    {
+      program->SetUniformi(names[k], this->SpareUnitBase + k);
+    }
+  }
+}
+
+void tvRayCastPrograms::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Entry)
+  {
+    this->Entry->ReleaseGraphicsResources(window);
+    this->Entry = nullptr;
+  }
+  for (auto* q : { &this->Walk, &this->Count, &this->Blend })
+  {
+    if (*q)
+    {
+      (*q)->ReleaseGraphicsResources(window);
+      q->reset();
+    }
+  }
+}

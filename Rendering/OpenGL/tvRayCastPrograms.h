@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvRayCastPrograms.h
+ * @brief  the shader programs of vtkOpenGLTetraRayCastMapper, composed from the shaders folder
+ *
+ * Entry:  tvRayCastEntryVS + tvRayCastEntryFS (boundary faces, entry and peel passes)
+ * Walk:   full-screen tvRayCastWalkFS (with tvMesh, tvIntegration, tvRayCastCommon)
+ * Count:  full-screen tvRayCastCountFS (pixels that hit the step bound)
+ * Blend:  full-screen tvRayCastBlendFS (the float image over the window)
+ * The pieces are joined by substitution at the //TV:: markers; the programs are kept by
+ * VTK's shader cache and rebuilt only after ReleaseGraphicsResources.
+ */
+#ifndef tvRayCastPrograms_h
+#define tvRayCastPrograms_h
+
+#include <memory>
+#include <string>
+
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkWindow;
+
+class tvRayCastPrograms
+{
+public:
+  tvRayCastPrograms();
+  ~tvRayCastPrograms();
+
+  /// Compile what is missing; false with `error` when a program does not build.
+  bool Ready(vtkOpenGLRenderWindow* window, std::string* error);
+
+  /**
+   * Give the samplers a pass does not use their own texture units (GL forbids two sampler
+   * types on one unit, and an unset sampler is on unit 0).
+   */
+  void SetSpareSamplers(vtkShaderProgram* program, bool pointScalars);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  /// The walk's fragment shader source (for the tests of its composition).
+  static std::string WalkSource();
+
+  vtkShaderProgram* Entry = nullptr;
+  std::unique_ptr<vtkOpenGLQuadHelper> Walk;
+  std::unique_ptr<vtkOpenGLQuadHelper> Count;
+  std::unique_ptr<vtkOpenGLQuadHelper> Blend;
+
+private:
+  tvRayCastPrograms(const tvRayCastPrograms&) = delete;
+  void operator=(const tvRayCastPrograms&) = delete;
+  int SpareUnitBase = -1;
+};
+
+#endif

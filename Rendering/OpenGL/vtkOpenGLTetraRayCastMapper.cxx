@@ -1,0 +1,480 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkOpenGLTetraRayCastMapper.h"
+
+#include "tvOpenGLMeshBuffers.h"
+#include "tvOpenGLTransferFunction.h"
+#include "tvRayCastPrograms.h"
+#include "tvRayCastTargets.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraTransferFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+struct vtkOpenGLTetraRayCastMapper::Internals
+{
+  tvOpenGLMeshBuffers Mesh;
+  tvOpenGLTransferFunction TF;
+  tvRayCastTargets Targets;
+  tvRayCastPrograms Programs;
+  vtkNew<vtkOpenGLBufferObject> BoundaryBuffer;
+  vtkNew<vtkTextureObject> BoundaryTexture;
+  vtkNew<vtkOpenGLBufferObject> VisibleBuffer;
+  vtkNew<vtkTextureObject> VisibleTexture;
+  vtkNew<vtkOpenGLVertexArrayObject> EmptyVAO;
+  vtkMTimeType BoundaryMeshTime = 0;
+  vtkMTimeType VisibleMeshTime = 0;
+  vtkMTimeType VisibleTFTime = 0;
+  long long BoundaryFaces = 0;
+  size_t BoundaryBytes = 0;
+  size_t VisibleBytes = 0;
+  unsigned int Query = 0;
+};
+
+vtkStandardNewMacro(vtkOpenGLTetraRayCastMapper);
+
+vtkOpenGLTetraRayCastMapper::vtkOpenGLTetraRayCastMapper()
+  : Impl(new Internals)
+{
+}
+
+vtkOpenGLTetraRayCastMapper::~vtkOpenGLTetraRayCastMapper() = default;
+
+bool vtkOpenGLTetraRayCastMapper::IsSupported(vtkRenderWindow* window, std::string* why)
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!win)
+  {
+    if (why)
+    {
+      *why = "not an OpenGL render window";
+    }
+    return false;
+  }
+  win->MakeCurrent();
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major < 3 || (major == 3 && minor < 3))
+  {
+    if (why)
+    {
+      std::ostringstream s;
+      s << "OpenGL " << major << "." << minor
+        << " lacks what the ray caster needs (3.3: occlusion queries, float targets)";
+      *why = s.str();
+    }
+    return false;
+  }
+  if (tvOpenGLMeshBuffers::GetMaxTextureBufferSize() <= 0)
+  {
+    if (why)
+    {
+      *why = "the GL reports no texture buffers";
+    }
+    return false;
+  }
+  return true;
+}
+
+double vtkOpenGLTetraRayCastMapper::GetGPUBytesPerTet() const
+{
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  if (nt == 0)
+  {
+    return 0.0;
+  }
+  return static_cast<double>(
+           this->Impl->Mesh.GetGPUBytes() + this->Impl->BoundaryBytes + this->Impl->VisibleBytes) /
+    static_cast<double>(nt);
+}
+
+namespace
+{
+/// Camera uniforms in the mesh's shifted frame.
+struct RayFrame
+{
+  float NearO[3], NearDx[3], NearDy[3], FarO[3], FarDx[3], FarDy[3];
+  float WorldToClip[16]; // column-major
+};
+
+RayFrame ComputeRayFrame(vtkRenderer* ren, const double shift[3])
+{
+  RayFrame f;
+  double aspect = ren->GetTiledAspectRatio();
+  vtkMatrix4x4* m = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  vtkNew<vtkMatrix4x4> shifted;
+  shifted->DeepCopy(m);
+  for (int r = 0; r < 4; ++r)
+  {
+    double add = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      add += m->GetElement(r, k) * shift[k];
+    }
+    shifted->SetElement(r, 3, m->GetElement(r, 3) + add);
+  }
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      f.WorldToClip[c * 4 + r] = static_cast<float>(shifted->GetElement(r, c));
+    }
+  }
+  vtkNew<vtkMatrix4x4> inv;
+  vtkMatrix4x4::Invert(shifted, inv);
+  auto unproject = [&](double x, double y, double z, double out[3]) {
+    double in[4] = { x, y, z, 1.0 }, o[4];
+    inv->MultiplyPoint(in, o);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = o[k] / o[3];
+    }
+  };
+  double p[3][3];
+  for (int plane = 0; plane < 2; ++plane)
+  {
+    const double z = plane == 0 ? -1.0 : 1.0;
+    unproject(0, 0, z, p[0]);
+    unproject(1, 0, z, p[1]);
+    unproject(0, 1, z, p[2]);
+    float* O = plane == 0 ? f.NearO : f.FarO;
+    float* Dx = plane == 0 ? f.NearDx : f.FarDx;
+    float* Dy = plane == 0 ? f.NearDy : f.FarDy;
+    for (int k = 0; k < 3; ++k)
+    {
+      O[k] = static_cast<float>(p[0][k]);
+      Dx[k] = static_cast<float>(p[1][k] - p[0][k]);
+      Dy[k] = static_cast<float>(p[2][k] - p[0][k]);
+    }
+  }
+  return f;
+}
+
+void SetRayUniforms(vtkShaderProgram* prog, const RayFrame& f, int w, int h)
+{
+  prog->SetUniform3f("tvNearO", f.NearO);
+  prog->SetUniform3f("tvNearDx", f.NearDx);
+  prog->SetUniform3f("tvNearDy", f.NearDy);
+  prog->SetUniform3f("tvFarO", f.FarO);
+  prog->SetUniform3f("tvFarDx", f.FarDx);
+  prog->SetUniform3f("tvFarDy", f.FarDy);
+  const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+  prog->SetUniform2f("tvTargetSize", size);
+  prog->SetUniformMatrix4x4("tvWorldToClip", const_cast<float*>(f.WorldToClip));
+}
+}
+
+void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!win)
+  {
+    this->ReportError("vtkOpenGLTetraRayCastMapper needs an OpenGL render window.");
+    return;
+  }
+  if (!this->PrepareInput(vol))
+  {
+    return;
+  }
+  Internals& I = *this->Impl;
+  std::string error;
+  if (!I.Mesh.Update(win, this->Mesh, true, error))
+  {
+    this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
+    return;
+  }
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  if (I.BoundaryMeshTime != this->Mesh->GetBuildTime() || I.BoundaryTexture->GetHandle() == 0)
+  {
+    const auto& faces = this->Mesh->GetBoundaryFaces();
+    std::vector<int32_t> codes(faces.begin(), faces.end());
+    if (codes.empty())
+    {
+      codes.push_back(0);
+    }
+    I.BoundaryTexture->SetContext(win);
+    if (!I.BoundaryBuffer->Upload(codes, vtkOpenGLBufferObject::TextureBuffer) ||
+      !I.BoundaryTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(codes.size()), 1, VTK_INT, I.BoundaryBuffer))
+    {
+      this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the boundary faces failed");
+      return;
+    }
+    I.BoundaryFaces = static_cast<long long>(faces.size());
+    I.BoundaryBytes = codes.size() * sizeof(int32_t);
+    I.BoundaryMeshTime = this->Mesh->GetBuildTime();
+  }
+  const bool visibilityChanged = this->UpdateVisibility();
+  if (visibilityChanged || I.VisibleTexture->GetHandle() == 0 ||
+    I.VisibleMeshTime != this->Mesh->GetBuildTime())
+  {
+    I.VisibleTexture->SetContext(win);
+    if (!I.VisibleBuffer->Upload(this->Visible, vtkOpenGLBufferObject::TextureBuffer) ||
+      !I.VisibleTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(nt), 1, VTK_UNSIGNED_CHAR, I.VisibleBuffer))
+    {
+      this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the visibility flags failed");
+      return;
+    }
+    I.VisibleBytes = this->Visible.size();
+    I.VisibleMeshTime = this->Mesh->GetBuildTime();
+  }
+  if (!I.TF.Update(win, *this->TransferFunction))
+  {
+    this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed");
+    return;
+  }
+  int w = 0, h = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
+  if (w <= 0 || h <= 0)
+  {
+    return;
+  }
+  if (!I.Targets.Resize(win, w, h))
+  {
+    this->ReportError("vtkOpenGLTetraRayCastMapper: cannot allocate the float render targets");
+    return;
+  }
+  if (!I.Programs.Ready(win, &error))
+  {
+    this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
+    return;
+  }
+  const RayFrame frame = ComputeRayFrame(ren, I.Mesh.GetShift());
+  int maxSteps = this->MaxStepsPerRay;
+  if (maxSteps <= 0)
+  {
+    const double c = std::cbrt(static_cast<double>(nt));
+    maxSteps = static_cast<int>(std::min(4096.0 + 8.0 * c * c, 1.0e7));
+  }
+
+  vtkOpenGLState* ostate = win->GetState();
+  vtkOpenGLState::ScopedglViewport svp(ostate);
+  vtkOpenGLState::ScopedglBlendFuncSeparate sbf(ostate);
+  vtkOpenGLState::ScopedglDepthFunc sdf(ostate);
+  vtkOpenGLState::ScopedglDepthMask sdm(ostate);
+  vtkOpenGLState::ScopedglColorMask scm(ostate);
+  vtkOpenGLState::ScopedglClearColor scc(ostate);
+  vtkOpenGLState::ScopedglEnableDisable sblend(ostate, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable sdepth(ostate, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable scull(ostate, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglEnableDisable sscissor(ostate, GL_SCISSOR_TEST);
+
+  tvRayCastTargets& T = I.Targets;
+  T.FBO->SaveCurrentBindingsAndBuffers();
+  // The scene's depth (opaque geometry drawn before the volume), read from the current target.
+  T.CopyOpaqueDepth(x0, y0);
+
+  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glEnable(GL_DEPTH_CLAMP);
+
+  // Clear the first layer's inputs.
+  T.BindWalk(0);
+  ostate->vtkglClearColor(0, 0, 0, 0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+
+  if (I.Query == 0)
+  {
+    glGenQueries(1, &I.Query);
+  }
+  auto drawFaces = [&](bool peel, int stateIn) -> bool {
+    T.BindEntry();
+    ostate->vtkglClearColor(0, -1, 0, 0);
+    ostate->vtkglClearDepth(1.0);
+    ostate->vtkglDepthMask(GL_TRUE);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_LESS);
+    vtkShaderProgram* prog = I.Programs.Entry;
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    I.Mesh.Bind(prog);
+    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+    I.BoundaryTexture->Activate();
+    prog->SetUniformi("tvBoundaryFaces", I.BoundaryTexture->GetTextureUnit());
+    T.State[stateIn]->Activate();
+    prog->SetUniformi("tvStateIn", T.State[stateIn]->GetTextureUnit());
+    prog->SetUniformi("tvPeel", peel ? 1 : 0);
+    SetRayUniforms(prog, frame, w, h);
+    I.EmptyVAO->Bind();
+    if (peel)
+    {
+      glBeginQuery(GL_ANY_SAMPLES_PASSED, I.Query);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * I.BoundaryFaces));
+    GLuint any = 1;
+    if (peel)
+    {
+      glEndQuery(GL_ANY_SAMPLES_PASSED);
+      glGetQueryObjectuiv(I.Query, GL_QUERY_RESULT, &any);
+    }
+    I.EmptyVAO->Release();
+    T.State[stateIn]->Deactivate();
+    I.BoundaryTexture->Deactivate();
+    I.Mesh.Unbind();
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    return any != 0;
+  };
+
+  drawFaces(false, 0);
+  int in = 0;
+  this->LastLayers = 0;
+  this->LayerBoundHit = false;
+  for (int layer = 0; layer < this->MaxLayers; ++layer)
+  {
+    const int out = 1 - in;
+    T.BindWalk(out);
+    vtkShaderProgram* prog = I.Programs.Walk->Program;
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    I.Mesh.Bind(prog);
+    I.TF.Bind(prog, this->LastIntegrationMode);
+    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+    vtkTextureObject* inputs[5] = { T.Entry, T.Color[in], T.State[in], T.Stats[in], T.OpaqueDepth };
+    const char* names[5] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn", "tvOpaqueDepth" };
+    for (int k = 0; k < 5; ++k)
+    {
+      inputs[k]->Activate();
+      prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
+    }
+    I.VisibleTexture->Activate();
+    prog->SetUniformi("tvVisible", I.VisibleTexture->GetTextureUnit());
+    prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
+    prog->SetUniformi("tvMaxSteps", maxSteps);
+    prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
+    const float zero[2] = { 0.0f, 0.0f };
+    prog->SetUniform2f("tvViewportOffset", zero);
+    SetRayUniforms(prog, frame, w, h);
+    I.Programs.Walk->Render();
+    for (auto* t : inputs)
+    {
+      t->Deactivate();
+    }
+    I.VisibleTexture->Deactivate();
+    I.TF.Unbind();
+    I.Mesh.Unbind();
+    in = out;
+    this->LastLayers = layer + 1;
+    if (!drawFaces(true, in))
+    {
+      break;
+    }
+    if (layer + 1 == this->MaxLayers)
+    {
+      this->LayerBoundHit = true;
+    }
+  }
+
+  // Count the walks that hit the step bound.
+  {
+    T.BindCount();
+    vtkShaderProgram* prog = I.Programs.Count->Program;
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    T.State[in]->Activate();
+    prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
+    glBeginQuery(GL_SAMPLES_PASSED, I.Query);
+    I.Programs.Count->Render();
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint samples = 0;
+    glGetQueryObjectuiv(I.Query, GL_QUERY_RESULT, &samples);
+    this->StepBoundHits = samples;
+    T.State[in]->Deactivate();
+  }
+  if (this->StepBoundHits > 0)
+  {
+    vtkWarningMacro(<< this->StepBoundHits << " rays hit the walk's step bound (" << maxSteps
+                    << ") or found no exit face.");
+  }
+  if (this->CaptureFloatImage)
+  {
+    this->CapturedImage.resize(static_cast<size_t>(w) * h * 4);
+    T.Read(T.Color[in], this->CapturedImage.data());
+    this->CapturedSize[0] = w;
+    this->CapturedSize[1] = h;
+  }
+  if (this->CollectStatistics)
+  {
+    std::vector<float> stats(static_cast<size_t>(w) * h * 4);
+    T.Read(T.Stats[in], stats.data());
+    this->LastStatistics = Statistics();
+    this->SegmentLengths.resize(static_cast<size_t>(w) * h);
+    for (size_t i = 0; i < this->SegmentLengths.size(); ++i)
+    {
+      this->LastStatistics.Steps += stats[4 * i];
+      this->LastStatistics.IntegratedSteps += stats[4 * i + 1];
+      this->LastStatistics.BackwardSteps += stats[4 * i + 3];
+      this->LastStatistics.Rays += stats[4 * i] > 0.0f ? 1 : 0;
+      this->SegmentLengths[i] = stats[4 * i + 2];
+    }
+  }
+  glDisable(GL_DEPTH_CLAMP);
+  T.FBO->RestorePreviousBindingsAndBuffers();
+
+  // Premultiplied "over" onto the window.
+  ostate->vtkglViewport(x0, y0, w, h);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  vtkShaderProgram* prog = I.Programs.Blend->Program;
+  win->GetShaderCache()->ReadyShaderProgram(prog);
+  T.Color[in]->Activate();
+  prog->SetUniformi("tvColor", T.Color[in]->GetTextureUnit());
+  const float offset[2] = { static_cast<float>(x0), static_cast<float>(y0) };
+  prog->SetUniform2f("tvViewportOffset", offset);
+  I.Programs.Blend->Render();
+  T.Color[in]->Deactivate();
+}
+
+void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  Internals& I = *this->Impl;
+  I.Mesh.ReleaseGraphicsResources(window);
+  I.TF.ReleaseGraphicsResources(window);
+  I.Targets.ReleaseGraphicsResources(window);
+  I.Programs.ReleaseGraphicsResources(window);
+  I.BoundaryTexture->ReleaseGraphicsResources(window);
+  I.BoundaryBuffer->ReleaseGraphicsResources();
+  I.VisibleTexture->ReleaseGraphicsResources(window);
+  I.VisibleBuffer->ReleaseGraphicsResources();
+  I.EmptyVAO->ReleaseGraphicsResources();
+  if (I.Query != 0)
+  {
+    glDeleteQueries(1, &I.Query);
+    I.Query = 0;
+  }
+  I.BoundaryMeshTime = 0;
+  I.VisibleMeshTime = 0;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
+  os << indent << "MaxLayers: " << this->MaxLayers << "\n";
+  os << indent << "EarlyTerminationAlpha: " << this->EarlyTerminationAlpha << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "StepBoundHits: " << this->StepBoundHits << "\n";
+  os << indent << "LastLayers: " << this->LastLayers << "\n";
+}

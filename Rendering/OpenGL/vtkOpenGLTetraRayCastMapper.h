@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkOpenGLTetraRayCastMapper
+ * @brief   GPU ray casting through the face adjacency of a tetrahedral mesh
+ *
+ * Weiler, Kraus, Merz and Ertl 2003, "Hardware-based ray casting for
+ * tetrahedral meshes", with the compact data of Espinha and Celes 2005: the
+ * mesh stays on the GPU as 4 point ids and 4 neighbours per tet plus one
+ * position and scalar per point (tvOpenGLMeshBuffers, ~35 bytes per tet on
+ * the grids), and every pixel's ray walks it in a fragment shader:
+ *
+ * 1. Entry: the boundary faces are rasterized (both orientations, depth test
+ *    on the ray parameter) into a float target holding the nearest crossing
+ *    (tet, face, t). A back face nearest means the pixel's near-plane point is
+ *    inside the mesh (camera inside): the walk first goes backwards from that
+ *    face to the tet holding the near-plane point, so every pixel starts in
+ *    the right tet without a CPU locator, whatever the mesh's shape.
+ * 2. Walk: one full-screen pass; each ray finds its exit face (smallest
+ *    crossing over the faces it leaves through, planes computed identically
+ *    in both tets of a face), integrates the segment with the chosen mode
+ *    (tvIntegration.glsl, Exact by default), composites front to back in
+ *    float and steps to the neighbour; it stops at the boundary, at alpha >=
+ *    EarlyTerminationAlpha, at the far plane or at the depth of opaque
+ *    geometry, or at MaxStepsPerRay (counted: GetStepBoundHits()). Tets the
+ *    transfer function makes fully transparent cost one step, no integration.
+ * 3. Re-entry (non-convex meshes): depth peeling of the boundary faces; the
+ *    front faces strictly behind each ray's exit are rasterized, the nearest
+ *    kept, and the walk continues from there with the accumulated colour
+ *    (ping-pong float targets), until an occlusion query finds no pixel with
+ *    a further layer, or MaxLayers (GetLayerBoundHit()).
+ * 4. The float image (premultiplied RGBA) is blended over the window.
+ */
+#ifndef vtkOpenGLTetraRayCastMapper_h
+#define vtkOpenGLTetraRayCastMapper_h
+
+#include "vtkTetraGPUVolumeMapper.h"
+#include "vtkTetraVolumeModule.h" // for export macro
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+
+class VTKTETRAVOLUME_EXPORT vtkOpenGLTetraRayCastMapper : public vtkTetraGPUVolumeMapper
+{
+public:
+  static vtkOpenGLTetraRayCastMapper* New();
+  vtkTypeMacro(vtkOpenGLTetraRayCastMapper, vtkTetraGPUVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  ///@{
+  /// Bound on the steps of one ray in one layer; <= 0 (default): 4096 + 8 * cbrt(tets)^2.
+  vtkSetMacro(MaxStepsPerRay, int);
+  vtkGetMacro(MaxStepsPerRay, int);
+  ///@}
+
+  ///@{
+  /// Bound on the boundary layers a ray may enter (default 64).
+  vtkSetClampMacro(MaxLayers, int, 1, 4096);
+  vtkGetMacro(MaxLayers, int);
+  ///@}
+
+  ///@{
+  /// A ray stops when its opacity reaches this (default 0.99).
+  vtkSetClampMacro(EarlyTerminationAlpha, double, 0.0, 1.0);
+  vtkGetMacro(EarlyTerminationAlpha, double);
+  ///@}
+
+  ///@{
+  /// Skip the integration in tets the transfer function makes transparent (default on).
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  ///@{
+  /// Read the per-pixel walk statistics back after each frame (default off; costs a readback).
+  vtkSetMacro(CollectStatistics, bool);
+  vtkGetMacro(CollectStatistics, bool);
+  vtkBooleanMacro(CollectStatistics, bool);
+  ///@}
+
+  /// Pixels whose walk hit the step bound (or found no exit face) in the last frame.
+  vtkGetMacro(StepBoundHits, long long);
+  /// Boundary layers walked in the last frame (1 for a convex mesh).
+  vtkGetMacro(LastLayers, int);
+  /// True when the last frame stopped peeling at MaxLayers with layers left.
+  vtkGetMacro(LayerBoundHit, bool);
+
+  /// Walk statistics of the last frame (with CollectStatistics).
+  struct Statistics
+  {
+    double Steps = 0;           // tets entered, all rays
+    double IntegratedSteps = 0; // of which integrated (the rest: empty-space skips)
+    double BackwardSteps = 0;   // steps locating near-plane points inside the mesh
+    long long Rays = 0;         // pixels that entered the mesh
+  };
+  const Statistics& GetLastStatistics() const { return this->LastStatistics; }
+
+  /**
+   * Per pixel of the last frame (with CollectStatistics): the summed length
+   * of the segments the walk integrated or skipped, in world units; for a
+   * watertight walk it equals the length of the ray inside the mesh. Row 0 at
+   * the bottom.
+   */
+  const std::vector<float>& GetLastSegmentLengths() const { return this->SegmentLengths; }
+
+  double GetGPUBytesPerTet() const override;
+
+  /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
+  static bool IsSupported(vtkRenderWindow* window, std::string* why = nullptr);
+
+protected:
+  vtkOpenGLTetraRayCastMapper();
+  ~vtkOpenGLTetraRayCastMapper() override;
+
+  int MaxStepsPerRay = 0;
+  int MaxLayers = 64;
+  double EarlyTerminationAlpha = 0.99;
+  bool EmptySpaceSkipping = true;
+  bool CollectStatistics = false;
+  long long StepBoundHits = 0;
+  int LastLayers = 0;
+  bool LayerBoundHit = false;
+  Statistics LastStatistics;
+  std::vector<float> SegmentLengths;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
+private:
+  vtkOpenGLTetraRayCastMapper(const vtkOpenGLTetraRayCastMapper&) = delete;
+  void operator=(const vtkOpenGLTetraRayCastMapper&) = delete;
+};
+
+#endif
