@@ -72,6 +72,13 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
   bool ok = this->PointBuffer->Upload(reinterpret_cast<const float*>(points.data()), 4 * np,
               vtkOpenGLBufferObject::TextureBuffer) &&
     this->PointTexture->CreateTextureBuffer(np, 4, VTK_FLOAT, this->PointBuffer);
+  // Integer buffer textures: VTK cannot deduce an integer internal format by itself.
+  for (auto* t : { this->TetTexture.Get(), this->NeighborTexture.Get() })
+  {
+    t->SetInternalFormat(GL_RGBA32I);
+    t->SetFormat(GL_RGBA_INTEGER);
+    t->SetDataType(GL_INT);
+  }
   ok = ok &&
     this->TetBuffer->Upload(mesh->GetTets(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
     this->TetTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->TetBuffer);

@@ -52,7 +52,7 @@ bool AllocateDepth(vtkOpenGLRenderWindow* window, vtkTextureObject* t, int w, in
 bool tvRayCastTargets::Resize(vtkOpenGLRenderWindow* window, int w, int h)
 {
   bool ok = AllocateFloat(window, this->Entry, w, h, 4) &&
-    AllocateDepth(window, this->EntryDepth, w, h) && AllocateDepth(window, this->OpaqueDepth, w, h) &&
+    AllocateDepth(window, this->EntryDepth, w, h) &&
     AllocateFloat(window, this->Scratch, w, h, 1);
   for (int i = 0; i < 2 && ok; ++i)
   {
@@ -60,6 +60,7 @@ bool tvRayCastTargets::Resize(vtkOpenGLRenderWindow* window, int w, int h)
       AllocateFloat(window, this->State[i], w, h, 4) && AllocateFloat(window, this->Stats[i], w, h, 4);
   }
   this->FBO->SetContext(window);
+  this->OpaqueDepth->SetContext(window);
   this->Width = w;
   this->Height = h;
   return ok;
@@ -67,7 +68,57 @@ bool tvRayCastTargets::Resize(vtkOpenGLRenderWindow* window, int w, int h)
 
 void tvRayCastTargets::CopyOpaqueDepth(int x, int y)
 {
-  this->OpaqueDepth->CopyFromFrameBuffer(x, y, 0, 0, this->Width, this->Height);
+  // A depth blit needs the same format on both sides: match the current target's depth.
+  GLint draw = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &draw);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw));
+  const GLenum att = draw ? GL_DEPTH_ATTACHMENT : GL_DEPTH;
+  GLint bits = 0, stencil = 0, type = 0;
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, att, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, att, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+  glGetFramebufferAttachmentParameteriv(
+    GL_READ_FRAMEBUFFER, att, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+  int format = type == GL_FLOAT ? vtkTextureObject::Float32
+    : bits >= 32               ? vtkTextureObject::Fixed32
+    : bits >= 24               ? vtkTextureObject::Fixed24
+                               : vtkTextureObject::Fixed16;
+  if (stencil > 0)
+  {
+    format = -1; // packed depth-stencil
+  }
+  vtkTextureObject* t = this->OpaqueDepth;
+  if (format != this->OpaqueDepthFormat || static_cast<int>(t->GetWidth()) != this->Width ||
+    static_cast<int>(t->GetHeight()) != this->Height)
+  {
+    vtkOpenGLRenderWindow* window = t->GetContext();
+    t->ReleaseGraphicsResources(window);
+    t->SetContext(window);
+    t->SetMinificationFilter(vtkTextureObject::Nearest);
+    t->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (format < 0)
+    {
+      t->AllocateDepthStencil(this->Width, this->Height);
+    }
+    else
+    {
+      t->AllocateDepth(this->Width, this->Height, format);
+    }
+    this->OpaqueDepthFormat = format;
+  }
+  if (this->CopyFBO == 0)
+  {
+    glGenFramebuffers(1, &this->CopyFBO);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(draw));
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, this->CopyFBO);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, format < 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
+    GL_TEXTURE_2D, t->GetHandle(), 0);
+  glDrawBuffer(GL_NONE);
+  glBlitFramebuffer(x, y, x + this->Width, y + this->Height, 0, 0, this->Width, this->Height,
+    GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
 }
 
 void tvRayCastTargets::BindEntry()
@@ -115,6 +166,12 @@ void tvRayCastTargets::Read(vtkTextureObject* tex, float* rgba)
 
 void tvRayCastTargets::ReleaseGraphicsResources(vtkWindow* window)
 {
+  if (this->CopyFBO != 0)
+  {
+    glDeleteFramebuffers(1, &this->CopyFBO);
+    this->CopyFBO = 0;
+  }
+  this->OpaqueDepthFormat = -2;
   this->FBO->ReleaseGraphicsResources(window);
   for (vtkTextureObject* t : { this->Entry.Get(), this->EntryDepth.Get(), this->Color[0].Get(),
          this->Color[1].Get(), this->State[0].Get(), this->State[1].Get(), this->Stats[0].Get(),

@@ -54,6 +54,8 @@ public:
   vtkNew<vtkTextureObject> Stats[2];
   vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> Scratch; // colour target of the counting pass
+  int OpaqueDepthFormat = -2;
+  unsigned int CopyFBO = 0; // draw side of the depth blit
 
 private:
   tvRayCastTargets(const tvRayCastTargets&) = delete;

@@ -45,7 +45,8 @@ struct vtkOpenGLTetraRayCastMapper::Internals
   long long BoundaryFaces = 0;
   size_t BoundaryBytes = 0;
   size_t VisibleBytes = 0;
-  unsigned int Query = 0;
+  unsigned int Query = 0;      // GL_ANY_SAMPLES_PASSED of the peel passes
+  unsigned int CountQuery = 0; // GL_SAMPLES_PASSED of the counting pass
 };
 
 vtkStandardNewMacro(vtkOpenGLTetraRayCastMapper);
@@ -211,6 +212,9 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       codes.push_back(0);
     }
     I.BoundaryTexture->SetContext(win);
+    I.BoundaryTexture->SetInternalFormat(GL_R32I);
+    I.BoundaryTexture->SetFormat(GL_RED_INTEGER);
+    I.BoundaryTexture->SetDataType(GL_INT);
     if (!I.BoundaryBuffer->Upload(codes, vtkOpenGLBufferObject::TextureBuffer) ||
       !I.BoundaryTexture->CreateTextureBuffer(
         static_cast<unsigned int>(codes.size()), 1, VTK_INT, I.BoundaryBuffer))
@@ -227,6 +231,9 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.VisibleMeshTime != this->Mesh->GetBuildTime())
   {
     I.VisibleTexture->SetContext(win);
+    I.VisibleTexture->SetInternalFormat(GL_R8); // normalized: the shader reads 0 or 1/255
+    I.VisibleTexture->SetFormat(GL_RED);
+    I.VisibleTexture->SetDataType(GL_UNSIGNED_BYTE);
     if (!I.VisibleBuffer->Upload(this->Visible, vtkOpenGLBufferObject::TextureBuffer) ||
       !I.VisibleTexture->CreateTextureBuffer(
         static_cast<unsigned int>(nt), 1, VTK_UNSIGNED_CHAR, I.VisibleBuffer))
@@ -298,6 +305,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (I.Query == 0)
   {
     glGenQueries(1, &I.Query);
+    glGenQueries(1, &I.CountQuery);
   }
   auto drawFaces = [&](bool peel, int stateIn) -> bool {
     T.BindEntry();
@@ -366,7 +374,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniform2f("tvViewportOffset", zero);
     SetRayUniforms(prog, frame, w, h);
     I.Programs.Walk->Render();
-    for (auto* t : inputs)
+      for (auto* t : inputs)
     {
       t->Deactivate();
     }
@@ -375,7 +383,8 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.Mesh.Unbind();
     in = out;
     this->LastLayers = layer + 1;
-    if (!drawFaces(true, in))
+    bool more = drawFaces(true, in);
+    if (!more)
     {
       break;
     }
@@ -392,11 +401,11 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     win->GetShaderCache()->ReadyShaderProgram(prog);
     T.State[in]->Activate();
     prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
-    glBeginQuery(GL_SAMPLES_PASSED, I.Query);
+    glBeginQuery(GL_SAMPLES_PASSED, I.CountQuery);
     I.Programs.Count->Render();
     glEndQuery(GL_SAMPLES_PASSED);
     GLuint samples = 0;
-    glGetQueryObjectuiv(I.Query, GL_QUERY_RESULT, &samples);
+    glGetQueryObjectuiv(I.CountQuery, GL_QUERY_RESULT, &samples);
     this->StepBoundHits = samples;
     T.State[in]->Deactivate();
   }
@@ -440,8 +449,6 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   win->GetShaderCache()->ReadyShaderProgram(prog);
   T.Color[in]->Activate();
   prog->SetUniformi("tvColor", T.Color[in]->GetTextureUnit());
-  const float offset[2] = { static_cast<float>(x0), static_cast<float>(y0) };
-  prog->SetUniform2f("tvViewportOffset", offset);
   I.Programs.Blend->Render();
   T.Color[in]->Deactivate();
 }
@@ -461,7 +468,9 @@ void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
   if (I.Query != 0)
   {
     glDeleteQueries(1, &I.Query);
+    glDeleteQueries(1, &I.CountQuery);
     I.Query = 0;
+    I.CountQuery = 0;
   }
   I.BoundaryMeshTime = 0;
   I.VisibleMeshTime = 0;

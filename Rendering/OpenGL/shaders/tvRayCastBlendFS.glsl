@@ -2,10 +2,10 @@
 // TetraVolume ray casting: the float image (premultiplied RGBA), or one of its debug
 // channels, onto the window, blended "over" by the mapper (ONE, ONE_MINUS_SRC_ALPHA).
 uniform sampler2D tvColor;
-uniform vec2 tvViewportOffset;
+in vec2 texCoord;
 //VTK::Output::Dec
 
 void main()
 {
-  gl_FragData[0] = texelFetch(tvColor, ivec2(gl_FragCoord.xy - tvViewportOffset), 0);
+  gl_FragData[0] = texelFetch(tvColor, ivec2(texCoord * vec2(textureSize(tvColor, 0))), 0);
 }

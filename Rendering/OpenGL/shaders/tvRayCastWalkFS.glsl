@@ -26,12 +26,13 @@ uniform sampler2D tvColorIn;
 uniform sampler2D tvStateIn;
 uniform sampler2D tvStatsIn;
 uniform sampler2D tvOpaqueDepth;
-uniform samplerBuffer tvVisible; // 1 when the tet can contribute
+uniform samplerBuffer tvVisible; // R8 of 0 or 1 (read as 0 or 1/255): > 0 when the tet can contribute
 uniform int tvUseVisible;
 uniform int tvMaxSteps;
 uniform float tvTermination;
 uniform mat4 tvWorldToClip;
 uniform vec2 tvViewportOffset; // where the target's pixel (0, 0) lies in the opaque depth
+in vec2 texCoord;
 //VTK::Output::Dec
 
 // Ray parameter of the opaque depth at this pixel (1 when nothing is there).
@@ -86,7 +87,7 @@ int tvFaceTowards(ivec4 nb, int from)
 
 void main()
 {
-  ivec2 px = ivec2(gl_FragCoord.xy);
+  ivec2 px = ivec2(texCoord * tvTargetSize); // the quad's pixel (as gl_FragCoord.xy)
   vec4 acc = texelFetch(tvColorIn, px, 0);
   vec4 state = texelFetch(tvStateIn, px, 0);
   vec4 stats = texelFetch(tvStatsIn, px, 0);
@@ -228,7 +229,7 @@ void main()
     // 2. integrate
     float L = (tBack - tCur) * rayLength;
     lengthSum += L;
-    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.5)
+    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
     {
       layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
       ++integrated;

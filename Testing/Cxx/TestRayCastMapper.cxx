@@ -1,0 +1,429 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkOpenGLTetraRayCastMapper (rc-exact) against the exact CPU reference, and the walk's own
+// invariants: watertight on a convex mesh, re-entry into a non-convex one, a camera inside
+// the mesh, a transfer-function edit, empty-space skipping that changes nothing.
+#include "tvScenes.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraImageMetrics.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraReferenceRenderer.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace
+{
+constexpr int Size = 128;
+
+// One window, renderer and volume around a mapper; renders a pose and returns the float image.
+struct Viewer
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+  Viewer(vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property, int w = Size, int h = Size)
+  {
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(w, h);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Volume->SetMapper(mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+  void Render(const tv::CameraPose& pose)
+  {
+    tv::ApplyPose(pose, this->Renderer->GetActiveCamera());
+    this->Window->Render();
+  }
+};
+
+std::vector<float> Capture(vtkTetraGPUVolumeMapper* m)
+{
+  vtkNew<vtkFloatArray> a;
+  int size[2];
+  if (!m->GetLastFloatImage(a, size))
+  {
+    return {};
+  }
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
+  vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(array.c_str());
+  EXPECT_TRUE(mesh->Build(grid));
+  vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetMesh(mesh);
+  ref->SetProperty(property);
+  ref->SetCamera(camera);
+  ref->SetSize(w, h);
+  EXPECT_TRUE(ref->Render());
+  EXPECT_EQ(ref->GetBrokenWalks(), 0);
+  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+void SelectArray(vtkOpenGLTetraRayCastMapper* m, const tv::Scene& s)
+{
+  m->SetScalarMode(
+    s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  m->SelectScalarArray(s.Array.c_str());
+  m->SetInputData(s.Grid);
+  m->CaptureFloatImageOn();
+}
+
+// With TV_DUMP_IMAGES set: the two images side by side (test | reference) as a PNG.
+void Dump(const std::string& name, const std::vector<float>& a, const std::vector<float>& b)
+{
+  const char* dir = std::getenv("TV_DUMP_IMAGES");
+  if (!dir || a.size() != b.size() || a.empty())
+  {
+    return;
+  }
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(2 * Size, Size, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* p = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int j = 0; j < Size; ++j)
+  {
+    for (int i = 0; i < 2 * Size; ++i)
+    {
+      const auto& src = i < Size ? a : b;
+      const int k = 4 * (j * Size + (i % Size));
+      for (int c = 0; c < 3; ++c)
+      {
+        p[3 * (j * 2 * Size + i) + c] =
+          static_cast<unsigned char>(std::min(255.0f, std::max(0.0f, src[k + c] * 255.0f)));
+      }
+    }
+  }
+  vtkNew<vtkPNGWriter> w;
+  w->SetFileName((std::string(dir) + "/" + name + ".png").c_str());
+  w->SetInputData(img);
+  w->Write();
+}
+
+void Print(const char* what, const vtkTetraImageMetrics::Result& r)
+{
+  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
+            << r.BadPixels << " nan_pixels " << r.NaNPixels << std::endl;
+}
+
+vtkTetraImageMetrics::Result CompareWithReference(tv::Scene& s, const tv::CameraPose& pose,
+  vtkOpenGLTetraRayCastMapper* mapper, long long* boundHits = nullptr)
+{
+  SelectArray(mapper, s);
+  Viewer v(mapper, s.Property);
+  v.Render(pose);
+  std::vector<float> img = Capture(mapper);
+  EXPECT_EQ(img.size(), size_t(4 * Size * Size));
+  std::vector<float> ref =
+    Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
+  if (boundHits)
+  {
+    *boundHits = mapper->GetStepBoundHits();
+  }
+  if (img.size() != ref.size())
+  {
+    return {};
+  }
+  Dump(s.Name + "_" + std::to_string(static_cast<int>(pose.Position[0] * 1000)), img, ref);
+  return vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+}
+
+double Coverage(const std::vector<float>& img)
+{
+  size_t n = 0;
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    n += img[i] > 0.01f ? 1 : 0;
+  }
+  return static_cast<double>(n) / (img.size() / 4);
+}
+
+// A U-shaped (non-convex) block: the 16^3 grid without the cubes of x in (0.3, 0.7), y > 0.35.
+vtkSmartPointer<vtkUnstructuredGrid> UShape()
+{
+  vtkSmartPointer<vtkUnstructuredGrid> g = tv::MakeGridMesh(16);
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->SetPoints(g->GetPoints());
+  out->GetPointData()->ShallowCopy(g->GetPointData());
+  out->Allocate(g->GetNumberOfCells());
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+  {
+    g->GetCellPoints(c, ids);
+    double centre[3] = { 0, 0, 0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      g->GetPoint(ids->GetId(k), x);
+      for (int j = 0; j < 3; ++j)
+      {
+        centre[j] += x[j] / ids->GetNumberOfIds();
+      }
+    }
+    if (centre[0] > 0.3 && centre[0] < 0.7 && centre[1] > 0.35)
+    {
+      continue;
+    }
+    out->InsertNextCell(g->GetCellType(c), ids);
+  }
+  return out;
+}
+}
+
+// Bounds measured on llvmpipe (Mesa 22): grid16 rmse 2.3e-4, bluntfin 3.9e-4 (see the report),
+// asserted with a margin of ~5x and never above the target of 0.004.
+TEST(RayCastMapper, Grid16MatchesReference)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  long long hits = -1;
+  for (int k = 0; k < 2; ++k)
+  {
+    auto r = CompareWithReference(s, s.Pose(k), m, &hits);
+    Print("grid16", r);
+    EXPECT_TRUE(r.Valid);
+    EXPECT_LE(r.RMSE, 0.002);
+    EXPECT_EQ(r.NaNPixels, 0);
+    EXPECT_EQ(hits, 0);
+  }
+  EXPECT_EQ(m->GetLastLayers(), 1);
+  EXPECT_LE(m->GetGPUBytesPerTet(), 48.0);
+}
+
+TEST(RayCastMapper, BluntFinMatchesReference)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("bluntfin", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  long long hits = -1;
+  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
+  Print("bluntfin", r);
+  EXPECT_TRUE(r.Valid);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(r.NaNPixels, 0);
+  EXPECT_EQ(hits, 0);
+}
+
+TEST(RayCastMapper, TorusMatchesReference)
+{
+  tv::Scene s;
+  std::string error;
+  if (!tv::MakeScene("torus", s, error))
+  {
+    GTEST_SKIP() << "torus scene not available: " << error;
+  }
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  long long hits = -1;
+  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
+  Print("torus", r);
+  EXPECT_TRUE(r.Valid);
+  EXPECT_LE(r.RMSE, 0.004);
+  EXPECT_EQ(r.NaNPixels, 0);
+  EXPECT_EQ(hits, 0);
+  EXPECT_GE(m->GetLastLayers(), 2);
+  EXPECT_FALSE(m->GetLayerBoundHit());
+}
+
+TEST(RayCastMapper, NonConvexReentryMatchesReference)
+{
+  tv::Scene s;
+  s.Grid = UShape();
+  s.Array = "scalar";
+  tv::FrameScene(s);
+  s.Property = tv::MakeRecipeProperty(-0.3, 1.3, 0.5 * s.Radius);
+  s.Elevation = 10.0;
+  s.Azimuth0 = 80.0; // looking across both arms of the U
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  long long hits = -1;
+  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
+  Print("u-shape", r);
+  EXPECT_TRUE(r.Valid);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(r.NaNPixels, 0);
+  EXPECT_EQ(hits, 0);
+  EXPECT_GE(m->GetLastLayers(), 2);
+  // With one layer only, the far arm is missing: the comparison must see it.
+  vtkNew<vtkOpenGLTetraRayCastMapper> one;
+  one->SetMaxLayers(1);
+  auto r1 = CompareWithReference(s, s.Pose(0), one);
+  Print("u-shape, 1 layer", r1);
+  EXPECT_GT(r1.RMSE, 4.0 * r.RMSE);
+  EXPECT_TRUE(one->GetLayerBoundHit());
+}
+
+TEST(RayCastMapper, CameraInsideMatchesReference)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::CameraPose pose;
+  const double eye[3] = { 0.42, 0.47, 0.38 }, at[3] = { 0.9, 0.7, 0.95 };
+  std::copy(eye, eye + 3, pose.Position);
+  std::copy(at, at + 3, pose.FocalPoint);
+  pose.ViewAngle = 60.0;
+  pose.Near = 0.02;
+  pose.Far = 3.0;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->CollectStatisticsOn();
+  long long hits = -1;
+  auto r = CompareWithReference(s, pose, m, &hits);
+  Print("grid16 inside", r);
+  EXPECT_TRUE(r.Valid);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(r.NaNPixels, 0);
+  EXPECT_EQ(hits, 0);
+  EXPECT_EQ(m->GetLastStatistics().Rays, Size * Size); // every ray starts inside
+  EXPECT_GT(m->GetLastStatistics().BackwardSteps, 0.0);
+  EXPECT_GT(Coverage(Capture(m)), 0.9);
+}
+
+// The summed segment length of every pixel equals the ray's chord through the cube [0,1]^3.
+TEST(RayCastMapper, WalkIsWatertight)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->CollectStatisticsOn();
+  m->SetEarlyTerminationAlpha(1.0); // walk every ray to its exit
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  // A pose with rays through vertices and edges: axis-aligned, centred on a grid vertex.
+  tv::CameraPose pose;
+  pose.Position[0] = 0.5;
+  pose.Position[1] = 0.5;
+  pose.Position[2] = 3.0;
+  pose.FocalPoint[0] = pose.FocalPoint[1] = 0.5;
+  pose.FocalPoint[2] = 0.5;
+  pose.Near = 1.0;
+  pose.Far = 4.0;
+  for (int k = 0; k < 2; ++k)
+  {
+    const tv::CameraPose p = k == 0 ? pose : s.Pose(1);
+    v.Render(p);
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    vtkMatrix4x4* mat = cam->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
+    vtkNew<vtkMatrix4x4> inv;
+    vtkMatrix4x4::Invert(mat, inv);
+    const auto& len = m->GetLastSegmentLengths();
+    ASSERT_EQ(len.size(), size_t(Size * Size));
+    double worst = 0.0;
+    int inside = 0;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        double a[4] = { (i + 0.5) / Size * 2 - 1, (j + 0.5) / Size * 2 - 1, -1, 1 }, b[4] = { a[0], a[1], 1, 1 };
+        double pa[4], pb[4];
+        inv->MultiplyPoint(a, pa);
+        inv->MultiplyPoint(b, pb);
+        double o[3], d[3];
+        for (int c = 0; c < 3; ++c)
+        {
+          o[c] = pa[c] / pa[3];
+          d[c] = pb[c] / pb[3] - o[c];
+        }
+        double t0 = 0.0, t1 = 1.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          double ta = (0.0 - o[c]) / d[c], tb = (1.0 - o[c]) / d[c];
+          t0 = std::max(t0, std::min(ta, tb));
+          t1 = std::min(t1, std::max(ta, tb));
+        }
+        const double chord = t1 > t0 ? (t1 - t0) * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) : 0.0;
+        inside += chord > 0 ? 1 : 0;
+        worst = std::max(worst, std::abs(chord - len[j * Size + i]));
+      }
+    }
+    std::cout << "watertight pose " << k << ": " << inside << " rays, worst |length - chord| "
+              << worst << std::endl;
+    EXPECT_GT(inside, 1000);
+    EXPECT_LT(worst, 1e-4); // float walk over a unit cube
+    EXPECT_EQ(m->GetStepBoundHits(), 0);
+  }
+}
+
+TEST(RayCastMapper, TransferFunctionEditRerenders)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  std::vector<float> before = Capture(m);
+  // Move the spike and raise the opacity of the top of the range.
+  vtkPiecewiseFunction* pwf = s.Property->GetScalarOpacity();
+  double r[2];
+  pwf->GetRange(r);
+  pwf->AddPoint(r[0] + 0.3 * (r[1] - r[0]), 0.8);
+  v.Render(s.Pose(0));
+  std::vector<float> after = Capture(m);
+  std::vector<float> ref = Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+  auto changed = vtkTetraImageMetrics::Compare(after.data(), before.data(), Size * Size);
+  auto now = vtkTetraImageMetrics::Compare(after.data(), ref.data(), Size * Size);
+  Print("after TF edit", now);
+  EXPECT_GT(changed.RMSE, 0.01);
+  EXPECT_LE(now.RMSE, 0.002);
+  EXPECT_EQ(now.NaNPixels, 0);
+}
+
+TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("bluntfin", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->CollectStatisticsOn();
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  std::vector<float> skip = Capture(m);
+  const auto with = m->GetLastStatistics();
+  m->EmptySpaceSkippingOff();
+  v.Render(s.Pose(0));
+  std::vector<float> full = Capture(m);
+  const auto without = m->GetLastStatistics();
+  auto r = vtkTetraImageMetrics::Compare(skip.data(), full.data(), Size * Size);
+  std::cout << "bluntfin: culled tets " << m->GetCulledTets() << " of "
+            << m->GetMesh()->GetNumberOfTets() << "; steps " << with.Steps << ", integrated "
+            << with.IntegratedSteps << " (without skipping " << without.IntegratedSteps << ")"
+            << std::endl;
+  EXPECT_EQ(with.Steps, without.Steps);
+  EXPECT_EQ(without.IntegratedSteps, without.Steps);
+  EXPECT_LT(with.IntegratedSteps, without.IntegratedSteps);
+  EXPECT_LT(r.MaxAbs, 1e-6);
+}
