@@ -153,6 +153,20 @@ vtkTetraImageMetrics::Result CompareWithReference(tv::Scene& s, const tv::Camera
   {
     return {};
   }
+  if (std::getenv("TV_DUMP_IMAGES"))
+  {
+    size_t worst = 0;
+    for (size_t k = 0; k < img.size(); ++k)
+    {
+      if (std::abs(img[k] - ref[k]) > std::abs(img[worst] - ref[worst]))
+      {
+        worst = k;
+      }
+    }
+    const size_t px = worst / 4;
+    std::cout << "worst pixel (" << px % Size << ", " << px / Size << "): test " << img[4 * px + 3]
+              << " reference " << ref[4 * px + 3] << " (alpha)" << std::endl;
+  }
   Dump(s.Name + "_" + std::to_string(static_cast<int>(pose.Position[0] * 1000)), img, ref);
   return vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
 }
@@ -167,7 +181,8 @@ double Coverage(const std::vector<float>& img)
   return static_cast<double>(n) / (img.size() / 4);
 }
 
-// A U-shaped (non-convex) block: the 16^3 grid without the cubes of x in (0.3, 0.7), y > 0.35.
+// A U-shaped (non-convex) block: the 16^3 grid without the cubes in x (5/16, 11/16), y > 6/16
+// (whole cubes: the thresholds are grid planes, so the 6 tets of a cube go together).
 vtkSmartPointer<vtkUnstructuredGrid> UShape()
 {
   vtkSmartPointer<vtkUnstructuredGrid> g = tv::MakeGridMesh(16);
@@ -189,7 +204,7 @@ vtkSmartPointer<vtkUnstructuredGrid> UShape()
         centre[j] += x[j] / ids->GetNumberOfIds();
       }
     }
-    if (centre[0] > 0.3 && centre[0] < 0.7 && centre[1] > 0.35)
+    if (centre[0] > 0.3125 && centre[0] < 0.6875 && centre[1] > 0.375)
     {
       continue;
     }
@@ -427,3 +442,4 @@ TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
   EXPECT_LT(with.IntegratedSteps, without.IntegratedSteps);
   EXPECT_LT(r.MaxAbs, 1e-6);
 }
+

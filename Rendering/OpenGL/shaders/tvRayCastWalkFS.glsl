@@ -30,6 +30,7 @@ uniform samplerBuffer tvVisible; // R8 of 0 or 1 (read as 0 or 1/255): > 0 when 
 uniform int tvUseVisible;
 uniform int tvMaxSteps;
 uniform float tvTermination;
+const float tvTieEpsilon = 1e-6; // crossings closer than this (in t) are one crossing
 uniform mat4 tvWorldToClip;
 uniform vec2 tvViewportOffset; // where the target's pixel (0, 0) lies in the opaque depth
 in vec2 texCoord;
@@ -193,8 +194,12 @@ void main()
   for (; steps < tvMaxSteps; ++steps)
   {
     // 1. exit face
+    // On an edge or a vertex several faces tie (up to rounding); an interior face wins the
+    // tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
+    // than leaving it and skipping, at the peel, the tets it re-enters at the same t.
     float best = 1e30;
     int bestFace = -1;
+    bool bestInterior = false;
     tvFace exitF;
     for (int f = 0; f < 4; ++f)
     {
@@ -205,10 +210,19 @@ void main()
       tvFace F = tvMakeFace(ids, p, f);
       float dn;
       float t = tvFaceCrossing(F, dn);
-      if (dn > 0.0 && t < best)
+      if (!(dn > 0.0))
       {
-        best = t;
+        continue;
+      }
+      bool interior = nb[f] >= 0;
+      float tie = tvTieEpsilon * max(1.0, abs(best));
+      bool better = bestFace < 0 || t < best - tie ||
+        (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
+      if (better)
+      {
+        best = bestFace < 0 || t < best ? t : best;
         bestFace = f;
+        bestInterior = interior;
         exitF = F;
       }
     }
