@@ -95,6 +95,48 @@ bool vtkOpenGLTetraRayCastMapper::IsSupported(vtkRenderWindow* window, std::stri
   return true;
 }
 
+bool vtkOpenGLTetraRayCastMapper::CheckLimits(vtkRenderer* ren, vtkVolume* vol, std::string* why)
+{
+  auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
+  if (!win)
+  {
+    if (why)
+    {
+      *why = "not an OpenGL render window";
+    }
+    return false;
+  }
+  if (!this->PrepareInput(vol))
+  {
+    if (why)
+    {
+      *why = this->LastError;
+    }
+    return false;
+  }
+  win->MakeCurrent();
+  const long long limit = this->MaxTextureBufferSizeForTesting > 0
+    ? this->MaxTextureBufferSizeForTesting
+    : tvOpenGLMeshBuffers::GetMaxTextureBufferSize();
+  const long long nt = this->Mesh->GetNumberOfTets();
+  const long long np = this->Mesh->GetNumberOfPoints();
+  const long long nb = static_cast<long long>(this->Mesh->GetBoundaryFaces().size());
+  const long long floatExact = 1LL << 24; // tet ids travel through float targets
+  if (nt > limit || np > limit || nb > limit || nt >= floatExact)
+  {
+    if (why)
+    {
+      std::ostringstream s;
+      s << "mesh of " << nt << " tets, " << np << " points and " << nb
+        << " boundary faces exceeds the buffer limit of " << std::min(limit, floatExact)
+        << " texels";
+      *why = s.str();
+    }
+    return false;
+  }
+  return true;
+}
+
 double vtkOpenGLTetraRayCastMapper::GetGPUBytesPerTet() const
 {
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
@@ -191,12 +233,16 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError("vtkOpenGLTetraRayCastMapper needs an OpenGL render window.");
     return;
   }
-  if (!this->PrepareInput(vol))
+  std::string error;
+  if (!this->CheckLimits(ren, vol, &error))
   {
+    if (this->LastError.empty())
+    {
+      this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
+    }
     return;
   }
   Internals& I = *this->Impl;
-  std::string error;
   if (!I.Mesh.Update(win, this->Mesh, true, error))
   {
     this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);

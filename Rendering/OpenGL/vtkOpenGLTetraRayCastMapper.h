@@ -117,11 +117,25 @@ public:
   /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
   static bool IsSupported(vtkRenderWindow* window, std::string* why = nullptr);
 
+  /**
+   * Whether the volume's mesh fits the GL's buffer limits (GL_MAX_TEXTURE_BUFFER_SIZE for
+   * tets, points and boundary faces; tet ids exact in float, < 2^24). Builds the mesh
+   * (PrepareInput) when needed; false with `why` when it does not fit or cannot be built.
+   */
+  bool CheckLimits(vtkRenderer* ren, vtkVolume* vol, std::string* why);
+
+  ///@{
+  /// Use this instead of the GL's GL_MAX_TEXTURE_BUFFER_SIZE when > 0 (tests of the limits).
+  vtkSetMacro(MaxTextureBufferSizeForTesting, long long);
+  vtkGetMacro(MaxTextureBufferSizeForTesting, long long);
+  ///@}
+
 protected:
   vtkOpenGLTetraRayCastMapper();
   ~vtkOpenGLTetraRayCastMapper() override;
 
   int MaxStepsPerRay = 0;
+  long long MaxTextureBufferSizeForTesting = 0;
   int MaxLayers = 64;
   double EarlyTerminationAlpha = 0.99;
   bool EmptySpaceSkipping = true;

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTetraVolumeMapper.h"
+
+#include "vtkOpenGLTetraRayCastMapper.h"
+#if __has_include("vtkOpenGLCellProjectionMapper.h")
+#include "vtkOpenGLCellProjectionMapper.h"
+#define TV_HAVE_CELL_PROJECTION 1
+#else
+#include "vtkProjectedTetrahedraMapper.h"
+#endif
+
+#include "vtkAlgorithm.h"
+#include "vtkAppendFilter.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+
+vtkStandardNewMacro(vtkTetraVolumeMapper);
+
+vtkTetraVolumeMapper::vtkTetraVolumeMapper()
+{
+  this->RayCaster = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
+#ifdef TV_HAVE_CELL_PROJECTION
+  this->Projector = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
+#else
+  this->Projector = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+#endif
+}
+
+vtkTetraVolumeMapper::~vtkTetraVolumeMapper() = default;
+
+int vtkTetraVolumeMapper::FillInputPortInformation(int port, vtkInformation* info)
+{
+  this->Superclass::FillInputPortInformation(port, info);
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGridBase");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
+void vtkTetraVolumeMapper::SetMaxTextureBufferSizeForTesting(long long texels)
+{
+  this->RayCaster->SetMaxTextureBufferSizeForTesting(texels);
+  this->Modified();
+}
+
+vtkUnstructuredGridBase* vtkTetraVolumeMapper::PrepareGrid()
+{
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  if (auto* ug = vtkUnstructuredGridBase::SafeDownCast(input))
+  {
+    this->Merged = vtkUnstructuredGrid::SafeDownCast(ug);
+    return ug;
+  }
+  auto* composite = vtkCompositeDataSet::SafeDownCast(input);
+  if (!composite)
+  {
+    return nullptr;
+  }
+  if (this->Merged && input == this->MergedInput && input->GetMTime() == this->MergedInputTime)
+  {
+    return this->Merged;
+  }
+  vtkNew<vtkAppendFilter> append;
+  append->MergePointsOn();
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(composite->NewIterator());
+  int blocks = 0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    if (ds && ds->GetNumberOfCells() > 0)
+    {
+      append->AddInputData(ds);
+      ++blocks;
+    }
+  }
+  if (blocks == 0)
+  {
+    return nullptr;
+  }
+  append->Update();
+  this->Merged = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  this->Merged->ShallowCopy(append->GetOutput());
+  this->MergedInput = input;
+  this->MergedInputTime = input->GetMTime();
+  return this->Merged;
+}
+
+double* vtkTetraVolumeMapper::GetBounds()
+{
+  vtkDataObject* input = this->GetInputDataObject(0, 0);
+  if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+  {
+    composite->GetBounds(this->Bounds);
+    return this->Bounds;
+  }
+  if (!vtkUnstructuredGridBase::SafeDownCast(input))
+  {
+    vtkMath::UninitializeBounds(this->Bounds);
+    return this->Bounds;
+  }
+  return this->Superclass::GetBounds();
+}
+
+void vtkTetraVolumeMapper::ForwardSettings(
+  vtkUnstructuredGridVolumeMapper* m, vtkUnstructuredGridBase* grid)
+{
+  if (m->GetInput() != grid)
+  {
+    m->SetInputData(grid);
+  }
+  m->SetScalarMode(this->ScalarMode);
+  if (this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
+  {
+    m->SelectScalarArray(this->ArrayName);
+  }
+  else if (this->ArrayAccessMode == VTK_GET_ARRAY_BY_ID)
+  {
+    m->SelectScalarArray(this->ArrayId);
+  }
+  if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
+  {
+    gpu->SetIntegrationMode(this->IntegrationMode);
+    gpu->SetCaptureFloatImage(this->CaptureFloatImage);
+  }
+}
+
+void vtkTetraVolumeMapper::Fallback(int code, const std::string& why)
+{
+  this->LastFallbackReasonCode = code;
+  this->LastFallbackReason = why;
+  if (code != Requested && why != this->LastWarnedReason)
+  {
+    vtkWarningMacro(<< "Falling back to cell projection: " << why);
+    this->LastWarnedReason = why;
+  }
+}
+
+void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkUnstructuredGridBase* grid = this->PrepareGrid();
+  if (!grid)
+  {
+    vtkErrorMacro(<< "No input: expected a vtkUnstructuredGrid or a composite of them.");
+    return;
+  }
+  if (this->StepBoundSeen &&
+    (grid != this->StepBoundGrid || grid->GetMTime() != this->StepBoundGridTime))
+  {
+    this->StepBoundSeen = false; // a new mesh: try ray casting again
+  }
+  bool rayCast = this->Method != CellProjection;
+  if (this->Method == CellProjection)
+  {
+    this->Fallback(Requested, "cell projection was requested (SetMethod)");
+  }
+  std::string why;
+  if (rayCast && this->ForceFallbackReasonForTesting == MissingGLFeatures)
+  {
+    rayCast = false;
+    this->Fallback(MissingGLFeatures, "the GL lacks what ray casting needs (forced for testing)");
+  }
+  else if (rayCast && !vtkOpenGLTetraRayCastMapper::IsSupported(ren->GetRenderWindow(), &why))
+  {
+    rayCast = false;
+    this->Fallback(MissingGLFeatures, why);
+  }
+  if (rayCast)
+  {
+    this->ForwardSettings(this->RayCaster, grid);
+    if (!this->RayCaster->CheckLimits(ren, vol, &why))
+    {
+      rayCast = false;
+      this->Fallback(BufferLimits, why);
+    }
+  }
+  if (rayCast && this->StepBoundSeen && this->Method == Auto)
+  {
+    rayCast = false;
+    this->Fallback(StepBound,
+      "the ray-casting walk hit its step bound (" +
+        std::to_string(this->StepBoundHitsSeen) + " rays) on an earlier frame of this mesh");
+  }
+  if (rayCast)
+  {
+    this->RayCaster->Render(ren, vol);
+    this->LastMethod = RayCast;
+    this->LastFallbackReasonCode = NoFallback;
+    this->LastFallbackReason.clear();
+    if (this->RayCaster->GetStepBoundHits() > 0 && this->Method == Auto)
+    {
+      this->StepBoundSeen = true; // the next frames of this mesh fall back
+      this->StepBoundHitsSeen = this->RayCaster->GetStepBoundHits();
+      this->StepBoundGrid = grid;
+      this->StepBoundGridTime = grid->GetMTime();
+    }
+    return;
+  }
+  this->ForwardSettings(this->Projector, grid);
+  this->Projector->Render(ren, vol);
+  this->LastMethod = CellProjection;
+}
+
+bool vtkTetraVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const
+{
+  vtkUnstructuredGridVolumeMapper* last =
+    this->LastMethod == RayCast ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->RayCaster)
+                                : this->Projector.Get();
+  auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(last);
+  return gpu && this->LastMethod != Auto && gpu->GetLastFloatImage(rgba, size);
+}
+
+void vtkTetraVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->RayCaster->ReleaseGraphicsResources(window);
+  this->Projector->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
+  os << indent << "LastMethod: " << this->LastMethod << "\n";
+  os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
+}

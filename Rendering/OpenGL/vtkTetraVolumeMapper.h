@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTetraVolumeMapper
+ * @brief   the tetrahedral volume mapper a user picks: GPU ray casting, or cell projection
+ *
+ * Renders a vtkUnstructuredGrid (or a composite of them, as ParaView hands
+ * over) with the best method this GL and this mesh allow:
+ *
+ * 1. Input: a composite input (vtkMultiBlockDataSet, vtkPartitionedDataSet...)
+ *    is merged into one grid (vtkAppendFilter, coincident points merged), so
+ *    that the walk and the visibility order cross block boundaries; it is
+ *    re-merged only when the input changes.
+ * 2. Method (SetMethod): Auto (default) takes vtkOpenGLTetraRayCastMapper
+ *    (Weiler et al. 2003) where it can run, and falls back to cell projection
+ *    where it cannot: a GL without the features it needs, a mesh over the GL's
+ *    buffer limits, or a walk that hit its step bound on the previous frame.
+ *    The reason is logged once (vtkWarningMacro) and kept
+ *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
+ *    (GPU cell projection in visibility order) when the module has it, VTK's
+ *    vtkProjectedTetrahedraMapper otherwise.
+ * 3. Integration (SetIntegrationMode, passed to the GPU mappers): Auto
+ *    (default) resolves to Constant when the transfer function is constant
+ *    over the data range and Exact otherwise.
+ *
+ * A transfer-function edit re-renders without any table rebuild (Exact mode
+ * integrates the nodes directly).
+ */
+#ifndef vtkTetraVolumeMapper_h
+#define vtkTetraVolumeMapper_h
+
+#include "vtkSmartPointer.h"
+#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+#include <string>
+
+class vtkAppendFilter;
+class vtkFloatArray;
+class vtkOpenGLTetraRayCastMapper;
+class vtkUnstructuredGrid;
+
+class VTKTETRAVOLUME_EXPORT vtkTetraVolumeMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkTetraVolumeMapper* New();
+  vtkTypeMacro(vtkTetraVolumeMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The input: a vtkUnstructuredGrid, or a composite data set of them.
+  using Superclass::SetInputData;
+  void SetInputData(vtkDataObject* input) { this->SetInputDataInternal(0, input); }
+  ///@}
+
+  enum Methods
+  {
+    Auto = 0,          ///< ray casting where it can run, cell projection otherwise
+    RayCast = 1,       ///< vtkOpenGLTetraRayCastMapper only
+    CellProjection = 2 ///< the cell-projection fallback only
+  };
+
+  enum FallbackReasons
+  {
+    NoFallback = 0,
+    MissingGLFeatures = 1, ///< the GL lacks what the ray caster needs
+    BufferLimits = 2,      ///< the mesh exceeds the GL's buffer-texture limits
+    StepBound = 3,         ///< the ray caster's walk hit its step bound on the previous frame
+    Requested = 4          ///< SetMethod(CellProjection)
+  };
+
+  ///@{
+  /// The method (default Auto).
+  vtkSetClampMacro(Method, int, Auto, CellProjection);
+  vtkGetMacro(Method, int);
+  ///@}
+
+  ///@{
+  /// Integration mode of the GPU mappers (vtkTetraGPUVolumeMapper::IntegrationModes; default Auto).
+  vtkSetClampMacro(IntegrationMode, int, 0, 4);
+  vtkGetMacro(IntegrationMode, int);
+  ///@}
+
+  /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
+  vtkGetMacro(LastMethod, int);
+
+  /// Why the last frame did not ray cast (NoFallback when it did).
+  vtkGetMacro(LastFallbackReasonCode, int);
+  const std::string& GetLastFallbackReason() const { return this->LastFallbackReason; }
+
+  ///@{
+  /// Keep a float copy of each frame (see vtkTetraGPUVolumeMapper; GPU mappers only).
+  vtkSetMacro(CaptureFloatImage, bool);
+  vtkGetMacro(CaptureFloatImage, bool);
+  vtkBooleanMacro(CaptureFloatImage, bool);
+  ///@}
+  /// The float image of the last frame; false when the method that drew it has none.
+  bool GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const;
+
+  ///@{
+  /// Testing hooks: act as if the GL lacked the ray caster's features (MissingGLFeatures;
+  /// NoFallback: off), or had this buffer-texture limit. (A step-bound fallback is tested
+  /// for real, with GetRayCastMapper()->SetMaxStepsPerRay.)
+  vtkSetMacro(ForceFallbackReasonForTesting, int);
+  vtkGetMacro(ForceFallbackReasonForTesting, int);
+  void SetMaxTextureBufferSizeForTesting(long long texels);
+  ///@}
+
+  /// The mappers behind it (for their own settings and statistics).
+  vtkOpenGLTetraRayCastMapper* GetRayCastMapper() const { return this->RayCaster; }
+  vtkUnstructuredGridVolumeMapper* GetCellProjectionMapper() const { return this->Projector; }
+
+  /// The grid that was rendered (the input, or the merged blocks).
+  vtkUnstructuredGrid* GetRenderedGrid() const { return this->Merged; }
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  /// Bounds of the input (composite inputs included).
+  double* GetBounds() override;
+  using Superclass::GetBounds;
+
+protected:
+  vtkTetraVolumeMapper();
+  ~vtkTetraVolumeMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// The input as one unstructured grid (merged when composite); nullptr when none.
+  vtkUnstructuredGridBase* PrepareGrid();
+  void ForwardSettings(vtkUnstructuredGridVolumeMapper* m, vtkUnstructuredGridBase* grid);
+  void Fallback(int code, const std::string& why);
+
+  int Method = Auto;
+  int IntegrationMode = 0;
+  int LastMethod = Auto;
+  int LastFallbackReasonCode = NoFallback;
+  std::string LastFallbackReason;
+  std::string LastWarnedReason;
+  bool StepBoundSeen = false;
+  long long StepBoundHitsSeen = 0;
+  vtkUnstructuredGridBase* StepBoundGrid = nullptr;
+  vtkMTimeType StepBoundGridTime = 0;
+  bool CaptureFloatImage = false;
+  int ForceFallbackReasonForTesting = NoFallback;
+  vtkMTimeType MergedInputTime = 0;
+  vtkDataObject* MergedInput = nullptr;
+
+  vtkSmartPointer<vtkOpenGLTetraRayCastMapper> RayCaster;
+  vtkSmartPointer<vtkUnstructuredGridVolumeMapper> Projector;
+  vtkSmartPointer<vtkUnstructuredGrid> Merged;
+
+private:
+  vtkTetraVolumeMapper(const vtkTetraVolumeMapper&) = delete;
+  void operator=(const vtkTetraVolumeMapper&) = delete;
+};
+
+#endif

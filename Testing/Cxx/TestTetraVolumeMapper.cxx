@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTetraVolumeMapper: the automatic choice against the reference, every fallback reason
+// forced once (and the fallback drawing the frame), composite input merged across blocks,
+// the automatic integration mode.
+#include "tvScenes.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraImageMetrics.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraReferenceRenderer.h"
+#include "vtkTetraVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkExtractCells.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+constexpr int Size = 128;
+
+struct Viewer
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+  Viewer(vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property)
+  {
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(Size, Size);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Volume->SetMapper(mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+  void Render(const tv::CameraPose& pose)
+  {
+    tv::ApplyPose(pose, this->Renderer->GetActiveCamera());
+    this->Window->Render();
+  }
+  /// The window's 8-bit RGB (the volume over black: its premultiplied colour), as RGBA floats
+  /// with alpha copied from the reference so that only colour is compared.
+  std::vector<float> WindowImage(const std::vector<float>& ref)
+  {
+    vtkNew<vtkFloatArray> px;
+    this->Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 0, px);
+    std::vector<float> out(4 * Size * Size);
+    for (int i = 0; i < Size * Size; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[4 * i + c] = px->GetValue(4 * i + c);
+      }
+      out[4 * i + 3] = ref[4 * i + 3];
+    }
+    return out;
+  }
+};
+
+std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array,
+  vtkVolumeProperty* property, vtkCamera* camera)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(array.c_str());
+  EXPECT_TRUE(mesh->Build(grid));
+  vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetMesh(mesh);
+  ref->SetProperty(property);
+  ref->SetCamera(camera);
+  ref->SetSize(Size, Size);
+  EXPECT_TRUE(ref->Render());
+  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+std::vector<float> Capture(vtkTetraVolumeMapper* m)
+{
+  vtkNew<vtkFloatArray> a;
+  int size[2];
+  if (!m->GetLastFloatImage(a, size))
+  {
+    return {};
+  }
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+void Print(const char* what, const vtkTetraImageMetrics::Result& r)
+{
+  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
+            << r.BadPixels << " nan_pixels " << r.NaNPixels << std::endl;
+}
+
+tv::Scene Grid16()
+{
+  tv::Scene s;
+  std::string error;
+  EXPECT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  return s;
+}
+
+vtkSmartPointer<vtkTetraVolumeMapper> MakeMapper(const tv::Scene& s)
+{
+  auto m = vtkSmartPointer<vtkTetraVolumeMapper>::New();
+  m->SetInputData(s.Grid);
+  m->SetScalarModeToUsePointFieldData();
+  m->SelectScalarArray(s.Array.c_str());
+  m->CaptureFloatImageOn();
+  return m;
+}
+
+// Render with a forced fallback; the frame must be drawn by the fallback and resemble the
+// reference (VTK's projected tetrahedra, the interim fallback, is approximate: 8-bit, and
+// linear colour over each projected cell).
+void ExpectFallbackDraws(Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s, int reason)
+{
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
+  EXPECT_EQ(m->GetLastFallbackReasonCode(), reason);
+  EXPECT_FALSE(m->GetLastFallbackReason().empty());
+  std::cout << "fallback reason " << reason << ": " << m->GetLastFallbackReason() << std::endl;
+  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> img = v.WindowImage(ref);
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("fallback frame (8-bit window) vs reference", r);
+  EXPECT_LT(r.RMSE, 0.03);
+  double sum = 0.0;
+  for (size_t i = 0; i < img.size(); i += 4)
+  {
+    sum += img[i] + img[i + 1] + img[i + 2];
+  }
+  EXPECT_GT(sum, 50.0); // something was drawn
+}
+}
+
+TEST(TetraVolumeMapper, AutoRayCastsAndMatchesReference)
+{
+  tv::Scene s = Grid16();
+  auto m = MakeMapper(s);
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::NoFallback);
+  EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Exact);
+  std::vector<float> img = Capture(m);
+  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("auto grid16", r);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(r.NaNPixels, 0);
+}
+
+TEST(TetraVolumeMapper, ConstantTransferFunctionPicksConstant)
+{
+  tv::Scene s = Grid16();
+  vtkNew<vtkColorTransferFunction> c;
+  c->AddRGBPoint(-10, 0.8, 0.4, 0.2);
+  c->AddRGBPoint(10, 0.8, 0.4, 0.2);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(-10, 0.3);
+  o->AddPoint(10, 0.3);
+  s.Property->SetColor(c);
+  s.Property->SetScalarOpacity(o);
+  auto m = MakeMapper(s);
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Constant);
+  std::vector<float> img = Capture(m);
+  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("auto grid16, constant TF", r);
+  EXPECT_LE(r.RMSE, 0.002);
+}
+
+TEST(TetraVolumeMapper, FallbackMissingGLFeatures)
+{
+  tv::Scene s = Grid16();
+  auto m = MakeMapper(s);
+  m->SetForceFallbackReasonForTesting(vtkTetraVolumeMapper::MissingGLFeatures);
+  Viewer v(m, s.Property);
+  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::MissingGLFeatures);
+}
+
+TEST(TetraVolumeMapper, FallbackBufferLimits)
+{
+  tv::Scene s = Grid16();
+  auto m = MakeMapper(s);
+  m->SetMaxTextureBufferSizeForTesting(10000); // grid16 has 24,576 tets
+  Viewer v(m, s.Property);
+  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::BufferLimits);
+  EXPECT_NE(m->GetLastFallbackReason().find("24576 tets"), std::string::npos);
+}
+
+TEST(TetraVolumeMapper, FallbackAfterStepBound)
+{
+  tv::Scene s = Grid16();
+  auto m = MakeMapper(s);
+  m->GetRayCastMapper()->SetMaxStepsPerRay(3); // far fewer than the tets a ray crosses
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  EXPECT_GT(m->GetRayCastMapper()->GetStepBoundHits(), 0);
+  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::StepBound);
+  // A new mesh tries ray casting again.
+  m->GetRayCastMapper()->SetMaxStepsPerRay(0);
+  s.Grid->Modified();
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  EXPECT_EQ(m->GetRayCastMapper()->GetStepBoundHits(), 0);
+}
+
+TEST(TetraVolumeMapper, CellProjectionOnRequest)
+{
+  tv::Scene s = Grid16();
+  auto m = MakeMapper(s);
+  m->SetMethod(vtkTetraVolumeMapper::CellProjection);
+  Viewer v(m, s.Property);
+  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::Requested);
+}
+
+TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
+{
+  tv::Scene s = Grid16();
+  // Two blocks, x < 0.5 and x >= 0.5 by cell centre, each with its own copy of the points.
+  vtkNew<vtkIdList> left, right;
+  vtkNew<vtkIdList> pts;
+  for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
+  {
+    s.Grid->GetCellPoints(c, pts);
+    double x = 0.0;
+    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+    {
+      x += s.Grid->GetPoint(pts->GetId(k))[0] / pts->GetNumberOfIds();
+    }
+    (x < 0.5 ? left : right)->InsertNextId(c);
+  }
+  vtkNew<vtkMultiBlockDataSet> mb;
+  int b = 0;
+  for (vtkIdList* ids : { left.Get(), right.Get() })
+  {
+    vtkNew<vtkExtractCells> ex;
+    ex->SetInputData(s.Grid);
+    ex->SetCellList(ids);
+    ex->Update();
+    vtkNew<vtkUnstructuredGrid> block;
+    block->ShallowCopy(ex->GetOutput());
+    mb->SetBlock(b++, block);
+  }
+  vtkNew<vtkTetraVolumeMapper> m;
+  m->SetInputData(mb);
+  m->SetScalarModeToUsePointFieldData();
+  m->SelectScalarArray(s.Array.c_str());
+  m->CaptureFloatImageOn();
+  m->GetRayCastMapper()->CollectStatisticsOn();
+  Viewer v(m, s.Property);
+  v.Render(s.Pose(0));
+  ASSERT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  ASSERT_NE(m->GetRenderedGrid(), nullptr);
+  EXPECT_EQ(m->GetRenderedGrid()->GetNumberOfPoints(), s.Grid->GetNumberOfPoints());
+  EXPECT_EQ(m->GetRayCastMapper()->GetLastLayers(), 1); // no internal boundary to peel
+  std::vector<float> img = Capture(m);
+  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("auto multiblock grid16", r);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(r.NaNPixels, 0);
+}
