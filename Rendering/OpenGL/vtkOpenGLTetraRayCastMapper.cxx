@@ -460,6 +460,8 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkWarningMacro(<< this->StepBoundHits << " rays hit the walk's step bound (" << maxSteps
                     << ") or found no exit face.");
   }
+  this->LastWindow = win;
+  this->LastColor = in;
   if (this->CaptureFloatImage)
   {
     this->CapturedImage.resize(static_cast<size_t>(w) * h * 4);
@@ -499,9 +501,29 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   T.Color[in]->Deactivate();
 }
 
+bool vtkOpenGLTetraRayCastMapper::ReadBackLastFloatImage()
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(this->LastWindow);
+  tvRayCastTargets& T = this->Impl->Targets;
+  if (!win || this->LastColor < 0 || T.Width <= 0)
+  {
+    return false;
+  }
+  win->MakeCurrent();
+  T.FBO->SaveCurrentBindingsAndBuffers();
+  this->CapturedImage.resize(static_cast<size_t>(T.Width) * T.Height * 4);
+  T.Read(T.Color[this->LastColor], this->CapturedImage.data());
+  this->CapturedSize[0] = T.Width;
+  this->CapturedSize[1] = T.Height;
+  T.FBO->RestorePreviousBindingsAndBuffers();
+  return true;
+}
+
 void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   Internals& I = *this->Impl;
+  this->LastColor = -1;
+  this->LastWindow = nullptr;
   I.Mesh.ReleaseGraphicsResources(window);
   I.TF.ReleaseGraphicsResources(window);
   I.Targets.ReleaseGraphicsResources(window);

@@ -87,6 +87,13 @@ public:
   vtkBooleanMacro(CollectStatistics, bool);
   ///@}
 
+  /**
+   * Read the last frame's float image back now (into what GetLastFloatImage returns), for
+   * callers that do not want CaptureFloatImage's readback inside every frame. The window
+   * of the last frame must still exist. False when there is no frame to read.
+   */
+  bool ReadBackLastFloatImage();
+
   /// Pixels whose walk hit the step bound (or found no exit face) in the last frame.
   vtkGetMacro(StepBoundHits, long long);
   /// Boundary layers walked in the last frame (1 for a convex mesh).
@@ -144,6 +151,8 @@ protected:
   int LastLayers = 0;
   bool LayerBoundHit = false;
   Statistics LastStatistics;
+  vtkRenderWindow* LastWindow = nullptr; // not owned: only for ReadBackLastFloatImage
+  int LastColor = -1;
   std::vector<float> SegmentLengths;
 
   struct Internals;

@@ -224,6 +224,11 @@ bool vtkTetraVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) c
   return gpu && this->LastMethod != Auto && gpu->GetLastFloatImage(rgba, size);
 }
 
+bool vtkTetraVolumeMapper::ReadBackLastFloatImage()
+{
+  return this->LastMethod == RayCast && this->RayCaster->ReadBackLastFloatImage();
+}
+
 void vtkTetraVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->RayCaster->ReleaseGraphicsResources(window);

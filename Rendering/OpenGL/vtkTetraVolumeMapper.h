@@ -95,6 +95,8 @@ public:
   ///@}
   /// The float image of the last frame; false when the method that drew it has none.
   bool GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const;
+  /// Read the last ray-cast frame's float image back now (see vtkOpenGLTetraRayCastMapper).
+  bool ReadBackLastFloatImage();
 
   ///@{
   /// Testing hooks: act as if the GL lacked the ray caster's features (MissingGLFeatures;

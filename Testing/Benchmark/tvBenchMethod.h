@@ -121,6 +121,10 @@ std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMethod();
 std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator);
 std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
 std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
+/// vtkOpenGLTetraRayCastMapper in one integration mode (tvBenchRayCastMethods.cxx).
+std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping);
+/// vtkTetraVolumeMapper (tvBenchRayCastMethods.cxx).
+std::unique_ptr<BenchMethod> MakeAutoMethod();
 ///@}
 
 /// A small edit of one interior opacity node, and its exact undo.

@@ -35,6 +35,17 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "vtkUnstructuredGridVolumeZSweepMapper + vtkUnstructuredGridLinearRayIntegrator" },
     { "vtk-resample", MakeVTKResampleMethod, true,
       "vtkResampleToImage 128^3 + vtkGPUVolumeRayCastMapper (ParaView's Resample To Image)" },
+    { "rc-constant", [] { return MakeRayCastMethod(1, true); }, true,
+      "vtkOpenGLTetraRayCastMapper, Constant integration" },
+    { "rc-preint", [] { return MakeRayCastMethod(2, true); }, true,
+      "vtkOpenGLTetraRayCastMapper, PreIntegrated (3D table)" },
+    { "rc-partial", [] { return MakeRayCastMethod(3, true); }, true,
+      "vtkOpenGLTetraRayCastMapper, PartialPreIntegrated (psi table)" },
+    { "rc-exact", [] { return MakeRayCastMethod(4, true); }, true,
+      "vtkOpenGLTetraRayCastMapper, Exact (split at TF nodes, closed form)" },
+    { "rc-exact-noskip", [] { return MakeRayCastMethod(4, false); }, false,
+      "rc-exact without empty-space skipping (what skipping saves)" },
+    { "auto", MakeAutoMethod, true, "vtkTetraVolumeMapper (ray casting, else cell projection)" },
   };
   return table;
 }

@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The module's GPU ray caster and its automatic mapper as tetra-bench methods:
+//   rc-constant, rc-preint, rc-partial, rc-exact   vtkOpenGLTetraRayCastMapper (Weiler et al.
+//       2003 walk through face adjacency, Espinha & Celes compact data) in each integration
+//       mode; rc-exact-noskip: rc-exact without empty-space skipping (what skipping saves)
+//   auto   vtkTetraVolumeMapper (ray casting where it can run, cell projection otherwise)
+// Images are read back from the mapper's RGBA32F target (premultiplied, the volume alone),
+// outside the timed frames (ReadBackLastFloatImage), so no readback is in ms_per_frame.
+#include "tvBenchMethod.h"
+
+#include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraVolumeMapper.h"
+
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <sstream>
+
+namespace tv
+{
+namespace
+{
+class RayCastMethod : public BenchMethod
+{
+public:
+  RayCastMethod(const char* name, int mode, bool automatic, bool skipping = true)
+    : MethodName(name)
+    , Mode(mode)
+    , Automatic(automatic)
+    , Skipping(skipping)
+  {
+  }
+
+  std::string Name() const override { return this->MethodName; }
+
+  bool Supported(const BenchContext& ctx, std::string& reason) override
+  {
+    if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
+    {
+      reason = "no mesh";
+      return false;
+    }
+    if (this->Mode == vtkTetraGPUVolumeMapper::PreIntegrated ||
+      this->Mode == vtkTetraGPUVolumeMapper::PartialPreIntegrated)
+    {
+      reason = "the ray caster does not bind the pre-integration tables yet (the table helper of "
+               "the cell-projection mapper is not in this build): Exact and Constant only";
+      return false;
+    }
+    if (!this->Automatic && !vtkOpenGLTetraRayCastMapper::IsSupported(ctx.Window, &reason))
+    {
+      return false;
+    }
+    return true;
+  }
+
+  bool Setup(const BenchContext& ctx, std::string&) override
+  {
+    this->Ctx = ctx;
+    vtkUnstructuredGridVolumeMapper* m = nullptr;
+    if (this->Automatic)
+    {
+      m = this->Auto;
+      this->Auto->SetIntegrationMode(this->Mode);
+    }
+    else
+    {
+      m = this->RC;
+      this->RC->SetIntegrationMode(this->Mode);
+      this->RC->SetEmptySpaceSkipping(this->Skipping);
+    }
+    m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
+    m->SelectScalarArray(ctx.Scene->Array.c_str());
+    if (ctx.Scene->CellScalars)
+    {
+      m->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      m->SetScalarModeToUsePointFieldData();
+    }
+    this->Volume->SetMapper(m);
+    this->Volume->SetProperty(ctx.Scene->Property);
+    ctx.Renderer->AddVolume(this->Volume);
+    return true;
+  }
+
+  bool RenderFrame(const CameraPose& pose, std::string& error) override
+  {
+    ApplyPose(pose, this->Ctx.Renderer->GetActiveCamera());
+    this->Ctx.Window->Render();
+    this->Ctx.Window->WaitForCompletion();
+    vtkTetraGPUVolumeMapper* gpu = this->GPU();
+    if (gpu && !gpu->GetLastError().empty())
+    {
+      error = gpu->GetLastError();
+      return false;
+    }
+    return true;
+  }
+
+  bool ReadImage(std::vector<float>& rgba, std::string& error) override
+  {
+    bool ok = this->Automatic ? this->Auto->ReadBackLastFloatImage()
+                              : this->RC->ReadBackLastFloatImage();
+    vtkNew<vtkFloatArray> a;
+    int size[2] = { 0, 0 };
+    ok = ok &&
+      (this->Automatic ? this->Auto->GetLastFloatImage(a, size)
+                       : this->RC->GetLastFloatImage(a, size));
+    if (!ok || size[0] != this->Ctx.Width || size[1] != this->Ctx.Height)
+    {
+      error = "no float image from the ray caster (the last frame was not ray cast)";
+      return false;
+    }
+    rgba.assign(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+    return true;
+  }
+
+  bool ReadbackIsFloat() const override { return true; }
+
+  bool ChangeTransferFunction(int step, std::string&) override
+  {
+    if (step == 0)
+    {
+      this->Nudge.Apply(this->Ctx.Scene->Property);
+    }
+    else
+    {
+      this->Nudge.Restore();
+    }
+    return true;
+  }
+
+  BytesFigure GpuBytesPerTet() const override
+  {
+    BytesFigure f;
+    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    if (this->Automatic && this->Auto->GetLastMethod() != vtkTetraVolumeMapper::RayCast)
+    {
+      f.Note = "auto fell back to cell projection: " + this->Auto->GetLastFallbackReason();
+      return f;
+    }
+    f.Known = true;
+    f.BytesPerTet = rc->GetGPUBytesPerTet();
+    f.Note = "allocated mesh buffers: points (16 B each), tets and neighbours (16 + 16 B), "
+             "boundary faces (4 B each), visibility flags (1 B); per-pixel targets not counted";
+    return f;
+  }
+
+  BytesFigure HostBytesPerTet() const override
+  {
+    BytesFigure f;
+    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    f.Known = true;
+    f.BytesPerTet = rc->GetHostBytesPerTet();
+    f.Note = "vtkTetraMesh model plus the visibility flags";
+    return f;
+  }
+
+  std::vector<std::pair<std::string, std::string>> Notes() const override
+  {
+    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    std::vector<std::pair<std::string, std::string>> n = {
+      { "integration", vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(
+                         rc->GetLastIntegrationMode()) },
+      { "step_bound_hits", std::to_string(rc->GetStepBoundHits()) },
+      { "layers", std::to_string(rc->GetLastLayers()) },
+      { "culled_tets", std::to_string(rc->GetCulledTets()) },
+      { "empty_space_skipping", rc->GetEmptySpaceSkipping() ? "on" : "off" },
+    };
+    if (this->Automatic)
+    {
+      n.emplace_back("auto_method",
+        this->Auto->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting" : "cell projection");
+      if (!this->Auto->GetLastFallbackReason().empty())
+      {
+        n.emplace_back("fallback_reason", this->Auto->GetLastFallbackReason());
+      }
+    }
+    return n;
+  }
+
+  void TearDown() override
+  {
+    if (this->Ctx.Renderer)
+    {
+      this->Ctx.Renderer->RemoveVolume(this->Volume);
+    }
+  }
+
+private:
+  vtkTetraGPUVolumeMapper* GPU() const
+  {
+    return this->Automatic ? static_cast<vtkTetraGPUVolumeMapper*>(this->Auto->GetRayCastMapper())
+                           : static_cast<vtkTetraGPUVolumeMapper*>(this->RC.Get());
+  }
+
+  std::string MethodName;
+  int Mode;
+  bool Automatic;
+  bool Skipping;
+  BenchContext Ctx;
+  OpacityNudge Nudge;
+  vtkNew<vtkOpenGLTetraRayCastMapper> RC;
+  vtkNew<vtkTetraVolumeMapper> Auto;
+  vtkNew<vtkVolume> Volume;
+};
+}
+
+std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping)
+{
+  const char* name = "rc-exact";
+  switch (integrationMode)
+  {
+    case vtkTetraGPUVolumeMapper::Constant:
+      name = "rc-constant";
+      break;
+    case vtkTetraGPUVolumeMapper::PreIntegrated:
+      name = "rc-preint";
+      break;
+    case vtkTetraGPUVolumeMapper::PartialPreIntegrated:
+      name = "rc-partial";
+      break;
+    default:
+      name = emptySpaceSkipping ? "rc-exact" : "rc-exact-noskip";
+      break;
+  }
+  return std::unique_ptr<BenchMethod>(
+    new RayCastMethod(name, integrationMode, false, emptySpaceSkipping));
+}
+
+std::unique_ptr<BenchMethod> MakeAutoMethod()
+{
+  return std::unique_ptr<BenchMethod>(
+    new RayCastMethod("auto", vtkTetraGPUVolumeMapper::Auto, true));
+}
+
+} // namespace tv
