@@ -17,6 +17,11 @@ bool BuildLoxPost(Scene&, std::string&);
 bool BuildCombustion(Scene&, std::string&);
 // tvSceneTorus.cxx: TetGen meshes.
 bool BuildTorus(Scene&, std::string&);
+// tvSceneTFVariants.cxx: the base scenes with 10- and 255-segment transfer functions.
+bool BuildBluntFinTF10(Scene&, std::string&);
+bool BuildBluntFinTF255(Scene&, std::string&);
+bool BuildLoxPostTF10(Scene&, std::string&);
+bool BuildLoxPostTF255(Scene&, std::string&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);
