@@ -9,7 +9,9 @@
 #include "vtkTetraReferenceRenderer.h"
 
 #include "vtkCamera.h"
+#include "vtkAppendFilter.h"
 #include "vtkCellData.h"
+#include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -443,3 +445,45 @@ TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
   EXPECT_LT(r.MaxAbs, 1e-6);
 }
 
+
+
+// Two blocks that do not share their points: the interface is a crack of coincident boundary
+// faces, which the peeling must cross at the same t (re-entry at the exit point).
+TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkIdList> left, right, pts;
+  for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
+  {
+    s.Grid->GetCellPoints(c, pts);
+    double x = 0.0;
+    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+    {
+      x += s.Grid->GetPoint(pts->GetId(k))[0] / pts->GetNumberOfIds();
+    }
+    (x < 0.5 ? left : right)->InsertNextId(c);
+  }
+  vtkNew<vtkAppendFilter> append;
+  append->MergePointsOff();
+  for (vtkIdList* ids : { left.Get(), right.Get() })
+  {
+    vtkNew<vtkExtractCells> ex;
+    ex->SetInputData(s.Grid);
+    ex->SetCellList(ids);
+    ex->Update();
+    vtkNew<vtkUnstructuredGrid> block;
+    block->ShallowCopy(ex->GetOutput());
+    append->AddInputData(block);
+  }
+  append->Update();
+  s.Grid = append->GetOutput();
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  long long hits = -1;
+  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
+  Print("grid16 in two unmerged blocks", r);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_EQ(hits, 0);
+  EXPECT_GE(m->GetLastLayers(), 2);
+}

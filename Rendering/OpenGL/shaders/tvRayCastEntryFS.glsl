@@ -35,8 +35,14 @@ void main()
   bool back = dn > 0.0;
   if (tvPeel != 0)
   {
+    // Strictly behind the exit; or at the exit itself when this layer's walk advanced (a
+    // crack: a boundary face that coincides with another one, as between blocks that do
+    // not share their points, or non-conforming splits). A layer that did not advance
+    // needs a strictly later face, so peeling always terminates.
     vec4 st = texelFetch(tvStateIn, ivec2(gl_FragCoord.xy), 0);
-    if (back || st.y != 1.0 || !(t > st.x))
+    float eps = 1e-6 * max(1.0, abs(st.x));
+    bool advanced = st.x - st.w > eps;
+    if (back || st.y != 1.0 || !(t > st.x || (advanced && t >= st.x - eps)))
     {
       discard;
     }

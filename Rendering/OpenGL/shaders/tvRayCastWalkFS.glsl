@@ -16,7 +16,7 @@
 // A pixel whose entry is a back face starts inside the mesh: walk backwards from that face
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
 // Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
-// tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, layers, 0),
+// tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, layers, t_entry),
 // statistics (steps, integrated steps, summed segment length, backward steps).
 //TV::Mesh
 //TV::Integration
@@ -71,6 +71,46 @@ float tvTetScalar(vec4 p[4], vec3 X)
   vec4 w = clamp(vec4(w0, w1, w2, w3), 0.0, 1.0);
   w /= max(w.x + w.y + w.z + w.w, 1e-30);
   return dot(w, vec4(p[0].w, p[1].w, p[2].w, p[3].w));
+}
+
+// True when the tet has (almost) no volume: |6 V| small against its longest edge cubed.
+bool tvIsFlat(vec4 p[4])
+{
+  vec3 a = p[1].xyz - p[0].xyz, b = p[2].xyz - p[0].xyz, c = p[3].xyz - p[0].xyz;
+  float e = max(dot(a, a), max(dot(b, b), dot(c, c)));
+  float v = dot(a, cross(b, c));
+  return v * v <= 1e-12 * e * e * e;
+}
+
+// Whether X (in or near the face's plane) projects into the face's triangle.
+bool tvFaceHolds(tvFace F, vec3 X)
+{
+  float nn = dot(F.n, F.n);
+  if (!(nn > 0.0))
+  {
+    return false;
+  }
+  float wA = dot(cross(F.B - X, F.C - X), F.n) / nn;
+  float wB = dot(cross(F.C - X, F.A - X), F.n) / nn;
+  float wC = 1.0 - wA - wB;
+  const float eps = 1e-4;
+  return wA >= -eps && wB >= -eps && wC >= -eps;
+}
+
+// How far along the ray the tet across face f reaches beyond X (its vertex off the face).
+float tvNeighborReach(int next, ivec4 ids, int f, vec3 X)
+{
+  ivec3 l = tvFaceVertex[f];
+  ivec4 nid = tvTetPoints(next);
+  for (int k = 0; k < 4; ++k)
+  {
+    int q = nid[k];
+    if (q != ids[l.x] && q != ids[l.y] && q != ids[l.z])
+    {
+      return dot(tvPoint(q).xyz - X, tvRayDir);
+    }
+  }
+  return 0.0;
 }
 
 // The face of `tet` across which `from` lies (-1 if none).
@@ -191,6 +231,7 @@ void main()
 
   vec4 layer = vec4(0.0);
   float alphaIn = acc.a;
+  float tStart = tCur;
   for (; steps < tvMaxSteps; ++steps)
   {
     // 1. exit face
@@ -228,8 +269,57 @@ void main()
     }
     if (bestFace < 0)
     {
-      status = 3.0; // lost: no face to leave through (degenerate tet)
-      break;
+      // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
+      // Leave through the nearest face the ray crosses the other way, or else through any
+      // interior face at the current t: the tet adds nothing, the walk must just go on.
+      for (int f = 0; f < 4; ++f)
+      {
+        if (f == entryFace)
+        {
+          continue;
+        }
+        tvFace F = tvMakeFace(ids, p, f);
+        float dn;
+        float t = tvFaceCrossing(F, dn);
+        bool usable = dn < 0.0 && !isinf(t) && !isnan(t);
+        if ((usable && (bestFace < 0 || t < best)) || (bestFace < 0 && nb[f] >= 0))
+        {
+          best = usable ? t : tCur;
+          bestFace = f;
+          exitF = F;
+        }
+      }
+      if (bestFace < 0)
+      {
+        status = 3.0; // lost: no face to leave through
+        break;
+      }
+      best = clamp(best, tCur, max(tCur, tEnd));
+    }
+    if (bestFace >= 0 && best <= tCur + tvTieEpsilon * max(1.0, abs(tCur)) &&
+      tvIsFlat(p))
+    {
+      // A flat tet is crossed at one t, and its faces' outward signs mean nothing: leave it
+      // through the other face whose triangle holds the crossing point (the flat tet's
+      // triangles overlap in its plane), towards the neighbour that reaches furthest along
+      // the ray, so that a walk does not wander among the flat tets of a collapsed layer.
+      vec3 X = tvRayOrigin + tCur * tvRayDir;
+      float reach = 0.0;
+      for (int f = 0; f < 4; ++f)
+      {
+        if (f == entryFace || nb[f] < 0 || !tvFaceHolds(tvMakeFace(ids, p, f), X))
+        {
+          continue;
+        }
+        float r = tvNeighborReach(nb[f], ids, f, X);
+        if (r > reach)
+        {
+          reach = r;
+          bestFace = f;
+          exitF = tvMakeFace(ids, p, f);
+          best = tCur;
+        }
+      }
     }
     float tExit = max(best, tCur);
     bool clipped = tExit >= tEnd;
@@ -298,6 +388,6 @@ void main()
     sCur = tvUseCellScalars != 0 ? cs : sExit;
   }
   gl_FragData[0] = tvCompositeFrontToBack(acc, layer);
-  gl_FragData[1] = vec4(tCur, status, state.z + 1.0, 0.0);
+  gl_FragData[1] = vec4(tCur, status, state.z + 1.0, tStart);
   gl_FragData[2] = stats + vec4(float(steps), float(integrated), lengthSum, float(backSteps));
 }
