@@ -66,7 +66,7 @@ bool tvRayCastTargets::Resize(vtkOpenGLRenderWindow* window, int w, int h)
   return ok;
 }
 
-void tvRayCastTargets::CopyOpaqueDepth(int x, int y)
+void tvRayCastTargets::CopyOpaqueDepth(int x, int y, int w, int h)
 {
   // A depth blit needs the same format on both sides: match the current target's depth.
   GLint draw = 0;
@@ -89,8 +89,8 @@ void tvRayCastTargets::CopyOpaqueDepth(int x, int y)
     format = -1; // packed depth-stencil
   }
   vtkTextureObject* t = this->OpaqueDepth;
-  if (format != this->OpaqueDepthFormat || static_cast<int>(t->GetWidth()) != this->Width ||
-    static_cast<int>(t->GetHeight()) != this->Height)
+  if (format != this->OpaqueDepthFormat || static_cast<int>(t->GetWidth()) != w ||
+    static_cast<int>(t->GetHeight()) != h)
   {
     vtkOpenGLRenderWindow* window = t->GetContext();
     t->ReleaseGraphicsResources(window);
@@ -99,11 +99,11 @@ void tvRayCastTargets::CopyOpaqueDepth(int x, int y)
     t->SetMagnificationFilter(vtkTextureObject::Nearest);
     if (format < 0)
     {
-      t->AllocateDepthStencil(this->Width, this->Height);
+      t->AllocateDepthStencil(w, h);
     }
     else
     {
-      t->AllocateDepth(this->Width, this->Height, format);
+      t->AllocateDepth(w, h, format);
     }
     this->OpaqueDepthFormat = format;
   }
@@ -116,7 +116,7 @@ void tvRayCastTargets::CopyOpaqueDepth(int x, int y)
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, format < 0 ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT,
     GL_TEXTURE_2D, t->GetHandle(), 0);
   glDrawBuffer(GL_NONE);
-  glBlitFramebuffer(x, y, x + this->Width, y + this->Height, 0, 0, this->Width, this->Height,
+  glBlitFramebuffer(x, y, x + w, y + h, 0, 0, w, h,
     GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
 }

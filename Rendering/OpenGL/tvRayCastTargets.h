@@ -9,7 +9,7 @@
  *   Color[2]     premultiplied RGBA so far (ping-pong between layers)
  *   State[2]     (t at exit, status, layers, 0)
  *   Stats[2]     (steps, integrated steps, summed length, backward steps)
- *   OpaqueDepth  the scene's depth buffer, copied before the volume is drawn
+ *   OpaqueDepth  the scene's depth buffer at the viewport's size, copied before the volume
  */
 #ifndef tvRayCastTargets_h
 #define tvRayCastTargets_h
@@ -30,8 +30,9 @@ public:
   /// (Re)allocate for a w x h viewport; false on a GL failure.
   bool Resize(vtkOpenGLRenderWindow* window, int w, int h);
 
-  /// Copy the depth of the currently bound read framebuffer at (x, y, w, h).
-  void CopyOpaqueDepth(int x, int y);
+  /// Copy the depth of the current framebuffer at (x, y, w, h) (the viewport: OpaqueDepth
+  /// keeps the viewport's size when the targets are reduced; a depth blit cannot scale).
+  void CopyOpaqueDepth(int x, int y, int w, int h);
 
   /// Bind the framebuffer with `n` colour attachments and optionally the entry depth.
   void BindEntry();

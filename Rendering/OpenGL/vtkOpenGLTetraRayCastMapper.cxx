@@ -295,12 +295,18 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed");
     return;
   }
-  int w = 0, h = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&w, &h, &x0, &y0);
-  if (w <= 0 || h <= 0)
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  if (vw <= 0 || vh <= 0)
   {
     return;
   }
+  // While the camera moves (the interactor raises the desired update rate), optionally cast
+  // half the rays in each direction; the still frame that follows is full size.
+  this->LastReduced = this->InteractiveReduction &&
+    win->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
+  const int w = this->LastReduced ? (vw + 1) / 2 : vw;
+  const int h = this->LastReduced ? (vh + 1) / 2 : vh;
   if (!I.Targets.Resize(win, w, h))
   {
     this->ReportError("vtkOpenGLTetraRayCastMapper: cannot allocate the float render targets");
@@ -334,7 +340,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   tvRayCastTargets& T = I.Targets;
   T.FBO->SaveCurrentBindingsAndBuffers();
   // The scene's depth (opaque geometry drawn before the volume), read from the current target.
-  T.CopyOpaqueDepth(x0, y0);
+  T.CopyOpaqueDepth(x0, y0, vw, vh);
 
   ostate->vtkglViewport(0, 0, w, h);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
@@ -416,8 +422,8 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
     prog->SetUniformi("tvMaxSteps", maxSteps);
     prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
-    const float zero[2] = { 0.0f, 0.0f };
-    prog->SetUniform2f("tvViewportOffset", zero);
+    const float depthScale[2] = { static_cast<float>(vw) / w, static_cast<float>(vh) / h };
+    prog->SetUniform2f("tvDepthScale", depthScale);
     SetRayUniforms(prog, frame, w, h);
     I.Programs.Walk->Render();
       for (auto* t : inputs)
@@ -488,7 +494,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   T.FBO->RestorePreviousBindingsAndBuffers();
 
   // Premultiplied "over" onto the window.
-  ostate->vtkglViewport(x0, y0, w, h);
+  ostate->vtkglViewport(x0, y0, vw, vh);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   ostate->vtkglDisable(GL_DEPTH_TEST);

@@ -81,6 +81,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Interactivity: when on (default off) and the window's desired update rate exceeds
+   * InteractiveUpdateRate (an interactor raises it while the camera moves, VTK's
+   * convention), the frame casts rays at half the viewport's size in each direction and
+   * is magnified onto the window; the still frame that follows is full size.
+   */
+  vtkSetMacro(InteractiveReduction, bool);
+  vtkGetMacro(InteractiveReduction, bool);
+  vtkBooleanMacro(InteractiveReduction, bool);
+  vtkSetMacro(InteractiveUpdateRate, double);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  /// Whether the last frame was cast at the reduced size.
+  vtkGetMacro(LastReduced, bool);
+  ///@}
+
+  ///@{
   /// Read the per-pixel walk statistics back after each frame (default off; costs a readback).
   vtkSetMacro(CollectStatistics, bool);
   vtkGetMacro(CollectStatistics, bool);
@@ -147,6 +163,9 @@ protected:
   double EarlyTerminationAlpha = 0.99;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
+  bool InteractiveReduction = false;
+  double InteractiveUpdateRate = 1.0;
+  bool LastReduced = false;
   long long StepBoundHits = 0;
   int LastLayers = 0;
   bool LayerBoundHit = false;

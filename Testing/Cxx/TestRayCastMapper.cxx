@@ -487,3 +487,34 @@ TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
   EXPECT_EQ(hits, 0);
   EXPECT_GE(m->GetLastLayers(), 2);
 }
+
+// While the camera moves (high desired update rate) the reduced frame casts half the rays in
+// each direction: it equals the reference at half the size; the still frame is full size.
+TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->InteractiveReductionOn();
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  v.Window->SetDesiredUpdateRate(15.0);
+  v.Render(s.Pose(0));
+  EXPECT_TRUE(m->GetLastReduced());
+  vtkNew<vtkFloatArray> a;
+  int size[2] = { 0, 0 };
+  ASSERT_TRUE(m->GetLastFloatImage(a, size));
+  EXPECT_EQ(size[0], Size / 2);
+  EXPECT_EQ(size[1], Size / 2);
+  std::vector<float> ref = Reference(
+    s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera(), Size / 2, Size / 2);
+  ASSERT_EQ(ref.size(), size_t(4 * a->GetNumberOfTuples()));
+  auto r = vtkTetraImageMetrics::Compare(a->GetPointer(0), ref.data(), Size * Size / 4);
+  Print("grid16 reduced", r);
+  EXPECT_LE(r.RMSE, 0.002);
+  v.Window->SetDesiredUpdateRate(0.0001);
+  v.Render(s.Pose(0));
+  EXPECT_FALSE(m->GetLastReduced());
+  EXPECT_EQ(Capture(m).size(), size_t(4 * Size * Size));
+}

@@ -32,7 +32,7 @@ uniform int tvMaxSteps;
 uniform float tvTermination;
 const float tvTieEpsilon = 1e-6; // crossings closer than this (in t) are one crossing
 uniform mat4 tvWorldToClip;
-uniform vec2 tvViewportOffset; // where the target's pixel (0, 0) lies in the opaque depth
+uniform vec2 tvDepthScale; // opaque-depth pixels per target pixel (2 when reduced)
 in vec2 texCoord;
 //VTK::Output::Dec
 
@@ -143,7 +143,7 @@ void main()
     return;
   }
   tvSetupRay(gl_FragCoord.xy);
-  float tEnd = tvOpaqueT(px + ivec2(tvViewportOffset));
+  float tEnd = tvOpaqueT(ivec2((vec2(px) + 0.5) * tvDepthScale));
   float rayLength = length(tvRayDir);
   float tCur = entry.x;
   int tet = int(entry.y + 0.5);
