@@ -73,6 +73,14 @@ float tvTetScalar(vec4 p[4], vec3 X)
   return dot(w, vec4(p[0].w, p[1].w, p[2].w, p[3].w));
 }
 
+// |n|^2 below which a face of this tet counts as having no area (1e-6 of the longest edge^2).
+float tvMinFaceN2(vec4 p[4])
+{
+  vec3 a = p[1].xyz - p[0].xyz, b = p[2].xyz - p[0].xyz, c = p[3].xyz - p[0].xyz;
+  float e = max(dot(a, a), max(dot(b, b), dot(c, c)));
+  return 1e-12 * e * e;
+}
+
 // True when the tet has (almost) no volume: |6 V| small against its longest edge cubed.
 bool tvIsFlat(vec4 p[4])
 {
@@ -238,6 +246,9 @@ void main()
     // On an edge or a vertex several faces tie (up to rounding); an interior face wins the
     // tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
     // than leaving it and skipping, at the peel, the tets it re-enters at the same t.
+    // Faces of (almost) no area, like the sides of a sliver, have no direction in float:
+    // they are never crossed.
+    float minN2 = tvMinFaceN2(p);
     float best = 1e30;
     int bestFace = -1;
     bool bestInterior = false;
@@ -251,7 +262,7 @@ void main()
       tvFace F = tvMakeFace(ids, p, f);
       float dn;
       float t = tvFaceCrossing(F, dn);
-      if (!(dn > 0.0))
+      if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
       {
         continue;
       }
@@ -270,8 +281,8 @@ void main()
     if (bestFace < 0)
     {
       // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
-      // Leave through the nearest face the ray crosses the other way, or else through any
-      // interior face at the current t: the tet adds nothing, the walk must just go on.
+      // Leave through the nearest face the ray crosses the other way; with none, the walk
+      // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
       for (int f = 0; f < 4; ++f)
       {
         if (f == entryFace)
@@ -281,10 +292,10 @@ void main()
         tvFace F = tvMakeFace(ids, p, f);
         float dn;
         float t = tvFaceCrossing(F, dn);
-        bool usable = dn < 0.0 && !isinf(t) && !isnan(t);
-        if ((usable && (bestFace < 0 || t < best)) || (bestFace < 0 && nb[f] >= 0))
+        bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
+        if (usable && (bestFace < 0 || t < best))
         {
-          best = usable ? t : tCur;
+          best = t;
           bestFace = f;
           exitF = F;
         }
@@ -307,7 +318,8 @@ void main()
       float reach = 0.0;
       for (int f = 0; f < 4; ++f)
       {
-        if (f == entryFace || nb[f] < 0 || !tvFaceHolds(tvMakeFace(ids, p, f), X))
+        tvFace F = tvMakeFace(ids, p, f);
+        if (f == entryFace || nb[f] < 0 || !(dot(F.n, F.n) > minN2) || !tvFaceHolds(F, X))
         {
           continue;
         }
@@ -316,7 +328,7 @@ void main()
         {
           reach = r;
           bestFace = f;
-          exitF = tvMakeFace(ids, p, f);
+          exitF = F;
           best = tCur;
         }
       }
