@@ -73,12 +73,13 @@ float tvTetScalar(vec4 p[4], vec3 X)
   return dot(w, vec4(p[0].w, p[1].w, p[2].w, p[3].w));
 }
 
-// |n|^2 below which a face of this tet counts as having no area (1e-6 of the longest edge^2).
+// |n|^2 below which a face of this tet counts as having no area (1e-7 of the longest edge^2,
+// about the rounding of a float cross product).
 float tvMinFaceN2(vec4 p[4])
 {
   vec3 a = p[1].xyz - p[0].xyz, b = p[2].xyz - p[0].xyz, c = p[3].xyz - p[0].xyz;
   float e = max(dot(a, a), max(dot(b, b), dot(c, c)));
-  return 1e-12 * e * e;
+  return 1e-14 * e * e;
 }
 
 // True when the tet has (almost) no volume: |6 V| small against its longest edge cubed.
