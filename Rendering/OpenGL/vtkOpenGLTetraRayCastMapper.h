@@ -29,6 +29,28 @@
  *    (ping-pong float targets), until an occlusion query finds no pixel with
  *    a further layer, or MaxLayers (GetLayerBoundHit()).
  * 4. The float image (premultiplied RGBA) is blended over the window.
+ *
+ * Robustness. Face planes and the barycentric scalar on a face are computed
+ * from the face's vertices in increasing id order, so both tets of a face get
+ * the same crossing bit for bit; ties on edges and vertices go to a face the
+ * ray really leaves through (an interior one first); faces without area (the
+ * sides of slivers, at float rounding) are never crossed; a flat tet is left
+ * through the other face that holds the crossing point, towards the
+ * neighbour reaching furthest along the ray. A walk that cannot go on is
+ * counted with the step-bound hits (vtkTetraVolumeMapper then falls back).
+ * The peel accepts a front face at the exit point itself after a walk that
+ * advanced, so that cracks (coincident boundary faces of blocks that do not
+ * share points, non-conforming splits) are crossed, and needs a strictly
+ * later face otherwise, so that peeling ends.
+ *
+ * Camera inside. Rather than locating the eye's tet on the CPU and walking
+ * every pixel's near-plane point from it (which fails where the near plane's
+ * section of the mesh is not convex), the entry pass finds, per pixel, the
+ * nearest boundary crossing beyond the near plane; when that is a back face,
+ * the near-plane point is inside the mesh and the walk runs backwards from it
+ * (without integrating) to the tet holding the near-plane point. This is
+ * exact for any mesh and costs, for those pixels only, one extra walk over
+ * the tets between the near plane and the first boundary behind it.
  */
 #ifndef vtkOpenGLTetraRayCastMapper_h
 #define vtkOpenGLTetraRayCastMapper_h

@@ -8,7 +8,10 @@
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkPlaneSource.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
 #include "vtkExtractCells.h"
@@ -517,4 +520,48 @@ TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
   v.Render(s.Pose(0));
   EXPECT_FALSE(m->GetLastReduced());
   EXPECT_EQ(Capture(m).size(), size_t(4 * Size * Size));
+}
+
+// Opaque geometry stops the rays at its depth: a plane across the whole view at view depth D
+// gives the reference image of the camera whose far clipping plane is at D.
+TEST(RayCastMapper, OpaqueGeometryStopsRays)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-5, -5, 0.45);
+  plane->SetPoint1(5, -5, 0.45);
+  plane->SetPoint2(-5, 5, 0.45);
+  vtkNew<vtkPolyDataMapper> pm;
+  pm->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(pm);
+  v.Renderer->AddActor(actor);
+  tv::CameraPose pose;
+  pose.Position[0] = 0.47;
+  pose.Position[1] = 0.52;
+  pose.Position[2] = 3.0;
+  pose.FocalPoint[0] = 0.47;
+  pose.FocalPoint[1] = 0.52;
+  pose.FocalPoint[2] = 0.5;
+  pose.Near = 1.0;
+  pose.Far = 4.0;
+  v.Render(pose);
+  std::vector<float> img = Capture(m);
+  vtkNew<vtkCamera> cut;
+  cut->DeepCopy(v.Renderer->GetActiveCamera());
+  cut->SetClippingRange(1.0, 3.0 - 0.45);
+  std::vector<float> ref = Reference(s.Grid, s.Array, false, s.Property, cut);
+  std::vector<float> full =
+    Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  auto unclipped = vtkTetraImageMetrics::Compare(full.data(), ref.data(), Size * Size);
+  Print("grid16 behind an opaque plane", r);
+  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_GT(unclipped.RMSE, 10.0 * std::max(r.RMSE, 1e-4)); // the plane does hide a part
 }
