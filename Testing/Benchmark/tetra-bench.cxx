@@ -9,6 +9,7 @@
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
+#include "tvSortBench.h"
 #include "tvScenes.h"
 
 #include "vtkNew.h"
@@ -33,6 +34,19 @@ using nlohmann::json;
 
 namespace
 {
+/// The worker running now: killed with its group when the parent is interrupted.
+volatile sig_atomic_t CurrentChild = 0;
+
+void OnSignal(int sig)
+{
+  if (CurrentChild > 0)
+  {
+    kill(-static_cast<pid_t>(CurrentChild), SIGKILL);
+  }
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
 struct Args
 {
   std::vector<std::string> Scenes;
@@ -164,6 +178,7 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
     execv(exe.c_str(), argv.data());
     _exit(127);
   }
+  CurrentChild = pid;
   int status = 0;
   bool timedOut = false;
   for (;;)
@@ -185,6 +200,7 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  CurrentChild = 0;
   const double elapsed =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json result;
@@ -266,6 +282,8 @@ int main(int argc, char* argv[])
   app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
   app.add_option("--timeout-s", a.TimeoutS, "wall-clock bound per scene and method (seconds)")
     ->check(CLI::PositiveNumber);
+  std::string replot;
+  app.add_option("--replot", replot, "draw --chart from an existing tetra-bench JSON file (no run)");
   app.add_flag("--worker", a.Worker)->group("");
   app.add_option("--worker-out", a.WorkerOut)->group("");
   CLI11_PARSE(app, argc, argv);
@@ -276,11 +294,37 @@ int main(int argc, char* argv[])
   }
   if (a.Sort)
   {
-    return NotBuilt("--sort (the visibility-sort benchmark)");
+    if (a.Json.empty())
+    {
+      std::cerr << "tetra-bench: --sort needs --json FILE\n";
+      return 2;
+    }
+    return tvRunSortBench(scenes.empty() ? tv::StandardSceneNames() : scenes, a.Frames, a.Json);
   }
   if (!a.Suite.empty())
   {
     return NotBuilt("--suite " + a.Suite);
+  }
+  if (!replot.empty())
+  {
+    std::string error;
+    try
+    {
+      std::ifstream f(replot);
+      const json doc = json::parse(f);
+      if (a.Chart.empty() || !tv::WriteChart(doc, a.Chart, error))
+      {
+        std::cerr << "tetra-bench: --replot needs --chart FILE.png " << error << "\n";
+        return 1;
+      }
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
+      return 1;
+    }
+    std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
+    return 0;
   }
   a.Scenes = Split(scenes);
   a.Methods = Split(methods);
@@ -332,6 +376,8 @@ int main(int argc, char* argv[])
   }
 
   const std::string exe = SelfExe(argv[0]);
+  signal(SIGINT, OnSignal);
+  signal(SIGTERM, OnSignal);
   json machine = json::object();
   json doc;
   doc["scenes"] = json::array();
@@ -357,6 +403,10 @@ int main(int argc, char* argv[])
       sj["tets"] = mesh->GetNumberOfTets();
       sj["points"] = mesh->GetNumberOfPoints();
       sj["description"] = scene.Description;
+      const auto& rep = mesh->GetReport();
+      sj["mesh_report"] = { { "degenerate_tets", rep.DegenerateTets },
+        { "inverted_tets", rep.InvertedTets }, { "non_manifold_faces", rep.NonManifoldFaces },
+        { "boundary_faces", rep.BoundaryFaces }, { "non_tetra_cells", rep.NonTetraCells } };
       sj["array"] = scene.Array;
     }
     sj["results"] = json::array();

@@ -63,6 +63,22 @@ std::string Capability(const std::string& report, const std::string& what)
   return s;
 }
 
+/// Mean alpha over the image (finite pixels): how much a method covers, in one number.
+double MeanAlpha(const std::vector<float>& img)
+{
+  double sum = 0.0;
+  size_t n = 0;
+  for (size_t i = 3; i < img.size(); i += 4)
+  {
+    if (std::isfinite(img[i]))
+    {
+      sum += img[i];
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
 json Metrics(const vtkTetraImageMetrics::Result& r)
 {
   return { { "rmse", r.RMSE }, { "max_abs", r.MaxAbs }, { "bad_pixels", r.BadPixels },
@@ -79,7 +95,10 @@ void Accuracy(json& res, const std::vector<float>* img, const ReferenceImages& r
   {
     const auto m = vtkTetraImageMetrics::Compare(
       img[k].data(), ref.Image[k].data(), static_cast<long long>(w) * h);
-    views.push_back(Metrics(m));
+    json v = Metrics(m);
+    v["mean_alpha"] = MeanAlpha(img[k]);
+    v["reference_mean_alpha"] = MeanAlpha(ref.Image[k]);
+    views.push_back(v);
     rmse = std::max(rmse, m.RMSE);
     maxAbs = std::max(maxAbs, m.MaxAbs);
     bad = std::max(bad, m.BadPixels);
