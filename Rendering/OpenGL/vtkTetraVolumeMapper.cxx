@@ -7,6 +7,7 @@
 #define TV_HAVE_CELL_PROJECTION 1
 #else
 #include "vtkProjectedTetrahedraMapper.h"
+#include "vtkXMPVOVisibilitySort.h"
 #endif
 
 #include "vtkAlgorithm.h"
@@ -18,6 +19,7 @@
 #include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -32,7 +34,12 @@ vtkTetraVolumeMapper::vtkTetraVolumeMapper()
 #ifdef TV_HAVE_CELL_PROJECTION
   this->Projector = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
 #else
-  this->Projector = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+  // Until the module's GPU cell projection is built in: VTK's projected tetrahedra in XMPVO
+  // order (exact for acyclic non-convex meshes; MPVO on convex ones).
+  auto pt = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+  vtkNew<vtkXMPVOVisibilitySort> sort;
+  pt->SetVisibilitySort(sort);
+  this->Projector = pt;
 #endif
 }
 

@@ -17,7 +17,7 @@
  *    The reason is logged once (vtkWarningMacro) and kept
  *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
  *    (GPU cell projection in visibility order) when the module has it, VTK's
- *    vtkProjectedTetrahedraMapper otherwise.
+ *    vtkProjectedTetrahedraMapper in vtkXMPVOVisibilitySort order otherwise.
  * 3. Integration (SetIntegrationMode, passed to the GPU mappers): Auto
  *    (default) resolves to Constant when the transfer function is constant
  *    over the data range and Exact otherwise.
@@ -28,16 +28,15 @@
 #ifndef vtkTetraVolumeMapper_h
 #define vtkTetraVolumeMapper_h
 
+#include "vtkOpenGLTetraRayCastMapper.h" // for vtkSmartPointer member
 #include "vtkSmartPointer.h"
 #include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkUnstructuredGrid.h"  // for vtkSmartPointer member
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 #include <string>
 
-class vtkAppendFilter;
 class vtkFloatArray;
-class vtkOpenGLTetraRayCastMapper;
-class vtkUnstructuredGrid;
 
 class VTKTETRAVOLUME_EXPORT vtkTetraVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
