@@ -40,6 +40,10 @@
 namespace
 {
 constexpr int Size = 128;
+// rc-exact against the reference: measured rmse 1.7e-7 to 6.2e-7 on llvmpipe (Mesa 22.3) over
+// these tests; the bound leaves ~30x for other drivers' float rounding, far below the issue's
+// target of 0.004, so that a walk that skips or repeats tets fails.
+constexpr double ExactBound = 2e-5;
 
 // One window, renderer and volume around a mapper; renders a pose and returns the float image.
 struct Viewer
@@ -219,8 +223,6 @@ vtkSmartPointer<vtkUnstructuredGrid> UShape()
 }
 }
 
-// Bounds measured on llvmpipe (Mesa 22): grid16 rmse 2.3e-4, bluntfin 3.9e-4 (see the report),
-// asserted with a margin of ~5x and never above the target of 0.004.
 TEST(RayCastMapper, Grid16MatchesReference)
 {
   tv::Scene s;
@@ -233,7 +235,7 @@ TEST(RayCastMapper, Grid16MatchesReference)
     auto r = CompareWithReference(s, s.Pose(k), m, &hits);
     Print("grid16", r);
     EXPECT_TRUE(r.Valid);
-    EXPECT_LE(r.RMSE, 0.002);
+    EXPECT_LE(r.RMSE, ExactBound);
     EXPECT_EQ(r.NaNPixels, 0);
     EXPECT_EQ(hits, 0);
   }
@@ -251,7 +253,7 @@ TEST(RayCastMapper, BluntFinMatchesReference)
   auto r = CompareWithReference(s, s.Pose(0), m, &hits);
   Print("bluntfin", r);
   EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_EQ(hits, 0);
 }
@@ -269,7 +271,7 @@ TEST(RayCastMapper, TorusMatchesReference)
   auto r = CompareWithReference(s, s.Pose(0), m, &hits);
   Print("torus", r);
   EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, 0.004);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_EQ(hits, 0);
   EXPECT_GE(m->GetLastLayers(), 2);
@@ -290,7 +292,7 @@ TEST(RayCastMapper, NonConvexReentryMatchesReference)
   auto r = CompareWithReference(s, s.Pose(0), m, &hits);
   Print("u-shape", r);
   EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_EQ(hits, 0);
   EXPECT_GE(m->GetLastLayers(), 2);
@@ -321,7 +323,7 @@ TEST(RayCastMapper, CameraInsideMatchesReference)
   auto r = CompareWithReference(s, pose, m, &hits);
   Print("grid16 inside", r);
   EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_EQ(hits, 0);
   EXPECT_EQ(m->GetLastStatistics().Rays, Size * Size); // every ray starts inside
@@ -417,7 +419,7 @@ TEST(RayCastMapper, TransferFunctionEditRerenders)
   auto now = vtkTetraImageMetrics::Compare(after.data(), ref.data(), Size * Size);
   Print("after TF edit", now);
   EXPECT_GT(changed.RMSE, 0.01);
-  EXPECT_LE(now.RMSE, 0.002);
+  EXPECT_LE(now.RMSE, ExactBound);
   EXPECT_EQ(now.NaNPixels, 0);
 }
 
@@ -486,7 +488,7 @@ TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
   long long hits = -1;
   auto r = CompareWithReference(s, s.Pose(0), m, &hits);
   Print("grid16 in two unmerged blocks", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(hits, 0);
   EXPECT_GE(m->GetLastLayers(), 2);
 }
@@ -515,7 +517,7 @@ TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
   ASSERT_EQ(ref.size(), size_t(4 * a->GetNumberOfTuples()));
   auto r = vtkTetraImageMetrics::Compare(a->GetPointer(0), ref.data(), Size * Size / 4);
   Print("grid16 reduced", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   v.Window->SetDesiredUpdateRate(0.0001);
   v.Render(s.Pose(0));
   EXPECT_FALSE(m->GetLastReduced());
@@ -562,6 +564,6 @@ TEST(RayCastMapper, OpaqueGeometryStopsRays)
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   auto unclipped = vtkTetraImageMetrics::Compare(full.data(), ref.data(), Size * Size);
   Print("grid16 behind an opaque plane", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_GT(unclipped.RMSE, 10.0 * std::max(r.RMSE, 1e-4)); // the plane does hide a part
 }

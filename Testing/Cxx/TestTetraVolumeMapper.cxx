@@ -33,6 +33,10 @@
 namespace
 {
 constexpr int Size = 128;
+// rc-exact against the reference: measured rmse 1.7e-7 to 6.2e-7 on llvmpipe (Mesa 22.3) over
+// these tests; the bound leaves ~30x for other drivers' float rounding, far below the issue's
+// target of 0.004, so that a walk that skips or repeats tets fails.
+constexpr double ExactBound = 2e-5;
 
 struct Viewer
 {
@@ -163,7 +167,7 @@ TEST(TetraVolumeMapper, AutoRayCastsAndMatchesReference)
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto grid16", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
 }
 
@@ -187,7 +191,7 @@ TEST(TetraVolumeMapper, ConstantTransferFunctionPicksConstant)
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto grid16, constant TF", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
 }
 
 TEST(TetraVolumeMapper, FallbackMissingGLFeatures)
@@ -281,6 +285,6 @@ TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto multiblock grid16", r);
-  EXPECT_LE(r.RMSE, 0.002);
+  EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
 }
