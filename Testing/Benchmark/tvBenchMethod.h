@@ -124,6 +124,10 @@ std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
 std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
 /// vtkOpenGLCellProjectionMapper in integration mode `mode` (vtkTetraGPUVolumeMapper::IntegrationModes).
 std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode);
+/// vtkOpenGLTetraRayCastMapper in one integration mode (tvBenchRayCastMethods.cxx).
+std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping);
+/// vtkTetraVolumeMapper (tvBenchRayCastMethods.cxx).
+std::unique_ptr<BenchMethod> MakeAutoMethod();
 ///@}
 
 /// A small edit of one interior opacity node, and its exact undo.
