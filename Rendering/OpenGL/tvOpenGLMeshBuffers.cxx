@@ -72,6 +72,13 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
   bool ok = this->PointBuffer->Upload(reinterpret_cast<const float*>(points.data()), 4 * np,
               vtkOpenGLBufferObject::TextureBuffer) &&
     this->PointTexture->CreateTextureBuffer(np, 4, VTK_FLOAT, this->PointBuffer);
+  // Integer buffer textures: VTK cannot deduce an integer internal format by itself.
+  for (auto* t : { this->TetTexture.Get(), this->NeighborTexture.Get() })
+  {
+    t->SetInternalFormat(GL_RGBA32I);
+    t->SetFormat(GL_RGBA_INTEGER);
+    t->SetDataType(GL_INT);
+  }
   ok = ok &&
     this->TetBuffer->Upload(mesh->GetTets(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
     this->TetTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->TetBuffer);
@@ -108,15 +115,25 @@ void tvOpenGLMeshBuffers::Bind(vtkShaderProgram* program)
   this->TetTexture->Activate();
   program->SetUniformi("tvPoints", this->PointTexture->GetTextureUnit());
   program->SetUniformi("tvTets", this->TetTexture->GetTextureUnit());
+  // A sampler that is not uploaded still points at a texture of its own type: two samplers
+  // of different types on one unit make the draw fail (GL_INVALID_OPERATION).
   if (this->HaveNeighbors)
   {
     this->NeighborTexture->Activate();
     program->SetUniformi("tvNeighbors", this->NeighborTexture->GetTextureUnit());
   }
+  else
+  {
+    program->SetUniformi("tvNeighbors", this->TetTexture->GetTextureUnit());
+  }
   if (this->CellScalars)
   {
     this->CellScalarTexture->Activate();
     program->SetUniformi("tvCellScalars", this->CellScalarTexture->GetTextureUnit());
+  }
+  else
+  {
+    program->SetUniformi("tvCellScalars", this->PointTexture->GetTextureUnit());
   }
   program->SetUniformi("tvUseCellScalars", this->CellScalars ? 1 : 0);
 }

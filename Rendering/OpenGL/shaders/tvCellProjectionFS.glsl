@@ -1,0 +1,87 @@
+//VTK::System::Dec
+// TetraVolume cell projection, fragment stage (one fragment per pixel of a tet's
+// projection, on its exit face). The ray runs from the near plane (t = 0) through the pixel
+// centre. Along it lambda_i(t) = A_i + B_i t; the entry is the largest root of the planes
+// the ray enters (B_i > 0) and never before the near plane, the exit the smallest root of
+// the planes it leaves, clipped at the far plane and at the opaque scene's depth. The
+// scalars follow from the barycentric coordinates at both ends, and the segment
+// (s_f, s_b, l) is integrated by the integration mode (tvIntegration.glsl). Output:
+// premultiplied RGBA, composited back to front by blending (ONE, ONE_MINUS_SRC_ALPHA).
+// Categorical cell data (tvCategorical) takes the cell's colour and attenuation instead.
+//TV::Mesh
+//TV::Integration
+uniform mat4 tvInvVCDC;    // clip -> eye
+uniform vec2 tvViewportSize;
+uniform int tvParallel;    // 1: parallel projection along tvRayDir
+uniform vec3 tvRayDir;     // eye-space direction of projection (parallel)
+uniform vec2 tvClipRange;  // near, far (eye-space distances along -z)
+uniform sampler2D tvDepth; // the opaque scene's depth (1 where nothing)
+flat in vec4 vPlane0;
+flat in vec4 vPlane1;
+flat in vec4 vPlane2;
+flat in vec4 vPlane3;
+flat in vec4 vScalars;
+flat in vec4 vCellColor;
+in vec3 vEye;
+uniform int tvCategorical;
+//VTK::Output::Dec
+
+// Eye-space depth (z) of window depth `depth` at this pixel: two rows of clip -> eye.
+float tvEyeZ(vec2 ndc, float depth)
+{
+  vec4 c = vec4(ndc, 2.0 * depth - 1.0, 1.0);
+  return dot(vec4(tvInvVCDC[0][2], tvInvVCDC[1][2], tvInvVCDC[2][2], tvInvVCDC[3][2]), c) /
+    dot(vec4(tvInvVCDC[0][3], tvInvVCDC[1][3], tvInvVCDC[2][3], tvInvVCDC[3][3]), c);
+}
+
+void main()
+{
+  // The ray through the pixel centre: this fragment's point on the (exit) face, the eye
+  // (perspective) or the direction of projection (parallel); t = 0 on the near plane.
+  vec3 d = tvParallel != 0 ? tvRayDir : normalize(vEye);
+  vec3 o = vEye + ((-tvClipRange.x - vEye.z) / d.z) * d;
+  float tOut = (-tvClipRange.y - o.z) / d.z;
+  float depth = texelFetch(tvDepth, ivec2(gl_FragCoord.xy), 0).r;
+  if (depth < 1.0)
+  {
+    vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
+    tOut = min(tOut, (tvEyeZ(ndc, depth) - o.z) / d.z);
+  }
+  vec4 A = vec4(dot(vPlane0.xyz, o) + vPlane0.w, dot(vPlane1.xyz, o) + vPlane1.w,
+    dot(vPlane2.xyz, o) + vPlane2.w, dot(vPlane3.xyz, o) + vPlane3.w);
+  vec4 B = vec4(dot(vPlane0.xyz, d), dot(vPlane1.xyz, d), dot(vPlane2.xyz, d),
+    dot(vPlane3.xyz, d));
+  float tIn = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    if (B[i] > 0.0)
+    {
+      tIn = max(tIn, -A[i] / B[i]);
+    }
+    else if (B[i] < 0.0)
+    {
+      tOut = min(tOut, -A[i] / B[i]);
+    }
+    else if (A[i] < 0.0)
+    {
+      discard; // parallel to a face and outside it
+    }
+  }
+  if (!(tOut > tIn))
+  {
+    discard;
+  }
+  if (tvCategorical != 0)
+  {
+    // Categorical cell data: the cell's own colour and attenuation, constant over the
+    // segment, integrated in closed form.
+    float alpha = 1.0 - exp(-max(vCellColor.a, 0.0) * (tOut - tIn));
+    gl_FragData[0] = vec4(vCellColor.rgb * alpha, alpha);
+    return;
+  }
+  vec4 lIn = A + B * tIn;
+  vec4 lOut = A + B * tOut;
+  float sf = dot(lIn, vScalars) / max(dot(lIn, vec4(1.0)), 1e-30);
+  float sb = dot(lOut, vScalars) / max(dot(lOut, vec4(1.0)), 1e-30);
+  gl_FragData[0] = tvIntegrate(sf, sb, tOut - tIn);
+}
