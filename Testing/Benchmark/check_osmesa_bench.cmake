@@ -5,7 +5,8 @@
 # osmesa run (DISPLAY unset) writes DIR/osmesa.json and DIR/osmesa/, then tetra-bench-compare
 # checks statuses, figures (within 1e-4) and the view-0 images (max_abs <= 1/255, rmse <= 0.1/255).
 cmake_minimum_required(VERSION 3.19)
-set(_args --scene grid16 --method reference,vtk-projected-tetra,vtk-bunyk --size 64 --frames 1)
+# VTK's projected tetrahedra and the two GPU mappers of the module (their exact modes).
+set(_args --scene grid16 --method reference,vtk-projected-tetra,cp-exact,rc-exact --size 64 --frames 1)
 if (MODE STREQUAL "x")
   file(REMOVE_RECURSE "${DIR}/x")
   file(MAKE_DIRECTORY "${DIR}/x")
