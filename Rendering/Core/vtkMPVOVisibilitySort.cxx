@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkMPVOVisibilitySort.h"
 
+#include "tvScreenGeometry.h"
 #include "tvSortGraph.h"
 
 #include "vtkAbstractMapper.h"
@@ -8,6 +9,7 @@
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -263,6 +265,7 @@ bool vtkMPVOVisibilitySort::ComputeViewKey(double key[3], bool& parallel)
 void vtkMPVOVisibilitySort::InitTraversal()
 {
   this->Cursor = 0;
+  this->LeadDone = false;
   double key[3];
   bool parallel = false;
   if (!this->UpdateMesh() || !this->ComputeViewKey(key, parallel))
@@ -292,10 +295,24 @@ vtkIdTypeArray* vtkMPVOVisibilitySort::GetNextCells()
   {
     return nullptr;
   }
-  const vtkIdType k = std::min<vtkIdType>(this->MaxCellsReturned, n - this->Cursor);
+  const bool ftb = this->Direction == vtkVisibilitySort::FRONT_TO_BACK;
+  // One cell per batch until a surely drawn one is out (VTK's mapper does not draw the first
+  // batch with triangles of its first frame; see the class notes).
+  if (!this->LeadDone && this->Cursor < GetNumberOfLeadBatches())
+  {
+    const vtkIdType pos = ftb ? n - 1 - this->Cursor : this->Cursor;
+    const vtkIdType t = this->TetOrder.size() == static_cast<size_t>(n) ? this->TetOrder[pos] : -1;
+    this->LeadDone = t >= 0 && this->SurelyDrawn(static_cast<int32_t>(t));
+    this->Cells->SetNumberOfTuples(1);
+    this->Cells->SetValue(0, this->Order[pos]);
+    ++this->Cursor;
+    return this->Cells;
+  }
+  const vtkIdType k =
+    std::min<vtkIdType>(std::max(this->MaxCellsReturned, 1), n - this->Cursor);
   this->Cells->SetNumberOfTuples(k);
   vtkIdType* out = this->Cells->GetPointer(0);
-  if (this->Direction == vtkVisibilitySort::FRONT_TO_BACK)
+  if (ftb)
   {
     for (vtkIdType i = 0; i < k; ++i)
     {
@@ -308,6 +325,57 @@ vtkIdTypeArray* vtkMPVOVisibilitySort::GetNextCells()
   }
   this->Cursor += k;
   return this->Cells;
+}
+
+bool vtkMPVOVisibilitySort::SurelyDrawn(int32_t tet) const
+{
+  vtkCamera* cam = this->Camera;
+  if (!cam)
+  {
+    return false;
+  }
+  double eye[3], dop[3], up[3], range[2];
+  cam->GetPosition(eye);
+  cam->GetDirectionOfProjection(dop);
+  cam->GetViewUp(up);
+  cam->GetClippingRange(range);
+  tv::ViewFrame frame;
+  const bool parallel = cam->GetParallelProjection() != 0;
+  frame.Set(eye, dop, up, parallel);
+  const double margin = 1e-6 * (range[1] - range[0]);
+  // Central part of the view: half the half-angle's tangent (or of the parallel scale), so
+  // that windows down to an aspect of 1:2 keep it inside.
+  const double half = parallel ? 0.5 * cam->GetParallelScale()
+                               : 0.5 * std::tan(0.5 * vtkMath::RadiansFromDegrees(cam->GetViewAngle()));
+  double s[8];
+  bool central = false;
+  for (int v = 0; v < 4; ++v)
+  {
+    double x[4] = { 0, 0, 0, 1 };
+    this->Mesh->GetTetPoint(tet, v, x);
+    if (this->ModelTransform)
+    {
+      this->ModelTransform->MultiplyPoint(x, x);
+      if (x[3] == 0.0)
+      {
+        return false;
+      }
+      x[0] /= x[3];
+      x[1] /= x[3];
+      x[2] /= x[3];
+    }
+    double w[3];
+    frame.ToView(x, w);
+    if (!(w[2] > range[0] + margin && w[2] < range[1] - margin) ||
+      !frame.Project(x, s + 2 * v, 0.0))
+    {
+      return false;
+    }
+    central = central || (std::fabs(s[2 * v]) < half && std::fabs(s[2 * v + 1]) < half);
+  }
+  double hull[8];
+  const int nh = tv::ConvexHull2D(s, 4, hull);
+  return central && nh >= 3 && std::fabs(tv::PolygonArea2(hull, nh)) > 1e-8 * half * half;
 }
 
 double vtkMPVOVisibilitySort::Depth(const double x[3]) const

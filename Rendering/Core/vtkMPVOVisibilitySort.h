@@ -40,9 +40,25 @@
  *
  * The order is built completely in InitTraversal (back to front);
  * GetNextCells hands it out in batches of MaxCellsReturned in the requested
- * Direction. The ids are the input's cell ids. Input with non-tetrahedral 3D
- * cells is refused with an error (VTK's projected tetrahedra mapper renders
- * tetrahedra only); cells of lower dimension are skipped.
+ * Direction, except at the start of each traversal: there the cells come one
+ * per batch until one has been handed out that a projected-tetrahedra mapper
+ * surely draws (all four vertices between the near and far planes of the
+ * camera's clipping range, one of them in the central quarter of the view
+ * angle, or half of the parallel scale, and a projection of non-zero area),
+ * at most GetNumberOfLeadBatches() (16) such batches. Why: VTK 9.2's
+ * vtkOpenGLProjectedTetrahedraMapper sets up its vertex attributes only once
+ * a batch with triangles has been uploaded, so the first such batch of a new
+ * mapper's first frame is not drawn. With batches of 1000 that was a block of
+ * 1000 tets missing from the first image (a dark column with a streak at its
+ * edge: an exact order goes depth first, so its first 1000 tets reach from the
+ * back to the front); with a first batch of one cell only that tet, the
+ * farthest, is missing from that one image, and nothing from later images.
+ * vtkCellCenterDepthSort keeps losing its 1000 farthest tets from a new
+ * mapper's first image (TestVisibilitySortInVTKMapper,
+ * VTKMapperDropsItsFirstBatchOnce). The ids are the input's cell ids. Input
+ * with non-tetrahedral 3D cells is refused with an error (VTK's projected
+ * tetrahedra mapper renders tetrahedra only); cells of lower dimension are
+ * skipped.
  *
  * Limits: MPVO is exact only for convex meshes whose "behind" relation has no
  * cycle (true of Delaunay meshes) and no flat (zero-volume) tets, whose faces
@@ -110,6 +126,9 @@ public:
   vtkTetraMesh* GetMesh();
   ///@}
 
+  /// Most one-cell batches at the start of a traversal (see the class notes).
+  static constexpr vtkIdType GetNumberOfLeadBatches() { return 16; }
+
 protected:
   vtkMPVOVisibilitySort();
   ~vtkMPVOVisibilitySort() override;
@@ -120,6 +139,8 @@ protected:
   bool ComputeViewKey(double key[3], bool& parallel);
   void Sort();
   void ComputeConvexity();
+  /// Whether VTK's projected tetrahedra mapper surely draws this tet in the current view.
+  bool SurelyDrawn(int32_t tet) const;
   void SeedSources(std::vector<int32_t>& seeds);
   int32_t BreakCycle();
   double CentroidDepth(int32_t tet) const;
@@ -176,6 +197,7 @@ protected:
   vtkIdType SortCount = 0;
 
   vtkIdType Cursor = 0;
+  bool LeadDone = false; // a cell that is surely drawn was handed out in this traversal
   vtkNew<vtkIdTypeArray> Cells;
 
 private:

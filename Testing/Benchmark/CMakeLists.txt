@@ -29,6 +29,11 @@ if (TARGET TestVTKMappersVsReference)
   target_link_libraries(TestVTKMappersVsReference PRIVATE TetraVolumeBench)
   vtk_module_autoinit(TARGETS TestVTKMappersVsReference MODULES ${_tv_bench_vtk})
 endif ()
+# TestVisibilitySortInVTKMapper compares VTK's mapper with our sort to the reference (it inits
+# its modules itself).
+if (TARGET TestVisibilitySortInVTKMapper)
+  target_link_libraries(TestVisibilitySortInVTKMapper PRIVATE TetraVolumeBench)
+endif ()
 
 # tetra-bench end to end: a small run, then the JSON checked for the design's fields,
 # status ok, nan_pixels 0, the tet count and the reference's rmse 0 (check_bench_json.cmake).

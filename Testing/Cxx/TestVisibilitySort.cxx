@@ -646,3 +646,41 @@ TEST(VisibilitySort, PlugsIntoVTKProjectedTetrahedraMapper)
   }
   EXPECT_GT(lit, 128 * 128 / 20) << "the volume shows";
 }
+
+// One-cell batches start each traversal only until a tet in the view is out: a camera that
+// sees none of the mesh gets the lead batches, then the usual ones; every cell once.
+TEST(VisibilitySort, LeadBatchesAreBounded)
+{
+  auto grid = Block(4, 0, 0, 0, 1);
+  vtkNew<vtkCamera> cam;
+  SetCamera(cam, 0.5, 0.5, 3.0, 0.5, 0.5, 6.0, false); // looking away from the block
+  cam->SetClippingRange(0.1, 10.0);
+  vtkNew<vtkMPVOVisibilitySort> sort;
+  sort->SetInput(grid);
+  sort->SetCamera(cam);
+  sort->SetMaxCellsReturned(50);
+  sort->InitTraversal();
+  std::vector<vtkIdType> sizes;
+  std::set<vtkIdType> seen;
+  while (vtkIdTypeArray* a = sort->GetNextCells())
+  {
+    sizes.push_back(a->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      seen.insert(a->GetValue(i));
+    }
+  }
+  ASSERT_GT(sizes.size(), static_cast<size_t>(vtkMPVOVisibilitySort::GetNumberOfLeadBatches()));
+  for (vtkIdType i = 0; i < vtkMPVOVisibilitySort::GetNumberOfLeadBatches(); ++i)
+  {
+    EXPECT_EQ(sizes[i], 1);
+  }
+  EXPECT_EQ(sizes[vtkMPVOVisibilitySort::GetNumberOfLeadBatches()], 50);
+  EXPECT_EQ(static_cast<vtkIdType>(seen.size()), grid->GetNumberOfCells());
+  // Seen from the front, the farthest tet is in the view: one lead batch.
+  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  cam->SetClippingRange(0.5, 10.0);
+  sort->InitTraversal();
+  ASSERT_EQ(sort->GetNextCells()->GetNumberOfTuples(), 1);
+  EXPECT_EQ(sort->GetNextCells()->GetNumberOfTuples(), 50);
+}
