@@ -3,33 +3,26 @@
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkObjectFactory.h"
+#include "vtkTetraVolumeMapper.h"
 
 // ============================================================================================
-// Switching to vtkTetraVolumeMapper: the only change needed is in the two functions below.
-// Replace their bodies with the code in the comments and include "vtkTetraVolumeMapper.h".
-// Integration: the property's values 0..4 are vtkTetraGPUVolumeMapper::IntegrationModes
-// (Auto, Constant, PreIntegrated, PartialPreIntegrated, Exact), so they pass unchanged.
-// Method: 0 Auto, 1 Ray Cast, 2 Cell Projection; map them onto vtkTetraVolumeMapper's
-// enumerators if its values differ. Nothing else (XML, CMake, tests) changes: the plugin
-// tests then compare against their baseline instead of against ParaView's 'Volume'.
+// The mapper behind 'Tetra Volume': vtkTetraVolumeMapper. The properties' values pass
+// unchanged: Method 0 Auto, 1 Ray Cast, 2 Cell Projection (vtkTetraVolumeMapper::Methods);
+// Integration 0..4 (vtkTetraGPUVolumeMapper::IntegrationModes).
 // ============================================================================================
 vtkAbstractVolumeMapper* vtkTetraVolumeRepresentation::CreateTetraVolumeMapper()
 {
-  // return vtkTetraVolumeMapper::New();
-  return nullptr; // vtkTetraVolumeMapper is not in the module yet: ParaView's mapper is used.
+  return vtkTetraVolumeMapper::New();
 }
 
 void vtkTetraVolumeRepresentation::ApplyTetraVolumeSettings(
   vtkAbstractVolumeMapper* mapper, int method, int mode)
 {
-  (void)mapper;
-  (void)method;
-  (void)mode;
-  // if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
-  // {
-  //   m->SetMethod(method);
-  //   m->SetIntegrationMode(mode);
-  // }
+  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
+  {
+    m->SetMethod(method);
+    m->SetIntegrationMode(mode);
+  }
 }
 // ============================================================================================
 
