@@ -393,6 +393,7 @@ double vtkTetraMesh::GetTetSignedVolume(vtkIdType tet) const
 void vtkTetraMesh::OrientAndMeasure()
 {
   const vtkIdType nt = this->GetNumberOfTets();
+  this->LongestEdge = 0.0;
   for (vtkIdType t = 0; t < nt; ++t)
   {
     const double v = this->GetTetSignedVolume(t);
@@ -411,6 +412,7 @@ void vtkTetraMesh::OrientAndMeasure()
       }
     }
     longest = std::sqrt(longest);
+    this->LongestEdge = std::max(this->LongestEdge, longest);
     if (!(std::fabs(6.0 * v) > this->DegenerateTolerance * longest * longest * longest))
     {
       if (this->Info.DegenerateTets++ == 0)

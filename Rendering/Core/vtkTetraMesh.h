@@ -148,6 +148,9 @@ public:
   void GetBounds(double bounds[6]) const;
   ///@}
 
+  /// The longest tet edge (the longest segment a ray can have inside one tet).
+  double GetLongestEdge() const { return this->LongestEdge; }
+
   /// Host bytes of the model divided by the tet count (what is allocated).
   double GetHostBytesPerTet() const;
 
@@ -176,6 +179,7 @@ protected:
   std::vector<double> Scalars;
   std::vector<int64_t> Boundary;
   double ScalarRange[2] = { 0.0, 1.0 };
+  double LongestEdge = 0.0;
   Report Info;
   vtkUnstructuredGrid* TetGrid = nullptr;
 

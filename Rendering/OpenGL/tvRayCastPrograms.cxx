@@ -8,6 +8,7 @@
 #include "vtk_glew.h"
 
 #include "tvIntegration.h"
+#include "tvOpenGLIntegrationTables.h"
 #include "tvMesh.h"
 #include "tvRayCastBlendFS.h"
 #include "tvRayCastCommon.h"
@@ -23,9 +24,10 @@ namespace
 {
 std::string Compose(const char* main)
 {
-  std::string s = main;
+  // The shared mesh and integration GLSL, with the tables of the PreIntegrated and
+  // PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the ray-casting helpers.
+  std::string s = tvOpenGLIntegrationTables::ComposeShader(main);
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh);
-  vtkShaderProgram::Substitute(s, "//TV::Integration", tvIntegration, false);
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
   return s;
 }

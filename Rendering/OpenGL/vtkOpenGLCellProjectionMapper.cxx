@@ -72,25 +72,7 @@ void vtkOpenGLCellProjectionMapper::UpdateMeshDerived()
   {
     return;
   }
-  const vtkIdType nt = this->Mesh->GetNumberOfTets();
-  const int32_t* tets = this->Mesh->GetTets();
-  const double* p = this->Mesh->GetPoints();
-  double longest = 0.0;
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    for (int a = 0; a < 4; ++a)
-    {
-      for (int b = a + 1; b < 4; ++b)
-      {
-        const double* pa = p + 3 * tets[4 * t + a];
-        const double* pb = p + 3 * tets[4 * t + b];
-        const double d = (pa[0] - pb[0]) * (pa[0] - pb[0]) + (pa[1] - pb[1]) * (pa[1] - pb[1]) +
-          (pa[2] - pb[2]) * (pa[2] - pb[2]);
-        longest = std::max(longest, d);
-      }
-    }
-  }
-  this->LongestEdge = std::sqrt(longest);
+  this->LongestEdge = this->Mesh->GetLongestEdge();
   this->ConvexBoundary = true; // decided by the MPVO sort's convexity test on the first frame
   this->AutoSort = nullptr;
   this->DerivedMeshTime = this->Mesh->GetBuildTime();

@@ -17,6 +17,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "tvOpenGLIntegrationTables.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
@@ -32,6 +33,7 @@ struct vtkOpenGLTetraRayCastMapper::Internals
 {
   tvOpenGLMeshBuffers Mesh;
   tvOpenGLTransferFunction TF;
+  tvOpenGLIntegrationTables Tables;
   tvRayCastTargets Targets;
   tvRayCastPrograms Programs;
   vtkNew<vtkOpenGLBufferObject> BoundaryBuffer;
@@ -290,9 +292,14 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.VisibleBytes = this->Visible.size();
     I.VisibleMeshTime = this->Mesh->GetBuildTime();
   }
-  if (!I.TF.Update(win, *this->TransferFunction))
+  std::string tableError;
+  if (!I.TF.Update(win, *this->TransferFunction) ||
+    !I.Tables.Update(win, this->LastIntegrationMode, this->TransferFunction,
+      this->Mesh->GetScalarRange(),
+      this->Mesh->GetLongestEdge() > 0 ? this->Mesh->GetLongestEdge() : 1.0, tableError))
   {
-    this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed");
+    this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed" +
+      (tableError.empty() ? std::string() : ": " + tableError));
     return;
   }
   int vw = 0, vh = 0, x0 = 0, y0 = 0;
@@ -410,6 +417,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     I.Mesh.Bind(prog);
     I.TF.Bind(prog, this->LastIntegrationMode);
     I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+    I.Tables.Bind(prog);
     vtkTextureObject* inputs[5] = { T.Entry, T.Color[in], T.State[in], T.Stats[in], T.OpaqueDepth };
     const char* names[5] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn", "tvOpaqueDepth" };
     for (int k = 0; k < 5; ++k)
@@ -431,6 +439,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       t->Deactivate();
     }
     I.VisibleTexture->Deactivate();
+    I.Tables.Unbind();
     I.TF.Unbind();
     I.Mesh.Unbind();
     in = out;
@@ -532,6 +541,7 @@ void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->LastWindow = nullptr;
   I.Mesh.ReleaseGraphicsResources(window);
   I.TF.ReleaseGraphicsResources(window);
+  I.Tables.ReleaseGraphicsResources(window);
   I.Targets.ReleaseGraphicsResources(window);
   I.Programs.ReleaseGraphicsResources(window);
   I.BoundaryTexture->ReleaseGraphicsResources(window);

@@ -47,13 +47,6 @@ public:
       reason = "no mesh";
       return false;
     }
-    if (this->Mode == vtkTetraGPUVolumeMapper::PreIntegrated ||
-      this->Mode == vtkTetraGPUVolumeMapper::PartialPreIntegrated)
-    {
-      reason = "the ray caster does not bind the pre-integration tables yet (the table helper of "
-               "the cell-projection mapper is not in this build): Exact and Constant only";
-      return false;
-    }
     if (!this->Automatic && !vtkOpenGLTetraRayCastMapper::IsSupported(ctx.Window, &reason))
     {
       return false;

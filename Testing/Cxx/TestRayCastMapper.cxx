@@ -567,3 +567,28 @@ TEST(RayCastMapper, OpaqueGeometryStopsRays)
   EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_GT(unclipped.RMSE, 10.0 * std::max(r.RMSE, 1e-4)); // the plane does hide a part
 }
+
+TEST(RayCastMapper, TableModesMatchReference)
+{
+  // The PreIntegrated and PartialPreIntegrated modes through the shared tables
+  // (tvOpenGLIntegrationTables). Measured at 128x128 (tetra-bench, grid16 / torus):
+  // rc-preint 9.1e-5 / 7.9e-5 (table resolution at the opacity spike), rc-partial
+  // 1.8e-7 / 7.5e-7 (psi table). Bounds: about twice those.
+  for (const char* name : { "grid16", "torus" })
+  {
+    tv::Scene s;
+    std::string error;
+    ASSERT_TRUE(tv::MakeScene(name, s, error)) << error;
+    for (int mode : { vtkTetraGPUVolumeMapper::PreIntegrated, vtkTetraGPUVolumeMapper::PartialPreIntegrated })
+    {
+      vtkNew<vtkOpenGLTetraRayCastMapper> m;
+      m->SetIntegrationMode(mode);
+      auto r = CompareWithReference(s, s.Pose(0), m);
+      Print(name, r);
+      EXPECT_TRUE(r.Valid);
+      EXPECT_EQ(m->GetLastIntegrationMode(), mode);
+      EXPECT_LE(r.RMSE, mode == vtkTetraGPUVolumeMapper::PreIntegrated ? 2e-4 : 2e-5) << name;
+      EXPECT_EQ(r.NaNPixels, 0);
+    }
+  }
+}
