@@ -154,9 +154,11 @@ def serial(args):
     set_camera(view)
 
     # Method / Integration: the proxy's enumerations and the VTK object's state.
+    # Partial pre-integration: its psi table does not depend on the TF, so the colour-map edit
+    # below costs no table rebuild (the (s_f, s_b, l) table of "Pre-Integrated" would).
     rep.Method = "Cell Projection"
-    rep.Integration = "Pre-Integrated"
-    check(rep.Method == "Cell Projection" and rep.Integration == "Pre-Integrated",
+    rep.Integration = "Partial Pre-Integrated"
+    check(rep.Method == "Cell Projection" and rep.Integration == "Partial Pre-Integrated",
           "Method / Integration set on the proxy")
     for prop, bad in (("Method", "Bogus"), ("Integration", "Quadratic")):
         try:
@@ -170,8 +172,8 @@ def serial(args):
     text = str(obj)
     check(obj.GetClassName() == "vtkTetraVolumeRepresentation",
           "the view renders a vtkTetraVolumeRepresentation")
-    check("Method: 2" in text and "IntegrationMode: 2" in text,
-          "the representation holds Method=2 (Cell Projection), IntegrationMode=2")
+    check("Method: 2" in text and "IntegrationMode: 3" in text,
+          "the representation holds Method=2 (Cell Projection), IntegrationMode=3")
     mapper = obj.GetActiveVolumeMapper().GetClassName()
     uses_tetra = "UsesTetraVolumeMapper: 1" in text
     print("volume mapper:", mapper, "(TetraVolume)" if uses_tetra else "(ParaView's fallback)")
@@ -233,7 +235,7 @@ def parallel(args):
     rep = show_tetra(data, view, 0.5)
     set_camera(view)
     rep.Method = "Cell Projection"
-    rep.Integration = "Pre-Integrated"
+    rep.Integration = "Partial Pre-Integrated"
     edit_colour_map(0.5)
     img = screenshot(view, args.out)
     _, ref = read_png(args.reference)
