@@ -53,6 +53,11 @@ if (TARGET TetraVolumeOSMesa)
   # tetra-bench finds it beside itself.
   add_dependencies(tetra-bench tetra-bench-osmesa)
 endif ()
+# TestVisibilitySortInVTKMapper compares VTK's mapper with our sort to the reference (it inits
+# its modules itself).
+if (TARGET TestVisibilitySortInVTKMapper)
+  target_link_libraries(TestVisibilitySortInVTKMapper PRIVATE TetraVolumeBench)
+endif ()
 
 # The image tests of VTK's mappers against the reference and the soak reuse the method classes.
 foreach (_t IN ITEMS TestVTKMappersVsReference TestSoak)
