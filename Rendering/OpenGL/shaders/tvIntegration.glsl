@@ -145,61 +145,6 @@ vec4 tvIntegrateConstant(float sf, float sb, float L)
   return vec4(0.5 * (a.rgb + b.rgb) * alpha, alpha);
 }
 
-// Exact: split at every node crossed, closed form on each piece (at most 64 pieces a segment;
-// a segment crossing more nodes than that integrates the rest as one piece).
-vec4 tvIntegrateExact(float sf, float sb, float L)
-{
-  vec4 acc = vec4(0.0);
-  if (!(L > 0.0) || tvNumNodes <= 0)
-  {
-    return acc;
-  }
-  float ds = sb - sf;
-  int i = tvFindInterval(sf);
-  if (ds == 0.0)
-  {
-    vec4 v = tvAt(i, sf);
-    return tvLinearPiece(v.rgb, v.rgb, v.a, v.a, L);
-  }
-  float perScalar = L / abs(ds);
-  int dir = ds > 0.0 ? 1 : -1;
-  if (dir < 0 && i >= 0 && texelFetch(tvNodeScalar, i).r == sf)
-  {
-    i -= 1;
-  }
-  float s0 = sf;
-  for (int k = 0; k < 64; ++k)
-  {
-    float edge;
-    if (dir > 0)
-    {
-      edge = (i + 1 < tvNumNodes) ? min(texelFetch(tvNodeScalar, i + 1).r, sb) : sb;
-    }
-    else
-    {
-      edge = (i >= 0) ? max(texelFetch(tvNodeScalar, i).r, sb) : sb;
-    }
-    if (k == 63)
-    {
-      edge = sb;
-    }
-    float pl = abs(edge - s0) * perScalar;
-    if (pl > 0.0)
-    {
-      vec4 a = tvAt(i, s0);
-      vec4 b = tvAt(i, edge);
-      acc = tvCompositeFrontToBack(acc, tvLinearPiece(a.rgb, b.rgb, a.a, b.a, pl));
-    }
-    if (edge == sb || acc.a > 0.9999)
-    {
-      break;
-    }
-    s0 = edge;
-    i += dir;
-  }
-  return acc;
-}
-
 //TV::Integration::Modes
 // PreIntegrated and PartialPreIntegrated need the tables bound by tvOpenGLIntegrationTables;
 // a program that binds them defines TV_INTEGRATION_TABLES before this file (otherwise both
@@ -260,8 +205,23 @@ vec4 tvPartialPiece(vec3 cf, vec3 cb, float tf, float tb, float L)
   return tvPieceFromPsi(cf, cb, Df, Db, psi);
 }
 
-// Split at the nodes like tvIntegrateExact; psi of each piece from the table.
-vec4 tvIntegratePartial(float sf, float sb, float L)
+#endif
+
+// One piece between two nodes: closed-form psi (Exact) or psi from the table (Partial).
+vec4 tvPiece(bool tablePsi, vec3 cf, vec3 cb, float tf, float tb, float L)
+{
+#ifdef TV_INTEGRATION_TABLES
+  if (tablePsi)
+  {
+    return tvPartialPiece(cf, cb, tf, tb, L);
+  }
+#endif
+  return tvLinearPiece(cf, cb, tf, tb, L);
+}
+
+// Split at every node crossed, each piece by tvPiece (at most 64 pieces a segment; a segment
+// crossing more nodes than that integrates the rest as one piece).
+vec4 tvIntegrateSplit(float sf, float sb, float L, bool tablePsi)
 {
   vec4 acc = vec4(0.0);
   if (!(L > 0.0) || tvNumNodes <= 0)
@@ -273,7 +233,7 @@ vec4 tvIntegratePartial(float sf, float sb, float L)
   if (ds == 0.0)
   {
     vec4 v = tvAt(i, sf);
-    return tvPartialPiece(v.rgb, v.rgb, v.a, v.a, L);
+    return tvPiece(tablePsi, v.rgb, v.rgb, v.a, v.a, L);
   }
   float perScalar = L / abs(ds);
   int dir = ds > 0.0 ? 1 : -1;
@@ -302,7 +262,7 @@ vec4 tvIntegratePartial(float sf, float sb, float L)
     {
       vec4 a = tvAt(i, s0);
       vec4 b = tvAt(i, edge);
-      acc = tvCompositeFrontToBack(acc, tvPartialPiece(a.rgb, b.rgb, a.a, b.a, pl));
+      acc = tvCompositeFrontToBack(acc, tvPiece(tablePsi, a.rgb, b.rgb, a.a, b.a, pl));
     }
     if (edge == sb || acc.a > 0.9999)
     {
@@ -313,7 +273,21 @@ vec4 tvIntegratePartial(float sf, float sb, float L)
   }
   return acc;
 }
+
+// Exact: the split with the closed-form psi; no table at all.
+vec4 tvIntegrateExact(float sf, float sb, float L)
+{
+  return tvIntegrateSplit(sf, sb, L, false);
+}
+
+#ifdef TV_INTEGRATION_TABLES
+// Partial pre-integration (Moreland & Angel 2004): the same split, psi of each piece from the table.
+vec4 tvIntegratePartial(float sf, float sb, float L)
+{
+  return tvIntegrateSplit(sf, sb, L, true);
+}
 #endif
+
 
 vec4 tvIntegrate(float sf, float sb, float L)
 {
