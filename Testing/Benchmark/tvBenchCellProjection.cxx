@@ -112,15 +112,7 @@ public:
 
   bool ChangeTransferFunction(int step, std::string&) override
   {
-    if (step == 0)
-    {
-      this->Nudge.Apply(this->Ctx.Scene->Property);
-    }
-    else
-    {
-      this->Nudge.Restore();
-    }
-    return true;
+    return this->Nudge.Step(step, this->Ctx.Scene->Property);
   }
 
   BytesFigure GpuBytesPerTet() const override

@@ -136,6 +136,19 @@ class OpacityNudge
 public:
   void Apply(vtkVolumeProperty* property);
   void Restore();
+  /// BenchMethod::ChangeTransferFunction's two steps: 0 applies the edit, 1 undoes it.
+  bool Step(int step, vtkVolumeProperty* property)
+  {
+    if (step == 0)
+    {
+      this->Apply(property);
+    }
+    else
+    {
+      this->Restore();
+    }
+    return true;
+  }
   ~OpacityNudge() { this->Restore(); }
 
 private:
