@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The integration kernels (tvSegmentIntegration.h, vtkTetraTransferFunction::IntegrateSegment)
 // against independent quadratures of their definitions.
+#include "tvReferenceTestUtils.h"
 #include "tvSegmentIntegration.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -59,55 +60,6 @@ void DirectPiece(const double cf[3], const double cb[3], double tf, double tb, d
     out[k] = s * h / 3;
   }
   out[3] = 1.0 - std::exp(-depth(L));
-}
-
-// The full integral along a segment whose scalar goes linearly from sf to sb over L, with
-// c(s) and tau(s) given as functions, by RK4 on (T, C) split at the breakpoints (in s).
-void Along(double sf, double sb, double L, const std::function<void(double, double*, double&)>& tf,
-  std::vector<double> nodes, int steps, double out[4])
-{
-  std::vector<double> cuts = { 0.0, 1.0 };
-  for (double x : nodes)
-    if (sb != sf)
-    {
-      const double w = (x - sf) / (sb - sf);
-      if (w > 0 && w < 1)
-        cuts.push_back(w);
-    }
-  std::sort(cuts.begin(), cuts.end());
-  auto rhs = [&](double z, const double* y, double* dy) {
-    double c[3], tau;
-    tf(sf + (sb - sf) * z / L, c, tau);
-    dy[0] = -tau * y[0];
-    for (int k = 0; k < 3; ++k)
-      dy[k + 1] = c[k] * tau * y[0];
-  };
-  double y[4] = { 1, 0, 0, 0 };
-  for (size_t p = 0; p + 1 < cuts.size(); ++p)
-  {
-    const double za = cuts[p] * L, h = (cuts[p + 1] - cuts[p]) * L / steps;
-    for (int i = 0; i < steps; ++i)
-    {
-      const double z = za + i * h;
-      double k1[4], k2[4], k3[4], k4[4], t[4];
-      rhs(z + 1e-9 * h, y, k1);
-      for (int k = 0; k < 4; ++k)
-        t[k] = y[k] + 0.5 * h * k1[k];
-      rhs(z + 0.5 * h, t, k2);
-      for (int k = 0; k < 4; ++k)
-        t[k] = y[k] + 0.5 * h * k2[k];
-      rhs(z + 0.5 * h, t, k3);
-      for (int k = 0; k < 4; ++k)
-        t[k] = y[k] + h * k3[k];
-      rhs(z + h - 1e-9 * h, t, k4);
-      for (int k = 0; k < 4; ++k)
-        y[k] += h / 6.0 * (k1[k] + 2 * k2[k] + 2 * k3[k] + k4[k]);
-    }
-  }
-  out[0] = y[1];
-  out[1] = y[2];
-  out[2] = y[3];
-  out[3] = 1.0 - y[0];
 }
 
 struct Functions
@@ -234,7 +186,7 @@ TEST(SegmentIntegration, SegmentAcrossNodesMatchesFullIntegral)
   {
     double a[4], b[4];
     tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
-    Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
+    tvtest::Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
     for (int k = 0; k < 4; ++k)
       EXPECT_NEAR(a[k], b[k], 1e-11) << cs[0] << " -> " << cs[1] << " channel " << k;
   }
@@ -260,7 +212,7 @@ TEST(SegmentIntegration, ClampingBeyondTheNodes)
     {
       double a[4], b[4];
       tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
-      Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
+      tvtest::Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
       for (int k = 0; k < 4; ++k)
         EXPECT_NEAR(a[k], b[k], 1e-11) << "clamp " << clamp << " " << cs[0] << " -> " << cs[1];
     }
@@ -326,8 +278,8 @@ TEST(SegmentIntegration, NonLinearTransferFunctionIsSampled)
   {
     double a[4], b[4], e[4];
     tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
-    Along(cs[0], cs[1], cs[2], pl, S, 8, b);
-    Along(cs[0], cs[1], cs[2], exact, {}, 20000, e);
+    tvtest::Along(cs[0], cs[1], cs[2], pl, S, 8, b);
+    tvtest::Along(cs[0], cs[1], cs[2], exact, {}, 20000, e);
     for (int k = 0; k < 4; ++k)
     {
       EXPECT_NEAR(a[k], b[k], 1e-11);

@@ -191,40 +191,23 @@ inline void CheckWalk(const vtkTetraMesh* mesh, const Segments& segs, const doub
   }
 }
 
-// Independent emission-absorption along a ray: RK4 on (T, C) with the scalar linear from
-// s0 to s1 over length L, split where s crosses a node of the VTK functions.
-inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, int steps, double out[4])
+// The full integral along a segment whose scalar goes linearly from sf to sb over L, with
+// c(s) and tau(s) given as functions, by RK4 on (T, C) split at the breakpoints (in s).
+inline void Along(double sf, double sb, double L, const std::function<void(double, double*, double&)>& tf,
+  std::vector<double> nodes, int steps, double out[4])
 {
-  auto* ctf = prop->GetRGBTransferFunction(0);
-  auto* pwf = prop->GetScalarOpacity(0);
-  const double u = prop->GetScalarOpacityUnitDistance(0);
   std::vector<double> cuts = { 0.0, 1.0 };
-  auto addNode = [&](double x) {
-    if (s1 != s0)
+  for (double x : nodes)
+    if (sb != sf)
     {
-      const double w = (x - s0) / (s1 - s0);
+      const double w = (x - sf) / (sb - sf);
       if (w > 0 && w < 1)
         cuts.push_back(w);
     }
-  };
-  double v[6];
-  for (int i = 0; i < ctf->GetSize(); ++i)
-  {
-    ctf->GetNodeValue(i, v);
-    addNode(v[0]);
-  }
-  for (int i = 0; i < pwf->GetSize(); ++i)
-  {
-    pwf->GetNodeValue(i, v);
-    addNode(v[0]);
-  }
   std::sort(cuts.begin(), cuts.end());
-  // y = (T, C0, C1, C2); dT = -tau T, dC = c tau T, along z in [0, L].
   auto rhs = [&](double z, const double* y, double* dy) {
-    const double s = s0 + (s1 - s0) * z / L;
-    double c[3];
-    ctf->GetColor(s, c);
-    const double tau = pwf->GetValue(s) / u;
+    double c[3], tau;
+    tf(sf + (sb - sf) * z / L, c, tau);
     dy[0] = -tau * y[0];
     for (int k = 0; k < 3; ++k)
       dy[k + 1] = c[k] * tau * y[0];
@@ -232,8 +215,7 @@ inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, 
   double y[4] = { 1, 0, 0, 0 };
   for (size_t p = 0; p + 1 < cuts.size(); ++p)
   {
-    // Evaluate strictly inside each piece so that each side of a node uses its own branch.
-    const double za = cuts[p] * L, zb = cuts[p + 1] * L, h = (zb - za) / steps;
+    const double za = cuts[p] * L, h = (cuts[p + 1] - cuts[p]) * L / steps;
     for (int i = 0; i < steps; ++i)
     {
       const double z = za + i * h;
@@ -256,6 +238,32 @@ inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, 
   out[1] = y[2];
   out[2] = y[3];
   out[3] = 1.0 - y[0];
+}
+
+// Independent emission-absorption along a ray: RK4 on (T, C) with the scalar linear from
+// s0 to s1 over length L, split where s crosses a node of the VTK functions.
+inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, int steps, double out[4])
+{
+  auto* ctf = prop->GetRGBTransferFunction(0);
+  auto* pwf = prop->GetScalarOpacity(0);
+  const double u = prop->GetScalarOpacityUnitDistance(0);
+  std::vector<double> nodes;
+  double v[6];
+  for (int i = 0; i < ctf->GetSize(); ++i)
+  {
+    ctf->GetNodeValue(i, v);
+    nodes.push_back(v[0]);
+  }
+  for (int i = 0; i < pwf->GetSize(); ++i)
+  {
+    pwf->GetNodeValue(i, v);
+    nodes.push_back(v[0]);
+  }
+  auto tf = [&](double s, double* c, double& tau) {
+    ctf->GetColor(s, c);
+    tau = pwf->GetValue(s) / u;
+  };
+  Along(s0, s1, L, tf, nodes, steps, out);
 }
 
 struct RefSetup
