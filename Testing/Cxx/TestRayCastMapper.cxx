@@ -2,6 +2,7 @@
 // vtkOpenGLTetraRayCastMapper (rc-exact) against the exact CPU reference, and the walk's own
 // invariants: watertight on a convex mesh, re-entry into a non-convex one, a camera inside
 // the mesh, a transfer-function edit, empty-space skipping that changes nothing.
+#include "tvGPUTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraImageMetrics.h"
@@ -39,64 +40,15 @@
 
 namespace
 {
-constexpr int Size = 128;
+using tvtest::Capture;
+using tvtest::Print;
+using tvtest::Reference;
+using tvtest::Size;
+using tvtest::Viewer;
 // rc-exact against the reference: measured rmse 1.7e-7 to 6.2e-7 on llvmpipe (Mesa 22.3) over
 // these tests; the bound leaves ~30x for other drivers' float rounding, far below the issue's
 // target of 0.004, so that a walk that skips or repeats tets fails.
 constexpr double ExactBound = 2e-5;
-
-// One window, renderer and volume around a mapper; renders a pose and returns the float image.
-struct Viewer
-{
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkVolume> Volume;
-  Viewer(vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property, int w = Size, int h = Size)
-  {
-    this->Window->SetOffScreenRendering(1);
-    this->Window->SetSize(w, h);
-    this->Window->AddRenderer(this->Renderer);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Volume->SetMapper(mapper);
-    this->Volume->SetProperty(property);
-    this->Renderer->AddVolume(this->Volume);
-  }
-  void Render(const tv::CameraPose& pose)
-  {
-    tv::ApplyPose(pose, this->Renderer->GetActiveCamera());
-    this->Window->Render();
-  }
-};
-
-std::vector<float> Capture(vtkTetraGPUVolumeMapper* m)
-{
-  vtkNew<vtkFloatArray> a;
-  int size[2];
-  if (!m->GetLastFloatImage(a, size))
-  {
-    return {};
-  }
-  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
-}
-
-std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
-  vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size)
-{
-  vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(array.c_str());
-  EXPECT_TRUE(mesh->Build(grid));
-  vtkNew<vtkTetraReferenceRenderer> ref;
-  ref->SetMesh(mesh);
-  ref->SetProperty(property);
-  ref->SetCamera(camera);
-  ref->SetSize(w, h);
-  EXPECT_TRUE(ref->Render());
-  EXPECT_EQ(ref->GetBrokenWalks(), 0);
-  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
-}
 
 void SelectArray(vtkOpenGLTetraRayCastMapper* m, const tv::Scene& s)
 {
@@ -138,11 +90,6 @@ void Dump(const std::string& name, const std::vector<float>& a, const std::vecto
   w->Write();
 }
 
-void Print(const char* what, const vtkTetraImageMetrics::Result& r)
-{
-  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
-            << r.BadPixels << " nan_pixels " << r.NaNPixels << std::endl;
-}
 
 vtkTetraImageMetrics::Result CompareWithReference(tv::Scene& s, const tv::CameraPose& pose,
   vtkOpenGLTetraRayCastMapper* mapper, long long* boundHits = nullptr)

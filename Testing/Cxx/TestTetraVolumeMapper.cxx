@@ -2,6 +2,7 @@
 // vtkTetraVolumeMapper: the automatic choice against the reference, every fallback reason
 // forced once (and the fallback drawing the frame), composite input merged across blocks,
 // the automatic integration mode.
+#include "tvGPUTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraImageMetrics.h"
@@ -32,84 +33,16 @@
 
 namespace
 {
-constexpr int Size = 128;
+using tvtest::Capture;
+using tvtest::Print;
+using tvtest::Size;
+using tvtest::Viewer;
 // rc-exact against the reference: measured rmse 1.7e-7 to 6.2e-7 on llvmpipe (Mesa 22.3) over
 // these tests; the bound leaves ~30x for other drivers' float rounding, far below the issue's
 // target of 0.004, so that a walk that skips or repeats tets fails.
 constexpr double ExactBound = 2e-5;
 
-struct Viewer
-{
-  vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkVolume> Volume;
-  Viewer(vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property)
-  {
-    this->Window->SetOffScreenRendering(1);
-    this->Window->SetSize(Size, Size);
-    this->Window->AddRenderer(this->Renderer);
-    this->Renderer->SetBackground(0, 0, 0);
-    this->Volume->SetMapper(mapper);
-    this->Volume->SetProperty(property);
-    this->Renderer->AddVolume(this->Volume);
-  }
-  void Render(const tv::CameraPose& pose)
-  {
-    tv::ApplyPose(pose, this->Renderer->GetActiveCamera());
-    this->Window->Render();
-  }
-  /// The window's 8-bit RGB (the volume over black: its premultiplied colour), as RGBA floats
-  /// with alpha copied from the reference so that only colour is compared.
-  std::vector<float> WindowImage(const std::vector<float>& ref)
-  {
-    vtkNew<vtkFloatArray> px;
-    this->Window->GetRGBAPixelData(0, 0, Size - 1, Size - 1, 0, px);
-    std::vector<float> out(4 * Size * Size);
-    for (int i = 0; i < Size * Size; ++i)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        out[4 * i + c] = px->GetValue(4 * i + c);
-      }
-      out[4 * i + 3] = ref[4 * i + 3];
-    }
-    return out;
-  }
-};
 
-std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array,
-  vtkVolumeProperty* property, vtkCamera* camera)
-{
-  vtkNew<vtkTetraMesh> mesh;
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(array.c_str());
-  EXPECT_TRUE(mesh->Build(grid));
-  vtkNew<vtkTetraReferenceRenderer> ref;
-  ref->SetMesh(mesh);
-  ref->SetProperty(property);
-  ref->SetCamera(camera);
-  ref->SetSize(Size, Size);
-  EXPECT_TRUE(ref->Render());
-  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
-}
-
-std::vector<float> Capture(vtkTetraVolumeMapper* m)
-{
-  vtkNew<vtkFloatArray> a;
-  int size[2];
-  if (!m->GetLastFloatImage(a, size))
-  {
-    return {};
-  }
-  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
-}
-
-void Print(const char* what, const vtkTetraImageMetrics::Result& r)
-{
-  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
-            << r.BadPixels << " nan_pixels " << r.NaNPixels << std::endl;
-}
 
 tv::Scene Grid16()
 {
@@ -139,7 +72,7 @@ void ExpectFallbackDraws(Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s,
   EXPECT_EQ(m->GetLastFallbackReasonCode(), reason);
   EXPECT_FALSE(m->GetLastFallbackReason().empty());
   std::cout << "fallback reason " << reason << ": " << m->GetLastFallbackReason() << std::endl;
-  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   std::vector<float> img = v.WindowImage(ref);
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("fallback frame (8-bit window) vs reference", r);
@@ -163,7 +96,7 @@ TEST(TetraVolumeMapper, AutoRayCastsAndMatchesReference)
   EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::NoFallback);
   EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Exact);
   std::vector<float> img = Capture(m);
-  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto grid16", r);
@@ -187,7 +120,7 @@ TEST(TetraVolumeMapper, ConstantTransferFunctionPicksConstant)
   v.Render(s.Pose(0));
   EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Constant);
   std::vector<float> img = Capture(m);
-  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto grid16, constant TF", r);
@@ -281,7 +214,7 @@ TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
   EXPECT_EQ(m->GetRenderedGrid()->GetNumberOfPoints(), s.Grid->GetNumberOfPoints());
   EXPECT_EQ(m->GetRayCastMapper()->GetLastLayers(), 1); // no internal boundary to peel
   std::vector<float> img = Capture(m);
-  std::vector<float> ref = Reference(s.Grid, s.Array, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   ASSERT_EQ(img.size(), ref.size());
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("auto multiblock grid16", r);

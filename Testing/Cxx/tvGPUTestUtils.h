@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Helpers of the GPU mappers' image tests: a window around a mapper, the mapper's float
+// capture, the reference image of the same camera, and a one-line report.
+#ifndef tvGPUTestUtils_h
+#define tvGPUTestUtils_h
+
+#include "tvScenes.h"
+#include "vtkTetraGPUVolumeMapper.h"
+#include "vtkTetraImageMetrics.h"
+#include "vtkTetraMesh.h"
+#include "vtkTetraReferenceRenderer.h"
+
+#include "vtkAbstractMapper.h"
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace tvtest
+{
+/// Image size of the GPU image tests.
+constexpr int Size = 128;
+
+// One window, renderer and volume around a mapper; renders a pose and returns the float image.
+struct Viewer
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+  Viewer(vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property, int w = Size, int h = Size)
+  {
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetSize(w, h);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Volume->SetMapper(mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+  }
+  void Render(const tv::CameraPose& pose)
+  {
+    tv::ApplyPose(pose, this->Renderer->GetActiveCamera());
+    this->Window->Render();
+  }
+  /// The window's 8-bit RGB (the volume over black: its premultiplied colour), as RGBA floats
+  /// with alpha copied from the reference so that only colour is compared.
+  std::vector<float> WindowImage(const std::vector<float>& ref)
+  {
+    vtkNew<vtkFloatArray> px;
+    this->Window->GetRGBAPixelData(0, 0, this->Window->GetSize()[0] - 1, this->Window->GetSize()[1] - 1, 0, px);
+    const int n = this->Window->GetSize()[0] * this->Window->GetSize()[1];
+    std::vector<float> out(4 * n);
+    for (int i = 0; i < n; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[4 * i + c] = px->GetValue(4 * i + c);
+      }
+      out[4 * i + 3] = ref[4 * i + 3];
+    }
+    return out;
+  }
+};
+
+
+
+/// The mapper's last float capture (any mapper with GetLastFloatImage: the GPU mappers and
+/// vtkTetraVolumeMapper; a pointer, vtkNew or vtkSmartPointer).
+template <class MapperPointer>
+std::vector<float> Capture(const MapperPointer& m)
+{
+  vtkNew<vtkFloatArray> a;
+  int size[2];
+  if (!m->GetLastFloatImage(a, size))
+  {
+    return {};
+  }
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
+  vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(array.c_str());
+  EXPECT_TRUE(mesh->Build(grid));
+  vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetMesh(mesh);
+  ref->SetProperty(property);
+  ref->SetCamera(camera);
+  ref->SetSize(w, h);
+  EXPECT_TRUE(ref->Render());
+  EXPECT_EQ(ref->GetBrokenWalks(), 0);
+  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
+  return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+inline void Print(const char* what, const vtkTetraImageMetrics::Result& r)
+{
+  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad_pixels "
+            << r.BadPixels << " nan_pixels " << r.NaNPixels << std::endl;
+}
+
+} // namespace tvtest
+
+#endif
