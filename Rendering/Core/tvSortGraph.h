@@ -8,6 +8,9 @@
 #ifndef tvSortGraph_h
 #define tvSortGraph_h
 
+#include "vtkSMPTools.h"
+#include "vtkType.h"
+
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -41,6 +44,21 @@ struct SortGraph
  * the other, within 1e-9 of the mesh size). tetFace[4 t + f] < 0 marks boundary.
  */
 bool BoundaryIsLocallyConvex(const vtkTetraMesh* mesh, const std::vector<int32_t>& tetFace);
+
+/// f(begin, end) over [0, n): with vtkSMPTools when threads are on and n reaches minParallel
+/// (below it the threads cost more than they save), else in this thread.
+template <typename F>
+void ParallelFor(bool threads, vtkIdType n, vtkIdType minParallel, F&& f)
+{
+  if (threads && n >= minParallel)
+  {
+    vtkSMPTools::For(0, n, f);
+  }
+  else
+  {
+    f(0, n);
+  }
+}
 
 } // namespace tv
 

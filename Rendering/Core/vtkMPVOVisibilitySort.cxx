@@ -26,18 +26,8 @@ vtkStandardNewMacro(vtkMPVOVisibilitySort);
 
 namespace
 {
-template <typename F>
-void ParallelFor(bool threads, vtkIdType n, F&& f)
-{
-  if (threads && n > 20000)
-  {
-    vtkSMPTools::For(0, n, f);
-  }
-  else
-  {
-    f(0, n);
-  }
-}
+// Passes over fewer items than this run in one thread: the threads would cost more.
+constexpr vtkIdType MinParallel = 20001;
 } // namespace
 
 vtkMPVOVisibilitySort::vtkMPVOVisibilitySort() = default;
@@ -437,7 +427,7 @@ void vtkMPVOVisibilitySort::Sort()
 
   // Pass 1: the side of each interior face's plane the viewpoint lies on.
   this->FaceSign.resize(nf);
-  ParallelFor(this->UseThreads, nf, [this, par, k0, k1, k2](vtkIdType b, vtkIdType e) {
+  tv::ParallelFor(this->UseThreads, nf, MinParallel, [this, par, k0, k1, k2](vtkIdType b, vtkIdType e) {
     const double* p = this->FacePlane.data();
     int8_t* sign = this->FaceSign.data();
     for (vtkIdType f = b; f < e; ++f)
@@ -451,7 +441,7 @@ void vtkMPVOVisibilitySort::Sort()
 
   // Pass 2: in-degree (back to front: neighbours behind the tet).
   this->InDegree.resize(nt);
-  ParallelFor(this->UseThreads, nt, [this](vtkIdType b, vtkIdType e) {
+  tv::ParallelFor(this->UseThreads, nt, MinParallel, [this](vtkIdType b, vtkIdType e) {
     const int32_t* tf = this->TetFace.data();
     const int8_t* sign = this->FaceSign.data();
     for (vtkIdType t = b; t < e; ++t)
@@ -559,7 +549,7 @@ void vtkMPVOVisibilitySort::SeedSources(std::vector<int32_t>& seeds)
   const int32_t* nbr = this->Mesh->GetNeighbors();
   const bool par = this->ViewParallel;
   std::vector<std::pair<double, int32_t>> keyed(seeds.size());
-  ParallelFor(this->UseThreads, static_cast<vtkIdType>(seeds.size()),
+  tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(seeds.size()), MinParallel,
     [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType i = b; i < e; ++i)
       {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkXMPVOVisibilitySort.h"
 
+#include "tvSortGraph.h"
+
 #include "tvScreenGeometry.h"
 
 #include "vtkObjectFactory.h"
@@ -22,6 +24,8 @@ vtkXMPVOVisibilitySort::~vtkXMPVOVisibilitySort() = default;
 
 namespace
 {
+// Boundary-face passes over fewer faces than this run in one thread.
+constexpr vtkIdType MinParallelFaces = 2001;
 struct ProjectedFace
 {
   int32_t Tet;
@@ -84,18 +88,6 @@ bool FaceIsBehind(const ProjectedFace& B, const ProjectedFace& F, double eps,
   const double tf = tv::RayPlane(o, d, F.Plane, F.Plane[3]);
   return std::isfinite(tb) && std::isfinite(tf) && (tf - tb) * len >= -eps;
 }
-template <typename F>
-void ParallelFor(bool threads, vtkIdType n, F&& f)
-{
-  if (threads && n > 2000)
-  {
-    vtkSMPTools::For(0, n, f);
-  }
-  else
-  {
-    f(0, n);
-  }
-}
 } // namespace
 
 void vtkXMPVOVisibilitySort::AddViewConstraints()
@@ -123,7 +115,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
   const vtkIdType nb = static_cast<vtkIdType>(boundary.size());
   std::vector<ProjectedFace> faces(nb);
   std::vector<uint8_t> kind(nb, 0);
-  ParallelFor(this->UseThreads, nb, [&](vtkIdType b0, vtkIdType b1) {
+  tv::ParallelFor(this->UseThreads, nb, MinParallelFaces, [&](vtkIdType b0, vtkIdType b1) {
     for (vtkIdType i = b0; i < b1; ++i)
     {
       const int32_t t = static_cast<int32_t>(boundary[i] / 4);
@@ -236,7 +228,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
   // Exit faces against the entry faces they overlap on screen.
   const double eps = 1e-9 * scale;
   vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> local;
-  ParallelFor(this->UseThreads, static_cast<vtkIdType>(exits.size()), [&](vtkIdType i0, vtkIdType i1) {
+  tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(exits.size()), MinParallelFaces, [&](vtkIdType i0, vtkIdType i1) {
     auto& edges = local.Local();
     double clip[2 * 16];
     for (vtkIdType i = i0; i < i1; ++i)
