@@ -7,6 +7,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -116,18 +117,21 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
   {
     return false;
   }
+  // One independent test per tet (its scalar range against the TF), in parallel: on a TF
+  // edit this is the only per-tet work before the frame.
   this->Visible.assign(nt, 1);
-  this->CulledTets = 0;
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    double r[2];
-    this->Mesh->GetTetScalarRange(t, r);
-    if (!(this->TransferFunction->MaxAttenuation(r[0], r[1]) > 0.0))
+  vtkTetraMesh* mesh = this->Mesh;
+  vtkTetraTransferFunction* tf = this->TransferFunction;
+  unsigned char* visible = this->Visible.data();
+  vtkSMPTools::For(0, nt, [mesh, tf, visible](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
     {
-      this->Visible[t] = 0;
-      ++this->CulledTets;
+      double r[2];
+      mesh->GetTetScalarRange(t, r);
+      visible[t] = tf->MaxAttenuation(r[0], r[1]) > 0.0 ? 1 : 0;
     }
-  }
+  });
+  this->CulledTets = static_cast<vtkIdType>(std::count(this->Visible.begin(), this->Visible.end(), 0));
   this->VisibilityMeshTime = this->Mesh->GetBuildTime();
   this->VisibilityTFTime = this->TransferFunctionTime;
   return true;
