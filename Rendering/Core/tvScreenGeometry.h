@@ -179,6 +179,7 @@ inline void MakeCounterClockwise(double* p, int n)
 /// Convex hull (counter-clockwise) of up to 8 2D points; returns its size (monotone chain).
 inline int ConvexHull2D(const double* in, int n, double* out)
 {
+  n = std::max(0, std::min(n, 8));
   int idx[8];
   for (int i = 0; i < n; ++i)
   {

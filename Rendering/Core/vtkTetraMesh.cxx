@@ -394,6 +394,7 @@ void vtkTetraMesh::OrientAndMeasure()
 {
   const vtkIdType nt = this->GetNumberOfTets();
   this->LongestEdge = 0.0;
+  this->DegenerateTetIds.clear();
   for (vtkIdType t = 0; t < nt; ++t)
   {
     const double v = this->GetTetSignedVolume(t);
@@ -419,6 +420,7 @@ void vtkTetraMesh::OrientAndMeasure()
       {
         this->Info.FirstDegenerateTet = t;
       }
+      this->DegenerateTetIds.push_back(t);
       continue; // no orientation to fix
     }
     if (v < 0.0)
@@ -649,7 +651,8 @@ double vtkTetraMesh::GetHostBytesPerTet() const
   const double bytes = this->Points.capacity() * sizeof(double) +
     this->Tets.capacity() * sizeof(int32_t) + this->Neighbors.capacity() * sizeof(int32_t) +
     this->Gradients.capacity() * sizeof(float) + this->Scalars.capacity() * sizeof(double) +
-    this->Boundary.capacity() * sizeof(int64_t);
+    this->Boundary.capacity() * sizeof(int64_t) +
+    this->DegenerateTetIds.capacity() * sizeof(vtkIdType);
   return bytes / static_cast<double>(nt);
 }
 

@@ -148,6 +148,11 @@ public:
   void GetBounds(double bounds[6]) const;
   ///@}
 
+  /// The degenerate tets (see DegenerateTolerance), ascending: no ray has a segment of
+  /// positive length in them, so a renderer may skip them (in float a flat tet's barycentric
+  /// planes are rounding noise).
+  const std::vector<vtkIdType>& GetDegenerateTets() const { return this->DegenerateTetIds; }
+
   /// The longest tet edge (the longest segment a ray can have inside one tet).
   double GetLongestEdge() const { return this->LongestEdge; }
 
@@ -171,6 +176,7 @@ protected:
   int VectorMode;
   int VectorComponent = 0;
   double DegenerateTolerance = 1e-10;
+  std::vector<vtkIdType> DegenerateTetIds;
 
   std::vector<double> Points;
   std::vector<int32_t> Tets;

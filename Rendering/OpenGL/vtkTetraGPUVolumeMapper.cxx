@@ -131,6 +131,12 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
       visible[t] = tf->MaxAttenuation(r[0], r[1]) > 0.0 ? 1 : 0;
     }
   });
+  // Degenerate tets hold no segment of positive length: skipping them is exact, and it keeps
+  // their float planes (rounding noise) out of the cell projection's fragment stage.
+  for (vtkIdType t : mesh->GetDegenerateTets())
+  {
+    visible[t] = 0;
+  }
   this->CulledTets = static_cast<vtkIdType>(std::count(this->Visible.begin(), this->Visible.end(), 0));
   this->VisibilityMeshTime = this->Mesh->GetBuildTime();
   this->VisibilityTFTime = this->TransferFunctionTime;

@@ -94,6 +94,25 @@ foreach (_i RANGE ${_last})
   message(STATUS "${_m}: ${_st} ms ${_ms} rmse ${_rmse}")
 endforeach ()
 
+# The Markdown table of the same JSON (--replot --markdown, what ./run bench puts in the
+# README): a row per method, with vtk-projected-tetra's ratios to itself 1.00.
+execute_process(
+  COMMAND "${BENCH}" --replot "${OUT}" --markdown "${OUT}.md" RESULT_VARIABLE _rc)
+if (NOT _rc EQUAL 0)
+  _fail("tetra-bench --replot --markdown exited with ${_rc}")
+else ()
+  file(READ "${OUT}.md" _md)
+  foreach (_row "| grid16 | 24576 | reference | ok | " "| grid16 | 24576 | vtk-projected-tetra | ok | ")
+    string(FIND "${_md}" "${_row}" _at)
+    if (_at LESS 0)
+      _fail("markdown: no row starting '${_row}'")
+    endif ()
+  endforeach ()
+  if (NOT _md MATCHES "\\| vtk-projected-tetra \\| ok \\|[^\n]*\\| 1\\.00 \\| 1\\.00 \\|\n")
+    _fail("markdown: vtk-projected-tetra's ratios to itself are not 1.00 and 1.00")
+  endif ()
+endif ()
+
 if (_bad)
   list(JOIN _bad "\n  " _msg)
   message(FATAL_ERROR "tetra-bench JSON falls short:\n  ${_msg}")

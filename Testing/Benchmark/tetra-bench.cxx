@@ -10,7 +10,8 @@
 // --suite stability: every method on every adversarial scene (tv::StabilitySceneNames()) at a
 // moderate size (default 128, 2 frames, 120 s per cell), plus the visibility sorts' order
 // checked on each scene (a "sorts" section; tvBenchSuite.h); --markdown F.md writes the
-// failure table (tvBenchMarkdown.cxx).
+// failure table (tvBenchMarkdown.cxx); outside a suite --markdown writes one row per scene and
+// method (tvBenchRunTable.h), the table `./run bench` puts in the README.
 //
 // --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
 // compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset.
@@ -18,6 +19,7 @@
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
+#include "tvBenchRunTable.h"
 #include "tvBenchSuite.h"
 #include "tvSortBench.h"
 #include "tvScenes.h"
@@ -375,7 +377,8 @@ int main(int argc, char* argv[])
     "stability: every method (or --method) on every adversarial scene (or --scene), "
     "plus the sorts' order on each; see --markdown")->check(CLI::IsMember({ "stability" }));
   app.add_option("--markdown", a.Markdown,
-    "suite: the failure table as Markdown (with --replot: from an existing suite JSON)");
+    "the figures as Markdown: the failure table of a --suite run, else one row per scene and "
+    "method (with --replot: from an existing JSON)");
   app.add_option("--check-limit", a.CheckLimit,
     "suite: check the sorts' order on meshes of at most this many tets")->check(CLI::NonNegativeNumber);
   app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
@@ -439,7 +442,7 @@ int main(int argc, char* argv[])
         std::cerr << "tetra-bench: chart: " << error << "\n";
         return 1;
       }
-      if (!a.Markdown.empty() && !tv::WriteSuiteMarkdown(doc, a.Markdown, error))
+      if (!a.Markdown.empty() && !tv::WriteMarkdown(doc, a.Markdown, error))
       {
         std::cerr << "tetra-bench: markdown: " << error << "\n";
         return 1;
@@ -562,7 +565,7 @@ int main(int argc, char* argv[])
   if (!a.Markdown.empty())
   {
     std::string error;
-    if (!tv::WriteSuiteMarkdown(doc, a.Markdown, error))
+    if (!tv::WriteMarkdown(doc, a.Markdown, error))
     {
       std::cerr << "tetra-bench: markdown: " << error << "\n";
       return 1;
