@@ -16,6 +16,7 @@
 #define tvReferenceWalk_h
 
 #include "tvBVH.h"
+#include "tvIsoSurface.h"
 #include "tvRayTet.h"
 #include "tvSegmentIntegration.h"
 #include "vtkTetraMesh.h"
@@ -58,6 +59,8 @@ struct Context
   const tv::BVH* BoundaryTree = nullptr;
   const tv::BVH* TetTree = nullptr;
   const vtkTetraTransferFunction* TF = nullptr; // null: walk only
+  const tv::iso::Model* Iso = nullptr;           // isosurfaces (null or inactive: none)
+  const vtkTetraMesh* Mesh = nullptr;            // for the tets' gradients (shading)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
   vtkIdType MaxSteps = 1000;
@@ -136,6 +139,7 @@ struct Walker
   double DD = 1.0, Len = 1.0, Tc = 0.0, Eps = 0.0;
   vtkIdType Chain[MaxChain];
   int NChain = 0;
+  double OpaqueHit = -1.0; // ray parameter of the first opaque isosurface of the last Trace
 
   explicit Walker(const Context& c)
     : C(c)
@@ -291,6 +295,32 @@ struct Walker
     return best;
   }
 
+  // The segment of tet `cur` from u0 (scalar s0) to u1 (scalar s1): the volume, split at
+  // the isosurfaces it crosses (tvIsoSurface.h) when there are any.
+  void Integrate(vtkIdType cur, double s0, double s1, double u0, double u1, double piece[4])
+  {
+    const double L = (u1 - u0) * this->Len;
+    if (!C.Iso || !C.Iso->Active())
+    {
+      C.TF->IntegrateSegment(s0, s1, L, piece);
+      return;
+    }
+    double cosine = 1.0;
+    if (C.Iso->Count > 0 && C.PointScalars && C.Mesh)
+    {
+      double g[3], g0;
+      C.Mesh->GetTetGradient(cur, g, g0);
+      cosine = tv::iso::HeadlightCosine(g, R.D);
+    }
+    const double hit = tv::iso::IntegrateWithSurfaces(*C.Iso, s0, s1, L, cosine,
+      [this](double a, double b, double l, double out[4]) { C.TF->IntegrateSegment(a, b, l, out); },
+      piece);
+    if (hit >= 0.0 && this->OpaqueHit < 0.0)
+    {
+      this->OpaqueHit = this->Tc + u0 + hit / this->Len;
+    }
+  }
+
   void Push(vtkIdType t, bool& ok)
   {
     if (this->NChain >= MaxChain)
@@ -305,6 +335,7 @@ struct Walker
     std::vector<vtkTetraReferenceRenderer::RaySegment>* segs, double rgba[4])
   {
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
+    this->OpaqueHit = -1.0;
     this->DD = Dot(dir, dir);
     if (!(tmax > tmin) || !(this->DD > 0.0) || !std::isfinite(this->DD))
     {
@@ -408,8 +439,12 @@ struct Walker
         if (C.TF)
         {
           double piece[4];
-          C.TF->IntegrateSegment(scur, se, (ue - ucur) * this->Len, piece);
+          this->Integrate(cur, scur, se, ucur, ue, piece);
           tv::CompositeFrontToBack(rgba, piece);
+          if (this->OpaqueHit >= 0.0 && !segs)
+          {
+            return ok; // an opaque isosurface: nothing behind can show
+          }
           if (!segs && rgba[3] > 1.0 - 1e-15)
           {
             return ok; // opaque: nothing behind can show

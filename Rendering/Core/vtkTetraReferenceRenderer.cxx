@@ -2,6 +2,7 @@
 #include "vtkTetraReferenceRenderer.h"
 
 #include "tvBVH.h"
+#include "tvIsoSurface.h"
 #include "tvReferenceWalk.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -47,6 +48,8 @@ struct vtkTetraReferenceRenderer::Internals
   bool HaveTF = false;
   vtkVolumeProperty* PropPtr = nullptr;
   vtkMTimeType PropTime = 0;
+  tv::iso::Model Iso;
+  std::string IsoError;
   std::atomic<vtkIdType> Broken{ 0 };
 };
 
@@ -92,6 +95,15 @@ void vtkTetraReferenceRenderer::SetSize(int width, int height)
     this->Height = height;
     this->Modified();
   }
+}
+
+vtkImageData* vtkTetraReferenceRenderer::GetDepthOutput()
+{
+  if (!this->DepthOutput)
+  {
+    this->DepthOutput = vtkSmartPointer<vtkImageData>::New();
+  }
+  return this->DepthOutput;
 }
 
 vtkIdType vtkTetraReferenceRenderer::GetBrokenWalks() const
@@ -195,6 +207,7 @@ bool vtkTetraReferenceRenderer::Prepare() const
     {
       ptime = std::max(ptime, prop->GetScalarOpacity(0)->GetMTime());
     }
+    ptime = std::max(ptime, prop->GetIsoSurfaceValues()->GetMTime());
   }
   if (!prop)
   {
@@ -208,6 +221,14 @@ bool vtkTetraReferenceRenderer::Prepare() const
     I.PropTime = ptime;
   }
   I.Ctx.TF = I.HaveTF ? I.TF.Get() : nullptr;
+  // The isosurfaces: rebuilt every call (a few lookups), as IsoSurfacesOnly may change.
+  I.IsoError.clear();
+  if (!tv::iso::FromProperty(prop, this->IsoSurfacesOnly, I.Iso, I.IsoError))
+  {
+    I.Iso = tv::iso::Model();
+  }
+  I.Ctx.Iso = &I.Iso;
+  I.Ctx.Mesh = mesh;
   I.Ctx.MaxSteps = this->MaxStepsPerRay > 0 ? this->MaxStepsPerRay : 4 * nt + 1000;
   return true;
 }
@@ -262,19 +283,36 @@ bool vtkTetraReferenceRenderer::Render()
     vtkErrorMacro("Cannot build the transfer function of the volume property.");
     return false;
   }
+  if (!this->Impl->IsoError.empty())
+  {
+    vtkErrorMacro(<< "Cannot draw the isosurfaces: " << this->Impl->IsoError << ".");
+    return false;
+  }
+  const bool iso = this->Impl->Iso.Active();
   const int w = this->Width, h = this->Height;
-  vtkNew<vtkMatrix4x4> inv;
-  inv->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
+  vtkNew<vtkMatrix4x4> fwd, inv;
+  fwd->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
     static_cast<double>(w) / h, -1.0, 1.0));
-  inv->Invert();
-  double m[16];
+  vtkMatrix4x4::Invert(fwd, inv);
+  double m[16], mf[16];
   for (int r = 0; r < 4; ++r)
   {
     for (int c = 0; c < 4; ++c)
     {
       m[4 * r + c] = inv->GetElement(r, c);
+      mf[4 * r + c] = fwd->GetElement(r, c);
     }
   }
+  vtkImageData* depthOut = this->GetDepthOutput();
+  depthOut->SetDimensions(w, h, 1);
+  depthOut->SetOrigin(0, 0, 0);
+  depthOut->SetSpacing(1, 1, 1);
+  vtkNew<vtkFloatArray> depthArray;
+  depthArray->SetName("Depth");
+  depthArray->SetNumberOfComponents(1);
+  depthArray->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  depthArray->FillValue(1.0f);
+  float* depth = depthArray->GetPointer(0);
   vtkImageData* out = this->GetOutput();
   out->SetDimensions(w, h, 1);
   out->SetOrigin(0, 0, 0);
@@ -315,6 +353,24 @@ bool vtkTetraReferenceRenderer::Render()
         {
           ++localBroken;
         }
+        if (iso && walker.OpaqueHit >= 0.0)
+        {
+          // Window depth of the hit: its NDC z through the composite projection.
+          double q[3], z = 0.0, wc = 0.0;
+          for (int k = 0; k < 3; ++k)
+          {
+            q[k] = p[0][k] + walker.OpaqueHit * d[k];
+          }
+          for (int c = 0; c < 3; ++c)
+          {
+            z += mf[8 + c] * q[c];
+            wc += mf[12 + c] * q[c];
+          }
+          z += mf[11];
+          wc += mf[15];
+          depth[static_cast<size_t>(j) * w + i] =
+            static_cast<float>(std::min(std::max(0.5 * z / wc + 0.5, 0.0), 1.0));
+        }
         float* o = img + 4 * (static_cast<size_t>(j) * w + i);
         for (int c = 0; c < 4; ++c)
         {
@@ -341,6 +397,7 @@ bool vtkTetraReferenceRenderer::Render()
   }
   this->BrokenWalks = broken;
   out->GetPointData()->SetScalars(rgbaArray);
+  depthOut->GetPointData()->SetScalars(depthArray);
   if (this->BrokenWalks > 0)
   {
     vtkWarningMacro(<< this->BrokenWalks << " rays had a broken walk (step bound "
@@ -355,6 +412,7 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
+  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "Mesh: " << this->Mesh.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";

@@ -31,6 +31,16 @@
  *    vtkTetraTransferFunction::IntegrateSegment (split at every TF node, each
  *    piece in closed form through psi, Moreland & Angel 2004) and composited
  *    front to back. NaN scalars are transparent.
+ * 6. Isosurfaces: the isovalues of the property (vtkVolumeProperty::
+ *    GetIsoSurfaceValues, at most tv::iso::MaxSurfaces = 8) are drawn with the
+ *    volume, or alone with SetIsoSurfacesOnly: each tet segment is split where
+ *    it crosses an isovalue, the volume before the crossing integrated, the
+ *    surface (colour and opacity of the transfer functions at the isovalue,
+ *    headlight-shaded with the tet's gradient when the property's Shade is on)
+ *    composited there, exactly (the model is in tvIsoSurface.h, shared with the
+ *    GPU cell projection). GetDepthOutput gives the window depth of the first
+ *    opaque surface per pixel. Without isovalues nothing of this runs and the
+ *    image is the plain volume's.
  *
  * Pixels are rendered in parallel with vtkSMPTools over rows; every pixel is
  * independent, so the image does not depend on the thread count.
@@ -82,11 +92,30 @@ public:
   vtkGetMacro(MaxStepsPerRay, vtkIdType);
   ///@}
 
-  /// Render the image; false with an error on bad input (no mesh, TF error...).
+  ///@{
+  /**
+   * Draw only the isosurfaces, not the volume (default off; the analogue of
+   * vtkVolumeMapper's ISOSURFACE blend mode, which vtkUnstructuredGridVolumeMapper
+   * does not have).
+   */
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  /// Render the image; false with an error on bad input (no mesh, TF error, too many isovalues).
   bool Render();
 
   /// width x height x 1, 4-component vtkFloatArray, premultiplied RGBA, row 0 at the bottom.
   vtkImageData* GetOutput();
+
+  /**
+   * width x height x 1, 1-component vtkFloatArray "Depth": the window depth
+   * (OpenGL's [0, 1] convention, from the camera's projection) of the first
+   * opaque isosurface along each pixel's ray, 1 where there is none (every
+   * pixel when the property has no isovalues).
+   */
+  vtkImageData* GetDepthOutput();
 
   /// Rays of the last Render whose walk hit the step bound or got lost.
   vtkIdType GetBrokenWalks() const;
@@ -120,6 +149,8 @@ protected:
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkImageData> Output;
+  vtkSmartPointer<vtkImageData> DepthOutput;
+  bool IsoSurfacesOnly = false;
   int Width = 256;
   int Height = 256;
   double Tolerance = 1e-9;

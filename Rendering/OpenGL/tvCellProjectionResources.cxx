@@ -2,8 +2,10 @@
 #include "tvCellProjectionResources.h"
 
 #include "tvCellProjectionBlendFS.h"
+#include "tvCellProjectionDepthFS.h"
 #include "tvCellProjectionFS.h"
 #include "tvCellProjectionVS.h"
+#include "tvIsoSurfaceFS.h"
 
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -71,10 +73,11 @@ bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, 
 }
 
 bool tvCellProjectionResources::EnsureTargets(
-  vtkOpenGLRenderWindow* window, const int size[2], std::string& error)
+  vtkOpenGLRenderWindow* window, const int size[2], bool isoDepth, std::string& error)
 {
   if (size[0] == this->TargetSize[0] && size[1] == this->TargetSize[1] &&
-    this->Color->GetHandle() != 0 && this->Color->GetContext() == window)
+    this->Color->GetHandle() != 0 && this->Color->GetContext() == window &&
+    (!isoDepth || this->IsoDepthAttached))
   {
     return true;
   }
@@ -92,6 +95,27 @@ bool tvCellProjectionResources::EnsureTargets(
   window->GetState()->PushFramebufferBindings();
   this->Framebuffer->Bind();
   this->Framebuffer->AddColorAttachment(0, this->Color);
+  this->IsoDepthAttached = false;
+  if (isoDepth)
+  {
+    this->IsoDepth->SetContext(window);
+    this->IsoDepth->SetInternalFormat(GL_R32F);
+    this->IsoDepth->SetFormat(GL_RED);
+    this->IsoDepth->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->IsoDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!this->IsoDepth->Allocate2D(size[0], size[1], 1, VTK_FLOAT))
+    {
+      window->GetState()->PopFramebufferBindings();
+      error = "allocating the isosurface depth target failed";
+      return false;
+    }
+    this->Framebuffer->AddColorAttachment(1, this->IsoDepth);
+    this->IsoDepthAttached = true;
+  }
+  else
+  {
+    this->Framebuffer->RemoveColorAttachment(1);
+  }
   this->Framebuffer->ActivateDrawBuffers(1);
   const bool complete = this->Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
   window->GetState()->PopFramebufferBindings();
@@ -196,6 +220,12 @@ bool tvCellProjectionResources::Project(
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  const bool iso = frame.Iso.Active();
+  if (iso)
+  {
+    const float far[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+    glClearBufferfv(GL_COLOR, 1, far);
+  }
   if (this->Order.empty())
   {
     return true;
@@ -204,9 +234,12 @@ bool tvCellProjectionResources::Project(
   {
     this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
     this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
+    this->FSIso = this->FS;
+    vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
+    vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
   }
-  vtkShaderProgram* program =
-    window->GetShaderCache()->ReadyShaderProgram(this->VS.c_str(), this->FS.c_str(), "");
+  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
+    this->VS.c_str(), (iso ? this->FSIso : this->FS).c_str(), "");
   if (!program)
   {
     error = "the cell projection shaders did not compile or link";
@@ -230,11 +263,40 @@ bool tvCellProjectionResources::Project(
   program->SetUniformi("tvParallel", frame.Parallel);
   program->SetUniform3f("tvRayDir", frame.RayDir);
   program->SetUniform2f("tvClipRange", frame.ClipRange);
+  if (iso)
+  {
+    const tv::iso::Model& m = frame.Iso;
+    float values[tv::iso::MaxSurfaces] = {};
+    float colors[tv::iso::MaxSurfaces][4] = {};
+    for (int k = 0; k < m.Count; ++k)
+    {
+      values[k] = static_cast<float>(m.Values[k]);
+      for (int c = 0; c < 4; ++c)
+      {
+        colors[k][c] = static_cast<float>(m.Colors[k][c]);
+      }
+    }
+    const float light[4] = { static_cast<float>(m.Ambient), static_cast<float>(m.Diffuse),
+      static_cast<float>(m.Specular), static_cast<float>(m.SpecularPower) };
+    program->SetUniformi("tvNumIso", m.Count);
+    program->SetUniform1fv("tvIsoValues", tv::iso::MaxSurfaces, values);
+    program->SetUniform4fv("tvIsoColors", tv::iso::MaxSurfaces, colors);
+    program->SetUniformi("tvIsoOnly", m.SurfacesOnly ? 1 : 0);
+    program->SetUniformi("tvIsoShade", m.Shade ? 1 : 0);
+    program->SetUniform4f("tvIsoLight", light);
+    program->SetUniformMatrix4x4("tvVCDC", const_cast<float*>(frame.VCDC));
+  }
 
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
   state->vtkglEnable(GL_BLEND);
   state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (iso)
+  {
+    // The surface depth target keeps the nearest value (order independent).
+    glBlendEquationi(1, GL_MIN);
+    glBlendFunci(1, GL_ONE, GL_ONE);
+  }
   state->vtkglEnable(GL_CULL_FACE);
   state->vtkglCullFace(GL_FRONT);
   glEnable(GL_DEPTH_CLAMP);
@@ -243,6 +305,12 @@ bool tvCellProjectionResources::Project(
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(12 * this->Order.size()));
   this->VAO->Release();
   glDisable(GL_DEPTH_CLAMP);
+  if (iso)
+  {
+    // Back to the state vtkOpenGLState records for every draw buffer.
+    glBlendEquationi(1, GL_FUNC_ADD);
+    glBlendFuncSeparatei(1, GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  }
   state->vtkglCullFace(GL_BACK);
   state->vtkglDisable(GL_CULL_FACE);
   this->CellColorTexture->Deactivate();
@@ -280,11 +348,40 @@ void tvCellProjectionResources::Blend(vtkOpenGLRenderWindow* window, const Frame
   this->Color->Deactivate();
 }
 
+void tvCellProjectionResources::WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame)
+{
+  if (!this->DepthQuad)
+  {
+    this->DepthQuad.reset(new vtkOpenGLQuadHelper(window, nullptr, tvCellProjectionDepthFS, ""));
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(this->DepthQuad->Program);
+  }
+  if (!this->DepthQuad->Program)
+  {
+    return;
+  }
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglColorMask savedColorMask(state);
+  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
+  state->vtkglViewport(frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1]);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_LESS);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  this->IsoDepth->Activate();
+  this->DepthQuad->Program->SetUniformi("tvIsoDepth", this->IsoDepth->GetTextureUnit());
+  this->DepthQuad->Render();
+  this->IsoDepth->Deactivate();
+}
+
 bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Frame& frame,
   std::vector<float>* capture, std::string& error)
 {
   if (!this->UploadOrder(window, error) || !this->UploadCellColors(window, error) ||
-    !this->EnsureTargets(window, frame.Size, error))
+    !this->EnsureTargets(window, frame.Size, frame.Iso.Active(), error))
   {
     return false;
   }
@@ -305,7 +402,7 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
 
   state->PushFramebufferBindings();
   this->Framebuffer->Bind();
-  this->Framebuffer->ActivateDrawBuffers(1);
+  this->Framebuffer->ActivateDrawBuffers(frame.Iso.Active() ? 2 : 1);
   const bool ok = this->Project(window, frame, error);
   if (ok && capture)
   {
@@ -318,6 +415,10 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   if (ok)
   {
     this->Blend(window, frame);
+    if (frame.Iso.Active() && !this->Order.empty())
+    {
+      this->WriteIsoDepth(window, frame);
+    }
   }
   return ok;
 }
@@ -339,6 +440,13 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->DepthSize[0] = this->DepthSize[1] = 0;
   this->Framebuffer->ReleaseGraphicsResources(window);
   this->TargetSize[0] = this->TargetSize[1] = 0;
+  this->IsoDepth->ReleaseGraphicsResources(window);
+  this->IsoDepthAttached = false;
+  if (this->DepthQuad)
+  {
+    this->DepthQuad->ReleaseGraphicsResources(window);
+    this->DepthQuad.reset();
+  }
   this->VAO->ReleaseGraphicsResources();
   if (this->Quad)
   {

@@ -10,11 +10,17 @@
  * - the projection pass (tvCellProjectionVS/FS: 12 attribute-less vertices
  *   per tet, front faces culled, depth clamp, back-to-front premultiplied
  *   blending), the readback of the float image, and the final blend onto the
- *   window with a full-screen quad.
+ *   window with a full-screen quad;
+ * - with isosurfaces only (Frame::Iso.Active()): the fragment shader variant
+ *   with tvIsoSurfaceFS.glsl, an R32F second target that keeps the nearest
+ *   opaque surface's window depth (MIN blending), and a depth-only quad
+ *   (tvCellProjectionDepthFS) that writes it into the window's depth buffer.
+ *   Without isovalues none of these is allocated or drawn.
  */
 #ifndef tvCellProjectionResources_h
 #define tvCellProjectionResources_h
 
+#include "tvIsoSurface.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLTransferFunction.h"
@@ -62,6 +68,7 @@ public:
     int Parallel;      // parallel projection
     float RayDir[3];   // eye-space direction of projection (parallel)
     float ClipRange[2]; // near, far
+    tv::iso::Model Iso; // isosurfaces (inactive: none)
   };
 
   /**
@@ -84,10 +91,12 @@ private:
 
   bool UploadOrder(vtkOpenGLRenderWindow* window, std::string& error);
   bool UploadCellColors(vtkOpenGLRenderWindow* window, std::string& error);
-  bool EnsureTargets(vtkOpenGLRenderWindow* window, const int size[2], std::string& error);
+  bool EnsureTargets(
+    vtkOpenGLRenderWindow* window, const int size[2], bool isoDepth, std::string& error);
   bool CopySceneDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   void Blend(vtkOpenGLRenderWindow* window, const Frame& frame);
+  void WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame);
 
   vtkNew<vtkOpenGLBufferObject> OrderBuffer;
   vtkNew<vtkTextureObject> OrderTexture;
@@ -104,10 +113,14 @@ private:
   int DepthFormat = -1;
   int DepthSize[2] = { 0, 0 };
   int TargetSize[2] = { 0, 0 };
+  vtkNew<vtkTextureObject> IsoDepth; // R32F, nearest opaque isosurface (isovalues only)
+  bool IsoDepthAttached = false;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
   std::string VS;
   std::string FS;
+  std::string FSIso; // the variant with isosurfaces
 };
 
 #endif

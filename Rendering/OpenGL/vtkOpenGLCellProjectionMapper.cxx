@@ -2,6 +2,7 @@
 #include "vtkOpenGLCellProjectionMapper.h"
 
 #include "tvCellProjectionResources.h"
+#include "tvIsoSurface.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -229,9 +230,16 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  this->LastIsoSurfaces = 0;
+  tvCellProjectionResources::Frame frame;
+  std::string error;
+  if (!tv::iso::FromProperty(vol->GetProperty(), this->IsoSurfacesOnly, frame.Iso, error))
+  {
+    this->ReportError("Cannot draw the isosurfaces: " + error + ".");
+    return;
+  }
   this->UpdateVisibility();
   this->UpdateMeshDerived();
-  std::string error;
   tvCellProjectionResources& res = *this->Resources;
   this->LastCategorical = this->UpdateCategorical(vol);
   if (this->LastCategorical)
@@ -254,7 +262,6 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastDrawnTets = static_cast<vtkIdType>(res.Order.size());
 
-  tvCellProjectionResources::Frame frame;
   ren->GetTiledSizeAndOrigin(&frame.Size[0], &frame.Size[1], &frame.Origin[0], &frame.Origin[1]);
   if (frame.Size[0] <= 0 || frame.Size[1] <= 0)
   {
@@ -304,6 +311,7 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError(error);
     return;
   }
+  this->LastIsoSurfaces = frame.Iso.Count;
   if (this->CaptureFloatImage)
   {
     this->CapturedSize[0] = frame.Size[0];
@@ -325,4 +333,6 @@ void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSort: " << this->GetLastSortName() << "\n";
   os << indent << "LongestEdge: " << this->LongestEdge << "\n";
   os << indent << "LastDrawnTets: " << this->LastDrawnTets << "\n";
+  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "LastIsoSurfaces: " << this->LastIsoSurfaces << "\n";
 }

@@ -46,6 +46,28 @@
  * 5. The float image is blended onto the render window (premultiplied over)
  *    with a full-screen quad, and optionally kept (CaptureFloatImage).
  *
+ * 6. Isosurfaces (the seed's isosurfaces through cell projection): the
+ *    isovalues of the vtkVolumeProperty (GetIsoSurfaceValues(), a
+ *    vtkContourValues; at most 8, more is an error naming the limit and the
+ *    count, and nothing is drawn) are drawn inside the same pass, with the
+ *    volume (composite blend) or alone (SetIsoSurfacesOnly, since
+ *    vtkUnstructuredGridVolumeMapper has no ISOSURFACE blend mode). A surface
+ *    takes the colour TF's colour and the scalar-opacity TF's value at its
+ *    isovalue as colour and opacity (opacity 1: opaque), and with the
+ *    property's Shade on a two-sided headlight (Ambient, Diffuse, Specular,
+ *    SpecularPower) with the tet's constant gradient as normal. Each fragment
+ *    splits its segment where it crosses an isovalue, integrates the volume
+ *    before the crossing with the integration mode, composites the surface
+ *    (front to back) and goes on, and outputs one premultiplied RGBA. The model
+ *    is tvIsoSurface.h (shared with vtkTetraReferenceRenderer), mirrored in
+ *    shaders/tvIsoSurfaceFS.glsl. The window depth of the nearest opaque surface
+ *    is kept per pixel in an R32F target (MIN blending) and written into the
+ *    window's depth buffer after the colour (GL_LESS), so that geometry drawn
+ *    later is hidden behind it; pixels without one keep their depth. Without
+ *    isovalues the shader, targets and passes are those of the plain volume.
+ *    Point scalars only: a cell scalar is constant in a tet and crosses no
+ *    isovalue.
+ *
  * Cost: per frame one sort, 12 vertex invocations per drawn tet (the full per-tet setup
  * only on each triangle's provoking vertex) and one fragment per tet per covered pixel.
  * On Mesa's llvmpipe the fragment stage's transfer-function lookups (buffer-texture
@@ -107,6 +129,19 @@ public:
   /// Longest edge of the current mesh (the longest segment inside a tet).
   vtkGetMacro(LongestEdge, double);
 
+  ///@{
+  /**
+   * Draw only the isosurfaces of the property's isovalues, not the volume
+   * (default off): the counterpart of vtkVolumeMapper::ISOSURFACE_BLEND.
+   */
+  vtkSetMacro(IsoSurfacesOnly, bool);
+  vtkGetMacro(IsoSurfacesOnly, bool);
+  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  ///@}
+
+  /// Isosurfaces the last frame drew.
+  vtkGetMacro(LastIsoSurfaces, int);
+
   /// Whether the last frame drew categorical cell data (per-cell colours, Constant mode).
   vtkGetMacro(LastCategorical, bool);
 
@@ -129,6 +164,8 @@ protected:
   double LastSortSeconds = 0.0;
   bool LastTableRebuilt = false;
   bool LastCategorical = false;
+  bool IsoSurfacesOnly = false;
+  int LastIsoSurfaces = 0;
   vtkMTimeType CategoricalMeshTime = 0;
   vtkMTimeType CategoricalTFTime = 0;
 

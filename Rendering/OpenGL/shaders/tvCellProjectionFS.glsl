@@ -8,9 +8,16 @@
 // (s_f, s_b, l) is integrated by the integration mode (tvIntegration.glsl). Output:
 // premultiplied RGBA, composited back to front by blending (ONE, ONE_MINUS_SRC_ALPHA).
 // Categorical cell data (tvCategorical) takes the cell's colour and attenuation instead.
+// With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl) the segment is split at the surfaces
+// it crosses, and output 1 gets the window depth of the first opaque surface (1: none),
+// blended with MIN so that the float target keeps the nearest per pixel.
 //TV::Mesh
 //TV::Integration
+//TV::IsoSurface
 uniform mat4 tvInvVCDC;    // clip -> eye
+#ifdef TV_ISOSURFACES
+uniform mat4 tvVCDC;       // eye -> clip (depth of an opaque surface)
+#endif
 uniform vec2 tvViewportSize;
 uniform int tvParallel;    // 1: parallel projection along tvRayDir
 uniform vec3 tvRayDir;     // eye-space direction of projection (parallel)
@@ -77,11 +84,31 @@ void main()
     // segment, integrated in closed form.
     float alpha = 1.0 - exp(-max(vCellColor.a, 0.0) * (tOut - tIn));
     gl_FragData[0] = vec4(vCellColor.rgb * alpha, alpha);
+#ifdef TV_ISOSURFACES
+    gl_FragData[1] = vec4(1.0);
+#endif
     return;
   }
   vec4 lIn = A + B * tIn;
   vec4 lOut = A + B * tOut;
   float sf = dot(lIn, vScalars) / max(dot(lIn, vec4(1.0)), 1e-30);
   float sb = dot(lOut, vScalars) / max(dot(lOut, vec4(1.0)), 1e-30);
+#ifdef TV_ISOSURFACES
+  // The headlight's cosine |g . d| / |g|, g = the linear field's gradient in eye space.
+  vec3 g = vScalars.x * vPlane0.xyz + vScalars.y * vPlane1.xyz + vScalars.z * vPlane2.xyz +
+    vScalars.w * vPlane3.xyz;
+  float gn = length(g);
+  float k = gn > 0.0 ? min(abs(dot(g, d)) / gn, 1.0) : 1.0;
+  float tHit;
+  gl_FragData[0] = tvIntegrateWithSurfaces(sf, sb, tOut - tIn, k, tHit);
+  float hitDepth = 1.0;
+  if (tHit >= 0.0)
+  {
+    vec4 c = tvVCDC * vec4(o + (tIn + tHit) * d, 1.0);
+    hitDepth = clamp(0.5 * c.z / c.w + 0.5, 0.0, 1.0);
+  }
+  gl_FragData[1] = vec4(hitDepth);
+#else
   gl_FragData[0] = tvIntegrate(sf, sb, tOut - tIn);
+#endif
 }
