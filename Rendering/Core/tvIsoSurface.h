@@ -5,8 +5,13 @@
  *         (GL-free, private).
  *
  * Isovalues are the VTK user's: vtkVolumeProperty::GetIsoSurfaceValues() (a
- * vtkContourValues), at most MaxSurfaces of them. Each isovalue v is a surface
- * drawn together with the volume (or alone, "surfaces only"):
+ * vtkContourValues), at most MaxSurfaces of them. As in VTK's own volume
+ * mappers they are used only when the renderer is asked to (a new
+ * vtkVolumeProperty already holds one isovalue, 0, which a plain volume must
+ * ignore): the IsoSurfaceMode of vtkOpenGLCellProjectionMapper and
+ * vtkTetraReferenceRenderer, WithVolume (the surfaces and the volume) or Only
+ * (the surfaces alone, like vtkVolumeMapper's ISOSURFACE blend mode, which
+ * vtkUnstructuredGridVolumeMapper lacks). Each isovalue v is a surface:
  *
  * - colour c = the colour transfer function at v, opacity a = the scalar-opacity
  *   function at v (clamped to [0, 1]), as VTK's GPU ray caster does for its
@@ -53,6 +58,14 @@ namespace iso
 /// Most isovalues a volume property may hold (uniform arrays of this size in the shader).
 constexpr int MaxSurfaces = 8;
 
+/// What a renderer does with the property's isovalues (IsoSurfaceMode).
+enum Modes
+{
+  Off = 0,        ///< ignore them: the volume alone (VTK's composite blend)
+  WithVolume = 1, ///< the surfaces inside the volume
+  Only = 2        ///< the surfaces without the volume
+};
+
 struct Model
 {
   int Count = 0;
@@ -71,13 +84,18 @@ inline int CountValues(vtkVolumeProperty* p)
 }
 
 /**
- * The model of `p`'s isovalues; false (with `error` naming the limit and the
- * count) when it holds more than MaxSurfaces.
+ * The model of `p`'s isovalues under `mode` (Modes; Off: an inactive model);
+ * false (with `error` naming the limit and the count) when it holds more than
+ * MaxSurfaces.
  */
-inline bool FromProperty(vtkVolumeProperty* p, bool surfacesOnly, Model& m, std::string& error)
+inline bool FromProperty(vtkVolumeProperty* p, int mode, Model& m, std::string& error)
 {
   m = Model();
-  m.SurfacesOnly = surfacesOnly;
+  if (mode != WithVolume && mode != Only)
+  {
+    return true;
+  }
+  m.SurfacesOnly = mode == Only;
   if (!p)
   {
     return true;

@@ -221,9 +221,9 @@ bool vtkTetraReferenceRenderer::Prepare() const
     I.PropTime = ptime;
   }
   I.Ctx.TF = I.HaveTF ? I.TF.Get() : nullptr;
-  // The isosurfaces: rebuilt every call (a few lookups), as IsoSurfacesOnly may change.
+  // The isosurfaces: rebuilt every call (a few lookups), as IsoSurfaceMode may change.
   I.IsoError.clear();
-  if (!tv::iso::FromProperty(prop, this->IsoSurfacesOnly, I.Iso, I.IsoError))
+  if (!tv::iso::FromProperty(prop, this->IsoSurfaceMode, I.Iso, I.IsoError))
   {
     I.Iso = tv::iso::Model();
   }
@@ -412,7 +412,7 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
-  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "Mesh: " << this->Mesh.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";

@@ -31,9 +31,9 @@
  *    vtkTetraTransferFunction::IntegrateSegment (split at every TF node, each
  *    piece in closed form through psi, Moreland & Angel 2004) and composited
  *    front to back. NaN scalars are transparent.
- * 6. Isosurfaces: the isovalues of the property (vtkVolumeProperty::
- *    GetIsoSurfaceValues, at most tv::iso::MaxSurfaces = 8) are drawn with the
- *    volume, or alone with SetIsoSurfacesOnly: each tet segment is split where
+ * 6. Isosurfaces (SetIsoSurfaceMode WithVolume or Only; default Off): the
+ *    isovalues of the property (vtkVolumeProperty::GetIsoSurfaceValues, at
+ *    most tv::iso::MaxSurfaces = 8) are drawn with the volume or alone: each tet segment is split where
  *    it crosses an isovalue, the volume before the crossing integrated, the
  *    surface (colour and opacity of the transfer functions at the isovalue,
  *    headlight-shaded with the tet's gradient when the property's Shade is on)
@@ -92,15 +92,18 @@ public:
   vtkGetMacro(MaxStepsPerRay, vtkIdType);
   ///@}
 
+  /// What to do with the property's isovalues (the values of vtkOpenGLCellProjectionMapper).
+  enum IsoSurfaceModes
+  {
+    IsoSurfacesOff = 0,        ///< ignore them (default; a new property holds one, 0)
+    IsoSurfacesWithVolume = 1, ///< draw the surfaces inside the volume
+    IsoSurfacesOnly = 2        ///< draw the surfaces alone (VTK's ISOSURFACE blend)
+  };
+
   ///@{
-  /**
-   * Draw only the isosurfaces, not the volume (default off; the analogue of
-   * vtkVolumeMapper's ISOSURFACE blend mode, which vtkUnstructuredGridVolumeMapper
-   * does not have).
-   */
-  vtkSetMacro(IsoSurfacesOnly, bool);
-  vtkGetMacro(IsoSurfacesOnly, bool);
-  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
+  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
+  vtkGetMacro(IsoSurfaceMode, int);
   ///@}
 
   /// Render the image; false with an error on bad input (no mesh, TF error, too many isovalues).
@@ -150,7 +153,7 @@ protected:
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkImageData> Output;
   vtkSmartPointer<vtkImageData> DepthOutput;
-  bool IsoSurfacesOnly = false;
+  int IsoSurfaceMode = IsoSurfacesOff;
   int Width = 256;
   int Height = 256;
   double Tolerance = 1e-9;

@@ -233,7 +233,7 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastIsoSurfaces = 0;
   tvCellProjectionResources::Frame frame;
   std::string error;
-  if (!tv::iso::FromProperty(vol->GetProperty(), this->IsoSurfacesOnly, frame.Iso, error))
+  if (!tv::iso::FromProperty(vol->GetProperty(), this->IsoSurfaceMode, frame.Iso, error))
   {
     this->ReportError("Cannot draw the isosurfaces: " + error + ".");
     return;
@@ -333,6 +333,6 @@ void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSort: " << this->GetLastSortName() << "\n";
   os << indent << "LongestEdge: " << this->LongestEdge << "\n";
   os << indent << "LastDrawnTets: " << this->LastDrawnTets << "\n";
-  os << indent << "IsoSurfacesOnly: " << this->IsoSurfacesOnly << "\n";
+  os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "LastIsoSurfaces: " << this->LastIsoSurfaces << "\n";
 }

@@ -46,12 +46,15 @@
  * 5. The float image is blended onto the render window (premultiplied over)
  *    with a full-screen quad, and optionally kept (CaptureFloatImage).
  *
- * 6. Isosurfaces (the seed's isosurfaces through cell projection): the
+ * 6. Isosurfaces (the seed's isosurfaces through cell projection): with
+ *    SetIsoSurfaceMode(IsoSurfacesWithVolume) or (IsoSurfacesOnly) the
  *    isovalues of the vtkVolumeProperty (GetIsoSurfaceValues(), a
  *    vtkContourValues; at most 8, more is an error naming the limit and the
  *    count, and nothing is drawn) are drawn inside the same pass, with the
- *    volume (composite blend) or alone (SetIsoSurfacesOnly, since
- *    vtkUnstructuredGridVolumeMapper has no ISOSURFACE blend mode). A surface
+ *    volume or alone (vtkUnstructuredGridVolumeMapper has no ISOSURFACE blend
+ *    mode, hence the mapper's own setting). The default, IsoSurfacesOff,
+ *    ignores them, as VTK's mappers do outside their ISOSURFACE blend: a new
+ *    vtkVolumeProperty already holds one isovalue (0). A surface
  *    takes the colour TF's colour and the scalar-opacity TF's value at its
  *    isovalue as colour and opacity (opacity 1: opaque), and with the
  *    property's Shade on a two-sided headlight (Ambient, Diffuse, Specular,
@@ -129,14 +132,18 @@ public:
   /// Longest edge of the current mesh (the longest segment inside a tet).
   vtkGetMacro(LongestEdge, double);
 
+  /// What to do with the volume property's isovalues.
+  enum IsoSurfaceModes
+  {
+    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
+    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
+    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
+  };
+
   ///@{
-  /**
-   * Draw only the isosurfaces of the property's isovalues, not the volume
-   * (default off): the counterpart of vtkVolumeMapper::ISOSURFACE_BLEND.
-   */
-  vtkSetMacro(IsoSurfacesOnly, bool);
-  vtkGetMacro(IsoSurfacesOnly, bool);
-  vtkBooleanMacro(IsoSurfacesOnly, bool);
+  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
+  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
+  vtkGetMacro(IsoSurfaceMode, int);
   ///@}
 
   /// Isosurfaces the last frame drew.
@@ -164,7 +171,7 @@ protected:
   double LastSortSeconds = 0.0;
   bool LastTableRebuilt = false;
   bool LastCategorical = false;
-  bool IsoSurfacesOnly = false;
+  int IsoSurfaceMode = IsoSurfacesOff;
   int LastIsoSurfaces = 0;
   vtkMTimeType CategoricalMeshTime = 0;
   vtkMTimeType CategoricalTFTime = 0;

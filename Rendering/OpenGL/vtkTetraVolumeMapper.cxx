@@ -139,6 +139,12 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     m->SelectScalarArray(this->ArrayId);
   }
+#ifdef TV_HAVE_CELL_PROJECTION
+  if (auto* cp = vtkOpenGLCellProjectionMapper::SafeDownCast(m))
+  {
+    cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
+  }
+#endif
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
@@ -185,6 +191,13 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     rayCast = false;
     this->Fallback(MissingGLFeatures, why);
+  }
+  if (rayCast && this->IsoSurfaceMode != 0)
+  {
+    rayCast = false;
+    this->Fallback(IsoSurfaces,
+      "isosurfaces of the volume property's isovalues (vtkVolumeProperty::GetIsoSurfaceValues) "
+      "were asked for (SetIsoSurfaceMode), which the ray caster does not draw");
   }
   if (rayCast)
   {
@@ -248,6 +261,7 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
+  os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
 }

@@ -13,7 +13,10 @@
  * 2. Method (SetMethod): Auto (default) takes vtkOpenGLTetraRayCastMapper
  *    (Weiler et al. 2003) where it can run, and falls back to cell projection
  *    where it cannot: a GL without the features it needs, a mesh over the GL's
- *    buffer limits, or a walk that hit its step bound on the previous frame.
+ *    buffer limits, a walk that hit its step bound on the previous frame, or
+ *    isosurfaces asked for (SetIsoSurfaceMode, the property's
+ *    vtkVolumeProperty::GetIsoSurfaceValues: the ray caster draws no
+ *    isosurfaces, the cell projection does).
  *    The reason is logged once (vtkWarningMacro) and kept
  *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
  *    (GPU cell projection in visibility order) when the module has it, VTK's
@@ -64,7 +67,8 @@ public:
     MissingGLFeatures = 1, ///< the GL lacks what the ray caster needs
     BufferLimits = 2,      ///< the mesh exceeds the GL's buffer-texture limits
     StepBound = 3,         ///< the ray caster's walk hit its step bound on the previous frame
-    Requested = 4          ///< SetMethod(CellProjection)
+    Requested = 4,         ///< SetMethod(CellProjection)
+    IsoSurfaces = 5        ///< isosurfaces were asked for, which only cell projection draws
   };
 
   ///@{
@@ -77,6 +81,16 @@ public:
   /// Integration mode of the GPU mappers (vtkTetraGPUVolumeMapper::IntegrationModes; default Auto).
   vtkSetClampMacro(IntegrationMode, int, 0, 4);
   vtkGetMacro(IntegrationMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * Isosurfaces of the property's isovalues (vtkOpenGLCellProjectionMapper::
+   * IsoSurfaceModes: 0 off (default), 1 with the volume, 2 alone); anything but
+   * off renders by cell projection.
+   */
+  vtkSetClampMacro(IsoSurfaceMode, int, 0, 2);
+  vtkGetMacro(IsoSurfaceMode, int);
   ///@}
 
   /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
@@ -133,6 +147,7 @@ protected:
 
   int Method = Auto;
   int IntegrationMode = 0;
+  int IsoSurfaceMode = 0;
   int LastMethod = Auto;
   int LastFallbackReasonCode = NoFallback;
   std::string LastFallbackReason;
