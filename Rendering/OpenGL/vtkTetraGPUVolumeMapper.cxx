@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraGPUVolumeMapper.h"
 
+#include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -98,14 +99,36 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
   return true;
 }
 
-int vtkTetraGPUVolumeMapper::ResolveIntegrationMode() const
+int vtkTetraGPUVolumeMapper::ResolveIntegrationMode()
 {
+  this->LastEstimatedError = -1.0;
   if (this->IntegrationMode != Auto)
   {
     return this->IntegrationMode;
   }
   const double* r = this->Mesh->GetScalarRange();
-  return this->TransferFunction->IsConstantOver(r[0], r[1]) ? Constant : Exact;
+  if (this->TransferFunction->IsConstantOver(r[0], r[1]))
+  {
+    this->LastEstimatedError = this->IntegrationTolerance > 0.0 ? 0.0 : -1.0;
+    return Constant;
+  }
+  if (!(this->IntegrationTolerance > 0.0))
+  {
+    return Exact;
+  }
+  // The estimate costs a pass over a sample of the mesh: redo it only on a change.
+  if (this->SelectionTFTime != this->TransferFunctionTime ||
+    this->SelectionMeshTime != this->Mesh->GetBuildTime() ||
+    this->SelectionTolerance != this->IntegrationTolerance)
+  {
+    this->Selector->SetTolerance(this->IntegrationTolerance);
+    this->SelectedMode = this->Selector->Select(this->Mesh, this->TransferFunction);
+    this->SelectionTFTime = this->TransferFunctionTime;
+    this->SelectionMeshTime = this->Mesh->GetBuildTime();
+    this->SelectionTolerance = this->IntegrationTolerance;
+  }
+  this->LastEstimatedError = this->Selector->GetEstimatedError(this->SelectedMode);
+  return this->SelectedMode;
 }
 
 bool vtkTetraGPUVolumeMapper::UpdateVisibility()
@@ -163,6 +186,8 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IntegrationMode: " << GetIntegrationModeAsString(this->IntegrationMode) << "\n";
+  os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
+  os << indent << "LastEstimatedError: " << this->LastEstimatedError << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "CulledTets: " << this->CulledTets << "\n";
   os << indent << "LastError: " << this->LastError << "\n";

@@ -28,6 +28,7 @@
 #include <vector>
 
 class vtkFloatArray;
+class vtkTetraIntegrationModeSelector;
 class vtkTetraMesh;
 class vtkTetraTransferFunction;
 
@@ -40,7 +41,7 @@ public:
   /// How a ray segment (s_front, s_back, length) is integrated (values shared with the shaders).
   enum IntegrationModes
   {
-    Auto = 0,                 ///< the cheapest exact-enough mode (Exact unless the TF is constant)
+    Auto = 0,                 ///< the cheapest mode meeting IntegrationTolerance (see below)
     Constant = 1,             ///< colour and attenuation averaged at the segment's ends
     PreIntegrated = 2,        ///< Roettger et al. 2000 (s_f, s_b, l) table
     PartialPreIntegrated = 3, ///< Moreland & Angel 2004 psi table
@@ -56,6 +57,26 @@ public:
 
   /// The mode the last frame used (Auto resolved).
   vtkGetMacro(LastIntegrationMode, int);
+
+  ///@{
+  /**
+   * Image error the Auto mode may accept (premultiplied RGBA, vtkTetraImageMetrics'
+   * max_abs; default 0 = off). With 0, Auto is Constant when the TF is constant over the
+   * data range and Exact otherwise. With a tolerance > 0, Auto is the cheapest mode in the
+   * order Constant, PreIntegrated, PartialPreIntegrated, Exact whose estimated error on the
+   * current TF and mesh is <= the tolerance (vtkTetraIntegrationModeSelector, which
+   * documents the order and what the estimate bounds). The estimate is redone only when the
+   * TF, the mesh or the tolerance changes.
+   */
+  vtkSetClampMacro(IntegrationTolerance, double, 0.0, 1.0);
+  vtkGetMacro(IntegrationTolerance, double);
+  ///@}
+
+  /// The estimated image error of the mode Auto picked with a tolerance (-1: no estimate made).
+  vtkGetMacro(LastEstimatedError, double);
+
+  /// The estimator behind a tolerance (its per-mode estimates and cost; see its class).
+  vtkTetraIntegrationModeSelector* GetIntegrationModeSelector() const { return this->Selector; }
 
   ///@{
   /// Keep a float copy of the volume's premultiplied RGBA image of each frame (default off).
@@ -97,8 +118,8 @@ protected:
    */
   bool PrepareInput(vtkVolume* volume);
 
-  /// Resolve Auto for the current TF over the mesh's scalar range.
-  int ResolveIntegrationMode() const;
+  /// Resolve Auto for the current TF over the mesh's scalar range (and the tolerance).
+  int ResolveIntegrationMode();
 
   /**
    * Rebuild the culled set when the mesh or the TF changed; Visible[t] is 1
@@ -115,6 +136,13 @@ protected:
   vtkIdType CulledTets = 0;
   int IntegrationMode = Exact;
   int LastIntegrationMode = Exact;
+  double IntegrationTolerance = 0.0;
+  double LastEstimatedError = -1.0;
+  vtkNew<vtkTetraIntegrationModeSelector> Selector;
+  vtkMTimeType SelectionTFTime = 0;
+  vtkMTimeType SelectionMeshTime = 0;
+  double SelectionTolerance = -1.0;
+  int SelectedMode = Exact;
   bool CaptureFloatImage = false;
   std::vector<float> CapturedImage;
   int CapturedSize[2] = { 0, 0 };

@@ -142,6 +142,7 @@ void vtkTetraVolumeMapper::ForwardSettings(
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
+    gpu->SetIntegrationTolerance(this->IntegrationTolerance);
     gpu->SetCaptureFloatImage(this->CaptureFloatImage);
   }
 }
@@ -248,6 +249,7 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
+  os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
 }

@@ -20,7 +20,9 @@
  *    vtkProjectedTetrahedraMapper in vtkXMPVOVisibilitySort order otherwise.
  * 3. Integration (SetIntegrationMode, passed to the GPU mappers): Auto
  *    (default) resolves to Constant when the transfer function is constant
- *    over the data range and Exact otherwise.
+ *    over the data range and Exact otherwise; with SetIntegrationTolerance(t > 0),
+ *    to the cheapest mode whose estimated image error is <= t
+ *    (vtkTetraIntegrationModeSelector).
  *
  * A transfer-function edit re-renders without any table rebuild (Exact mode
  * integrates the nodes directly).
@@ -79,6 +81,13 @@ public:
   vtkGetMacro(IntegrationMode, int);
   ///@}
 
+  ///@{
+  /// Image error Auto integration may accept (vtkTetraGPUVolumeMapper::SetIntegrationTolerance;
+  /// default 0 = off: Constant for a constant TF, Exact otherwise).
+  vtkSetClampMacro(IntegrationTolerance, double, 0.0, 1.0);
+  vtkGetMacro(IntegrationTolerance, double);
+  ///@}
+
   /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
   vtkGetMacro(LastMethod, int);
 
@@ -133,6 +142,7 @@ protected:
 
   int Method = Auto;
   int IntegrationMode = 0;
+  double IntegrationTolerance = 0.0;
   int LastMethod = Auto;
   int LastFallbackReasonCode = NoFallback;
   std::string LastFallbackReason;
