@@ -130,6 +130,7 @@ int vtkTetraIntegrationModeSelector::Select(
   this->NumberOfSegments = 0;
   this->SegmentsPerRay = 0.0;
   this->PredictedTableBuildSeconds = 0.0;
+  this->TableBuildWork = 0.0;
   auto finish = [this, start](int mode) {
     this->SelectedMode = mode;
     this->LastEstimateSeconds =
@@ -293,14 +294,15 @@ int vtkTetraIntegrationModeSelector::Select(
     }
   }
   const double secondsPerPiece = pieces > 0 ? exactSeconds / pieces : 0.0;
-  this->PredictedTableBuildSeconds =
-    static_cast<double>(tns) * tns * (tnl - 1) * meanPieces * secondsPerPiece;
+  this->TableBuildWork = static_cast<double>(tns) * tns * (tnl - 1) * meanPieces;
+  this->PredictedTableBuildSeconds = this->TableBuildWork * secondsPerPiece;
   bool preIntOk = false;
-  if (this->PredictedTableBuildSeconds > this->MaxTableBuildSeconds)
+  if (this->TableBuildWork > this->MaxTableBuildWork)
   {
-    this->SkipReasons[PreIntegrated] = "table rebuild predicted " +
-      std::to_string(this->PredictedTableBuildSeconds) + " s > MaxTableBuildSeconds " +
-      std::to_string(this->MaxTableBuildSeconds) + " s (paid on every TF edit)";
+    this->SkipReasons[PreIntegrated] = "table rebuild of " +
+      std::to_string(static_cast<long long>(this->TableBuildWork)) + " piece integrations (" +
+      std::to_string(tns) + "^2 x " + std::to_string(tnl) + ", about " +
+      std::to_string(this->PredictedTableBuildSeconds) + " s) > MaxTableBuildWork, paid on every TF edit";
   }
   else if (!this->Table->Update(tf, range, maxLength))
   {
@@ -329,7 +331,7 @@ void vtkTetraIntegrationModeSelector::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "NumberOfSampleTets: " << this->NumberOfSampleTets << "\n";
-  os << indent << "MaxTableBuildSeconds: " << this->MaxTableBuildSeconds << "\n";
+  os << indent << "MaxTableBuildWork: " << this->MaxTableBuildWork << "\n";
   os << indent << "SelectedMode: " << this->SelectedMode << "\n";
   const char* names[5] = { "", "Constant", "PreIntegrated", "PartialPreIntegrated", "Exact" };
   for (int m = Constant; m <= Exact; ++m)
@@ -344,6 +346,7 @@ void vtkTetraIntegrationModeSelector::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << indent << "NumberOfSegments: " << this->NumberOfSegments << "\n";
   os << indent << "SegmentsPerRay: " << this->SegmentsPerRay << "\n";
+  os << indent << "TableBuildWork: " << this->TableBuildWork << "\n";
   os << indent << "PredictedTableBuildSeconds: " << this->PredictedTableBuildSeconds << "\n";
   os << indent << "LastEstimateSeconds: " << this->LastEstimateSeconds << "\n";
 }

@@ -18,10 +18,13 @@
  * 2. PreIntegrated: one trilinear 3D-texture fetch per segment, the cheapest
  *    per fragment with Constant, but every TF edit rebuilds and re-uploads the
  *    (s_f, s_b, l) table (seconds for a TF with many nodes). It is a candidate
- *    only while the rebuild is predicted to take <= MaxTableBuildSeconds
- *    (entries x mean pieces per entry x the seconds per piece measured on this
- *    machine by the estimate's own exact integrations); otherwise it is
- *    skipped (its estimate stays -1, GetSkipReason says why).
+ *    only while the rebuild's work, entries x mean pieces per entry (the
+ *    expected number of TF nodes between two scalars, + 1), is <=
+ *    MaxTableBuildWork piece integrations (default 2^21, about 0.15 s on two
+ *    cores here; a count, not a timing, so that the choice does not depend on
+ *    the machine's load); otherwise it is skipped (its estimate stays -1,
+ *    GetSkipReason says why). GetPredictedTableBuildSeconds converts the work
+ *    with the seconds per piece the estimate's own exact integrations took.
  * 3. PartialPreIntegrated: the Exact loop over the TF nodes a segment crosses,
  *    with one 2D psi fetch per piece instead of the quadrature; nothing to
  *    rebuild on a TF edit (the psi table is TF independent).
@@ -111,10 +114,10 @@ public:
   ///@}
 
   ///@{
-  /// Longest predicted pre-integration table rebuild for PreIntegrated to be a candidate
-  /// (default 0.25 s: a TF edit stays interactive).
-  vtkSetClampMacro(MaxTableBuildSeconds, double, 0.0, 1e6);
-  vtkGetMacro(MaxTableBuildSeconds, double);
+  /// Most pre-integration table work (piece integrations) for PreIntegrated to be a
+  /// candidate (default 2^21: a TF edit stays near interactive).
+  vtkSetClampMacro(MaxTableBuildWork, double, 0.0, 1e15);
+  vtkGetMacro(MaxTableBuildWork, double);
   ///@}
 
   /**
@@ -135,10 +138,11 @@ public:
 
   ///@{
   /// What the last Select found: the mode, segments sampled, N (segments per ray),
-  /// the predicted table rebuild, and the wall time of the estimate.
+  /// the table rebuild's work and predicted seconds, and the wall time of the estimate.
   vtkGetMacro(SelectedMode, int);
   vtkGetMacro(NumberOfSegments, long long);
   vtkGetMacro(SegmentsPerRay, double);
+  vtkGetMacro(TableBuildWork, double);
   vtkGetMacro(PredictedTableBuildSeconds, double);
   vtkGetMacro(LastEstimateSeconds, double);
   ///@}
@@ -155,7 +159,8 @@ protected:
 
   double Tolerance = 0.0;
   int NumberOfSampleTets = 4096;
-  double MaxTableBuildSeconds = 0.25;
+  double MaxTableBuildWork = 2097152.0;
+  double TableBuildWork = 0.0;
   int SelectedMode = Exact;
   long long NumberOfSegments = 0;
   double SegmentsPerRay = 0.0;

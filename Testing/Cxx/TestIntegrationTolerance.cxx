@@ -68,9 +68,10 @@ double Error(const double a[4], const double b[4])
 void CheckSegmentBounds(Model& m)
 {
   vtkNew<Selector> sel;
-  sel->SetMaxTableBuildSeconds(1e6); // estimate PreIntegrated whatever its table costs
+  sel->SetMaxTableBuildWork(1e15); // estimate PreIntegrated whatever its table costs
   sel->Select(m.Mesh, m.TF, true);
-  std::cout << m.Scene.Name << ": table rebuild predicted " << sel->GetPredictedTableBuildSeconds()
+  std::cout << m.Scene.Name << ": table rebuild " << sel->GetTableBuildWork()
+            << " piece integrations, predicted " << sel->GetPredictedTableBuildSeconds()
             << " s, took " << sel->GetPreIntegrationTable()->GetLastBuildSeconds() << " s"
             << std::endl;
   const double eC = sel->GetSegmentError(Selector::Constant);
@@ -289,4 +290,144 @@ TEST(IntegrationTolerance, MapperToleranceZeroKeepsTodaysChoiceAndCaches)
   ASSERT_TRUE(m->Prepare(v));
   EXPECT_EQ(m->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::PreIntegrated);
   EXPECT_EQ(m->GetLastEstimatedError(), -1.0);
+}
+
+namespace
+{
+struct Outcome
+{
+  int Mode = -1;
+  double Estimate = -1.0;
+  vtkTetraImageMetrics::Result Metrics;
+};
+
+// vtkTetraVolumeMapper with Auto integration and `tolerance` on pose 0 of the scene, against
+// the reference: the promise is that the image error stays within the tolerance.
+Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, double tolerance)
+{
+  Outcome out;
+  vtkNew<vtkTetraVolumeMapper> m;
+  m->SetInputData(s.Grid);
+  if (s.CellScalars)
+  {
+    m->SetScalarModeToUseCellFieldData();
+  }
+  else
+  {
+    m->SetScalarModeToUsePointFieldData();
+  }
+  m->SelectScalarArray(s.Array.c_str());
+  m->CaptureFloatImageOn();
+  m->SetIntegrationTolerance(tolerance);
+  tvtest::Viewer v(m, property);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  vtkOpenGLTetraRayCastMapper* rc = m->GetRayCastMapper();
+  out.Mode = rc->GetLastIntegrationMode();
+  out.Estimate = rc->GetLastEstimatedError();
+  std::vector<float> img = tvtest::Capture(m);
+  std::vector<float> ref = tvtest::Reference(
+    s.Grid, s.Array, s.CellScalars, property, v.Renderer->GetActiveCamera());
+  EXPECT_EQ(img.size(), ref.size());
+  if (img.size() != ref.size() || img.empty())
+  {
+    return out;
+  }
+  out.Metrics = vtkTetraImageMetrics::Compare(img.data(), ref.data(), tvtest::Size * tvtest::Size);
+  std::cout << s.Name << " tolerance " << tolerance << ": picked "
+            << vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(out.Mode) << ", estimate "
+            << out.Estimate << " (Constant "
+            << rc->GetIntegrationModeSelector()->GetEstimatedError(Selector::Constant)
+            << ", PreIntegrated "
+            << rc->GetIntegrationModeSelector()->GetEstimatedError(Selector::PreIntegrated)
+            << " " << rc->GetIntegrationModeSelector()->GetSkipReason(Selector::PreIntegrated)
+            << ", " << rc->GetIntegrationModeSelector()->GetLastEstimateSeconds() * 1e3
+            << " ms); ";
+  tvtest::Print("image vs reference", out.Metrics);
+  EXPECT_GE(out.Estimate, 0.0);
+  EXPECT_LE(out.Estimate, tolerance);
+  EXPECT_LE(out.Metrics.MaxAbs, tolerance) << "the image error exceeds the tolerance";
+  EXPECT_EQ(out.Metrics.NaNPixels, 0);
+  return out;
+}
+
+// A smooth TF (no spike): three opacity nodes, a colour ramp, over the scene's range.
+vtkSmartPointer<vtkVolumeProperty> SmoothProperty(const tv::Scene& s)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  mesh->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+                                    : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(s.Array.c_str());
+  EXPECT_TRUE(mesh->Build(s.Grid));
+  const double lo = mesh->GetScalarRange()[0], hi = mesh->GetScalarRange()[1];
+  return Property({ { lo, 0.0 }, { 0.5 * (lo + hi), 0.3 }, { hi, 0.1 } }, lo, hi,
+    s.Property->GetScalarOpacityUnitDistance());
+}
+
+tv::Scene Scene(const std::string& name)
+{
+  tv::Scene s;
+  std::string error;
+  EXPECT_TRUE(tv::MakeScene(name, s, error)) << error;
+  return s;
+}
+}
+
+// Measured on llvmpipe (Mesa 22.3), 128x128, pose 0 (estimate -> image max_abs):
+//   smooth TF, tolerance 0.5:   Constant,      0.154   -> 0.0023
+//   smooth TF, tolerance 0.05:  PreIntegrated, 0.031   -> 0.0037
+//   smooth TF, tolerance 1/255: Partial,       1.1e-5  -> 1.3e-6
+//   scene TF (spike), 1/255:    Partial,       5.5e-5  -> 1.1e-6 (Constant's estimate 1)
+TEST(IntegrationToleranceGPU, Grid16)
+{
+  tv::Scene s = Scene("grid16");
+  auto smooth = SmoothProperty(s);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.5).Mode, vtkTetraGPUVolumeMapper::Constant);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.05).Mode, vtkTetraGPUVolumeMapper::PreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, s.Property, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+}
+
+// Measured as above:
+//   smooth TF, tolerance 0.5:   Constant,      0.18    -> 0.00027
+//   smooth TF, tolerance 0.05:  PreIntegrated, 0.039   -> 0.00079
+//   smooth TF, tolerance 1/255: Partial,       2.9e-5  -> 4.9e-6
+//   scene TF (spike), 1/255:    Partial,       1.1e-4  -> 5.3e-6
+TEST(IntegrationToleranceGPU, Bluntfin)
+{
+  tv::Scene s = Scene("bluntfin");
+  auto smooth = SmoothProperty(s);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.5).Mode, vtkTetraGPUVolumeMapper::Constant);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.05).Mode, vtkTetraGPUVolumeMapper::PreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, s.Property, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+}
+
+// The estimate's cost on the largest standard scene (616,050 tets): a few thousand sampled
+// tets, so it does not grow with the mesh. The scene's TF has a narrow spike: Constant is
+// rejected at 1/255 and its table is too costly to rebuild on every edit.
+TEST(IntegrationTolerance, LoxpostCost)
+{
+  Model m;
+  Load("loxpost", m);
+  vtkNew<Selector> sel;
+  sel->SetTolerance(1.0 / 255.0);
+  const int mode = sel->Select(m.Mesh, m.TF);
+  std::cout << "loxpost (" << m.Mesh->GetNumberOfTets() << " tets): picked " << mode << " in "
+            << sel->GetLastEstimateSeconds() * 1e3 << " ms, " << sel->GetNumberOfSegments()
+            << " segments; estimates Constant " << sel->GetEstimatedError(Selector::Constant)
+            << " PreIntegrated " << sel->GetEstimatedError(Selector::PreIntegrated) << " ("
+            << sel->GetSkipReason(Selector::PreIntegrated) << ") Partial "
+            << sel->GetEstimatedError(Selector::PartialPreIntegrated) << std::endl;
+  EXPECT_NE(mode, Selector::Constant);
+  EXPECT_LE(sel->GetEstimatedError(mode), 1.0 / 255.0);
+  sel->Select(m.Mesh, m.TF, true);
+  std::cout << "loxpost, every mode estimated: " << sel->GetLastEstimateSeconds() * 1e3
+            << " ms; PreIntegrated " << sel->GetEstimatedError(Selector::PreIntegrated)
+            << std::endl;
 }
