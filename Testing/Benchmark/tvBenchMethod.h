@@ -128,6 +128,8 @@ std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode);
 std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping);
 /// vtkTetraVolumeMapper (tvBenchRayCastMethods.cxx).
 std::unique_ptr<BenchMethod> MakeAutoMethod();
+/// vtkTetraVolumeMapper with an integration tolerance (tvBenchRayCastMethods.cxx).
+std::unique_ptr<BenchMethod> MakeAutoToleranceMethod(double tolerance);
 ///@}
 
 /// A small edit of one interior opacity node, and its exact undo.

@@ -56,6 +56,9 @@ const std::vector<BenchMethodEntry>& BenchMethods()
     { "rc-exact-noskip", [] { return MakeRayCastMethod(4, false); }, false,
       "rc-exact without empty-space skipping (what skipping saves)" },
     { "auto", MakeAutoMethod, true, "vtkTetraVolumeMapper (ray casting, else cell projection)" },
+    { "auto-tol", [] { return MakeAutoToleranceMethod(1.0 / 255.0); }, false,
+      "vtkTetraVolumeMapper with an integration tolerance of 1/255 (the cheapest mode "
+      "estimated to meet it; see \"integration\", \"estimated_error\")" },
   };
   return table;
 }

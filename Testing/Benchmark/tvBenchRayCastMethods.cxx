@@ -4,6 +4,7 @@
 //       2003 walk through face adjacency, Espinha & Celes compact data) in each integration
 //       mode; rc-exact-noskip: rc-exact without empty-space skipping (what skipping saves)
 //   auto   vtkTetraVolumeMapper (ray casting where it can run, cell projection otherwise)
+//   auto-tol  auto with an integration tolerance (the cheapest mode estimated to meet it)
 // Images are read back from the mapper's RGBA32F target (premultiplied, the volume alone),
 // outside the timed frames (ReadBackLastFloatImage), so no readback is in ms_per_frame.
 #include "tvBenchMethod.h"
@@ -30,11 +31,13 @@ namespace
 class RayCastMethod : public BenchMethod
 {
 public:
-  RayCastMethod(const char* name, int mode, bool automatic, bool skipping = true)
+  RayCastMethod(
+    const char* name, int mode, bool automatic, bool skipping = true, double tolerance = 0.0)
     : MethodName(name)
     , Mode(mode)
     , Automatic(automatic)
     , Skipping(skipping)
+    , Tolerance(tolerance)
   {
   }
 
@@ -62,6 +65,7 @@ public:
     {
       m = this->Auto;
       this->Auto->SetIntegrationMode(this->Mode);
+      this->Auto->SetIntegrationTolerance(this->Tolerance);
     }
     else
     {
@@ -165,6 +169,14 @@ public:
     {
       n.emplace_back("auto_method",
         this->Auto->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting" : "cell projection");
+      if (this->Tolerance > 0.0)
+      {
+        std::ostringstream t, e;
+        t << this->Tolerance;
+        e << this->GPU()->GetLastEstimatedError();
+        n.emplace_back("integration_tolerance", t.str());
+        n.emplace_back("estimated_error", e.str());
+      }
       if (!this->Auto->GetLastFallbackReason().empty())
       {
         n.emplace_back("fallback_reason", this->Auto->GetLastFallbackReason());
@@ -192,6 +204,7 @@ private:
   int Mode;
   bool Automatic;
   bool Skipping;
+  double Tolerance;
   BenchContext Ctx;
   OpacityNudge Nudge;
   vtkNew<vtkOpenGLTetraRayCastMapper> RC;
@@ -226,6 +239,12 @@ std::unique_ptr<BenchMethod> MakeAutoMethod()
 {
   return std::unique_ptr<BenchMethod>(
     new RayCastMethod("auto", vtkTetraGPUVolumeMapper::Auto, true));
+}
+
+std::unique_ptr<BenchMethod> MakeAutoToleranceMethod(double tolerance)
+{
+  return std::unique_ptr<BenchMethod>(
+    new RayCastMethod("auto-tol", vtkTetraGPUVolumeMapper::Auto, true, true, tolerance));
 }
 
 } // namespace tv
