@@ -69,7 +69,9 @@
  * segment of every tet, so a segment elsewhere may be worse (the tests check
  * that random chords of the mesh stay below them on the test scenes); N is an
  * estimate; the GPU's float arithmetic and its texture filtering (8-bit
- * interpolation weights on some GPUs) are not modelled. The measured image
+ * interpolation weights on some GPUs) are not modelled, so a tolerance below
+ * the GPU's own rounding (Exact's max_abs is ~1e-6 to 1e-5 on llvmpipe) is met
+ * by no mode: Exact is returned with estimate 0. The measured image
  * errors are far below the estimates on the project's scenes (see the tests).
  */
 #ifndef vtkTetraIntegrationModeSelector_h
