@@ -148,6 +148,7 @@ void vtkTetraVolumeMapper::ForwardSettings(
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
+    gpu->SetIntegrationTolerance(this->IntegrationTolerance);
     gpu->SetCaptureFloatImage(this->CaptureFloatImage);
   }
 }
@@ -262,6 +263,7 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
+  os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
 }
