@@ -394,7 +394,13 @@ void vtkTetraMesh::OrientAndMeasure()
 {
   const vtkIdType nt = this->GetNumberOfTets();
   this->LongestEdge = 0.0;
-  this->DegenerateTetIds.clear();
+  this->FlatTetIds.clear();
+  double b[6];
+  this->GetBounds(b);
+  const double flat = nt ? this->FlatTolerance *
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+        (b[5] - b[4]) * (b[5] - b[4]))
+                         : 0.0;
   for (vtkIdType t = 0; t < nt; ++t)
   {
     const double v = this->GetTetSignedVolume(t);
@@ -420,8 +426,25 @@ void vtkTetraMesh::OrientAndMeasure()
       {
         this->Info.FirstDegenerateTet = t;
       }
-      this->DegenerateTetIds.push_back(t);
+      this->FlatTetIds.push_back(t);
       continue; // no orientation to fix
+    }
+    // Smallest height = |6 V| / (2 * largest face area) = |6 V| / largest |cross product|.
+    double largest = 0.0;
+    for (int f = 0; f < 4; ++f)
+    {
+      const double* a = p[(f + 1) % 4];
+      const double* bb = p[(f + 2) % 4];
+      const double* c = p[(f + 3) % 4];
+      const double u[3] = { bb[0] - a[0], bb[1] - a[1], bb[2] - a[2] };
+      const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+        u[0] * w[1] - u[1] * w[0] };
+      largest = std::max(largest, n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+    if (std::fabs(6.0 * v) < flat * std::sqrt(largest))
+    {
+      this->FlatTetIds.push_back(t);
     }
     if (v < 0.0)
     {
@@ -652,7 +675,7 @@ double vtkTetraMesh::GetHostBytesPerTet() const
     this->Tets.capacity() * sizeof(int32_t) + this->Neighbors.capacity() * sizeof(int32_t) +
     this->Gradients.capacity() * sizeof(float) + this->Scalars.capacity() * sizeof(double) +
     this->Boundary.capacity() * sizeof(int64_t) +
-    this->DegenerateTetIds.capacity() * sizeof(vtkIdType);
+    this->FlatTetIds.capacity() * sizeof(vtkIdType);
   return bytes / static_cast<double>(nt);
 }
 
@@ -674,5 +697,6 @@ void vtkTetraMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Points: " << this->GetNumberOfPoints() << "\n";
   os << indent << "ScalarRange: " << this->ScalarRange[0] << " " << this->ScalarRange[1] << "\n";
   os << indent << "Report: " << this->Info.Summary() << "\n";
+  os << indent << "FlatTolerance: " << this->FlatTolerance << " (flat tets: " << this->FlatTetIds.size() << ")\n";
   os << indent << "HostBytesPerTet: " << this->GetHostBytesPerTet() << "\n";
 }

@@ -78,6 +78,16 @@ public:
   vtkGetMacro(DegenerateTolerance, double);
 
   /**
+   * A tet is flat when its smallest height (a vertex over the opposite face) is below this
+   * fraction of the mesh's bounding-box diagonal (default 2^-20, about 1e-6): thinner than
+   * what float coordinates of the mesh resolve, so a GPU's float face planes of it are
+   * rounding noise. Degenerate tets are flat. The GPU mappers skip flat tets; the double
+   * precision reference renders them.
+   */
+  vtkSetMacro(FlatTolerance, double);
+  vtkGetMacro(FlatTolerance, double);
+
+  /**
    * Build the model. Returns false (with vtkErrorMacro naming the cell, the
    * point or the array) when the input cannot be rendered at all; warnings
    * for what was fixed or dropped. A second call with an input whose MTime
@@ -148,10 +158,10 @@ public:
   void GetBounds(double bounds[6]) const;
   ///@}
 
-  /// The degenerate tets (see DegenerateTolerance), ascending: no ray has a segment of
-  /// positive length in them, so a renderer may skip them (in float a flat tet's barycentric
-  /// planes are rounding noise).
-  const std::vector<vtkIdType>& GetDegenerateTets() const { return this->DegenerateTetIds; }
+  /// The flat tets (FlatTolerance), ascending: degenerate ones, which hold no segment of
+  /// positive length, and ones thinner than float resolves, whose segments are that thin
+  /// except for rays within that thickness of their plane.
+  const std::vector<vtkIdType>& GetFlatTets() const { return this->FlatTetIds; }
 
   /// The longest tet edge (the longest segment a ray can have inside one tet).
   double GetLongestEdge() const { return this->LongestEdge; }
@@ -176,7 +186,8 @@ protected:
   int VectorMode;
   int VectorComponent = 0;
   double DegenerateTolerance = 1e-10;
-  std::vector<vtkIdType> DegenerateTetIds;
+  double FlatTolerance = 1.0 / (1 << 20);
+  std::vector<vtkIdType> FlatTetIds;
 
   std::vector<double> Points;
   std::vector<int32_t> Tets;

@@ -154,9 +154,10 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
       visible[t] = tf->MaxAttenuation(r[0], r[1]) > 0.0 ? 1 : 0;
     }
   });
-  // Degenerate tets hold no segment of positive length: skipping them is exact, and it keeps
-  // their float planes (rounding noise) out of the cell projection's fragment stage.
-  for (vtkIdType t : mesh->GetDegenerateTets())
+  // Flat tets (vtkTetraMesh::GetFlatTets): degenerate ones hold no segment of positive
+  // length, the others are thinner than float resolves; skipping them keeps their float
+  // planes (rounding noise) out of the fragment stages.
+  for (vtkIdType t : mesh->GetFlatTets())
   {
     visible[t] = 0;
   }

@@ -274,6 +274,15 @@ TEST(CellProjection, TorusModesAgainstReference)
   CheckModes(*s, bounds);
 }
 
+// Zero-volume tets and tets thinner than float resolves (vtkTetraMesh::GetFlatTets) among
+// normal ones: skipped, their float planes are noise (before, every mode was at rmse 0.1).
+TEST(CellProjection, SliversModesAgainstReference)
+{
+  // measured 9.6e-3, 4.7e-4, 3.5e-5, 3.5e-5 (tetra-bench, 128x128, view 0)
+  const double bounds[4] = { 2e-2, 1e-3, 7e-5, 7e-5 };
+  CheckModes(GetScene("slivers"), bounds);
+}
+
 // A non-convex mesh (rays leave and re-enter) in the meantime.
 TEST(CellProjection, NotchedGridModesAgainstReference)
 {

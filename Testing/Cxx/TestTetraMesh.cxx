@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -151,4 +152,40 @@ TEST(TetraMesh, HostBytesPerTetWithinBudget)
   ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(16)));
   EXPECT_EQ(mesh->GetNumberOfTets(), 24576);
   EXPECT_LE(mesh->GetHostBytesPerTet(), 64.0);
+}
+
+// The slivers scene (Testing/Scenes/tvSceneStability.cxx): a 10^3 grid whose layer z3 is
+// moved onto z4 (zero volume) and layer z6 to 1e-8 below z7 (thinner than float resolves at
+// z ~ 0.7), with a column of 1e-5-wide needles. Flat tets are exactly those of the two thin
+// layers; the needles, which float still resolves, are not flat.
+TEST(TetraMesh, FlatTetsAreTheLayersFloatCannotResolve)
+{
+  tv::Scene s;
+  std::string e;
+  ASSERT_TRUE(tv::MakeScene("slivers", s, e)) << e;
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(s.Grid));
+  const auto& flat = mesh->GetFlatTets();
+  const std::set<vtkIdType> flatSet(flat.begin(), flat.end());
+  EXPECT_EQ(flatSet.size(), flat.size()) << "no tet listed twice";
+  EXPECT_TRUE(std::is_sorted(flat.begin(), flat.end()));
+  EXPECT_GE(static_cast<vtkIdType>(flat.size()), mesh->GetReport().DegenerateTets);
+  const double z4 = 0.4, z7 = 0.7;
+  vtkIdType thinLayer = 0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    double zmin = 1e300, zmax = -1e300;
+    for (int k = 0; k < 4; ++k)
+    {
+      double p[3];
+      mesh->GetTetPoint(t, k, p);
+      zmin = std::min(zmin, p[2]);
+      zmax = std::max(zmax, p[2]);
+    }
+    const bool thin = (std::fabs(zmin - z4) < 1e-12 && std::fabs(zmax - z4) < 1e-12) ||
+      (zmax - zmin < 1e-7 && std::fabs(zmax - z7) < 1e-7);
+    thinLayer += thin;
+    EXPECT_EQ(thin, flatSet.count(t) == 1) << "tet " << t << " z " << zmin << " .. " << zmax;
+  }
+  EXPECT_EQ(thinLayer, 1200) << "two layers of 10 x 10 hexes, 6 tets each";
 }
