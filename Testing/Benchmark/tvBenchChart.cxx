@@ -120,6 +120,19 @@ const double Palette[][3] = { { 0.12, 0.47, 0.71 }, { 1.00, 0.50, 0.05 }, { 0.17
   { 0.84, 0.15, 0.16 }, { 0.58, 0.40, 0.74 }, { 0.55, 0.34, 0.29 }, { 0.89, 0.47, 0.76 },
   { 0.50, 0.50, 0.50 }, { 0.74, 0.74, 0.13 }, { 0.09, 0.75, 0.81 } };
 
+/// "vtk-", "cp-", "rc-" or "" (the method's family, by its name's prefix).
+std::string FamilyOf(const std::string& method)
+{
+  for (const char* f : { "vtk-", "cp-", "rc-" })
+  {
+    if (method.rfind(f, 0) == 0)
+    {
+      return f;
+    }
+  }
+  return "";
+}
+
 vtkSmartPointer<vtkTable> MakeTable(const std::vector<const Mark*>& marks)
 {
   auto t = vtkSmartPointer<vtkTable>::New();
@@ -281,10 +294,21 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
       auto table = MakeTable(sel);
       auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
       pts->SetInputData(table, 0, 1);
-      const double* c = Palette[i % (sizeof(Palette) / sizeof(Palette[0]))];
+      // The marker names the family (VTK's mappers, cell projection, ray casting, the rest),
+      // the colour the method's rank within its family, so no two methods look alike.
+      const std::string family = FamilyOf(methods[i]);
+      int rank = 0;
+      for (size_t j = 0; j < i; ++j)
+      {
+        rank += FamilyOf(methods[j]) == family;
+      }
+      const double* c = Palette[rank % (sizeof(Palette) / sizeof(Palette[0]))];
       pts->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
         static_cast<unsigned char>(255 * c[2]), 255);
-      pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      pts->SetMarkerStyle(family == "vtk-" ? vtkPlotPoints::CIRCLE
+          : family == "cp-"                ? vtkPlotPoints::SQUARE
+          : family == "rc-"                ? vtkPlotPoints::DIAMOND
+                                           : vtkPlotPoints::CROSS);
       pts->SetMarkerSize(11);
       pts->SetLabel(methods[i]);
     }
