@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -260,27 +259,6 @@ std::string SuiteMarkdown(const json& doc)
     }
   }
   return md.str();
-}
-
-bool WriteSuiteMarkdown(const json& doc, const std::string& file, std::string& error)
-{
-  try
-  {
-    const std::string text = SuiteMarkdown(doc);
-    std::ofstream f(file);
-    f << text;
-    if (!f)
-    {
-      error = "cannot write " + file;
-      return false;
-    }
-  }
-  catch (const std::exception& e)
-  {
-    error = std::string("bad suite JSON: ") + e.what();
-    return false;
-  }
-  return true;
 }
 
 } // namespace tv

@@ -123,13 +123,9 @@ std::string RunMarkdown(const json& doc)
 
 bool WriteMarkdown(const json& doc, const std::string& file, std::string& error)
 {
-  if (doc.contains("suite"))
-  {
-    return WriteSuiteMarkdown(doc, file, error);
-  }
   try
   {
-    const std::string text = RunMarkdown(doc);
+    const std::string text = doc.contains("suite") ? SuiteMarkdown(doc) : RunMarkdown(doc);
     std::ofstream f(file);
     f << text;
     if (!f)

@@ -39,8 +39,7 @@ void AnnotateSortFigures(nlohmann::json& doc);
  */
 std::string SuiteMarkdown(const nlohmann::json& doc);
 
-/// SuiteMarkdown into `file`.
-bool WriteSuiteMarkdown(const nlohmann::json& doc, const std::string& file, std::string& error);
+/// (tvBenchRunTable.h's WriteMarkdown writes it to a file.)
 
 } // namespace tv
 

@@ -168,11 +168,7 @@ Image Capture(vtkOpenGLCellProjectionMapper* m)
 Image Reference(const tv::Scene& s, int pose, int w = W, int h = H)
 {
   vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-                                    : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(s.Array.c_str());
-  EXPECT_TRUE(mesh->Build(s.Grid));
+  EXPECT_TRUE(tv::BuildSceneMesh(s, mesh));
   vtkNew<vtkCamera> cam;
   tv::ApplyPose(s.Pose(pose), cam);
   vtkNew<vtkTetraReferenceRenderer> ref;

@@ -355,11 +355,7 @@ Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, dou
 vtkSmartPointer<vtkVolumeProperty> SmoothProperty(const tv::Scene& s)
 {
   vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-                                    : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(s.Array.c_str());
-  EXPECT_TRUE(mesh->Build(s.Grid));
+  EXPECT_TRUE(tv::BuildSceneMesh(s, mesh));
   const double lo = mesh->GetScalarRange()[0], hi = mesh->GetScalarRange()[1];
   return Property({ { lo, 0.0 }, { 0.5 * (lo + hi), 0.3 }, { hi, 0.1 } }, lo, hi,
     s.Property->GetScalarOpacityUnitDistance());
@@ -372,6 +368,21 @@ tv::Scene Scene(const std::string& name)
   EXPECT_TRUE(tv::MakeScene(name, s, error)) << error;
   return s;
 }
+
+/// The smooth TF at tolerances 0.5, 0.05 and 1/255 and the scene's TF at 1/255 pick Constant,
+/// PreIntegrated, PartialPreIntegrated and PartialPreIntegrated, each image within its
+/// tolerance (RenderWithTolerance asserts that).
+void ExpectModesPicked(const char* name)
+{
+  tv::Scene s = Scene(name);
+  auto smooth = SmoothProperty(s);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.5).Mode, vtkTetraGPUVolumeMapper::Constant);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.05).Mode, vtkTetraGPUVolumeMapper::PreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, smooth, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+  EXPECT_EQ(RenderWithTolerance(s, s.Property, 1.0 / 255.0).Mode,
+    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+}
 }
 
 // Measured on llvmpipe (Mesa 22.3), 128x128, pose 0 (estimate -> image max_abs):
@@ -381,14 +392,7 @@ tv::Scene Scene(const std::string& name)
 //   scene TF (spike), 1/255:    Partial,       5.5e-5  -> 1.1e-6 (Constant's estimate 1)
 TEST(IntegrationToleranceGPU, Grid16)
 {
-  tv::Scene s = Scene("grid16");
-  auto smooth = SmoothProperty(s);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.5).Mode, vtkTetraGPUVolumeMapper::Constant);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.05).Mode, vtkTetraGPUVolumeMapper::PreIntegrated);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 1.0 / 255.0).Mode,
-    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
-  EXPECT_EQ(RenderWithTolerance(s, s.Property, 1.0 / 255.0).Mode,
-    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+  ExpectModesPicked("grid16");
 }
 
 // Measured as above:
@@ -398,14 +402,7 @@ TEST(IntegrationToleranceGPU, Grid16)
 //   scene TF (spike), 1/255:    Partial,       1.1e-4  -> 5.3e-6
 TEST(IntegrationToleranceGPU, Bluntfin)
 {
-  tv::Scene s = Scene("bluntfin");
-  auto smooth = SmoothProperty(s);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.5).Mode, vtkTetraGPUVolumeMapper::Constant);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 0.05).Mode, vtkTetraGPUVolumeMapper::PreIntegrated);
-  EXPECT_EQ(RenderWithTolerance(s, smooth, 1.0 / 255.0).Mode,
-    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
-  EXPECT_EQ(RenderWithTolerance(s, s.Property, 1.0 / 255.0).Mode,
-    vtkTetraGPUVolumeMapper::PartialPreIntegrated);
+  ExpectModesPicked("bluntfin");
 }
 
 // The estimate's cost on the largest standard scene (616,050 tets): a few thousand sampled

@@ -97,10 +97,7 @@ void CheckScene(const Bound& b)
   ASSERT_TRUE(tv::MakeScene(b.Scene, s, error)) << error;
   ASSERT_FALSE(s.CellScalars);
   vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(s.Array.c_str());
-  ASSERT_TRUE(mesh->Build(s.Grid));
+  ASSERT_TRUE(tv::BuildSceneMesh(s, mesh));
   auto p = IsoProperty(s, mesh->GetScalarRange());
   vtkNew<vtkOpenGLCellProjectionMapper> m;
   m->SetInputData(s.Grid);

@@ -44,10 +44,7 @@ TEST(Scenes, StabilityScenesBuildAndValidate)
     ASSERT_TRUE(tv::MakeScene(name, s, error)) << name << ": " << error;
     ASSERT_TRUE(s.Property) << name;
     vtkNew<vtkTetraMesh> mesh;
-    mesh->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-    mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-    mesh->SetArrayName(s.Array.c_str());
-    ASSERT_TRUE(mesh->Build(s.Grid)) << name;
+    ASSERT_TRUE(tv::BuildSceneMesh(s, mesh)) << name;
     const tv::CameraPose a = s.Pose(0), b = s.Pose(1);
     double d = 0;
     for (int k = 0; k < 3; ++k)

@@ -3,7 +3,9 @@
 #include "tvSceneBuilders.h"
 
 #include "vtkStructuredToTetrahedra.h"
+#include "vtkTetraMesh.h"
 
+#include "vtkAbstractMapper.h" // VTK_SCALAR_MODE_*, VTK_GET_ARRAY_BY_NAME
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -285,6 +287,15 @@ CameraPose Scene::Pose(int k) const
   p.Near = std::max(this->Distance - 1.05 * this->Radius, 1e-3 * this->Radius);
   p.Far = this->Distance + 1.05 * this->Radius;
   return p;
+}
+
+bool BuildSceneMesh(const Scene& s, vtkTetraMesh* mesh)
+{
+  mesh->SetScalarMode(
+    s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  mesh->SetArrayName(s.Array.c_str());
+  return mesh->Build(s.Grid);
 }
 
 void ApplyPose(const CameraPose& p, vtkCamera* c)

@@ -18,6 +18,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkTetraMesh;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
 
@@ -75,6 +76,10 @@ bool MakeMeshScene(const std::string& file, const std::string& array, Scene& sce
 
 /// The TF recipe (several nodes and a narrow spike) over [lo, hi]; unit distance from the mesh size.
 vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance);
+
+/// Build `mesh` (vtkTetraMesh) from the scene's grid with the scene's array (point or cell
+/// data, by name); false when the mesh rejects it (it reports why).
+bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh);
 
 /// Set a VTK camera to a pose (including its clipping range).
 void ApplyPose(const CameraPose& pose, vtkCamera* camera);
