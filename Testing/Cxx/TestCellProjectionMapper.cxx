@@ -279,6 +279,17 @@ TEST(CellProjection, SliversModesAgainstReference)
   CheckModes(GetScene("slivers"), bounds);
 }
 
+// A view along the faces of a regular grid: pixel rays lie in tet faces and edges, where a
+// face's plane bounds nothing (its root is noise) and the rasterizer gives the pixel to one
+// of the tets sharing the face (before, such pixels lost or doubled their segment: Exact at
+// rmse 2.8e-3).
+TEST(CellProjection, GrazingModesAgainstReference)
+{
+  // measured 3.2e-3, 8.5e-5, 7.8e-6, 7.8e-6 (MPVO order)
+  const double bounds[4] = { 6.5e-3, 1.7e-4, 1.6e-5, 1.6e-5 };
+  CheckModes(GetScene("grazing"), bounds);
+}
+
 // A non-convex mesh (rays leave and re-enter) in the meantime.
 TEST(CellProjection, NotchedGridModesAgainstReference)
 {

@@ -58,25 +58,46 @@ void main()
     dot(vPlane2.xyz, o) + vPlane2.w, dot(vPlane3.xyz, o) + vPlane3.w);
   vec4 B = vec4(dot(vPlane0.xyz, d), dot(vPlane1.xyz, d), dot(vPlane2.xyz, d),
     dot(vPlane3.xyz, d));
+  // A ray within 1e-5 rad of a face's plane (|B_i| <= 1e-5 |n_i|) does not bound the segment
+  // through that face: its root is noise. The face decides afterwards, at the segment's
+  // middle: outside it (lambda_i < -1e-5) the ray misses the tet. A ray in the face itself
+  // (|lambda_i| <= 1e-5) runs along the boundary of the tet's projection, which is also
+  // the boundary of its neighbour's: the rasterizer's tie rule (a pixel centre on an edge
+  // belongs to one side) has already given the pixel to one of them, so it is kept.
+  vec4 P[4] = vec4[4](vPlane0, vPlane1, vPlane2, vPlane3);
   float tIn = 0.0;
+  int inPlane = 0;
   for (int i = 0; i < 4; ++i)
   {
-    if (B[i] > 0.0)
+    float tol = 1e-5 * length(P[i].xyz);
+    if (B[i] > tol)
     {
       tIn = max(tIn, -A[i] / B[i]);
     }
-    else if (B[i] < 0.0)
+    else if (B[i] < -tol)
     {
       tOut = min(tOut, -A[i] / B[i]);
     }
-    else if (A[i] < 0.0)
+    else
     {
-      discard; // parallel to a face and outside it
+      inPlane |= 1 << i;
     }
   }
   if (!(tOut > tIn))
   {
     discard;
+  }
+  if (inPlane != 0)
+  {
+    float tMid = 0.5 * (tIn + tOut);
+    for (int i = 0; i < 4; ++i)
+    {
+      float l = A[i] + B[i] * tMid;
+      if (((inPlane >> i) & 1) != 0 && l < -1e-5)
+      {
+        discard;
+      }
+    }
   }
   if (tvCategorical != 0)
   {
