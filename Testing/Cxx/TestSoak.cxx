@@ -46,8 +46,12 @@
 namespace
 {
 constexpr int Size = 128;
-constexpr int Window = 8; // frames of the warm-up window and of the final window
-constexpr int TFEvery = 5;
+constexpr int DefaultPool = 8; // poses per cycle
+constexpr int TFEvery = 4;      // frames per TF state (a TF edit every 4 frames)
+
+/// llvmpipe's rasterizer threads keep a varying number of ~13.7 MiB allocations alive after a
+/// frame (see the header): the soak runs llvmpipe without them, unless LP_NUM_THREADS is set.
+const bool SynchronousLlvmpipe = setenv("LP_NUM_THREADS", "0", 0) == 0;
 
 /// The resident set after glibc has returned its free heap pages (malloc_trim): memory that
 /// is still allocated, not what the allocator keeps for reuse after a large temporary.
@@ -124,46 +128,67 @@ tv::CameraPose RandomPose(const tv::Scene& s, const double bounds[6], bool insid
 
 /// The scene's TF nodes as built, and random edits of them (opacities scaled by 0.3..2, one
 /// colour node recoloured).
-class TFEditor
+/// A pool of transfer-function states: state 0 is the scene's TF as built, each other one a
+/// random edit of it (every opacity node rescaled by 0.3..2, one colour node recoloured).
+/// Each state is a full set of node values, so applying state j always gives the same TF.
+class TFPool
 {
 public:
-  explicit TFEditor(vtkVolumeProperty* p)
+  TFPool(vtkVolumeProperty* p, int states, std::mt19937& rng)
     : Opacity(p->GetScalarOpacity())
     , Color(p->GetRGBTransferFunction())
   {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<std::vector<double>> op0, col0;
     for (int i = 0; i < this->Opacity->GetSize(); ++i)
     {
       std::vector<double> n(4);
       this->Opacity->GetNodeValue(i, n.data());
-      this->OpacityNodes.push_back(n);
+      op0.push_back(n);
+    }
+    for (int i = 0; i < this->Color->GetSize(); ++i)
+    {
+      std::vector<double> n(6);
+      this->Color->GetNodeValue(i, n.data());
+      col0.push_back(n);
+    }
+    this->OpacityStates.push_back(op0);
+    this->ColorStates.push_back(col0);
+    for (int j = 1; j < states; ++j)
+    {
+      auto op = op0;
+      for (auto& n : op)
+      {
+        n[1] = std::min(1.0, n[1] * (0.3 + 1.7 * u(rng)));
+      }
+      auto col = col0;
+      if (!col.empty())
+      {
+        const size_t k = static_cast<size_t>(u(rng) * col.size()) % col.size();
+        col[k][1] = u(rng);
+        col[k][2] = u(rng);
+        col[k][3] = u(rng);
+      }
+      this->OpacityStates.push_back(op);
+      this->ColorStates.push_back(col);
     }
   }
-  void Edit(std::mt19937& rng)
+  void Apply(int j)
   {
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int i = 0; i < this->Opacity->GetSize(); ++i)
+    for (size_t i = 0; i < this->OpacityStates[j].size(); ++i)
     {
-      std::vector<double> n = this->OpacityNodes[i];
-      n[1] = std::min(1.0, n[1] * (0.3 + 1.7 * u(rng)));
-      this->Opacity->SetNodeValue(i, n.data());
+      this->Opacity->SetNodeValue(static_cast<int>(i), this->OpacityStates[j][i].data());
     }
-    const int nc = this->Color->GetSize();
-    if (nc > 0)
+    for (size_t i = 0; i < this->ColorStates[j].size(); ++i)
     {
-      double n[6];
-      const int k = static_cast<int>(u(rng) * nc) % nc;
-      this->Color->GetNodeValue(k, n);
-      n[1] = u(rng);
-      n[2] = u(rng);
-      n[3] = u(rng);
-      this->Color->SetNodeValue(k, n);
+      this->Color->SetNodeValue(static_cast<int>(i), this->ColorStates[j][i].data());
     }
   }
 
 private:
   vtkPiecewiseFunction* Opacity;
   vtkColorTransferFunction* Color;
-  std::vector<std::vector<double>> OpacityNodes;
+  std::vector<std::vector<std::vector<double>>> OpacityStates, ColorStates;
 };
 
 class Soak : public testing::TestWithParam<std::string>
@@ -178,19 +203,18 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   {
     GTEST_SKIP() << name << " is not in tetra-bench's method table: its mapper is not in this build";
   }
-  const int frames = std::max(2 * Window, static_cast<int>(EnvNumber("TV_SOAK_FRAMES", 24)));
-  // cp-exact's resident set wanders without settling within this test's window: 24-frame
-  // growth 13.8 to 59.4 MiB over six runs, a 120-frame run between 341 and 392 MiB, up and
-  // down (not monotonic). A short run cannot tell that from a leak, so the short version skips
-  // it (reported as skipped, not passed); ./run soak (500 frames) keeps measuring it.
-  if (name == "cp-exact" && frames < 100)
-  {
-    GTEST_SKIP() << "cp-exact's resident set wanders by up to ~60 MiB over the first frames; "
-                    "its memory check needs the long soak (./run soak, TV_SOAK_FRAMES >= 100)";
-  }
-  const double boundMiB = EnvNumber("TV_SOAK_RSS_MIB", name == "cp-exact" ? 64.0 : 16.0);
-  // The resident set is printed every TV_SOAK_TRACE frames (default 50).
-  const int trace = std::max(1, static_cast<int>(EnvNumber("TV_SOAK_TRACE", 50)));
+  // The schedule repeats with period `pool`: frame k renders pose k mod pool with TF state
+  // (k mod pool) / TFEvery, so every cycle is the same sequence of frames.
+  const int pool = std::max(1, static_cast<int>(EnvNumber("TV_SOAK_POOL", DefaultPool)));
+  const int frames = std::max(2 * pool, static_cast<int>(EnvNumber("TV_SOAK_FRAMES", 4 * DefaultPool)));
+  const int cycles = frames / pool;
+  const double boundMiB = EnvNumber("TV_SOAK_RSS_MIB", 2.0);
+  // The resident set is printed every TV_SOAK_TRACE frames (default: at the end of each cycle).
+  const int trace = std::max(1, static_cast<int>(EnvNumber("TV_SOAK_TRACE", pool)));
+  const char* lpThreads = std::getenv("LP_NUM_THREADS");
+  std::printf("soak %s: %d frames, %d cycles of %d poses, LP_NUM_THREADS=%s%s\n", name.c_str(),
+    frames, cycles, pool, lpThreads ? lpThreads : "(unset)",
+    SynchronousLlvmpipe ? "" : " (could not be set)");
 
   tv::Scene scene;
   std::string error;
@@ -245,22 +269,40 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   };
   EXPECT_EQ(glErrors(), "") << "GL errors after setup";
 
+  // The pools: `pool` random poses (seeded; every third one inside the mesh, so inside and
+  // outside views both occur in every cycle) and the TF states of one cycle.
   std::mt19937 rng(20261212u);
-  TFEditor tf(scene.Property);
+  std::vector<tv::CameraPose> poses;
+  std::vector<bool> insidePose;
+  for (int i = 0; i < pool; ++i)
+  {
+    const bool inside = pool > 1 && i % 3 == 1;
+    insidePose.push_back(inside);
+    poses.push_back(RandomPose(scene, bounds, inside, rng));
+  }
+  const int tfStates = (pool + TFEvery - 1) / TFEvery;
+  TFPool tf(scene.Property, tfStates, rng);
+  // TV_SOAK_LEAK_KB: a deliberate leak of that many KiB a frame (written, so resident), to
+  // show that the check catches one.
+  const size_t leakBytes = static_cast<size_t>(1024.0 * EnvNumber("TV_SOAK_LEAK_KB", 0.0));
+  std::vector<std::vector<char>> leaked;
   std::vector<float> img;
-  double rssWarm = 0.0, rssEnd = 0.0, rssPeak = 0.0;
+  std::vector<double> cycleEnd; // live resident set after the last frame of each cycle
+  double rssPeak = 0.0;
   int insideFrames = 0, tfEdits = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k)
+  for (int k = 0; k < cycles * pool; ++k)
   {
-    const bool inside = (rng() % 3) == 0;
+    const int i = k % pool;
+    const bool inside = insidePose[i];
     insideFrames += inside ? 1 : 0;
-    if (k > 0 && k % TFEvery == 0)
+    const bool edit = i % TFEvery == 0 && (tfStates > 1 || k == 0);
+    if (edit)
     {
-      tf.Edit(rng);
-      ++tfEdits;
+      tf.Apply(i / TFEvery);
+      tfEdits += k > 0 ? 1 : 0;
     }
-    const tv::CameraPose pose = RandomPose(scene, bounds, inside, rng);
+    const tv::CameraPose& pose = poses[i];
     ASSERT_TRUE(method->RenderFrame(pose, error)) << name << " frame " << k << ": " << error;
     const std::string codes = glErrors();
     ASSERT_EQ(codes, "") << name << " frame " << k << (inside ? " (inside)" : " (outside)")
@@ -274,39 +316,58 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
     }
     ASSERT_EQ(bad, 0) << name << " frame " << k << (inside ? " (inside)" : " (outside)")
                       << ": NaN/Inf values in the image";
-    // Live resident set (after malloc_trim): its peak over the first Window frames (the
-    // warm-up) and over the last Window frames. The mapper's buffers follow what is in view
-    // (grid32 under VTK's projected tetrahedra swings by ~14 MiB between inside and outside
-    // views), so peaks of windows are compared, not two single frames.
+    if (leakBytes > 0)
+    {
+      leaked.emplace_back(leakBytes, static_cast<char>(k | 1));
+    }
     const double live = LiveResidentBytes();
-    if (k < Window)
-    {
-      rssWarm = std::max(rssWarm, live);
-    }
-    if (k >= frames - Window)
-    {
-      rssEnd = std::max(rssEnd, live);
-    }
     rssPeak = std::max(rssPeak, live);
+    if (i == pool - 1)
+    {
+      cycleEnd.push_back(live);
+    }
     if ((k + 1) % trace == 0)
     {
-      std::printf("soak %s: frame %d%s, resident set %.1f MiB\n", name.c_str(), k + 1, inside ? " (inside)" : "",
-        live / 1048576.0);
+      const double dx = pose.Position[0] - scene.Center[0], dy = pose.Position[1] - scene.Center[1],
+                   dz = pose.Position[2] - scene.Center[2];
+      const struct mallinfo2 mi = mallinfo2();
+      std::printf("soak %s: frame %d (pose %d%s, TF %d%s, eye at %.2f radii), resident set %.1f "
+                  "MiB, malloc in use %.1f MiB (%.1f MiB of it mmapped)\n",
+        name.c_str(), k + 1, i, inside ? ", inside" : "", i / TFEvery, edit ? " applied" : "",
+        std::sqrt(dx * dx + dy * dy + dz * dz) / scene.Radius, live / 1048576.0,
+        (mi.uordblks + mi.hblkhd) / 1048576.0, mi.hblkhd / 1048576.0);
     }
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   method->TearDown();
-  const double growthMiB = (rssEnd - rssWarm) / (1024.0 * 1024.0);
+  // After the first cycle every pose and TF state has been rendered once, so every buffer and
+  // driver high-water mark of the schedule has been reached; the end of each later cycle is
+  // the same frame again and must not hold more memory than the end of the first.
+  ASSERT_GE(cycleEnd.size(), 2u);
+  double worst = 0.0;
+  std::string ends;
+  for (size_t c = 0; c < cycleEnd.size(); ++c)
+  {
+    worst = std::max(worst, cycleEnd[c] - cycleEnd[0]);
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%s%.1f", c ? " " : "", cycleEnd[c] / 1048576.0);
+    ends += buf;
+  }
+  const double growthMiB = worst / 1048576.0;
   std::printf("soak %s: %d frames (%d inside, %d TF edits) in %.1f s, %.1f ms/frame; live "
-              "resident set: peak %.1f MiB over the first %d frames, %.1f MiB over the last %d "
-              "(growth %.2f MiB; peak of the run %.1f MiB)\n",
-    name.c_str(), frames, insideFrames, tfEdits, seconds, 1000.0 * seconds / frames,
-    rssWarm / 1048576.0, Window, rssEnd / 1048576.0, Window, growthMiB, rssPeak / 1048576.0);
+              "resident set at the end of each cycle: %s MiB (growth over the first %.2f MiB, "
+              "bound %.1f; peak of the run %.1f MiB)\n",
+    name.c_str(), cycles * pool, insideFrames, tfEdits, seconds, 1000.0 * seconds / (cycles * pool),
+    ends.c_str(), growthMiB, boundMiB, rssPeak / 1048576.0);
   RecordProperty("rss_growth_mib", std::to_string(growthMiB));
-  EXPECT_GT(insideFrames, 0);
-  EXPECT_LE(growthMiB, boundMiB) << name << ": the resident set grew by " << growthMiB
-                                 << " MiB from the first " << Window << " frames to the last " << Window;
+  if (pool > 1)
+  {
+    EXPECT_GT(insideFrames, 0);
+  }
+  EXPECT_LE(growthMiB, boundMiB) << name << ": the live resident set at the end of a cycle grew by "
+                                 << growthMiB << " MiB over its value at the end of the first ("
+                                 << ends << " MiB)";
 }
 
 // The GPU mappers (skipped until they are in the method table) and VTK's projected tetrahedra
