@@ -1,20 +1,35 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Soak (issue 8, item 5): many frames of one GPU mapper on a mid-size scene (grid32, 196,608
-// tets, at 128x128) with random cameras, inside and outside the mesh (seeded), and a random
-// transfer-function edit every 5 frames, through tetra-bench's method table and classes (the
-// same rendering code as the benchmark). Asserted for every frame: the frame renders, the GL
-// reports no error (glGetError on the render window's context after the frame) and the image
-// (read back every frame) has no NaN or Inf. Asserted over the run: stable memory, i.e. the
-// peak live resident set (/proc/self/statm after malloc_trim) over the last 8 frames exceeds
-// its peak over the first 8 (the warm-up) by at most TV_SOAK_RSS_MIB (default 16) MiB.
-// Measured (vtk-projected-tetra, llvmpipe, 100 frames): the live set swings by ~14 MiB with
-// the view (177 to 192 MiB) and stays within 189.6 to 192.3 MiB from frame 11 on; a leak of one float per tet per frame would add
-// ~0.75 MiB a frame.
+// tets, at 128x128) through tetra-bench's method table and classes (the same rendering code as
+// the benchmark), on a cyclic schedule: a seeded pool of P random poses (every third one inside
+// the mesh, the others outside looking at it) and of P/4 random transfer-function states (every
+// opacity node rescaled, one colour node recoloured); frame k renders pose k mod P with TF
+// state (k mod P) / 4, i.e. a TF edit every 4 frames. Asserted for every frame: the frame
+// renders, the GL reports no error (glGetError on the window's context) and the image (read
+// back every frame) has no NaN or Inf. Asserted over the run: the live resident set
+// (/proc/self/statm after malloc_trim) after the last frame of each cycle exceeds its value
+// after the last frame of the first cycle by at most TV_SOAK_RSS_MIB (default 2) MiB. The first
+// cycle has rendered every pose and TF state, so every high-water mark of the schedule (the
+// mappers' buffers follow what is in view) has been reached; the end of a later cycle is the
+// same frame again. A leak of 100 KiB a frame fails it within the ctest run
+// (TV_SOAK_LEAK_KB=100 injects one: rc-exact 201.1, 201.9, 202.7, 203.4 MiB, growth 2.34).
 //
-// TV_SOAK_FRAMES sets the frame count (default 24 here; `./run soak` runs 500), TV_SOAK_TRACE
-// how often the resident set is printed (default every 50 frames). A method that
-// is not in the method table (its mapper is not in this build) is skipped with the reason,
-// and so is one that reports itself unsupported on this window.
+// Why llvmpipe runs without its rasterizer threads here (LP_NUM_THREADS=0 unless the caller
+// sets it): with them, cp-exact's live set wandered (a 120-frame run: 292 to 392 MiB, up and
+// down, not monotonic). A per-frame trace showed that malloc's in-use bytes follow the resident
+// set exactly (RSS - in use stays at 139 MiB), that they move in steps of 12.6 to 13.7 MiB, and
+// that they move with the pose held fixed: the same pose and TF rendered 40 times
+// (TV_SOAK_POOL=1 LP_NUM_THREADS=2) gave 168.1, 180.6, 191.6, 204.2, 216.9 MiB in use, back and
+// forth. So it is memory the threaded llvmpipe keeps alive between frames in amounts that
+// depend on thread timing (presumably its binned scenes in flight), not a leak of the mapper
+// and not fragmentation. With LP_NUM_THREADS=0 the same 60 random frames kept cp-exact at 224.5
+// MiB (85.4 to 85.5 MiB in use) and every mapper ends every cycle within 0.2 MiB of the first.
+//
+// TV_SOAK_FRAMES sets the frame count (default 4 cycles, 32 frames, in ctest; `./run soak` runs
+// 500), TV_SOAK_POOL the cycle length P (default 8; 1 renders one pose over and over),
+// TV_SOAK_TRACE how often the resident set and malloc's in-use bytes are printed (default at
+// the end of each cycle). A method that is not in the method table (its mapper is not in this
+// build) is skipped with the reason, and so is one that reports itself unsupported.
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
