@@ -23,7 +23,10 @@
 // forth. So it is memory the threaded llvmpipe keeps alive between frames in amounts that
 // depend on thread timing (presumably its binned scenes in flight), not a leak of the mapper
 // and not fragmentation. With LP_NUM_THREADS=0 the same 60 random frames kept cp-exact at 224.5
-// MiB (85.4 to 85.5 MiB in use) and every mapper ends every cycle within 0.2 MiB of the first.
+// MiB (85.4 to 85.5 MiB in use). Measured with it (2 shared cores, llvmpipe, Xvfb), growth
+// over the first cycle's end: ctest's 32 frames, cp-exact / rc-exact / auto /
+// vtk-projected-tetra 0.00 / 0.00 / 0.00 / 0.02 MiB, 60 s for the four; cp-exact over 500
+// frames (496, 62 cycles) 0.00 MiB, 224.6 MiB at every cycle's end, 560 ms a frame.
 //
 // TV_SOAK_FRAMES sets the frame count (default 4 cycles, 32 frames, in ctest; `./run soak` runs
 // 500), TV_SOAK_POOL the cycle length P (default 8; 1 renders one pose over and over),
