@@ -15,7 +15,7 @@
 // (TV_SOAK_LEAK_KB=100 injects one: rc-exact 201.1, 201.9, 202.7, 203.4 MiB, growth 2.34).
 //
 // Why llvmpipe runs without its rasterizer threads here (LP_NUM_THREADS=0 unless the caller
-// sets it): with them, cp-exact's live set wandered (a 120-frame run: 292 to 392 MiB, up and
+// sets it): with them, cp-exact's live set wandered (a 100-frame run: 292 to 392 MiB, up and
 // down, not monotonic). A per-frame trace showed that malloc's in-use bytes follow the resident
 // set exactly (RSS - in use stays at 139 MiB), that they move in steps of 12.6 to 13.7 MiB, and
 // that they move with the pose held fixed: the same pose and TF rendered 40 times
@@ -26,7 +26,8 @@
 // MiB (85.4 to 85.5 MiB in use). Measured with it (2 shared cores, llvmpipe, Xvfb), growth
 // over the first cycle's end: ctest's 32 frames, cp-exact / rc-exact / auto /
 // vtk-projected-tetra 0.00 / 0.00 / 0.00 / 0.02 MiB, 60 s for the four; cp-exact over 500
-// frames (496, 62 cycles) 0.00 MiB, 224.6 MiB at every cycle's end, 560 ms a frame.
+// frames (496, 62 cycles; TV_SOAK_FRAMES=500 TV_SOAK_TRACE=40 build/bin/TestSoak) 0.00 MiB
+// (224.6 MiB at every cycle's end), rc-exact 0.00, auto 0.00, vtk-projected-tetra 0.08 MiB.
 //
 // TV_SOAK_FRAMES sets the frame count (default 4 cycles, 32 frames, in ctest; `./run soak` runs
 // 500), TV_SOAK_POOL the cycle length P (default 8; 1 renders one pose over and over),
