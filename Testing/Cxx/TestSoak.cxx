@@ -2,8 +2,8 @@
 // Soak (issue 8, item 5): many frames of one GPU mapper on a mid-size scene (grid32, 196,608
 // tets, at 128x128) through tetra-bench's method table and classes (the same rendering code as
 // the benchmark), on a cyclic schedule: a seeded pool of P random poses (every third one inside
-// the mesh, the others outside looking at it) and of P/4 random transfer-function states (every
-// opacity node rescaled, one colour node recoloured); frame k renders pose k mod P with TF
+// the mesh, the others outside looking at it) and of P/4 transfer-function states (the scene's
+// own, then random edits of it: every opacity node rescaled, one colour node recoloured); frame k renders pose k mod P with TF
 // state (k mod P) / 4, i.e. a TF edit every 4 frames. Asserted for every frame: the frame
 // renders, the GL reports no error (glGetError on the window's context) and the image (read
 // back every frame) has no NaN or Inf. Asserted over the run: the live resident set
