@@ -384,9 +384,17 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   {
     EXPECT_GT(insideFrames, 0);
   }
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer holds freed memory in its quarantine (up to 256 MiB) to catch uses after
+  // free, so the resident set grows by design; LeakSanitizer checks leaks in this build, at
+  // exit. The frames' GL and NaN checks above still ran, under the sanitizer.
+  std::printf("soak %s: resident-set check not applied under AddressSanitizer (quarantine)\n",
+    name.c_str());
+#else
   EXPECT_LE(growthMiB, boundMiB) << name << ": the live resident set at the end of a cycle grew by "
                                  << growthMiB << " MiB over its value at the end of the first ("
                                  << ends << " MiB)";
+#endif
 }
 
 // The GPU mappers (skipped until they are in the method table) and VTK's projected tetrahedra
