@@ -2,6 +2,7 @@
 // The failure table of the stability suite as Markdown (tvBenchSuite.h): methods as columns,
 // scenes as rows; then one line per failure; then the visibility sorts per scene.
 #include "tvBenchSuite.h"
+#include "tvBenchText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,32 +18,11 @@ namespace
 {
 std::string Num(const json& v, const char* fmt = "%.2g")
 {
-  if (!v.is_number())
-  {
-    return "n/a";
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v.get<double>());
-  return buf;
+  return text::Number(v, fmt, "n/a");
 }
 
-std::string Text(const json& r, const char* key)
-{
-  return r.contains(key) && r[key].is_string() ? r[key].get<std::string>() : std::string();
-}
-
-/// Markdown table cells must not contain '|' or line breaks.
-std::string Cell(std::string s)
-{
-  for (auto& c : s)
-  {
-    if (c == '|' || c == '\n')
-    {
-      c = (c == '|') ? '/' : ' ';
-    }
-  }
-  return s;
-}
+using text::Cell;
+using text::Text;
 
 /// The table cell of one result, and its failure line ("" when it did not fail).
 std::string Verdict(const json& r, double limit, std::string& why)

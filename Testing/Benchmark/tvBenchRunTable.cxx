@@ -2,6 +2,7 @@
 #include "tvBenchRunTable.h"
 
 #include "tvBenchSuite.h"
+#include "tvBenchText.h"
 
 #include <cmath>
 #include <cstdio>
@@ -15,39 +16,17 @@ using nlohmann::json;
 
 namespace
 {
+/// `v` with `fmt`, or "" when it is not a finite number.
 std::string Fmt(const json& v, const char* fmt)
 {
-  if (!v.is_number() || !std::isfinite(v.get<double>()))
-  {
-    return "";
-  }
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), fmt, v.get<double>());
-  return buf;
-}
-
-std::string Str(const json& r, const char* key)
-{
-  return r.contains(key) && r[key].is_string() ? r[key].get<std::string>() : std::string();
-}
-
-std::string NoBars(std::string s)
-{
-  for (auto& c : s)
-  {
-    if (c == '|' || c == '\n')
-    {
-      c = ' ';
-    }
-  }
-  return s;
+  return v.is_number() && std::isfinite(v.get<double>()) ? text::Number(v, fmt, "") : "";
 }
 
 const json* Find(const json& scene, const std::string& method)
 {
   for (const auto& r : scene["results"])
   {
-    if (Str(r, "method") == method)
+    if (text::Text(r, "method") == method)
     {
       return &r;
     }
@@ -58,7 +37,7 @@ const json* Find(const json& scene, const std::string& method)
 /// a / b as "%.2f" when both are positive finite numbers.
 std::string Ratio(const json& a, const json* b, const char* key)
 {
-  if (!b || Str(*b, "status") != "ok" || !a.contains(key) || !b->contains(key) ||
+  if (!b || text::Text(*b, "status") != "ok" || !a.contains(key) || !b->contains(key) ||
     !a[key].is_number() || !(*b)[key].is_number())
   {
     return "";
@@ -76,7 +55,7 @@ std::string RunMarkdown(const json& doc)
 {
   std::ostringstream md;
   const json& m = doc.contains("machine") ? doc["machine"] : json::object();
-  md << "Machine: " << Str(m, "gl_renderer") << ", " << Str(m, "gl_version") << ", "
+  md << "Machine: " << text::Text(m, "gl_renderer") << ", " << text::Text(m, "gl_version") << ", "
      << (m.contains("cpus") ? m["cpus"].dump() : std::string("?")) << " cpus; "
      << (doc.contains("frames") ? doc["frames"].dump() : std::string("?"))
      << " timed frames per method. Ratios are to vtk-projected-tetra on the same scene.\n\n";
@@ -86,12 +65,12 @@ std::string RunMarkdown(const json& doc)
   std::vector<std::string> notes;
   for (const auto& s : doc["scenes"])
   {
-    const std::string name = Str(s, "name");
+    const std::string name = text::Text(s, "name");
     const json* pt = Find(s, "vtk-projected-tetra");
     for (const auto& r : s["results"])
     {
-      const std::string method = Str(r, "method");
-      const std::string status = Str(r, "status");
+      const std::string method = text::Text(r, "method");
+      const std::string status = text::Text(r, "status");
       md << "| " << name << " | " << (s.contains("tets") ? s["tets"].dump() : "") << " | "
          << method << " | " << status << " | ";
       if (status == "ok")
@@ -106,7 +85,7 @@ std::string RunMarkdown(const json& doc)
       else
       {
         md << " |  |  |  |  |  |  |  |  |  |\n";
-        notes.push_back("- " + name + ", " + method + ": " + status + ": " + Str(r, "reason"));
+        notes.push_back("- " + name + ", " + method + ": " + status + ": " + text::Text(r, "reason"));
       }
     }
   }
@@ -115,7 +94,7 @@ std::string RunMarkdown(const json& doc)
     md << "\n";
     for (const auto& n : notes)
     {
-      md << NoBars(n) << "\n";
+      md << text::Cell(n) << "\n";
     }
   }
   return md.str();
