@@ -32,26 +32,7 @@ using Image = std::vector<float>;
 Image ReferenceImage(vtkUnstructuredGrid* grid, const std::string& array, vtkVolumeProperty* p,
   vtkCamera* cam, int mode, std::vector<float>* depth = nullptr)
 {
-  vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
-  mesh->SetArrayName(array.c_str());
-  EXPECT_TRUE(mesh->Build(grid));
-  vtkNew<vtkTetraReferenceRenderer> ref;
-  ref->SetMesh(mesh);
-  ref->SetProperty(p);
-  ref->SetCamera(cam);
-  ref->SetSize(Size, Size);
-  ref->SetIsoSurfaceMode(mode);
-  EXPECT_TRUE(ref->Render());
-  EXPECT_EQ(ref->GetBrokenWalks(), 0);
-  auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
-  if (depth)
-  {
-    auto* z = vtkFloatArray::SafeDownCast(ref->GetDepthOutput()->GetPointData()->GetScalars());
-    depth->assign(z->GetPointer(0), z->GetPointer(0) + Size * Size);
-  }
-  return Image(a->GetPointer(0), a->GetPointer(0) + 4 * Size * Size);
+  return tvtest::Reference(grid, array, false, p, cam, Size, Size, mode, depth);
 }
 
 void Shade(vtkVolumeProperty* p)

@@ -90,8 +90,12 @@ std::vector<float> Capture(const MapperPointer& m)
   return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
 }
 
+/// The exact image (premultiplied RGBA float); with `isoSurfaceMode` (vtkTetraReferenceRenderer::
+/// IsoSurfaceModes) the property's isosurfaces, and with `depth` the window depth of the first
+/// opaque surface per pixel (1 where none).
 inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
-  vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size)
+  vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size,
+  int isoSurfaceMode = 0, std::vector<float>* depth = nullptr)
 {
   vtkNew<vtkTetraMesh> mesh;
   mesh->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
@@ -103,9 +107,15 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
   ref->SetProperty(property);
   ref->SetCamera(camera);
   ref->SetSize(w, h);
+  ref->SetIsoSurfaceMode(isoSurfaceMode);
   EXPECT_TRUE(ref->Render());
   EXPECT_EQ(ref->GetBrokenWalks(), 0);
   auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
+  if (depth)
+  {
+    auto* z = vtkFloatArray::SafeDownCast(ref->GetDepthOutput()->GetPointData()->GetScalars());
+    depth->assign(z->GetPointer(0), z->GetPointer(0) + z->GetNumberOfTuples());
+  }
   return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
 }
 
