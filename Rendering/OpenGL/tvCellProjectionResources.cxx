@@ -14,6 +14,7 @@
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
+#include "tvScopedVolumeGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -386,14 +387,7 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
     return false;
   }
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport savedViewport(state);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlend(state);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(state);
-  vtkOpenGLState::ScopedglClearColor savedClear(state);
-  vtkOpenGLState::ScopedglEnableDisable savedBlendOn(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(state, GL_CULL_FACE);
+  tvScopedVolumeGLState saved(state);
 
   if (!this->CopySceneDepth(window, frame, error))
   {

@@ -5,6 +5,7 @@
 #include "tvOpenGLTransferFunction.h"
 #include "tvRayCastPrograms.h"
 #include "tvRayCastTargets.h"
+#include "tvScopedVolumeGLState.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -333,16 +334,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   vtkOpenGLState* ostate = win->GetState();
-  vtkOpenGLState::ScopedglViewport svp(ostate);
-  vtkOpenGLState::ScopedglBlendFuncSeparate sbf(ostate);
-  vtkOpenGLState::ScopedglDepthFunc sdf(ostate);
-  vtkOpenGLState::ScopedglDepthMask sdm(ostate);
-  vtkOpenGLState::ScopedglColorMask scm(ostate);
-  vtkOpenGLState::ScopedglClearColor scc(ostate);
-  vtkOpenGLState::ScopedglEnableDisable sblend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable sdepth(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable scull(ostate, GL_CULL_FACE);
-  vtkOpenGLState::ScopedglEnableDisable sscissor(ostate, GL_SCISSOR_TEST);
+  tvScopedVolumeGLState saved(ostate);
 
   tvRayCastTargets& T = I.Targets;
   T.FBO->SaveCurrentBindingsAndBuffers();
