@@ -15,12 +15,17 @@ option(TETRAVOLUME_BUILD_PLUGIN "ParaView plugin" ON)
 option(TETRAVOLUME_BUILD_TESTING "Unit, image and scripted tests" ON)
 
 # VTK: ParaView's own (Debian's paraview-dev) or any VTK >= 9.1 through VTK_DIR.
+# hdf5 and netcdf are optional components that nothing here uses: naming them makes VTK's
+# package find HDF5 and NetCDF, which VTK 9.3 (ParaView 5.13) needs for targets it links
+# transitively (without them, generation stops at "VTK::hdf5 contains hdf5::hdf5 but the
+# target was not found").
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOImage IOParallel ImagingCore
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 glew
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
-  RenderingFreeType InteractionStyle FiltersSources CommonComputationalGeometry)
+  RenderingFreeType InteractionStyle FiltersSources CommonComputationalGeometry
+  OPTIONAL_COMPONENTS hdf5 netcdf)
 message(STATUS "TetraVolume: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 # TetGen (Debian libtet1.5-dev): library built with TETLIBRARY.

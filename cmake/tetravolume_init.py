@@ -10,6 +10,19 @@ whose object factories the mappers and render windows need are imported too, so 
 needs nothing else from vtkmodules to render.
 """
 
+import sys as _sys
+
+try:
+    import vtkmodules as _vtkmodules  # noqa: F401
+except ModuleNotFoundError as _e:  # another interpreter than the one VTK's Python modules are for
+    raise ImportError(
+        "tetravolume needs VTK's Python modules (vtkmodules), which this interpreter (%s, Python "
+        "%d.%d) does not have. On Debian they come with python3-paraview and are installed for "
+        "/usr/bin/python3 only: run the script with /usr/bin/python3 after "
+        "'eval \"$(./run env)\"', or with './run python SCRIPT' from the TetraVolume checkout. "
+        "A virtual environment sees them only if it was made with --system-site-packages."
+        % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from _e
+
 # Object-factory overrides: vtkRenderWindow -> vtkXOpenGLRenderWindow, the OpenGL volume
 # mappers, text and interaction. Imported before the wrapped module so that classes created
 # from it find them.
