@@ -80,6 +80,7 @@ if (TARGET tetra-bench-osmesa)
   add_executable(tetra-bench-compare tetra-bench-compare.cxx)
   target_link_libraries(tetra-bench-compare PRIVATE TetraVolume::TetraVolume nlohmann_json::nlohmann_json)
   target_compile_options(tetra-bench-compare PRIVATE -Wall -Wextra)
+  target_include_directories(tetra-bench-compare PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Support")
   set(_tv_osm "${CMAKE_CURRENT_BINARY_DIR}/osmesa-vs-x")
   file(MAKE_DIRECTORY "${_tv_osm}")
   add_test(NAME tetra-bench.osmesa.XRun

@@ -12,7 +12,7 @@
 // Prints every figure; exit 0 when all agree, 1 otherwise, 2 on bad usage.
 #include "vtkTetraImageMetrics.h"
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -29,7 +29,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <algorithm>
 #include <cerrno>

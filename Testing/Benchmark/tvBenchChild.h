@@ -14,7 +14,7 @@
 #ifndef tvBenchChild_h
 #define tvBenchChild_h
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <string>
 #include <vector>

@@ -18,7 +18,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtksys/SystemTools.hxx"
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <cinttypes>
 #include <cstdio>

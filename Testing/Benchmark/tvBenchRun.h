@@ -27,7 +27,7 @@
 
 #include "vtkSmartPointer.h"
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <string>
 

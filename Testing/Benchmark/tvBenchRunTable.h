@@ -8,7 +8,7 @@
 #ifndef tvBenchRunTable_h
 #define tvBenchRunTable_h
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <string>
 

@@ -19,7 +19,7 @@
 #ifndef tvBenchSuite_h
 #define tvBenchSuite_h
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 #ifndef tvBenchText_h
 #define tvBenchText_h
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <cstdio>
 #include <string>

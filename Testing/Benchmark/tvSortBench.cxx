@@ -14,7 +14,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <algorithm>
 #include <chrono>

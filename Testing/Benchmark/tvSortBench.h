@@ -23,7 +23,7 @@
 #ifndef tvSortBench_h
 #define tvSortBench_h
 
-#include <nlohmann/json.hpp>
+#include "tvJson.h"
 
 #include <string>
 #include <vector>
