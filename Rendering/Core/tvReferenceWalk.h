@@ -64,6 +64,9 @@ struct Context
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
   vtkIdType MaxSteps = 1000;
+  // Tets may overlap (vtkTetraMesh::HasOverlaps): re-enter in the order of the layers'
+  // entries, (u, tet) lexicographic, instead of after the last exit.
+  bool Overlaps = false;
 
   const double* Pt(int64_t id) const { return this->P + 3 * id; }
 
@@ -154,8 +157,10 @@ struct Walker
     return Dot(d, R.D) / this->DD;
   }
 
-  // The nearest boundary face entered through at u >= ulo (not a tet of the chain).
-  bool NextEntry(double ulo, double uhi, vtkIdType& tet, int& face, double& u, double& s) const
+  // The nearest boundary face entered through at u >= ulo (not a tet of the chain); when
+  // `ordered` (overlaps), the first in (u, tet) order strictly after (ulo, afterTet).
+  bool NextEntry(double ulo, double uhi, vtkIdType& tet, int& face, double& u, double& s,
+    bool ordered = false, vtkIdType afterTet = -1) const
   {
     double best = uhi + this->Eps;
     bool found = false;
@@ -178,7 +183,16 @@ struct Walker
       double w[3];
       tv::CrossingWeights(sab, sbc, sca, w);
       const double uf = w[0] * U(p[0]) + w[1] * U(p[1]) + w[2] * U(p[2]);
-      if (uf < ulo - this->Eps || uf >= best || this->InChain(t))
+      if (ordered)
+      {
+        // Entry order: strictly after (ulo, afterTet), the smallest (u, tet) first.
+        if (uf < ulo || (uf == ulo && t <= afterTet) || uf > best ||
+          (found && uf == best && t >= tet))
+        {
+          return;
+        }
+      }
+      else if (uf < ulo - this->Eps || uf >= best || this->InChain(t))
       {
         return;
       }
@@ -189,7 +203,7 @@ struct Walker
       s = C.ScalarAt(t, ids, w, 3);
       found = true;
     });
-    u = std::max(best, ulo);
+    u = ordered ? best : std::max(best, ulo);
     return found;
   }
 
@@ -376,10 +390,13 @@ struct Walker
     {
       scur = C.ScalarAt(cur, C.T + 4 * cur, lambda, 4);
     }
-    else if (!this->NextEntry(umin, umax, cur, entry, ucur, scur))
+    else if (!this->NextEntry(umin, umax, cur, entry, ucur, scur, C.Overlaps))
     {
       return true;
     }
+    // The current layer's entry (overlaps: the next layer is the next entry after it).
+    double layerU = ucur;
+    vtkIdType layerTet = cur;
     int recoveries = 0;
     for (vtkIdType step = 0; step < C.MaxSteps; ++step)
     {
@@ -451,7 +468,7 @@ struct Walker
           }
         }
       }
-      if (last)
+      if (last && !C.Overlaps)
       {
         return ok;
       }
@@ -460,7 +477,7 @@ struct Walker
         this->NChain = 0;
       }
       this->Push(cur, ok);
-      const int32_t nb = C.N[4 * cur + f];
+      const int32_t nb = last ? -1 : C.N[4 * cur + f];
       if (nb >= 0)
       {
         int back = -1;
@@ -478,9 +495,20 @@ struct Walker
         scur = C.PointScalars ? se : C.S[nb];
         continue;
       }
-      // Left the mesh: the next boundary face entered, at the same point or further on.
+      // Left the mesh: the next boundary face entered, at the same point or further on;
+      // with overlaps, the next entry after this layer's own (it may lie before the exit).
       double un;
-      if (!this->NextEntry(ue, umax, cur, entry, un, scur))
+      if (C.Overlaps)
+      {
+        if (!this->NextEntry(layerU, umax, cur, entry, un, scur, true, layerTet))
+        {
+          return ok;
+        }
+        this->NChain = 0;
+        layerU = un;
+        layerTet = cur;
+      }
+      else if (!this->NextEntry(ue, umax, cur, entry, un, scur))
       {
         return ok;
       }

@@ -91,6 +91,14 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
                     << " faces are shared by more than two tetrahedra (first: tet "
                     << this->Info.FirstNonManifoldTet << "); the extra ones are boundary.");
   }
+  if (this->Info.FoldedFaces > 0)
+  {
+    vtkWarningMacro(<< this->Info.FoldedFaces
+                    << " faces are folded: their two tetrahedra lie on the same side (first: tet "
+                    << this->Info.FirstFoldedTet << "); " << this->Info.OverlappingTets
+                    << " tetrahedra overlap their neighbours, rendered as the union of the tets"
+                       " with multiplicity.");
+  }
   if (this->Info.NaNScalars > 0)
   {
     vtkWarningMacro(<< this->Info.NaNScalars << " NaN values in array '" << this->Info.ScalarArray
@@ -493,6 +501,7 @@ void vtkTetraMesh::BuildNeighbors()
     faces[fill[key(f)[0]]++] = f;
   }
   std::vector<std::pair<uint64_t, int64_t>> bucket;
+  std::vector<char> overlapping(nt, 0);
   for (vtkIdType p = 0; p < np; ++p)
   {
     bucket.clear();
@@ -511,9 +520,37 @@ void vtkTetraMesh::BuildNeighbors()
       }
       if (j - i >= 2)
       {
-        const int64_t a = bucket[i].second, b = bucket[i + 1].second;
-        this->Neighbors[a] = static_cast<int32_t>(b >> 2);
-        this->Neighbors[b] = static_cast<int32_t>(a >> 2);
+        // Pair two tets on opposite sides of the face; with none, the face is folded.
+        size_t pa = i, pb = i + 1;
+        bool proper = false;
+        for (size_t x = i; x < j && !proper; ++x)
+        {
+          for (size_t y = x + 1; y < j && !proper; ++y)
+          {
+            const int side = this->FaceSides(bucket[x].second, bucket[y].second);
+            if (side <= 0)
+            {
+              pa = x;
+              pb = y;
+              proper = true; // opposite sides (or a flat tet: no side to compare)
+            }
+          }
+        }
+        const int64_t a = bucket[pa].second, b = bucket[pb].second;
+        if (proper)
+        {
+          this->Neighbors[a] = static_cast<int32_t>(b >> 2);
+          this->Neighbors[b] = static_cast<int32_t>(a >> 2);
+        }
+        else
+        {
+          if (this->Info.FoldedFaces++ == 0)
+          {
+            this->Info.FirstFoldedTet = a >> 2;
+          }
+          overlapping[a >> 2] = 1;
+          overlapping[b >> 2] = 1;
+        }
       }
       if (j - i > 2 && this->Info.NonManifoldFaces++ == 0)
       {
@@ -521,6 +558,10 @@ void vtkTetraMesh::BuildNeighbors()
       }
       i = j;
     }
+  }
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    this->Info.OverlappingTets += overlapping[t];
   }
   for (vtkIdType f = 0; f < 4 * nt; ++f)
   {
@@ -530,6 +571,32 @@ void vtkTetraMesh::BuildNeighbors()
     }
   }
   this->Info.BoundaryFaces = static_cast<vtkIdType>(this->Boundary.size());
+}
+
+int vtkTetraMesh::FaceSides(int64_t fa, int64_t fb) const
+{
+  // The shared face's corners, taken from tet a; each tet's vertex off the face.
+  const int32_t* T = this->Tets.data();
+  const int64_t ta = fa >> 2, tb = fb >> 2;
+  const int ka = static_cast<int>(fa & 3), kb = static_cast<int>(fb & 3);
+  const double* A = &this->Points[3 * static_cast<size_t>(T[4 * ta + FaceVertex[ka][0]])];
+  const double* B = &this->Points[3 * static_cast<size_t>(T[4 * ta + FaceVertex[ka][1]])];
+  const double* C = &this->Points[3 * static_cast<size_t>(T[4 * ta + FaceVertex[ka][2]])];
+  const double* Da = &this->Points[3 * static_cast<size_t>(T[4 * ta + ka])];
+  const double* Db = &this->Points[3 * static_cast<size_t>(T[4 * tb + kb])];
+  auto orient = [&](const double* d) {
+    const double u[3] = { B[0] - A[0], B[1] - A[1], B[2] - A[2] };
+    const double v[3] = { C[0] - A[0], C[1] - A[1], C[2] - A[2] };
+    const double w[3] = { d[0] - A[0], d[1] - A[1], d[2] - A[2] };
+    return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+      u[2] * (v[0] * w[1] - v[1] * w[0]);
+  };
+  const double sa = orient(Da), sb = orient(Db);
+  if (sa == 0.0 || sb == 0.0)
+  {
+    return 0;
+  }
+  return (sa > 0.0) == (sb > 0.0) ? 1 : -1;
 }
 
 void vtkTetraMesh::GetTetGradient(vtkIdType tet, double g[3], double& g0) const
@@ -684,7 +751,8 @@ std::string vtkTetraMesh::Report::Summary() const
   std::ostringstream s;
   s << "cells " << InputCells << ", non-tetra split " << NonTetraCells << ", dropped "
     << DroppedLowerDimCells << ", degenerate " << DegenerateTets << ", inverted " << InvertedTets
-    << ", non-manifold faces " << NonManifoldFaces << ", unused points " << UnusedPoints
+    << ", non-manifold faces " << NonManifoldFaces << ", folded faces " << FoldedFaces
+    << ", overlapping " << OverlappingTets << ", unused points " << UnusedPoints
     << ", NaN scalars " << NaNScalars << ", boundary faces " << BoundaryFaces << ", scalars '"
     << ScalarArray << "' (" << (PointScalars ? "point" : "cell") << ")";
   return s.str();
@@ -697,6 +765,7 @@ void vtkTetraMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Points: " << this->GetNumberOfPoints() << "\n";
   os << indent << "ScalarRange: " << this->ScalarRange[0] << " " << this->ScalarRange[1] << "\n";
   os << indent << "Report: " << this->Info.Summary() << "\n";
+  os << indent << "AssumeOverlaps: " << this->AssumeOverlaps << " (overlaps: " << this->HasOverlaps() << ")\n";
   os << indent << "FlatTolerance: " << this->FlatTolerance << " (flat tets: " << this->FlatTetIds.size() << ")\n";
   os << indent << "HostBytesPerTet: " << this->GetHostBytesPerTet() << "\n";
 }

@@ -18,7 +18,16 @@
  * 3. Face neighbours: the faces are bucketed by their smallest point id (a
  *    counting sort, O(n)) and matched inside each small bucket; -1 marks a
  *    boundary face. A face shared by more than two tets is non-manifold: the
- *    first two are paired, the rest become boundary, and it is reported.
+ *    first two on opposite sides of it are paired, the rest become boundary,
+ *    and it is reported.
+ *    A face whose two tets lie on the same side of it is folded (a deformed
+ *    mesh whose nodes moved across their neighbours: the two tets overlap
+ *    near it). The ray does not pass from one to the other there, so a
+ *    folded face is not a connection: both sides become boundary faces, the
+ *    face is counted (FoldedFaces) and both tets are overlapping
+ *    (OverlappingTets). A mesh with overlapping tets is rendered as the union
+ *    of its tets with multiplicity (every tet its own medium, see
+ *    vtkTetraReferenceRenderer): HasOverlaps() tells the renderers.
  * 4. The scalar selected as in vtkUnstructuredGridVolumeMapper (scalar mode,
  *    array name or id, vector mode) is copied as doubles; a per-tet gradient
  *    and offset (s(x) = g.x + g0) are stored in float, the exact ones are
@@ -95,6 +104,21 @@ public:
    */
   bool Build(vtkDataSet* input);
 
+  ///@{
+  /**
+   * Treat the mesh as one whose tets may overlap even where no face is folded (default
+   * off): parts that interpenetrate without sharing points, which the O(n) face matching
+   * cannot see. The renderers then peel every boundary layer in the order rays enter them
+   * (HasOverlaps()).
+   */
+  vtkSetMacro(AssumeOverlaps, bool);
+  vtkGetMacro(AssumeOverlaps, bool);
+  vtkBooleanMacro(AssumeOverlaps, bool);
+  ///@}
+
+  /// Whether tets of the model may overlap: folded faces were found, or AssumeOverlaps.
+  bool HasOverlaps() const { return this->AssumeOverlaps || this->Info.OverlappingTets > 0; }
+
   /// Stamp of the last successful Build (changes whenever the model's data change).
   vtkMTimeType GetBuildTime() const { return this->BuildStamp.GetMTime(); }
 
@@ -115,6 +139,9 @@ public:
     vtkIdType FirstInvertedTet = -1;
     vtkIdType NonManifoldFaces = 0;
     vtkIdType FirstNonManifoldTet = -1;
+    vtkIdType FoldedFaces = 0; // both tets on the same side: made boundary on both sides
+    vtkIdType FirstFoldedTet = -1;
+    vtkIdType OverlappingTets = 0; // tets with a folded face
     vtkIdType UnusedPoints = 0;
     vtkIdType FirstUnusedPoint = -1;
     vtkIdType NaNScalars = 0;
@@ -177,6 +204,9 @@ protected:
   bool ExtractScalars(vtkDataSet* input);
   void OrientAndMeasure();
   void BuildNeighbors();
+  /// Faces fa and fb (tet * 4 + face) hold the same points: -1 when their tets lie on
+  /// opposite sides of it, +1 on the same side (folded), 0 when a tet is flat against it.
+  int FaceSides(int64_t fa, int64_t fb) const;
   void BuildGradients();
 
   int ScalarMode;
@@ -187,6 +217,7 @@ protected:
   int VectorComponent = 0;
   double DegenerateTolerance = 1e-10;
   double FlatTolerance = 1.0 / (1 << 20);
+  bool AssumeOverlaps = false;
   std::vector<vtkIdType> FlatTetIds;
 
   std::vector<double> Points;

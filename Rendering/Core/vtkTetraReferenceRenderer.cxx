@@ -229,6 +229,7 @@ bool vtkTetraReferenceRenderer::Prepare() const
   }
   I.Ctx.Iso = &I.Iso;
   I.Ctx.Mesh = mesh;
+  I.Ctx.Overlaps = mesh->HasOverlaps();
   I.Ctx.MaxSteps = this->MaxStepsPerRay > 0 ? this->MaxStepsPerRay : 4 * nt + 1000;
   return true;
 }

@@ -25,7 +25,8 @@
  *    bounded by MaxStepsPerRay and a walk that hits the bound or gets lost is
  *    counted (GetBrokenWalks).
  * 4. Re-entry: after leaving a non-convex mesh, the next boundary face the ray
- *    enters through is found with the same BVH.
+ *    enters through is found with the same BVH (after the layer's entry when
+ *    tets overlap, see 7).
  * 5. Integration: in each tet the scalar is linear (point scalars) or constant
  *    (cell scalars); the segment (s_f, s_b, L) is integrated exactly by
  *    vtkTetraTransferFunction::IntegrateSegment (split at every TF node, each
@@ -41,6 +42,27 @@
  *    GPU cell projection). GetDepthOutput gives the window depth of the first
  *    opaque surface per pixel. Without isovalues nothing of this runs and the
  *    image is the plain volume's.
+ *
+ * 7. Overlapping and inverted tets (deformed meshes: nodes moved across their
+ *    neighbours, parts pressed into each other). The answer is defined per
+ *    tet, independently of any method: every tet is its own emitting and
+ *    absorbing medium, so where tets overlap their contributions add; each
+ *    tet's segment along the ray is integrated, i.e. the ray integral over
+ *    the union of the tets with multiplicity (a point inside k tets counts k
+ *    times). An inverted tet (negative orientation) is the same geometric tet
+ *    with two vertices swapped (vtkTetraMesh reorients it; every method sees
+ *    the reoriented one). Where segments overlap along a ray, the order in
+ *    which they are composited is that of the boundary layers the ray enters
+ *    (runs of tets connected through faces the ray crosses from one to the
+ *    other, ordered by their entry parameter, ties by tet id); any order
+ *    differs from the summed medium only by the product of the overlapping
+ *    parts' opacities. Realisation: vtkTetraMesh does not connect the two
+ *    tets of a folded face (both on the same side of it), so every walk stays
+ *    inside tets it really crosses, and with overlaps (HasOverlaps) the
+ *    re-entry after a layer is the next boundary face entered after that
+ *    layer's own entry (not after its exit), so that a layer starting inside
+ *    another's span is walked too. The GPU ray caster peels in that same
+ *    order; cell projection composites every tet anyway.
  *
  * Pixels are rendered in parallel with vtkSMPTools over rows; every pixel is
  * independent, so the image does not depend on the thread count.
