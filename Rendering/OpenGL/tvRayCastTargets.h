@@ -7,7 +7,7 @@
  *   Entry        (t, tet, face [+4 back face], 0): where the layer's walk starts
  *   EntryDepth   32F depth of the entry / peel passes (t / (1 + t))
  *   Color[2]     premultiplied RGBA so far (ping-pong between layers)
- *   State[2]     (t at exit, status, layers, 0)
+ *   State[2]     (t at exit, status, entry tet, t at entry)
  *   Stats[2]     (steps, integrated steps, summed length, backward steps)
  *   OpaqueDepth  the scene's depth buffer at the viewport's size, copied before the volume
  */

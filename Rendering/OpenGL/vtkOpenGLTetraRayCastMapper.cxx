@@ -326,6 +326,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const RayFrame frame = ComputeRayFrame(ren, I.Mesh.GetShift());
+  const bool overlaps = this->Mesh->HasOverlaps();
   int maxSteps = this->MaxStepsPerRay;
   if (maxSteps <= 0)
   {
@@ -375,6 +376,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     T.State[stateIn]->Activate();
     prog->SetUniformi("tvStateIn", T.State[stateIn]->GetTextureUnit());
     prog->SetUniformi("tvPeel", peel ? 1 : 0);
+    prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
     SetRayUniforms(prog, frame, w, h);
     I.EmptyVAO->Bind();
     if (peel)
@@ -400,7 +402,13 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   int in = 0;
   this->LastLayers = 0;
   this->LayerBoundHit = false;
-  for (int layer = 0; layer < this->MaxLayers; ++layer)
+  this->LayersTruncated = false;
+  // Every peel pass takes, per pixel, a boundary face strictly after the last one in the
+  // order the peel uses, so a ray has at most as many layers as there are boundary faces;
+  // passes beyond MaxLayers go on (with a warning) up to that and HardLayerLimit.
+  const long long layerLimit =
+    std::max<long long>(1, std::min<long long>(HardLayerLimit, I.BoundaryFaces + 1));
+  for (int layer = 0; layer < layerLimit; ++layer)
   {
     const int out = 1 - in;
     T.BindWalk(out);
@@ -421,6 +429,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniformi("tvVisible", I.VisibleTexture->GetTextureUnit());
     prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
     prog->SetUniformi("tvMaxSteps", maxSteps);
+    prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
     prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
     const float depthScale[2] = { static_cast<float>(vw) / w, static_cast<float>(vh) / h };
     prog->SetUniform2f("tvDepthScale", depthScale);
@@ -441,9 +450,33 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       break;
     }
-    if (layer + 1 == this->MaxLayers)
+    if (layer + 1 >= this->MaxLayers)
     {
-      this->LayerBoundHit = true;
+      this->LayerBoundHit = true; // going on past MaxLayers
+    }
+    if (layer + 1 == layerLimit)
+    {
+      this->LayersTruncated = true;
+    }
+  }
+  if (this->LayerBoundHit || this->LayersTruncated)
+  {
+    std::ostringstream msg;
+    if (this->LayersTruncated)
+    {
+      msg << "rays cross more than " << layerLimit << " boundary layers (the hard limit of "
+          << HardLayerLimit << " passes, or the mesh's " << I.BoundaryFaces
+          << " boundary faces): the image misses the layers behind them";
+    }
+    else
+    {
+      msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
+          << "): peeling went on in further passes, " << this->LastLayers << " in all";
+    }
+    if (msg.str() != this->LastLayerWarning)
+    {
+      vtkWarningMacro(<< msg.str() << ".");
+      this->LastLayerWarning = msg.str();
     }
   }
 
@@ -562,4 +595,6 @@ void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "StepBoundHits: " << this->StepBoundHits << "\n";
   os << indent << "LastLayers: " << this->LastLayers << "\n";
+  os << indent << "LayerBoundHit: " << this->LayerBoundHit << "\n";
+  os << indent << "LayersTruncated: " << this->LayersTruncated << "\n";
 }

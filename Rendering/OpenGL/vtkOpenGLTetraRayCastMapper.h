@@ -27,7 +27,27 @@
  *    front faces strictly behind each ray's exit are rasterized, the nearest
  *    kept, and the walk continues from there with the accumulated colour
  *    (ping-pong float targets), until an occlusion query finds no pixel with
- *    a further layer, or MaxLayers (GetLayerBoundHit()).
+ *    a further layer. The layer bound: a frame whose rays cross more than
+ *    MaxLayers boundary layers is not cut short; peeling goes on in further
+ *    passes (GetLayerBoundHit() true, a warning once) until no pixel has a
+ *    layer left. Every pass takes a boundary face per pixel strictly after
+ *    the last in the peel's order, so the passes are bounded by the boundary
+ *    faces + 1 and by HardLayerLimit (4096); only there is the image cut
+ *    (GetLayersTruncated(), a warning, and vtkTetraVolumeMapper falls back
+ *    to cell projection on the next frame).
+ *
+ * Overlapping tets (vtkTetraMesh::HasOverlaps(): folded faces of a deformed
+ * mesh, or AssumeOverlaps): the answer is the union of the tets with
+ * multiplicity, every tet its own medium (vtkTetraReferenceRenderer). The
+ * mesh does not connect the two tets of a folded face (both sides are
+ * boundary), so a walk never steps into a tet the ray does not enter, which
+ * integrated the neighbour over a span outside it (the brighter pixels of
+ * overlapping tets); and the peel goes in the order rays enter the layers
+ * (the front faces after the last layer's entry, ties by tet id) instead of
+ * after its exit, so a layer that starts inside another's span (the other
+ * side of a fold, interpenetrating parts) is walked as well. Each boundary
+ * layer a ray enters is walked once, and each tet segment is integrated in
+ * exactly one layer. Layers are composited in the order they are entered.
  * 4. The float image (premultiplied RGBA) is blended over the window.
  *
  * Robustness. Face planes and the barycentric scalar on a face are computed
@@ -84,7 +104,10 @@ public:
   ///@}
 
   ///@{
-  /// Bound on the boundary layers a ray may enter (default 64).
+  /**
+   * Boundary layers a frame peels before it warns (default 64). A frame whose rays cross
+   * more goes on peeling in further passes (GetLayerBoundHit), up to HardLayerLimit.
+   */
   vtkSetClampMacro(MaxLayers, int, 1, 4096);
   vtkGetMacro(MaxLayers, int);
   ///@}
@@ -136,8 +159,12 @@ public:
   vtkGetMacro(StepBoundHits, long long);
   /// Boundary layers walked in the last frame (1 for a convex mesh).
   vtkGetMacro(LastLayers, int);
-  /// True when the last frame stopped peeling at MaxLayers with layers left.
+  /// True when the last frame peeled more than MaxLayers layers (it went on past the bound).
   vtkGetMacro(LayerBoundHit, bool);
+  /// True when the last frame stopped at HardLayerLimit passes with layers left (cut image).
+  vtkGetMacro(LayersTruncated, bool);
+  /// The most peel passes of one frame, whatever MaxLayers says.
+  static constexpr int HardLayerLimit = 4096;
 
   /// Walk statistics of the last frame (with CollectStatistics).
   struct Statistics
@@ -191,6 +218,8 @@ protected:
   long long StepBoundHits = 0;
   int LastLayers = 0;
   bool LayerBoundHit = false;
+  bool LayersTruncated = false;
+  std::string LastLayerWarning;
   Statistics LastStatistics;
   vtkRenderWindow* LastWindow = nullptr; // not owned: only for ReadBackLastFloatImage
   int LastColor = -1;

@@ -243,13 +243,15 @@ TEST(RayCastMapper, NonConvexReentryMatchesReference)
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_EQ(hits, 0);
   EXPECT_GE(m->GetLastLayers(), 2);
-  // With one layer only, the far arm is missing: the comparison must see it.
+  // MaxLayers 1: the frame does not drop the far arm, it goes on past the bound (flagged).
   vtkNew<vtkOpenGLTetraRayCastMapper> one;
   one->SetMaxLayers(1);
   auto r1 = CompareWithReference(s, s.Pose(0), one);
-  Print("u-shape, 1 layer", r1);
-  EXPECT_GT(r1.RMSE, 4.0 * r.RMSE);
+  Print("u-shape, MaxLayers 1", r1);
+  EXPECT_LE(r1.RMSE, ExactBound);
   EXPECT_TRUE(one->GetLayerBoundHit());
+  EXPECT_FALSE(one->GetLayersTruncated());
+  EXPECT_EQ(one->GetLastLayers(), m->GetLastLayers());
 }
 
 TEST(RayCastMapper, CameraInsideMatchesReference)

@@ -9,10 +9,15 @@
 // from that face to the tet that holds t = 0.
 // Peel pass (tvPeel == 1): only front faces, only for pixels whose last walk left the mesh
 // (state status 1), and only crossings strictly behind that exit; the nearest is kept.
+// Peel in entry order (tvOverlaps == 1, a mesh whose tets may overlap): the front faces after
+// the last layer's entry (t, tet) in lexicographic order, so that a layer that starts inside
+// another one's span (overlapping tets, interpenetrating parts) is walked too. Depth is t
+// itself there (exact in a 32F depth buffer; the draw order, ascending tet, breaks ties).
 // Output: (t, tet, face + 4 if back face, 0); depth t / (1 + t) (monotone in t, t >= 0).
 //TV::Mesh
 //TV::RayCommon
 uniform int tvPeel;
+uniform int tvOverlaps;
 uniform sampler2D tvStateIn;
 flat in int vFaceCode;
 //VTK::Output::Dec
@@ -40,13 +45,23 @@ void main()
     // not share their points, or non-conforming splits). A layer that did not advance
     // needs a strictly later face, so peeling always terminates.
     vec4 st = texelFetch(tvStateIn, ivec2(gl_FragCoord.xy), 0);
-    float eps = 1e-6 * max(1.0, abs(st.x));
-    bool advanced = st.x - st.w > eps;
-    if (back || st.y != 1.0 || !(t > st.x || (advanced && t >= st.x - eps)))
+    if (tvOverlaps != 0)
     {
-      discard;
+      if (back || st.y != 1.0 || !(t > st.w || (t == st.w && float(tet) > st.z)))
+      {
+        discard;
+      }
+    }
+    else
+    {
+      float eps = 1e-6 * max(1.0, abs(st.x));
+      bool advanced = st.x - st.w > eps;
+      if (back || st.y != 1.0 || !(t > st.x || (advanced && t >= st.x - eps)))
+      {
+        discard;
+      }
     }
   }
   gl_FragData[0] = vec4(t, float(tet), float(f) + (back ? 4.0 : 0.0), 0.0);
-  gl_FragDepth = t / (1.0 + t);
+  gl_FragDepth = tvOverlaps != 0 ? min(t, 1.0) : t / (1.0 + t);
 }

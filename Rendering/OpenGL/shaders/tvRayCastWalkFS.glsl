@@ -16,7 +16,7 @@
 // A pixel whose entry is a back face starts inside the mesh: walk backwards from that face
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
 // Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
-// tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, layers, t_entry),
+// tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, entry tet, t_entry),
 // statistics (steps, integrated steps, summed segment length, backward steps).
 //TV::Mesh
 //TV::Integration
@@ -29,6 +29,7 @@ uniform sampler2D tvOpaqueDepth;
 uniform samplerBuffer tvVisible; // R8 of 0 or 1 (read as 0 or 1/255): > 0 when the tet can contribute
 uniform int tvUseVisible;
 uniform int tvMaxSteps;
+uniform int tvOverlaps; // tets may overlap: the peel goes in entry order (tvRayCastEntryFS)
 uniform float tvTermination;
 const float tvTieEpsilon = 1e-6; // crossings closer than this (in t) are one crossing
 uniform mat4 tvWorldToClip;
@@ -232,6 +233,8 @@ void main()
     sCur = tvFaceScalar(tvMakeFace(ids, p, entryFace), tvRayOrigin + tCur * tvRayDir);
   }
 
+  int firstTet = tet; // with tStart, the layer's key for the peel in entry order
+
   if (tCur >= tEnd)
   {
     gl_FragData[1] = vec4(tCur, 0.0, state.z + 1.0, 0.0);
@@ -353,7 +356,9 @@ void main()
     }
     if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
     {
-      status = 0.0;
+      // At the far plane or opaque geometry, layers entered later may still start before
+      // it when tets overlap: the peel goes on (status 1) for them.
+      status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination ? 1.0 : 0.0;
       tCur = tBack;
       ++steps;
       break;
@@ -401,6 +406,6 @@ void main()
     sCur = tvUseCellScalars != 0 ? cs : sExit;
   }
   gl_FragData[0] = tvCompositeFrontToBack(acc, layer);
-  gl_FragData[1] = vec4(tCur, status, state.z + 1.0, tStart);
+  gl_FragData[1] = vec4(tCur, status, float(firstTet), tStart);
   gl_FragData[2] = stats + vec4(float(steps), float(integrated), lengthSum, float(backSteps));
 }
