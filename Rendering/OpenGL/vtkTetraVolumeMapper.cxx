@@ -2,6 +2,7 @@
 #include "vtkTetraVolumeMapper.h"
 
 #include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraMesh.h"
 #if __has_include("vtkOpenGLCellProjectionMapper.h")
 #include "vtkOpenGLCellProjectionMapper.h"
 #define TV_HAVE_CELL_PROJECTION 1
@@ -25,6 +26,8 @@
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+
+#include <sstream>
 
 vtkStandardNewMacro(vtkTetraVolumeMapper);
 
@@ -172,10 +175,11 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkErrorMacro(<< "No input: expected a vtkUnstructuredGrid or a composite of them.");
     return;
   }
-  if (this->StepBoundSeen &&
+  if ((this->StepBoundSeen || this->LayerBoundSeen) &&
     (grid != this->StepBoundGrid || grid->GetMTime() != this->StepBoundGridTime))
   {
     this->StepBoundSeen = false; // a new mesh: try ray casting again
+    this->LayerBoundSeen = false;
   }
   bool rayCast = this->Method != CellProjection;
   if (this->Method == CellProjection)
@@ -209,6 +213,40 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->Fallback(BufferLimits, why);
     }
   }
+  if (rayCast && this->Method == Auto)
+  {
+    // What the mesh report says about overlapping and inverted tets enters the choice: the
+    // ray caster is right for them only in its entry-order peel (HasOverlaps), which costs a
+    // pass per layer; say so once per mesh.
+    vtkTetraMesh* mesh = this->RayCaster->GetMesh();
+    const auto& rep = mesh->GetReport();
+    if (rep.InvertedTets > 0 || mesh->HasOverlaps())
+    {
+      std::ostringstream note;
+      note << "the mesh has " << rep.InvertedTets << " inverted tets (reoriented) and "
+           << rep.OverlappingTets << " overlapping tets (" << rep.FoldedFaces
+           << " folded faces)";
+      if (mesh->HasOverlaps())
+      {
+        note << ": ray casting peels its boundary layers in entry order (the union of the tets "
+                "with multiplicity)";
+      }
+      if (note.str() != this->LastMeshNote)
+      {
+        vtkWarningMacro(<< "Ray casting: " << note.str() << ".");
+        this->LastMeshNote = note.str();
+      }
+    }
+  }
+  if (rayCast && this->LayerBoundSeen && this->Method == Auto)
+  {
+    rayCast = false;
+    this->Fallback(LayerBound,
+      "rays crossed " + std::to_string(this->LayersSeen) +
+        " boundary layers on an earlier frame of this mesh, more than the ray caster's MaxLayers (" +
+        std::to_string(this->RayCaster->GetMaxLayers()) +
+        "); cell projection draws every tet in one pass");
+  }
   if (rayCast && this->StepBoundSeen && this->Method == Auto)
   {
     rayCast = false;
@@ -222,6 +260,14 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LastMethod = RayCast;
     this->LastFallbackReasonCode = NoFallback;
     this->LastFallbackReason.clear();
+    if ((this->RayCaster->GetLayerBoundHit() || this->RayCaster->GetLayersTruncated()) &&
+      this->Method == Auto)
+    {
+      this->LayerBoundSeen = true; // the next frames of this mesh use cell projection
+      this->LayersSeen = this->RayCaster->GetLastLayers();
+      this->StepBoundGrid = grid;
+      this->StepBoundGridTime = grid->GetMTime();
+    }
     if (this->RayCaster->GetStepBoundHits() > 0 && this->Method == Auto)
     {
       this->StepBoundSeen = true; // the next frames of this mesh fall back

@@ -70,7 +70,8 @@ public:
     BufferLimits = 2,      ///< the mesh exceeds the GL's buffer-texture limits
     StepBound = 3,         ///< the ray caster's walk hit its step bound on the previous frame
     Requested = 4,         ///< SetMethod(CellProjection)
-    IsoSurfaces = 5        ///< isosurfaces were asked for, which only cell projection draws
+    IsoSurfaces = 5,       ///< isosurfaces were asked for, which only cell projection draws
+    LayerBound = 6         ///< rays crossed more than the ray caster's MaxLayers boundary layers
   };
 
   ///@{
@@ -162,6 +163,9 @@ protected:
   int LastFallbackReasonCode = NoFallback;
   std::string LastFallbackReason;
   std::string LastWarnedReason;
+  bool LayerBoundSeen = false; // set with StepBoundGrid / StepBoundGridTime
+  int LayersSeen = 0;
+  std::string LastMeshNote;
   bool StepBoundSeen = false;
   long long StepBoundHitsSeen = 0;
   vtkUnstructuredGridBase* StepBoundGrid = nullptr;
