@@ -35,6 +35,10 @@ bool BuildOpaque(Scene&, std::string&);
 bool BuildThin(Scene&, std::string&);
 bool BuildMixed(Scene&, std::string&);
 bool BuildNaNScalars(Scene&, std::string&);
+// tvSceneDeformed.cxx: deformed FEA meshes (folded hexahedra, a crumpled shell, many layers).
+bool BuildTangled(Scene&, std::string&);
+bool BuildCrumpled(Scene&, std::string&);
+bool BuildLayers100(Scene&, std::string&);
 }
 
 #endif

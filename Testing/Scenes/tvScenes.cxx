@@ -76,6 +76,9 @@ const Entry Table[] = {
   { "thin", BuildThin, Stability, "rays through > 1000 nearly transparent tets" },
   { "mixed", BuildMixed, Stability, "hexahedra, wedges, pyramids and 2D cells" },
   { "nanscalars", BuildNaNScalars, Stability, "2% of the point scalars NaN" },
+  { "tangled", BuildTangled, Stability, "hexahedra whose displaced nodes fold elements: inverted, overlapping tets" },
+  { "crumpled", BuildCrumpled, Stability, "a crumpled one-element-thick shell penetrating a second part" },
+  { "layers100", BuildLayers100, Stability, "100 separate thin plates: more boundary layers than MaxLayers" },
 };
 
 double Field(double x, double y, double z)
