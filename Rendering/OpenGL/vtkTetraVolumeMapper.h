@@ -16,7 +16,14 @@
  *    buffer limits, a walk that hit its step bound on the previous frame, or
  *    isosurfaces asked for (SetIsoSurfaceMode, the property's
  *    vtkVolumeProperty::GetIsoSurfaceValues: the ray caster draws no
- *    isosurfaces, the cell projection does).
+ *    isosurfaces, the cell projection does), or a previous frame whose rays
+ *    crossed more than the ray caster's MaxLayers boundary layers. A mesh
+ *    whose report has overlapping tets (vtkTetraMesh::HasOverlaps, folded
+ *    faces) keeps ray casting, which then peels in entry order and agrees
+ *    with the reference; cell projection's visibility order of overlapping
+ *    tets is not defined (measured rmse 0.0087 on the crumpled scene), so it
+ *    is not the choice there. The mesh's inverted and overlapping counts and
+ *    the mode are logged once per mesh.
  *    The reason is logged once (vtkWarningMacro) and kept
  *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
  *    (GPU cell projection in visibility order) when the module has it, VTK's
