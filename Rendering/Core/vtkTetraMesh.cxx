@@ -5,6 +5,7 @@
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkIdList.h"
@@ -15,13 +16,30 @@
 #include "vtkScalarsToColors.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "tvPolyhedronSplit.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetraMesh);
+
+namespace
+{
+/// "2 vtkPolyhedron, 1 vtkQuadraticWedge": how many cells of each type.
+std::string CellKinds(const std::map<int, vtkIdType>& kinds)
+{
+  std::ostringstream s;
+  for (const auto& k : kinds)
+  {
+    s << (s.tellp() > 0 ? ", " : "") << k.second << " " << vtkCellTypes::GetClassNameFromTypeId(k.first);
+  }
+  return s.str();
+}
+}
 
 constexpr int vtkTetraMesh::FaceVertex[4][3];
 
@@ -72,13 +90,22 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
   if (this->Info.NonTetraCells > 0)
   {
     vtkWarningMacro(<< this->Info.NonTetraCells << " non-tetrahedral 3D cells (first: cell "
-                    << this->Info.FirstNonTetraCell << ") were split into tetrahedra.");
+                    << this->Info.FirstNonTetraCell << ") were split into tetrahedra: "
+                    << this->Info.ConvertedCellKinds << ".");
   }
   if (this->Info.DroppedLowerDimCells > 0)
   {
     vtkWarningMacro(<< this->Info.DroppedLowerDimCells
                     << " cells of dimension < 3 were dropped (first: cell "
-                    << this->Info.FirstDroppedCell << "); they have no volume.");
+                    << this->Info.FirstDroppedCell << "); they have no volume: "
+                    << this->Info.DroppedCellKinds << ".");
+  }
+  if (this->Info.BadPolyhedra > 0)
+  {
+    vtkWarningMacro(<< this->Info.BadPolyhedra
+                    << " VTK_POLYHEDRON cells were dropped (first: cell "
+                    << this->Info.FirstBadPolyhedron << ": " << this->Info.BadPolyhedronReason
+                    << ").");
   }
   if (this->Info.InvertedTets > 0)
   {
@@ -136,7 +163,10 @@ bool vtkTetraMesh::ExtractTets(vtkDataSet* input)
   if (ug)
   {
     vtkNew<vtkIdList> ids;
-    vtkIdType nonTet = 0, lower = 0;
+    vtkIdType nonTet = 0, lower = 0, polyPoints = 0;
+    std::map<int, vtkIdType> converted, dropped;
+    std::vector<tv::PolyhedronSplit> splits; // the good polyhedra, in cell order
+    std::vector<vtkIdType> splitCells;
     for (vtkIdType c = 0; c < nc; ++c)
     {
       const int type = ug->GetCellType(c);
@@ -155,45 +185,127 @@ bool vtkTetraMesh::ExtractTets(vtkDataSet* input)
       {
         continue;
       }
-      const int dim = type == VTK_EMPTY_CELL ? 0 : ug->GetCell(c)->GetCellDimension();
-      if (dim == 3)
+      if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) != 3)
       {
-        if (nonTet++ == 0)
+        if (lower++ == 0)
         {
-          this->Info.FirstNonTetraCell = c;
+          this->Info.FirstDroppedCell = c;
         }
+        ++dropped[type];
+        continue;
       }
-      else if (lower++ == 0)
+      if (type == VTK_POLYHEDRON)
       {
-        this->Info.FirstDroppedCell = c;
+        // Checked and split here, from the face stream (see tvPolyhedronSplit.h): VTK's own
+        // split is the convex hull of the points.
+        vtkIdType nfaces = 0;
+        const vtkIdType* faces = nullptr;
+        ug->GetFaceStream(c, nfaces, faces);
+        tv::PolyhedronSplit split;
+        std::string why;
+        if (!ug->GetFaces() || !tv::SplitPolyhedron(nfaces, faces, ug->GetPoints(), split, why))
+        {
+          if (this->Info.BadPolyhedra++ == 0)
+          {
+            this->Info.FirstBadPolyhedron = c;
+            this->Info.BadPolyhedronReason = ug->GetFaces() ? why : "the grid has no face streams";
+          }
+          continue;
+        }
+        polyPoints += split.AddedPoint ? 1 : 0;
+        splits.push_back(std::move(split));
+        splitCells.push_back(c);
       }
+      if (nonTet++ == 0)
+      {
+        this->Info.FirstNonTetraCell = c;
+      }
+      ++converted[type];
     }
     this->Info.NonTetraCells = nonTet;
     this->Info.DroppedLowerDimCells = lower;
-    if (nonTet == 0 && lower == 0)
+    this->Info.ConvertedCellKinds = CellKinds(converted);
+    this->Info.DroppedCellKinds = CellKinds(dropped);
+    if (nonTet == 0 && lower == 0 && this->Info.BadPolyhedra == 0)
     {
       grid = ug;
     }
     else
     {
-      // Keep the 3D cells, then split the non-tetrahedral ones.
+      // Keep the 3D cells (the polyhedra as their tets, with their apex points added), then
+      // split the other non-tetrahedral ones.
       vtkNew<vtkUnstructuredGrid> solid;
-      solid->SetPoints(ug->GetPoints());
-      solid->GetPointData()->ShallowCopy(ug->GetPointData());
-      solid->GetCellData()->CopyAllocate(ug->GetCellData(), nc - lower);
-      solid->Allocate(nc - lower);
+      vtkPointData* inPD = ug->GetPointData();
+      if (polyPoints == 0)
+      {
+        solid->SetPoints(ug->GetPoints());
+        solid->GetPointData()->ShallowCopy(inPD);
+      }
+      else
+      {
+        vtkNew<vtkPoints> pts;
+        pts->SetDataType(VTK_DOUBLE);
+        pts->SetNumberOfPoints(np + polyPoints);
+        for (vtkIdType p = 0; p < np; ++p)
+        {
+          pts->SetPoint(p, ug->GetPoint(p));
+        }
+        solid->SetPoints(pts);
+        solid->GetPointData()->InterpolateAllocate(inPD, np + polyPoints);
+        for (vtkIdType p = 0; p < np; ++p)
+        {
+          solid->GetPointData()->CopyData(inPD, p, p);
+        }
+      }
+      const vtkIdType kept = nc - lower - this->Info.BadPolyhedra;
+      solid->GetCellData()->CopyAllocate(ug->GetCellData(), kept);
+      solid->Allocate(kept);
+      vtkIdType nextPoint = np;
+      size_t nextSplit = 0;
+      vtkNew<vtkIdList> vertices;
       for (vtkIdType c = 0; c < nc; ++c)
       {
         const int type = ug->GetCellType(c);
-        if (type == VTK_EMPTY_CELL || ug->GetCell(c)->GetCellDimension() != 3)
+        if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) != 3)
         {
           continue;
         }
-        ug->GetCellPoints(c, ids);
-        const vtkIdType nid = solid->InsertNextCell(type, ids);
-        solid->GetCellData()->CopyData(ug->GetCellData(), c, nid);
+        if (type != VTK_POLYHEDRON)
+        {
+          ug->GetCellPoints(c, ids);
+          const vtkIdType nid = solid->InsertNextCell(type, ids);
+          solid->GetCellData()->CopyData(ug->GetCellData(), c, nid);
+          continue;
+        }
+        if (nextSplit == splits.size() || splitCells[nextSplit] != c)
+        {
+          continue; // a bad one, dropped
+        }
+        const tv::PolyhedronSplit& split = splits[nextSplit++];
+        vtkIdType apex = -1;
+        if (split.AddedPoint)
+        {
+          apex = nextPoint++;
+          solid->GetPoints()->SetPoint(apex, split.Apex);
+          vertices->SetNumberOfIds(static_cast<vtkIdType>(split.Vertices.size()));
+          std::copy(split.Vertices.begin(), split.Vertices.end(), vertices->GetPointer(0));
+          std::vector<double> weights(split.Weights);
+          solid->GetPointData()->InterpolatePoint(inPD, apex, vertices, weights.data());
+        }
+        for (size_t t = 0; t < split.Tets.size(); t += 4)
+        {
+          vtkIdType tet[4];
+          for (int k = 0; k < 4; ++k)
+          {
+            tet[k] = split.Tets[t + k] == tv::PolyhedronSplit::NewPoint ? apex : split.Tets[t + k];
+          }
+          const vtkIdType nid = solid->InsertNextCell(VTK_TETRA, 4, tet);
+          solid->GetCellData()->CopyData(ug->GetCellData(), c, nid);
+        }
       }
-      if (nonTet == 0)
+      const bool others = std::any_of(converted.begin(), converted.end(),
+        [](const std::pair<const int, vtkIdType>& k) { return k.first != VTK_POLYHEDRON; });
+      if (!others)
       {
         grid = solid;
       }
@@ -221,7 +333,16 @@ bool vtkTetraMesh::ExtractTets(vtkDataSet* input)
   const vtkIdType nt = grid->GetNumberOfCells();
   if (nt == 0)
   {
-    vtkErrorMacro("Input has no 3D cells (" << nc << " cells, none with a volume).");
+    if (this->Info.BadPolyhedra > 0)
+    {
+      vtkErrorMacro("Input has no usable 3D cells (" << nc << " cells; " << this->Info.BadPolyhedra
+                      << " VTK_POLYHEDRON cells dropped, first: cell "
+                      << this->Info.FirstBadPolyhedron << ": " << this->Info.BadPolyhedronReason << ").");
+    }
+    else
+    {
+      vtkErrorMacro("Input has no 3D cells (" << nc << " cells, none with a volume).");
+    }
     return false;
   }
   if (nt > INT32_MAX / 4)
@@ -682,8 +803,22 @@ double vtkTetraMesh::GetHostBytesPerTet() const
 std::string vtkTetraMesh::Report::Summary() const
 {
   std::ostringstream s;
-  s << "cells " << InputCells << ", non-tetra split " << NonTetraCells << ", dropped "
-    << DroppedLowerDimCells << ", degenerate " << DegenerateTets << ", inverted " << InvertedTets
+  s << "cells " << InputCells << ", non-tetra split " << NonTetraCells;
+  if (!ConvertedCellKinds.empty())
+  {
+    s << " (" << ConvertedCellKinds << ")";
+  }
+  s << ", dropped " << DroppedLowerDimCells;
+  if (!DroppedCellKinds.empty())
+  {
+    s << " (" << DroppedCellKinds << ")";
+  }
+  if (BadPolyhedra > 0)
+  {
+    s << ", bad polyhedra dropped " << BadPolyhedra << " (first: cell " << FirstBadPolyhedron
+      << ": " << BadPolyhedronReason << ")";
+  }
+  s << ", degenerate " << DegenerateTets << ", inverted " << InvertedTets
     << ", non-manifold faces " << NonManifoldFaces << ", unused points " << UnusedPoints
     << ", NaN scalars " << NaNScalars << ", boundary faces " << BoundaryFaces << ", scalars '"
     << ScalarArray << "' (" << (PointScalars ? "point" : "cell") << ")";

@@ -8,10 +8,14 @@
  *
  * 1. Input is validated in one place (Build): every cell's point ids in range,
  *    coordinates finite, the scalar array present with a usable component.
- *    Non-tetrahedral 3D cells (hexahedra, wedges, pyramids, quadratic cells)
- *    are tetrahedralized with vtkDataSetTriangleFilter, as ParaView's volume
- *    representation does, with a warning; 0D, 1D and 2D cells are dropped with
- *    a warning; the volume is never dropped because of one bad cell.
+ *    Non-tetrahedral 3D cells (hexahedra, wedges, pyramids, quadratic and
+ *    Lagrange cells) are tetrahedralized with vtkDataSetTriangleFilter, as
+ *    ParaView's volume representation does, with a warning naming the kinds;
+ *    VTK_POLYHEDRON cells are split from their face streams (tvPolyhedronSplit.h:
+ *    VTK's own split is their convex hull), one with a bad face stream (an id out
+ *    of range, an open surface, not star-shaped) is dropped with a warning naming
+ *    it; 0D, 1D and 2D cells are dropped with a warning; the volume is never
+ *    dropped because of one bad cell.
  * 2. Each tet is stored as 4 point ids, oriented positively (inverted tets are
  *    fixed and counted); face i is the face opposite vertex i, with the
  *    outward winding of FaceVertex.
@@ -109,6 +113,11 @@ public:
     vtkIdType FirstNonTetraCell = -1;
     vtkIdType DroppedLowerDimCells = 0; // 0D/1D/2D cells dropped
     vtkIdType FirstDroppedCell = -1;
+    std::string ConvertedCellKinds; // "2 vtkPolyhedron, 1 vtkQuadraticWedge"
+    std::string DroppedCellKinds;   // "1 vtkTriangle, 3 vtkQuad"
+    vtkIdType BadPolyhedra = 0;     // VTK_POLYHEDRON cells with an unusable face stream, dropped
+    vtkIdType FirstBadPolyhedron = -1;
+    std::string BadPolyhedronReason; // what is wrong with the first one
     vtkIdType DegenerateTets = 0;
     vtkIdType FirstDegenerateTet = -1;
     vtkIdType InvertedTets = 0; // fixed by swapping two vertices
