@@ -43,7 +43,9 @@ endif ()
 # factories the mappers need (OpenGL2 render window, volume mappers).
 configure_file("${CMAKE_SOURCE_DIR}/cmake/tetravolume_init.py"
   "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
-install(FILES "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/__init__.py"
+configure_file("${CMAKE_SOURCE_DIR}/cmake/tetravolume_meshfile.py"
+  "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/meshfile.py" COPYONLY)
+install(FILES "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/__init__.py" "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/meshfile.py"
   DESTINATION "${TETRAVOLUME_PYTHON_DESTINATION}/tetravolume"
   COMPONENT python)
 

@@ -368,8 +368,8 @@ int main(int argc, char* argv[])
     "timed frames over the camera path, after one warm-up (suite: 2)")->check(CLI::Range(1, 100000));
   app.add_option("--json", a.Json, "output JSON file");
   app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
-  auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .vtk, .node)");
-  app.add_option("--array", a.Array, "scalar array of --mesh")->needs(meshOpt);
+  auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .pvtu, .vtk, .vtm, .vts, .node, ...)");
+  app.add_option("--array", a.Array, "point or cell array of --mesh (default: the first point array, else the first cell array)")->needs(meshOpt);
   app.add_option("--backend", a.Backend, "x (GLX offscreen; Xvfb here) or osmesa (no X server)")
     ->check(CLI::IsMember({ "x", "osmesa" }));
   app.add_flag("--sort", a.Sort, "time the visibility sorts alone");

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""A scripted regression test for your own mesh: copy this file, change MESH, ARRAY and the
-transfer function, generate the baseline once (see README, "Python, ParaView and headless
+"""A scripted regression test for your own mesh: copy this file, change MESH (any mesh file
+VTK reads: .vtu, .pvtu, .vtk, .vtm, .ex2/.exo, ...), ARRAY (a point or cell array; None: the
+first point array, else the first cell array) and the transfer function, generate the baseline once (see README, "Python, ParaView and headless
 use"). Run:  python3 TestUserDataTemplate.py -D <data dir> -B <baseline dir> -T <temp dir>"""
 
 import os
 
 import tetravolume
+from tetravolume import meshfile
 from vtkmodules.test import Testing
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
                                          vtkVolume)
 from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper
@@ -20,12 +21,12 @@ MAPPER = getattr(tetravolume, "vtkTetraVolumeMapper", vtkProjectedTetrahedraMapp
 
 class TestUserData(Testing.vtkTest):
     def testImage(self):
-        reader = vtkUnstructuredGridReader()
-        reader.SetFileName(os.path.join(Testing.VTK_DATA_ROOT, MESH))
+        path = os.path.join(Testing.VTK_DATA_ROOT, MESH)
+        grid = meshfile.read_mesh(path)  # the reader that fits the file
+        field = meshfile.pick_array(grid, ARRAY, path)
         mapper = MAPPER()
-        mapper.SetInputConnection(reader.GetOutputPort())
-        mapper.SetScalarModeToUsePointFieldData()
-        mapper.SelectScalarArray(ARRAY)
+        mapper.SetInputData(grid)
+        meshfile.configure_mapper(mapper, field)  # point or cell field data, by name
         colour = vtkColorTransferFunction()
         colour.AddRGBPoint(0.0, 0.2, 0.3, 1.0)
         colour.AddRGBPoint(2.0, 0.2, 1.0, 0.4)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvScenes.h"
+#include "tvMeshFile.h"
 #include "tvSceneBuilders.h"
 
 #include "vtkStructuredToTetrahedra.h"
@@ -10,7 +11,6 @@
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
-#include "vtkDataSetReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
@@ -21,11 +21,6 @@
 #include "vtkStructuredGrid.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
-#include "vtkXMLUnstructuredGridReader.h"
-#if __has_include("vtkTetGenReader.h")
-#include "vtkTetGenReader.h"
-#define TV_HAVE_TETGEN_READER 1
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -356,46 +351,9 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
 bool MakeMeshScene(const std::string& file, const std::string& array, Scene& s, std::string& error)
 {
   s = Scene();
-  if (!std::ifstream(file).good())
+  s.Grid = ReadMeshFile(file, error);
+  if (!s.Grid)
   {
-    error = "cannot open mesh file " + file;
-    return false;
-  }
-  auto ends = [&](const char* x) {
-    const std::string e(x);
-    return file.size() >= e.size() && file.compare(file.size() - e.size(), e.size(), e) == 0;
-  };
-  if (ends(".vtu"))
-  {
-    vtkNew<vtkXMLUnstructuredGridReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    s.Grid = r->GetOutput();
-  }
-  else if (ends(".vtk"))
-  {
-    vtkNew<vtkDataSetReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    s.Grid = vtkUnstructuredGrid::SafeDownCast(r->GetOutput());
-  }
-#ifdef TV_HAVE_TETGEN_READER
-  else if (ends(".node") || ends(".ele"))
-  {
-    vtkNew<vtkTetGenReader> r;
-    r->SetFileName(file.c_str());
-    r->Update();
-    s.Grid = r->GetOutput();
-  }
-#endif
-  else
-  {
-    error = "unsupported mesh file type: " + file + " (use .vtu, .vtk or .node)";
-    return false;
-  }
-  if (!s.Grid || s.Grid->GetNumberOfCells() == 0)
-  {
-    error = "no unstructured cells in " + file;
     return false;
   }
   s.Name = file.substr(file.find_last_of('/') + 1);
