@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 # Rendering/Core and IO must stay free of GL and of the OpenGL/ and Module/ folders, so that
-# their kernels are unit-tested without a context (DESIGN section 4). Fails listing offenders.
+# their kernels are unit-tested without a context (docs/design.md section 4). Fails listing offenders.
 file(GLOB _opengl_headers RELATIVE "${ROOT}/Rendering/OpenGL" "${ROOT}/Rendering/OpenGL/*.h")
 file(GLOB _module_headers RELATIVE "${ROOT}/Module" "${ROOT}/Module/*.h")
 file(GLOB _sources "${ROOT}/Rendering/Core/*.h" "${ROOT}/Rendering/Core/*.cxx" "${ROOT}/IO/*.h" "${ROOT}/IO/*.cxx")

@@ -1,4 +1,4 @@
-# tetra-bench (DESIGN section 6) and the method classes it shares with the image tests.
+# tetra-bench (docs/design.md section 6) and the method classes it shares with the image tests.
 find_package(CLI11 QUIET CONFIG)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -37,7 +37,7 @@ target_compile_options(tetra-bench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS TetraVolumeBenchMethods TetraVolumeBench tetra-bench MODULES ${_tv_bench_vtk})
 
 # tetra-bench-osmesa (tetra-bench --backend osmesa execs it): the same sources, rendering with
-# no X server (DESIGN section 7). TetraVolumeOSMesa comes FIRST on its link line so that
+# no X server (docs/design.md section 7). TetraVolumeOSMesa comes FIRST on its link line so that
 # libOSMesa resolves GL ahead of VTK's GL libraries; tetra-bench itself never links it.
 if (TARGET TetraVolumeOSMesa)
   add_library(TetraVolumeBenchOSMesa STATIC ${_tv_bench_window_sources})

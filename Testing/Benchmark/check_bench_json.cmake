@@ -1,4 +1,4 @@
-# Runs a small tetra-bench and checks its JSON against DESIGN section 6 (the rules of
+# Runs a small tetra-bench and checks its JSON against docs/design.md section 6 (the rules of
 # ../shared/tools/check_bench.py that matter here, copied so that CI needs nothing outside
 # the repository): fields present, status ok, finite figures, nan_pixels 0, the tet count,
 # the machine block, and the reference's rmse against itself exactly 0.

@@ -1,4 +1,4 @@
-# tetra-bench --backend osmesa against the same run under Xvfb (DESIGN section 7).
+# tetra-bench --backend osmesa against the same run under Xvfb (docs/design.md section 7).
 #   MODE=x:      cmake -DMODE=x -DBENCH=tetra-bench -DDIR=folder -P check_osmesa_bench.cmake
 #   MODE=osmesa: cmake -DMODE=osmesa -DBENCH=tetra-bench -DCOMPARE=tetra-bench-compare -DDIR=folder -P ...
 # The x run (a ctest fixture, under xvfb-run) writes DIR/x.json and DIR/x/<method>.raw; the

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// tetra-bench-compare: the same tetra-bench run on two backends must agree (DESIGN section 7).
+// tetra-bench-compare: the same tetra-bench run on two backends must agree (docs/design.md section 7).
 //
 //   tetra-bench-compare A.json A_DUMP B.json B_DUMP [--max-abs X] [--rmse Y] [--figure-tol Z]
 //                       [--backends x,osmesa]

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// tetra-bench: speed and accuracy of every method on the named scenes (DESIGN section 6).
+// tetra-bench: speed and accuracy of every method on the named scenes (docs/design.md section 6).
 //
 // The parent process builds each scene once (for its tet and point counts), then runs each
 // (scene, method) pair in a child process: tetra-bench itself, re-executed with the hidden
@@ -349,7 +349,7 @@ int main(int argc, char* argv[])
 #endif
   std::vector<std::string> scenes, methods;
   CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
-                "(TetraVolume DESIGN section 6)" };
+                "(TetraVolume docs/design.md section 6)" };
   std::string methodHelp = "methods, comma-separated, or 'all':";
   for (const auto& e : tv::BenchMethods())
   {

@@ -59,7 +59,7 @@ class BenchMethod
 public:
   virtual ~BenchMethod() = default;
 
-  /// The method's name as in DESIGN section 6 (e.g. "vtk-bunyk").
+  /// The method's name as in docs/design.md section 6 (e.g. "vtk-bunyk").
   virtual std::string Name() const = 0;
 
   /// False (with `reason`) when the method cannot run on this scene or window.

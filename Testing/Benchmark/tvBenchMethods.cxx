@@ -18,7 +18,7 @@ const std::vector<BenchMethodEntry>& BenchMethods()
   //  3. add { "name", MakeX, inAll, "summary" } below, in the order "--method all" runs it.
   // The harness (tvBenchRun.cxx) does the timing, accuracy, isolation and JSON; a method
   // only sets up, renders a pose, reads its image back and edits its TF. The names are
-  // DESIGN section 6's: later entries are vtk-projected-tetra-mpvo (VTK's mapper with
+  // docs/design.md section 6's: later entries are vtk-projected-tetra-mpvo (VTK's mapper with
   // vtkMPVOVisibilitySort), cp-constant, cp-preint, cp-partial, cp-exact
   // (vtkOpenGLCellProjectionMapper's modes), rc-constant, rc-preint, rc-partial, rc-exact
   // (vtkOpenGLTetraRayCastMapper's modes) and auto (vtkTetraVolumeMapper).

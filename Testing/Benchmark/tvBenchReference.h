@@ -4,7 +4,7 @@
  * @brief The exact reference's images of a scene (poses 0 and 1), rendered with
  *        vtkTetraReferenceRenderer and cached in build/cache/reference.
  *
- * Accuracy is taken on the first two views of a scene's camera path (DESIGN
+ * Accuracy is taken on the first two views of a scene's camera path (docs/design.md
  * section 2), so the reference renders only those. Its images are cached
  * under a key that hashes everything the image depends on: the scene's name,
  * the mesh (points, tets, scalars), the array, the image size, both poses, the

@@ -176,7 +176,7 @@ const char* BenchBackend()
 vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error)
 {
 #ifdef TV_OSMESA
-  // OSMesa (DESIGN section 7): no X server; the context draws into host memory, so there is
+  // OSMesa (docs/design.md section 7): no X server; the context draws into host memory, so there is
   // nothing to make offscreen.
   vtkSmartPointer<vtkRenderWindow> window = tvMakeOSMesaWindow(w, h);
   if (!window)

@@ -2,9 +2,9 @@
 /**
  * @file  tvBenchRun.h
  * @brief The measuring harness of tetra-bench: one method on one scene, in this
- *        process, to one JSON result with every field of DESIGN section 6.
+ *        process, to one JSON result with every field of docs/design.md section 6.
  *
- * Timing (DESIGN section 2): first_frame_ms = the method's Setup plus its first
+ * Timing (docs/design.md section 2): first_frame_ms = the method's Setup plus its first
  * frame (pose 0), uploads and tables included; then views 0 and 1 are read
  * back for accuracy; one warm-up frame; then `frames` frames over the camera
  * path, ms_per_frame = their median; tets_per_s = tets / (ms_per_frame / 1000);

@@ -4,7 +4,7 @@
  * @brief The stability suite of tetra-bench (`--suite stability`, issue 8): where each
  *        method fails, as data (the suite JSON) and as a table (Markdown).
  *
- * The suite JSON is a tetra-bench document (DESIGN section 6: "machine", "scenes" with one
+ * The suite JSON is a tetra-bench document (docs/design.md section 6: "machine", "scenes" with one
  * result per method, so ../shared/tools/check_bench.py reads it) with two more sections:
  *  - "sorts": per adversarial scene and sort (mpvo, mpvonc, xmpvo, vtk-cell-center; rows as
  *    tetra-bench --sort writes them, tvSortBench.h) on the tets the mappers render: the order

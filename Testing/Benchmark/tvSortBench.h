@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file  tvSortBench.h
- * @brief The visibility sort benchmark (`tetra-bench --sort`, DESIGN section 6).
+ * @brief The visibility sort benchmark (`tetra-bench --sort`, docs/design.md section 6).
  *
  * For each scene and each sort (`mpvo`: vtkMPVOVisibilitySort with NonConvex off,
  * `mpvonc`: with NonConvex on, `xmpvo`: vtkXMPVOVisibilitySort, `vtk-cell-center`:

@@ -1,4 +1,4 @@
-# Headless rendering with OSMesa (DESIGN section 7): the TetraVolumeOSMesa static library
+# Headless rendering with OSMesa (docs/design.md section 7): the TetraVolumeOSMesa static library
 # (tvMakeOSMesaWindow + the GLX shim) and its test.
 find_path(TETRAVOLUME_OSMESA_INCLUDE_DIR GL/osmesa.h)
 find_library(TETRAVOLUME_OSMESA_LIBRARY NAMES OSMesa)

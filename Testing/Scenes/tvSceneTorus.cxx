@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The 'torus' scene (DESIGN section 3): a non-convex solid meshed by TetGen, irregular tets.
+// The 'torus' scene (docs/design.md section 3): a non-convex solid meshed by TetGen, irregular tets.
 #include "tvSceneBuilders.h"
 
 #include "vtkTetGenTetrahedralize.h"
