@@ -58,12 +58,12 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TetraVolume"
   VERSION "${PROJECT_VERSION}")
 
-include(cmake/TetraVolumeInstall.cmake OPTIONAL)
+include(cmake/TetraVolumeInstall.cmake)
 if (TETRAVOLUME_WRAP_PYTHON)
-  include(cmake/TetraVolumePython.cmake OPTIONAL)
+  include(cmake/TetraVolumePython.cmake)
 endif ()
 if (TETRAVOLUME_BUILD_PLUGIN)
-  include(Module/Plugin.cmake OPTIONAL)
+  include(Module/Plugin.cmake)
 endif ()
 if (TETRAVOLUME_BUILD_TESTING)
   enable_testing()

@@ -33,16 +33,10 @@ foreach (_t IN LISTS _tv_tests)
 endforeach ()
 
 # Headless (OSMesa) before the benchmark, which links TetraVolumeOSMesa for --backend osmesa.
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Headless/CMakeLists.txt")
-  add_subdirectory(Headless)
-endif ()
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Benchmark/CMakeLists.txt")
-  add_subdirectory(Benchmark)
-endif ()
-if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Python/CMakeLists.txt")
-  add_subdirectory(Python)
-endif ()
-include(Downstream/DownstreamTest.cmake OPTIONAL)
+add_subdirectory(Headless)
+add_subdirectory(Benchmark)
+add_subdirectory(Python)
+include(Downstream/DownstreamTest.cmake)
 
 # Layout rule: Rendering/Core and IO include nothing from GL, Rendering/OpenGL or Module.
 add_test(NAME Layout.CoreAndIOAreGLFree

@@ -2,7 +2,14 @@ cmake_minimum_required(VERSION 3.16)
 # Rendering/Core and IO must stay free of GL and of the OpenGL/ and Module/ folders, so that
 # their kernels are unit-tested without a context (docs/design.md section 4). Fails listing offenders.
 file(GLOB _opengl_headers RELATIVE "${ROOT}/Rendering/OpenGL" "${ROOT}/Rendering/OpenGL/*.h")
-file(GLOB _module_headers RELATIVE "${ROOT}/Module" "${ROOT}/Module/*.h")
+# The plugin's headers are in Module/ and its subfolders (Module/Representation/).
+file(GLOB_RECURSE _module_headers LIST_DIRECTORIES false "${ROOT}/Module/*.h")
+list(TRANSFORM _module_headers REPLACE ".*/" "")
+list(LENGTH _opengl_headers _n_opengl)
+list(LENGTH _module_headers _n_module)
+if (_n_opengl EQUAL 0 OR _n_module EQUAL 0)
+  message(FATAL_ERROR "no headers found under ${ROOT}/Rendering/OpenGL (${_n_opengl}) or ${ROOT}/Module (${_n_module}): nothing to check against")
+endif ()
 file(GLOB _sources "${ROOT}/Rendering/Core/*.h" "${ROOT}/Rendering/Core/*.cxx" "${ROOT}/IO/*.h" "${ROOT}/IO/*.cxx")
 set(_bad "")
 set(_checked 0)

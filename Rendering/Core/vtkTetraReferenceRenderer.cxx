@@ -411,7 +411,6 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
-  os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";

@@ -98,15 +98,6 @@ public:
   void SetCamera(vtkCamera* camera);
   void SetSize(int width, int height);
 
-  ///@{
-  /**
-   * Quadrature tolerance for pieces without a closed form (default 1e-9).
-   * With the piecewise-linear model every piece has one (psi), so the
-   * present integration does not depend on it.
-   */
-  vtkSetMacro(Tolerance, double);
-  vtkGetMacro(Tolerance, double);
-  ///@}
 
   ///@{
   /// Bound on the steps of one ray's walk; <= 0 (default): 4 * tets + 1000.
@@ -178,7 +169,6 @@ protected:
   int IsoSurfaceMode = IsoSurfacesOff;
   int Width = 256;
   int Height = 256;
-  double Tolerance = 1e-9;
   vtkIdType MaxStepsPerRay = 0;
   vtkIdType BrokenWalks = 0;
 

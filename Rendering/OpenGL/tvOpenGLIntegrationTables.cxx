@@ -135,7 +135,6 @@ std::string tvOpenGLIntegrationTables::ComposeShader(const std::string& source)
 {
   std::string s = source;
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh, false);
-  vtkShaderProgram::Substitute(
-    s, "//TV::Integration", std::string("#define TV_INTEGRATION_TABLES\n") + tvIntegration, false);
+  vtkShaderProgram::Substitute(s, "//TV::Integration", tvIntegration, false);
   return s;
 }

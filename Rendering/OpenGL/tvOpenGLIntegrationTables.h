@@ -12,9 +12,9 @@
  * type). Both are sampled with linear filtering at texel centres, which is
  * what the tables' CPU Lookup/Psi reproduce.
  *
- * A program using them is composed with ComposeShader(), which defines
- * TV_INTEGRATION_TABLES and inserts tvMesh.glsl and tvIntegration.glsl at the
- * markers //TV::Mesh and //TV::Integration.
+ * A program using them is composed with ComposeShader(), which inserts
+ * tvMesh.glsl and tvIntegration.glsl at the markers //TV::Mesh and
+ * //TV::Integration.
  */
 #ifndef tvOpenGLIntegrationTables_h
 #define tvOpenGLIntegrationTables_h

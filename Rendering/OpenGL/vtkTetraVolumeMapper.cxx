@@ -3,13 +3,7 @@
 
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraMesh.h"
-#if __has_include("vtkOpenGLCellProjectionMapper.h")
 #include "vtkOpenGLCellProjectionMapper.h"
-#define TV_HAVE_CELL_PROJECTION 1
-#else
-#include "vtkProjectedTetrahedraMapper.h"
-#include "vtkXMPVOVisibilitySort.h"
-#endif
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
@@ -34,16 +28,7 @@ vtkStandardNewMacro(vtkTetraVolumeMapper);
 vtkTetraVolumeMapper::vtkTetraVolumeMapper()
 {
   this->RayCaster = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
-#ifdef TV_HAVE_CELL_PROJECTION
   this->Projector = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
-#else
-  // Until the module's GPU cell projection is built in: VTK's projected tetrahedra in XMPVO
-  // order (exact for acyclic non-convex meshes; MPVO on convex ones).
-  auto pt = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
-  vtkNew<vtkXMPVOVisibilitySort> sort;
-  pt->SetVisibilitySort(sort);
-  this->Projector = pt;
-#endif
 }
 
 vtkTetraVolumeMapper::~vtkTetraVolumeMapper() = default;
@@ -142,12 +127,10 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     m->SelectScalarArray(this->ArrayId);
   }
-#ifdef TV_HAVE_CELL_PROJECTION
   if (auto* cp = vtkOpenGLCellProjectionMapper::SafeDownCast(m))
   {
     cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
   }
-#endif
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);

@@ -5,10 +5,7 @@
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
-#if __has_include("vtkTetraReferenceRenderer.h")
 #include "vtkTetraReferenceRenderer.h"
-#define TV_HAVE_REFERENCE 1
-#endif
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -34,12 +31,6 @@
 
 #include <gtest/gtest.h>
 
-#ifndef TV_HAVE_REFERENCE
-TEST(CellProjection, NeedsTheReferenceRenderer)
-{
-  GTEST_SKIP() << "vtkTetraReferenceRenderer is not in this build: nothing to compare against";
-}
-#else
 
 #include <algorithm>
 #include <chrono>
@@ -648,4 +639,3 @@ TEST(CellProjection, CategoricalCellData)
   std::cout << "categorical: max abs error against the closed form " << worst << "\n";
   EXPECT_LT(worst, 1e-5);
 }
-#endif

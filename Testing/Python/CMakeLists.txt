@@ -56,6 +56,6 @@ foreach (_m IN LISTS TETRAVOLUME_TEST_MAPPERS)
 endforeach ()
 
 # The ParaView plugin's pvbatch tests (Module/) are scripted tests too.
-if (TARGET TetraVolumePlugin AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/PluginTests.cmake")
+if (TARGET TetraVolumePlugin)
   include("${CMAKE_CURRENT_SOURCE_DIR}/PluginTests.cmake")
 endif ()

@@ -16,9 +16,8 @@ class TestExampleScript(Testing.vtkTest):
         out = os.path.join(Testing.VTK_TEMP_DIR, "tetravolume_example.png")
         used = tetravolume_example.render(
             os.path.join(Testing.VTK_DATA_ROOT, "tetraMesh", "tetraMesh.vtk"), out)
-        expected = ("vtkTetraVolumeMapper" if hasattr(tetravolume, "vtkTetraVolumeMapper")
-                    else "vtkProjectedTetrahedraMapper")
-        self.assertTrue(used.IsA(expected), "%s is not a %s" % (used.GetClassName(), expected))
+        self.assertTrue(used.IsA("vtkTetraVolumeMapper"),
+                        "the example rendered with %s, not vtkTetraVolumeMapper" % used.GetClassName())
         r = vtkPNGReader()
         r.SetFileName(out)
         r.Update()

@@ -9,15 +9,15 @@ from vtkmodules.vtkCommonCore import vtkObject, vtkVersion
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
 
-# Public classes every build has (the mappers come and go with the build; see
-# tetravolume.available_mappers and TestTetraVolumeRender.py).
+# Public classes of the module, each of which the package must have.
 CORE_CLASSES = ("vtkTetraMesh", "vtkTetraTransferFunction", "vtkTetraImageMetrics",
-                "vtkStructuredToTetrahedra")
+                "vtkStructuredToTetrahedra", "vtkTetraReferenceRenderer")
+MAPPERS = ("vtkTetraVolumeMapper", "vtkOpenGLTetraRayCastMapper", "vtkOpenGLCellProjectionMapper")
 
 
 class TestTetraVolumeImport(Testing.vtkTest):
     def testClassesAreVTKObjects(self):
-        for name in CORE_CLASSES + tuple(tetravolume.available_mappers()):
+        for name in CORE_CLASSES + MAPPERS:
             cls = getattr(tetravolume, name)
             obj = cls()
             self.assertTrue(isinstance(obj, vtkObject), name)
@@ -47,9 +47,10 @@ class TestTetraVolumeImport(Testing.vtkTest):
         self.assertFalse(hasattr(mesh, "GetBoundaryFaces"))
 
     def testMapperList(self):
-        names = tetravolume.available_mappers()
-        for n in tetravolume.MAPPER_CLASS_NAMES:
-            self.assertEqual(n in names, hasattr(tetravolume, n), n)
+        # Every mapper of the module is wrapped and listed, whatever the build.
+        self.assertEqual(sorted(tetravolume.available_mappers()), sorted(MAPPERS))
+        for n in MAPPERS:
+            self.assertTrue(getattr(tetravolume, n)().IsA("vtkUnstructuredGridVolumeMapper"), n)
 
 
 if __name__ == "__main__":

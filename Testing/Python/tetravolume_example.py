@@ -7,8 +7,8 @@
 
 MESH is any mesh file VTK reads (.vtu, .pvtu, .vtk, .vtm, .ex2/.exo, ...; see
 tetravolume.meshfile). ARRAY is a point or cell array; by default the first point array,
-else the first cell array. Uses tetravolume.vtkTetraVolumeMapper when this build has it,
-VTK's vtkProjectedTetrahedraMapper otherwise; prints which.
+else the first cell array. Renders with tetravolume.vtkTetraVolumeMapper and prints what
+it rendered.
 """
 import os
 import sys
@@ -38,7 +38,6 @@ from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
                                          vtkVolume, vtkWindowToImageFilter)
-from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper
 
 
 def render(mesh_file, png_file, array=None, size=300):
@@ -48,7 +47,7 @@ def render(mesh_file, png_file, array=None, size=300):
     field = meshfile.pick_array(grid, array, mesh_file)
     lo, hi = field.range
 
-    mapper = getattr(tetravolume, "vtkTetraVolumeMapper", vtkProjectedTetrahedraMapper)()
+    mapper = tetravolume.vtkTetraVolumeMapper()
     mapper.SetInputData(grid)
     meshfile.configure_mapper(mapper, field)
     volume = vtkVolume()

@@ -9,10 +9,7 @@
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLGenericDataObjectReader.h"
-#if __has_include("vtkTetGenReader.h")
 #include "vtkTetGenReader.h"
-#define TV_HAVE_TETGEN_READER 1
-#endif
 
 #include <algorithm>
 #include <cctype>
@@ -93,7 +90,6 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMeshFile(const std::string& file, std::
       "or save the mesh as .vtu";
     return nullptr;
   }
-#ifdef TV_HAVE_TETGEN_READER
   else if (ext == ".node" || ext == ".ele")
   {
     vtkNew<vtkTetGenReader> r;
@@ -101,7 +97,6 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMeshFile(const std::string& file, std::
     r->Update();
     grid = r->GetOutput();
   }
-#endif
   else
   {
     error = "unsupported mesh file type: " + file + " (use " + MeshFileTypes + ")";

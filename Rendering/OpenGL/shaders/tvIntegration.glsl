@@ -145,11 +145,7 @@ vec4 tvIntegrateConstant(float sf, float sb, float L)
   return vec4(0.5 * (a.rgb + b.rgb) * alpha, alpha);
 }
 
-//TV::Integration::Modes
-// PreIntegrated and PartialPreIntegrated need the tables bound by tvOpenGLIntegrationTables;
-// a program that binds them defines TV_INTEGRATION_TABLES before this file (otherwise both
-// modes fall back to Exact and the samplers stay inactive).
-#ifdef TV_INTEGRATION_TABLES
+// PreIntegrated and PartialPreIntegrated read the tables that tvOpenGLIntegrationTables binds.
 // Roettger et al. 2000: the (s_f, s_b, l) table, texel centres at the grid points.
 vec4 tvPreIntLookup(float sf, float sb, float L)
 {
@@ -205,17 +201,13 @@ vec4 tvPartialPiece(vec3 cf, vec3 cb, float tf, float tb, float L)
   return tvPieceFromPsi(cf, cb, Df, Db, psi);
 }
 
-#endif
-
 // One piece between two nodes: closed-form psi (Exact) or psi from the table (Partial).
 vec4 tvPiece(bool tablePsi, vec3 cf, vec3 cb, float tf, float tb, float L)
 {
-#ifdef TV_INTEGRATION_TABLES
   if (tablePsi)
   {
     return tvPartialPiece(cf, cb, tf, tb, L);
   }
-#endif
   return tvLinearPiece(cf, cb, tf, tb, L);
 }
 
@@ -280,13 +272,11 @@ vec4 tvIntegrateExact(float sf, float sb, float L)
   return tvIntegrateSplit(sf, sb, L, false);
 }
 
-#ifdef TV_INTEGRATION_TABLES
 // Partial pre-integration (Moreland & Angel 2004): the same split, psi of each piece from the table.
 vec4 tvIntegratePartial(float sf, float sb, float L)
 {
   return tvIntegrateSplit(sf, sb, L, true);
 }
-#endif
 
 
 vec4 tvIntegrate(float sf, float sb, float L)
@@ -295,8 +285,6 @@ vec4 tvIntegrate(float sf, float sb, float L)
   {
     return vec4(0.0);
   }
-  //TV::Integration::Dispatch
-#ifdef TV_INTEGRATION_TABLES
   if (tvIntegrationMode == 2)
   {
     return tvIntegratePreIntegrated(sf, sb, L);
@@ -305,7 +293,6 @@ vec4 tvIntegrate(float sf, float sb, float L)
   {
     return tvIntegratePartial(sf, sb, L);
   }
-#endif
   if (tvIntegrationMode == 1)
   {
     return tvIntegrateConstant(sf, sb, L);

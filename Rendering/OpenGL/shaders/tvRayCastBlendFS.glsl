@@ -1,6 +1,6 @@
 //VTK::System::Dec
-// TetraVolume ray casting: the float image (premultiplied RGBA), or one of its debug
-// channels, onto the window, blended "over" by the mapper (ONE, ONE_MINUS_SRC_ALPHA).
+// TetraVolume ray casting: the float image (premultiplied RGBA) onto the window, blended
+// "over" by the mapper (ONE, ONE_MINUS_SRC_ALPHA).
 uniform sampler2D tvColor;
 in vec2 texCoord;
 //VTK::Output::Dec
