@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The speed/accuracy chart of tetra-bench: ms per frame (x, log) against RMSE (y, log), one
-// mark per method and scene (colour = method, text = scene), the Pareto front of each scene
-// joined (the methods that no other method beats in both speed and error on that scene).
-// Made with VTK's charts (vtkChartXY in an offscreen vtkContextView) and vtkPNGWriter.
-// Results with rmse 0 (the reference against itself) cannot sit on a log axis and are left
-// out; the title says so.
+// The speed/accuracy chart of tetra-bench: small multiples, one panel per scene, each with ms
+// per frame (x, log) against RMSE (y, log) on the same axis ranges, one mark per method with
+// the same marker and colour in every panel (marker = family: VTK's mappers, cell projection,
+// ray casting, the rest; colour = rank within the family), and that scene's Pareto front
+// joined (the methods that no other method beats in both speed and error there). One more
+// panel holds the legend. Made with VTK's charts (vtkChartMatrix in an offscreen
+// vtkContextView) and vtkPNGWriter. Results with rmse 0 (the reference against itself) cannot
+// sit on a log axis and are left out; the legend panel says so.
 #include "tvBenchRun.h"
 
 #include "vtkAxis.h"
 #include "vtkBrush.h"
 #include "vtkChartLegend.h"
+#include "vtkChartMatrix.h"
 #include "vtkChartXY.h"
-#include "vtkContext2D.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkFloatArray.h"
@@ -25,6 +27,7 @@
 #include "vtkRenderer.h"
 #include "vtkTable.h"
 #include "vtkTextProperty.h"
+#include "vtkVector.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
@@ -35,78 +38,6 @@
 namespace tv
 {
 
-/// Text labels at data points of a chart with log axes (vtkChartXY draws none of its own).
-class tvChartLabels : public vtkPlot
-{
-public:
-  static tvChartLabels* New();
-  vtkTypeMacro(tvChartLabels, vtkPlot);
-
-  void Add(double x, double y, const std::string& text) { this->Items.push_back({ x, y, text }); }
-
-  bool Paint(vtkContext2D* painter) override
-  {
-    vtkTextProperty* tp = painter->GetTextProp();
-    tp->SetFontSize(11);
-    tp->SetColor(0.15, 0.15, 0.15);
-    tp->SetJustificationToLeft();
-    tp->SetVerticalJustificationToCentered();
-    tp->SetBold(false);
-    const bool lx = this->GetXAxis() && this->GetXAxis()->GetLogScaleActive();
-    const bool ly = this->GetYAxis() && this->GetYAxis()->GetLogScaleActive();
-    const double xr = this->GetXAxis()
-      ? this->GetXAxis()->GetMaximum() - this->GetXAxis()->GetMinimum()
-      : 1.0;
-    const double yr = this->GetYAxis()
-      ? this->GetYAxis()->GetMaximum() - this->GetYAxis()->GetMinimum()
-      : 1.0;
-    std::vector<std::pair<double, double>> placed;
-    for (const auto& it : this->Items)
-    {
-      // A small offset to the right of the mark, in data units of the (log) axis; a label that
-      // would overlap one already drawn moves down a line.
-      const double x = (lx ? std::log10(it.X) : it.X) + 0.012 * xr;
-      double y = ly ? std::log10(it.Y) : it.Y;
-      for (bool moved = true; moved;)
-      {
-        moved = false;
-        for (const auto& p : placed)
-        {
-          if (std::fabs(p.first - x) < 0.09 * xr && std::fabs(p.second - y) < 0.022 * yr)
-          {
-            y = p.second - 0.025 * yr;
-            moved = true;
-          }
-        }
-      }
-      placed.emplace_back(x, y);
-      painter->DrawString(static_cast<float>(x), static_cast<float>(y), it.Text);
-    }
-    return true;
-  }
-
-  void GetBounds(double b[4]) override
-  {
-    b[0] = b[2] = 1e300;
-    b[1] = b[3] = -1e300;
-    for (const auto& it : this->Items)
-    {
-      b[0] = std::min(b[0], std::log10(it.X));
-      b[1] = std::max(b[1], std::log10(it.X));
-      b[2] = std::min(b[2], std::log10(it.Y));
-      b[3] = std::max(b[3], std::log10(it.Y));
-    }
-  }
-
-private:
-  struct Item
-  {
-    double X, Y;
-    std::string Text;
-  };
-  std::vector<Item> Items;
-};
-vtkStandardNewMacro(tvChartLabels);
 
 namespace
 {
@@ -180,10 +111,28 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
     return false;
   }
 
+  // Methods in the order of the document (the same marker and colour in every panel), scenes
+  // in the order of the document, one panel each, plus one for the legend.
+  std::vector<std::string> methods, scenes;
+  for (const auto& m : marks)
+  {
+    if (std::find(methods.begin(), methods.end(), m.Method) == methods.end())
+    {
+      methods.push_back(m.Method);
+    }
+    if (std::find(scenes.begin(), scenes.end(), m.Scene) == scenes.end())
+    {
+      scenes.push_back(m.Scene);
+    }
+  }
+  const int cells = static_cast<int>(scenes.size()) + 1;
+  const int cols = std::min(4, cells);
+  const int rows = (cells + cols - 1) / cols;
+
   vtkNew<vtkContextView> view;
   {
     // The harness's window backend (offscreen GLX, or OSMesa in tetra-bench-osmesa).
-    vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(1100, 780, error);
+    vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(400 * cols, 380 * rows, error);
     if (!window)
     {
       return false;
@@ -191,134 +140,163 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
     view->SetRenderWindow(window);
   }
   view->GetRenderer()->SetBackground(1, 1, 1);
-  vtkNew<vtkChartXY> chart;
-  view->GetScene()->AddItem(chart);
-  std::string title = "tetra-bench: speed against accuracy (one mark per method and scene; grey "
-                      "line: Pareto front of a scene with 2 or more non-dominated marks)";
-  if (!zero.empty())
-  {
-    title += "\nnot shown (rmse 0 cannot sit on a log axis):";
-    for (const auto& z : zero)
-    {
-      title += " " + z;
-    }
-  }
-  if (marks.empty())
-  {
-    title += "\nno result with rmse > 0 to show";
-  }
-  chart->SetTitle(title);
-  chart->GetTitleProperties()->SetFontSize(14);
-  chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
-  vtkAxis* ay = chart->GetAxis(vtkAxis::LEFT);
-  ax->SetTitle("ms per frame (log)");
-  ay->SetTitle("RMSE against the reference (log)");
+  vtkNew<vtkChartMatrix> matrix;
+  view->GetScene()->AddItem(matrix);
+  matrix->SetSize(vtkVector2i(cols, rows));
+  matrix->SetGutter(vtkVector2f(50.f, 75.f));
 
-  if (!marks.empty())
+  // One axis range for all panels, with a margin.
+  double xmin = 1e300, xmax = 0, ymin = 1e300, ymax = 0;
+  for (const auto& m : marks)
   {
-    double xmin = 1e300, xmax = 0, ymin = 1e300, ymax = 0;
-    for (const auto& m : marks)
-    {
-      xmin = std::min(xmin, m.Ms);
-      xmax = std::max(xmax, m.Ms);
-      ymin = std::min(ymin, m.Rmse);
-      ymax = std::max(ymax, m.Rmse);
-    }
+    xmin = std::min(xmin, m.Ms);
+    xmax = std::max(xmax, m.Ms);
+    ymin = std::min(ymin, m.Rmse);
+    ymax = std::max(ymax, m.Rmse);
+  }
+  auto setAxes = [&](vtkChart* chart, bool visible) {
+    vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
+    vtkAxis* ay = chart->GetAxis(vtkAxis::LEFT);
+    ax->SetTitle("ms per frame");
+    ay->SetTitle("RMSE");
     ax->SetLogScale(true);
     ay->SetLogScale(true);
     ax->SetBehavior(vtkAxis::FIXED);
     ay->SetBehavior(vtkAxis::FIXED);
-    // A margin on each side (x: more on the right for the labels).
-    ax->SetUnscaledRange(xmin / 1.6, xmax * 3.0);
-    ay->SetUnscaledRange(ymin / 1.6, ymax * 1.6);
+    if (!marks.empty())
+    {
+      ax->SetUnscaledRange(xmin / 1.5, xmax * 1.5);
+      ay->SetUnscaledRange(ymin / 2.0, ymax * 2.0);
+    }
+    for (vtkAxis* a : { ax, ay })
+    {
+      a->SetVisible(visible);
+      a->SetGridVisible(visible);
+      a->SetLabelsVisible(visible);
+      a->SetTicksVisible(visible);
+      a->SetAxisVisible(visible);
+      a->SetTitleVisible(visible);
+    }
+  };
+  // Marker and colour of method i: the family names the marker, the rank within the family
+  // the colour, so no two methods look alike.
+  auto style = [&](vtkPlotPoints* pts, size_t i) {
+    const std::string family = FamilyOf(methods[i]);
+    int rank = 0;
+    for (size_t j = 0; j < i; ++j)
+    {
+      rank += FamilyOf(methods[j]) == family;
+    }
+    const double* c = Palette[rank % (sizeof(Palette) / sizeof(Palette[0]))];
+    pts->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
+      static_cast<unsigned char>(255 * c[2]), 255);
+    pts->SetMarkerStyle(family == "vtk-" ? vtkPlotPoints::CIRCLE
+        : family == "cp-"                ? vtkPlotPoints::SQUARE
+        : family == "rc-"                ? vtkPlotPoints::DIAMOND
+                                         : vtkPlotPoints::CROSS);
+    pts->SetMarkerSize(10);
+    pts->SetLabel(methods[i]);
+  };
 
-    // Pareto front of each scene: sorted by time, keep a mark when its error is below all
+  for (size_t k = 0; k < scenes.size(); ++k)
+  {
+    const int col = static_cast<int>(k) % cols, row = rows - 1 - static_cast<int>(k) / cols;
+    auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
+    chart->SetTitle(scenes[k]);
+    chart->GetTitleProperties()->SetFontSize(14);
+    chart->SetShowLegend(false);
+    setAxes(chart, true);
+
+    std::vector<const Mark*> here;
+    for (const auto& m : marks)
+    {
+      if (m.Scene == scenes[k])
+      {
+        here.push_back(&m);
+      }
+    }
+    // This scene's Pareto front: sorted by time, keep a mark when its error is below all
     // faster marks' errors.
-    std::map<std::string, std::vector<const Mark*>> byScene;
-    for (const auto& m : marks)
+    std::sort(here.begin(), here.end(), [](const Mark* a, const Mark* b) {
+      return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse);
+    });
+    std::vector<const Mark*> front;
+    double best = 1e300;
+    for (const Mark* m : here)
     {
-      byScene[m.Scene].push_back(&m);
+      if (m->Rmse < best)
+      {
+        front.push_back(m);
+        best = m->Rmse;
+      }
     }
-    bool firstFront = true;
-    for (auto& kv : byScene)
+    if (front.size() >= 2)
     {
-      auto v = kv.second;
-      std::sort(v.begin(), v.end(), [](const Mark* a, const Mark* b) {
-        return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse);
-      });
-      std::vector<const Mark*> front;
-      double best = 1e300;
-      for (const Mark* m : v)
-      {
-        if (m->Rmse < best)
-        {
-          front.push_back(m);
-          best = m->Rmse;
-        }
-      }
-      if (front.size() < 2)
-      {
-        continue;
-      }
-      auto table = MakeTable(front);
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-      line->SetInputData(table, 0, 1);
-      line->SetColor(140, 140, 140, 255);
+      line->SetInputData(MakeTable(front), 0, 1);
+      line->SetColor(150, 150, 150, 255);
       line->SetWidth(1.5);
-      line->SetLabel("Pareto front (per scene)");
-      line->SetLegendVisibility(firstFront);
-      firstFront = false;
-    }
-
-    std::vector<std::string> methods;
-    for (const auto& m : marks)
-    {
-      if (std::find(methods.begin(), methods.end(), m.Method) == methods.end())
-      {
-        methods.push_back(m.Method);
-      }
     }
     for (size_t i = 0; i < methods.size(); ++i)
     {
       std::vector<const Mark*> sel;
-      for (const auto& m : marks)
+      for (const Mark* m : here)
       {
-        if (m.Method == methods[i])
+        if (m->Method == methods[i])
         {
-          sel.push_back(&m);
+          sel.push_back(m);
         }
       }
-      auto table = MakeTable(sel);
-      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-      pts->SetInputData(table, 0, 1);
-      // The marker names the family (VTK's mappers, cell projection, ray casting, the rest),
-      // the colour the method's rank within its family, so no two methods look alike.
-      const std::string family = FamilyOf(methods[i]);
-      int rank = 0;
-      for (size_t j = 0; j < i; ++j)
+      if (sel.empty())
       {
-        rank += FamilyOf(methods[j]) == family;
+        continue;
       }
-      const double* c = Palette[rank % (sizeof(Palette) / sizeof(Palette[0]))];
-      pts->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
-        static_cast<unsigned char>(255 * c[2]), 255);
-      pts->SetMarkerStyle(family == "vtk-" ? vtkPlotPoints::CIRCLE
-          : family == "cp-"                ? vtkPlotPoints::SQUARE
-          : family == "rc-"                ? vtkPlotPoints::DIAMOND
-                                           : vtkPlotPoints::CROSS);
-      pts->SetMarkerSize(11);
-      pts->SetLabel(methods[i]);
+      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+      pts->SetInputData(MakeTable(sel), 0, 1);
+      style(pts, i);
     }
-    vtkNew<tvChartLabels> labels;
-    for (const auto& m : marks)
+  }
+
+  // The legend panel: every method's marker (its points lie outside the axis range, and the
+  // axes are hidden), the Pareto line, and what is not shown.
+  {
+    const int k = cells - 1;
+    const int col = k % cols, row = rows - 1 - k / cols;
+    matrix->SetChartSpan(vtkVector2i(col, row), vtkVector2i(cols - col, 1));
+    auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
+    std::string title = "ms per frame against RMSE (log axes, the same in every panel)";
+    if (!zero.empty())
     {
-      labels->Add(m.Ms, m.Rmse, m.Scene);
+      title += "\nnot shown (rmse 0):";
+      for (const auto& z : zero)
+      {
+        title += " " + z;
+      }
     }
-    labels->SetLegendVisibility(false);
-    chart->AddPlot(labels);
+    if (marks.empty())
+    {
+      title += "\nno result with rmse > 0 to show";
+    }
+    chart->SetTitle(title);
+    chart->GetTitleProperties()->SetFontSize(12);
+    setAxes(chart, false);
+    chart->SetShowLegend(true);
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    chart->GetLegend()->SetInline(true);
+    const Mark outside{ xmax * 100.0, ymax * 100.0, "", "" };
+    const std::vector<const Mark*> one{ &outside };
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(MakeTable({ &outside, &outside }), 0, 1);
+    line->SetColor(150, 150, 150, 255);
+    line->SetWidth(1.5);
+    line->SetLabel("Pareto front of the scene");
+    for (size_t i = 0; i < methods.size(); ++i)
+    {
+      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+      pts->SetInputData(MakeTable(one), 0, 1);
+      style(pts, i);
+    }
   }
 
   view->Render();
