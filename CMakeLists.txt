@@ -21,7 +21,7 @@ option(TETRAVOLUME_BUILD_TESTING "Unit, image and scripted tests" ON)
 # target was not found").
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOImage IOParallel ImagingCore
+  FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOImage IOParallel IOParallelXML ImagingCore
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 glew
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   RenderingFreeType InteractionStyle FiltersSources CommonComputationalGeometry

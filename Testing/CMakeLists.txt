@@ -27,7 +27,7 @@ foreach (_t IN LISTS _tv_tests)
   target_link_libraries(${_name} PRIVATE TetraVolumeScenes TetraVolume::TetraVolume
     GTest::gtest GTest::gtest_main
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
-    VTK::IOImage)
+    VTK::IOImage VTK::IOParallelXML)
   target_compile_options(${_name} PRIVATE -Wall -Wextra)
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endforeach ()

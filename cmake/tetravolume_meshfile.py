@@ -76,7 +76,15 @@ def read_mesh(path):
         reader.SetFileName(path)
         reader.Update()
         data = reader.GetOutput()
-    elif ext in (".vtu", ".pvtu", ".vts", ".vtr", ".vti", ".vtm", ".pvts", ".pvtr", ".pvti"):
+    elif ext in (".vtu", ".pvtu"):
+        # Raw appended data too, whatever the expat (see vtkTetraXMLUnstructuredGridReader).
+        import tetravolume
+        reader = (tetravolume.vtkTetraXMLUnstructuredGridReader() if ext == ".vtu"
+                  else tetravolume.vtkTetraXMLPUnstructuredGridReader())
+        reader.SetFileName(path)
+        reader.Update()
+        data = reader.GetOutput()
+    elif ext in (".vts", ".vtr", ".vti", ".vtm", ".pvts", ".pvtr", ".pvti"):
         from vtkmodules.vtkIOXML import vtkXMLGenericDataObjectReader
         reader = vtkXMLGenericDataObjectReader()
         reader.SetFileName(path)

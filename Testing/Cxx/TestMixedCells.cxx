@@ -5,6 +5,7 @@
 #include "tvErrorCapture.h"
 #include "tvScenes.h"
 #include "vtkTetraMesh.h"
+#include "vtkTetraXMLUnstructuredGridReader.h"
 
 #include "vtkAbstractMapper.h"
 #include "vtkCell.h"
@@ -22,7 +23,6 @@
 #include "vtkScalarsToColors.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
-#include "vtkXMLUnstructuredGridReader.h"
 
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadLegacy(const std::string& file)
 
 vtkSmartPointer<vtkUnstructuredGrid> ReadXML(const std::string& file)
 {
-  vtkNew<vtkXMLUnstructuredGridReader> r;
+  vtkNew<vtkTetraXMLUnstructuredGridReader> r; // the file's appended data is raw
   r->SetFileName(file.c_str());
   r->Update();
   vtkSmartPointer<vtkUnstructuredGrid> g = r->GetOutput();

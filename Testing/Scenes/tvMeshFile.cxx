@@ -10,6 +10,8 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLGenericDataObjectReader.h"
 #include "vtkTetGenReader.h"
+#include "vtkTetraXMLPUnstructuredGridReader.h"
+#include "vtkTetraXMLUnstructuredGridReader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -73,7 +75,22 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMeshFile(const std::string& file, std::
     r->Update();
     grid = AsGrid(r->GetOutput());
   }
-  else if (ext == ".vtu" || ext == ".pvtu" || ext == ".vts" || ext == ".vtr" || ext == ".vti" ||
+  else if (ext == ".vtu")
+  {
+    // Raw appended data too, whatever the expat (vtkTetraXMLUnstructuredGridReader.h).
+    vtkNew<vtkTetraXMLUnstructuredGridReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    grid = r->GetOutput();
+  }
+  else if (ext == ".pvtu")
+  {
+    vtkNew<vtkTetraXMLPUnstructuredGridReader> r;
+    r->SetFileName(file.c_str());
+    r->Update();
+    grid = r->GetOutput();
+  }
+  else if (ext == ".vts" || ext == ".vtr" || ext == ".vti" ||
     ext == ".vtm" || ext == ".pvts" || ext == ".pvtr" || ext == ".pvti")
   {
     vtkNew<vtkXMLGenericDataObjectReader> r;

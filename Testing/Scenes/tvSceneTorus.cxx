@@ -14,7 +14,7 @@
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkTetraXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <cmath>
@@ -104,7 +104,7 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadCache(const std::string& file)
   {
     return nullptr;
   }
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  vtkNew<vtkTetraXMLUnstructuredGridReader> reader;
   reader->SetFileName(file.c_str());
   reader->Update();
   vtkSmartPointer<vtkUnstructuredGrid> g = reader->GetOutput();
@@ -154,7 +154,7 @@ bool BuildTorus(Scene& s, std::string& error)
     writer->SetFileName(tmp.c_str());
     writer->SetInputData(grid);
     writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
+    writer->EncodeAppendedDataOn(); // base64: readable by VTK's own reader with every expat
     if (writer->Write() != 1 || std::rename(tmp.c_str(), cache.c_str()) != 0)
     {
       std::remove(tmp.c_str()); // no cache this time; the scene itself is fine
