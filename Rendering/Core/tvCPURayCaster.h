@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvCPURayCaster.h
+ * @brief  The kernel of vtkTetraCPURayCastMapper: a fast multithreaded CPU ray caster
+ *         of a vtkTetraMesh (GL-free, private).
+ *
+ * The same optical model and walk as vtkTetraReferenceRenderer (tvReferenceWalk.h), in a
+ * form made for speed:
+ *
+ * - Per-mesh data built once (SetMesh): per tet its 4 vertex ids and its 4 neighbours packed
+ *   with the neighbour's face back (32 bytes), the points in float relative to the mesh's
+ *   centre, and a BVH over the boundary faces. The scalars live apart (float, per point or
+ *   per tet) so that a new scalar array on the same cells only replaces them. The tets' BVH
+ *   (camera inside the mesh) is built only when a frame's near plane meets the mesh.
+ * - Walk in a ray frame: every vertex is transformed once per visit to (x, y) across the ray
+ *   and z along it (float). The Plücker side of an edge a -> b is the 2D cross product
+ *   a.x b.y - a.y b.x evaluated in double from the float coordinates: both products are exact
+ *   in double, so the sign is the exact sign of the projected configuration. Every tet sees
+ *   the same projected vertices, so the sides are exactly antisymmetric and realisable by a
+ *   real line: the walk is watertight (no segment lost or doubled at edges or vertices) with
+ *   no id ordering and no exact-arithmetic fallback. The tie rules for rays through edges and
+ *   vertices, flat and inverted tets, the chain of tets visited at one parameter, re-entry of
+ *   non-convex meshes and the entry-order re-entry of overlapping meshes are the reference's.
+ * - Integration per segment: Exact (split at every TF node; psi by 4-point Gauss-Legendre
+ *   where the piece's optical depth is <= 2, relative error < 2e-7, tv::Psi beyond), Constant
+ *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
+ *   the shared vtkPartialPreIntegrationTable). A segment over which the TF's attenuation is zero
+ *   is walked through and not integrated (a conservative 256-bin occupancy of the TF).
+ * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
+ *   1 - Termination = 0.002 < 1/255 per channel).
+ * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
+ *   does not depend on the thread count.
+ */
+#ifndef tvCPURayCaster_h
+#define tvCPURayCaster_h
+
+#include "tvBVH.h"
+#include "vtkType.h"
+
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+class vtkTetraMesh;
+class vtkTetraTransferFunction;
+
+namespace tv
+{
+class CPURayCaster
+{
+public:
+  /// Integration modes (the values of vtkTetraGPUVolumeMapper::IntegrationModes).
+  enum Modes
+  {
+    Constant = 1,
+    PartialPreIntegrated = 3,
+    Exact = 4
+  };
+
+  struct TetRecord
+  {
+    int32_t V[4]; // vertex ids
+    int32_t N[4]; // neighbour * 4 + its face back to this tet; -1 on the boundary
+  };
+
+  /// One frame.
+  struct Frame
+  {
+    const double* InverseComposite = nullptr; // 16, row-major inverse of the camera's composite
+                                              // projection (aspect Width / Height)
+    int Width = 0, Height = 0;
+    const float* WindowDepth = nullptr; // Width * Height depths in [0, 1] ending each ray, or null
+    float* RGBA = nullptr;              // out: Width * Height * 4 premultiplied, row 0 at bottom
+    int Mode = Exact;
+    double Termination = 0.998;
+    int Threads = 0; // <= 0: all cores
+  };
+
+  struct Segment
+  {
+    vtkIdType Tet;
+    double T0, T1;
+    double S0, S1;
+  };
+
+  CPURayCaster();
+  ~CPURayCaster();
+
+  /**
+   * Use the built mesh (point or cell scalars). The topology and the boundary BVH are rebuilt
+   * only when the tets, neighbours or points differ from the last mesh's; the scalars are
+   * refreshed when they differ. False with `error` for an empty mesh or one too large for
+   * 32-bit ids.
+   */
+  bool SetMesh(vtkTetraMesh* mesh, std::string& error);
+
+  /// The transfer function to integrate (copied to float; call again after it changes).
+  void SetTransferFunction(const vtkTetraTransferFunction& tf);
+
+  /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
+  vtkIdType Render(const Frame& frame);
+
+  /**
+   * One ray origin + t dir, t in [tmin, tmax] (the reference's TraceRay): segments (may be
+   * null) and the premultiplied RGBA with integration `mode`, with no early termination.
+   * Returns false when the walk broke. The tets' BVH must exist when origin + tmin dir may
+   * lie inside the mesh (PrepareInside).
+   */
+  bool TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,
+    std::vector<Segment>* segments, double rgba[4], int mode = Exact);
+
+  /// Build the tets' BVH (used when a ray starts inside the mesh); done once per mesh.
+  void PrepareInside();
+
+  /// Bytes held for the mesh (topology, points, scalars, trees).
+  size_t GetHostBytes() const;
+
+  /// Number of rebuilds of the topology (tests: a new scalar array must not redo it).
+  int GetTopologyBuilds() const { return this->TopologyBuilds; }
+
+  struct Impl;
+
+private:
+  std::unique_ptr<Impl> I;
+  int TopologyBuilds = 0;
+};
+} // namespace tv
+
+#endif
