@@ -1,0 +1,532 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The CPU ray caster's kernel (tvCPURayCaster.h), GL-free: a watertight float walk (segments
+// sum to the chord, contiguous, no tet twice, each in its tet, through vertices and along
+// edges), re-entry of non-convex meshes, images against the reference (grid16, bluntfin,
+// torus; camera inside; cell scalars; NaN scalars), the integration modes against their double
+// definitions, the early-termination bound, thread-count invariance, the opaque depth bound
+// and the topology kept across a new scalar array.
+#include "tvCPUSegmentIntegration.h"
+#include "tvCPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
+#include "tvReferenceWalk.h"
+
+#include "vtkAbstractMapper.h"
+#include "vtkCellData.h"
+#include "vtkDelaunay3D.h"
+#include "vtkPointDataToCellData.h"
+#include "vtkPolyData.h"
+#include "vtkPartialPreIntegrationTable.h"
+
+#include <random>
+
+using namespace tvtest;
+
+namespace
+{
+using KSegments = std::vector<tv::CPURayCaster::Segment>;
+
+double KLength(const KSegments& segs, const double d[3])
+{
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  double sum = 0.0;
+  for (auto& s : segs)
+  {
+    sum += (s.T1 - s.T0) * len;
+  }
+  return sum;
+}
+
+// Contiguous (when asked), increasing, no tet twice, each midpoint inside its tet (float
+// positions: barycentric >= -1e-4).
+void KCheckWalk(const vtkTetraMesh* mesh, const KSegments& segs, const double o[3],
+  const double d[3], bool contiguous, const std::string& what)
+{
+  std::set<vtkIdType> seen;
+  for (size_t k = 0; k < segs.size(); ++k)
+  {
+    const auto& s = segs[k];
+    ASSERT_LT(s.T0, s.T1) << what;
+    ASSERT_TRUE(seen.insert(s.Tet).second) << what << ": tet " << s.Tet << " twice";
+    if (k > 0)
+    {
+      ASSERT_GE(s.T0, segs[k - 1].T1 - 1e-6) << what;
+      if (contiguous)
+      {
+        ASSERT_NEAR(s.T0, segs[k - 1].T1, 1e-6) << what;
+      }
+    }
+    const double tm = 0.5 * (s.T0 + s.T1);
+    const double x[3] = { o[0] + tm * d[0], o[1] + tm * d[1], o[2] + tm * d[2] };
+    double p[4][3];
+    for (int v = 0; v < 4; ++v)
+    {
+      mesh->GetTetPoint(s.Tet, v, p[v]);
+    }
+    const double V = tv::reference::Volume6(p[0], p[1], p[2], p[3]);
+    if (std::fabs(V) < 1e-12)
+    {
+      continue;
+    }
+    const double l[4] = { tv::reference::Volume6(x, p[1], p[2], p[3]) / V,
+      tv::reference::Volume6(p[0], x, p[2], p[3]) / V, tv::reference::Volume6(p[0], p[1], x, p[3]) / V,
+      tv::reference::Volume6(p[0], p[1], p[2], x) / V };
+    for (double li : l)
+    {
+      ASSERT_GE(li, -1e-4) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
+    }
+  }
+}
+
+bool BuildWith(vtkDataSet* g, const std::string& array, bool cells, vtkTetraMesh* m)
+{
+  m->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  m->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
+  m->SetArrayName(array.c_str());
+  return m->Build(g);
+}
+
+struct SceneSetup
+{
+  tv::Scene Scene;
+  vtkNew<vtkTetraMesh> Mesh;
+  vtkNew<vtkCamera> Camera;
+  explicit SceneSetup(const std::string& name, int size = 96)
+  {
+    std::string err;
+    EXPECT_TRUE(tv::MakeScene(name, this->Scene, err)) << err;
+    EXPECT_TRUE(tv::BuildSceneMesh(this->Scene, this->Mesh));
+    this->Scene.Width = this->Scene.Height = size;
+  }
+  void Pose(int k) { tv::ApplyPose(this->Scene.Pose(k), this->Camera); }
+};
+
+void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
+  int h, const std::string& what, double rmseBound = 1.0 / 255.0, int mode = tv::CPURayCaster::Exact)
+{
+  tv::CPURayCaster rc;
+  std::vector<float> img, ref;
+  KernelOptions opt;
+  opt.Mode = mode;
+  ASSERT_TRUE(RenderKernel(rc, mesh, prop, cam, w, h, img, opt)) << what;
+  ASSERT_TRUE(RenderReference(mesh, prop, cam, w, h, ref)) << what;
+  EXPECT_EQ(CountNaN(img), 0) << what;
+  const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), static_cast<long long>(w) * h);
+  EXPECT_LE(r.RMSE, rmseBound) << what << " max_abs " << r.MaxAbs;
+  EXPECT_GT(Coverage(ref), 0.05) << what << ": the view should show the volume";
+  std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad " << r.BadPixels
+            << "\n";
+}
+} // namespace
+
+TEST(CPURayCaster, WalkIsWatertight)
+{
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(tv::MakeGridMesh(8)));
+  tv::CPURayCaster rc;
+  std::string err;
+  ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
+  vtkNew<vtkTetraTransferFunction> tf;
+  const double c[3] = { 1, 1, 1 };
+  ASSERT_TRUE(tf->Build(ConstantProperty(0.5, c, 0.5, 1.0), mesh->GetScalarRange()));
+  rc.SetTransferFunction(*tf);
+  std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> rays;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int r = 0; r < 300; ++r)
+  {
+    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = b[k] - a[k];
+      o[k] = a[k] - 3.0 * d[k];
+    }
+    rays.push_back({ o, d });
+  }
+  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
+    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
+  for (int i = 1; i < 8; ++i)
+  {
+    for (int j = 1; j < 8; ++j)
+    {
+      for (const auto& d : dirs)
+      {
+        // Through the grid vertex (i, j, 4) / 8 (axis rays: along grid edges) and in grid planes.
+        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
+        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
+        for (const auto& x : { v, w })
+        {
+          std::array<double, 3> o;
+          for (int k = 0; k < 3; ++k)
+          {
+            o[k] = x[k] - 2.0 * d[k];
+          }
+          rays.push_back({ o, d });
+        }
+      }
+    }
+  }
+  int n = 0;
+  for (auto& r : rays)
+  {
+    KSegments segs;
+    double rgba[4];
+    const std::string what = "ray " + std::to_string(n++);
+    ASSERT_TRUE(rc.TraceRay(r.first.data(), r.second.data(), 0.0, 10.0, &segs, rgba)) << what;
+    const double chord = Chord(r.first.data(), r.second.data(), Unit);
+    EXPECT_NEAR(KLength(segs, r.second.data()), chord, 1e-5) << what;
+    KCheckWalk(mesh, segs, r.first.data(), r.second.data(), true, what);
+  }
+}
+
+TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int c = 0; c < 8; ++c)
+  {
+    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  }
+  for (int i = 0; i < 400; ++i)
+  {
+    pts->InsertNextPoint(U(rng), U(rng), U(rng));
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    s->InsertNextValue(pts->GetPoint(i)[0]);
+  }
+  cloud->GetPointData()->SetScalars(s);
+  vtkNew<vtkDelaunay3D> del;
+  del->SetInputData(cloud);
+  del->Update();
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(del->GetOutput()));
+  tv::CPURayCaster rc;
+  std::string err;
+  ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  std::uniform_int_distribution<vtkIdType> P(0, np - 1);
+  std::set<std::pair<int32_t, int32_t>> edges;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        edges.insert({ mesh->GetTets()[4 * t + i], mesh->GetTets()[4 * t + j] });
+      }
+    }
+  }
+  int n = 0;
+  for (int r = 0; r < 600; ++r)
+  {
+    double o[3], d[3];
+    if (r % 2 == 0)
+    {
+      // Through two vertices (not along an edge, where the brute force is ambiguous).
+      const vtkIdType ia = P(rng), ib = P(rng);
+      if (edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
+      {
+        continue;
+      }
+      const double* a = mesh->GetPoints() + 3 * ia;
+      const double* b = mesh->GetPoints() + 3 * ib;
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = a[k];
+        d[k] = b[k] - a[k];
+      }
+    }
+    else
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = U(rng);
+        d[k] = U(rng) - o[k];
+      }
+    }
+    KSegments segs;
+    double rgba[4];
+    const std::string what = "ray " + std::to_string(n++);
+    ASSERT_TRUE(rc.TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
+    EXPECT_NEAR(KLength(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
+    KCheckWalk(mesh, segs, o, d, false, what);
+  }
+}
+
+TEST(CPURayCaster, ReentersNonConvexMeshes)
+{
+  auto f = [](const double* x) { return x[0] + x[2]; };
+  std::vector<std::array<double, 6>> blocks = { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 },
+    { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
+  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> grids;
+  for (auto& b : blocks)
+  {
+    grids.push_back(Box(b.data(), 2, f));
+  }
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(Merge(grids)));
+  tv::CPURayCaster rc;
+  std::string err;
+  ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> U(-0.2, 3.2), V(0.05, 0.95);
+  int reentries = 0;
+  for (int r = 0; r < 300; ++r)
+  {
+    double o[3], d[3];
+    if (r % 2 == 0)
+    {
+      o[0] = -1;
+      o[1] = V(rng);
+      o[2] = 1.0 + V(rng);
+      d[0] = 1;
+      d[1] = 0;
+      d[2] = 0;
+    }
+    else
+    {
+      const double a[3] = { U(rng), V(rng), U(rng) }, q[3] = { U(rng), V(rng), U(rng) };
+      for (int k = 0; k < 3; ++k)
+      {
+        d[k] = q[k] - a[k];
+        o[k] = a[k] - 5.0 * d[k];
+      }
+    }
+    KSegments segs;
+    double rgba[4];
+    ASSERT_TRUE(rc.TraceRay(o, d, 0.0, 20.0, &segs, rgba)) << "ray " << r;
+    double chord = 0.0;
+    for (auto& b : blocks)
+    {
+      chord += Chord(o, d, b.data());
+    }
+    EXPECT_NEAR(KLength(segs, d), chord, 1e-5) << "ray " << r;
+    KCheckWalk(mesh, segs, o, d, false, "ray " + std::to_string(r));
+    for (size_t k = 1; k < segs.size(); ++k)
+    {
+      reentries += segs[k].T0 > segs[k - 1].T1 + 1e-6 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(reentries, 20) << "the rays should leave and re-enter the mesh";
+}
+
+// Each mode against its double-precision definition on random segments of the scene TF.
+TEST(CPURayCaster, IntegrationModesMatchTheirDefinitions)
+{
+  SceneSetup st("bluntfin");
+  vtkNew<vtkTetraTransferFunction> tf;
+  ASSERT_TRUE(tf->Build(st.Scene.Property, st.Mesh->GetScalarRange()));
+  tv::cpu::TransferFunction ftf;
+  ftf.Build(*tf);
+  const double* range = st.Mesh->GetScalarRange();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> S(range[0], range[1]);
+  std::uniform_real_distribution<double> E(-4.0, 1.0);
+  double worst[3] = { 0, 0, 0 };
+  int skipped = 0;
+  for (int r = 0; r < 20000; ++r)
+  {
+    const float sf = static_cast<float>(S(rng)), sb = static_cast<float>(r % 5 == 0 ? sf : S(rng));
+    const float L = static_cast<float>(std::pow(10.0, E(rng)) * st.Scene.Property->GetScalarOpacityUnitDistance());
+    const int modes[3] = { 4, 3, 1 };
+    for (int m = 0; m < 3; ++m)
+    {
+      double want[4];
+      if (modes[m] == 4)
+      {
+        tf->IntegrateSegment(sf, sb, L, want);
+      }
+      else if (modes[m] == 3)
+      {
+        vtkPartialPreIntegrationTable::IntegrateSegment(*tf, sf, sb, L, want);
+      }
+      else
+      {
+        tf->IntegrateSegmentConstant(sf, sb, L, want);
+      }
+      float got[4] = { 0, 0, 0, 0 };
+      if (!tv::cpu::IntegrateSegment(ftf, modes[m], sf, sb, L, got))
+      {
+        ++skipped;
+        for (int k = 0; k < 4; ++k)
+        {
+          ASSERT_EQ(want[k], 0.0) << "a skipped segment must be transparent (mode " << modes[m] << ")";
+        }
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        worst[m] = std::max(worst[m], std::fabs(got[k] - want[k]));
+      }
+    }
+  }
+  EXPECT_LT(worst[0], 2e-5) << "Exact";
+  EXPECT_LT(worst[1], 2e-5) << "PartialPreIntegrated";
+  EXPECT_LT(worst[2], 2e-5) << "Constant";
+  std::cout << "max |float - double|: exact " << worst[0] << " partial " << worst[1]
+            << " constant " << worst[2] << "; transparent skips " << skipped << "\n";
+}
+
+TEST(CPURayCaster, ImagesMatchTheReference)
+{
+  for (const char* name : { "grid16", "bluntfin", "torus" })
+  {
+    SceneSetup st(name);
+    for (int k = 0; k < 2; ++k)
+    {
+      st.Pose(k);
+      CompareWithReference(st.Mesh, st.Scene.Property, st.Camera, 96, 96,
+        std::string(name) + " pose " + std::to_string(k));
+    }
+  }
+}
+
+TEST(CPURayCaster, PartialAndConstantModesNearTheReference)
+{
+  SceneSetup st("bluntfin");
+  st.Pose(0);
+  CompareWithReference(st.Mesh, st.Scene.Property, st.Camera, 96, 96, "bluntfin partial",
+    1.0 / 255.0, tv::CPURayCaster::PartialPreIntegrated);
+  // Constant averages the TF at the segment's ends: its own model, bounded loosely.
+  CompareWithReference(st.Mesh, st.Scene.Property, st.Camera, 96, 96, "bluntfin constant",
+    4.0 / 255.0, tv::CPURayCaster::Constant);
+}
+
+TEST(CPURayCaster, CameraInside)
+{
+  SceneSetup st("grid16");
+  vtkCamera* cam = st.Camera;
+  cam->SetPosition(0.45, 0.5, 0.55);
+  cam->SetFocalPoint(0.9, 0.7, 0.2);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(60);
+  cam->SetClippingRange(0.01, 5.0);
+  CompareWithReference(st.Mesh, st.Scene.Property, cam, 96, 96, "grid16 inside");
+  cam->SetParallelProjection(true);
+  cam->SetParallelScale(0.3);
+  CompareWithReference(st.Mesh, st.Scene.Property, cam, 96, 96, "grid16 inside parallel");
+}
+
+TEST(CPURayCaster, CellScalarsAndNaN)
+{
+  SceneSetup st("grid16");
+  st.Pose(0);
+  vtkNew<vtkPointDataToCellData> p2c;
+  p2c->SetInputData(st.Scene.Grid);
+  p2c->Update();
+  vtkDataSet* cells = p2c->GetOutput();
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(BuildWith(cells, st.Scene.Array, true, mesh));
+  ASSERT_FALSE(mesh->HasPointScalars());
+  CompareWithReference(mesh, st.Scene.Property, st.Camera, 96, 96, "grid16 cell scalars");
+  // NaN point scalars: transparent, as in the reference; no NaN pixel.
+  vtkNew<vtkUnstructuredGrid> g;
+  g->DeepCopy(st.Scene.Grid);
+  vtkDataArray* a = g->GetPointData()->GetArray(st.Scene.Array.c_str());
+  ASSERT_NE(a, nullptr);
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); i += 7)
+  {
+    a->SetComponent(i, 0, std::nan(""));
+  }
+  vtkNew<vtkTetraMesh> nanMesh;
+  ASSERT_TRUE(BuildWith(g, st.Scene.Array, false, nanMesh));
+  CompareWithReference(nanMesh, st.Scene.Property, st.Camera, 96, 96, "grid16 NaN scalars");
+}
+
+TEST(CPURayCaster, EarlyTerminationBoundAndThreads)
+{
+  // bluntfin a thousand times as opaque: most rays reach the thresholds.
+  SceneSetup st("bluntfin");
+  st.Pose(0);
+  st.Scene.Property->SetScalarOpacityUnitDistance(
+    0.001 * st.Scene.Property->GetScalarOpacityUnitDistance());
+  tv::CPURayCaster rc;
+  std::vector<float> full, early, one, two;
+  int saturated = 0;
+  KernelOptions opt;
+  opt.Termination = 2.0; // never
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, 96, 96, full, opt));
+  for (size_t p = 0; p < full.size() / 4; ++p)
+  {
+    saturated += full[4 * p + 3] > 0.998f ? 1 : 0;
+  }
+  EXPECT_GT(saturated, 96 * 96 / 20) << "the view should saturate rays";
+  for (double thr : { 0.99, 0.998 })
+  {
+    opt.Termination = thr;
+    ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, 96, 96, early, opt));
+    const double err = MaxAbs(full, early);
+    EXPECT_LE(err, 1.0 - thr + 1e-6) << "termination at " << thr;
+    std::cout << "termination " << thr << ": max_abs " << err << "\n";
+  }
+  opt.Termination = 0.998;
+  opt.Threads = 1;
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, 96, 96, one, opt));
+  opt.Threads = 2;
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, 96, 96, two, opt));
+  EXPECT_EQ(one, two) << "the image must not depend on the thread count";
+}
+
+TEST(CPURayCaster, OpaqueDepthEndsRays)
+{
+  SceneSetup st("grid16");
+  st.Pose(0);
+  tv::CPURayCaster rc;
+  const int w = 64, h = 64;
+  std::vector<float> free, none, cut;
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, w, h, free));
+  // A depth of 0 everywhere (geometry at the near plane): nothing of the volume shows.
+  std::vector<float> zero(static_cast<size_t>(w) * h, 0.0f), mid(static_cast<size_t>(w) * h);
+  KernelOptions opt;
+  opt.Depth = zero.data();
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, w, h, none, opt));
+  EXPECT_LE(MaxAbs(none, std::vector<float>(none.size(), 0.0f)), 0.0);
+  // Depth of the mesh centre: less alpha than without, never more.
+  vtkNew<vtkMatrix4x4> fwd;
+  fwd->DeepCopy(st.Camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
+  double c[4] = { 0.5, 0.5, 0.5, 1.0 }, q[4];
+  fwd->MultiplyPoint(c, q);
+  std::fill(mid.begin(), mid.end(), static_cast<float>(0.5 * q[2] / q[3] + 0.5));
+  opt.Depth = mid.data();
+  ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, w, h, cut, opt));
+  double lessSum = 0.0;
+  for (size_t p = 0; p < cut.size() / 4; ++p)
+  {
+    EXPECT_LE(cut[4 * p + 3], free[4 * p + 3] + 1e-6);
+    lessSum += free[4 * p + 3] - cut[4 * p + 3];
+  }
+  EXPECT_GT(lessSum, 1.0) << "the depth should hide the volume behind it";
+}
+
+TEST(CPURayCaster, NewScalarsKeepTheTopology)
+{
+  SceneSetup st("grid16");
+  tv::CPURayCaster rc;
+  std::string err;
+  ASSERT_TRUE(rc.SetMesh(st.Mesh, err));
+  EXPECT_EQ(rc.GetTopologyBuilds(), 1);
+  vtkNew<vtkUnstructuredGrid> g;
+  g->DeepCopy(st.Scene.Grid);
+  vtkDataArray* a = g->GetPointData()->GetArray(st.Scene.Array.c_str());
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    a->SetComponent(i, 0, 1.0 - a->GetComponent(i, 0));
+  }
+  vtkNew<vtkTetraMesh> mesh2;
+  ASSERT_TRUE(BuildWith(g, st.Scene.Array, false, mesh2));
+  ASSERT_TRUE(rc.SetMesh(mesh2, err));
+  EXPECT_EQ(rc.GetTopologyBuilds(), 1) << "a new scalar array on the same cells";
+  st.Pose(0);
+  std::vector<float> img, ref;
+  ASSERT_TRUE(RenderKernel(rc, mesh2, st.Scene.Property, st.Camera, 64, 64, img));
+  ASSERT_TRUE(RenderReference(mesh2, st.Scene.Property, st.Camera, 64, 64, ref));
+  EXPECT_LE(vtkTetraImageMetrics::Compare(img.data(), ref.data(), 64 * 64).RMSE, 1.0 / 255.0);
+  // Host memory: the compact layout stays within 64 bytes per tet (camera outside: no tets' tree).
+  EXPECT_LE(static_cast<double>(rc.GetHostBytes()) / mesh2->GetNumberOfTets(), 64.0);
+}
