@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkTetraCPURayCastMapper
+ * @brief   exact multithreaded CPU ray caster of tetrahedral meshes, for software OpenGL
+ *
+ * Renders the volume on the CPU with the GL-free kernel tvCPURayCaster.h (the reference's
+ * watertight walk in float with exact-sign Plücker sides, compact per-tet data, 16 x 16 pixel
+ * tiles under vtkSMPTools, early ray termination, empty-space skipping, integration Exact,
+ * Constant or PartialPreIntegrated) and draws the image into the window. The method of choice
+ * where OpenGL is a software rasterizer (llvmpipe, softpipe, SWR, OSMesa: CI runners, pvbatch on
+ * CPU nodes, containers), where GPU algorithms are emulated on the CPU.
+ *
+ * Compositing with opaque geometry: the window's depth buffer (what was drawn before the
+ * volume) is read for the renderer's viewport and every ray ends at its pixel's depth, so
+ * geometry in front of or inside the volume hides what is behind it exactly. The image is
+ * drawn with vtkRayCastImageDisplayHelper (premultiplied blending) as a quad at the window
+ * depth of the volume's nearest bound, as vtkUnstructuredGridVolumeRayCastMapper does.
+ *
+ * Input validation, the mesh model, the transfer function and the integration mode are those
+ * of vtkTetraGPUVolumeMapper (the same errors, reported once). PreIntegrated (a table of the
+ * GPU mappers) is rendered as PartialPreIntegrated. GetGPUBytesPerTet() is 0.
+ */
+#ifndef vtkTetraCPURayCastMapper_h
+#define vtkTetraCPURayCastMapper_h
+
+#include "vtkTetraGPUVolumeMapper.h"
+#include "vtkTetraVolumeModule.h" // for export macro
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkRayCastImageDisplayHelper;
+namespace tv
+{
+class CPURayCaster;
+}
+
+class VTKTETRAVOLUME_EXPORT vtkTetraCPURayCastMapper : public vtkTetraGPUVolumeMapper
+{
+public:
+  static vtkTetraCPURayCastMapper* New();
+  vtkTypeMacro(vtkTetraCPURayCastMapper, vtkTetraGPUVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Threads (default 0: all cores).
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * A ray stops once its opacity reaches this (default 0.998: a pixel differs from the full
+   * integral by at most 1 - 0.998 per channel, below 1/255). 1 or more: never.
+   */
+  vtkSetClampMacro(EarlyRayTermination, double, 0.5, 2.0);
+  vtkGetMacro(EarlyRayTermination, double);
+  ///@}
+
+  ///@{
+  /**
+   * Fraction of the viewport's resolution the rays are cast at (default 1; 0.5 casts a
+   * quarter of the rays and draws the image magnified).
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 1.0, 8.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  ///@}
+
+  /// Rays of the last frame whose walk broke (step bound, lost at an edge).
+  vtkGetMacro(BrokenWalks, vtkIdType);
+
+  /// Milliseconds the last frame's ray casting took (without drawing).
+  vtkGetMacro(LastRayCastMilliseconds, double);
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* w) override;
+
+  double GetGPUBytesPerTet() const override { return 0.0; }
+  double GetHostBytesPerTet() const override;
+
+protected:
+  vtkTetraCPURayCastMapper();
+  ~vtkTetraCPURayCastMapper() override;
+
+  int NumberOfThreads = 0;
+  double EarlyRayTermination = 0.998;
+  double ImageSampleDistance = 1.0;
+  vtkIdType BrokenWalks = 0;
+  double LastRayCastMilliseconds = 0.0;
+  std::unique_ptr<tv::CPURayCaster> Kernel;
+  vtkMTimeType KernelMeshTime = 0;
+  vtkMTimeType KernelTFTime = 0;
+  vtkRayCastImageDisplayHelper* Display = nullptr;
+  std::vector<float> Image;
+  std::vector<float> Depth;
+  std::vector<unsigned char> Bytes;
+
+private:
+  vtkTetraCPURayCastMapper(const vtkTetraCPURayCastMapper&) = delete;
+  void operator=(const vtkTetraCPURayCastMapper&) = delete;
+};
+
+#endif
