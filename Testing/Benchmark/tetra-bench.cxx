@@ -63,6 +63,7 @@ struct Args
   std::string Suite;
   std::string Images;
   double TimeoutS = 600;
+  int Threads = 0; // CPU methods' threads (0: all cores)
   // hidden: one (scene, method) pair in this process
   bool Worker = false;
   std::string WorkerOut;
@@ -163,6 +164,10 @@ json RunChild(const std::string& exe, const Args& a, const std::string& scene,
   if (!a.Images.empty())
   {
     args.insert(args.end(), { "--images", a.Images });
+  }
+  if (a.Threads > 0)
+  {
+    args.insert(args.end(), { "--threads", std::to_string(a.Threads) });
   }
   const tv::WorkerOutcome o = tv::RunWorkerProcess(exe, args, a.TimeoutS);
   json result;
@@ -373,6 +378,8 @@ int main(int argc, char* argv[])
   app.add_option("--backend", a.Backend, "x (GLX offscreen; Xvfb here) or osmesa (no X server)")
     ->check(CLI::IsMember({ "x", "osmesa" }));
   app.add_flag("--sort", a.Sort, "time the visibility sorts alone");
+  app.add_option("--threads", a.Threads,
+    "threads of the CPU methods (cpu-*; default: all cores)")->check(CLI::NonNegativeNumber);
   app.add_option("--suite", a.Suite,
     "stability: every method (or --method) on every adversarial scene (or --scene), "
     "plus the sorts' order on each; see --markdown")->check(CLI::IsMember({ "stability" }));
@@ -392,6 +399,7 @@ int main(int argc, char* argv[])
   app.add_option("--worker-out", a.WorkerOut)->group("");
   app.add_flag("--sort-worker", a.SortWorker)->group("");
   CLI11_PARSE(app, argc, argv);
+  tv::BenchThreads() = a.Threads;
 
 #ifdef TV_OSMESA
   if (a.Backend != "osmesa")

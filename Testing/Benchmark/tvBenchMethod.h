@@ -91,6 +91,9 @@ public:
   /// Extra facts for the JSON (e.g. "integrator"), as key/value strings.
   virtual std::vector<std::pair<std::string, std::string>> Notes() const { return {}; }
 
+  /// Extra numeric facts for the JSON (e.g. "threads"), stored as numbers.
+  virtual std::vector<std::pair<std::string, double>> NumericNotes() const { return {}; }
+
   /// True for the exact reference (its images are the ground truth, cached; see tvBenchReference.h).
   virtual bool IsReference() const { return false; }
 
@@ -126,11 +129,16 @@ std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
 std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode);
 /// vtkOpenGLTetraRayCastMapper in one integration mode (tvBenchRayCastMethods.cxx).
 std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping);
+/// vtkTetraCPURayCastMapper in integration mode `mode` (tvBenchCPUMethods.cxx).
+std::unique_ptr<BenchMethod> MakeCPURayCastMethod(int mode);
 /// vtkTetraVolumeMapper (tvBenchRayCastMethods.cxx).
 std::unique_ptr<BenchMethod> MakeAutoMethod();
 /// vtkTetraVolumeMapper with an integration tolerance (tvBenchRayCastMethods.cxx).
 std::unique_ptr<BenchMethod> MakeAutoToleranceMethod(double tolerance);
 ///@}
+
+/// Threads of the CPU methods (tetra-bench --threads; 0: all cores).
+int& BenchThreads();
 
 /// A small edit of one interior opacity node, and its exact undo.
 class OpacityNudge

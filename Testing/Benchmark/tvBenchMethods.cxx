@@ -55,12 +55,24 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "vtkOpenGLTetraRayCastMapper, Exact (split at TF nodes, closed form)" },
     { "rc-exact-noskip", [] { return MakeRayCastMethod(4, false); }, false,
       "rc-exact without empty-space skipping (what skipping saves)" },
+    { "cpu-constant", [] { return MakeCPURayCastMethod(1); }, true,
+      "vtkTetraCPURayCastMapper, Constant (multithreaded CPU ray casting)" },
+    { "cpu-partial", [] { return MakeCPURayCastMethod(3); }, true,
+      "vtkTetraCPURayCastMapper, PartialPreIntegrated (psi table)" },
+    { "cpu-exact", [] { return MakeCPURayCastMethod(4); }, true,
+      "vtkTetraCPURayCastMapper, Exact (split at TF nodes, closed form)" },
     { "auto", MakeAutoMethod, true, "vtkTetraVolumeMapper (ray casting, else cell projection)" },
     { "auto-tol", [] { return MakeAutoToleranceMethod(1.0 / 255.0); }, false,
       "vtkTetraVolumeMapper with an integration tolerance of 1/255 (the cheapest mode "
       "estimated to meet it; see \"integration\", \"estimated_error\")" },
   };
   return table;
+}
+
+int& BenchThreads()
+{
+  static int threads = 0;
+  return threads;
 }
 
 const BenchMethodEntry* FindBenchMethod(const std::string& name)

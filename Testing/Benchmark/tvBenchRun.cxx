@@ -395,6 +395,19 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   {
     res[kv.first] = kv.second;
   }
+  for (const auto& kv : method->NumericNotes())
+  {
+    // Whole numbers (counts such as "threads") as JSON integers.
+    const double v = kv.second;
+    if (std::isfinite(v) && std::floor(v) == v && std::fabs(v) < 9e15)
+    {
+      res[kv.first] = static_cast<long long>(v);
+    }
+    else
+    {
+      res[kv.first] = v;
+    }
+  }
 
   // Debugging aid: TETRA_BENCH_DUMP=DIR writes view 0 of the method and of the reference as
   // raw premultiplied float RGBA (w*h*4, row 0 bottom): DIR/<method>.raw, DIR/ref.raw.

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The module's CPU ray caster as tetra-bench methods:
+//   cpu-constant, cpu-partial, cpu-exact   vtkTetraCPURayCastMapper (tvCPURayCaster.h) in each
+//       integration mode, on tetra-bench --threads N threads (default: all cores; the result's
+//       "threads" field says how many ran).
+// Images are the mapper's float image of the frame (premultiplied, the volume alone, before
+// it is drawn into the window), copied outside the ray casting; the frame time includes the
+// depth readback and the drawing.
+#include "tvBenchMethod.h"
+
+#include "vtkTetraCPURayCastMapper.h"
+#include "vtkTetraMesh.h"
+
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <thread>
+
+namespace tv
+{
+namespace
+{
+class CPURayCastMethod : public BenchMethod
+{
+public:
+  CPURayCastMethod(const char* name, int mode)
+    : MethodName(name)
+    , Mode(mode)
+  {
+  }
+
+  std::string Name() const override { return this->MethodName; }
+
+  bool Supported(const BenchContext& ctx, std::string& reason) override
+  {
+    if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
+    {
+      reason = "no mesh";
+      return false;
+    }
+    return true;
+  }
+
+  bool Setup(const BenchContext& ctx, std::string&) override
+  {
+    this->Ctx = ctx;
+    this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->SetNumberOfThreads(BenchThreads());
+    this->Mapper->CaptureFloatImageOn();
+    this->Mapper->SetInputData(ctx.Mesh->GetTetrahedralGrid());
+    this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
+    if (ctx.Scene->CellScalars)
+    {
+      this->Mapper->SetScalarModeToUseCellFieldData();
+    }
+    else
+    {
+      this->Mapper->SetScalarModeToUsePointFieldData();
+    }
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(ctx.Scene->Property);
+    ctx.Renderer->AddVolume(this->Volume);
+    return true;
+  }
+
+  bool RenderFrame(const CameraPose& pose, std::string& error) override
+  {
+    ApplyPose(pose, this->Ctx.Renderer->GetActiveCamera());
+    this->Ctx.Window->Render();
+    this->Ctx.Window->WaitForCompletion();
+    if (!this->Mapper->GetLastError().empty())
+    {
+      error = this->Mapper->GetLastError();
+      return false;
+    }
+    return true;
+  }
+
+  bool ReadImage(std::vector<float>& rgba, std::string& error) override
+  {
+    vtkNew<vtkFloatArray> a;
+    int size[2] = { 0, 0 };
+    if (!this->Mapper->GetLastFloatImage(a, size) || size[0] != this->Ctx.Width ||
+      size[1] != this->Ctx.Height)
+    {
+      error = "no float image from the CPU ray caster";
+      return false;
+    }
+    rgba.assign(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+    return true;
+  }
+
+  bool ReadbackIsFloat() const override { return true; }
+
+  bool ChangeTransferFunction(int step, std::string&) override
+  {
+    return this->Nudge.Step(step, this->Ctx.Scene->Property);
+  }
+
+  BytesFigure GpuBytesPerTet() const override
+  {
+    BytesFigure f;
+    f.Known = true;
+    f.BytesPerTet = 0.0;
+    f.Note = "no GPU memory (the image is drawn as one texture)";
+    return f;
+  }
+
+  BytesFigure HostBytesPerTet() const override
+  {
+    BytesFigure f;
+    f.Known = true;
+    f.BytesPerTet = this->Mapper->GetHostBytesPerTet();
+    f.Note = "vtkTetraMesh model plus the caster's per-tet records (32 B), float points and "
+             "scalars, boundary-face BVH (and the tets' BVH when the camera is inside)";
+    return f;
+  }
+
+  std::vector<std::pair<std::string, std::string>> Notes() const override
+  {
+    return { { "integration",
+      vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(this->Mapper->GetLastIntegrationMode()) } };
+  }
+
+  std::vector<std::pair<std::string, double>> NumericNotes() const override
+  {
+    const int n = BenchThreads() > 0 ? BenchThreads()
+                                     : static_cast<int>(std::thread::hardware_concurrency());
+    return { { "threads", static_cast<double>(n) },
+      { "ray_cast_ms", this->Mapper->GetLastRayCastMilliseconds() } };
+  }
+
+  void TearDown() override
+  {
+    if (this->Ctx.Renderer)
+    {
+      this->Ctx.Renderer->RemoveVolume(this->Volume);
+    }
+  }
+
+private:
+  std::string MethodName;
+  int Mode;
+  BenchContext Ctx;
+  OpacityNudge Nudge;
+  vtkNew<vtkTetraCPURayCastMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+};
+}
+
+std::unique_ptr<BenchMethod> MakeCPURayCastMethod(int mode)
+{
+  const char* name = mode == 1 ? "cpu-constant" : (mode == 3 ? "cpu-partial" : "cpu-exact");
+  return std::unique_ptr<BenchMethod>(new CPURayCastMethod(name, mode));
+}
+} // namespace tv
