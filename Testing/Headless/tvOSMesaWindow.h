@@ -9,7 +9,7 @@
  *    OSMESA_CORE_PROFILE, version 3.2 or newer) drawing into a host RGBA8 buffer;
  * 2. wrapped in a vtkGenericOpenGLRenderWindow subclass whose MakeCurrent / IsCurrent /
  *    SupportsOpenGL / Frame act on that context;
- * 3. a GLX shim: glXGetProcAddressARB and glXGetProcAddress defined here (exported from
+ * 3. a GLX shim (tvGLXShim.h): glXGetProcAddressARB and glXGetProcAddress (exported from
  *    the executable) return OSMesaGetProcAddress(name), so the GLEW that VTK uses resolves
  *    every GL entry point through libOSMesa, and the few GLX queries GLEW's glewInit makes
  *    (current display, GLX version, client extensions) are answered without a display.
