@@ -53,6 +53,22 @@ if (TARGET TetraVolumeOSMesa)
   # tetra-bench finds it beside itself.
   add_dependencies(tetra-bench tetra-bench-osmesa)
 endif ()
+# tetra-bench-egl (tetra-bench --backend egl execs it): the same sources with windows from
+# tvMakeEGLWindow (no X server: a GPU through EGL, else Mesa's surfaceless llvmpipe).
+# TetraVolumeEGL comes FIRST on its link line, as TetraVolumeOSMesa does above.
+if (TARGET TetraVolumeEGL)
+  add_library(TetraVolumeBenchEGL STATIC ${_tv_bench_window_sources})
+  target_compile_definitions(TetraVolumeBenchEGL PRIVATE TV_EGL)
+  target_link_libraries(TetraVolumeBenchEGL PUBLIC TetraVolumeEGL TetraVolumeBenchMethods)
+  target_compile_options(TetraVolumeBenchEGL PRIVATE -Wall -Wextra)
+  add_executable(tetra-bench-egl tetra-bench.cxx)
+  target_compile_definitions(tetra-bench-egl PRIVATE TV_EGL)
+  target_link_libraries(tetra-bench-egl PRIVATE TetraVolumeEGL TetraVolumeBenchEGL
+    TetraVolumeSortBench ${CMAKE_DL_LIBS})
+  target_compile_options(tetra-bench-egl PRIVATE -Wall -Wextra)
+  vtk_module_autoinit(TARGETS TetraVolumeBenchEGL tetra-bench-egl MODULES ${_tv_bench_vtk})
+  add_dependencies(tetra-bench tetra-bench-egl)
+endif ()
 # TestVisibilitySortInVTKMapper compares VTK's mapper with our sort to the reference (it inits
 # its modules itself).
 if (TARGET TestVisibilitySortInVTKMapper)
@@ -74,6 +90,17 @@ add_test(NAME tetra-bench.json
     "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-test.json"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake")
 set_tests_properties(tetra-bench.json PROPERTIES TIMEOUT 300)
+
+# --backend egl with no X server: the JSON names the GL it ran on, rc-exact matches the
+# reference (check_egl_bench.cmake).
+if (TARGET tetra-bench-egl)
+  add_test(NAME tetra-bench.egl
+    COMMAND "${CMAKE_COMMAND}" "-DBENCH=$<TARGET_FILE:tetra-bench>"
+      "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-egl.json"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/check_egl_bench.cmake")
+  set_tests_properties(tetra-bench.egl PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 120 LABELS "headless")
+endif ()
 
 # --backend osmesa renders the same images as the X backend (Xvfb here) with no X server.
 if (TARGET tetra-bench-osmesa)

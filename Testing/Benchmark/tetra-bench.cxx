@@ -14,7 +14,8 @@
 // method (tvBenchRunTable.h), the table `./run bench` puts in the README.
 //
 // --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
-// compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset.
+// compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset; --backend egl
+// likewise execs tetra-bench-egl (TV_EGL, TetraVolumeEGL first: a GPU with no X server).
 #include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
@@ -315,17 +316,18 @@ bool WriteJson(const json& doc, const std::string& file)
   return true;
 }
 
-#ifndef TV_OSMESA
-/// --backend osmesa in tetra-bench: exec tetra-bench-osmesa (beside this executable) with
-/// the same arguments and no DISPLAY. Returns only when that cannot be done.
-int ExecOSMesa(const char* argv0, char* argv[])
+#if !defined(TV_OSMESA) && !defined(TV_EGL)
+/// --backend osmesa or egl in tetra-bench: exec tetra-bench-<backend> (beside this
+/// executable) with the same arguments and no DISPLAY. Returns only when that cannot be done.
+int ExecHeadless(const std::string& backend, const char* argv0, char* argv[])
 {
   std::string exe = tv::SelfExe(argv0);
-  exe = exe.substr(0, exe.find_last_of('/') + 1) + "tetra-bench-osmesa";
+  exe = exe.substr(0, exe.find_last_of('/') + 1) + "tetra-bench-" + backend;
   if (access(exe.c_str(), X_OK) != 0)
   {
-    std::cerr << "tetra-bench: --backend osmesa needs " << exe
-              << ", which is not built (configure found no OSMesa: libosmesa6-dev)\n";
+    std::cerr << "tetra-bench: --backend " << backend << " needs " << exe
+              << ", which is not built (configure found no "
+              << (backend == "egl" ? "EGL: libegl-dev" : "OSMesa: libosmesa6-dev") << ")\n";
     return 3;
   }
   unsetenv("DISPLAY");
@@ -344,8 +346,10 @@ int main(int argc, char* argv[])
   {
     a.Command += (i ? " " : "") + std::string(i ? argv[i] : "tetra-bench");
   }
-#ifdef TV_OSMESA
+#if defined(TV_OSMESA)
   a.Backend = "osmesa";
+#elif defined(TV_EGL)
+  a.Backend = "egl";
 #endif
   std::vector<std::string> scenes, methods;
   CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
@@ -370,8 +374,9 @@ int main(int argc, char* argv[])
   app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
   auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .pvtu, .vtk, .vtm, .vts, .node, ...)");
   app.add_option("--array", a.Array, "point or cell array of --mesh (default: the first point array, else the first cell array)")->needs(meshOpt);
-  app.add_option("--backend", a.Backend, "x (GLX offscreen; Xvfb here) or osmesa (no X server)")
-    ->check(CLI::IsMember({ "x", "osmesa" }));
+  app.add_option("--backend", a.Backend,
+    "x (GLX offscreen; Xvfb here), osmesa (no X server) or egl (no X server: the GPU "
+    "through EGL, else Mesa's surfaceless llvmpipe)")->check(CLI::IsMember({ "x", "osmesa", "egl" }));
   app.add_flag("--sort", a.Sort, "time the visibility sorts alone");
   app.add_option("--suite", a.Suite,
     "stability: every method (or --method) on every adversarial scene (or --scene), "
@@ -393,27 +398,35 @@ int main(int argc, char* argv[])
   app.add_flag("--sort-worker", a.SortWorker)->group("");
   CLI11_PARSE(app, argc, argv);
 
-#ifdef TV_OSMESA
-  if (a.Backend != "osmesa")
+#if defined(TV_OSMESA) || defined(TV_EGL)
+#if defined(TV_OSMESA)
+  const std::string self = "osmesa";
+#else
+  const std::string self = "egl";
+#endif
+  if (a.Backend != self)
   {
-    std::cerr << "tetra-bench-osmesa: renders with OSMesa only (--backend x is tetra-bench's)\n";
+    std::cerr << "tetra-bench-" << self << ": renders with " << self << " only (--backend "
+              << a.Backend << " is tetra-bench's)\n";
     return 2;
   }
   if (const char* d = getenv("DISPLAY"); d && *d)
   {
-    std::cerr << "tetra-bench-osmesa: DISPLAY is set (" << d << "); this executable renders "
-              << "with no X server only: unset DISPLAY, or run tetra-bench --backend osmesa\n";
+    std::cerr << "tetra-bench-" << self << ": DISPLAY is set (" << d << "); this executable "
+              << "renders with no X server only: unset DISPLAY, or run tetra-bench --backend "
+              << self << "\n";
     return 2;
   }
-  if (std::string(tv::BenchBackend()) != "osmesa")
+  if (std::string(tv::BenchBackend()) != self)
   {
-    std::cerr << "tetra-bench-osmesa: linked with the X harness (build error)\n";
+    std::cerr << "tetra-bench-" << self << ": linked with the " << tv::BenchBackend()
+              << " harness (build error)\n";
     return 3;
   }
 #else
-  if (a.Backend == "osmesa")
+  if (a.Backend == "osmesa" || a.Backend == "egl")
   {
-    return ExecOSMesa(argv[0], argv);
+    return ExecHeadless(a.Backend, argv[0], argv);
   }
 #endif
   if (a.Sort)

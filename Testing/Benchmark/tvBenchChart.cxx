@@ -131,7 +131,8 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
 
   vtkNew<vtkContextView> view;
   {
-    // The harness's window backend (offscreen GLX, or OSMesa in tetra-bench-osmesa).
+    // The harness's window backend (offscreen GLX, OSMesa in tetra-bench-osmesa, EGL in
+    // tetra-bench-egl).
     vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(400 * cols, 380 * rows, error);
     if (!window)
     {

@@ -2,8 +2,10 @@
 #include "tvBenchRun.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
-#ifdef TV_OSMESA
+#if defined(TV_OSMESA)
 #include "tvOSMesaWindow.h"
+#elif defined(TV_EGL)
+#include "tvEGLWindow.h"
 #endif
 
 #include "vtkTetraImageMetrics.h"
@@ -166,8 +168,10 @@ json RunReference(const Scene& scene, vtkTetraMesh* mesh, const BenchOptions& o)
 
 const char* BenchBackend()
 {
-#ifdef TV_OSMESA
+#if defined(TV_OSMESA)
   return "osmesa";
+#elif defined(TV_EGL)
+  return "egl";
 #else
   return "x";
 #endif
@@ -175,13 +179,22 @@ const char* BenchBackend()
 
 vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error)
 {
-#ifdef TV_OSMESA
+#if defined(TV_OSMESA)
   // OSMesa (docs/design.md section 7): no X server; the context draws into host memory, so there is
   // nothing to make offscreen.
   vtkSmartPointer<vtkRenderWindow> window = tvMakeOSMesaWindow(w, h);
   if (!window)
   {
     error = "no OSMesa window: " + tvOSMesaLastError();
+    return nullptr;
+  }
+#elif defined(TV_EGL)
+  // EGL (docs/design.md section 7): no X server; VTK draws into its own framebuffers on the
+  // EGL context (a GPU's, or Mesa's surfaceless llvmpipe), so nothing to make offscreen.
+  vtkSmartPointer<vtkRenderWindow> window = tvMakeEGLWindow(w, h);
+  if (!window)
+  {
+    error = "no EGL window: " + tvEGLLastError();
     return nullptr;
   }
 #else

@@ -65,13 +65,14 @@ const std::vector<std::string>& ResultFields();
 nlohmann::json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string& method,
   const BenchOptions& options, nlohmann::json* machine = nullptr);
 
-/// The window backend this harness was compiled for: "x" (GLX, offscreen; Xvfb here) or
-/// "osmesa" (compiled with TV_OSMESA into tetra-bench-osmesa: no X server).
+/// The window backend this harness was compiled for: "x" (GLX, offscreen; Xvfb here),
+/// "osmesa" (compiled with TV_OSMESA into tetra-bench-osmesa: no X server) or "egl"
+/// (compiled with TV_EGL into tetra-bench-egl: no X server, the GPU through EGL).
 const char* BenchBackend();
 
 /**
- * A w x h render window of the backend: an offscreen vtkRenderWindow (GLX), or under
- * TV_OSMESA tvMakeOSMesaWindow's; nullptr with `error` when none can be made.
+ * A w x h render window of the backend: an offscreen vtkRenderWindow (GLX), under
+ * TV_OSMESA tvMakeOSMesaWindow's, under TV_EGL tvMakeEGLWindow's; nullptr with `error` when none can be made.
  */
 vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error);
 

@@ -22,7 +22,7 @@ if (TARGET OpenGL::EGL)
   add_library(TetraVolumeEGL STATIC tvEGLWindow.cxx tvGLXShim.cxx)
   target_include_directories(TetraVolumeEGL PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(TetraVolumeEGL PUBLIC
-    OpenGL::EGL VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
+    OpenGL::EGL VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore ${CMAKE_DL_LIBS})
   target_link_options(TetraVolumeEGL INTERFACE ${_tv_shim_link_options})
   target_compile_options(TetraVolumeEGL PRIVATE -Wall -Wextra)
 
@@ -55,7 +55,8 @@ target_include_directories(TetraVolumeOSMesa
 # libOSMesa first: an executable linking this library gets libOSMesa ahead of VTK's GL
 # libraries (libGL/libOpenGL), so direct GL calls bind to OSMesa too.
 target_link_libraries(TetraVolumeOSMesa PUBLIC
-  "${TETRAVOLUME_OSMESA_LIBRARY}" VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore)
+  "${TETRAVOLUME_OSMESA_LIBRARY}" VTK::RenderingOpenGL2 VTK::RenderingCore VTK::CommonCore
+  ${CMAKE_DL_LIBS})
 target_link_options(TetraVolumeOSMesa INTERFACE ${_tv_shim_link_options})
 target_compile_options(TetraVolumeOSMesa PRIVATE -Wall -Wextra)
 

@@ -153,6 +153,12 @@ public:
 
   bool CreateContext(int w, int h)
   {
+    if (!tvGLXShimIsExported())
+    {
+      LastError = "glXGetProcAddressARB is not the GLX shim in this process: link "
+                  "TetraVolumeEGL first, with its link options (--export-dynamic-symbol)";
+      return false;
+    }
     const tvEGLDisplay& d = SharedDisplay();
     if (d.Display == EGL_NO_DISPLAY)
     {

@@ -9,6 +9,8 @@
 // glewInit succeeds and VTK initialises its GL state on the headless context.
 #include "tvGLXShim.h"
 
+#include <dlfcn.h>
+
 #include <cstring>
 
 namespace
@@ -63,4 +65,10 @@ extern "C"
   {
     return display == &NoDisplay ? "" : nullptr;
   }
+}
+
+bool tvGLXShimIsExported()
+{
+  return dlsym(RTLD_DEFAULT, "glXGetProcAddressARB") ==
+    reinterpret_cast<void*>(&glXGetProcAddressARB);
 }

@@ -19,4 +19,9 @@ void* tvHeadlessGetProcAddress(const char* name);
 /// True while a context of the headless API is current on this thread.
 bool tvHeadlessContextIsCurrent();
 
+/// True when the process's glXGetProcAddressARB is this shim (it is exported from the
+/// executable). The windows check it before initialising VTK's GL, which also makes the
+/// linker take the shim's object out of the static library.
+bool tvGLXShimIsExported();
+
 #endif

@@ -30,6 +30,12 @@ public:
     const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
       OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
       OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+    if (!tvGLXShimIsExported())
+    {
+      LastError = "glXGetProcAddressARB is not the GLX shim in this process: link "
+                  "TetraVolumeOSMesa first, with its link options (--export-dynamic-symbol)";
+      return false;
+    }
     this->Context = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!this->Context)
     {
