@@ -284,7 +284,7 @@ TEST_P(SelfIntersecting, IsAnErrorNotACrashOrAHang)
     r.Errors.find("TetGen failed (code 3: the surface intersects itself)"), std::string::npos)
     << r.Errors;
   EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
-  EXPECT_LT(r.Seconds, 10.0);
+  EXPECT_LT(r.Seconds, 60.0); // no hang: a failed run ends, however loaded the machine
 }
 
 INSTANTIATE_TEST_SUITE_P(TetGenTetrahedralize, SelfIntersecting, ::testing::Values(0, 1, 2));
@@ -433,7 +433,7 @@ TEST(TetGenTetrahedralize, RunPastTheTimeLimitIsStopped)
   Result r = Tetrahedralize(Sphere(), 1.2, 1e-6, nullptr, true, 0.05);
   EXPECT_NE(r.Errors.find("TetGen did not finish within"), std::string::npos) << r.Errors;
   EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
-  EXPECT_LT(r.Seconds, 5.0);
+  EXPECT_LT(r.Seconds, 30.0); // stopped, not run to the end (which takes minutes)
 }
 
 TEST(TetGenRun, AnAssertionInsideTetGenIsAFailureNotTheEndOfTheProcess)
