@@ -433,7 +433,7 @@ TEST(TetGenTetrahedralize, RunPastTheTimeLimitIsStopped)
   Result r = Tetrahedralize(Sphere(), 1.2, 1e-6, nullptr, true, 0.05);
   EXPECT_NE(r.Errors.find("TetGen did not finish within"), std::string::npos) << r.Errors;
   EXPECT_EQ(r.Grid->GetNumberOfCells(), 0);
-  EXPECT_LT(r.Seconds, 30.0); // stopped, not run to the end (which takes minutes)
+  EXPECT_LT(r.Seconds, 30.0); // stopped at its limit, not run to the end
 }
 
 TEST(TetGenRun, AnAssertionInsideTetGenIsAFailureNotTheEndOfTheProcess)
