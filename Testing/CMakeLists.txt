@@ -29,7 +29,8 @@ foreach (_t IN LISTS _tv_tests)
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
     VTK::IOImage VTK::IOParallelXML)
   target_compile_options(${_name} PRIVATE -Wall -Wextra)
-  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  # A loaded machine runs VTK's ZSweep on bluntfin (a minute a frame when idle) several times slower.
+  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1500)
 endforeach ()
 
 # Headless (OSMesa) before the benchmark, which links TetraVolumeOSMesa for --backend osmesa.

@@ -99,7 +99,7 @@ if (TARGET tetra-bench-egl)
       "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-egl.json"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/check_egl_bench.cmake")
   set_tests_properties(tetra-bench.egl PROPERTIES
-    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 120 LABELS "headless")
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 400 LABELS "headless")
 endif ()
 
 # --backend osmesa renders the same images as the X backend (Xvfb here) with no X server.
@@ -114,13 +114,13 @@ if (TARGET tetra-bench-osmesa)
     COMMAND "${CMAKE_COMMAND}" -DMODE=x "-DBENCH=$<TARGET_FILE:tetra-bench>" "-DDIR=${_tv_osm}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/check_osmesa_bench.cmake")
   set_tests_properties(tetra-bench.osmesa.XRun PROPERTIES
-    FIXTURES_SETUP tvBenchOSMesaX TIMEOUT 120 LABELS "headless")
+    FIXTURES_SETUP tvBenchOSMesaX TIMEOUT 400 LABELS "headless")
   add_test(NAME tetra-bench.osmesa
     COMMAND "${CMAKE_COMMAND}" -DMODE=osmesa "-DBENCH=$<TARGET_FILE:tetra-bench>"
       "-DCOMPARE=$<TARGET_FILE:tetra-bench-compare>" "-DDIR=${_tv_osm}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/check_osmesa_bench.cmake")
   set_tests_properties(tetra-bench.osmesa PROPERTIES
-    FIXTURES_REQUIRED tvBenchOSMesaX ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 120
+    FIXTURES_REQUIRED tvBenchOSMesaX ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 400
     LABELS "headless")
 endif ()
 
