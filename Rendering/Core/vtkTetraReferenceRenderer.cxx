@@ -2,6 +2,7 @@
 #include "vtkTetraReferenceRenderer.h"
 
 #include "tvBVH.h"
+#include "tvBoundaryBVH.h"
 #include "tvIsoSurface.h"
 #include "tvReferenceWalk.h"
 #include "vtkTetraMesh.h"
@@ -150,25 +151,7 @@ bool vtkTetraReferenceRenderer::Prepare() const
     }
     const double pad = 1e-9 * c.Diag;
     std::vector<double> boxes;
-    const auto& bf = mesh->GetBoundaryFaces();
-    boxes.resize(6 * bf.size());
-    for (size_t i = 0; i < bf.size(); ++i)
-    {
-      const int64_t t = bf[i] >> 2;
-      const int f = static_cast<int>(bf[i] & 3);
-      double* b = &boxes[6 * i];
-      b[0] = b[1] = b[2] = 1e300;
-      b[3] = b[4] = b[5] = -1e300;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* p = c.Pt(c.T[4 * t + vtkTetraMesh::FaceVertex[f][k]]);
-        for (int a = 0; a < 3; ++a)
-        {
-          b[a] = std::min(b[a], p[a]);
-          b[a + 3] = std::max(b[a + 3], p[a]);
-        }
-      }
-    }
+    tv::BoundaryFaceBoxes(mesh, boxes); // the GPU ray caster lays out the same tree
     I.BoundaryTree.Build(boxes, pad);
     boxes.resize(6 * static_cast<size_t>(nt));
     for (vtkIdType t = 0; t < nt; ++t)

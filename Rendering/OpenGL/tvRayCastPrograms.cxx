@@ -10,6 +10,7 @@
 #include "tvIntegration.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvMesh.h"
+#include "tvRayCastBVH.h"
 #include "tvRayCastBlendFS.h"
 #include "tvRayCastCommon.h"
 #include "tvRayCastCountFS.h"
@@ -29,6 +30,7 @@ std::string Compose(const char* main)
   std::string s = tvOpenGLIntegrationTables::ComposeShader(main);
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh);
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
+  vtkShaderProgram::Substitute(s, "//TV::BVH", tvRayCastBVH);
   return s;
 }
 

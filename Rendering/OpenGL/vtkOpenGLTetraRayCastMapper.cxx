@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLTetraRayCastMapper.h"
 
+#include "tvBoundaryBVH.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLTransferFunction.h"
 #include "tvRayCastPrograms.h"
@@ -39,6 +40,16 @@ struct vtkOpenGLTetraRayCastMapper::Internals
   tvRayCastPrograms Programs;
   vtkNew<vtkOpenGLBufferObject> BoundaryBuffer;
   vtkNew<vtkTextureObject> BoundaryTexture;
+  vtkNew<vtkOpenGLBufferObject> BVHNodeBuffer; // the boundary faces' BVH (tvBoundaryBVH.h)
+  vtkNew<vtkTextureObject> BVHNodeTexture;
+  vtkNew<vtkOpenGLBufferObject> BVHItemBuffer;
+  vtkNew<vtkTextureObject> BVHItemTexture;
+  vtkNew<vtkOpenGLBufferObject> BVHCornerBuffer;
+  vtkNew<vtkTextureObject> BVHCornerTexture;
+  bool HaveBVH = false; // the mesh's tree fits the GPU layout
+  tv::BVH HostTree;      // the same tree on the host (EstimateLayers)
+  vtkMTimeType HostTreeTime = 0;
+  size_t BVHBytes = 0;
   vtkNew<vtkOpenGLBufferObject> VisibleBuffer;
   vtkNew<vtkTextureObject> VisibleTexture;
   vtkNew<vtkOpenGLVertexArrayObject> EmptyVAO;
@@ -50,6 +61,64 @@ struct vtkOpenGLTetraRayCastMapper::Internals
   size_t VisibleBytes = 0;
   unsigned int Query = 0;      // GL_ANY_SAMPLES_PASSED of the peel passes
   unsigned int CountQuery = 0; // GL_SAMPLES_PASSED of the counting pass
+
+  // The BVH of the boundary faces for the walk's own re-entry (the reference's tree, laid out
+  // by tv::FlattenBoundaryBVH); HaveBVH false when the mesh has too many boundary faces.
+  bool UploadBVH(vtkOpenGLRenderWindow* win, vtkTetraMesh* mesh, std::string& error)
+  {
+    std::vector<double> boxes;
+    tv::BoundaryFaceBoxes(mesh, boxes);
+    double b[6];
+    mesh->GetBounds(b);
+    const double diag =
+      std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+        (b[5] - b[4]) * (b[5] - b[4]));
+    tv::BVH tree;
+    tree.Build(boxes, 0.0);
+    std::vector<tv::GPUBVHNode> nodes;
+    std::vector<int32_t> items;
+    std::vector<float> corners;
+    // Padded well above float rounding of the shifted coordinates and of the slab test.
+    this->HaveBVH = tv::FlattenBoundaryBVH(
+      tree, mesh, this->Mesh.GetShift(), 1e-5 * (diag > 0 ? diag : 1.0), nodes, items, corners) &&
+      static_cast<long long>(std::max(2 * nodes.size(), corners.size() / 4)) <=
+        tvOpenGLMeshBuffers::GetMaxTextureBufferSize();
+    if (!this->HaveBVH || nodes.empty())
+    {
+      nodes.assign(1, tv::GPUBVHNode{ { 1, 1, 1 }, -1, { 0, 0, 0 }, 0 }); // an empty box
+      items.assign(1, 0);
+      corners.assign(12, 0.0f);
+    }
+    this->BVHNodeTexture->SetContext(win);
+    this->BVHNodeTexture->SetInternalFormat(GL_RGBA32F);
+    this->BVHNodeTexture->SetFormat(GL_RGBA);
+    this->BVHNodeTexture->SetDataType(GL_FLOAT);
+    this->BVHCornerTexture->SetContext(win);
+    this->BVHCornerTexture->SetInternalFormat(GL_RGBA32F);
+    this->BVHCornerTexture->SetFormat(GL_RGBA);
+    this->BVHCornerTexture->SetDataType(GL_FLOAT);
+    this->BVHItemTexture->SetContext(win);
+    this->BVHItemTexture->SetInternalFormat(GL_R32I);
+    this->BVHItemTexture->SetFormat(GL_RED_INTEGER);
+    this->BVHItemTexture->SetDataType(GL_INT);
+    const unsigned int texels = static_cast<unsigned int>(2 * nodes.size());
+    if (!this->BVHNodeBuffer->Upload(reinterpret_cast<const float*>(nodes.data()), 4 * texels,
+          vtkOpenGLBufferObject::TextureBuffer) ||
+      !this->BVHNodeTexture->CreateTextureBuffer(texels, 4, VTK_FLOAT, this->BVHNodeBuffer) ||
+      !this->BVHItemBuffer->Upload(items, vtkOpenGLBufferObject::TextureBuffer) ||
+      !this->BVHItemTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(items.size()), 1, VTK_INT, this->BVHItemBuffer) ||
+      !this->BVHCornerBuffer->Upload(corners, vtkOpenGLBufferObject::TextureBuffer) ||
+      !this->BVHCornerTexture->CreateTextureBuffer(
+        static_cast<unsigned int>(corners.size() / 4), 4, VTK_FLOAT, this->BVHCornerBuffer))
+    {
+      error = "uploading the BVH of the boundary faces failed";
+      return false;
+    }
+    this->BVHBytes = nodes.size() * sizeof(tv::GPUBVHNode) + items.size() * sizeof(int32_t) +
+      corners.size() * sizeof(float);
+    return true;
+  }
 };
 
 vtkStandardNewMacro(vtkOpenGLTetraRayCastMapper);
@@ -148,7 +217,8 @@ double vtkOpenGLTetraRayCastMapper::GetGPUBytesPerTet() const
     return 0.0;
   }
   return static_cast<double>(
-           this->Impl->Mesh.GetGPUBytes() + this->Impl->BoundaryBytes + this->Impl->VisibleBytes) /
+           this->Impl->Mesh.GetGPUBytes() + this->Impl->BoundaryBytes + this->Impl->BVHBytes +
+           this->Impl->VisibleBytes) /
     static_cast<double>(nt);
 }
 
@@ -228,6 +298,41 @@ void SetRayUniforms(vtkShaderProgram* prog, const RayFrame& f, int w, int h)
 }
 }
 
+int vtkOpenGLTetraRayCastMapper::EstimateLayers(vtkRenderer* ren, vtkVolume* vol, int samples)
+{
+  if (!ren || !ren->GetActiveCamera() || !this->PrepareInput(vol))
+  {
+    return 0;
+  }
+  Internals& I = *this->Impl;
+  if (I.HostTreeTime != this->Mesh->GetBuildTime())
+  {
+    std::vector<double> boxes;
+    tv::BoundaryFaceBoxes(this->Mesh, boxes);
+    I.HostTree.Build(boxes, 0.0);
+    I.HostTreeTime = this->Mesh->GetBuildTime();
+  }
+  const double zero[3] = { 0, 0, 0 };
+  const RayFrame f = ComputeRayFrame(ren, zero);
+  int most = 0;
+  samples = std::max(1, samples);
+  for (int j = 0; j < samples; ++j)
+  {
+    for (int i = 0; i < samples; ++i)
+    {
+      const double x = 2.0 * (i + 0.5) / samples - 1.0, y = 2.0 * (j + 0.5) / samples - 1.0;
+      double O[3], D[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        O[k] = f.NearO[k] + x * f.NearDx[k] + y * f.NearDy[k];
+        D[k] = f.FarO[k] + x * f.FarDx[k] + y * f.FarDy[k] - O[k];
+      }
+      most = std::max(most, tv::CountEntries(this->Mesh, I.HostTree, O, D));
+    }
+  }
+  return most;
+}
+
 void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
@@ -273,6 +378,11 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     I.BoundaryFaces = static_cast<long long>(faces.size());
     I.BoundaryBytes = codes.size() * sizeof(int32_t);
+    if (!I.UploadBVH(win, this->Mesh, error))
+    {
+      this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
+      return;
+    }
     I.BoundaryMeshTime = this->Mesh->GetBuildTime();
   }
   const bool visibilityChanged = this->UpdateVisibility();
@@ -398,7 +508,12 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return any != 0;
   };
 
-  drawFaces(false, 0);
+  // With the BVH, the walk finds every layer's entry itself: no entry or peel pass.
+  const bool inShader = this->BVHReentry && I.HaveBVH;
+  if (!inShader)
+  {
+    drawFaces(false, 0);
+  }
   int in = 0;
   this->LastLayers = 0;
   this->LayerBoundHit = false;
@@ -427,6 +542,14 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     I.VisibleTexture->Activate();
     prog->SetUniformi("tvVisible", I.VisibleTexture->GetTextureUnit());
+    I.BVHNodeTexture->Activate();
+    prog->SetUniformi("tvBVHNodes", I.BVHNodeTexture->GetTextureUnit());
+    I.BVHItemTexture->Activate();
+    prog->SetUniformi("tvBVHItems", I.BVHItemTexture->GetTextureUnit());
+    I.BVHCornerTexture->Activate();
+    prog->SetUniformi("tvBVHCorners", I.BVHCornerTexture->GetTextureUnit());
+    prog->SetUniformi("tvInShaderEntry", inShader ? 1 : 0);
+    prog->SetUniformi("tvLayerLimit", static_cast<int>(layerLimit));
     prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
     prog->SetUniformi("tvMaxSteps", maxSteps);
     prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
@@ -435,16 +558,23 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniform2f("tvDepthScale", depthScale);
     SetRayUniforms(prog, frame, w, h);
     I.Programs.Walk->Render();
-      for (auto* t : inputs)
+    for (auto* t : inputs)
     {
       t->Deactivate();
     }
     I.VisibleTexture->Deactivate();
+    I.BVHNodeTexture->Deactivate();
+    I.BVHItemTexture->Deactivate();
+    I.BVHCornerTexture->Deactivate();
     I.Tables.Unbind();
     I.TF.Unbind();
     I.Mesh.Unbind();
     in = out;
     this->LastLayers = layer + 1;
+    if (inShader)
+    {
+      break; // every layer walked
+    }
     bool more = drawFaces(true, in);
     if (!more)
     {
@@ -459,6 +589,43 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->LayersTruncated = true;
     }
   }
+  // Pixels of the last state the counting pass keeps: those whose walk hit the step bound
+  // (above < 0), or whose ray walked more than `above` layers (the one-pass walk).
+  auto countPixels = [&](int above) -> long long {
+    T.BindCount();
+    vtkShaderProgram* prog = I.Programs.Count->Program;
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    T.State[in]->Activate();
+    prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
+    prog->SetUniformi("tvLayersAbove", above);
+    glBeginQuery(GL_SAMPLES_PASSED, I.CountQuery);
+    I.Programs.Count->Render();
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint samples = 0;
+    glGetQueryObjectuiv(I.CountQuery, GL_QUERY_RESULT, &samples);
+    T.State[in]->Deactivate();
+    return static_cast<long long>(samples);
+  };
+  if (inShader)
+  {
+    // The most layers of any ray: doubling, then bisection, on counts of pixels above k.
+    int lo = 0, hi = 1; // max(1, layers) lies in (lo, hi] once countPixels(hi) == 0
+    while (hi <= layerLimit && countPixels(hi) > 0)
+    {
+      lo = hi;
+      hi *= 2;
+    }
+    hi = std::min<int>(hi, static_cast<int>(layerLimit) + 1);
+    while (hi - lo > 1)
+    {
+      const int mid = lo + (hi - lo) / 2;
+      (countPixels(mid) > 0 ? lo : hi) = mid;
+    }
+    this->LastLayers = std::max(1, hi);
+    this->LayersTruncated = this->LastLayers > layerLimit;
+    this->LastLayers = std::min<int>(this->LastLayers, static_cast<int>(layerLimit));
+    this->LayerBoundHit = this->LastLayers > this->MaxLayers;
+  }
   if (this->LayerBoundHit || this->LayersTruncated)
   {
     std::ostringstream msg;
@@ -467,6 +634,12 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       msg << "rays cross more than " << layerLimit << " boundary layers (the hard limit of "
           << HardLayerLimit << " passes, or the mesh's " << I.BoundaryFaces
           << " boundary faces): the image misses the layers behind them";
+    }
+    else if (inShader)
+    {
+      msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
+          << "): the walk went on through " << this->LastLayers
+          << " in all (one pass, each re-entry from the boundary faces' BVH)";
     }
     else
     {
@@ -480,21 +653,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
 
-  // Count the walks that hit the step bound.
-  {
-    T.BindCount();
-    vtkShaderProgram* prog = I.Programs.Count->Program;
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    T.State[in]->Activate();
-    prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
-    glBeginQuery(GL_SAMPLES_PASSED, I.CountQuery);
-    I.Programs.Count->Render();
-    glEndQuery(GL_SAMPLES_PASSED);
-    GLuint samples = 0;
-    glGetQueryObjectuiv(I.CountQuery, GL_QUERY_RESULT, &samples);
-    this->StepBoundHits = samples;
-    T.State[in]->Deactivate();
-  }
+  this->StepBoundHits = countPixels(-1);
   if (this->StepBoundHits > 0)
   {
     vtkWarningMacro(<< this->StepBoundHits << " rays hit the walk's step bound (" << maxSteps
@@ -571,6 +730,14 @@ void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
   I.Programs.ReleaseGraphicsResources(window);
   I.BoundaryTexture->ReleaseGraphicsResources(window);
   I.BoundaryBuffer->ReleaseGraphicsResources();
+  for (auto* t : { I.BVHNodeTexture.Get(), I.BVHItemTexture.Get(), I.BVHCornerTexture.Get() })
+  {
+    t->ReleaseGraphicsResources(window);
+  }
+  for (auto* b : { I.BVHNodeBuffer.Get(), I.BVHItemBuffer.Get(), I.BVHCornerBuffer.Get() })
+  {
+    b->ReleaseGraphicsResources();
+  }
   I.VisibleTexture->ReleaseGraphicsResources(window);
   I.VisibleBuffer->ReleaseGraphicsResources();
   I.EmptyVAO->ReleaseGraphicsResources();
@@ -591,6 +758,7 @@ void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
   os << indent << "MaxLayers: " << this->MaxLayers << "\n";
+  os << indent << "BVHReentry: " << this->BVHReentry << "\n";
   os << indent << "EarlyTerminationAlpha: " << this->EarlyTerminationAlpha << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "StepBoundHits: " << this->StepBoundHits << "\n";

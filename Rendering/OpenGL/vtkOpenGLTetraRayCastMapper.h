@@ -48,6 +48,17 @@
  * side of a fold, interpenetrating parts) is walked as well. Each boundary
  * layer a ray enters is walked once, and each tet segment is integrated in
  * exactly one layer. Layers are composited in the order they are entered.
+ * 3b. Re-entry in the walk (BVHReentry, default): the entry pass and the peel
+ *    cost a screen pass (and a raster of every boundary face) per layer, which
+ *    grows with the layers (each fold of a deformed mesh is one). Instead the
+ *    walk shader finds the first entry and, after leaving the mesh, the next one
+ *    itself, in a BVH of the boundary faces (the reference's tree,
+ *    tvBoundaryBVH.h, in buffer textures), with the entry and peel passes'
+ *    rules (nearest crossing; nearest front face after the exit; with overlaps
+ *    the next in entry order); the crossing test is watertight on shared edges.
+ *    One screen pass walks every layer of every ray; the most layers of a ray
+ *    (GetLastLayers) comes from a few occlusion-query counts. The layer bound
+ *    warns past MaxLayers as above, and cuts a ray at HardLayerLimit layers.
  * 4. The float image (premultiplied RGBA) is blended over the window.
  *
  * Robustness. Face planes and the barycentric scalar on a face are computed
@@ -110,6 +121,18 @@ public:
    */
   vtkSetClampMacro(MaxLayers, int, 1, 4096);
   vtkGetMacro(MaxLayers, int);
+  ///@}
+
+  ///@{
+  /**
+   * Where the walk finds a ray's boundary entries (default on): in the BVH of the boundary
+   * faces, inside the walk (one screen pass for all layers, the number of passes independent
+   * of the layer count); off, or for a mesh with more than tv::GPUBVHMaxFaces boundary faces:
+   * the entry pass and one depth-peel pass per layer. Both give the same entries.
+   */
+  vtkSetMacro(BVHReentry, bool);
+  vtkGetMacro(BVHReentry, bool);
+  vtkBooleanMacro(BVHReentry, bool);
   ///@}
 
   ///@{
@@ -184,6 +207,14 @@ public:
    */
   const std::vector<float>& GetLastSegmentLengths() const { return this->SegmentLengths; }
 
+  /**
+   * An estimate, before rendering, of the boundary layers the renderer's view crosses: the
+   * most boundary faces entered by one of samples x samples rays spread over the viewport
+   * (the boundary faces' BVH on the host, tvBoundaryBVH.h). Builds the mesh (PrepareInput)
+   * when needed; 0 without a mesh. vtkTetraVolumeMapper decides with it before a first frame.
+   */
+  int EstimateLayers(vtkRenderer* ren, vtkVolume* vol, int samples = 16);
+
   double GetGPUBytesPerTet() const override;
 
   /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
@@ -209,6 +240,7 @@ protected:
   int MaxStepsPerRay = 0;
   long long MaxTextureBufferSizeForTesting = 0;
   int MaxLayers = 64;
+  bool BVHReentry = true;
   double EarlyTerminationAlpha = 0.99;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;

@@ -180,6 +180,7 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->StepBoundSeen = false; // a new mesh: try ray casting again
     this->LayerBoundSeen = false;
+    this->LayerBoundReason.clear();
   }
   bool rayCast = this->Method != CellProjection;
   if (this->Method == CellProjection)
@@ -238,14 +239,43 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   }
-  if (rayCast && this->LayerBoundSeen && this->Method == Auto)
+  if (rayCast && this->Method == Auto && !this->LayerBoundSeen &&
+    (this->EstimateGrid != grid || this->EstimateGridTime != grid->GetMTime()))
+  {
+    // Before the first frame of a mesh: estimate its layers along the view, so that a mesh
+    // of many layers is not walked through all of them once before cell projection takes
+    // over. Overlapping tets keep ray casting (cell projection has no order for them).
+    this->EstimateGrid = grid;
+    this->EstimateGridTime = grid->GetMTime();
+    this->LayerEstimate = this->RayCaster->EstimateLayers(ren, vol);
+    if (this->LayerEstimate > this->RayCaster->GetMaxLayers() &&
+      !this->RayCaster->GetMesh()->HasOverlaps())
+    {
+      rayCast = false;
+      this->LayerBoundSeen = true;
+      this->LayersSeen = this->LayerEstimate;
+      this->StepBoundGrid = grid;
+      this->StepBoundGridTime = grid->GetMTime();
+      this->LayerBoundReason = "rays of this view cross about " +
+        std::to_string(this->LayerEstimate) +
+        " boundary layers (estimated before the first frame from the boundary faces), more "
+        "than the ray caster's MaxLayers (" +
+        std::to_string(this->RayCaster->GetMaxLayers()) +
+        "); cell projection draws every tet in one pass";
+      this->Fallback(LayerBound, this->LayerBoundReason);
+    }
+  }
+  else if (rayCast && this->LayerBoundSeen && this->Method == Auto)
   {
     rayCast = false;
     this->Fallback(LayerBound,
-      "rays crossed " + std::to_string(this->LayersSeen) +
-        " boundary layers on an earlier frame of this mesh, more than the ray caster's MaxLayers (" +
-        std::to_string(this->RayCaster->GetMaxLayers()) +
-        "); cell projection draws every tet in one pass");
+      !this->LayerBoundReason.empty()
+        ? this->LayerBoundReason
+        : "rays crossed " + std::to_string(this->LayersSeen) +
+          " boundary layers on an earlier frame of this mesh, more than the ray caster's "
+          "MaxLayers (" +
+          std::to_string(this->RayCaster->GetMaxLayers()) +
+          "); cell projection draws every tet in one pass");
   }
   if (rayCast && this->StepBoundSeen && this->Method == Auto)
   {
@@ -265,6 +295,7 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       this->LayerBoundSeen = true; // the next frames of this mesh use cell projection
       this->LayersSeen = this->RayCaster->GetLastLayers();
+      this->LayerBoundReason.clear();
       this->StepBoundGrid = grid;
       this->StepBoundGridTime = grid->GetMTime();
     }

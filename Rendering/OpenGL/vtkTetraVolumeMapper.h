@@ -17,7 +17,11 @@
  *    isosurfaces asked for (SetIsoSurfaceMode, the property's
  *    vtkVolumeProperty::GetIsoSurfaceValues: the ray caster draws no
  *    isosurfaces, the cell projection does), or a previous frame whose rays
- *    crossed more than the ray caster's MaxLayers boundary layers. A mesh
+ *    crossed more than the ray caster's MaxLayers boundary layers, or, before
+ *    the first frame of a mesh without overlapping tets, more than MaxLayers
+ *    layers estimated along the view (vtkOpenGLTetraRayCastMapper::
+ *    EstimateLayers: boundary faces entered by 16 x 16 sample rays; the walk's
+ *    cost grows with the layers, cell projection's does not). A mesh
  *    whose report has overlapping tets (vtkTetraMesh::HasOverlaps, folded
  *    faces) keeps ray casting, which then peels in entry order and agrees
  *    with the reference; cell projection's visibility order of overlapping
@@ -172,6 +176,10 @@ protected:
   std::string LastWarnedReason;
   bool LayerBoundSeen = false; // set with StepBoundGrid / StepBoundGridTime
   int LayersSeen = 0;
+  int LayerEstimate = -1; // boundary layers estimated before the first frame of a mesh
+  std::string LayerBoundReason; // why LayerBoundSeen, when the estimate set it
+  vtkUnstructuredGridBase* EstimateGrid = nullptr;
+  vtkMTimeType EstimateGridTime = 0;
   std::string LastMeshNote;
   bool StepBoundSeen = false;
   long long StepBoundHitsSeen = 0;

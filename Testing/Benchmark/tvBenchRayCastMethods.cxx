@@ -107,6 +107,16 @@ public:
   {
     bool ok = this->Automatic ? this->Auto->ReadBackLastFloatImage()
                               : this->RC->ReadBackLastFloatImage();
+    if (!ok && this->Automatic && this->Auto->GetLastMethod() == vtkTetraVolumeMapper::CellProjection)
+    {
+      // Auto drew this view with cell projection, which captures only within a frame: draw
+      // the same view again with the capture on (outside the timed frames).
+      this->Auto->CaptureFloatImageOn();
+      this->Ctx.Window->Render();
+      this->Ctx.Window->WaitForCompletion();
+      this->Auto->CaptureFloatImageOff();
+      ok = true;
+    }
     vtkNew<vtkFloatArray> a;
     int size[2] = { 0, 0 };
     ok = ok &&
@@ -114,7 +124,7 @@ public:
                        : this->RC->GetLastFloatImage(a, size));
     if (!ok || size[0] != this->Ctx.Width || size[1] != this->Ctx.Height)
     {
-      error = "no float image from the ray caster (the last frame was not ray cast)";
+      error = "no float image of the window's size from the mapper";
       return false;
     }
     rgba.assign(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());

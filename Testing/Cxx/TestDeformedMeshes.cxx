@@ -350,3 +350,71 @@ TEST(DeformedMeshes, LayerBoundGoesOnInFurtherPasses)
   Print("layers100, MaxLayers 8", r);
   EXPECT_LE(r.RMSE, Bound);
 }
+
+TEST_P(DeformedScene, OnePassWalkMatchesThePeel)
+{
+  // The walk that finds every layer's entry in the boundary faces' BVH (one screen pass) and
+  // the entry pass with one depth-peel pass per layer give the same image and layer count.
+  auto s = Make(GetParam());
+  vtkNew<vtkOpenGLTetraRayCastMapper> bvh, peel;
+  for (auto* m : { bvh.Get(), peel.Get() })
+  {
+    Select(m, s);
+    m->CaptureFloatImageOn();
+    m->SetMaxLayers(4096); // no warning for layers100
+  }
+  EXPECT_TRUE(bvh->GetBVHReentry()); // the default
+  peel->BVHReentryOff();
+  Viewer vb(bvh, s.Property), vp(peel, s.Property);
+  for (int k = 0; k < 2; ++k)
+  {
+    vb.Render(s.Pose(k));
+    vp.Render(s.Pose(k));
+    auto a = Capture(bvh);
+    auto b = Capture(peel);
+    ASSERT_EQ(a.size(), b.size());
+    auto r = vtkTetraImageMetrics::Compare(a.data(), b.data(), Size * Size);
+    Print((std::string(GetParam()) + " one pass vs peel, view " + std::to_string(k)).c_str(), r);
+    std::cout << "  layers: one pass " << bvh->GetLastLayers() << ", peel "
+              << peel->GetLastLayers() << std::endl;
+    // The crossing tests differ only on pixels through an edge of the boundary (the BVH's
+    // is watertight on the face's own edges, the rasterizer's on the screen's).
+    EXPECT_LE(r.RMSE, 0.5 * Bound);
+    EXPECT_EQ(r.NaNPixels, 0);
+    EXPECT_EQ(bvh->GetStepBoundHits(), 0);
+    EXPECT_EQ(bvh->GetLastLayers(), peel->GetLastLayers());
+    EXPECT_FALSE(bvh->GetLayersTruncated());
+  }
+}
+
+TEST(DeformedMeshes, AutoDecidesOnLayersBeforeTheFirstFrame)
+{
+  // layers100 (no overlapping tets, more layers than MaxLayers): the estimate from the
+  // boundary faces sends the very first frame to cell projection, with the reason; tangled
+  // (overlapping tets, fewer layers) keeps ray casting.
+  auto s = Make("layers100");
+  vtkNew<vtkTetraVolumeMapper> au;
+  Select(au, s);
+  au->CaptureFloatImageOn();
+  Viewer v(au, s.Property);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(au->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
+  EXPECT_EQ(au->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::LayerBound);
+  std::cout << "layers100 auto, first frame: " << au->GetLastFallbackReason() << std::endl;
+  EXPECT_NE(au->GetLastFallbackReason().find("estimated before the first frame"), std::string::npos);
+  EXPECT_EQ(au->GetRayCastMapper()->GetLastLayers(), 0); // the ray caster never ran
+  const int estimate = au->GetRayCastMapper()->EstimateLayers(v.Renderer, v.Volume);
+  EXPECT_GT(estimate, au->GetRayCastMapper()->GetMaxLayers());
+  EXPECT_LE(estimate, 2 * 100); // 100 layers, each entered once by a ray (once more at a seam)
+  auto img = Capture(au);
+  auto ref = tvtest::Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  EXPECT_LE(vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size).RMSE, Bound);
+
+  auto t = Make("tangled");
+  vtkNew<vtkTetraVolumeMapper> at;
+  Select(at, t);
+  Viewer vt(at, t.Property);
+  vt.Render(t.Pose(0));
+  EXPECT_EQ(at->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+}

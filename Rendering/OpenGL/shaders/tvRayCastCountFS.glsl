@@ -1,13 +1,17 @@
 //VTK::System::Dec
 // TetraVolume ray casting: keeps the pixels whose walk hit the step bound or got lost
-// (state status >= 2); the mapper counts them with an occlusion query.
+// (state status >= 2), or, with tvLayersAbove >= 0 (walks that found their layers in the
+// BVH), the pixels whose ray walked more than tvLayersAbove layers; the mapper counts them
+// with an occlusion query.
 uniform sampler2D tvStateIn;
+uniform int tvLayersAbove;
 in vec2 texCoord;
 //VTK::Output::Dec
 
 void main()
 {
-  if (texelFetch(tvStateIn, ivec2(texCoord * vec2(textureSize(tvStateIn, 0))), 0).y < 2.0)
+  vec4 st = texelFetch(tvStateIn, ivec2(texCoord * vec2(textureSize(tvStateIn, 0))), 0);
+  if (tvLayersAbove >= 0 ? !(st.z > float(tvLayersAbove)) : st.y < 2.0)
   {
     discard;
   }

@@ -2,7 +2,9 @@
 // TetraVolume ray casting: the walk (Weiler, Kraus, Merz, Ertl 2003, "Hardware-based ray
 // casting for tetrahedral meshes", with the compact data of Espinha & Celes 2005: 4 point ids
 // and 4 neighbours per tet, positions and scalars shared per point). One full-screen pass per
-// boundary layer; each pixel continues from the entry its layer found:
+// boundary layer (depth peeling), or, with tvInShaderEntry, one pass for all layers: each
+// ray finds its first entry and, after leaving the mesh, its next one in the BVH of the
+// boundary faces (tvRayCastBVH.glsl, the same answers as the entry and peel passes):
 //  1. Exit face = the smallest crossing t over the tet's faces that the ray leaves through
 //     (outward rate > 0), never before the current t; the face planes are computed the same
 //     way on both sides of a face (tvMakeFace), so a ray that leaves one tet enters the next
@@ -21,6 +23,7 @@
 //TV::Mesh
 //TV::Integration
 //TV::RayCommon
+//TV::BVH
 uniform sampler2D tvEntry;
 uniform sampler2D tvColorIn;
 uniform sampler2D tvStateIn;
@@ -31,6 +34,8 @@ uniform int tvUseVisible;
 uniform int tvMaxSteps;
 uniform int tvOverlaps; // tets may overlap: the peel goes in entry order (tvRayCastEntryFS)
 uniform float tvTermination;
+uniform int tvInShaderEntry; // 1: every layer's entry from the BVH in this one pass (tvRayCastBVH)
+uniform int tvLayerLimit;    // with tvInShaderEntry: the most layers of one ray
 const float tvTieEpsilon = 1e-6; // crossings closer than this (in t) are one crossing
 uniform mat4 tvWorldToClip;
 uniform vec2 tvDepthScale; // opaque-depth pixels per target pixel (2 when reduced)
@@ -148,11 +153,25 @@ void main()
   gl_FragData[0] = acc;
   gl_FragData[1] = vec4(state.x, prevStatus, state.z, 0.0);
   gl_FragData[2] = stats;
+  tvSetupRay(gl_FragCoord.xy);
+  bool inShader = tvInShaderEntry != 0;
+  if (inShader)
+  {
+    // The first entry from the BVH (the entry pass's answer, without the pass).
+    gl_FragData[1] = vec4(0.0);
+    bool back;
+    int et, ef;
+    float t0;
+    if (!tvFindEntry(0, 0.0, -1, false, 3.0e38, t0, et, ef, back))
+    {
+      return;
+    }
+    entry = vec4(t0, float(et), float(ef) + (back ? 4.0 : 0.0), 0.0);
+  }
   if (entry.y < 0.0 || acc.a >= tvTermination)
   {
     return;
   }
-  tvSetupRay(gl_FragCoord.xy);
   float tEnd = tvOpaqueT(ivec2((vec2(px) + 0.5) * tvDepthScale));
   float rayLength = length(tvRayDir);
   float tCur = entry.x;
@@ -171,6 +190,7 @@ void main()
   int backSteps = 0;
   int integrated = 0;
   float lengthSum = 0.0;
+  int layers = 1; // layers this pass walked (all of the ray's with tvInShaderEntry)
 
   if (inside)
   {
@@ -223,7 +243,7 @@ void main()
     }
     if (!found)
     {
-      gl_FragData[1] = vec4(tCur, 2.0, state.z + 1.0, 0.0);
+      gl_FragData[1] = vec4(tCur, 2.0, inShader ? 1.0 : state.z + 1.0, 0.0);
       gl_FragData[2] = stats + vec4(0.0, 0.0, 0.0, float(backSteps));
       return;
     }
@@ -234,59 +254,32 @@ void main()
   }
 
   int firstTet = tet; // with tStart, the layer's key for the peel in entry order
-
-  if (tCur >= tEnd)
-  {
-    gl_FragData[1] = vec4(tCur, 0.0, state.z + 1.0, 0.0);
-    return;
-  }
-
-  vec4 layer = vec4(0.0);
-  float alphaIn = acc.a;
   float tStart = tCur;
-  for (; steps < tvMaxSteps; ++steps)
+  for (;;)
   {
-    // 1. exit face
-    // On an edge or a vertex several faces tie (up to rounding); an interior face wins the
-    // tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
-    // than leaving it and skipping, at the peel, the tets it re-enters at the same t.
-    // Faces of (almost) no area, like the sides of a sliver, have no direction in float:
-    // they are never crossed.
-    float minN2 = tvMinFaceN2(p);
-    float best = 1e30;
-    int bestFace = -1;
-    bool bestInterior = false;
-    tvFace exitF;
-    for (int f = 0; f < 4; ++f)
+    firstTet = tet;
+    tStart = tCur;
+    if (tCur >= tEnd)
     {
-      if (f == entryFace)
-      {
-        continue;
-      }
-      tvFace F = tvMakeFace(ids, p, f);
-      float dn;
-      float t = tvFaceCrossing(F, dn);
-      if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
-      {
-        continue;
-      }
-      bool interior = nb[f] >= 0;
-      float tie = tvTieEpsilon * max(1.0, abs(best));
-      bool better = bestFace < 0 || t < best - tie ||
-        (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
-      if (better)
-      {
-        best = bestFace < 0 || t < best ? t : best;
-        bestFace = f;
-        bestInterior = interior;
-        exitF = F;
-      }
+      status = 0.0;
+      break;
     }
-    if (bestFace < 0)
+    vec4 layer = vec4(0.0);
+    float alphaIn = acc.a;
+    status = 2.0;
+    for (int layerSteps = 0; layerSteps < tvMaxSteps; ++layerSteps, ++steps)
     {
-      // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
-      // Leave through the nearest face the ray crosses the other way; with none, the walk
-      // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
+      // 1. exit face
+      // On an edge or a vertex several faces tie (up to rounding); an interior face wins the
+      // tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
+      // than leaving it and skipping, at the peel, the tets it re-enters at the same t.
+      // Faces of (almost) no area, like the sides of a sliver, have no direction in float:
+      // they are never crossed.
+      float minN2 = tvMinFaceN2(p);
+      float best = 1e30;
+      int bestFace = -1;
+      bool bestInterior = false;
+      tvFace exitF;
       for (int f = 0; f < 4; ++f)
       {
         if (f == entryFace)
@@ -296,116 +289,180 @@ void main()
         tvFace F = tvMakeFace(ids, p, f);
         float dn;
         float t = tvFaceCrossing(F, dn);
-        bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
-        if (usable && (bestFace < 0 || t < best))
+        if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
         {
-          best = t;
+          continue;
+        }
+        bool interior = nb[f] >= 0;
+        float tie = tvTieEpsilon * max(1.0, abs(best));
+        bool better = bestFace < 0 || t < best - tie ||
+          (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
+        if (better)
+        {
+          best = bestFace < 0 || t < best ? t : best;
           bestFace = f;
+          bestInterior = interior;
           exitF = F;
         }
       }
       if (bestFace < 0)
       {
-        status = 3.0; // lost: no face to leave through
+        // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
+        // Leave through the nearest face the ray crosses the other way; with none, the walk
+        // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
+        for (int f = 0; f < 4; ++f)
+        {
+          if (f == entryFace)
+          {
+            continue;
+          }
+          tvFace F = tvMakeFace(ids, p, f);
+          float dn;
+          float t = tvFaceCrossing(F, dn);
+          bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
+          if (usable && (bestFace < 0 || t < best))
+          {
+            best = t;
+            bestFace = f;
+            exitF = F;
+          }
+        }
+        if (bestFace < 0)
+        {
+          status = 3.0; // lost: no face to leave through
+          break;
+        }
+        best = clamp(best, tCur, max(tCur, tEnd));
+      }
+      if (bestFace >= 0 && best <= tCur + tvTieEpsilon * max(1.0, abs(tCur)) &&
+        tvIsFlat(p))
+      {
+        // A flat tet is crossed at one t, and its faces' outward signs mean nothing: leave it
+        // through the other face whose triangle holds the crossing point (the flat tet's
+        // triangles overlap in its plane), towards the neighbour that reaches furthest along
+        // the ray, so that a walk does not wander among the flat tets of a collapsed layer.
+        vec3 X = tvRayOrigin + tCur * tvRayDir;
+        float reach = 0.0;
+        for (int f = 0; f < 4; ++f)
+        {
+          tvFace F = tvMakeFace(ids, p, f);
+          if (f == entryFace || nb[f] < 0 || !(dot(F.n, F.n) > minN2) || !tvFaceHolds(F, X))
+          {
+            continue;
+          }
+          float r = tvNeighborReach(nb[f], ids, f, X);
+          if (r > reach)
+          {
+            reach = r;
+            bestFace = f;
+            exitF = F;
+            best = tCur;
+          }
+        }
+      }
+      float tExit = max(best, tCur);
+      bool clipped = tExit >= tEnd;
+      float tBack = min(tExit, tEnd);
+      float sExit = tvUseCellScalars != 0 ? p[0].w : tvFaceScalar(exitF, tvRayOrigin + tExit * tvRayDir);
+      float sBack = sExit;
+      if (clipped && tExit > tCur)
+      {
+        sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
+      }
+      // 2. integrate
+      float L = (tBack - tCur) * rayLength;
+      lengthSum += L;
+      if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
+      {
+        layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
+        ++integrated;
+      }
+      if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
+      {
+        // At the far plane or opaque geometry, layers entered later may still start before
+        // it when tets overlap: the peel goes on (status 1) for them.
+        status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination ? 1.0 : 0.0;
+        tCur = tBack;
+        ++steps;
         break;
       }
-      best = clamp(best, tCur, max(tCur, tEnd));
-    }
-    if (bestFace >= 0 && best <= tCur + tvTieEpsilon * max(1.0, abs(tCur)) &&
-      tvIsFlat(p))
-    {
-      // A flat tet is crossed at one t, and its faces' outward signs mean nothing: leave it
-      // through the other face whose triangle holds the crossing point (the flat tet's
-      // triangles overlap in its plane), towards the neighbour that reaches furthest along
-      // the ray, so that a walk does not wander among the flat tets of a collapsed layer.
-      vec3 X = tvRayOrigin + tCur * tvRayDir;
-      float reach = 0.0;
-      for (int f = 0; f < 4; ++f)
+      // 3. step to the neighbour
+      int next = nb[bestFace];
+      tCur = tExit;
+      if (next < 0)
       {
-        tvFace F = tvMakeFace(ids, p, f);
-        if (f == entryFace || nb[f] < 0 || !(dot(F.n, F.n) > minN2) || !tvFaceHolds(F, X))
+        status = 1.0;
+        ++steps;
+        break;
+      }
+      ivec4 nnb = texelFetch(tvNeighbors, next);
+      int back = tvFaceTowards(nnb, tet);
+      // Reuse the three shared corners; fetch only the one opposite the entry face.
+      ivec4 nids = tvTetPoints(next);
+      vec4 np[4];
+      float cs = tvUseCellScalars != 0 ? texelFetch(tvCellScalars, next).r : 0.0;
+      for (int j = 0; j < 4; ++j)
+      {
+        bool have = false;
+        for (int i = 0; i < 4; ++i)
         {
-          continue;
+          if (!have && ids[i] == nids[j])
+          {
+            np[j] = p[i];
+            have = true;
+          }
         }
-        float r = tvNeighborReach(nb[f], ids, f, X);
-        if (r > reach)
+        if (!have)
         {
-          reach = r;
-          bestFace = f;
-          exitF = F;
-          best = tCur;
+          np[j] = tvPoint(nids[j]);
+        }
+        if (tvUseCellScalars != 0)
+        {
+          np[j].w = cs;
         }
       }
+      ids = nids;
+      p = np;
+      nb = nnb;
+      tet = next;
+      entryFace = back;
+      sCur = tvUseCellScalars != 0 ? cs : sExit;
     }
-    float tExit = max(best, tCur);
-    bool clipped = tExit >= tEnd;
-    float tBack = min(tExit, tEnd);
-    float sExit = tvUseCellScalars != 0 ? p[0].w : tvFaceScalar(exitF, tvRayOrigin + tExit * tvRayDir);
-    float sBack = sExit;
-    if (clipped && tExit > tCur)
+    acc = tvCompositeFrontToBack(acc, layer);
+    if (status != 1.0 || !inShader)
     {
-      sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
-    }
-    // 2. integrate
-    float L = (tBack - tCur) * rayLength;
-    lengthSum += L;
-    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
-    {
-      layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
-      ++integrated;
-    }
-    if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
-    {
-      // At the far plane or opaque geometry, layers entered later may still start before
-      // it when tets overlap: the peel goes on (status 1) for them.
-      status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination ? 1.0 : 0.0;
-      tCur = tBack;
-      ++steps;
       break;
     }
-    // 3. step to the neighbour
-    int next = nb[bestFace];
-    tCur = tExit;
-    if (next < 0)
+    // Left the mesh (or, with overlaps, stopped at the far plane or an opaque surface): the
+    // next layer's entry from the BVH, as the peel pass would find it.
+    float tn;
+    int nt, nf;
+    bool nback;
+    bool more = tvOverlaps != 0
+      ? tvFindEntry(2, tStart, firstTet, false, tEnd, tn, nt, nf, nback)
+      : tvFindEntry(1, tCur, -1, tCur - tStart > 1e-6 * max(1.0, abs(tCur)), tEnd, tn, nt, nf, nback);
+    if (!more)
     {
-      status = 1.0;
-      ++steps;
+      status = 0.0;
       break;
     }
-    ivec4 nnb = texelFetch(tvNeighbors, next);
-    int back = tvFaceTowards(nnb, tet);
-    // Reuse the three shared corners; fetch only the one opposite the entry face.
-    ivec4 nids = tvTetPoints(next);
-    vec4 np[4];
-    float cs = tvUseCellScalars != 0 ? texelFetch(tvCellScalars, next).r : 0.0;
-    for (int j = 0; j < 4; ++j)
+    if (layers >= tvLayerLimit)
     {
-      bool have = false;
-      for (int i = 0; i < 4; ++i)
-      {
-        if (!have && ids[i] == nids[j])
-        {
-          np[j] = p[i];
-          have = true;
-        }
-      }
-      if (!have)
-      {
-        np[j] = tvPoint(nids[j]);
-      }
-      if (tvUseCellScalars != 0)
-      {
-        np[j].w = cs;
-      }
+      status = 0.0;
+      layers = tvLayerLimit + 1; // cut: the mapper reports the truncated layers
+      break;
     }
-    ids = nids;
-    p = np;
-    nb = nnb;
-    tet = next;
-    entryFace = back;
-    sCur = tvUseCellScalars != 0 ? cs : sExit;
+    ++layers;
+    // Entry order (overlaps): a layer may start before the last one's exit.
+    tCur = tvOverlaps != 0 ? tn : max(tn, tCur);
+    tet = nt;
+    entryFace = nf;
+    tvLoadTet(tet, ids, p);
+    nb = texelFetch(tvNeighbors, tet);
+    sCur = tvFaceScalar(tvMakeFace(ids, p, entryFace), tvRayOrigin + tn * tvRayDir);
   }
-  gl_FragData[0] = tvCompositeFrontToBack(acc, layer);
-  gl_FragData[1] = vec4(tCur, status, float(firstTet), tStart);
+  gl_FragData[0] = acc;
+  gl_FragData[1] = inShader ? vec4(tCur, status, float(layers), 0.0)
+                            : vec4(tCur, status, float(firstTet), tStart);
   gl_FragData[2] = stats + vec4(float(steps), float(integrated), lengthSum, float(backSteps));
 }

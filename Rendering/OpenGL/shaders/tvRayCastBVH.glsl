@@ -1,0 +1,152 @@
+// TetraVolume ray casting: a ray's boundary entries found in the walk itself (needs tvMesh.glsl
+// and tvRayCastCommon.glsl), through the BVH of the boundary faces (Rendering/Core/tvBoundaryBVH.h:
+// the reference's tree, laid out as 2 RGBA32F texels per node and the face codes in leaf order).
+// One screen pass walks every layer of a ray, whatever the number of layers.
+//
+// Which face a ray crosses is decided watertight: the side of the ray of each face edge is
+// computed once per edge, from its two points in increasing id order, and a zero side counts
+// as positive (a fixed perturbation of the ray off that edge), so a ray through an edge shared
+// by two boundary faces crosses exactly one of them. The crossing t and front/back are those
+// of the entry pass (tvFaceCrossing on the face's sorted plane), so the walk starts the same.
+uniform samplerBuffer tvBVHNodes;   // 2 texels per node: min, first child; max, leaf
+uniform isamplerBuffer tvBVHItems;  // face codes tet * 4 + face, in leaf order
+uniform samplerBuffer tvBVHCorners; // 3 texels per item: the corners in point id order
+const int tvBVHStack = 48;
+
+// The side of the ray of the directed line P -> Q (P the point of lower id).
+float tvEdgeSide(vec3 P, vec3 Q)
+{
+  return dot(cross(P - tvRayOrigin, Q - tvRayOrigin), tvRayDir);
+}
+
+bool tvRayCrossesFace(tvFace F)
+{
+  bool ab = tvEdgeSide(F.A, F.B) >= 0.0;
+  bool bc = tvEdgeSide(F.B, F.C) >= 0.0;
+  bool ac = tvEdgeSide(F.A, F.C) >= 0.0; // the cycle runs C -> A: the opposite side
+  return ab == bc && bc == !ac;
+}
+
+// Entry parameter of the ray into the box of node n within [tlo, thi]; < 0 when missed.
+float tvBoxEnter(int n, vec3 inv, float tlo, float thi)
+{
+  vec3 lo = texelFetch(tvBVHNodes, 2 * n).xyz;
+  vec3 hi = texelFetch(tvBVHNodes, 2 * n + 1).xyz;
+  vec3 a = (lo - tvRayOrigin) * inv;
+  vec3 b = (hi - tvRayOrigin) * inv;
+  vec3 mn = min(a, b), mx = max(a, b);
+  float tn = max(tlo, max(mn.x, max(mn.y, mn.z)));
+  float tf = min(thi, min(mx.x, min(mx.y, mx.z)));
+  return tn <= tf ? max(tn, 0.0) : -1.0;
+}
+
+// The boundary entry of the ray that the mode asks for:
+//  mode 0: the nearest crossing at t >= 0 of either orientation (the entry pass);
+//  mode 1: the nearest front face with t > tKey, or t >= tKey - eps when `advanced` (the peel);
+//  mode 2: the first front face strictly after (tKey, tetKey) in (t, tet) order (the peel in
+//          entry order, overlapping tets).
+// Only crossings with t < tMax. Ties: the smaller tet, then the smaller face. Nearest boxes
+// first (the reference's tv::BVH::Ray), so that a query ends near its answer.
+bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, out float tOut,
+  out int tetOut, out int faceOut, out bool backOut)
+{
+  vec3 inv;
+  for (int k = 0; k < 3; ++k)
+  {
+    float d = tvRayDir[k];
+    inv[k] = 1.0 / (abs(d) > 1e-30 ? d : (d < 0.0 ? -1e-30 : 1e-30));
+  }
+  float eps = 1e-6 * max(1.0, abs(tKey));
+  float tlo = mode == 0 ? 0.0 : tKey - eps;
+  float bestT = tMax;
+  int bestTet = 0x7fffffff, bestFace = 4;
+  bool bestBack = false, found = false;
+  int stackNode[tvBVHStack];
+  float stackT[tvBVHStack];
+  float t0 = tvBoxEnter(0, inv, tlo, bestT);
+  if (t0 < 0.0)
+  {
+    return false;
+  }
+  stackNode[0] = 0;
+  stackT[0] = t0;
+  int top = 1;
+  while (top > 0)
+  {
+    --top;
+    if (stackT[top] > bestT)
+    {
+      continue;
+    }
+    int n = stackNode[top];
+    vec4 w0 = texelFetch(tvBVHNodes, 2 * n);
+    if (w0.w < 0.0)
+    {
+      int code = int(texelFetch(tvBVHNodes, 2 * n + 1).w + 0.5);
+      int first = code / 4;
+      int count = code - 4 * first + 1;
+      for (int i = 0; i < count; ++i)
+      {
+        int item = first + i;
+        vec4 c0 = texelFetch(tvBVHCorners, 3 * item);
+        tvFace F;
+        F.A = c0.xyz;
+        F.B = texelFetch(tvBVHCorners, 3 * item + 1).xyz;
+        F.C = texelFetch(tvBVHCorners, 3 * item + 2).xyz;
+        F.n = cross(F.B - F.A, F.C - F.A);
+        F.outward = c0.w;
+        float dn;
+        float t = tvFaceCrossing(F, dn);
+        bool back = dn > 0.0;
+        if (dn == 0.0 || isinf(t) || isnan(t) || !(t >= 0.0) || !(t <= bestT) ||
+          (mode != 0 && (back || t < tKey - eps)) || !tvRayCrossesFace(F))
+        {
+          continue;
+        }
+        int fc = texelFetch(tvBVHItems, item).r;
+        int tet = fc / 4;
+        int f = fc - 4 * tet;
+        bool ok = mode == 0 || (mode == 1 && (t > tKey || (advanced && t >= tKey - eps))) ||
+          (mode == 2 && (t > tKey || (t == tKey && tet > tetKey)));
+        bool better = t < bestT ||
+          (found && t == bestT && (tet < bestTet || (tet == bestTet && f < bestFace)));
+        if (!ok || !better)
+        {
+          continue;
+        }
+        bestT = t;
+        bestTet = tet;
+        bestFace = f;
+        bestBack = back;
+        found = true;
+      }
+      continue;
+    }
+    int c = int(w0.w + 0.5);
+    float ta = tvBoxEnter(c, inv, tlo, bestT);
+    float tb = tvBoxEnter(c + 1, inv, tlo, bestT);
+    if (top + 2 > tvBVHStack)
+    {
+      continue; // trees of depth < 46: cannot happen for GPUBVHMaxFaces
+    }
+    // The farther child first on the stack, so that the nearer one is visited first.
+    bool aFirst = ta >= 0.0 && (tb < 0.0 || ta <= tb);
+    if (ta >= 0.0 && tb >= 0.0)
+    {
+      stackNode[top] = aFirst ? c + 1 : c;
+      stackT[top] = aFirst ? tb : ta;
+      ++top;
+    }
+    if (ta >= 0.0 || tb >= 0.0)
+    {
+      stackNode[top] = aFirst ? c : c + 1;
+      stackT[top] = aFirst ? ta : tb;
+      ++top;
+    }
+  }
+  tOut = bestT;
+  tetOut = bestTet;
+  faceOut = bestFace;
+  backOut = bestBack;
+  return found;
+}
