@@ -150,3 +150,157 @@ bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, ou
   backOut = bestBack;
   return found;
 }
+
+// The next boundary entries of a ray, a few at a time: tvCollectEntries keeps the 4 first
+// front faces after a key (t, tet) in (t, tet, face) order, and tvNextEntry answers the next
+// layer's entry from them, querying the tree again only when they are used up. A ray with
+// many layers thus walks the tree about once per 4 layers.
+vec4 tvListT;      // their t, ascending (3e38 past the end)
+ivec4 tvListCode;  // their face codes tet * 4 + face
+int tvListSize;
+bool tvListComplete; // the tree holds no more than the list (fewer than 4 found)
+
+bool tvBefore(float ta, int ca, float tb, int cb)
+{
+  return ta < tb || (ta == tb && ca < cb);
+}
+
+void tvCollectEntries(float tKey, int tetKey, float tMax)
+{
+  vec3 inv;
+  for (int k = 0; k < 3; ++k)
+  {
+    float d = tvRayDir[k];
+    inv[k] = 1.0 / (abs(d) > 1e-30 ? d : (d < 0.0 ? -1e-30 : 1e-30));
+  }
+  tvListT = vec4(3.0e38);
+  tvListCode = ivec4(0x7fffffff);
+  tvListSize = 0;
+  float bound = tMax; // the 4th entry's t once the list is full
+  float tlo = tKey - 1e-6 * max(1.0, abs(tKey));
+  int stackNode[tvBVHStack];
+  float stackT[tvBVHStack];
+  float t0 = tvBoxEnter(0, inv, tlo, bound);
+  int top = 0;
+  if (t0 >= 0.0)
+  {
+    stackNode[0] = 0;
+    stackT[0] = t0;
+    top = 1;
+  }
+  while (top > 0)
+  {
+    --top;
+    if (stackT[top] > bound)
+    {
+      continue;
+    }
+    int n = stackNode[top];
+    vec4 w0 = texelFetch(tvBVHNodes, 2 * n);
+    if (w0.w < 0.0)
+    {
+      int code = int(texelFetch(tvBVHNodes, 2 * n + 1).w + 0.5);
+      int first = code / 4;
+      int count = code - 4 * first + 1;
+      for (int i = 0; i < count; ++i)
+      {
+        int item = first + i;
+        vec4 c0 = texelFetch(tvBVHCorners, 3 * item);
+        tvFace F;
+        F.A = c0.xyz;
+        F.B = texelFetch(tvBVHCorners, 3 * item + 1).xyz;
+        F.C = texelFetch(tvBVHCorners, 3 * item + 2).xyz;
+        F.n = cross(F.B - F.A, F.C - F.A);
+        F.outward = c0.w;
+        float dn;
+        float t = tvFaceCrossing(F, dn);
+        if (!(dn < 0.0) || isinf(t) || isnan(t) || !(t >= 0.0) || !(t < tMax) ||
+          !(t >= tKey) || !(t <= bound) || !tvRayCrossesFace(F))
+        {
+          continue;
+        }
+        int fc = texelFetch(tvBVHItems, item).r;
+        int tet = fc / 4;
+        if (!(t > tKey || tet > tetKey) || !tvBefore(t, fc, tvListT.w, tvListCode.w))
+        {
+          continue;
+        }
+        // Insert in order (constant indices only).
+        tvListT.w = t;
+        tvListCode.w = fc;
+        if (tvBefore(tvListT.w, tvListCode.w, tvListT.z, tvListCode.z))
+        {
+          tvListT.zw = tvListT.wz;
+          tvListCode.zw = tvListCode.wz;
+          if (tvBefore(tvListT.z, tvListCode.z, tvListT.y, tvListCode.y))
+          {
+            tvListT.yz = tvListT.zy;
+            tvListCode.yz = tvListCode.zy;
+            if (tvBefore(tvListT.y, tvListCode.y, tvListT.x, tvListCode.x))
+            {
+              tvListT.xy = tvListT.yx;
+              tvListCode.xy = tvListCode.yx;
+            }
+          }
+        }
+        tvListSize = min(tvListSize + 1, 4);
+        if (tvListSize == 4)
+        {
+          bound = tvListT.w;
+        }
+      }
+      continue;
+    }
+    int c = int(w0.w + 0.5);
+    float ta = tvBoxEnter(c, inv, tlo, bound);
+    float tb = tvBoxEnter(c + 1, inv, tlo, bound);
+    if (top + 2 > tvBVHStack)
+    {
+      continue;
+    }
+    bool aFirst = ta >= 0.0 && (tb < 0.0 || ta <= tb);
+    if (ta >= 0.0 && tb >= 0.0)
+    {
+      stackNode[top] = aFirst ? c + 1 : c;
+      stackT[top] = aFirst ? tb : ta;
+      ++top;
+    }
+    if (ta >= 0.0 || tb >= 0.0)
+    {
+      stackNode[top] = aFirst ? c : c + 1;
+      stackT[top] = aFirst ? ta : tb;
+      ++top;
+    }
+  }
+  tvListComplete = tvListSize < 4;
+}
+
+// The first front face after (tKey, tetKey) in (t, tet) order with t < tMax, from the list
+// (collected after an earlier, smaller key of the same ray) or a new collection.
+bool tvNextEntry(float tKey, int tetKey, float tMax, out float tOut, out int tetOut,
+  out int faceOut)
+{
+  for (int k = 0; k < 5; ++k)
+  {
+    // Drop the entries at or before the key.
+    while (tvListSize > 0 && !(tvListT.x > tKey || (tvListT.x == tKey && tvListCode.x / 4 > tetKey)))
+    {
+      tvListT = vec4(tvListT.yzw, 3.0e38);
+      tvListCode = ivec4(tvListCode.yzw, 0x7fffffff);
+      --tvListSize;
+    }
+    if (tvListSize > 0)
+    {
+      tOut = tvListT.x;
+      tetOut = tvListCode.x / 4;
+      faceOut = tvListCode.x - 4 * tetOut;
+      return tOut < tMax;
+    }
+    if (tvListComplete)
+    {
+      return false;
+    }
+    tvCollectEntries(tKey, tetKey, tMax);
+  }
+  return false;
+}

@@ -253,6 +253,8 @@ void main()
     sCur = tvFaceScalar(tvMakeFace(ids, p, entryFace), tvRayOrigin + tCur * tvRayDir);
   }
 
+  tvListSize = 0;          // no entries collected yet
+  tvListComplete = false;
   int firstTet = tet; // with tStart, the layer's key for the peel in entry order
   float tStart = tCur;
   for (;;)
@@ -435,12 +437,15 @@ void main()
     }
     // Left the mesh (or, with overlaps, stopped at the far plane or an opaque surface): the
     // next layer's entry from the BVH, as the peel pass would find it.
+    // The peel's criteria as keys in (t, tet) order: with overlaps, after this layer's entry;
+    // otherwise strictly after the exit, or from just before it when the layer advanced.
     float tn;
     int nt, nf;
-    bool nback;
-    bool more = tvOverlaps != 0
-      ? tvFindEntry(2, tStart, firstTet, false, tEnd, tn, nt, nf, nback)
-      : tvFindEntry(1, tCur, -1, tCur - tStart > 1e-6 * max(1.0, abs(tCur)), tEnd, tn, nt, nf, nback);
+    float eps = 1e-6 * max(1.0, abs(tCur));
+    bool advanced = tCur - tStart > eps;
+    float key = tvOverlaps != 0 ? tStart : (advanced ? tCur - eps : tCur);
+    int keyTet = tvOverlaps != 0 ? firstTet : (advanced ? -1 : 0x7fffffff);
+    bool more = tvNextEntry(key, keyTet, tEnd, tn, nt, nf);
     if (!more)
     {
       status = 0.0;
