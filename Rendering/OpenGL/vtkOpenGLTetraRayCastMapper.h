@@ -55,7 +55,9 @@
  *    itself, in a BVH of the boundary faces (the reference's tree,
  *    tvBoundaryBVH.h, in buffer textures), with the entry and peel passes'
  *    rules (nearest crossing; nearest front face after the exit; with overlaps
- *    the next in entry order); the crossing test is watertight on shared edges.
+ *    the next in entry order), collected four at a time (the first four after
+ *    the last key, kept in registers), so the tree is walked about once per
+ *    four layers; the crossing test is watertight on shared edges.
  *    One screen pass walks every layer of every ray; the most layers of a ray
  *    (GetLastLayers) comes from a few occlusion-query counts. The layer bound
  *    warns past MaxLayers as above, and cuts a ray at HardLayerLimit layers.
