@@ -12,9 +12,16 @@
  *
  * Everything else is the superclass's: non-tetrahedral cells are tetrahedralized by its
  * vtkVolumeRepresentationPreprocessor, the colour and opacity come from ParaView's colour
- * map editor (LookupTable -> SetColor, ScalarOpacityFunction -> SetScalarOpacity), and in
- * parallel it asks vtkPVRenderView for ordered compositing with the data redistributed so
- * that each rank's piece composites in visibility order.
+ * map editor (LookupTable -> SetColor, ScalarOpacityFunction -> SetScalarOpacity).
+ *
+ * In parallel (more than one process in the global controller) the representation
+ * redistributes its data itself instead of letting vtkPVRenderView do it (see
+ * RedistributeForOrderedCompositing): every rank, whatever its piece holds, runs the same
+ * vtkRedistributeDataSetFilter over kd-tree boxes, one per rank, with boundary cells split
+ * at the boxes' planes, then tetrahedralizes what the split left. Each rank's cells then lie
+ * inside its box, so IceT's box order is the exact visibility order of the pieces. The view
+ * is told the data is not to be redistributed (USE_BOUNDS_FOR_REDISTRIBUTION) and is given
+ * the rank's box as the bounds to order by.
  *
  * The mapper is made in one place, CreateTetraVolumeMapper() (see the .cxx). While it
  * returns nullptr (vtkTetraVolumeMapper not yet in the module), the representation renders
@@ -26,6 +33,9 @@
 #define vtkTetraVolumeRepresentation_h
 
 #include "vtkTetraVolumeRepresentationModule.h" // for export macro
+#include "vtkBoundingBox.h" // for RankBox
+#include "vtkSmartPointer.h" // for DistributedPiece
+#include "vtkUnstructuredGrid.h" // for DistributedPiece
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
 class vtkAbstractVolumeMapper;
@@ -72,12 +82,29 @@ public:
   /// The name under which the TetraVolume mapper is registered (AddVolumeMapper).
   static const char* TetraMapperName() { return "Tetra Volume"; }
 
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /// This rank's piece after the last redistribution (nullptr in serial).
+  vtkUnstructuredGrid* GetDistributedPiece() { return this->DistributedPiece; }
+  /// Number of cells of this rank's piece before / after the last redistribution.
+  vtkGetMacro(CellsBeforeRedistribution, vtkIdType);
+  vtkGetMacro(CellsAfterRedistribution, vtkIdType);
+
 protected:
   vtkTetraVolumeRepresentation();
   ~vtkTetraVolumeRepresentation() override;
 
   /// Superclass's parameters (array, scalar mode, property), then Method / Integration.
   void UpdateMapperParameters() override;
+
+  /// Superclass (preprocessor), then, in parallel, RedistributeForOrderedCompositing.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Collective: every rank calls it with the same controller whatever its piece holds (an
+  /// empty or missing piece takes part as an empty grid); no branch taken on one rank only
+  /// changes the calls made. Sets DistributedPiece and RankBox.
+  void RedistributeForOrderedCompositing();
 
   /// The TetraVolume mapper, or nullptr while the module has none (see the .cxx).
   static vtkAbstractVolumeMapper* CreateTetraVolumeMapper();
@@ -87,6 +114,10 @@ protected:
   int Method = METHOD_AUTO;
   int IntegrationMode = INTEGRATION_AUTO;
   vtkAbstractVolumeMapper* TetraMapper = nullptr;
+  vtkSmartPointer<vtkUnstructuredGrid> DistributedPiece;
+  vtkBoundingBox RankBox;
+  vtkIdType CellsBeforeRedistribution = 0;
+  vtkIdType CellsAfterRedistribution = 0;
 
 private:
   vtkTetraVolumeRepresentation(const vtkTetraVolumeRepresentation&) = delete;

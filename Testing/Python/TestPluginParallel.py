@@ -1,0 +1,183 @@
+#!/usr/bin/env pvbatch
+"""'Tetra Volume' on data distributed before the view sees it (pvbatch, serial or MPI).
+
+--write DIR (serial): write the torus shell of tvinterleaved (13440 tets) as DIR/torus.vtu
+    and as DIR/torus.pvtu, 3 pieces whose cells are dealt out in runs of 7 (each piece spread
+    over the whole solid), then render the whole mesh with each Method into
+    DIR/serial_<method>.png: the references.
+--parallel DIR --source pvtu|dealt (mpirun -np N pvbatch): the same scene with the data
+    distributed before the view redistributes it:
+      pvtu:  XMLPartitionedUnstructuredGridReader on torus.pvtu (the reader hands the pieces
+             out over the ranks: at np 2, pieces {0,1} and {2}; at np 3, one each);
+      dealt: a Programmable Source that, on every rank, deals the cells of torus.vtu out in
+             runs of 7 over the ranks itself (no reader's piece logic involved).
+    Each Method is rendered and compared with its serial reference: RMSE <= 0.005 and at most
+    0.5% of the pixels off by more than 2/255 (any channel).
+--repeat K: render K times with a fresh view each time (parallel only).
+Exit status 0 pass, 1 fail (the script raises).
+"""
+
+import argparse
+import os
+import sys
+import time
+
+from paraview.simple import (ColorBy, CreateRenderView, Delete, GetOpacityTransferFunction,
+                             GetColorTransferFunction, LoadPlugin, ProgrammableSource,
+                             ResetCamera, SaveScreenshot, Show,
+                             XMLPartitionedUnstructuredGridReader, XMLUnstructuredGridReader)
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tvinterleaved  # noqa: E402
+
+SIZE = [320, 320]
+METHODS = ("Ray Cast", "Cell Projection")
+RMSE_MAX = 0.005
+BAD_MAX = 0.005          # fraction of pixels off by > 2/255
+T0 = time.time()
+
+
+def check(cond, msg):
+    if not cond:
+        raise AssertionError(msg)
+    print("ok [%5.1f s]: %s" % (time.time() - T0, msg), flush=True)
+
+
+def read_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    d = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[1], d[0], -1)
+    return a[:, :, :3].astype("float64") / 255.0
+
+
+def png_name(method):
+    return method.lower().replace(" ", "_")
+
+
+def render(source, method, path):
+    view = CreateRenderView()
+    view.ViewSize = SIZE
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    rep = Show(source, view)
+    rep.Representation = "Tetra Volume"
+    ColorBy(rep, ("POINTS", "field"))
+    lut = GetColorTransferFunction("field")
+    lut.RGBPoints = [-0.3, 0.1, 0.2, 0.9, 0.4, 0.2, 0.8, 0.6, 0.9, 1.0, 0.8, 0.2,
+                     1.3, 1.0, 0.2, 0.1]
+    GetOpacityTransferFunction("field").Points = [-0.3, 0.0, 0.5, 0.0, 0.3, 0.15, 0.5, 0.0,
+                                                  0.8, 0.5, 0.5, 0.0, 1.3, 0.9, 0.5, 0.0]
+    rep.ScalarOpacityUnitDistance = 0.15
+    rep.Method = method
+    rep.Integration = "Partial Pre-Integrated"
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraPosition = [0.8, 2.2, 2.6]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraViewAngle = 30.0
+    ResetCamera(view)
+    SaveScreenshot(path, view, ImageResolution=SIZE, TransparentBackground=0)
+    obj = rep.GetClientSideObject().GetActiveRepresentation()
+    text = str(obj)
+    Delete(view)
+    del view
+    return read_png(path), text
+
+
+def write(args):
+    d = args.write
+    os.makedirs(d, exist_ok=True)
+    grid = tvinterleaved.torus()
+    tvinterleaved.write_vtu(grid, os.path.join(d, "torus.vtu"))
+    parts = tvinterleaved.write_pvtu(grid, os.path.join(d, "torus.pvtu"), 3)
+    check(sum(p.GetNumberOfCells() for p in parts) == grid.GetNumberOfCells(),
+          "%d tets dealt out in runs of %d into pieces of %s cells"
+          % (grid.GetNumberOfCells(), tvinterleaved.RUN, [p.GetNumberOfCells() for p in parts]))
+    src = XMLUnstructuredGridReader(FileName=[os.path.join(d, "torus.vtu")])
+    for method in METHODS:
+        img, _ = render(src, method, os.path.join(d, "serial_%s.png" % png_name(method)))
+        lit = (img.max(axis=2) > 4.0 / 255.0).mean()
+        check(lit > 0.1, "serial %s: the torus covers %.3f of the image" % (method, lit))
+
+
+DEALT = """
+import vtk
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from vtkmodules.vtkFiltersCore import vtkExtractCells
+info = self.GetOutputInformation(0)
+piece = info.Get(vtk.vtkStreamingDemandDrivenPipeline.UPDATE_PIECE_NUMBER())
+pieces = info.Get(vtk.vtkStreamingDemandDrivenPipeline.UPDATE_NUMBER_OF_PIECES())
+r = vtkXMLUnstructuredGridReader()
+r.SetFileName(%r)
+r.Update()
+g = r.GetOutput()
+ids = vtk.vtkIdList()
+for c in range(g.GetNumberOfCells()):
+    if (c // %d) %% pieces == piece:
+        ids.InsertNextId(c)
+ex = vtkExtractCells()
+ex.SetInputData(g)
+ex.SetCellList(ids)
+ex.Update()
+out = self.GetOutput()
+out.ShallowCopy(ex.GetOutput())
+out.GetCellData().RemoveArray("vtkOriginalCellIds")
+"""
+
+
+def parallel(args):
+    ranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
+    check(ranks >= 2, "running on %d ranks" % ranks)
+    d = args.parallel
+    if args.source == "pvtu":
+        src = XMLPartitionedUnstructuredGridReader(FileName=[os.path.join(d, "torus.pvtu")])
+    else:
+        src = ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid")
+        src.Script = DEALT % (os.path.join(d, "torus.vtu"), tvinterleaved.RUN)
+    methods = [m for m in METHODS if not args.method or png_name(m) == args.method]
+    for it in range(args.repeat):
+        for method in methods:
+            out = os.path.join(args.out, "np%d_%s_%s.png" % (ranks, args.source, png_name(method)))
+            img, text = render(src, method, out)
+            ref = read_png(os.path.join(d, "serial_%s.png" % png_name(method)))
+            diff = abs(img - ref)
+            rmse = float((diff ** 2).mean() ** 0.5)
+            bad = float((diff.max(axis=2) > 2.0 / 255.0).mean())
+            cells = [l.strip() for l in text.splitlines() if "Redistribution" in l]
+            print("np %d %s %s run %d: rmse %.5f, max %.4f, pixels off by > 2/255: %.4f%% (%s)"
+                  % (ranks, args.source, method, it + 1, rmse, diff.max(), 100 * bad,
+                     ", ".join(cells)), flush=True)
+            check("CellsAfterRedistribution: 0" not in text or ranks > 2,
+                  "rank 0 holds a redistributed piece")
+            check(rmse <= RMSE_MAX and bad <= BAD_MAX,
+                  "np %d %s %s matches the serial image (rmse %.5f <= %.3f, %.3f%% <= %.1f%% "
+                  "of the pixels off by > 2/255)" % (ranks, args.source, method, rmse, RMSE_MAX,
+                                                     100 * bad, 100 * BAD_MAX))
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("--plugin", required=True)
+    p.add_argument("--write", help="serial: write the data and the references here")
+    p.add_argument("--parallel", help="parallel: the folder --write filled")
+    p.add_argument("--source", choices=("pvtu", "dealt"), default="pvtu")
+    p.add_argument("--method", choices=[png_name(m) for m in METHODS])
+    p.add_argument("--repeat", type=int, default=1)
+    p.add_argument("--out", default=".")
+    args = p.parse_args()
+    LoadPlugin(args.plugin, remote=False, ns=globals())
+    if args.write:
+        write(args)
+    else:
+        parallel(args)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
