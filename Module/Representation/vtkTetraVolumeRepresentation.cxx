@@ -3,6 +3,7 @@
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCellData.h"
+#include "vtkCommunicator.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkInformation.h"
@@ -19,6 +20,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
+#include <algorithm>
 #include <memory>
 
 // ============================================================================================
@@ -147,11 +149,36 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   this->DistributedPiece = CleanGrid(tets->GetOutput());
   this->CellsAfterRedistribution = this->DistributedPiece->GetNumberOfCells();
 
+  // The global bounds of the data (collective). The kd-tree boxes cover more than the data;
+  // the view resets the camera to the union of the bounds it is given, so each box is
+  // clipped to the data's bounds: the union is then the data's, as in serial.
+  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  if (clean->GetNumberOfCells() > 0)
+  {
+    double b[6];
+    clean->GetBounds(b);
+    for (int i = 0; i < 3; ++i)
+    {
+      local[2 * i] = b[2 * i];
+      local[2 * i + 1] = -b[2 * i + 1];
+    }
+  }
+  double global[6];
+  controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
+
   // Same cuts on every rank (computed collectively); none when every piece is empty.
   const auto& cuts = redistribute->GetCuts();
-  if (static_cast<int>(cuts.size()) == ranks)
+  if (static_cast<int>(cuts.size()) == ranks && global[0] <= -global[1])
   {
-    this->RankBox = cuts[rank];
+    double box[6];
+    cuts[rank].GetBounds(box);
+    for (int i = 0; i < 3; ++i)
+    {
+      box[2 * i] = std::max(box[2 * i], global[2 * i]);
+      box[2 * i + 1] = std::min(box[2 * i + 1], -global[2 * i + 1]);
+    }
+    this->RankBox.SetBounds(box);
   }
 }
 

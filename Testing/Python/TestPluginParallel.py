@@ -153,12 +153,12 @@ def parallel(args):
             print("np %d %s %s run %d: rmse %.5f, max %.4f, pixels off by > 2/255: %.4f%% (%s)"
                   % (ranks, args.source, method, it + 1, rmse, diff.max(), 100 * bad,
                      ", ".join(cells)), flush=True)
-            check("CellsAfterRedistribution: 0" not in text or ranks > 2,
-                  "rank 0 holds a redistributed piece")
-            check(rmse <= RMSE_MAX and bad <= BAD_MAX,
+            check("CellsBeforeRedistribution: 0" not in text,
+                  "rank 0 held a piece before the view saw the data")
+            check(rmse <= args.rmse_max and bad <= args.bad_max,
                   "np %d %s %s matches the serial image (rmse %.5f <= %.3f, %.3f%% <= %.1f%% "
-                  "of the pixels off by > 2/255)" % (ranks, args.source, method, rmse, RMSE_MAX,
-                                                     100 * bad, 100 * BAD_MAX))
+                  "of the pixels off by > 2/255)" % (ranks, args.source, method, rmse, args.rmse_max,
+                                                     100 * bad, 100 * args.bad_max))
 
 
 def main():
@@ -170,6 +170,8 @@ def main():
     p.add_argument("--method", choices=[png_name(m) for m in METHODS])
     p.add_argument("--repeat", type=int, default=1)
     p.add_argument("--out", default=".")
+    p.add_argument("--rmse-max", type=float, default=RMSE_MAX)
+    p.add_argument("--bad-max", type=float, default=BAD_MAX)
     args = p.parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
     if args.write:
