@@ -4,9 +4,12 @@
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCellData.h"
 #include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
@@ -21,6 +24,7 @@
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 // ============================================================================================
@@ -31,6 +35,22 @@
 vtkAbstractVolumeMapper* vtkTetraVolumeRepresentation::CreateTetraVolumeMapper()
 {
   return vtkTetraVolumeMapper::New();
+}
+
+void vtkTetraVolumeRepresentation::ApplyScalarRange(
+  vtkAbstractVolumeMapper* mapper, const double* range)
+{
+  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
+  {
+    if (range)
+    {
+      m->SetScalarRangeOverride(range[0], range[1]);
+    }
+    else
+    {
+      m->ClearScalarRangeOverride();
+    }
+  }
 }
 
 void vtkTetraVolumeRepresentation::ApplyTetraVolumeSettings(
@@ -76,7 +96,70 @@ void vtkTetraVolumeRepresentation::UpdateMapperParameters()
   if (this->TetraMapper)
   {
     ApplyTetraVolumeSettings(this->TetraMapper, this->Method, this->IntegrationMode);
+    // The global range, while it is the range of the array being rendered (an array chosen
+    // since the last redistribution falls back on each piece's own range).
+    std::string name;
+    int association = -1;
+    this->GetRenderedArray(name, association);
+    const bool valid = this->GlobalScalarRangeValid && name == this->GlobalScalarRangeArray &&
+      association == this->GlobalScalarRangeAssociation;
+    ApplyScalarRange(this->TetraMapper, valid ? this->GlobalScalarRange : nullptr);
   }
+}
+
+void vtkTetraVolumeRepresentation::GetRenderedArray(std::string& name, int& association)
+{
+  name.clear();
+  association = -1;
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  if (info && info->Has(vtkDataObject::FIELD_ASSOCIATION()) &&
+    info->Has(vtkDataObject::FIELD_NAME()))
+  {
+    name = info->Get(vtkDataObject::FIELD_NAME());
+    association = info->Get(vtkDataObject::FIELD_ASSOCIATION());
+  }
+}
+
+void vtkTetraVolumeRepresentation::ReduceScalarRange(
+  vtkMultiProcessController* controller, vtkUnstructuredGrid* piece)
+{
+  // Collective: every rank makes this one AllReduce, whether or not its piece has the array
+  // (a rank without it contributes an empty range).
+  std::string name;
+  int association = -1;
+  this->GetRenderedArray(name, association);
+  double local[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }; // min, -max
+  vtkDataArray* a = nullptr;
+  if (piece && !name.empty())
+  {
+    if (association == vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      a = piece->GetPointData()->GetArray(name.c_str());
+    }
+    else if (association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    {
+      a = piece->GetCellData()->GetArray(name.c_str());
+    }
+  }
+  if (a && a->GetNumberOfTuples() > 0)
+  {
+    // As vtkTetraMesh reads it: component 0 of a scalar, the magnitude of a vector; finite
+    // values only.
+    double r[2];
+    a->GetFiniteRange(r, a->GetNumberOfComponents() > 1 ? -1 : 0);
+    if (r[0] <= r[1])
+    {
+      local[0] = r[0];
+      local[1] = -r[1];
+    }
+  }
+  double global[2];
+  controller->AllReduce(local, global, 2, vtkCommunicator::MIN_OP);
+  this->GlobalScalarRangeValid = global[0] <= -global[1];
+  this->GlobalScalarRange[0] = global[0];
+  this->GlobalScalarRange[1] = -global[1];
+  this->GlobalScalarRangeArray = name;
+  this->GlobalScalarRangeAssociation = association;
 }
 
 namespace
@@ -87,6 +170,13 @@ namespace
 /// whose Faces / FaceLocations exist but are empty for one with polyhedra and reads
 /// FaceLocations[cellId] out of bounds (README: parallel); a grid without them cannot.
 /// Ghost cells were removed by the preprocessor; the ghost arrays are dropped too.
+/// More than one process in the global controller: the representation redistributes.
+bool IsParallel()
+{
+  auto* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1;
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> CleanGrid(vtkUnstructuredGrid* in)
 {
   auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -117,27 +207,40 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
 {
   this->DistributedPiece = nullptr;
   this->RankBox.Reset();
-  auto* controller = vtkMultiProcessController::GetGlobalController();
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  if (ranks < 2)
+  this->GlobalScalarRangeValid = false;
+  if (!IsParallel())
   {
     return; // serial: the superclass's piece as it is
   }
+  auto* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller->GetNumberOfProcesses();
   const int rank = controller->GetLocalProcessId();
 
   auto clean = CleanGrid(
     vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0)));
   this->CellsBeforeRedistribution = clean->GetNumberOfCells();
+  // The whole data's range of the rendered array: every rank samples the transfer function
+  // over it, as a serial render of the whole data does (collective).
+  this->ReduceScalarRange(controller, clean);
 
+  // vtkRedistributeDataSetFilter's kd-tree has a power-of-two number of leaves (4 for 3
+  // ranks). Ask for that many and deal them out in contiguous runs (diy's ContiguousAssigner):
+  // where a rank gets two leaves they are siblings, so every rank's region is a box and the
+  // regions form a kd-tree, which is what IceT's box ordering needs. (Asking for 3 partitions
+  // with one box per rank lost the fourth leaf's cells.)
+  int leaves = 1;
+  while (leaves < ranks)
+  {
+    leaves *= 2;
+  }
+  auto assigner = std::make_shared<diy::ContiguousAssigner>(ranks, leaves);
   vtkNew<vtkRedistributeDataSetFilter> redistribute;
   redistribute->SetController(controller);
-  redistribute->SetNumberOfPartitions(ranks);
+  redistribute->SetNumberOfPartitions(leaves);
   redistribute->SetBoundaryMode(vtkRedistributeDataSetFilter::SPLIT_BOUNDARY_CELLS);
   redistribute->SetGenerateGlobalCellIds(false);
   redistribute->SetPreservePartitionsInOutput(false);
-  // Box i to rank i, for any number of ranks (the filter's own choice depends on whether
-  // the count is a power of two).
-  redistribute->SetAssigner(std::make_shared<diy::ContiguousAssigner>(ranks, ranks));
+  redistribute->SetAssigner(assigner);
   redistribute->SetInputDataObject(clean);
   redistribute->Update();
 
@@ -168,11 +271,35 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
 
   // Same cuts on every rank (computed collectively); none when every piece is empty.
+  // This rank's region: the union of its leaves, clipped to the data's bounds.
   const auto& cuts = redistribute->GetCuts();
-  if (static_cast<int>(cuts.size()) == ranks && global[0] <= -global[1])
+  if (static_cast<int>(cuts.size()) != leaves)
   {
+    vtkErrorMacro("vtkRedistributeDataSetFilter made " << cuts.size() << " boxes for " << leaves
+                                                       << " partitions; ranks left unordered.");
+  }
+  else if (global[0] <= -global[1])
+  {
+    vtkBoundingBox region;
+    double volume = 0.0;
+    for (int gid = 0; gid < leaves; ++gid)
+    {
+      if (assigner->rank(gid) == rank)
+      {
+        region.AddBox(cuts[gid]);
+        double l[3];
+        cuts[gid].GetLengths(l);
+        volume += l[0] * l[1] * l[2];
+      }
+    }
+    double l[3];
+    region.GetLengths(l);
+    if (std::abs(l[0] * l[1] * l[2] - volume) > 1e-9 * std::max(volume, 1e-300))
+    {
+      vtkErrorMacro("rank " << rank << ": its kd-tree leaves do not form a box.");
+    }
     double box[6];
-    cuts[rank].GetBounds(box);
+    region.GetBounds(box);
     for (int i = 0; i < 3; ++i)
     {
       box[2 * i] = std::max(box[2 * i], global[2 * i]);
@@ -185,32 +312,49 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
 int vtkTetraVolumeRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
-  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  if (request_type != vtkPVView::REQUEST_UPDATE() || !IsParallel())
+  {
+    return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  }
+  // REQUEST_UPDATE in parallel. vtkUnstructuredGridVolumeRepresentation's would mark the data
+  // redistributable (the view's own redistribution, which is what crashes) and hand the view
+  // the preprocessor's output; vtkPVDataDeliveryManager::SetPiece keeps the first piece it is
+  // given for a pipeline time (a second SetPiece is ignored), so that cannot be undone after
+  // it. Its REQUEST_UPDATE is replaced here; its other requests are kept. vtkVolumeRepresentation
+  // has no ProcessViewRequest of its own: this is vtkPVDataRepresentation's, which updates the
+  // pipeline (RequestData, hence the redistribution, runs inside it).
+  if (!this->vtkVolumeRepresentation::ProcessViewRequest(request_type, inInfo, outInfo))
   {
     return 0;
   }
-  if (request_type == vtkPVView::REQUEST_UPDATE() && this->DistributedPiece)
+  vtkDataObject* piece = this->DistributedPiece
+    ? this->DistributedPiece.Get()
+    : this->Preprocessor->GetOutputDataObject(0);
+  outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
+  // Our piece, already in kd-tree order, and this rank's box as the bounds the view orders
+  // the ranks by (ParaView 5.11 reads the geometry bounds for USE_BOUNDS_FOR_REDISTRIBUTION,
+  // so both are the box). The data is not marked redistributable: the view passes it through.
+  vtkPVRenderView::SetPiece(inInfo, this, piece);
+  double box[6];
+  if (this->RankBox.IsValid())
   {
-    // Replace what the superclass gave the view: our piece, already in kd-tree order, and
-    // this rank's box as the bounds the view orders the ranks by (the view reads the
-    // geometry bounds for USE_BOUNDS_FOR_REDISTRIBUTION). The data is not redistributable,
-    // so vtkPVRenderView's own redistribution passes it through.
-    vtkPVRenderView::SetPiece(inInfo, this, this->DistributedPiece);
-    double box[6];
-    if (this->RankBox.IsValid())
-    {
-      this->RankBox.GetBounds(box);
-    }
-    else
-    {
-      this->DistributedPiece->GetBounds(box);
-    }
-    vtkPVRenderView::SetOrderedCompositingConfiguration(
-      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, box);
-    vtkNew<vtkMatrix4x4> matrix;
-    this->Actor->GetMatrix(matrix.GetPointer());
-    vtkPVRenderView::SetGeometryBounds(inInfo, this, box, matrix.GetPointer());
+    this->RankBox.GetBounds(box);
   }
+  else if (auto* ds = vtkDataSet::SafeDownCast(piece))
+  {
+    ds->GetBounds(box);
+  }
+  else
+  {
+    vtkMath::UninitializeBounds(box);
+  }
+  vtkPVRenderView::SetOrderedCompositingConfiguration(
+    inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, box);
+  vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
+  vtkNew<vtkMatrix4x4> matrix;
+  this->Actor->GetMatrix(matrix.GetPointer());
+  vtkPVRenderView::SetGeometryBounds(inInfo, this, box, matrix.GetPointer());
+  this->Actor->SetMapper(nullptr); // set again at REQUEST_RENDER, as the superclass does
   return 1;
 }
 
@@ -222,4 +366,14 @@ void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UsesTetraVolumeMapper: " << this->GetUsesTetraVolumeMapper() << "\n";
   os << indent << "CellsBeforeRedistribution: " << this->CellsBeforeRedistribution << "\n";
   os << indent << "CellsAfterRedistribution: " << this->CellsAfterRedistribution << "\n";
+  os << indent << "GlobalScalarRange: ";
+  if (this->GlobalScalarRangeValid)
+  {
+    os << this->GlobalScalarRange[0] << " " << this->GlobalScalarRange[1] << " ('"
+       << this->GlobalScalarRangeArray << "')\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
 }

@@ -38,7 +38,10 @@
 #include "vtkUnstructuredGrid.h" // for DistributedPiece
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <string> // for GlobalScalarRangeArray
+
 class vtkAbstractVolumeMapper;
+class vtkMultiProcessController;
 
 class VTKTETRAVOLUMEREPRESENTATION_EXPORT vtkTetraVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -108,6 +111,13 @@ protected:
 
   /// The TetraVolume mapper, or nullptr while the module has none (see the .cxx).
   static vtkAbstractVolumeMapper* CreateTetraVolumeMapper();
+  /// Give the mapper made by CreateTetraVolumeMapper the scalar range to build its transfer
+  /// function over (nullptr: its input's own range).
+  static void ApplyScalarRange(vtkAbstractVolumeMapper* mapper, const double* range);
+  /// The array the superclass tells the mapper to render (empty name, -1: none).
+  void GetRenderedArray(std::string& name, int& association);
+  /// Collective: the range of the rendered array over every rank's piece (GlobalScalarRange).
+  void ReduceScalarRange(vtkMultiProcessController* controller, vtkUnstructuredGrid* piece);
   /// Push Method / Integration to the mapper made by CreateTetraVolumeMapper.
   static void ApplyTetraVolumeSettings(vtkAbstractVolumeMapper* mapper, int method, int mode);
 
@@ -118,6 +128,10 @@ protected:
   vtkBoundingBox RankBox;
   vtkIdType CellsBeforeRedistribution = 0;
   vtkIdType CellsAfterRedistribution = 0;
+  bool GlobalScalarRangeValid = false;
+  double GlobalScalarRange[2] = { 0.0, 1.0 };
+  std::string GlobalScalarRangeArray;
+  int GlobalScalarRangeAssociation = -1;
 
 private:
   vtkTetraVolumeRepresentation(const vtkTetraVolumeRepresentation&) = delete;

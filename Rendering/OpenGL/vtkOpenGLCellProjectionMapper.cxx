@@ -249,7 +249,7 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int mode = this->LastIntegrationMode;
   if (!res.Mesh.Update(window, this->Mesh, false, error) ||
     !res.TF.Update(window, *this->TransferFunction) ||
-    !res.Tables.Update(window, mode, this->TransferFunction, this->Mesh->GetScalarRange(),
+    !res.Tables.Update(window, mode, this->TransferFunction, this->GetTransferFunctionRange(),
       this->LongestEdge > 0 ? this->LongestEdge : 1.0, error))
   {
     this->ReportError(error.empty() ? "uploading the transfer function failed" : error);

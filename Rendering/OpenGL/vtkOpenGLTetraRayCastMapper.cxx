@@ -296,7 +296,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   std::string tableError;
   if (!I.TF.Update(win, *this->TransferFunction) ||
     !I.Tables.Update(win, this->LastIntegrationMode, this->TransferFunction,
-      this->Mesh->GetScalarRange(),
+      this->GetTransferFunctionRange(),
       this->Mesh->GetLongestEdge() > 0 ? this->Mesh->GetLongestEdge() : 1.0, tableError))
   {
     this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed" +

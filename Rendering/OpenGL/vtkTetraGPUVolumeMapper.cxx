@@ -14,6 +14,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 vtkTetraGPUVolumeMapper::vtkTetraGPUVolumeMapper() = default;
@@ -48,6 +49,51 @@ void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)
   }
 }
 
+void vtkTetraGPUVolumeMapper::SetScalarRangeOverride(double lo, double hi)
+{
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+  {
+    vtkErrorMacro("Scalar range override [" << lo << ", " << hi
+                                            << "] refused: it must be finite with lo <= hi.");
+    return;
+  }
+  if (this->HasScalarRangeOverride && this->ScalarRangeOverride[0] == lo &&
+    this->ScalarRangeOverride[1] == hi)
+  {
+    return;
+  }
+  this->HasScalarRangeOverride = true;
+  this->ScalarRangeOverride[0] = lo;
+  this->ScalarRangeOverride[1] = hi;
+  this->ScalarRangeOverrideTime.Modified();
+  this->Modified();
+}
+
+void vtkTetraGPUVolumeMapper::ClearScalarRangeOverride()
+{
+  if (this->HasScalarRangeOverride)
+  {
+    this->HasScalarRangeOverride = false;
+    this->ScalarRangeOverrideTime.Modified();
+    this->Modified();
+  }
+}
+
+bool vtkTetraGPUVolumeMapper::GetScalarRangeOverride(double range[2]) const
+{
+  if (this->HasScalarRangeOverride)
+  {
+    range[0] = this->ScalarRangeOverride[0];
+    range[1] = this->ScalarRangeOverride[1];
+  }
+  return this->HasScalarRangeOverride;
+}
+
+const double* vtkTetraGPUVolumeMapper::GetTransferFunctionRange() const
+{
+  return this->HasScalarRangeOverride ? this->ScalarRangeOverride : this->Mesh->GetScalarRange();
+}
+
 bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
 {
   this->LastError.clear();
@@ -77,6 +123,7 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
     }
   }
   vtkMTimeType tfTime = std::max(property->GetMTime(), this->Mesh->GetBuildTime());
+  tfTime = std::max(tfTime, this->ScalarRangeOverrideTime.GetMTime());
   if (auto* c = property->GetRGBTransferFunction(0))
   {
     tfTime = std::max(tfTime, c->GetMTime());
@@ -87,7 +134,7 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
   }
   if (tfTime != this->TransferFunctionTime || this->TransferFunction->GetNumberOfNodes() == 0)
   {
-    if (!this->TransferFunction->Build(property, this->Mesh->GetScalarRange()))
+    if (!this->TransferFunction->Build(property, this->GetTransferFunctionRange()))
     {
       this->LastError = "the volume property cannot be used (see the transfer-function error)";
       this->TransferFunctionTime = 0;
@@ -106,7 +153,7 @@ int vtkTetraGPUVolumeMapper::ResolveIntegrationMode()
   {
     return this->IntegrationMode;
   }
-  const double* r = this->Mesh->GetScalarRange();
+  const double* r = this->GetTransferFunctionRange();
   if (this->TransferFunction->IsConstantOver(r[0], r[1]))
   {
     this->LastEstimatedError = this->IntegrationTolerance > 0.0 ? 0.0 : -1.0;
@@ -194,6 +241,15 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "IntegrationMode: " << GetIntegrationModeAsString(this->IntegrationMode) << "\n";
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
+  os << indent << "ScalarRangeOverride: ";
+  if (this->HasScalarRangeOverride)
+  {
+    os << this->ScalarRangeOverride[0] << " " << this->ScalarRangeOverride[1] << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
   os << indent << "LastEstimatedError: " << this->LastEstimatedError << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "CulledTets: " << this->CulledTets << "\n";

@@ -60,6 +60,22 @@ public:
 
   ///@{
   /**
+   * The scalar range over which a transfer function that is not piecewise linear is
+   * sampled, the pre-integration table spans and Auto tests for a constant TF, in place of
+   * the input's own range (vtkTetraMesh::GetScalarRange). Unset by default. For a piece of a
+   * larger data set rendered on its own (one rank of a parallel render), the whole data set's
+   * range gives every piece the transfer function a render of the whole would use.
+   * SetScalarRangeOverride refuses (with an error) a range that is not finite with lo <= hi.
+   */
+  void SetScalarRangeOverride(double lo, double hi);
+  void ClearScalarRangeOverride();
+  bool GetScalarRangeOverride(double range[2]) const;
+  ///@}
+  /// The range the transfer function is built over: the override, else the mesh's.
+  const double* GetTransferFunctionRange() const;
+
+  ///@{
+  /**
    * Image error the Auto mode may accept (premultiplied RGBA, vtkTetraImageMetrics'
    * max_abs; default 0 = off). With 0, Auto is Constant when the TF is constant over the
    * data range and Exact otherwise. With a tolerance > 0, Auto is the cheapest mode in the
@@ -136,6 +152,9 @@ protected:
   vtkIdType CulledTets = 0;
   int IntegrationMode = Exact;
   int LastIntegrationMode = Exact;
+  bool HasScalarRangeOverride = false;
+  double ScalarRangeOverride[2] = { 0.0, 1.0 };
+  vtkTimeStamp ScalarRangeOverrideTime;
   double IntegrationTolerance = 0.0;
   double LastEstimatedError = -1.0;
   vtkNew<vtkTetraIntegrationModeSelector> Selector;

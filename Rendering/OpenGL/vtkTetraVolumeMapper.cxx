@@ -27,6 +27,7 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetraVolumeMapper);
@@ -153,7 +154,52 @@ void vtkTetraVolumeMapper::ForwardSettings(
     gpu->SetIntegrationMode(this->IntegrationMode);
     gpu->SetIntegrationTolerance(this->IntegrationTolerance);
     gpu->SetCaptureFloatImage(this->CaptureFloatImage);
+    if (this->HasScalarRangeOverride)
+    {
+      gpu->SetScalarRangeOverride(this->ScalarRangeOverride[0], this->ScalarRangeOverride[1]);
+    }
+    else
+    {
+      gpu->ClearScalarRangeOverride();
+    }
   }
+}
+
+void vtkTetraVolumeMapper::SetScalarRangeOverride(double lo, double hi)
+{
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+  {
+    vtkErrorMacro("Scalar range override [" << lo << ", " << hi
+                                            << "] refused: it must be finite with lo <= hi.");
+    return;
+  }
+  if (!this->HasScalarRangeOverride || this->ScalarRangeOverride[0] != lo ||
+    this->ScalarRangeOverride[1] != hi)
+  {
+    this->HasScalarRangeOverride = true;
+    this->ScalarRangeOverride[0] = lo;
+    this->ScalarRangeOverride[1] = hi;
+    this->Modified();
+  }
+}
+
+void vtkTetraVolumeMapper::ClearScalarRangeOverride()
+{
+  if (this->HasScalarRangeOverride)
+  {
+    this->HasScalarRangeOverride = false;
+    this->Modified();
+  }
+}
+
+bool vtkTetraVolumeMapper::GetScalarRangeOverride(double range[2]) const
+{
+  if (this->HasScalarRangeOverride)
+  {
+    range[0] = this->ScalarRangeOverride[0];
+    range[1] = this->ScalarRangeOverride[1];
+  }
+  return this->HasScalarRangeOverride;
 }
 
 void vtkTetraVolumeMapper::Fallback(int code, const std::string& why)
@@ -310,6 +356,15 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
+  os << indent << "ScalarRangeOverride: ";
+  if (this->HasScalarRangeOverride)
+  {
+    os << this->ScalarRangeOverride[0] << " " << this->ScalarRangeOverride[1] << "\n";
+  }
+  else
+  {
+    os << "(none)\n";
+  }
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
 }

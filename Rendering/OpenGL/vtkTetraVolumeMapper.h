@@ -110,6 +110,14 @@ public:
   vtkGetMacro(IntegrationTolerance, double);
   ///@}
 
+  ///@{
+  /// The scalar range the GPU mappers build the transfer function over, in place of the
+  /// input's (vtkTetraGPUVolumeMapper::SetScalarRangeOverride; unset by default).
+  void SetScalarRangeOverride(double lo, double hi);
+  void ClearScalarRangeOverride();
+  bool GetScalarRangeOverride(double range[2]) const;
+  ///@}
+
   /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
   vtkGetMacro(LastMethod, int);
 
@@ -166,6 +174,8 @@ protected:
   int IntegrationMode = 0;
   int IsoSurfaceMode = 0;
   double IntegrationTolerance = 0.0;
+  bool HasScalarRangeOverride = false;
+  double ScalarRangeOverride[2] = { 0.0, 1.0 };
   int LastMethod = Auto;
   int LastFallbackReasonCode = NoFallback;
   std::string LastFallbackReason;
