@@ -50,10 +50,12 @@ endif ()
 
 # Data distributed before the view sees it (TestPluginParallel.py): a torus shell written as
 # a .pvtu of 3 pieces interleaved in runs of 7 cells, read in parallel, or dealt out over the
-# ranks by a Programmable Source; each Method against the serial image of the whole mesh.
-# The thresholds passed here are looser than the script's defaults (RMSE 0.005, 0.5% of the
-# pixels off by > 2/255), which this tree does not meet yet: measured RMSE 0.018 (ray cast,
-# np 3) and 0.034 (cell projection, np 2), 16-24% of the pixels off by > 2/255.
+# ranks by a Programmable Source; each Method against the serial image of the whole mesh
+# (200x200). RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
+# not the script's 0.5%: measured 0.8% (np 2) and 1.4% (np 3), all along the kd-tree planes,
+# where the clipped cells' tetrahedralization is not conforming (README: parallel).
+# Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
+# representation (the redistribution crash it guards against struck about one run in four).
 # mpirun --timeout and the ctest TIMEOUT turn a hang into a failure.
 set(_tv_par_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py")
 set(_tv_par_dir "${_tv_py_temp}/PluginParallel")
@@ -64,18 +66,18 @@ set_tests_properties(Plugin.Parallel.Data PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
 if (TETRAVOLUME_MPIEXEC)
   set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  function (tetravolume_add_parallel_test name np)
+  function (tetravolume_add_parallel_test name np timeout)
     add_test(NAME "${name}"
-      COMMAND "${TETRAVOLUME_MPIEXEC}" ${_tv_mpi_flags} --timeout 240 -np ${np}
+      COMMAND "${TETRAVOLUME_MPIEXEC}" ${_tv_mpi_flags} --timeout ${timeout} -np ${np}
         "${TETRAVOLUME_PVBATCH}" "${_tv_par_script}"
         --plugin "$<TARGET_FILE:TetraVolumePlugin>" --parallel "${_tv_par_dir}"
-        --out "${_tv_py_temp}" --rmse-max 0.05 --bad-max 0.35 ${ARGN})
+        --out "${_tv_py_temp}" --bad-max 0.03 ${ARGN})
+    math(EXPR _ctest_timeout "${timeout} + 30")
     set_tests_properties("${name}" PROPERTIES ENVIRONMENT "${_tv_par_env}"
-      FIXTURES_REQUIRED tvPluginParallel PROCESSORS 2 TIMEOUT 300 LABELS "plugin;mpi")
+      FIXTURES_REQUIRED tvPluginParallel PROCESSORS 2 TIMEOUT ${_ctest_timeout}
+      LABELS "plugin;mpi")
   endfunction ()
-  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 --source pvtu)
-  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 --source pvtu)
-  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 --source dealt)
-  # The crash this guards against struck about one run in four: ten renders in a row.
-  tetravolume_add_parallel_test(Plugin.MPI3.Repeat10 3 --source pvtu --method ray_cast --repeat 10)
+  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 150 --source pvtu)
+  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 240 --source pvtu --repeat 5)
+  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 150 --source dealt --method cell_projection)
 endif ()

@@ -13,7 +13,8 @@
              runs of 7 over the ranks itself (no reader's piece logic involved).
     Each Method is rendered and compared with its serial reference: RMSE <= 0.005 and at most
     0.5% of the pixels off by more than 2/255 (any channel).
---repeat K: render K times with a fresh view each time (parallel only).
+--repeat K: render K times, each time with a fresh view and representation, so the
+    representation's redistribution runs K times in one mpirun (parallel only).
 Exit status 0 pass, 1 fail (the script raises).
 """
 
@@ -27,13 +28,14 @@ from paraview.simple import (ColorBy, CreateRenderView, Delete, GetOpacityTransf
                              ResetCamera, SaveScreenshot, Show,
                              XMLPartitionedUnstructuredGridReader, XMLUnstructuredGridReader)
 from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader as vtkXMLUnstructuredGridReaderVTK
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tvinterleaved  # noqa: E402
 
-SIZE = [320, 320]
+SIZE = [200, 200]
 METHODS = ("Ray Cast", "Cell Projection")
 RMSE_MAX = 0.005
 BAD_MAX = 0.005          # fraction of pixels off by > 2/255
@@ -141,6 +143,11 @@ def parallel(args):
         src = ProgrammableSource(OutputDataSetType="vtkUnstructuredGrid")
         src.Script = DEALT % (os.path.join(d, "torus.vtu"), tvinterleaved.RUN)
     methods = [m for m in METHODS if not args.method or png_name(m) == args.method]
+    whole = vtkXMLUnstructuredGridReaderVTK()
+    whole.SetFileName(os.path.join(d, "torus.vtu"))
+    whole.Update()
+    lo, hi = whole.GetOutput().GetPointData().GetArray("field").GetRange()
+    want = "GlobalScalarRange: %g %g ('field')" % (lo, hi)
     for it in range(args.repeat):
         for method in methods:
             out = os.path.join(args.out, "np%d_%s_%s.png" % (ranks, args.source, png_name(method)))
@@ -149,10 +156,12 @@ def parallel(args):
             diff = abs(img - ref)
             rmse = float((diff ** 2).mean() ** 0.5)
             bad = float((diff.max(axis=2) > 2.0 / 255.0).mean())
-            cells = [l.strip() for l in text.splitlines() if "Redistribution" in l]
+            cells = [l.strip() for l in text.splitlines() if "Redistribution" in l or "GlobalScalarRange" in l]
             print("np %d %s %s run %d: rmse %.5f, max %.4f, pixels off by > 2/255: %.4f%% (%s)"
                   % (ranks, args.source, method, it + 1, rmse, diff.max(), 100 * bad,
                      ", ".join(cells)), flush=True)
+            check(want in text, "rank 0's transfer function spans the whole data's range (%s)"
+                  % want)
             check("CellsBeforeRedistribution: 0" not in text,
                   "rank 0 held a piece before the view saw the data")
             check(rmse <= args.rmse_max and bad <= args.bad_max,
