@@ -17,11 +17,15 @@
  * In parallel (more than one process in the global controller) the representation
  * redistributes its data itself instead of letting vtkPVRenderView do it (see
  * RedistributeForOrderedCompositing): every rank, whatever its piece holds, runs the same
- * vtkRedistributeDataSetFilter over kd-tree boxes, one per rank, with boundary cells split
- * at the boxes' planes, then tetrahedralizes what the split left. Each rank's cells then lie
- * inside its box, so IceT's box order is the exact visibility order of the pieces. The view
- * is told the data is not to be redistributed (USE_BOUNDS_FOR_REDISTRIBUTION) and is given
- * the rank's box as the bounds to order by.
+ * vtkRedistributeDataSetFilter over the leaves of a kd-tree (the power of two >= the number
+ * of ranks; two sibling leaves to some ranks), with boundary cells split at the leaves'
+ * planes, then tetrahedralizes what the split left. Each rank's cells then lie inside its
+ * box, so IceT's box order is the visibility order of the pieces. The view is handed this
+ * piece (ProcessViewRequest replaces the superclass's REQUEST_UPDATE), told not to
+ * redistribute it (USE_BOUNDS_FOR_REDISTRIBUTION) and given the rank's box to order by. The
+ * rendered array's range over all ranks is reduced there too and given to the mapper
+ * (vtkTetraVolumeMapper::SetScalarRangeOverride), so every rank builds the transfer function
+ * a serial render of the whole data builds.
  *
  * The mapper is made in one place, CreateTetraVolumeMapper() (see the .cxx). While it
  * returns nullptr (vtkTetraVolumeMapper not yet in the module), the representation renders
