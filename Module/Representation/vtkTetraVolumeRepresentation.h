@@ -12,9 +12,20 @@
  *
  * Everything else is the superclass's: non-tetrahedral cells are tetrahedralized by its
  * vtkVolumeRepresentationPreprocessor, the colour and opacity come from ParaView's colour
- * map editor (LookupTable -> SetColor, ScalarOpacityFunction -> SetScalarOpacity), and in
- * parallel it asks vtkPVRenderView for ordered compositing with the data redistributed so
- * that each rank's piece composites in visibility order.
+ * map editor (LookupTable -> SetColor, ScalarOpacityFunction -> SetScalarOpacity).
+ *
+ * In parallel (more than one process in the global controller) the representation
+ * redistributes its data itself instead of letting vtkPVRenderView do it (see
+ * RedistributeForOrderedCompositing): every rank, whatever its piece holds, runs the same
+ * vtkRedistributeDataSetFilter over the leaves of a kd-tree (the power of two >= the number
+ * of ranks; two sibling leaves to some ranks), with boundary cells split at the leaves'
+ * planes, then tetrahedralizes what the split left. Each rank's cells then lie inside its
+ * box, so IceT's box order is the visibility order of the pieces. The view is handed this
+ * piece (ProcessViewRequest replaces the superclass's REQUEST_UPDATE), told not to
+ * redistribute it (USE_BOUNDS_FOR_REDISTRIBUTION) and given the rank's box to order by. The
+ * rendered array's range over all ranks is reduced there too and given to the mapper
+ * (vtkTetraVolumeMapper::SetScalarRangeOverride), so every rank builds the transfer function
+ * a serial render of the whole data builds.
  *
  * The mapper is made in one place, CreateTetraVolumeMapper() (see the .cxx). While it
  * returns nullptr (vtkTetraVolumeMapper not yet in the module), the representation renders
@@ -26,9 +37,15 @@
 #define vtkTetraVolumeRepresentation_h
 
 #include "vtkTetraVolumeRepresentationModule.h" // for export macro
+#include "vtkBoundingBox.h" // for RankBox
+#include "vtkSmartPointer.h" // for DistributedPiece
+#include "vtkUnstructuredGrid.h" // for DistributedPiece
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <string> // for GlobalScalarRangeArray
+
 class vtkAbstractVolumeMapper;
+class vtkMultiProcessController;
 
 class VTKTETRAVOLUMEREPRESENTATION_EXPORT vtkTetraVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -72,6 +89,15 @@ public:
   /// The name under which the TetraVolume mapper is registered (AddVolumeMapper).
   static const char* TetraMapperName() { return "Tetra Volume"; }
 
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /// This rank's piece after the last redistribution (nullptr in serial).
+  vtkUnstructuredGrid* GetDistributedPiece() { return this->DistributedPiece; }
+  /// Number of cells of this rank's piece before / after the last redistribution.
+  vtkGetMacro(CellsBeforeRedistribution, vtkIdType);
+  vtkGetMacro(CellsAfterRedistribution, vtkIdType);
+
 protected:
   vtkTetraVolumeRepresentation();
   ~vtkTetraVolumeRepresentation() override;
@@ -79,14 +105,37 @@ protected:
   /// Superclass's parameters (array, scalar mode, property), then Method / Integration.
   void UpdateMapperParameters() override;
 
+  /// Superclass (preprocessor), then, in parallel, RedistributeForOrderedCompositing.
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Collective: every rank calls it with the same controller whatever its piece holds (an
+  /// empty or missing piece takes part as an empty grid); no branch taken on one rank only
+  /// changes the calls made. Sets DistributedPiece and RankBox.
+  void RedistributeForOrderedCompositing();
+
   /// The TetraVolume mapper, or nullptr while the module has none (see the .cxx).
   static vtkAbstractVolumeMapper* CreateTetraVolumeMapper();
+  /// Give the mapper made by CreateTetraVolumeMapper the scalar range to build its transfer
+  /// function over (nullptr: its input's own range).
+  static void ApplyScalarRange(vtkAbstractVolumeMapper* mapper, const double* range);
+  /// The array the superclass tells the mapper to render (empty name, -1: none).
+  void GetRenderedArray(std::string& name, int& association);
+  /// Collective: the range of the rendered array over every rank's piece (GlobalScalarRange).
+  void ReduceScalarRange(vtkMultiProcessController* controller, vtkUnstructuredGrid* piece);
   /// Push Method / Integration to the mapper made by CreateTetraVolumeMapper.
   static void ApplyTetraVolumeSettings(vtkAbstractVolumeMapper* mapper, int method, int mode);
 
   int Method = METHOD_AUTO;
   int IntegrationMode = INTEGRATION_AUTO;
   vtkAbstractVolumeMapper* TetraMapper = nullptr;
+  vtkSmartPointer<vtkUnstructuredGrid> DistributedPiece;
+  vtkBoundingBox RankBox;
+  vtkIdType CellsBeforeRedistribution = 0;
+  vtkIdType CellsAfterRedistribution = 0;
+  bool GlobalScalarRangeValid = false;
+  double GlobalScalarRange[2] = { 0.0, 1.0 };
+  std::string GlobalScalarRangeArray;
+  int GlobalScalarRangeAssociation = -1;
 
 private:
   vtkTetraVolumeRepresentation(const vtkTetraVolumeRepresentation&) = delete;

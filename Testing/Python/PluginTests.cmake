@@ -47,3 +47,37 @@ if (TETRAVOLUME_MPIEXEC)
 else ()
   message(STATUS "TetraVolume: no mpiexec; Plugin.MPI2 not added")
 endif ()
+
+# Data distributed before the view sees it (TestPluginParallel.py): a torus shell written as
+# a .pvtu of 3 pieces interleaved in runs of 7 cells, read in parallel, or dealt out over the
+# ranks by a Programmable Source; each Method against the serial image of the whole mesh
+# (200x200). RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
+# not the script's 0.5%: measured 0.8% (np 2) and 1.4% (np 3), all along the kd-tree planes,
+# where the clipped cells' tetrahedralization is not conforming (README: parallel).
+# Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
+# representation (the redistribution crash it guards against struck about one run in four).
+# mpirun --timeout and the ctest TIMEOUT turn a hang into a failure.
+set(_tv_par_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py")
+set(_tv_par_dir "${_tv_py_temp}/PluginParallel")
+add_test(NAME Plugin.Parallel.Data
+  COMMAND "${TETRAVOLUME_PVBATCH}" "${_tv_par_script}"
+    --plugin "$<TARGET_FILE:TetraVolumePlugin>" --write "${_tv_par_dir}")
+set_tests_properties(Plugin.Parallel.Data PROPERTIES
+  ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
+if (TETRAVOLUME_MPIEXEC)
+  set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  function (tetravolume_add_parallel_test name np timeout)
+    add_test(NAME "${name}"
+      COMMAND "${TETRAVOLUME_MPIEXEC}" ${_tv_mpi_flags} --timeout ${timeout} -np ${np}
+        "${TETRAVOLUME_PVBATCH}" "${_tv_par_script}"
+        --plugin "$<TARGET_FILE:TetraVolumePlugin>" --parallel "${_tv_par_dir}"
+        --out "${_tv_py_temp}" --bad-max 0.03 ${ARGN})
+    math(EXPR _ctest_timeout "${timeout} + 30")
+    set_tests_properties("${name}" PROPERTIES ENVIRONMENT "${_tv_par_env}"
+      FIXTURES_REQUIRED tvPluginParallel PROCESSORS 2 TIMEOUT ${_ctest_timeout}
+      LABELS "plugin;mpi")
+  endfunction ()
+  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 150 --source pvtu)
+  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 240 --source pvtu --repeat 5)
+  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 150 --source dealt --method cell_projection)
+endif ()
