@@ -6,6 +6,13 @@ if (NOT TETRAVOLUME_PVBATCH)
   return ()
 endif ()
 set(_tv_plugin_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTetraVolume.py")
+# ParaView 5.11 exchanges data between ranks as raw appended XML, which an expat with reparse
+# deferral (Debian 12's libexpat1 2.5.0-1+deb12u2) cannot parse; the parallel tests preload
+# the library that turns it off, as a parallel user must (Testing/Support/tvExpatNoReparseDeferral.c).
+add_library(tvExpatNoReparseDeferral SHARED "${CMAKE_SOURCE_DIR}/Testing/Support/tvExpatNoReparseDeferral.c")
+target_link_libraries(tvExpatNoReparseDeferral PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(tvExpatNoReparseDeferral PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(_tv_expat_preload "LD_PRELOAD=$<TARGET_FILE:tvExpatNoReparseDeferral>")
 set(_tv_plugin_serial_png "${_tv_py_temp}/TestPluginTetraVolume.png")
 set(_tv_plugin_common --data "${CMAKE_SOURCE_DIR}/Testing/Data")
 
@@ -42,7 +49,7 @@ if (TETRAVOLUME_MPIEXEC)
       --parallel --reference "${_tv_plugin_serial_png}"
       --out "${_tv_py_temp}/TestPluginTetraVolumeMPI2.png")
   set_tests_properties(Plugin.MPI2 PROPERTIES
-    ENVIRONMENT "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${_tv_expat_preload}"
     FIXTURES_REQUIRED tvPluginSerial PROCESSORS 2 TIMEOUT 240 LABELS "plugin;mpi")
 else ()
   message(STATUS "TetraVolume: no mpiexec; Plugin.MPI2 not added")
@@ -65,7 +72,7 @@ add_test(NAME Plugin.Parallel.Data
 set_tests_properties(Plugin.Parallel.Data PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
 if (TETRAVOLUME_MPIEXEC)
-  set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${_tv_expat_preload}")
   function (tetravolume_add_parallel_test name np timeout)
     add_test(NAME "${name}"
       COMMAND "${TETRAVOLUME_MPIEXEC}" ${_tv_mpi_flags} --timeout ${timeout} -np ${np}
