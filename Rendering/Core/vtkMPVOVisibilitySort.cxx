@@ -30,7 +30,10 @@ namespace
 constexpr vtkIdType MinParallel = 20001;
 } // namespace
 
-vtkMPVOVisibilitySort::vtkMPVOVisibilitySort() = default;
+vtkMPVOVisibilitySort::vtkMPVOVisibilitySort()
+  : Mesh(this->OwnMesh)
+{
+}
 vtkMPVOVisibilitySort::~vtkMPVOVisibilitySort() = default;
 
 vtkTetraMesh* vtkMPVOVisibilitySort::GetMesh()
@@ -38,8 +41,40 @@ vtkTetraMesh* vtkMPVOVisibilitySort::GetMesh()
   return this->Mesh;
 }
 
+void vtkMPVOVisibilitySort::SetMesh(vtkTetraMesh* mesh)
+{
+  if (mesh != this->ExternalMesh)
+  {
+    this->ExternalMesh = mesh;
+    this->LastInput = nullptr;
+    this->ExternalTopologyTime = 0;
+    this->Modified();
+  }
+}
+
 bool vtkMPVOVisibilitySort::UpdateMesh()
 {
+  if (vtkTetraMesh* ext = this->ExternalMesh)
+  {
+    if (this->Mesh == ext && this->ExternalTopologyTime == ext->GetTopologyTime())
+    {
+      return this->MeshValid;
+    }
+    this->Mesh = ext;
+    this->ExternalTopologyTime = ext->GetTopologyTime();
+    this->MeshValid = false;
+    this->HaveView = false;
+    this->WarnedCycles = false;
+    this->InputId.clear();
+    if (ext->GetNumberOfTets() == 0)
+    {
+      vtkErrorMacro("The mesh given to SetMesh has no tetrahedra (call vtkTetraMesh::Build first).");
+      return false;
+    }
+    this->BuildFaceData();
+    return true;
+  }
+  this->Mesh = this->OwnMesh;
   vtkDataSet* in = this->Input;
   if (!in)
   {
@@ -56,6 +91,17 @@ bool vtkMPVOVisibilitySort::UpdateMesh()
   this->HaveView = false;
   this->WarnedCycles = false;
   this->InputId.clear();
+  if (!this->BuildOwnMesh())
+  {
+    return false;
+  }
+  this->BuildFaceData();
+  return true;
+}
+
+bool vtkMPVOVisibilitySort::BuildOwnMesh()
+{
+  vtkDataSet* in = this->Input;
 
   vtkUnstructuredGrid* ug = vtkUnstructuredGrid::SafeDownCast(in);
   if (!ug)
@@ -142,7 +188,11 @@ bool vtkMPVOVisibilitySort::UpdateMesh()
     vtkErrorMacro("Cannot build the tetrahedral mesh: " << this->Mesh->GetReport().Summary());
     return false;
   }
+  return true;
+}
 
+void vtkMPVOVisibilitySort::BuildFaceData()
+{
   // Interior faces: plane of the lower-numbered tet's face, both sides' index.
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
   const int32_t* nbr = this->Mesh->GetNeighbors();
@@ -178,7 +228,6 @@ bool vtkMPVOVisibilitySort::UpdateMesh()
   }
   this->ComputeConvexity();
   this->MeshValid = true;
-  return true;
 }
 
 void vtkMPVOVisibilitySort::ComputeConvexity()
@@ -659,6 +708,7 @@ void vtkMPVOVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NonConvex: " << this->NonConvex << "\n";
   os << indent << "UseThreads: " << this->UseThreads << "\n";
+  os << indent << "Mesh: " << (this->ExternalMesh ? "given (SetMesh)" : "built from the input") << "\n";
   os << indent << "MeshIsConvex: " << this->MeshConvex << "\n";
   os << indent << "CyclesFound: " << this->CyclesFound << "\n";
   os << indent << "CellsInCycles: " << this->CellsInCycles << "\n";

@@ -73,6 +73,7 @@
 
 #include "vtkIdTypeArray.h" // for vtkNew member
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"       // for the external mesh
 #include "vtkTetraMesh.h"          // for vtkNew member
 #include "vtkTetraVolumeModule.h" // for export macro
 #include "vtkVisibilitySort.h"
@@ -126,6 +127,16 @@ public:
   vtkTetraMesh* GetMesh();
   ///@}
 
+  /**
+   * Sort the tets of a model that is already built instead of building one from the
+   * input. Its tets must be the input's cells in order, as for the grid of
+   * vtkTetraMesh::GetTetrahedralGrid. The per-mesh data (interior face planes, convexity)
+   * are then rebuilt only when the model's topology changes (vtkTetraMesh::GetTopologyTime),
+   * not on a new scalar field or time step. nullptr (the default): the sort builds its own
+   * model from the input.
+   */
+  void SetMesh(vtkTetraMesh* mesh);
+
   /// Most one-cell batches at the start of a traversal (see the class notes).
   static constexpr vtkIdType GetNumberOfLeadBatches() { return 16; }
 
@@ -135,6 +146,10 @@ protected:
 
   /// Rebuild the per-mesh data when the input changed; false on bad input.
   bool UpdateMesh();
+  /// Build the model from the input (no SetMesh); false on bad input.
+  bool BuildOwnMesh();
+  /// The interior face planes and the convexity of this->Mesh.
+  void BuildFaceData();
   /// Eye in object space (perspective) or direction of projection (parallel).
   bool ComputeViewKey(double key[3], bool& parallel);
   void Sort();
@@ -161,7 +176,10 @@ protected:
   int NonConvex = -1;
   bool UseThreads = true;
 
-  vtkNew<vtkTetraMesh> Mesh;
+  vtkNew<vtkTetraMesh> OwnMesh;
+  vtkSmartPointer<vtkTetraMesh> ExternalMesh; // SetMesh
+  vtkTetraMesh* Mesh = nullptr;               // the one sorted: OwnMesh or ExternalMesh
+  vtkMTimeType ExternalTopologyTime = 0;
   vtkDataSet* LastInput = nullptr;
   vtkMTimeType LastInputMTime = 0;
   bool MeshValid = false;

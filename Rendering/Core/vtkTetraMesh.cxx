@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -40,6 +41,54 @@ std::string CellKinds(const std::map<int, vtkIdType>& kinds)
   return s.str();
 }
 }
+
+namespace
+{
+/// What Build keeps of the previous model while it extracts the new input.
+struct KeptModel
+{
+  bool Valid = false;
+  uint64_t Key = 0;
+  std::vector<int32_t> Tets, Neighbors;
+  std::vector<int64_t> Boundary;
+  std::vector<vtkIdType> FlatTetIds;
+  double LongestEdge = 0.0;
+  vtkTetraMesh::Report Info;
+};
+
+/// The report's fields that OrientAndMeasure and BuildNeighbors fill.
+void CopyTopologyReport(const vtkTetraMesh::Report& from, vtkTetraMesh::Report& to)
+{
+  to.DegenerateTets = from.DegenerateTets;
+  to.FirstDegenerateTet = from.FirstDegenerateTet;
+  to.InvertedTets = from.InvertedTets;
+  to.FirstInvertedTet = from.FirstInvertedTet;
+  to.NonManifoldFaces = from.NonManifoldFaces;
+  to.FirstNonManifoldTet = from.FirstNonManifoldTet;
+  to.FoldedFaces = from.FoldedFaces;
+  to.FirstFoldedTet = from.FirstFoldedTet;
+  to.OverlappingTets = from.OverlappingTets;
+  to.BoundaryFaces = from.BoundaryFaces;
+}
+
+/// A 64-bit hash of bytes, eight at a time (FNV-1a over words, then a final mix).
+void HashBytes(uint64_t& h, const void* data, size_t n)
+{
+  const unsigned char* b = static_cast<const unsigned char*>(data);
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8)
+  {
+    uint64_t w;
+    std::memcpy(&w, b + i, 8);
+    h = (h ^ w) * 1099511628211ull;
+    h ^= h >> 29;
+  }
+  for (; i < n; ++i)
+  {
+    h = (h ^ b[i]) * 1099511628211ull;
+  }
+}
+} // namespace
 
 constexpr int vtkTetraMesh::FaceVertex[4][3];
 
@@ -72,20 +121,45 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
     return true;
   }
   this->LastInput = nullptr;
+  // The topology of the last build, kept for an input with the same cells (a new scalar
+  // field or time step): face matching is most of a build's cost.
+  KeptModel kept;
+  kept.Valid = !this->Tets.empty();
+  kept.Key = this->TopologyKey;
+  kept.Tets.swap(this->Tets);
+  kept.Neighbors.swap(this->Neighbors);
+  kept.Boundary.swap(this->Boundary);
+  kept.FlatTetIds.swap(this->FlatTetIds);
+  kept.LongestEdge = this->LongestEdge;
+  kept.Info = this->Info;
   this->Info = Report();
   this->Points.clear();
-  this->Tets.clear();
-  this->Neighbors.clear();
   this->Gradients.clear();
   this->Scalars.clear();
-  this->Boundary.clear();
+  this->KeptTopology = false;
   if (!this->ExtractTets(input) || !this->ExtractScalars(input))
   {
     this->Tets.clear();
     return false;
   }
-  this->OrientAndMeasure();
-  this->BuildNeighbors();
+  const uint64_t key = this->ComputeTopologyKey();
+  if (kept.Valid && key == kept.Key && kept.Tets.size() == this->Tets.size())
+  {
+    this->Tets.swap(kept.Tets); // oriented as the last build left them
+    this->Neighbors.swap(kept.Neighbors);
+    this->Boundary.swap(kept.Boundary);
+    this->FlatTetIds.swap(kept.FlatTetIds);
+    this->LongestEdge = kept.LongestEdge;
+    CopyTopologyReport(kept.Info, this->Info);
+    this->KeptTopology = true;
+  }
+  else
+  {
+    this->OrientAndMeasure();
+    this->BuildNeighbors();
+    this->TopologyKey = key;
+    this->TopologyStamp.Modified();
+  }
   this->BuildGradients();
   if (this->Info.NonTetraCells > 0)
   {
@@ -138,6 +212,21 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
   this->LastSettingsMTime = this->GetMTime();
   this->BuildStamp.Modified();
   return true;
+}
+
+uint64_t vtkTetraMesh::ComputeTopologyKey() const
+{
+  uint64_t h = 14695981039346656037ull;
+  const size_t np = this->Points.size(), nt = this->Tets.size();
+  HashBytes(h, &np, sizeof(np));
+  HashBytes(h, &nt, sizeof(nt));
+  HashBytes(h, this->Points.data(), np * sizeof(double));
+  HashBytes(h, this->Tets.data(), nt * sizeof(int32_t));
+  const double tol[2] = { this->DegenerateTolerance, this->FlatTolerance };
+  HashBytes(h, tol, sizeof(tol));
+  const char overlaps = this->AssumeOverlaps ? 1 : 0;
+  HashBytes(h, &overlaps, 1);
+  return h;
 }
 
 bool vtkTetraMesh::ExtractTets(vtkDataSet* input)

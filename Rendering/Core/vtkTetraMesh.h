@@ -126,6 +126,20 @@ public:
   /// Stamp of the last successful Build (changes whenever the model's data change).
   vtkMTimeType GetBuildTime() const { return this->BuildStamp.GetMTime(); }
 
+  /**
+   * Stamp of the last Build that changed the topology: the points, the tets, their
+   * orientation, face neighbours, boundary and flat tets. A new scalar field on the same
+   * cells (another array, or a time step of the same mesh, even in a new vtkUnstructuredGrid)
+   * changes GetBuildTime only: Build then re-extracts the scalars and gradients and keeps
+   * the rest, and whoever caches topology (face matching, boundary trees, sorts, GPU tet
+   * buffers) keys it on this stamp. "The same cells" is decided by content: the extracted
+   * points and tets (and the tolerances that shape the model) hash to the same 64-bit key.
+   */
+  vtkMTimeType GetTopologyTime() const { return this->TopologyStamp.GetMTime(); }
+
+  /// Whether the last successful Build kept the previous topology (only the scalars changed).
+  bool GetLastBuildKeptTopology() const { return this->KeptTopology; }
+
   /// True when Build would redo work for this input.
   bool NeedsRebuild(vtkDataSet* input) const;
 
@@ -211,6 +225,8 @@ protected:
 
   bool ExtractTets(vtkDataSet* input);
   bool ExtractScalars(vtkDataSet* input);
+  /// Hash of the extracted points and tets and the settings that shape the topology.
+  uint64_t ComputeTopologyKey() const;
   void OrientAndMeasure();
   void BuildNeighbors();
   /// Faces fa and fb (tet * 4 + face) hold the same points: -1 when their tets lie on
@@ -241,6 +257,9 @@ protected:
   vtkUnstructuredGrid* TetGrid = nullptr;
 
   vtkTimeStamp BuildStamp;
+  vtkTimeStamp TopologyStamp;
+  uint64_t TopologyKey = 0;
+  bool KeptTopology = false;
   vtkDataSet* LastInput = nullptr;
   vtkMTimeType LastInputMTime = 0;
   vtkMTimeType LastSettingsMTime = 0;

@@ -72,24 +72,34 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
   bool ok = this->PointBuffer->Upload(reinterpret_cast<const float*>(points.data()), 4 * np,
               vtkOpenGLBufferObject::TextureBuffer) &&
     this->PointTexture->CreateTextureBuffer(np, 4, VTK_FLOAT, this->PointBuffer);
-  // Integer buffer textures: VTK cannot deduce an integer internal format by itself.
-  for (auto* t : { this->TetTexture.Get(), this->NeighborTexture.Get() })
+  // The tets and neighbours change with the topology only: a new scalar field or time step
+  // on the same cells re-uploads the points (which carry the point scalars) and nothing else.
+  const bool topology = mesh != this->LastMesh ||
+    mesh->GetTopologyTime() != this->LastTopologyTime || this->TetTexture->GetHandle() == 0 ||
+    (withNeighbors && !this->HaveNeighbors);
+  if (ok && topology)
   {
-    t->SetInternalFormat(GL_RGBA32I);
-    t->SetFormat(GL_RGBA_INTEGER);
-    t->SetDataType(GL_INT);
+    // Integer buffer textures: VTK cannot deduce an integer internal format by itself.
+    for (auto* t : { this->TetTexture.Get(), this->NeighborTexture.Get() })
+    {
+      t->SetInternalFormat(GL_RGBA32I);
+      t->SetFormat(GL_RGBA_INTEGER);
+      t->SetDataType(GL_INT);
+    }
+    ok = this->TetBuffer->Upload(mesh->GetTets(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
+      this->TetTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->TetBuffer);
+    this->TopologyBytes = nt * 16;
+    this->HaveNeighbors = false;
+    if (ok && withNeighbors)
+    {
+      ok = this->NeighborBuffer->Upload(
+             mesh->GetNeighbors(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
+        this->NeighborTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->NeighborBuffer);
+      this->TopologyBytes += nt * 16;
+      this->HaveNeighbors = ok;
+    }
   }
-  ok = ok &&
-    this->TetBuffer->Upload(mesh->GetTets(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
-    this->TetTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->TetBuffer);
-  this->Bytes = (np + nt) * 16;
-  if (ok && withNeighbors)
-  {
-    ok = this->NeighborBuffer->Upload(
-           mesh->GetNeighbors(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
-      this->NeighborTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->NeighborBuffer);
-    this->Bytes += nt * 16;
-  }
+  this->Bytes = np * 16 + this->TopologyBytes;
   if (ok && this->CellScalars)
   {
     std::vector<float> cs(s, s + nt);
@@ -103,9 +113,9 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
     this->LastMesh = nullptr;
     return false;
   }
-  this->HaveNeighbors = withNeighbors;
   this->LastMesh = mesh;
   this->LastMeshTime = mesh->GetBuildTime();
+  this->LastTopologyTime = mesh->GetTopologyTime();
   return true;
 }
 

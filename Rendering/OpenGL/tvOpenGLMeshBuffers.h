@@ -74,7 +74,9 @@ private:
   vtkNew<vtkTextureObject> NeighborTexture;
   vtkNew<vtkTextureObject> CellScalarTexture;
   vtkTetraMesh* LastMesh = nullptr;
-  vtkMTimeType LastMeshTime = 0;
+  vtkMTimeType LastMeshTime = 0;     // the points and scalars (vtkTetraMesh::GetBuildTime)
+  vtkMTimeType LastTopologyTime = 0; // the tets and neighbours (GetTopologyTime)
+  size_t TopologyBytes = 0;
   bool HaveNeighbors = false;
   bool CellScalars = false;
   double Shift[3] = { 0, 0, 0 };

@@ -69,14 +69,14 @@ double vtkOpenGLCellProjectionMapper::GetGPUBytesPerTet() const
 
 void vtkOpenGLCellProjectionMapper::UpdateMeshDerived()
 {
-  if (this->DerivedMeshTime == this->Mesh->GetBuildTime())
+  if (this->DerivedMeshTime == this->Mesh->GetTopologyTime())
   {
     return;
   }
   this->LongestEdge = this->Mesh->GetLongestEdge();
   this->ConvexBoundary = true; // decided by the MPVO sort's convexity test on the first frame
   this->AutoSort = nullptr;
-  this->DerivedMeshTime = this->Mesh->GetBuildTime();
+  this->DerivedMeshTime = this->Mesh->GetTopologyTime();
 }
 
 bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol)
@@ -108,6 +108,12 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
     sort = this->AutoSort;
   }
   auto run = [&](vtkVisibilitySort* s) {
+    if (s == this->AutoSort)
+    {
+      // Our own sorts order the mapper's model: no second face matching, and a new scalar
+      // field on the same cells keeps their per-mesh data.
+      vtkMPVOVisibilitySort::SafeDownCast(s)->SetMesh(this->Mesh);
+    }
     s->SetInput(grid);
     s->SetCamera(ren->GetActiveCamera());
     s->SetModelTransform(vol->GetMatrix());

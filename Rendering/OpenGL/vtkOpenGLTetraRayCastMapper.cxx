@@ -305,12 +305,12 @@ int vtkOpenGLTetraRayCastMapper::EstimateLayers(vtkRenderer* ren, vtkVolume* vol
     return 0;
   }
   Internals& I = *this->Impl;
-  if (I.HostTreeTime != this->Mesh->GetBuildTime())
+  if (I.HostTreeTime != this->Mesh->GetTopologyTime())
   {
     std::vector<double> boxes;
     tv::BoundaryFaceBoxes(this->Mesh, boxes);
     I.HostTree.Build(boxes, 0.0);
-    I.HostTreeTime = this->Mesh->GetBuildTime();
+    I.HostTreeTime = this->Mesh->GetTopologyTime();
   }
   const double zero[3] = { 0, 0, 0 };
   const RayFrame f = ComputeRayFrame(ren, zero);
@@ -357,7 +357,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
-  if (I.BoundaryMeshTime != this->Mesh->GetBuildTime() || I.BoundaryTexture->GetHandle() == 0)
+  if (I.BoundaryMeshTime != this->Mesh->GetTopologyTime() || I.BoundaryTexture->GetHandle() == 0)
   {
     const auto& faces = this->Mesh->GetBoundaryFaces();
     std::vector<int32_t> codes(faces.begin(), faces.end());
@@ -383,7 +383,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
       return;
     }
-    I.BoundaryMeshTime = this->Mesh->GetBuildTime();
+    I.BoundaryMeshTime = this->Mesh->GetTopologyTime();
   }
   const bool visibilityChanged = this->UpdateVisibility();
   if (visibilityChanged || I.VisibleTexture->GetHandle() == 0 ||

@@ -12,6 +12,8 @@
 #include "vtkTetraMesh.h"
 
 #include "vtkAbstractMapper.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -133,6 +135,66 @@ void SaveImage(const BenchOptions& o, const Scene& s, const std::string& m,
     WriteCompositedPNG(img, w, h, o.ImagesDir + "/" + s.Name + "-" + m + ".png");
   }
 }
+
+/**
+ * A time step on the same cells, for `time_step_ms`: the scene's scalar array is mirrored
+ * within its range (s -> lo + hi - s per component, NaN kept) in every grid the methods read
+ * (the scene's grid and the model's tetrahedral grid when that is another one), and marked
+ * modified, as a reader's next time step would be. Restore puts the values back.
+ */
+class ScalarTimeStep
+{
+public:
+  bool Apply(const Scene& scene, vtkTetraMesh* mesh, std::string& why)
+  {
+    for (vtkUnstructuredGrid* g : { scene.Grid.Get(), mesh->GetTetrahedralGrid() })
+    {
+      vtkFieldData* fd = scene.CellScalars ? static_cast<vtkFieldData*>(g->GetCellData())
+                                           : static_cast<vtkFieldData*>(g->GetPointData());
+      vtkDataArray* a = fd->GetArray(scene.Array.c_str());
+      if (!a)
+      {
+        why = "the scene's array '" + scene.Array + "' is not in the grid";
+        this->Restore();
+        return false;
+      }
+      if (std::any_of(this->Saved.begin(), this->Saved.end(),
+            [a](const Entry& e) { return e.first == a; }))
+      {
+        continue; // the same grid or array twice
+      }
+      vtkSmartPointer<vtkDataArray> copy;
+      copy.TakeReference(a->NewInstance());
+      copy->DeepCopy(a);
+      this->Saved.emplace_back(a, copy);
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+      {
+        double r[2];
+        a->GetRange(r, c);
+        for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+        {
+          const double v = a->GetComponent(i, c);
+          a->SetComponent(i, c, std::isfinite(v) ? r[0] + r[1] - v : v);
+        }
+      }
+      a->Modified();
+    }
+    return true;
+  }
+  void Restore()
+  {
+    for (Entry& e : this->Saved)
+    {
+      e.first->DeepCopy(e.second);
+      e.first->Modified();
+    }
+    this->Saved.clear();
+  }
+
+private:
+  using Entry = std::pair<vtkSmartPointer<vtkDataArray>, vtkSmartPointer<vtkDataArray>>;
+  std::vector<Entry> Saved;
+};
 
 json RunReference(const Scene& scene, vtkTetraMesh* mesh, const BenchOptions& o)
 {
@@ -387,6 +449,34 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   if (tf.size() == 2)
   {
     res["tf_change_ms"] = 0.5 * (tf[0] + tf[1]);
+  }
+
+  // Time step: new scalar values on the same cells, frame, the old values back, frame.
+  if (!o.AccuracyOnly)
+  {
+    std::vector<double> ts;
+    for (int step = 0; step < 2; ++step)
+    {
+      ScalarTimeStep change;
+      std::string why;
+      if (step == 0 && !change.Apply(scene, mesh, why))
+      {
+        res["time_step_note"] = why;
+        break;
+      }
+      t0 = Now();
+      const bool ok = method->RenderFrame(scene.Pose(0), error);
+      ts.push_back(1000.0 * (Now() - t0));
+      change.Restore();
+      if (!ok)
+      {
+        return fail("frame after a time step failed");
+      }
+    }
+    if (ts.size() == 2)
+    {
+      res["time_step_ms"] = 0.5 * (ts[0] + ts[1]);
+    }
   }
 
   const BytesFigure gpu = method->GpuBytesPerTet();
