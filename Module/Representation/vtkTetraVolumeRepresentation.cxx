@@ -3,6 +3,7 @@
 
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
@@ -18,9 +19,12 @@
 #include "vtkPVView.h"
 #include "vtkPointData.h"
 #include "vtkRedistributeDataSetFilter.h"
+#include "vtkStaticCleanUnstructuredGrid.h"
 #include "vtkTetraVolumeMapper.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPartitionedDataSet.h"
+#include "tvPlaneSplit.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <algorithm>
@@ -194,6 +198,126 @@ vtkSmartPointer<vtkUnstructuredGrid> CleanGrid(vtkUnstructuredGrid* in)
 }
 }
 
+namespace
+{
+/// vtkRedistributeDataSetFilter whose cells are first split at the planes between the
+/// kd-tree's boxes (tv::SplitByAxisPlanes, conforming and the same on every rank), so that
+/// each cell lies in one box and goes whole to the rank of the box holding its centre
+/// (ASSIGN_TO_ONE_REGION). The cuts are generated as the filter generates them.
+class vtkTetraSplitRedistribute : public vtkRedistributeDataSetFilter
+{
+public:
+  static vtkTetraSplitRedistribute* New();
+  vtkTypeMacro(vtkTetraSplitRedistribute, vtkRedistributeDataSetFilter);
+
+  /// Distance within which a point counts as on a plane (the same on every rank).
+  double Tolerance = 0.0;
+  /// This rank's cells after the split, before the exchange.
+  vtkIdType CellsAfterSplit = 0;
+
+protected:
+  vtkTetraSplitRedistribute() { this->SetBoundaryMode(ASSIGN_TO_ONE_REGION); }
+
+  vtkSmartPointer<vtkPartitionedDataSet> SplitDataSet(
+    vtkDataSet* dataset, const std::vector<vtkBoundingBox>& cuts) override
+  {
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(dataset);
+    if (!grid || grid->GetNumberOfCells() == 0)
+    {
+      this->CellsAfterSplit = 0;
+      return this->Superclass::SplitDataSet(dataset, cuts);
+    }
+    vtkNew<vtkUnstructuredGrid> split;
+    std::string why;
+    if (!tv::SplitByAxisPlanes(grid, tv::InnerPlanes(cuts), this->Tolerance, split, why))
+    {
+      // Not expected (the input is tetrahedralized first); the cells then go whole, and
+      // the seams are those of ASSIGN_TO_ONE_REGION. Local only: the exchange is unchanged.
+      vtkErrorMacro("the split at the kd-tree planes failed: " << why
+                                                               << "; cells assigned whole.");
+      this->CellsAfterSplit = grid->GetNumberOfCells();
+      return this->Superclass::SplitDataSet(dataset, cuts);
+    }
+    this->CellsAfterSplit = split->GetNumberOfCells();
+    return this->Superclass::SplitDataSet(split, cuts);
+  }
+
+private:
+  vtkTetraSplitRedistribute(const vtkTetraSplitRedistribute&) = delete;
+  void operator=(const vtkTetraSplitRedistribute&) = delete;
+};
+vtkStandardNewMacro(vtkTetraSplitRedistribute);
+
+/// `grid` as tetrahedra: itself when it has no other cells.
+vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra(vtkUnstructuredGrid* grid)
+{
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+    {
+      vtkNew<vtkDataSetTriangleFilter> tets;
+      tets->TetrahedraOnlyOn();
+      tets->SetInputData(grid);
+      tets->Update();
+      return CleanGrid(tets->GetOutput());
+    }
+  }
+  return grid;
+}
+
+/// The global bounds of the pieces (collective; min and -max, as AllReduce MIN_OP gives).
+void ReduceBounds(vtkMultiProcessController* controller, vtkUnstructuredGrid* piece,
+  double global[6])
+{
+  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  if (piece->GetNumberOfCells() > 0)
+  {
+    double b[6];
+    piece->GetBounds(b);
+    for (int i = 0; i < 3; ++i)
+    {
+      local[2 * i] = b[2 * i];
+      local[2 * i + 1] = -b[2 * i + 1];
+    }
+  }
+  controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
+}
+
+/// The union of `rank`'s kd-tree leaves, clipped to the data's bounds (`global`: min and
+/// -max per axis); an invalid box when the leaves do not form a box.
+vtkBoundingBox RankRegion(const std::vector<vtkBoundingBox>& cuts,
+  const diy::ContiguousAssigner& assigner, int rank, const double global[6])
+{
+  vtkBoundingBox region;
+  double volume = 0.0;
+  for (int gid = 0; gid < static_cast<int>(cuts.size()); ++gid)
+  {
+    if (assigner.rank(gid) == rank)
+    {
+      region.AddBox(cuts[gid]);
+      double l[3];
+      cuts[gid].GetLengths(l);
+      volume += l[0] * l[1] * l[2];
+    }
+  }
+  double l[3];
+  region.GetLengths(l);
+  if (std::abs(l[0] * l[1] * l[2] - volume) > 1e-9 * std::max(volume, 1e-300))
+  {
+    return vtkBoundingBox();
+  }
+  double box[6];
+  region.GetBounds(box);
+  for (int i = 0; i < 3; ++i)
+  {
+    box[2 * i] = std::max(box[2 * i], global[2 * i]);
+    box[2 * i + 1] = std::min(box[2 * i + 1], -global[2 * i + 1]);
+  }
+  return vtkBoundingBox(box);
+}
+}
+
 int vtkTetraVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -216,96 +340,78 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   const int ranks = controller->GetNumberOfProcesses();
   const int rank = controller->GetLocalProcessId();
 
-  auto clean = CleanGrid(
-    vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0)));
+  auto clean = Tetrahedra(CleanGrid(
+    vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0))));
   this->CellsBeforeRedistribution = clean->GetNumberOfCells();
   // The whole data's range of the rendered array: every rank samples the transfer function
   // over it, as a serial render of the whole data does (collective).
   this->ReduceScalarRange(controller, clean);
+  // The global bounds of the data (collective): the split's tolerance, and the boxes below.
+  double global[6];
+  ReduceBounds(controller, clean, global);
+  const bool any = global[0] <= -global[1];
+  double diagonal = 0.0;
+  for (int i = 0; any && i < 3; ++i)
+  {
+    diagonal += (global[2 * i] + global[2 * i + 1]) * (global[2 * i] + global[2 * i + 1]);
+  }
+  diagonal = std::sqrt(diagonal);
 
   // vtkRedistributeDataSetFilter's kd-tree has a power-of-two number of leaves (4 for 3
   // ranks). Ask for that many and deal them out in contiguous runs (diy's ContiguousAssigner):
   // where a rank gets two leaves they are siblings, so every rank's region is a box and the
   // regions form a kd-tree, which is what IceT's box ordering needs. (Asking for 3 partitions
-  // with one box per rank lost the fourth leaf's cells.)
+  // with one box per rank lost the fourth leaf's cells.) The cells are split at the planes
+  // between the leaves, conformingly, and each goes whole to its leaf (see
+  // vtkTetraSplitRedistribute): the pieces tile the boxes, as the one mesh, so that each
+  // rank's image is the serial image's part in its box.
   int leaves = 1;
   while (leaves < ranks)
   {
     leaves *= 2;
   }
   auto assigner = std::make_shared<diy::ContiguousAssigner>(ranks, leaves);
-  vtkNew<vtkRedistributeDataSetFilter> redistribute;
+  vtkNew<vtkTetraSplitRedistribute> redistribute;
+  redistribute->Tolerance = 1e-9 * diagonal;
   redistribute->SetController(controller);
   redistribute->SetNumberOfPartitions(leaves);
-  redistribute->SetBoundaryMode(vtkRedistributeDataSetFilter::SPLIT_BOUNDARY_CELLS);
   redistribute->SetGenerateGlobalCellIds(false);
   redistribute->SetPreservePartitionsInOutput(false);
   redistribute->SetAssigner(assigner);
   redistribute->SetInputDataObject(clean);
   redistribute->Update();
-
-  // The split clips cells at the boxes' planes (wedges, pyramids, ...): tetrahedra again.
-  vtkNew<vtkDataSetTriangleFilter> tets;
-  tets->TetrahedraOnlyOn();
-  tets->SetInputConnection(redistribute->GetOutputPort());
-  tets->Update();
-  this->DistributedPiece = CleanGrid(tets->GetOutput());
+  this->CellsAfterSplit = redistribute->CellsAfterSplit;
+  // The pieces from different ranks (and the reader's pieces) come with their own copies of
+  // the points they share; merged here (coincident positions: the split's new points are
+  // the same bit for bit on every rank), the rank's cells share their faces again, as in
+  // the one mesh, instead of meeting at pairs of boundary faces.
+  vtkNew<vtkStaticCleanUnstructuredGrid> merge;
+  merge->ToleranceIsAbsoluteOn();
+  merge->SetAbsoluteTolerance(0.0);
+  merge->RemoveUnusedPointsOn();
+  merge->SetInputData(
+    CleanGrid(vtkUnstructuredGrid::SafeDownCast(redistribute->GetOutputDataObject(0))));
+  merge->Update();
+  this->DistributedPiece = CleanGrid(merge->GetOutput());
   this->CellsAfterRedistribution = this->DistributedPiece->GetNumberOfCells();
 
-  // The global bounds of the data (collective). The kd-tree boxes cover more than the data;
-  // the view resets the camera to the union of the bounds it is given, so each box is
-  // clipped to the data's bounds: the union is then the data's, as in serial.
-  double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
-    VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  if (clean->GetNumberOfCells() > 0)
-  {
-    double b[6];
-    clean->GetBounds(b);
-    for (int i = 0; i < 3; ++i)
-    {
-      local[2 * i] = b[2 * i];
-      local[2 * i + 1] = -b[2 * i + 1];
-    }
-  }
-  double global[6];
-  controller->AllReduce(local, global, 6, vtkCommunicator::MIN_OP);
-
   // Same cuts on every rank (computed collectively); none when every piece is empty.
-  // This rank's region: the union of its leaves, clipped to the data's bounds.
+  // This rank's region: the union of its leaves, clipped to the data's bounds. The kd-tree
+  // boxes cover more than the data; the view resets the camera to the union of the bounds it
+  // is given, so the union is then the data's, as in serial.
   const auto& cuts = redistribute->GetCuts();
   if (static_cast<int>(cuts.size()) != leaves)
   {
     vtkErrorMacro("vtkRedistributeDataSetFilter made " << cuts.size() << " boxes for " << leaves
                                                        << " partitions; ranks left unordered.");
   }
-  else if (global[0] <= -global[1])
+  else if (any)
   {
-    vtkBoundingBox region;
-    double volume = 0.0;
-    for (int gid = 0; gid < leaves; ++gid)
-    {
-      if (assigner->rank(gid) == rank)
-      {
-        region.AddBox(cuts[gid]);
-        double l[3];
-        cuts[gid].GetLengths(l);
-        volume += l[0] * l[1] * l[2];
-      }
-    }
-    double l[3];
-    region.GetLengths(l);
-    if (std::abs(l[0] * l[1] * l[2] - volume) > 1e-9 * std::max(volume, 1e-300))
+    this->RankBox = RankRegion(cuts, *assigner, rank, global);
+    if (!this->RankBox.IsValid())
     {
       vtkErrorMacro("rank " << rank << ": its kd-tree leaves do not form a box.");
     }
-    double box[6];
-    region.GetBounds(box);
-    for (int i = 0; i < 3; ++i)
-    {
-      box[2 * i] = std::max(box[2 * i], global[2 * i]);
-      box[2 * i + 1] = std::min(box[2 * i + 1], -global[2 * i + 1]);
-    }
-    this->RankBox.SetBounds(box);
   }
 }
 
@@ -365,6 +471,7 @@ void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
   os << indent << "UsesTetraVolumeMapper: " << this->GetUsesTetraVolumeMapper() << "\n";
   os << indent << "CellsBeforeRedistribution: " << this->CellsBeforeRedistribution << "\n";
+  os << indent << "CellsAfterSplit: " << this->CellsAfterSplit << "\n";
   os << indent << "CellsAfterRedistribution: " << this->CellsAfterRedistribution << "\n";
   os << indent << "GlobalScalarRange: ";
   if (this->GlobalScalarRangeValid)

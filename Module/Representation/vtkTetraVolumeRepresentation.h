@@ -94,8 +94,10 @@ public:
 
   /// This rank's piece after the last redistribution (nullptr in serial).
   vtkUnstructuredGrid* GetDistributedPiece() { return this->DistributedPiece; }
-  /// Number of cells of this rank's piece before / after the last redistribution.
+  /// Number of cells of this rank's piece before the last redistribution, after its split
+  /// at the kd-tree planes, and after the redistribution.
   vtkGetMacro(CellsBeforeRedistribution, vtkIdType);
+  vtkGetMacro(CellsAfterSplit, vtkIdType);
   vtkGetMacro(CellsAfterRedistribution, vtkIdType);
 
 protected:
@@ -131,6 +133,7 @@ protected:
   vtkSmartPointer<vtkUnstructuredGrid> DistributedPiece;
   vtkBoundingBox RankBox;
   vtkIdType CellsBeforeRedistribution = 0;
+  vtkIdType CellsAfterSplit = 0;
   vtkIdType CellsAfterRedistribution = 0;
   bool GlobalScalarRangeValid = false;
   double GlobalScalarRange[2] = { 0.0, 1.0 };

@@ -156,7 +156,7 @@ def parallel(args):
             diff = abs(img - ref)
             rmse = float((diff ** 2).mean() ** 0.5)
             bad = float((diff.max(axis=2) > 2.0 / 255.0).mean())
-            cells = [l.strip() for l in text.splitlines() if "Redistribution" in l or "GlobalScalarRange" in l]
+            cells = [l.strip() for l in text.splitlines() if "Redistribution" in l or "AfterSplit" in l or "GlobalScalarRange" in l]
             print("np %d %s %s run %d: rmse %.5f, max %.4f, pixels off by > 2/255: %.4f%% (%s)"
                   % (ranks, args.source, method, it + 1, rmse, diff.max(), 100 * bad,
                      ", ".join(cells)), flush=True)
