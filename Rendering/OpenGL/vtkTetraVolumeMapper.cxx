@@ -18,10 +18,15 @@
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtk_glew.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetraVolumeMapper);
@@ -30,6 +35,7 @@ vtkTetraVolumeMapper::vtkTetraVolumeMapper()
 {
   this->RayCaster = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
   this->Projector = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
+  this->CPUCaster = vtkSmartPointer<vtkTetraCPURayCastMapper>::New();
 }
 
 vtkTetraVolumeMapper::~vtkTetraVolumeMapper() = default;
@@ -196,6 +202,181 @@ void vtkTetraVolumeMapper::Fallback(int code, const std::string& why)
   }
 }
 
+bool vtkTetraVolumeMapper::IsSoftwareGLRenderer(const std::string& glRenderer)
+{
+  std::string r(glRenderer);
+  std::transform(r.begin(), r.end(), r.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* name : { "llvmpipe", "softpipe", "swr", "osmesa" })
+  {
+    if (r.find(name) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool vtkTetraVolumeMapper::GetSoftwareGLAllowed() const
+{
+  const char* env = std::getenv("TETRAVOLUME_ALLOW_SOFTWARE_GL");
+  return this->AllowSoftwareGL || (env && *env && std::string(env) != "0");
+}
+
+double vtkTetraVolumeMapper::GetMeasuredMilliseconds(int method) const
+{
+  if (method == CPURayCast)
+  {
+    return this->MeasuredCPUMs;
+  }
+  return method == this->MeasuredGPUMethod && method != Auto ? this->MeasuredGPUMs : -1.0;
+}
+
+void vtkTetraVolumeMapper::DeclineCPU(const std::string& why, bool warn)
+{
+  this->LastCPUDeclinedReason = why;
+  if (warn && why != this->LastWarnedCPUReason)
+  {
+    vtkWarningMacro(<< "Not ray casting on the CPU: " << why << ".");
+    this->LastWarnedCPUReason = why;
+  }
+}
+
+std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid) const
+{
+  if (this->IsoSurfaceMode != 0)
+  {
+    return "isosurfaces were asked for (SetIsoSurfaceMode), which the CPU ray caster does not "
+           "draw";
+  }
+  if (this->IntegrationMode == vtkTetraGPUVolumeMapper::PreIntegrated)
+  {
+    return "pre-integration (the (s_f, s_b, l) table of Roettger et al. 2000) was asked for, "
+           "which the CPU ray caster does not have";
+  }
+  if (grid == this->CPUFailedGrid && grid->GetMTime() == this->CPUFailedGridTime)
+  {
+    return this->CPUFailedReason;
+  }
+  return std::string();
+}
+
+bool vtkTetraVolumeMapper::ChooseCPU(
+  vtkRenderer* ren, vtkUnstructuredGridBase* grid, int& code, std::string& why)
+{
+  this->TimeThisGPUFrame = false;
+  this->LastCPUDeclinedReason.clear();
+  if (this->Method == CPURayCast)
+  {
+    code = Requested;
+    why = "the CPU ray caster was requested (SetMethod)";
+    return true;
+  }
+  auto* win = ren->GetRenderWindow();
+  if (this->Method != Auto || !win)
+  {
+    return false;
+  }
+  win->MakeCurrent();
+  const GLubyte* name = glGetString(GL_RENDERER);
+  this->LastGLRenderer = name ? reinterpret_cast<const char*>(name) : "";
+  const std::string cannot = this->CPUCannotRender(grid);
+  if (!this->TreatGLAsHardwareForTesting && IsSoftwareGLRenderer(this->LastGLRenderer))
+  {
+    const std::string gl = "the GL is a software rasterizer (GL_RENDERER \"" +
+      this->LastGLRenderer + "\")";
+    if (this->GetSoftwareGLAllowed())
+    {
+      this->DeclineCPU(gl + ", and the GPU methods were asked for there (SetAllowSoftwareGL, "
+                            "TETRAVOLUME_ALLOW_SOFTWARE_GL)",
+        false); // kept, not warned: the user asked for it
+      return false;
+    }
+    if (!cannot.empty())
+    {
+      this->DeclineCPU(gl + ", but " + cannot);
+      return false;
+    }
+    code = SoftwareGL;
+    why = gl + ", which would emulate the GPU methods on the CPU";
+    return true;
+  }
+  if (!this->TimeFirstFrames || !cannot.empty())
+  {
+    return false;
+  }
+  if (this->TimedFrames < 2)
+  {
+    this->TimeThisGPUFrame = true; // the GPU method's first two frames, the second timed
+    return false;
+  }
+  if (this->TimedFrames < 4)
+  {
+    code = Timing;
+    why = "a first frame of this mesh timing the CPU ray caster against the GPU method";
+    return true;
+  }
+  if (this->MeasuredCPUMs >= 0.0 && this->MeasuredCPUMs < this->MeasuredGPUMs)
+  {
+    std::ostringstream s;
+    s << "the CPU ray caster was measured faster on the first frames of this mesh ("
+      << this->MeasuredCPUMs << " ms against " << this->MeasuredGPUMs << " ms for "
+      << (this->MeasuredGPUMethod == RayCast ? "GPU ray casting" : "cell projection") << ")";
+    code = MeasuredFaster;
+    why = s.str();
+    return true;
+  }
+  return false;
+}
+
+bool vtkTetraVolumeMapper::RenderCPUIfChosen(
+  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid)
+{
+  int code = NoFallback;
+  std::string why;
+  if (!this->ChooseCPU(ren, grid, code, why))
+  {
+    return false;
+  }
+  this->ForwardSettings(this->CPUCaster, grid);
+  const double t0 = vtkTimerLog::GetUniversalTime();
+  this->CPUCaster->Render(ren, vol);
+  const std::string& error = this->CPUCaster->GetLastError();
+  if (!error.empty() && this->Method == Auto)
+  {
+    // The caster refused the mesh: the GPU methods draw this frame and the next ones.
+    this->CPUFailedGrid = grid;
+    this->CPUFailedGridTime = grid->GetMTime();
+    this->CPUFailedReason = "the CPU ray caster could not render this mesh (" + error + ")";
+    this->DeclineCPU(this->CPUFailedReason);
+    return false;
+  }
+  if (this->CPUCaster->GetBrokenWalks() > 0 && this->Method == Auto)
+  {
+    this->CPUFailedGrid = grid; // the next frames of this mesh take the GPU methods
+    this->CPUFailedGridTime = grid->GetMTime();
+    this->CPUFailedReason = "the CPU ray caster's walk broke on " +
+      std::to_string(this->CPUCaster->GetBrokenWalks()) + " rays of an earlier frame of this mesh";
+  }
+  if (code == Timing)
+  {
+    ren->GetRenderWindow()->WaitForCompletion();
+    if (++this->TimedFrames == 4)
+    {
+      this->MeasuredCPUMs = 1e3 * (vtkTimerLog::GetUniversalTime() - t0);
+    }
+  }
+  this->LastMethod = CPURayCast;
+  this->LastFallbackReasonCode = code;
+  this->LastFallbackReason = why;
+  if (code != Requested && code != Timing && why != this->LastWarnedReason)
+  {
+    vtkWarningMacro(<< "Ray casting on the CPU: " << why << ".");
+    this->LastWarnedReason = why;
+  }
+  return true;
+}
+
 void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkUnstructuredGridBase* grid = this->PrepareGrid();
@@ -211,6 +392,35 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LayerBoundSeen = false;
     this->LayerBoundReason.clear();
   }
+  if (grid != this->TimedGrid || grid->GetMTime() != this->TimedGridTime)
+  {
+    this->TimedGrid = grid; // a new mesh: time its first frames again
+    this->TimedGridTime = grid->GetMTime();
+    this->TimedFrames = 0;
+    this->MeasuredGPUMs = this->MeasuredCPUMs = -1.0;
+    this->MeasuredGPUMethod = Auto;
+  }
+  if (this->RenderCPUIfChosen(ren, vol, grid))
+  {
+    return;
+  }
+  const bool timing = this->TimeThisGPUFrame;
+  const double t0 = vtkTimerLog::GetUniversalTime();
+  this->RenderGPU(ren, vol, grid);
+  if (timing)
+  {
+    ren->GetRenderWindow()->WaitForCompletion();
+    if (++this->TimedFrames == 2)
+    {
+      this->MeasuredGPUMs = 1e3 * (vtkTimerLog::GetUniversalTime() - t0);
+      this->MeasuredGPUMethod = this->LastMethod;
+    }
+  }
+}
+
+void vtkTetraVolumeMapper::RenderGPU(
+  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid)
+{
   bool rayCast = this->Method != CellProjection;
   if (this->Method == CellProjection)
   {
@@ -232,7 +442,7 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     rayCast = false;
     this->Fallback(IsoSurfaces,
       "isosurfaces of the volume property's isovalues (vtkVolumeProperty::GetIsoSurfaceValues) "
-      "were asked for (SetIsoSurfaceMode), which the ray caster does not draw");
+      "were asked for (SetIsoSurfaceMode), which the ray casters (GPU and CPU) do not draw");
   }
   if (rayCast)
   {
@@ -344,15 +554,19 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
 bool vtkTetraVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const
 {
-  vtkUnstructuredGridVolumeMapper* last =
-    this->LastMethod == RayCast ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->RayCaster)
-                                : this->Projector.Get();
+  vtkUnstructuredGridVolumeMapper* last = this->LastMethod == RayCast
+    ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->RayCaster)
+    : (this->LastMethod == CPURayCast ? this->CPUCaster.Get() : this->Projector.Get());
   auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(last);
   return gpu && this->LastMethod != Auto && gpu->GetLastFloatImage(rgba, size);
 }
 
 bool vtkTetraVolumeMapper::ReadBackLastFloatImage()
 {
+  if (this->LastMethod == CPURayCast)
+  {
+    return this->CaptureFloatImage; // the caster's image is on the host already
+  }
   return this->LastMethod == RayCast && this->RayCaster->ReadBackLastFloatImage();
 }
 
@@ -360,6 +574,7 @@ void vtkTetraVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->RayCaster->ReleaseGraphicsResources(window);
   this->Projector->ReleaseGraphicsResources(window);
+  this->CPUCaster->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
@@ -381,4 +596,11 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
+  os << indent << "AllowSoftwareGL: " << this->AllowSoftwareGL
+     << " (allowed: " << this->GetSoftwareGLAllowed() << ")\n";
+  os << indent << "TimeFirstFrames: " << this->TimeFirstFrames << "\n";
+  os << indent << "LastGLRenderer: " << this->LastGLRenderer << "\n";
+  os << indent << "LastCPUDeclinedReason: " << this->LastCPUDeclinedReason << "\n";
+  os << indent << "MeasuredMilliseconds: GPU " << this->MeasuredGPUMs << ", CPU "
+     << this->MeasuredCPUMs << "\n";
 }

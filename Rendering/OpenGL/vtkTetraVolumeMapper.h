@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkTetraVolumeMapper
- * @brief   the tetrahedral volume mapper a user picks: GPU ray casting, or cell projection
+ * @brief   the tetrahedral volume mapper a user picks: GPU ray casting, cell projection, or
+ *          CPU ray casting
  *
  * Renders a vtkUnstructuredGrid (or a composite of them, as ParaView hands
  * over) with the best method this GL and this mesh allow:
@@ -10,7 +11,8 @@
  *    is merged into one grid (vtkAppendFilter, coincident points merged), so
  *    that the walk and the visibility order cross block boundaries; it is
  *    re-merged only when the input changes.
- * 2. Method (SetMethod): Auto (default) takes vtkOpenGLTetraRayCastMapper
+ * 2. Method (SetMethod): Auto (default), on a GPU (see 3 for the CPU ray caster), takes
+ *    vtkOpenGLTetraRayCastMapper
  *    (Weiler et al. 2003) where it can run, and falls back to cell projection
  *    where it cannot: a GL without the features it needs, a mesh over the GL's
  *    buffer limits, a walk that hit its step bound on the previous frame, or
@@ -32,7 +34,25 @@
  *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
  *    (GPU cell projection in visibility order) when the module has it, VTK's
  *    vtkProjectedTetrahedraMapper in vtkXMPVOVisibilitySort order otherwise.
- * 3. Integration (SetIntegrationMode, passed to the GPU mappers): Auto
+ * 3. CPU ray casting (vtkTetraCPURayCastMapper, the exact multithreaded caster). Auto takes
+ *    it, with the reason logged once (vtkWarningMacro) and kept (GetLastFallbackReason,
+ *    codes SoftwareGL and MeasuredFaster), in two cases:
+ *    - the window's GL is a software rasterizer (GL_RENDERER names llvmpipe, softpipe, SWR
+ *      or OSMesa, case-insensitive; IsSoftwareGLRenderer), where the GPU algorithms are
+ *      emulated on the CPU. SetAllowSoftwareGL(true), or the environment variable
+ *      TETRAVOLUME_ALLOW_SOFTWARE_GL set to anything but "" or "0", keeps the GPU methods
+ *      there (the rules of 2 then decide as on a GPU);
+ *    - on any other GL, with TimeFirstFrames on (default), the first frames of a mesh time
+ *      both: two frames with the GPU method the rules of 2 pick, two with the CPU caster,
+ *      each candidate's second frame timed (wall clock, render and glFinish, after its
+ *      one-time setup: mesh upload and shaders, or the caster's per-mesh data); the
+ *      faster is kept for the next frames of that mesh (GetMeasuredMilliseconds).
+ *    The CPU caster draws no isosurfaces and has no (s_f, s_b, l) pre-integration table, so
+ *    with SetIsoSurfaceMode != 0 or SetIntegrationMode(PreIntegrated) Auto keeps the GPU
+ *    methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
+ *    GetLastError) or whose walk broke on a frame. Why auto did not take the caster on a
+ *    software GL is logged once and kept (GetLastCPUDeclinedReason).
+ * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto
  *    (default) resolves to Constant when the transfer function is constant
  *    over the data range and Exact otherwise; with SetIntegrationTolerance(t > 0),
  *    to the cheapest mode whose estimated image error is <= t
@@ -45,6 +65,7 @@
 #define vtkTetraVolumeMapper_h
 
 #include "vtkOpenGLTetraRayCastMapper.h" // for vtkSmartPointer member
+#include "vtkTetraCPURayCastMapper.h"    // for vtkSmartPointer member
 #include "vtkSmartPointer.h"
 #include "vtkTetraVolumeModule.h" // for export macro
 #include "vtkUnstructuredGrid.h"  // for vtkSmartPointer member
@@ -69,9 +90,10 @@ public:
 
   enum Methods
   {
-    Auto = 0,          ///< ray casting where it can run, cell projection otherwise
-    RayCast = 1,       ///< vtkOpenGLTetraRayCastMapper only
-    CellProjection = 2 ///< the cell-projection fallback only
+    Auto = 0,           ///< see the class documentation
+    RayCast = 1,        ///< vtkOpenGLTetraRayCastMapper only
+    CellProjection = 2, ///< the cell-projection fallback only
+    CPURayCast = 3      ///< vtkTetraCPURayCastMapper only
   };
 
   enum FallbackReasons
@@ -80,14 +102,17 @@ public:
     MissingGLFeatures = 1, ///< the GL lacks what the ray caster needs
     BufferLimits = 2,      ///< the mesh exceeds the GL's buffer-texture limits
     StepBound = 3,         ///< the ray caster's walk hit its step bound on the previous frame
-    Requested = 4,         ///< SetMethod(CellProjection)
+    Requested = 4,         ///< SetMethod(CellProjection) or SetMethod(CPURayCast)
     IsoSurfaces = 5,       ///< isosurfaces were asked for, which only cell projection draws
-    LayerBound = 6         ///< rays crossed more than the ray caster's MaxLayers boundary layers
+    LayerBound = 6,        ///< rays crossed more than the ray caster's MaxLayers boundary layers
+    SoftwareGL = 7,        ///< the GL is a software rasterizer: the CPU ray caster drew
+    MeasuredFaster = 8,    ///< the CPU ray caster was measured faster on the first frames
+    Timing = 9             ///< a first frame of a mesh timing the CPU ray caster
   };
 
   ///@{
   /// The method (default Auto).
-  vtkSetClampMacro(Method, int, Auto, CellProjection);
+  vtkSetClampMacro(Method, int, Auto, CPURayCast);
   vtkGetMacro(Method, int);
   ///@}
 
@@ -122,10 +147,48 @@ public:
   bool GetScalarRangeOverride(double range[2]) const;
   ///@}
 
-  /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
+  ///@{
+  /**
+   * Keep the GPU methods on a software GL (default off: Auto takes the CPU ray caster
+   * there). The environment variable TETRAVOLUME_ALLOW_SOFTWARE_GL (anything but "" or "0")
+   * does the same for every mapper (GetSoftwareGLAllowed says whether either holds).
+   */
+  vtkSetMacro(AllowSoftwareGL, bool);
+  vtkGetMacro(AllowSoftwareGL, bool);
+  vtkBooleanMacro(AllowSoftwareGL, bool);
+  bool GetSoftwareGLAllowed() const;
+  ///@}
+
+  ///@{
+  /// On a hardware GL, time the GPU method and the CPU ray caster on a mesh's first frames
+  /// and keep the faster (default on; see the class documentation).
+  vtkSetMacro(TimeFirstFrames, bool);
+  vtkGetMacro(TimeFirstFrames, bool);
+  vtkBooleanMacro(TimeFirstFrames, bool);
+  ///@}
+
+  /**
+   * Milliseconds measured for a method on the current mesh's first frames (RayCast or
+   * CellProjection: the GPU method the rules picked; CPURayCast); -1 when not measured.
+   */
+  double GetMeasuredMilliseconds(int method) const;
+
+  /// Whether a GL_RENDERER string names a software rasterizer (llvmpipe, softpipe, SWR,
+  /// OSMesa; case-insensitive).
+  static bool IsSoftwareGLRenderer(const std::string& glRenderer);
+
+  /// GL_RENDERER of the window of the last frame (empty before any frame).
+  const std::string& GetLastGLRenderer() const { return this->LastGLRenderer; }
+
+  /// Why Auto did not take the CPU ray caster on a software GL on the last frame (empty when
+  /// it did, or when the GL is not software).
+  const std::string& GetLastCPUDeclinedReason() const { return this->LastCPUDeclinedReason; }
+
+  /// The method the last frame used (RayCast, CellProjection or CPURayCast; Auto before any
+  /// frame).
   vtkGetMacro(LastMethod, int);
 
-  /// Why the last frame did not ray cast (NoFallback when it did).
+  /// Why the last frame did not ray cast on the GPU (NoFallback when it did).
   vtkGetMacro(LastFallbackReasonCode, int);
   const std::string& GetLastFallbackReason() const { return this->LastFallbackReason; }
 
@@ -142,16 +205,20 @@ public:
 
   ///@{
   /// Testing hooks: act as if the GL lacked the ray caster's features (MissingGLFeatures;
-  /// NoFallback: off), or had this buffer-texture limit. (A step-bound fallback is tested
-  /// for real, with GetRayCastMapper()->SetMaxStepsPerRay.)
+  /// NoFallback: off), or had this buffer-texture limit, or were not a software rasterizer
+  /// (TreatGLAsHardwareForTesting: the first-frame timing runs on a software GL). (A
+  /// step-bound fallback is tested for real, with GetRayCastMapper()->SetMaxStepsPerRay.)
   vtkSetMacro(ForceFallbackReasonForTesting, int);
   vtkGetMacro(ForceFallbackReasonForTesting, int);
+  vtkSetMacro(TreatGLAsHardwareForTesting, bool);
+  vtkGetMacro(TreatGLAsHardwareForTesting, bool);
   void SetMaxTextureBufferSizeForTesting(long long texels);
   ///@}
 
   /// The mappers behind it (for their own settings and statistics).
   vtkOpenGLTetraRayCastMapper* GetRayCastMapper() const { return this->RayCaster; }
   vtkUnstructuredGridVolumeMapper* GetCellProjectionMapper() const { return this->Projector; }
+  vtkTetraCPURayCastMapper* GetCPURayCastMapper() const { return this->CPUCaster; }
 
   /// The grid that was rendered (the input, or the merged blocks).
   vtkUnstructuredGrid* GetRenderedGrid() const { return this->Merged; }
@@ -173,6 +240,16 @@ protected:
   vtkUnstructuredGridBase* PrepareGrid();
   void ForwardSettings(vtkUnstructuredGridVolumeMapper* m, vtkUnstructuredGridBase* grid);
   void Fallback(int code, const std::string& why);
+  /// The CPU ray caster's turn: true when it drew this frame.
+  bool RenderCPUIfChosen(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
+  /// Whether Auto takes the CPU caster on this frame, and why (code and reason).
+  bool ChooseCPU(vtkRenderer* ren, vtkUnstructuredGridBase* grid, int& code, std::string& why);
+  /// Render with the GPU method the rules pick (GPU ray casting, else cell projection).
+  void RenderGPU(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
+  /// Keep why Auto did not take the CPU caster on a software GL (and warn once, if `warn`).
+  void DeclineCPU(const std::string& why, bool warn = true);
+  /// Why the CPU caster cannot render what this scene asks for (empty when it can).
+  std::string CPUCannotRender(vtkUnstructuredGridBase* grid) const;
 
   int Method = Auto;
   int IntegrationMode = 0;
@@ -197,11 +274,30 @@ protected:
   vtkMTimeType StepBoundGridTime = 0;
   bool CaptureFloatImage = false;
   int ForceFallbackReasonForTesting = NoFallback;
+  bool TreatGLAsHardwareForTesting = false;
+  bool AllowSoftwareGL = false;
+  bool TimeFirstFrames = true;
+  std::string LastGLRenderer;
+  std::string LastCPUDeclinedReason;
+  std::string LastWarnedCPUReason;
+  // The first-frame timing of one mesh: frames rendered so far, and the timed frames.
+  vtkUnstructuredGridBase* TimedGrid = nullptr;
+  vtkMTimeType TimedGridTime = 0;
+  int TimedFrames = 0;
+  bool TimeThisGPUFrame = false;
+  double MeasuredGPUMs = -1.0;
+  int MeasuredGPUMethod = Auto;
+  double MeasuredCPUMs = -1.0;
+  // A mesh the CPU caster refused or broke a walk on: the GPU methods for it.
+  vtkUnstructuredGridBase* CPUFailedGrid = nullptr;
+  vtkMTimeType CPUFailedGridTime = 0;
+  std::string CPUFailedReason;
   vtkMTimeType MergedInputTime = 0;
   vtkDataObject* MergedInput = nullptr;
 
   vtkSmartPointer<vtkOpenGLTetraRayCastMapper> RayCaster;
   vtkSmartPointer<vtkUnstructuredGridVolumeMapper> Projector;
+  vtkSmartPointer<vtkTetraCPURayCastMapper> CPUCaster;
   vtkSmartPointer<vtkUnstructuredGrid> Merged;
 
 private:

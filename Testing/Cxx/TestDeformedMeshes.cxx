@@ -323,7 +323,11 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
       EXPECT_EQ(r.NaNPixels, 0);
     }
   }
-  std::cout << GetParam() << " auto: " << (au->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting" : "cell projection")
+  const int last = au->GetLastMethod();
+  std::cout << GetParam() << " auto: "
+            << (last == vtkTetraVolumeMapper::RayCast
+                   ? "ray casting"
+                   : (last == vtkTetraVolumeMapper::CPURayCast ? "CPU ray casting" : "cell projection"))
             << (au->GetLastFallbackReason().empty() ? "" : " (" + au->GetLastFallbackReason() + ")") << std::endl;
 }
 
@@ -396,6 +400,7 @@ TEST(DeformedMeshes, AutoDecidesOnLayersBeforeTheFirstFrame)
   vtkNew<vtkTetraVolumeMapper> au;
   Select(au, s);
   au->CaptureFloatImageOn();
+  au->AllowSoftwareGLOn(); // the GPU rules, on llvmpipe too
   Viewer v(au, s.Property);
   v.Render(s.Pose(0));
   EXPECT_EQ(au->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
@@ -414,6 +419,7 @@ TEST(DeformedMeshes, AutoDecidesOnLayersBeforeTheFirstFrame)
   auto t = Make("tangled");
   vtkNew<vtkTetraVolumeMapper> at;
   Select(at, t);
+  at->AllowSoftwareGLOn();
   Viewer vt(at, t.Property);
   vt.Render(t.Pose(0));
   EXPECT_EQ(at->GetLastMethod(), vtkTetraVolumeMapper::RayCast);

@@ -319,6 +319,7 @@ Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, dou
   m->SelectScalarArray(s.Array.c_str());
   m->CaptureFloatImageOn();
   m->SetIntegrationTolerance(tolerance);
+  m->AllowSoftwareGLOn(); // the GPU ray caster's modes, on llvmpipe too
   tvtest::Viewer v(m, property);
   v.Render(s.Pose(0));
   EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);

@@ -226,8 +226,10 @@ int main(int argc, char* argv[])
     scene.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA;
   bool ok = true;
 
-  // vtkTetraVolumeMapper, Auto: ray casting with Exact integration on a GL that has it.
+  // vtkTetraVolumeMapper, Auto: ray casting with Exact integration on a GL that has it (the
+  // GPU methods kept on a software GL: this tests the EGL context's GPU path).
   vtkNew<vtkTetraVolumeMapper> auto_;
+  auto_->AllowSoftwareGLOn();
   auto_->SetInputData(scene.Grid);
   auto_->SetScalarMode(scalarMode);
   auto_->SelectScalarArray(scene.Array.c_str());
