@@ -2,15 +2,22 @@
 #include "vtkTetraCPURayCastMapper.h"
 
 #include "tvCPURayCaster.h"
+#include "tvCPUImageFS.h"
+#include "tvScopedVolumeGLState.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
@@ -22,22 +29,78 @@ vtkStandardNewMacro(vtkTetraCPURayCastMapper);
 vtkTetraCPURayCastMapper::vtkTetraCPURayCastMapper()
   : Kernel(new tv::CPURayCaster)
 {
-  this->Display = vtkRayCastImageDisplayHelper::New();
-  if (this->Display)
-  {
-    this->Display->PreMultipliedColorsOn();
-  }
+  this->Texture = vtkTextureObject::New();
 }
 
 vtkTetraCPURayCastMapper::~vtkTetraCPURayCastMapper()
 {
-  if (this->Display)
-  {
-    this->Display->Delete();
-  }
+  this->Quad.reset();
+  this->Texture->Delete();
 }
 
-void vtkTetraCPURayCastMapper::ReleaseGraphicsResources(vtkWindow*) {}
+void vtkTetraCPURayCastMapper::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(w);
+    this->Quad.reset();
+  }
+  this->Texture->ReleaseGraphicsResources(w);
+  this->QuadWindow = nullptr;
+}
+
+void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win)
+  {
+    return;
+  }
+  if (this->QuadWindow && this->QuadWindow != win)
+  {
+    this->ReleaseGraphicsResources(this->QuadWindow); // made in another window's context
+  }
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, tvCPUImageFS, ""));
+    this->QuadWindow = win;
+    if (!this->Quad->Program)
+    {
+      this->Quad.reset();
+      this->ReportError("The CPU ray caster's image shader does not compile or link.");
+      return;
+    }
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  this->Texture->SetContext(win);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  if (!this->Texture->Create2DFromRaw(w, h, 4, VTK_FLOAT, this->Image.data()))
+  {
+    this->ReportError("The CPU ray caster's image (" + std::to_string(w) + " x " +
+      std::to_string(h) + ") could not be made a float texture.");
+    return;
+  }
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  vtkOpenGLState* ostate = win->GetState();
+  tvScopedVolumeGLState saved(ostate);
+  ostate->vtkglViewport(x0, y0, vw, vh);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  this->Texture->Activate();
+  this->Quad->Program->SetUniformi("tvColor", this->Texture->GetTextureUnit());
+  this->Quad->Render();
+  this->Texture->Deactivate();
+}
 
 double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
 {
@@ -47,30 +110,6 @@ double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
             : 0.0;
 }
 
-namespace
-{
-// Window depth in [0, 1] of the nearest corner of the volume's bounds (0 when the eye is
-// inside them), the depth vtkUnstructuredGridVolumeRayCastMapper draws its image at.
-float NearestBoundsDepth(vtkRenderer* ren, vtkVolume* vol, double aspect)
-{
-  double b[6];
-  vol->GetBounds(b);
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect, 0.0, 1.0);
-  double minZ = 1.0;
-  for (int c = 0; c < 8; ++c)
-  {
-    double p[4] = { b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0 }, q[4];
-    m->MultiplyPoint(p, q);
-    if (!(q[3] > 0.0))
-    {
-      return 0.0f;
-    }
-    minZ = std::min(minZ, q[2] / q[3]);
-  }
-  return static_cast<float>(std::min(std::max(minZ, 0.0), 1.0));
-}
-}
 
 void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
@@ -167,19 +206,7 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->CapturedSize[0] = w;
     this->CapturedSize[1] = h;
   }
-  if (!this->Display)
-  {
-    return;
-  }
-  this->Bytes.resize(this->Image.size());
-  for (size_t i = 0; i < this->Image.size(); ++i)
-  {
-    const float v = std::min(std::max(this->Image[i], 0.0f), 1.0f);
-    this->Bytes[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
-  int memSize[2] = { w, h }, viewSize[2] = { vw, vh }, inUse[2] = { w, h }, origin[2] = { 0, 0 };
-  this->Display->RenderTexture(vol, ren, memSize, viewSize, inUse, origin,
-    NearestBoundsDepth(ren, vol, aspect), this->Bytes.data());
+  this->DrawImage(ren, w, h);
 }
 
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -13,8 +13,11 @@
  * Compositing with opaque geometry: the window's depth buffer (what was drawn before the
  * volume) is read for the renderer's viewport and every ray ends at its pixel's depth, so
  * geometry in front of or inside the volume hides what is behind it exactly. The image is
- * drawn with vtkRayCastImageDisplayHelper (premultiplied blending) as a quad at the window
- * depth of the volume's nearest bound, as vtkUnstructuredGridVolumeRayCastMapper does.
+ * then drawn over the viewport as a float texture (premultiplied "over", no depth test: the
+ * rays already stopped at the geometry), texel centre on pixel centre, so that the window
+ * gets the caster's pixels unresampled and unquantized (vtkRayCastImageDisplayHelper, which
+ * vtkUnstructuredGridVolumeRayCastMapper uses, stretches an N-pixel image by N / (N - 1)
+ * through a linear filter, and draws 8-bit colours).
  *
  * Input validation, the mesh model, the transfer function and the integration mode are those
  * of vtkTetraGPUVolumeMapper (the same errors, reported once). PreIntegrated (a table of the
@@ -29,7 +32,9 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
-class vtkRayCastImageDisplayHelper;
+class vtkOpenGLQuadHelper;
+class vtkTextureObject;
+class vtkWindow;
 namespace tv
 {
 class CPURayCaster;
@@ -90,10 +95,14 @@ protected:
   std::unique_ptr<tv::CPURayCaster> Kernel;
   vtkMTimeType KernelMeshTime = 0;
   vtkMTimeType KernelTFTime = 0;
-  vtkRayCastImageDisplayHelper* Display = nullptr;
+  /// Draw Image (w x h) over the renderer's viewport (premultiplied "over").
+  void DrawImage(vtkRenderer* ren, int w, int h);
+
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  vtkTextureObject* Texture = nullptr;
+  vtkWindow* QuadWindow = nullptr;
   std::vector<float> Image;
   std::vector<float> Depth;
-  std::vector<unsigned char> Bytes;
 
 private:
   vtkTetraCPURayCastMapper(const vtkTetraCPURayCastMapper&) = delete;
