@@ -20,11 +20,15 @@
           <Entry value="0" text="Auto" />
           <Entry value="1" text="Ray Cast" />
           <Entry value="2" text="Cell Projection" />
+          <Entry value="3" text="CPU Ray Cast" />
         </EnumerationDomain>
         <Documentation>
-          Auto: GPU ray casting where it can run, cell projection with a visibility sort
-          otherwise. Ray Cast: ray casting through face adjacency (Weiler et al. 2003).
+          Auto: the CPU ray caster where OpenGL is a software rasterizer (llvmpipe, softpipe,
+          SWR, OSMesa) or where it was measured faster on the first frames, else GPU ray
+          casting where it can run, else cell projection with a visibility sort.
+          Ray Cast: GPU ray casting through face adjacency (Weiler et al. 2003).
           Cell Projection: view-independent cell projection (Weiler et al. 2003).
+          CPU Ray Cast: the exact multithreaded CPU ray caster (no GPU needed).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Integration"

@@ -29,7 +29,8 @@
 
 // ============================================================================================
 // The mapper behind 'Tetra Volume': vtkTetraVolumeMapper. The properties' values pass
-// unchanged: Method 0 Auto, 1 Ray Cast, 2 Cell Projection (vtkTetraVolumeMapper::Methods);
+// unchanged: Method 0 Auto, 1 Ray Cast, 2 Cell Projection, 3 CPU Ray Cast
+// (vtkTetraVolumeMapper::Methods);
 // Integration 0..4 (vtkTetraGPUVolumeMapper::IntegrationModes).
 // ============================================================================================
 vtkAbstractVolumeMapper* vtkTetraVolumeRepresentation::CreateTetraVolumeMapper()
@@ -364,6 +365,12 @@ void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
   os << indent << "UsesTetraVolumeMapper: " << this->GetUsesTetraVolumeMapper() << "\n";
+  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(this->TetraMapper))
+  {
+    // What the mapper drew the last frame with (vtkTetraVolumeMapper::Methods) and why.
+    os << indent << "LastMethod: " << m->GetLastMethod() << "\n";
+    os << indent << "LastFallbackReason: " << m->GetLastFallbackReason() << "\n";
+  }
   os << indent << "CellsBeforeRedistribution: " << this->CellsBeforeRedistribution << "\n";
   os << indent << "CellsAfterRedistribution: " << this->CellsAfterRedistribution << "\n";
   os << indent << "GlobalScalarRange: ";

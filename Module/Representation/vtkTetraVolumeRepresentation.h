@@ -6,7 +6,7 @@
  * A vtkUnstructuredGridVolumeRepresentation (ParaView 5.11) whose volume mapper is
  * TetraVolume's vtkTetraVolumeMapper, with two more properties:
  *
- * - Method: Auto, Ray Cast, Cell Projection (vtkTetraVolumeMapper::SetMethod);
+ * - Method: Auto, Ray Cast, Cell Projection, CPU Ray Cast (vtkTetraVolumeMapper::SetMethod);
  * - Integration: Auto, Constant, Pre-Integrated, Partial Pre-Integrated, Exact
  *   (vtkTetraVolumeMapper::SetIntegrationMode).
  *
@@ -60,7 +60,8 @@ public:
   {
     METHOD_AUTO = 0,
     METHOD_RAY_CAST = 1,
-    METHOD_CELL_PROJECTION = 2
+    METHOD_CELL_PROJECTION = 2,
+    METHOD_CPU_RAY_CAST = 3
   };
   enum IntegrationValue
   {
@@ -73,7 +74,7 @@ public:
 
   ///@{
   /// Method and integration of the TetraVolume mapper (stored only while there is none).
-  vtkSetClampMacro(Method, int, METHOD_AUTO, METHOD_CELL_PROJECTION);
+  vtkSetClampMacro(Method, int, METHOD_AUTO, METHOD_CPU_RAY_CAST);
   vtkGetMacro(Method, int);
   vtkSetClampMacro(IntegrationMode, int, INTEGRATION_AUTO, INTEGRATION_EXACT);
   vtkGetMacro(IntegrationMode, int);

@@ -58,9 +58,13 @@ endif ()
 # Data distributed before the view sees it (TestPluginParallel.py): a torus shell written as
 # a .pvtu of 3 pieces interleaved in runs of 7 cells, read in parallel, or dealt out over the
 # ranks by a Programmable Source; each Method against the serial image of the whole mesh
-# (200x200). RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
-# not the script's 0.5%: measured 0.8% (np 2) and 1.4% (np 3), all along the kd-tree planes,
-# where the clipped cells' tetrahedralization is not conforming (README: parallel).
+# (200x200). Plugin.Parallel.Data (serial) also checks the CPU Ray Cast window against the
+# exact reference (the tetravolume package's vtkTetraReferenceRenderer) and that Auto on a
+# software GL draws with the CPU ray caster;
+# Plugin.MPI2.Pvtu.CPU runs CPU Ray Cast and Auto on 2 ranks. RMSE <= 0.005 (the script's
+# default). Pixels off by > 2/255: at most 3% here, not the script's 0.5%: measured 0.8%
+# (np 2) and 1.4% (np 3), all along the kd-tree planes, where the clipped cells'
+# tetrahedralization is not conforming (README: parallel).
 # Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
 # representation (the redistribution crash it guards against struck about one run in four).
 # mpirun --timeout and the ctest TIMEOUT turn a hang into a failure.
@@ -70,7 +74,8 @@ add_test(NAME Plugin.Parallel.Data
   COMMAND "${TETRAVOLUME_PVBATCH}" "${_tv_par_script}"
     --plugin "$<TARGET_FILE:TetraVolumePlugin>" --write "${_tv_par_dir}")
 set_tests_properties(Plugin.Parallel.Data PROPERTIES
-  ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
+  ENVIRONMENT "PV_PLUGIN_PATH=;PYTHONPATH=${CMAKE_BINARY_DIR}/${TETRAVOLUME_PYTHON_DESTINATION}"
+  FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
 if (TETRAVOLUME_MPIEXEC)
   set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${_tv_expat_preload}")
   function (tetravolume_add_parallel_test name np timeout)
@@ -85,6 +90,8 @@ if (TETRAVOLUME_MPIEXEC)
       LABELS "plugin;mpi")
   endfunction ()
   tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 150 --source pvtu)
+  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu.CPU 2 150 --source pvtu
+    --method cpu_ray_cast --method auto)
   tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 240 --source pvtu --repeat 5)
   tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 150 --source dealt --method cell_projection)
 endif ()

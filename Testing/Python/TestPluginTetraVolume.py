@@ -11,7 +11,10 @@ Serial (the default):
  4. compare: while the representation falls back on ParaView's mapper, with ParaView's own
     'Volume' representation of the same data in the same view (the same mapper: the images
     must agree to 1/255); in every case with the baseline --baseline (vtkImageDifference);
- 5. a grid of voxels (non-tetrahedral cells) renders through the representation's
+ 5. Method 'CPU Ray Cast' (the same integration): the CPU ray caster draws, and the image
+    matches the same baseline; Method 'Auto' on a software GL (GL_RENDERER llvmpipe,
+    softpipe, SWR, OSMesa) draws with the CPU ray caster, with the reason;
+ 6. a grid of voxels (non-tetrahedral cells) renders through the representation's
     tetrahedralization, as ParaView's 'Volume' does (the same image while on the fallback).
 Parallel (--parallel --reference SERIAL.png): the same scene as steps 1-3 with the data
 distributed over the ranks and ordered compositing; compared with the serial screenshot
@@ -44,6 +47,7 @@ SERIAL_TO_PARALLEL_MAX = 48.0 / 255.0      # largest per-channel difference allo
 SERIAL_TO_PARALLEL_MEAN = 0.5 / 255.0      # mean absolute difference allowed
 SERIAL_TO_PARALLEL_BAD = 0.03              # fraction of pixels off by > 2/255 allowed
 BASELINE_THRESHOLD = 0.05              # vtkImageDifference thresholded error
+SOFTWARE_GL = ("llvmpipe", "softpipe", "swr", "osmesa")
 
 
 def parse():
@@ -206,6 +210,9 @@ def serial(args):
         check(err <= BASELINE_THRESHOLD, "matches the baseline (error %.4f <= %.2f)"
               % (err, BASELINE_THRESHOLD))
 
+    if uses_tetra:
+        cpu_and_auto(view, rep, obj, args)
+
     # Voxels (a wavelet merged into an unstructured grid, not tetrahedralized): the
     # representation's preprocessor splits them into tets, as for ParaView's 'Volume'.
     Hide(data, view)
@@ -225,6 +232,40 @@ def serial(args):
         check(abs(pv - vox_img).max() <= 1.0 / 255.0,
               "voxels: same image as ParaView's 'Volume' (max diff %.4f)"
               % abs(pv - vox_img).max())
+
+
+def software_gl(view):
+    caps = view.GetRenderWindow().ReportCapabilities() or ""
+    lines = [l for l in caps.splitlines() if "OpenGL renderer string" in l]
+    print(lines[0] if lines else "no OpenGL renderer string")
+    return bool(lines) and any(n in lines[0].lower() for n in SOFTWARE_GL)
+
+
+def cpu_and_auto(view, rep, obj, args):
+    """Method 'CPU Ray Cast' against the baseline; 'Auto' on a software GL on the CPU."""
+    rep.Method = "CPU Ray Cast"
+    out = args.out + ".cpu-ray-cast.png"
+    cpu = screenshot(view, out)
+    text = str(obj)
+    check("Method: 3" in text and "LastMethod: 3" in text,
+          "Method 'CPU Ray Cast': the representation holds Method=3, the CPU ray caster drew")
+    lit = (cpu.max(axis=2) > 4.0 / 255.0).mean()
+    check(lit > 0.15, "CPU Ray Cast: the volume covers %.3f of the image" % lit)
+    if args.baseline:
+        root, ext = os.path.splitext(args.baseline)
+        err = image_difference(out, "%s_vtkTetraVolumeMapper%s" % (root, ext))
+        check(err <= BASELINE_THRESHOLD, "CPU Ray Cast matches the baseline (error %.4f <= %.2f)"
+              % (err, BASELINE_THRESHOLD))
+    rep.Method = "Auto"
+    screenshot(view, args.out + ".auto.png")
+    text = str(obj)
+    reason = [l.strip() for l in text.splitlines() if "LastFallbackReason:" in l]
+    print("Auto:", [l.strip() for l in text.splitlines() if "LastMethod:" in l], reason)
+    if software_gl(view):
+        check("LastMethod: 3" in text and "software rasterizer" in text,
+              "Auto on a software GL draws with the CPU ray caster (%s)"
+              % (reason[0] if reason else "no reason"))
+    rep.Method = "Cell Projection"
 
 
 def parallel(args):

@@ -42,6 +42,8 @@ class TestTetraVolumeRender(Testing.vtkTest):
         first = tvtesting.window_rgb(win)
         covered = (first.max(axis=2) > 4.0 / 255.0).mean()
         self.assertGreater(covered, 0.2, "%s covers %.3f of the image" % (MAPPER_NAME, covered))
+        if MAPPER_NAME == "vtkTetraVolumeMapper":
+            self.checkAutoMethod(mapper, win)
         Testing.compareImage(win, tvtesting.baseline("TestTetraVolumeRender_%s.png"
                                                      % MAPPER_NAME), threshold=THRESHOLD)
 
@@ -54,6 +56,22 @@ class TestTetraVolumeRender(Testing.vtkTest):
                            % (MAPPER_NAME, change))
         Testing.compareImage(win, tvtesting.baseline("TestTetraVolumeRender_%s_edit.png"
                                                      % MAPPER_NAME), threshold=THRESHOLD)
+
+    def checkAutoMethod(self, mapper, win):
+        """Auto on a software GL (GL_RENDERER llvmpipe, softpipe, SWR, OSMesa): the CPU ray
+        caster, with the reason; on another GL, a GPU method."""
+        renderer = mapper.GetLastGLRenderer()
+        caps = win.ReportCapabilities() or ""
+        self.assertIn(renderer, caps, "the mapper read the window's GL_RENDERER")
+        print("GL_RENDERER %s: method %d (%s)" % (renderer, mapper.GetLastMethod(),
+                                                  mapper.GetLastFallbackReason()))
+        if any(n in renderer.lower() for n in ("llvmpipe", "softpipe", "swr", "osmesa")):
+            self.assertTrue(mapper.IsSoftwareGLRenderer(renderer))
+            self.assertEqual(mapper.GetLastMethod(), mapper.CPURayCast)
+            self.assertEqual(mapper.GetLastFallbackReasonCode(), mapper.SoftwareGL)
+            self.assertIn("software rasterizer", mapper.GetLastFallbackReason())
+        else:
+            self.assertNotEqual(mapper.GetLastMethod(), mapper.CPURayCast)
 
 
 if __name__ == "__main__":
