@@ -3,13 +3,16 @@
 //   rc-constant, rc-preint, rc-partial, rc-exact   vtkOpenGLTetraRayCastMapper (Weiler et al.
 //       2003 walk through face adjacency, Espinha & Celes compact data) in each integration
 //       mode; rc-exact-noskip: rc-exact without empty-space skipping (what skipping saves)
-//   auto   vtkTetraVolumeMapper (ray casting where it can run, cell projection otherwise)
+//   auto   vtkTetraVolumeMapper (the CPU ray caster on a software GL, else GPU ray casting where
+//          it can run, cell projection otherwise); "auto_method" says which one drew, and
+//          when the CPU caster did, "threads" and "ray_cast_ms" are given as for cpu-exact
 //   auto-tol  auto with an integration tolerance (the cheapest mode estimated to meet it)
 // Images are read back from the mapper's RGBA32F target (premultiplied, the volume alone),
 // outside the timed frames (ReadBackLastFloatImage), so no readback is in ms_per_frame.
 #include "tvBenchMethod.h"
 
 #include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraCPURayCastMapper.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraVolumeMapper.h"
 
@@ -23,6 +26,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <sstream>
+#include <thread>
 
 namespace tv
 {
@@ -66,6 +70,7 @@ public:
       m = this->Auto;
       this->Auto->SetIntegrationMode(this->Mode);
       this->Auto->SetIntegrationTolerance(this->Tolerance);
+      this->Auto->GetCPURayCastMapper()->SetNumberOfThreads(BenchThreads());
     }
     else
     {
@@ -107,10 +112,10 @@ public:
   {
     bool ok = this->Automatic ? this->Auto->ReadBackLastFloatImage()
                               : this->RC->ReadBackLastFloatImage();
-    if (!ok && this->Automatic && this->Auto->GetLastMethod() == vtkTetraVolumeMapper::CellProjection)
+    if (!ok && this->Automatic && this->Auto->GetLastMethod() != vtkTetraVolumeMapper::RayCast)
     {
-      // Auto drew this view with cell projection, which captures only within a frame: draw
-      // the same view again with the capture on (outside the timed frames).
+      // Auto drew this view with cell projection or the CPU caster, which capture only within
+      // a frame: draw the same view again with the capture on (outside the timed frames).
       this->Auto->CaptureFloatImageOn();
       this->Ctx.Window->Render();
       this->Ctx.Window->WaitForCompletion();
@@ -142,6 +147,13 @@ public:
   {
     BytesFigure f;
     vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    if (this->RanOnCPU())
+    {
+      f.Known = true;
+      f.BytesPerTet = 0.0;
+      f.Note = "auto ran the CPU ray caster: no GPU memory (the image is drawn as one texture)";
+      return f;
+    }
     if (this->Automatic && this->Auto->GetLastMethod() != vtkTetraVolumeMapper::RayCast)
     {
       f.Note = "auto fell back to cell projection: " + this->Auto->GetLastFallbackReason();
@@ -159,6 +171,12 @@ public:
     BytesFigure f;
     vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
     f.Known = true;
+    if (this->RanOnCPU())
+    {
+      f.BytesPerTet = this->Auto->GetCPURayCastMapper()->GetHostBytesPerTet();
+      f.Note = "auto ran the CPU ray caster: vtkTetraMesh model plus the caster's per-tet data";
+      return f;
+    }
     f.BytesPerTet = rc->GetHostBytesPerTet();
     f.Note = "vtkTetraMesh model plus the visibility flags";
     return f;
@@ -167,9 +185,12 @@ public:
   std::vector<std::pair<std::string, std::string>> Notes() const override
   {
     vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    vtkTetraGPUVolumeMapper* drew = this->RanOnCPU()
+      ? static_cast<vtkTetraGPUVolumeMapper*>(this->Auto->GetCPURayCastMapper())
+      : static_cast<vtkTetraGPUVolumeMapper*>(rc);
     std::vector<std::pair<std::string, std::string>> n = {
       { "integration", vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(
-                         rc->GetLastIntegrationMode()) },
+                         drew->GetLastIntegrationMode()) },
       { "step_bound_hits", std::to_string(rc->GetStepBoundHits()) },
       { "layers", std::to_string(rc->GetLastLayers()) },
       { "culled_tets", std::to_string(rc->GetCulledTets()) },
@@ -177,8 +198,11 @@ public:
     };
     if (this->Automatic)
     {
+      const int last = this->Auto->GetLastMethod();
       n.emplace_back("auto_method",
-        this->Auto->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting" : "cell projection");
+        last == vtkTetraVolumeMapper::RayCast
+          ? "ray casting"
+          : (last == vtkTetraVolumeMapper::CPURayCast ? "cpu ray casting" : "cell projection"));
       if (this->Tolerance > 0.0)
       {
         std::ostringstream t, e;
@@ -195,6 +219,18 @@ public:
     return n;
   }
 
+  std::vector<std::pair<std::string, double>> NumericNotes() const override
+  {
+    if (!this->RanOnCPU())
+    {
+      return {};
+    }
+    const int n = BenchThreads() > 0 ? BenchThreads()
+                                     : static_cast<int>(std::thread::hardware_concurrency());
+    return { { "threads", static_cast<double>(n) },
+      { "ray_cast_ms", this->Auto->GetCPURayCastMapper()->GetLastRayCastMilliseconds() } };
+  }
+
   void TearDown() override
   {
     if (this->Ctx.Renderer)
@@ -204,8 +240,18 @@ public:
   }
 
 private:
+  bool RanOnCPU() const
+  {
+    return this->Automatic && this->Auto->GetLastMethod() == vtkTetraVolumeMapper::CPURayCast;
+  }
+
+  /// The mapper whose errors and estimates count: the one auto drew with, or RC.
   vtkTetraGPUVolumeMapper* GPU() const
   {
+    if (this->RanOnCPU())
+    {
+      return this->Auto->GetCPURayCastMapper();
+    }
     return this->Automatic ? static_cast<vtkTetraGPUVolumeMapper*>(this->Auto->GetRayCastMapper())
                            : static_cast<vtkTetraGPUVolumeMapper*>(this->RC.Get());
   }
