@@ -31,6 +31,13 @@
 
 vtkStandardNewMacro(vtkTetraVolumeMapper);
 
+namespace
+{
+// The fraction of a frame's rays whose CPU walk may break before Auto takes the GPU methods
+// for the mesh's next frames.
+constexpr double MaxBrokenWalkFraction = 1e-3;
+}
+
 vtkTetraVolumeMapper::vtkTetraVolumeMapper()
 {
   this->RayCaster = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
@@ -351,12 +358,20 @@ bool vtkTetraVolumeMapper::RenderCPUIfChosen(
     this->DeclineCPU(this->CPUFailedReason);
     return false;
   }
-  if (this->CPUCaster->GetBrokenWalks() > 0 && this->Method == Auto)
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  const vtkIdType broken = this->CPUCaster->GetBrokenWalks();
+  if (this->Method == Auto && broken > 0 &&
+    static_cast<double>(broken) > MaxBrokenWalkFraction * std::max(1, vw) * std::max(1, vh))
   {
-    this->CPUFailedGrid = grid; // the next frames of this mesh take the GPU methods
+    // More than a stray ray (the caster warns of each frame's): the next frames of this mesh
+    // take the GPU methods. A few rays lost at an edge do not send a mesh to a GPU emulated
+    // on the CPU (measured: 1 ray of 262,144 on loxpost at 512 x 512, rmse 4e-8, where GPU
+    // ray casting took about 5x as long a frame).
+    this->CPUFailedGrid = grid;
     this->CPUFailedGridTime = grid->GetMTime();
-    this->CPUFailedReason = "the CPU ray caster's walk broke on " +
-      std::to_string(this->CPUCaster->GetBrokenWalks()) + " rays of an earlier frame of this mesh";
+    this->CPUFailedReason = "the CPU ray caster's walk broke on " + std::to_string(broken) +
+      " rays of an earlier frame of this mesh";
   }
   if (code == Timing)
   {

@@ -50,7 +50,7 @@
  *    The CPU caster draws no isosurfaces and has no (s_f, s_b, l) pre-integration table, so
  *    with SetIsoSurfaceMode != 0 or SetIntegrationMode(PreIntegrated) Auto keeps the GPU
  *    methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
- *    GetLastError) or whose walk broke on a frame. Why auto did not take the caster on a
+ *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take the caster on a
  *    software GL is logged once and kept (GetLastCPUDeclinedReason).
  * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto
  *    (default) resolves to Constant when the transfer function is constant
