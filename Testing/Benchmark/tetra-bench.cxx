@@ -16,6 +16,7 @@
 // --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
 // compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset; --backend egl
 // likewise execs tetra-bench-egl (TV_EGL, TetraVolumeEGL first: a GPU with no X server).
+// --gl-info prints the GL the backend gets (vendor, renderer, version) and runs nothing.
 #include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
@@ -369,6 +370,11 @@ int main(int argc, char* argv[])
   {
     sceneHelp += " " + s;
   }
+  sceneHelp += "; generated large scenes, only when named:";
+  for (const auto& s : tv::LargeSceneNames())
+  {
+    sceneHelp += " " + s;
+  }
   app.add_option("--scene", scenes, sceneHelp)->delimiter(',');
   app.add_option("--method", methods, methodHelp)->delimiter(',');
   auto* sizeOpt = app.add_option("--size", a.Size, "image width and height (suite: 128)")
@@ -397,6 +403,10 @@ int main(int argc, char* argv[])
   auto* timeoutOpt = app.add_option("--timeout-s", a.TimeoutS,
     "wall-clock bound per scene and method (seconds; default 600, suite 120)")
     ->check(CLI::PositiveNumber);
+  bool glInfo = false;
+  app.add_flag("--gl-info", glInfo,
+    "print the backend's GL vendor, renderer and version as JSON on stdout (no run); "
+    "exit 1 when no context can be made");
   std::string replot;
   app.add_option("--replot", replot,
     "draw --chart and/or --markdown from an existing tetra-bench JSON file (no run)");
@@ -437,6 +447,18 @@ int main(int argc, char* argv[])
     return ExecHeadless(a.Backend, argv[0], argv);
   }
 #endif
+  if (glInfo)
+  {
+    json info;
+    std::string error;
+    if (!tv::GLInfo(info, error))
+    {
+      std::cerr << "tetra-bench: --gl-info: " << error << "\n";
+      return 1;
+    }
+    std::cout << info.dump() << "\n";
+    return 0;
+  }
   if (a.Sort)
   {
     if (a.Json.empty())

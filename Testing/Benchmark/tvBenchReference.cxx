@@ -94,14 +94,14 @@ std::string TFText(vtkVolumeProperty* prop)
   return s;
 }
 
-std::string CacheDir()
+std::string ReferenceDir()
 {
-  return std::string(TETRAVOLUME_CACHE_DIR) + "/reference";
+  return tv::CacheDir() + "/reference";
 }
 
 bool LoadCache(const std::string& key, int w, int h, ReferenceImages& out)
 {
-  const std::string base = CacheDir() + "/" + key;
+  const std::string base = ReferenceDir() + "/" + key;
   std::ifstream bin(base + ".bin", std::ios::binary);
   std::ifstream meta(base + ".json");
   if (!bin || !meta)
@@ -142,8 +142,8 @@ bool LoadCache(const std::string& key, int w, int h, ReferenceImages& out)
 
 void SaveCache(const Scene& scene, int w, int h, const ReferenceImages& r)
 {
-  vtksys::SystemTools::MakeDirectory(CacheDir());
-  const std::string base = CacheDir() + "/" + r.Key;
+  vtksys::SystemTools::MakeDirectory(ReferenceDir());
+  const std::string base = ReferenceDir() + "/" + r.Key;
   const std::string tmp = base + ".tmp" + std::to_string(getpid());
   {
     std::ofstream bin(tmp, std::ios::binary);

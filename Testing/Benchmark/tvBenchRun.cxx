@@ -206,6 +206,40 @@ vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& erro
   return window;
 }
 
+void DescribeWindow(vtkRenderWindow* window, json& machine)
+{
+  const char* report = window->ReportCapabilities();
+  const std::string caps = report ? report : "";
+  machine["gl_renderer"] = Capability(caps, "renderer");
+  machine["gl_version"] = Capability(caps, "version");
+  machine["gl_vendor"] = Capability(caps, "vendor");
+  machine["cpus"] = std::thread::hardware_concurrency();
+  machine["backend"] = BenchBackend();
+}
+
+bool GLInfo(json& info, std::string& error)
+{
+  vtkSmartPointer<vtkRenderWindow> window = MakeBenchWindow(64, 64, error);
+  if (!window)
+  {
+    return false;
+  }
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  window->Render(); // creates the context
+  info = json::object();
+  DescribeWindow(window, info);
+#if defined(TV_EGL)
+  info["context"] = tvEGLDescription(window);
+#endif
+  if (info.value("gl_renderer", "unknown") == "unknown")
+  {
+    error = "the " + std::string(BenchBackend()) + " window made no GL context";
+    return false;
+  }
+  return true;
+}
+
 const std::vector<std::string>& ResultFields()
 {
   static const std::vector<std::string> f = { "method", "status", "ms_per_frame",
@@ -268,12 +302,7 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   window->Render(); // creates the context
   if (machine)
   {
-    const std::string caps = window->ReportCapabilities() ? window->ReportCapabilities() : "";
-    (*machine)["gl_renderer"] = Capability(caps, "renderer");
-    (*machine)["gl_version"] = Capability(caps, "version");
-    (*machine)["gl_vendor"] = Capability(caps, "vendor");
-    (*machine)["cpus"] = std::thread::hardware_concurrency();
-    (*machine)["backend"] = BenchBackend();
+    DescribeWindow(window, *machine);
   }
 
   std::unique_ptr<BenchMethod> method = entry->Make();

@@ -76,6 +76,13 @@ const char* BenchBackend();
  */
 vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error);
 
+/// gl_vendor, gl_renderer, gl_version, cpus and backend of a window whose context exists.
+void DescribeWindow(vtkRenderWindow* window, nlohmann::json& machine);
+
+/// Make a small window of the backend and describe its GL (DescribeWindow's fields; under
+/// TV_EGL also "context": how the EGL context was made). False with `error` when no context.
+bool GLInfo(nlohmann::json& info, std::string& error);
+
 /// Write a premultiplied RGBA float image as an 8-bit PNG over a dark background.
 bool WriteCompositedPNG(const std::vector<float>& rgba, int w, int h, const std::string& file);
 

@@ -13,13 +13,42 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 TEST(Scenes, StandardNamesAreTheDesignTable)
 {
   const std::vector<std::string> expected = { "grid16", "grid32", "bluntfin", "loxpost",
     "combustion", "torus" };
   EXPECT_EQ(tv::StandardSceneNames(), expected);
+}
+
+TEST(Scenes, LargeScenesOnlyWhenNamed)
+{
+  const std::vector<std::string> large = tv::LargeSceneNames();
+  EXPECT_EQ(large, std::vector<std::string>{ "big10m" });
+  for (const auto& list : { tv::StandardSceneNames(), tv::StabilitySceneNames(), tv::AllSceneNames() })
+  {
+    EXPECT_EQ(std::count(list.begin(), list.end(), "big10m"), 0);
+  }
+}
+
+TEST(Scenes, DataAndCacheFoldersFollowTheEnvironment)
+{
+  const std::string data = tv::DataDir(), cache = tv::CacheDir();
+  setenv("TETRAVOLUME_DATA_DIR", "/nonexistent/data", 1);
+  setenv("TETRAVOLUME_CACHE_DIR", "/nonexistent/cache", 1);
+  EXPECT_EQ(tv::DataFile("bluntfin/x.bin"), "/nonexistent/data/bluntfin/x.bin");
+  EXPECT_EQ(tv::CacheDir(), "/nonexistent/cache");
+  tv::Scene s;
+  std::string error;
+  EXPECT_FALSE(tv::MakeScene("bluntfin", s, error));
+  EXPECT_NE(error.find("/nonexistent/data"), std::string::npos) << error;
+  unsetenv("TETRAVOLUME_DATA_DIR");
+  unsetenv("TETRAVOLUME_CACHE_DIR");
+  EXPECT_EQ(tv::DataDir(), data);
+  EXPECT_EQ(tv::CacheDir(), cache);
 }
 
 TEST(Scenes, DesignTetCounts)

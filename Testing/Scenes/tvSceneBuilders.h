@@ -12,6 +12,7 @@ bool BuildGrid16(Scene&, std::string&);
 bool BuildGrid32(Scene&, std::string&);
 bool BuildGrid64(Scene&, std::string&);
 bool BuildBig(Scene&, std::string&);
+bool BuildBig10M(Scene&, std::string&);
 bool BuildBluntFin(Scene&, std::string&);
 bool BuildLoxPost(Scene&, std::string&);
 bool BuildCombustion(Scene&, std::string&);

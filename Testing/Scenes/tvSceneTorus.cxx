@@ -51,7 +51,7 @@ double TorusField(const double x[3])
 std::string CacheFile()
 {
   std::ostringstream name;
-  name << TETRAVOLUME_CACHE_DIR << "/torus_R" << RingRadius << "_r" << TubeRadius << "_" << SurfaceU
+  name << CacheDir() << "/torus_R" << RingRadius << "_r" << TubeRadius << "_" << SurfaceU
        << "x" << SurfaceV << "_q" << Quality << "_a" << MaxVolume << "_v" << Version << ".vtu";
   return name.str();
 }

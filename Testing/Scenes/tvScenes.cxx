@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 namespace tv
@@ -34,7 +35,8 @@ enum Kind
 {
   Standard,  // the design's benchmark scenes
   Extra,     // larger scenes for scaling curves
-  Stability  // adversarial scenes of the stability suite
+  Stability, // adversarial scenes of the stability suite
+  Large      // generated scenes of millions of tets: built only when named
 };
 
 struct Entry
@@ -74,6 +76,7 @@ const Entry Table[] = {
   { "tangled", BuildTangled, Stability, "hexahedra whose displaced nodes fold elements: inverted, overlapping tets" },
   { "crumpled", BuildCrumpled, Stability, "a crumpled one-element-thick shell penetrating a second part" },
   { "layers100", BuildLayers100, Stability, "100 separate thin plates: more boundary layers than MaxLayers" },
+  { "big10m", BuildBig10M, Large, "a 119^3-cube grid, 10,111,134 tets, analytic field (generated)" },
 };
 
 double Field(double x, double y, double z)
@@ -129,9 +132,21 @@ bool BuildGrid(Scene& s, int n)
 }
 } // namespace
 
+std::string DataDir()
+{
+  const char* d = std::getenv("TETRAVOLUME_DATA_DIR");
+  return d && *d ? std::string(d) : std::string(TETRAVOLUME_DATA_DIR);
+}
+
+std::string CacheDir()
+{
+  const char* d = std::getenv("TETRAVOLUME_CACHE_DIR");
+  return d && *d ? std::string(d) : std::string(TETRAVOLUME_CACHE_DIR);
+}
+
 std::string DataFile(const std::string& relative)
 {
-  return std::string(TETRAVOLUME_DATA_DIR) + "/" + relative;
+  return DataDir() + "/" + relative;
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n)
@@ -161,6 +176,7 @@ bool BuildGrid16(Scene& s, std::string&) { return BuildGrid(s, 16); }
 bool BuildGrid32(Scene& s, std::string&) { return BuildGrid(s, 32); }
 bool BuildGrid64(Scene& s, std::string&) { return BuildGrid(s, 64); }
 bool BuildBig(Scene& s, std::string&) { return BuildGrid(s, 64); }
+bool BuildBig10M(Scene& s, std::string&) { return BuildGrid(s, 119); }
 
 bool BuildBluntFin(Scene& s, std::string& e)
 {
@@ -175,40 +191,42 @@ bool BuildCombustion(Scene& s, std::string& e)
   return ReadPlot3D(s, "combustion", "combxyz.bin", "combq.bin", 100, "Density", false, e);
 }
 
-std::vector<std::string> StandardSceneNames()
+namespace
+{
+/// The names of the table's scenes whose group `keep` accepts, in table order.
+template <typename Keep>
+std::vector<std::string> NamesOf(Keep keep)
 {
   std::vector<std::string> names;
   for (const auto& e : Table)
   {
-    if (e.Group == Standard)
+    if (keep(e.Group))
     {
       names.emplace_back(e.Name);
     }
   }
   return names;
+}
+} // namespace
+
+std::vector<std::string> StandardSceneNames()
+{
+  return NamesOf([](Kind k) { return k == Standard; });
 }
 
 std::vector<std::string> StabilitySceneNames()
 {
-  std::vector<std::string> names;
-  for (const auto& e : Table)
-  {
-    if (e.Group == Stability)
-    {
-      names.emplace_back(e.Name);
-    }
-  }
-  return names;
+  return NamesOf([](Kind k) { return k == Stability; });
 }
 
 std::vector<std::string> AllSceneNames()
 {
-  std::vector<std::string> names;
-  for (const auto& e : Table)
-  {
-    names.emplace_back(e.Name);
-  }
-  return names;
+  return NamesOf([](Kind k) { return k != Large; });
+}
+
+std::vector<std::string> LargeSceneNames()
+{
+  return NamesOf([](Kind k) { return k == Large; });
 }
 
 vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance)

@@ -64,8 +64,10 @@ struct Scene
 std::vector<std::string> StandardSceneNames();
 /// The adversarial scenes of the stability suite.
 std::vector<std::string> StabilitySceneNames();
-/// Every scene the registry knows (standard, extra and stability).
+/// Every scene the registry knows (standard, extra and stability), less the large ones.
 std::vector<std::string> AllSceneNames();
+/// The large generated scenes (big10m: 10M tets), built only when named: in no list above.
+std::vector<std::string> LargeSceneNames();
 
 /// Build scene `name`; false with `error` set when it cannot be built.
 bool MakeScene(const std::string& name, Scene& scene, std::string& error);
@@ -87,7 +89,14 @@ void ApplyPose(const CameraPose& pose, vtkCamera* camera);
 /// Fill the scene's framing (center, radius, distance) from its grid's bounds.
 void FrameScene(Scene& scene);
 
-/// Path of a data file shipped in Testing/Data.
+/// The data folder (Testing/Data): $TETRAVOLUME_DATA_DIR when set, else the source tree's.
+std::string DataDir();
+
+/// The cache folder (TetGen meshes, reference images): $TETRAVOLUME_CACHE_DIR when set, else
+/// the build's cache/.
+std::string CacheDir();
+
+/// Path of a data file shipped in Testing/Data (under DataDir()).
 std::string DataFile(const std::string& relative);
 
 /// Structured grids: (n+1)^3 points over [0,1]^3 with the analytic field, 6 tets per cube.
