@@ -102,6 +102,17 @@ if (TARGET tetra-bench-egl)
     ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 400 LABELS "headless")
 endif ()
 
+# The GPU bundle (./run gpu-bundle) staged from this build: its libraries close tetra-bench-egl's
+# closure but glibc and GLVND, gpu-check.sh stops on llvmpipe unless allowed, and its quick run
+# works from the bundle alone (Testing/Headless/Bundle/check-bundle-stage.sh).
+if (TARGET tetra-bench-egl)
+  add_test(NAME Headless.GPUBundle
+    COMMAND bash "${CMAKE_SOURCE_DIR}/Testing/Headless/Bundle/check-bundle-stage.sh"
+      "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/gpu-bundle-check")
+  set_tests_properties(Headless.GPUBundle PROPERTIES
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:" TIMEOUT 300 LABELS "headless")
+endif ()
+
 # --backend osmesa renders the same images as the X backend (Xvfb here) with no X server.
 if (TARGET tetra-bench-osmesa)
   add_executable(tetra-bench-compare tetra-bench-compare.cxx)

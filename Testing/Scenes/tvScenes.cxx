@@ -76,7 +76,7 @@ const Entry Table[] = {
   { "tangled", BuildTangled, Stability, "hexahedra whose displaced nodes fold elements: inverted, overlapping tets" },
   { "crumpled", BuildCrumpled, Stability, "a crumpled one-element-thick shell penetrating a second part" },
   { "layers100", BuildLayers100, Stability, "100 separate thin plates: more boundary layers than MaxLayers" },
-  { "big10m", BuildBig10M, Large, "a 119^3-cube grid, 10,111,134 tets, analytic field (generated)" },
+  { "big10m", BuildBig10M, Large, "a 119^3-cube grid, 6 tets per cube (10.1M tets), analytic field (generated)" },
 };
 
 double Field(double x, double y, double z)
