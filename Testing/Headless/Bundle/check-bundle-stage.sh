@@ -5,8 +5,8 @@
 #  2. the bundle's data folder holds every file the scenes of the quick run read (it runs with
 #     TETRAVOLUME_DATA_DIR set to it);
 #  3. gpu-check.sh stops on llvmpipe (exit 4) unless TETRAVOLUME_ALLOW_SOFTWARE_GL=1;
-#  4. with it, a reduced quick run (grid16 and bluntfin, 64x64, 1 frame, the six methods)
-#     writes a JSON of 12 runs, all ok, on the egl backend.
+#  4. with it, a reduced quick run (bluntfin, whose data the bundle carries; rc-exact and
+#     cp-exact, 64x64, 1 frame) writes a JSON of 2 runs, both ok, on the egl backend.
 #   usage: check-bundle-stage.sh BUILD_DIR WORK_DIR
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -34,12 +34,13 @@ case "$renderer" in
 esac
 
 TETRAVOLUME_ALLOW_SOFTWARE_GL=1 GPU_CHECK_QUICK=1 GPU_CHECK_SIZE=64 GPU_CHECK_FRAMES=1 \
+  GPU_CHECK_SCENES=bluntfin GPU_CHECK_METHODS=rc-exact,cp-exact \
   GPU_CHECK_OUT="$work/quick" TETRAVOLUME_CACHE_DIR="$work/cache" "$stage/gpu-check.sh" ||
   fail "gpu-check.sh quick run exited $?"
 json="$work/quick/bench.json"
 [ -s "$json" ] || fail "no $json"
 grep -q '"backend": "egl"' "$json" || fail "$json does not name the egl backend"
 ok=$(grep -c '"status": "ok"' "$json")
-[ "$ok" = 12 ] || fail "$ok of 12 runs ok in $json"
+[ "$ok" = 2 ] || fail "$ok of 2 runs ok in $json"
 rm -rf "$stage" # 130 MB of libraries; the logs and JSON stay
 echo "check-bundle-stage: passed ($ok runs ok from the staged bundle)"

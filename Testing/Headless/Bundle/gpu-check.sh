@@ -18,7 +18,8 @@
 #   GPU_CHECK_OUT=DIR       the output folder
 #   GPU_CHECK_TIMEOUT=S     bound per scene and method, standard scenes (default 120 s; quick 600)
 #   GPU_CHECK_BIG_TIMEOUT=S bound per method on big10m (default 60 s)
-#   GPU_CHECK_SIZE=N, GPU_CHECK_FRAMES=N  another image size or frame count (the ctest's run)
+#   GPU_CHECK_SIZE=N, GPU_CHECK_FRAMES=N, GPU_CHECK_SCENES=a,b, GPU_CHECK_METHODS=a,b
+#                           another size, frame count, standard scene list or method list
 #   __EGL_VENDOR_LIBRARY_FILENAMES=/usr/share/glvnd/egl_vendor.d/10_nvidia.json  where GLVND
 #                           does not find the NVIDIA driver's EGL by itself (a container)
 #   EGL_PLATFORM, TV_EGL_DEVICE: see the EGL window (Testing/Headless/tvEGLWindow.h)
@@ -36,7 +37,7 @@
 set -u
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 say() { echo "gpu-check: $*"; }
-die() { echo "gpu-check: $*" >&2; exit "${2:-1}"; }
+die() { echo "gpu-check: $1" >&2; exit "${2:-1}"; }
 
 # Beside the archive: unpack it here, then run the unpacked copy.
 if [ ! -x "$here/bin/tetra-bench-egl" ]; then
@@ -100,6 +101,7 @@ else
   timeout=${GPU_CHECK_TIMEOUT:-120}
 fi
 size=${GPU_CHECK_SIZE:-$size} frames=${GPU_CHECK_FRAMES:-$frames}
+scenes=${GPU_CHECK_SCENES:-$scenes} methods=${GPU_CHECK_METHODS:-$methods}
 run() { # NAME SCENES TIMEOUT
   say "tetra-bench --backend egl --scene $2 --method $methods --size $size --frames $frames"
   "$bench" --backend egl --scene "$2" --method "$methods" --size "$size" --frames "$frames" \
