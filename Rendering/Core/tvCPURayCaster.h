@@ -4,8 +4,9 @@
  * @brief  The kernel of vtkTetraCPURayCastMapper: a fast multithreaded CPU ray caster
  *         of a vtkTetraMesh (GL-free, private).
  *
- * The same optical model and walk as vtkTetraReferenceRenderer (tvReferenceWalk.h), in a
- * form made for speed:
+ * The same optical model and walk as vtkTetraReferenceRenderer: the walk is tvWalk.h's,
+ * shared with the reference (tvReferenceWalk.h, double) and run here on float geometry
+ * (tvCPUWalk.h), in a form made for speed:
  *
  * - Per-mesh data built once (SetMesh): per tet its 4 vertex ids and its 4 neighbours packed
  *   with the neighbour's face back (32 bytes), the points in float relative to the mesh's

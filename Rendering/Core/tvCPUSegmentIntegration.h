@@ -279,6 +279,21 @@ inline bool IntegrateSegment(
   }
   return true;
 }
+/**
+ * The segment integrated as IntegrateSegment and composited behind acc (premultiplied,
+ * front to back). False (acc untouched) when the segment is transparent.
+ */
+inline bool IntegrateAndComposite(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4])
+{
+  float piece[4];
+  if (!IntegrateSegment(tf, mode, sf, sb, length, piece))
+  {
+    return false;
+  }
+  Composite(acc, piece);
+  return true;
+}
 } // namespace cpu
 } // namespace tv
 

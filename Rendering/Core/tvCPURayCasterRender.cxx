@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// tv::CPURayCaster::Render: tiles of pixels under vtkSMPTools, one ray per pixel.
+#include "tvCPUWalk.h"
+
+#if __has_include("vtkSMP.h")
+#include "vtkSMP.h" // VTK_SMP_ENABLE_STDTHREAD (VTK >= 9.1)
+#endif
+#include "vtkSMPTools.h"
+#include "vtkVersionMacros.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdlib>
+#include <functional>
+
+namespace tv
+{
+namespace
+{
+constexpr int Tile = 16;
+
+// A point of normalized device coordinates (x, y, z) in world coordinates.
+struct Unprojector
+{
+  const double* M; // row-major inverse composite projection
+
+  void operator()(double x, double y, double z, double p[3]) const
+  {
+    double q[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      q[r] = M[4 * r] * x + M[4 * r + 1] * y + M[4 * r + 2] * z + M[4 * r + 3];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = q[k] / q[3];
+    }
+  }
+};
+
+// Does a pixel's near point lie in the mesh's box? Then rays may start inside the mesh.
+bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unproject, int w, int h)
+{
+  const double pad = 1e-6 * I.Diag;
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      double p[3];
+      unproject(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, p);
+      bool in = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double x = p[k] - I.Center[k];
+        in = in && x >= I.Bounds[2 * k] - pad && x <= I.Bounds[2 * k + 1] + pad;
+      }
+      if (in)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Pixel (i, j)'s ray through the frame; false when its walk broke.
+bool TracePixel(cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unprojector& unproject,
+  int i, int j)
+{
+  const int w = fr.Width, h = fr.Height;
+  const size_t pix = static_cast<size_t>(j) * w + i;
+  const double x = 2.0 * (i + 0.5) / w - 1.0;
+  const double y = 2.0 * (j + 0.5) / h - 1.0;
+  double p0[3], p1[3];
+  unproject(x, y, -1.0, p0);
+  unproject(x, y, 1.0, p1);
+  const double d[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+  double tmax = 1.0;
+  if (fr.WindowDepth && fr.WindowDepth[pix] < 1.0f)
+  {
+    double q[3];
+    unproject(x, y, 2.0 * fr.WindowDepth[pix] - 1.0, q);
+    const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    tmax = ((q[0] - p0[0]) * d[0] + (q[1] - p0[1]) * d[1] + (q[2] - p0[2]) * d[2]) / dd;
+  }
+  return walker.Trace(p0, d, 0.0, tmax, fr.Mode, fr.Termination, nullptr, fr.RGBA + 4 * pix);
+}
+
+// Run work on `threads` threads (<= 0: all cores) of vtkSMPTools' threaded backend.
+void RunThreaded(int threads, const std::function<void()>& work)
+{
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+  std::string backend = vtkSMPTools::GetBackend();
+#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
+  // A build whose default backend is Sequential (Debian's ParaView) would render on one core.
+  if (backend == "Sequential" && !std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    backend = "STDThread";
+  }
+#endif
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::max(threads, 0), backend, false }, work);
+#else
+  (void)threads;
+  work();
+#endif
+}
+} // namespace
+
+vtkIdType CPURayCaster::Render(const Frame& fr)
+{
+  Impl& I = *this->I;
+  const int w = fr.Width, h = fr.Height;
+  if (w <= 0 || h <= 0 || !fr.RGBA || !fr.InverseComposite || I.Tets.empty())
+  {
+    return 0;
+  }
+  const Unprojector unproject{ fr.InverseComposite };
+  if (!I.HaveTetTree.load() && NearPlaneMeetsMesh(I, unproject, w, h))
+  {
+    this->PrepareInside();
+  }
+  const int tx = (w + Tile - 1) / Tile, ty = (h + Tile - 1) / Tile;
+  std::atomic<vtkIdType> broken{ 0 };
+  auto tiles = [&](vtkIdType t0, vtkIdType t1) {
+    cpu::RayWalker walker(I);
+    vtkIdType localBroken = 0;
+    for (vtkIdType t = t0; t < t1; ++t)
+    {
+      const int i0 = static_cast<int>(t % tx) * Tile, j0 = static_cast<int>(t / tx) * Tile;
+      const int i1 = std::min(i0 + Tile, w), j1 = std::min(j0 + Tile, h);
+      for (int j = j0; j < j1; ++j)
+      {
+        for (int i = i0; i < i1; ++i)
+        {
+          localBroken += TracePixel(walker, fr, unproject, i, j) ? 0 : 1;
+        }
+      }
+    }
+    broken += localBroken;
+  };
+  RunThreaded(fr.Threads,
+    [&]() { vtkSMPTools::For(0, static_cast<vtkIdType>(tx) * ty, 1, tiles); });
+  return broken;
+}
+} // namespace tv

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvCPUWalk.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tv
+{
+namespace cpu
+{
+bool RayWalker::SetRay(
+  const double origin[3], const double dir[3], double tmin, double tmax, double& zmin, double& zmax)
+{
+  const double DD = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
+  if (!(tmax > tmin) || !(DD > 0.0) || !std::isfinite(DD))
+  {
+    return false;
+  }
+  this->Len = std::sqrt(DD);
+  // The frame's origin: the point of the line nearest the mesh centre.
+  double rel[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    rel[k] = C.Center[k] - origin[k];
+  }
+  this->Tc = (rel[0] * dir[0] + rel[1] * dir[1] + rel[2] * dir[2]) / DD;
+  double d[3], e1[3], e2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = dir[k] / this->Len;
+    this->Od[k] = origin[k] + this->Tc * dir[k] - C.Center[k];
+    this->O[k] = static_cast<float>(this->Od[k]);
+    this->Od[k] = this->O[k];
+  }
+  // e1 perpendicular to d, e2 = d x e1 (so that e1 x e2 = d).
+  const int a = std::fabs(d[0]) <= std::fabs(d[1]) && std::fabs(d[0]) <= std::fabs(d[2])
+    ? 0
+    : (std::fabs(d[1]) <= std::fabs(d[2]) ? 1 : 2);
+  double ax[3] = { 0, 0, 0 };
+  ax[a] = 1.0;
+  e1[0] = ax[1] * d[2] - ax[2] * d[1];
+  e1[1] = ax[2] * d[0] - ax[0] * d[2];
+  e1[2] = ax[0] * d[1] - ax[1] * d[0];
+  const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (double& x : e1)
+  {
+    x /= n1;
+  }
+  e2[0] = d[1] * e1[2] - d[2] * e1[1];
+  e2[1] = d[2] * e1[0] - d[0] * e1[2];
+  e2[2] = d[0] * e1[1] - d[1] * e1[0];
+  for (int k = 0; k < 3; ++k)
+  {
+    this->E[0][k] = static_cast<float>(e1[k]);
+    this->E[1][k] = static_cast<float>(e2[k]);
+    this->E[2][k] = static_cast<float>(d[k]);
+    this->Dd[k] = this->E[2][k];
+  }
+  zmin = (tmin - this->Tc) * this->Len;
+  zmax = (tmax - this->Tc) * this->Len;
+  return true;
+}
+
+bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, double tmax,
+  int mode, double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
+{
+  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+  double zmin, zmax;
+  if (!this->SetRay(origin, dir, tmin, tmax, zmin, zmax))
+  {
+    return true;
+  }
+  const float stop = static_cast<float>(std::min(termination, 2.0));
+  return tv::walk::Walk(*this, this->Chain, zmin, zmax,
+    [&](vtkIdType cur, double z0, double z1, float s0, float s1) {
+      if (segs)
+      {
+        segs->push_back({ cur, this->Tc + z0 / this->Len, this->Tc + z1 / this->Len, s0, s1 });
+      }
+      // The segment's integration and its compositing: the one call per segment.
+      return cpu::IntegrateAndComposite(C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba) &&
+        rgba[3] >= stop;
+    });
+}
+} // namespace cpu
+} // namespace tv

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvCPUWalk.h
+ * @brief  The per-mesh data of tv::CPURayCaster and its walk of one ray in float (GL-free,
+ *         private).
+ *
+ * Impl holds what SetMesh builds (tvCPURayCasterMesh.cxx). RayWalker is the float geometry
+ * of the shared walk (tvWalk.h): every vertex is transformed once per visit to a ray frame,
+ * (x, y) across the ray and z along it, and the Plücker side of an edge a -> b is the 2D cross
+ * product a.x b.y - a.y b.x evaluated in double from the float coordinates. Both products are
+ * exact in double, so the sign is the exact sign of the projected configuration; every tet
+ * sees the same projected vertices, so the sides are exactly antisymmetric and realisable by a
+ * real line, and the walk is watertight with no id ordering and no exact-arithmetic fallback.
+ */
+#ifndef tvCPUWalk_h
+#define tvCPUWalk_h
+
+#include "tvCPURayCaster.h"
+#include "tvCPUSegmentIntegration.h"
+#include "tvWalk.h"
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+namespace tv
+{
+struct CPURayCaster::Impl
+{
+  // Topology (per mesh).
+  std::vector<TetRecord> Tets;
+  std::vector<float> P; // 3 per point, relative to Center
+  double Center[3] = { 0, 0, 0 };
+  double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // relative to Center
+  double Diag = 1.0;
+  std::vector<int64_t> Boundary;
+  tv::BVH BoundaryTree;
+  tv::BVH TetTree;
+  std::atomic<bool> HaveTetTree{ false };
+  std::mutex TreeLock;
+  bool Overlaps = false;
+  vtkIdType MaxSteps = 1000;
+  // Scalars (per mesh and array).
+  std::vector<float> S;
+  bool PointScalars = true;
+  // Transfer function.
+  cpu::TransferFunction TF;
+
+  const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
+
+  /// x relative to Center.
+  vtkIdType Locate(const double x[3], double lambda[4]) const
+  {
+    if (!this->HaveTetTree.load())
+    {
+      return -1;
+    }
+    return tv::walk::Locate(this->TetTree, x, -1e-7, 1e-6,
+      [this](int64_t t, double p[4][3]) {
+        for (int i = 0; i < 4; ++i)
+        {
+          const float* q = this->Pt(this->Tets[t].V[i]);
+          p[i][0] = q[0];
+          p[i][1] = q[1];
+          p[i][2] = q[2];
+        }
+      },
+      lambda);
+  }
+};
+
+namespace cpu
+{
+// The Plücker side of a -> b for the ray through the frame's origin along +z: exact sign.
+inline double Side(const float* a, const float* b)
+{
+  return static_cast<double>(a[0]) * b[1] - static_cast<double>(a[1]) * b[0];
+}
+
+// The walk of one ray in its frame: x, y across the ray, z the distance along it from O.
+struct RayWalker
+{
+  using Real = float;
+  const CPURayCaster::Impl& C;
+  float O[3];          // origin of the frame, relative to the mesh centre
+  float E[3][3];       // e1, e2, unit direction (right-handed)
+  double Od[3], Dd[3]; // the same in double for the BVH (t = z)
+  double Eps = 0.0, ZeroStep = 0.0, RecoverStep = 0.0;
+  bool Overlaps = false, PointScalars = true;
+  vtkIdType MaxSteps = 0;
+  double Tc = 0.0, Len = 1.0; // ray parameter t = Tc + z / Len
+  tv::walk::Chain Chain;
+
+  explicit RayWalker(const CPURayCaster::Impl& c)
+    : C(c)
+    , Eps(1e-6 * c.Diag)
+    , RecoverStep(1e-5 * c.Diag)
+    , Overlaps(c.Overlaps)
+    , PointScalars(c.PointScalars)
+    , MaxSteps(c.MaxSteps)
+  {
+  }
+
+  void ToFrame(int32_t id, float x[3]) const
+  {
+    const float* p = C.Pt(id);
+    const float a = p[0] - O[0], b = p[1] - O[1], c = p[2] - O[2];
+    x[0] = a * E[0][0] + b * E[0][1] + c * E[0][2];
+    x[1] = a * E[1][0] + b * E[1][1] + c * E[1][2];
+    x[2] = a * E[2][0] + b * E[2][1] + c * E[2][2];
+  }
+
+  // tv::walk geometry.
+  const int32_t* Vertices(vtkIdType t) const { return C.Tets[t].V; }
+  int Back(vtkIdType t, int f) const { return C.Tets[t].N[f] & 3; }
+  float CellScalar(vtkIdType t) const { return C.S[t]; }
+  float ScalarAt(vtkIdType tet, const int32_t* ids, const double* w, int n) const
+  {
+    if (!this->PointScalars)
+    {
+      return C.S[tet];
+    }
+    float s = 0.0f;
+    for (int k = 0; k < n; ++k)
+    {
+      s += static_cast<float>(w[k]) * C.S[ids[k]];
+    }
+    return s;
+  }
+
+  void LoadTet(vtkIdType t, double side[4][4], double z[4], int32_t nb[4]) const
+  {
+    const CPURayCaster::TetRecord& r = C.Tets[t];
+    float X[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      this->ToFrame(r.V[k], X[k]);
+      z[k] = X[k][2];
+      nb[k] = r.N[k] >= 0 ? (r.N[k] >> 2) : -1;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      side[i][i] = 0.0;
+      for (int j = i + 1; j < 4; ++j)
+      {
+        side[i][j] = Side(X[i], X[j]);
+        side[j][i] = -side[i][j];
+      }
+    }
+  }
+
+  vtkIdType Locate(double z, bool start, float& s) const
+  {
+    double x[3], lambda[4];
+    bool inBox = C.HaveTetTree.load();
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = this->Od[k] + z * this->Dd[k];
+      const double pad = 1e-6 * C.Diag;
+      inBox = inBox && x[k] >= C.Bounds[2 * k] - pad && x[k] <= C.Bounds[2 * k + 1] + pad;
+    }
+    const vtkIdType t = (!start || inBox) ? C.Locate(x, lambda) : -1;
+    if (t >= 0)
+    {
+      s = this->ScalarAt(t, C.Tets[t].V, lambda, 4);
+    }
+    return t;
+  }
+
+  template <class Leaf>
+  void BoundaryFaces(double lo, double& hi, Leaf&& leaf) const
+  {
+    C.BoundaryTree.Ray(this->Od, this->Dd, lo, hi, [&](int64_t item, double& h) {
+      const int64_t bf = C.Boundary[item];
+      const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
+      const int f = static_cast<int>(bf & 3);
+      const int32_t* v = C.Tets[t].V;
+      const int* fv = vtkTetraMesh::FaceVertex[f];
+      const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
+      float X[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        this->ToFrame(ids[k], X[k]);
+      }
+      const double e[3] = { Side(X[0], X[1]), Side(X[1], X[2]), Side(X[2], X[0]) };
+      const double zv[3] = { X[0][2], X[1][2], X[2][2] };
+      leaf(t, f, ids, e, zv, h);
+    });
+  }
+
+  /// The frame of the ray origin + t dir; false for a degenerate one. [zmin, zmax]: [tmin, tmax].
+  bool SetRay(const double origin[3], const double dir[3], double tmin, double tmax,
+    double& zmin, double& zmax);
+
+  /**
+   * Trace origin + t dir over [tmin, tmax]. rgba: premultiplied, front to back; stops once
+   * alpha >= termination (> 1: never). segs: the segments (tests).
+   */
+  bool Trace(const double origin[3], const double dir[3], double tmin, double tmax, int mode,
+    double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4]);
+};
+} // namespace cpu
+} // namespace tv
+
+#endif

@@ -1,0 +1,438 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file   tvWalk.h
+ * @brief  The tet-to-tet ray walk shared by vtkTetraReferenceRenderer (double, tvReferenceWalk.h)
+ *         and the CPU ray caster (float, tvCPUWalk.h) (GL-free, private).
+ *
+ * Platis & Theoharis, "Fast Ray-Tetrahedron Intersection Using Plücker Coordinates" (JGT
+ * 8(4), 2003): the exit face of a tet is chosen from the Plücker sides of its six edges.
+ * The walk is written once here, templated on a geometry G that supplies the sides of a
+ * tet's edges and the ray parameters of its vertices in its own precision:
+ *
+ * - `using Real`: the scalar type of the mesh's scalars (float or double);
+ * - `Eps`, `ZeroStep`, `RecoverStep` (ray-parameter tolerances), `Overlaps`, `MaxSteps`,
+ *   `PointScalars`;
+ * - `LoadTet(t, side[4][4], z[4], nb[4])`: the antisymmetric sides of the tet's edges
+ *   (i -> j), the ray parameters of its vertices and its neighbours' tet ids (-1: boundary);
+ * - `Vertices(t)`, `Back(t, f)` (the neighbour's face back to t), `ScalarAt(t, ids, w, n)`,
+ *   `CellScalar(t)`;
+ * - `Locate(z, boxCheck, tet, s)`: the tet containing the ray's point at z (-1: none);
+ * - `BoundaryFaces(lo, hi, leaf)`: the boundary faces the ray may cross in [lo, hi], each
+ *   as leaf(t, f, ids[3], sides[3], z[3], hi&).
+ *
+ * The tie rules (rays through edges and vertices, flat and inverted tets, the chain of
+ * tets visited at one parameter, re-entry of non-convex meshes and the entry-order re-entry
+ * of overlapping meshes) live in ExitFace, NextEntry and Walk, so both precisions follow
+ * them identically.
+ */
+#ifndef tvWalk_h
+#define tvWalk_h
+
+#include "tvBVH.h"
+#include "tvRayTet.h"
+#include "vtkTetraMesh.h"
+#include "vtkType.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace tv
+{
+namespace walk
+{
+constexpr int MaxChain = 96; // tets visited at one ray parameter (around a vertex)
+
+/// The tets visited at the current ray parameter (zero-length steps around an edge or vertex).
+struct Chain
+{
+  vtkIdType T[MaxChain];
+  int N = 0;
+
+  bool Has(vtkIdType t) const
+  {
+    for (int i = 0; i < this->N; ++i)
+    {
+      if (this->T[i] == t)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void Push(vtkIdType t, bool& ok)
+  {
+    if (this->N >= MaxChain)
+    {
+      ok = false;
+      this->N = 0;
+    }
+    this->T[this->N++] = t;
+  }
+};
+
+/// Six times the signed volume of the tet (a, b, c, d).
+inline double Volume6(const double* a, const double* b, const double* c, const double* d)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+    u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+/// Barycentric coordinates of x in the tet p; false for a degenerate tet.
+inline bool Barycentric(const double p[4][3], const double x[3], double l[4])
+{
+  const double vol = Volume6(p[0], p[1], p[2], p[3]);
+  double e = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    e = std::max(e, std::fabs(p[1][i] - p[0][i]) + std::fabs(p[2][i] - p[0][i]) +
+        std::fabs(p[3][i] - p[0][i]));
+  }
+  if (!(std::fabs(vol) > 1e-12 * e * e * e))
+  {
+    return false;
+  }
+  l[0] = Volume6(x, p[1], p[2], p[3]) / vol;
+  l[1] = Volume6(p[0], x, p[2], p[3]) / vol;
+  l[2] = Volume6(p[0], p[1], x, p[3]) / vol;
+  l[3] = Volume6(p[0], p[1], p[2], x) / vol;
+  return true;
+}
+
+/**
+ * The tet of `tree` containing x, with its barycentric coordinates: the one whose smallest
+ * coordinate is largest and above `floor`, searched until one is above `good` (well inside).
+ * corners(t, p): tet t's vertices in double. -1 when none.
+ */
+template <class Corners>
+vtkIdType Locate(const tv::BVH& tree, const double x[3], double floor, double good,
+  Corners&& corners, double lambda[4])
+{
+  if (tree.Empty())
+  {
+    return -1;
+  }
+  vtkIdType best = -1;
+  double bestMin = floor;
+  tree.Point(x, [&](int64_t t) {
+    double p[4][3], l[4];
+    corners(t, p);
+    if (!Barycentric(p, x, l))
+    {
+      return false;
+    }
+    const double m = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+    if (m > bestMin)
+    {
+      bestMin = m;
+      best = t;
+      std::copy(l, l + 4, lambda);
+    }
+    return m > good; // well inside: no better answer
+  });
+  return best;
+}
+
+/// The sides of face f's edges in its winding.
+inline void FaceSides(const double side[4][4], int f, double e[3])
+{
+  const int* fv = vtkTetraMesh::FaceVertex[f];
+  e[0] = side[fv[0]][fv[1]];
+  e[1] = side[fv[1]][fv[2]];
+  e[2] = side[fv[2]][fv[0]];
+}
+
+/**
+ * The face through which the ray leaves a tet entered through `entry` (-1: none), with the
+ * crossing's barycentric weights w (of the face's vertices in FaceVertex order); -1 when
+ * every way out leads back into the chain. nb: the neighbours' tet ids (-1: boundary).
+ */
+inline int ExitFace(
+  const double side[4][4], int entry, const int32_t nb[4], const Chain& chain, double w[3])
+{
+  // The ray leaves through the other layer of faces than the one it entered by: for a
+  // positively oriented tet the entry is Entering and the exit Leaving; a flat or inverted
+  // tet has its windings reversed, so the entry face's own class decides.
+  tv::Crossing out = tv::Crossing::Leaving;
+  double e[3];
+  if (entry >= 0)
+  {
+    FaceSides(side, entry, e);
+    if (tv::Classify(e[0], e[1], e[2]) == tv::Crossing::Leaving)
+    {
+      out = tv::Crossing::Entering;
+    }
+  }
+  // Fast path: one face whose interior the ray leaves through, into a tet not in the chain
+  // (the unique best key of the rules below).
+  if (out == tv::Crossing::Leaving)
+  {
+    int only = -1, count = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      FaceSides(side, f, e);
+      if (f != entry && e[0] > 0.0 && e[1] > 0.0 && e[2] > 0.0)
+      {
+        only = f;
+        ++count;
+      }
+    }
+    if (count == 1 && (nb[only] < 0 || !chain.Has(nb[only])))
+    {
+      FaceSides(side, only, e);
+      tv::CrossingWeights(e[0], e[1], e[2], w);
+      return only;
+    }
+  }
+  int best = -1;
+  double bestKey[4] = { 0, 0, 0, 0 };
+  double bestE[3] = { 0, 0, 0 };
+  for (int f = 0; f < 4; ++f)
+  {
+    if (f == entry || (nb[f] >= 0 && chain.Has(nb[f])))
+    {
+      continue;
+    }
+    FaceSides(side, f, e);
+    const tv::Crossing cr = tv::Classify(e[0], e[1], e[2]);
+    const double mn = std::min(e[0], std::min(e[1], e[2]));
+    const double mx = std::max(e[0], std::max(e[1], e[2]));
+    const double sum = e[0] + e[1] + e[2];
+    // Lexicographic key, smaller is better: the exit layer, then the entry layer (a
+    // zero-length step around an edge or a vertex), then a near miss; a crossing through
+    // the face's interior; an interior face; the most frontal face.
+    double key[4];
+    if (cr != tv::Crossing::None)
+    {
+      const bool leaving = cr == tv::Crossing::Leaving;
+      key[0] = cr == out ? 0 : 1;
+      key[1] = (leaving ? mn > 0 : mx < 0) ? 0 : 1;
+      key[3] = leaving ? -sum : sum;
+    }
+    else
+    {
+      const double a = std::fabs(e[0]) + std::fabs(e[1]) + std::fabs(e[2]);
+      key[0] = 2;
+      key[1] = 0;
+      key[3] = a > 0 ? -std::max(mn, -mx) / a : 1.0; // closest to crossing first
+    }
+    key[2] = nb[f] >= 0 ? 0 : 1;
+    if (best < 0 || std::lexicographical_compare(key, key + 4, bestKey, bestKey + 4))
+    {
+      best = f;
+      std::copy(key, key + 4, bestKey);
+      std::copy(e, e + 3, bestE);
+    }
+  }
+  if (best < 0)
+  {
+    return -1;
+  }
+  if (bestKey[0] == 2)
+  {
+    // A near miss (rounding at an edge): the nearest point of the face.
+    const double sgn = (bestE[0] + bestE[1] + bestE[2]) >= 0 ? 1.0 : -1.0;
+    for (double& x : bestE)
+    {
+      x = std::max(sgn * x, 0.0);
+    }
+    if (bestE[0] + bestE[1] + bestE[2] == 0.0)
+    {
+      bestE[0] = bestE[1] = bestE[2] = 1.0;
+    }
+  }
+  tv::CrossingWeights(bestE[0], bestE[1], bestE[2], w);
+  return best;
+}
+
+/**
+ * The nearest boundary face entered through at z >= zlo (not a tet of the chain); when
+ * `ordered` (overlaps), the first in (z, tet) order strictly after (zlo, afterTet).
+ */
+template <class G>
+bool NextEntry(const G& g, const Chain& chain, double zlo, double zhi, vtkIdType& tet, int& face,
+  double& z, typename G::Real& s, bool ordered = false, vtkIdType afterTet = -1)
+{
+  double best = zhi + g.Eps;
+  bool found = false;
+  double thi = best;
+  g.BoundaryFaces(zlo - g.Eps, thi,
+    [&](vtkIdType t, int f, const int32_t ids[3], const double e[3], const double zv[3],
+      double& hi) {
+      if (tv::Classify(e[0], e[1], e[2]) != tv::Crossing::Entering)
+      {
+        return;
+      }
+      double w[3];
+      tv::CrossingWeights(e[0], e[1], e[2], w);
+      const double zf = w[0] * zv[0] + w[1] * zv[1] + w[2] * zv[2];
+      if (ordered)
+      {
+        // Entry order: strictly after (zlo, afterTet), the smallest (z, tet) first.
+        if (zf < zlo || (zf == zlo && t <= afterTet) || zf > best ||
+          (found && zf == best && t >= tet))
+        {
+          return;
+        }
+      }
+      else if (zf < zlo - g.Eps || zf >= best || chain.Has(t))
+      {
+        return;
+      }
+      best = zf;
+      hi = zf + g.Eps;
+      tet = t;
+      face = f;
+      s = g.ScalarAt(t, ids, w, 3);
+      found = true;
+    });
+  z = ordered ? best : std::max(best, zlo);
+  return found;
+}
+
+/// Where the walk is: the current tet, the face it entered by, the ray parameter and scalar.
+template <class Real>
+struct State
+{
+  vtkIdType Tet = -1;
+  int Entry = -1;
+  double Z = 0.0;
+  Real S = 0;
+};
+
+/**
+ * One step out of st.Tet: the exit face f and its crossing (z, scalar se) clipped to zmax.
+ * Returns f, or -1 when lost (every way out leads back into the chain).
+ */
+template <class G>
+int Step(const G& g, const Chain& chain, const State<typename G::Real>& st, double zmax,
+  double& ze, typename G::Real& se, bool& last, int32_t nb[4])
+{
+  using Real = typename G::Real;
+  double side[4][4], zv[4], w[3];
+  g.LoadTet(st.Tet, side, zv, nb);
+  const int f = ExitFace(side, st.Entry, nb, chain, w);
+  if (f < 0)
+  {
+    return -1;
+  }
+  const int* fv = vtkTetraMesh::FaceVertex[f];
+  ze = w[0] * zv[fv[0]] + w[1] * zv[fv[1]] + w[2] * zv[fv[2]];
+  if (ze <= st.Z + g.ZeroStep)
+  {
+    ze = st.Z; // through an edge or a vertex, or a flat tet: a zero-length step
+  }
+  const int32_t* v = g.Vertices(st.Tet);
+  const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
+  se = g.ScalarAt(st.Tet, ids, w, 3);
+  last = ze >= zmax;
+  if (last)
+  {
+    se = ze > st.Z ? st.S + (se - st.S) * static_cast<Real>((zmax - st.Z) / (ze - st.Z)) : st.S;
+    ze = zmax;
+  }
+  return f;
+}
+
+/**
+ * Walk the ray over [zmin, zmax]: visit(tet, z0, z1, s0, s1) for every segment of positive
+ * length in order (true: stop). Returns false when the walk broke (lost, step bound).
+ */
+template <class G, class Visit>
+bool Walk(const G& g, Chain& chain, double zmin, double zmax, Visit&& visit)
+{
+  using Real = typename G::Real;
+  bool ok = true;
+  chain.N = 0;
+  State<Real> st;
+  st.Z = zmin;
+  // Start: inside the mesh at the near point, or the first boundary face entered.
+  if ((st.Tet = g.Locate(zmin, true, st.S)) < 0 &&
+    !NextEntry(g, chain, zmin, zmax, st.Tet, st.Entry, st.Z, st.S, g.Overlaps))
+  {
+    return true;
+  }
+  // The current layer's entry (overlaps: the next layer is the next entry after it).
+  double layerZ = st.Z;
+  vtkIdType layerTet = st.Tet;
+  int recoveries = 0;
+  for (vtkIdType step = 0; step < g.MaxSteps; ++step)
+  {
+    double ze;
+    Real se;
+    bool last;
+    int32_t nb[4];
+    const int f = Step(g, chain, st, zmax, ze, se, last, nb);
+    if (f < 0)
+    {
+      // Lost: recover just ahead.
+      ok = false;
+      if (++recoveries > 8)
+      {
+        return false;
+      }
+      chain.N = 0;
+      st.Entry = -1;
+      st.Z += g.RecoverStep;
+      if ((st.Tet = g.Locate(st.Z, false, st.S)) < 0 &&
+        !NextEntry(g, chain, st.Z, zmax, st.Tet, st.Entry, st.Z, st.S))
+      {
+        return false;
+      }
+      continue;
+    }
+    if (ze > st.Z)
+    {
+      if (visit(st.Tet, st.Z, ze, st.S, se))
+      {
+        return ok;
+      }
+      chain.N = 0;
+    }
+    if (last && !g.Overlaps)
+    {
+      return ok;
+    }
+    chain.Push(st.Tet, ok);
+    const int32_t next = last ? -1 : nb[f];
+    if (next >= 0)
+    {
+      st.Entry = g.Back(st.Tet, f);
+      st.Tet = next;
+      st.Z = ze;
+      st.S = g.PointScalars ? se : g.CellScalar(next);
+      continue;
+    }
+    // Left the mesh: the next boundary face entered, at the same point or further on;
+    // with overlaps, the next entry after this layer's own (it may lie before the exit).
+    double zn;
+    if (g.Overlaps)
+    {
+      if (!NextEntry(g, chain, layerZ, zmax, st.Tet, st.Entry, zn, st.S, true, layerTet))
+      {
+        return ok;
+      }
+      chain.N = 0;
+      layerZ = zn;
+      layerTet = st.Tet;
+    }
+    else if (!NextEntry(g, chain, ze, zmax, st.Tet, st.Entry, zn, st.S))
+    {
+      return ok;
+    }
+    if (zn > ze + g.Eps)
+    {
+      chain.N = 0;
+    }
+    st.Z = zn;
+  }
+  return false; // the step bound
+}
+} // namespace walk
+} // namespace tv
+
+#endif
