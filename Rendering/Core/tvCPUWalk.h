@@ -19,6 +19,7 @@
 #include "tvCPUSegmentIntegration.h"
 #include "tvWalk.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -129,16 +130,36 @@ struct RayWalker
     return s;
   }
 
+  // The vertices of the last tet loaded, in the frame: a step into a neighbour transforms
+  // only the vertex it does not share (ToFrame is deterministic, so the values are the same).
+  mutable int32_t CachedId[4] = { -1, -1, -1, -1 };
+  mutable float Cached[4][3];
+
   void LoadTet(vtkIdType t, double side[4][4], double z[4], int32_t nb[4]) const
   {
     const CPURayCaster::TetRecord& r = C.Tets[t];
     float X[4][3];
     for (int k = 0; k < 4; ++k)
     {
-      this->ToFrame(r.V[k], X[k]);
+      const int32_t id = r.V[k];
+      int j = 0;
+      while (j < 4 && this->CachedId[j] != id)
+      {
+        ++j;
+      }
+      if (j < 4)
+      {
+        std::copy(this->Cached[j], this->Cached[j] + 3, X[k]);
+      }
+      else
+      {
+        this->ToFrame(id, X[k]);
+      }
       z[k] = X[k][2];
       nb[k] = r.N[k] >= 0 ? (r.N[k] >> 2) : -1;
     }
+    std::copy(r.V, r.V + 4, this->CachedId);
+    std::copy(&X[0][0], &X[0][0] + 12, &this->Cached[0][0]);
     for (int i = 0; i < 4; ++i)
     {
       side[i][i] = 0.0;

@@ -72,6 +72,24 @@ float NearestBoundsDepth(vtkRenderer* ren, vtkVolume* vol, double aspect)
 }
 }
 
+double vtkTetraCPURayCastMapper::ChooseSampleDistance(vtkRenderer* ren)
+{
+  const double rate = ren->GetRenderWindow()->GetDesiredUpdateRate();
+  this->LastFrameInteractive =
+    this->AutoAdjustSampleDistances && rate >= this->InteractiveUpdateRate;
+  if (!this->LastFrameInteractive)
+  {
+    return this->ImageSampleDistance;
+  }
+  // The ray casting time goes with the number of rays, 1 / distance^2.
+  const double lo = std::max(this->ImageSampleDistance, this->MinimumInteractiveSampleDistance);
+  const double hi = std::max(lo, this->MaximumImageSampleDistance);
+  const double fit = this->LastFullRayCastSeconds > 0.0
+    ? this->ImageSampleDistance * std::sqrt(this->LastFullRayCastSeconds * rate)
+    : lo;
+  return std::min(std::max(fit, lo), hi);
+}
+
 void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->BrokenWalks = 0;
@@ -102,8 +120,9 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  const int w = std::max(1, static_cast<int>(std::lround(vw / this->ImageSampleDistance)));
-  const int h = std::max(1, static_cast<int>(std::lround(vh / this->ImageSampleDistance)));
+  this->LastImageSampleDistance = this->ChooseSampleDistance(ren);
+  const int w = std::max(1, static_cast<int>(std::lround(vw / this->LastImageSampleDistance)));
+  const int h = std::max(1, static_cast<int>(std::lround(vh / this->LastImageSampleDistance)));
   const double aspect = static_cast<double>(vw) / vh;
   // World (the volume's model matrix) to NDC, and its inverse for the rays.
   vtkNew<vtkMatrix4x4> fwd, inv;
@@ -155,6 +174,10 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double t0 = vtkTimerLog::GetUniversalTime();
   this->BrokenWalks = this->Kernel->Render(f);
   this->LastRayCastMilliseconds = 1e3 * (vtkTimerLog::GetUniversalTime() - t0);
+  if (!this->LastFrameInteractive)
+  {
+    this->LastFullRayCastSeconds = 1e-3 * this->LastRayCastMilliseconds;
+  }
   if (this->BrokenWalks > 0)
   {
     vtkWarningMacro(<< this->BrokenWalks
@@ -188,6 +211,13 @@ void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "MinimumInteractiveSampleDistance: " << this->MinimumInteractiveSampleDistance
+     << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "LastFrameInteractive: " << this->LastFrameInteractive << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "LastRayCastMilliseconds: " << this->LastRayCastMilliseconds << "\n";
 }

@@ -66,6 +66,35 @@ public:
   vtkGetMacro(ImageSampleDistance, double);
   ///@}
 
+  ///@{
+  /**
+   * Interaction (level of detail), after vtkUnstructuredGridVolumeRayCastMapper's
+   * AutoAdjustSampleDistances and ParaView's LOD for volumes. While the render window asks
+   * for an interactive rate (DesiredUpdateRate >= InteractiveUpdateRate, default 1 frame per
+   * second: vtkRenderWindowInteractor sets its DesiredUpdateRate, 15, while the camera moves
+   * and its StillUpdateRate, 0.0001, once it stops), rays are cast at the image sample
+   * distance ImageSampleDistance * sqrt(last full ray-casting time * DesiredUpdateRate), the
+   * distance whose frame fits in 1 / DesiredUpdateRate seconds, clamped to
+   * [MinimumInteractiveSampleDistance, MaximumImageSampleDistance] (defaults 2 and 8: a
+   * moving frame is always reduced, as ParaView's). When still, every frame is cast at
+   * ImageSampleDistance: the full image comes back with the interactor's still render.
+   * On by default.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkSetClampMacro(InteractiveUpdateRate, double, 1e-6, 1e6);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  vtkSetClampMacro(MinimumInteractiveSampleDistance, double, 1.0, 16.0);
+  vtkGetMacro(MinimumInteractiveSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 1.0, 16.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  ///@}
+
+  /// The image sample distance of the last frame, and whether it was an interactive one.
+  vtkGetMacro(LastImageSampleDistance, double);
+  vtkGetMacro(LastFrameInteractive, bool);
+
   /// Rays of the last frame whose walk broke (step bound, lost at an edge).
   vtkGetMacro(BrokenWalks, vtkIdType);
 
@@ -85,6 +114,16 @@ protected:
   int NumberOfThreads = 0;
   double EarlyRayTermination = 0.998;
   double ImageSampleDistance = 1.0;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  double InteractiveUpdateRate = 1.0;
+  double MinimumInteractiveSampleDistance = 2.0;
+  double MaximumImageSampleDistance = 8.0;
+  double LastImageSampleDistance = 1.0;
+  bool LastFrameInteractive = false;
+  double LastFullRayCastSeconds = 0.0; // the last still frame's ray casting (0: none yet)
+
+  // The image sample distance of this frame (interaction: see AutoAdjustSampleDistances).
+  double ChooseSampleDistance(vtkRenderer* ren);
   vtkIdType BrokenWalks = 0;
   double LastRayCastMilliseconds = 0.0;
   std::unique_ptr<tv::CPURayCaster> Kernel;

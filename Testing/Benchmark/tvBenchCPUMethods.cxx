@@ -6,6 +6,8 @@
 // Images are the mapper's float image of the frame (premultiplied, the volume alone, before
 // it is drawn into the window), copied outside the ray casting; the frame time includes the
 // depth readback and the drawing.
+// first_interactive_ms: a frame of pose 1 with the window at an interactive DesiredUpdateRate
+// (15), cast at the reduced resolution the mapper picks ("interactive_sample_distance").
 #include "tvBenchMethod.h"
 
 #include "vtkTetraCPURayCastMapper.h"
@@ -102,6 +104,21 @@ public:
     return this->Nudge.Step(step, this->Ctx.Scene->Property);
   }
 
+  // While the camera moves: the render window at vtkRenderWindowInteractor's default
+  // DesiredUpdateRate (15 frames per second); the mapper picks a reduced resolution.
+  bool BeginInteraction() override
+  {
+    this->StillRate = this->Ctx.Window->GetDesiredUpdateRate();
+    this->Ctx.Window->SetDesiredUpdateRate(15.0);
+    return true;
+  }
+
+  void EndInteraction() override
+  {
+    this->InteractiveDistance = this->Mapper->GetLastImageSampleDistance();
+    this->Ctx.Window->SetDesiredUpdateRate(this->StillRate);
+  }
+
   BytesFigure GpuBytesPerTet() const override
   {
     BytesFigure f;
@@ -132,7 +149,8 @@ public:
     const int n = BenchThreads() > 0 ? BenchThreads()
                                      : static_cast<int>(std::thread::hardware_concurrency());
     return { { "threads", static_cast<double>(n) },
-      { "ray_cast_ms", this->Mapper->GetLastRayCastMilliseconds() } };
+      { "ray_cast_ms", this->Mapper->GetLastRayCastMilliseconds() },
+      { "interactive_sample_distance", this->InteractiveDistance } };
   }
 
   void TearDown() override
@@ -148,6 +166,8 @@ private:
   int Mode;
   BenchContext Ctx;
   OpacityNudge Nudge;
+  double StillRate = 0.0001;
+  double InteractiveDistance = 0.0;
   vtkNew<vtkTetraCPURayCastMapper> Mapper;
   vtkNew<vtkVolume> Volume;
 };

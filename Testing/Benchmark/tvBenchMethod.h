@@ -84,6 +84,14 @@ public:
    */
   virtual bool ChangeTransferFunction(int step, std::string& why) = 0;
 
+  /**
+   * Make the next frames those of a moving camera (the window's interactive update rate),
+   * for `first_interactive_ms`; false when the method renders the same while moving.
+   * EndInteraction goes back to still frames.
+   */
+  virtual bool BeginInteraction() { return false; }
+  virtual void EndInteraction() {}
+
   /// GPU and host memory for the mesh, per tet (what is allocated, or unknown with a reason).
   virtual BytesFigure GpuBytesPerTet() const = 0;
   virtual BytesFigure HostBytesPerTet() const = 0;

@@ -366,6 +366,20 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     res["frames_timed"] = frames;
     res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
   }
+  // The first frame once the camera moves (a reduced one where the method has a level of
+  // detail): pose 1 after the still path.
+  if (frames > 0 && method->BeginInteraction())
+  {
+    t0 = Now();
+    const bool ok = method->RenderFrame(scene.Pose(1), error);
+    const double ms = 1000.0 * (Now() - t0);
+    method->EndInteraction();
+    if (!ok)
+    {
+      return fail("interactive frame failed");
+    }
+    res["first_interactive_ms"] = ms;
+  }
 
   // TF change: edit, frame, undo, frame.
   std::vector<double> tf;

@@ -194,3 +194,64 @@ TEST(CPURayCastMapper, OpaqueSphereInsideTheVolume)
   EXPECT_LE(rmse, 2.0 / 255.0);
   EXPECT_LE(worst, 16.0 / 255.0); // the display's linear filtering, as above
 }
+
+// Level of detail: a frame while the window asks for an interactive rate is cast at a
+// reduced resolution (the minimum interactive sample distance or more); once still, the
+// full image comes back, the same as before the interaction.
+TEST(CPURayCastMapper, InteractiveFramesAreReducedAndRefineWhenStill)
+{
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  auto m = MakeMapper(s);
+  tvtest::Viewer v(m, s.Property);
+  v.Window->SetDesiredUpdateRate(0.0001); // vtkRenderWindowInteractor's StillUpdateRate
+  v.Render(s.Pose(0));
+  vtkNew<vtkFloatArray> still;
+  int size[2] = { 0, 0 };
+  ASSERT_TRUE(m->GetLastFloatImage(still, size));
+  EXPECT_EQ(size[0], tvtest::Size);
+  EXPECT_EQ(size[1], tvtest::Size);
+  EXPECT_FALSE(m->GetLastFrameInteractive());
+  EXPECT_EQ(m->GetLastImageSampleDistance(), 1.0);
+
+  v.Window->SetDesiredUpdateRate(15.0); // the interactor's DesiredUpdateRate while moving
+  v.Render(s.Pose(0));
+  vtkNew<vtkFloatArray> moving;
+  int small[2] = { 0, 0 };
+  ASSERT_TRUE(m->GetLastFloatImage(moving, small));
+  EXPECT_TRUE(m->GetLastFrameInteractive());
+  EXPECT_GE(m->GetLastImageSampleDistance(), m->GetMinimumInteractiveSampleDistance());
+  EXPECT_LE(m->GetLastImageSampleDistance(), m->GetMaximumImageSampleDistance());
+  EXPECT_LT(small[0], size[0]);
+  EXPECT_LT(small[1], size[1]);
+  EXPECT_EQ(moving->GetNumberOfTuples(), static_cast<vtkIdType>(small[0]) * small[1]);
+
+  // A tighter budget never gives a finer image.
+  const double d15 = m->GetLastImageSampleDistance();
+  v.Window->SetDesiredUpdateRate(1e5);
+  v.Render(s.Pose(0));
+  EXPECT_GE(m->GetLastImageSampleDistance(), d15);
+
+  v.Window->SetDesiredUpdateRate(0.0001);
+  v.Render(s.Pose(0));
+  vtkNew<vtkFloatArray> again;
+  int back[2] = { 0, 0 };
+  ASSERT_TRUE(m->GetLastFloatImage(again, back));
+  EXPECT_FALSE(m->GetLastFrameInteractive());
+  ASSERT_EQ(back[0], size[0]);
+  ASSERT_EQ(back[1], size[1]);
+  ASSERT_EQ(again->GetNumberOfTuples(), still->GetNumberOfTuples());
+  // Every pixel is independent of the others: the same pose gives the same image.
+  for (vtkIdType i = 0; i < 4 * still->GetNumberOfTuples(); ++i)
+  {
+    ASSERT_EQ(again->GetValue(i), still->GetValue(i)) << "value " << i;
+  }
+
+  // Off: interaction renders at ImageSampleDistance.
+  m->AutoAdjustSampleDistancesOff();
+  v.Window->SetDesiredUpdateRate(15.0);
+  v.Render(s.Pose(0));
+  EXPECT_FALSE(m->GetLastFrameInteractive());
+  EXPECT_EQ(m->GetLastImageSampleDistance(), 1.0);
+}
