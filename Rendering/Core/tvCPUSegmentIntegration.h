@@ -10,8 +10,9 @@
  * - Exact: the segment split at every node it crosses, each piece in closed form
  *   (tvSegmentIntegration.h) with psi by 4-point Gauss-Legendre on [0, 1] where the piece's
  *   optical depth is <= 2 (error bound 5.6e-10 D^8 <= 1.5e-7), a second-order series below
- *   1e-3, tv::Psi (double, adaptive) beyond 2. 1 - psi is summed from expm1 so that thin
- *   pieces keep their relative precision.
+ *   1e-3, tv::Psi (double, adaptive) beyond 2. 1 - psi is summed from 1 - exp (a degree-7
+ *   Taylor polynomial where the exponent is <= 0.25, expm1 beyond) so that thin pieces keep
+ *   their relative precision.
  * - PartialPreIntegrated: the same split, psi from vtkPartialPreIntegrationTable's shared table
  *   (bilinear, as vtkPartialPreIntegrationTable::Psi).
  * - Constant: colour and attenuation averaged at the segment's ends, no split
@@ -150,6 +151,27 @@ struct TransferFunction
   }
 };
 
+/// 1 - exp(-x) for 0 <= x <= 0.25: Taylor to x^7 (relative error < x^7 / 40320 < 1.6e-9),
+/// in place of expm1f where optical depths are small (most segments of most scenes).
+inline float OneMinusExpSmall(float x)
+{
+  return x *
+    (1.0f -
+      x *
+        (1.0f / 2 -
+          x *
+            (1.0f / 6 -
+              x * (1.0f / 24 - x * (1.0f / 120 - x * (1.0f / 720 - x * (1.0f / 5040)))))));
+}
+
+constexpr float SmallDepth = 0.25f; // where OneMinusExpSmall replaces expm1f
+
+/// 1 - exp(-x), x >= 0.
+inline float OneMinusExp(float x)
+{
+  return x <= SmallDepth ? OneMinusExpSmall(x) : -std::expm1(-x);
+}
+
 /// 1 - psi(D_f, D_b) (D >= 0).
 inline float OneMinusPsi(float Df, float Db)
 {
@@ -168,7 +190,16 @@ inline float OneMinusPsi(float Df, float Db)
       0.9305681557970263f };
     static const float wt[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
       0.1739274225687269f };
+    // The exponent Df u + q u^2 / 2 lies in [0, m] on [0, 1].
     float s = 0.0f;
+    if (m <= SmallDepth)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        s += wt[k] * OneMinusExpSmall(Df * u[k] + 0.5f * q * u[k] * u[k]);
+      }
+      return s;
+    }
     for (int k = 0; k < 4; ++k)
     {
       s -= wt[k] * std::expm1(-(Df * u[k] + 0.5f * q * u[k] * u[k]));
@@ -184,7 +215,7 @@ inline void IntegratePiece(const TransferFunction& tf, bool table, const float c
 {
   const float Df = std::max(tauf, 0.0f) * length;
   const float Db = std::max(taub, 0.0f) * length;
-  const float alpha = -std::expm1(-0.5f * (Df + Db)); // 1 - zeta
+  const float alpha = OneMinusExp(0.5f * (Df + Db)); // 1 - zeta
   const float a = table ? 1.0f - tf.TablePsi(Df, Db) : OneMinusPsi(Df, Db);
   const float b = alpha - a; // psi - zeta
   for (int i = 0; i < 3; ++i)
@@ -220,7 +251,7 @@ inline bool IntegrateSegment(
     tf.Evaluate(sf, cf, tf0);
     tf.Evaluate(sb, cb, tb0);
     const float tau = 0.5f * (std::max(tf0, 0.0f) + std::max(tb0, 0.0f));
-    const float alpha = -std::expm1(-tau * length);
+    const float alpha = OneMinusExp(tau * length);
     for (int i = 0; i < 3; ++i)
     {
       out[i] = 0.5f * (cf[i] + cb[i]) * alpha;
