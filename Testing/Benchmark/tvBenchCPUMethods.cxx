@@ -21,6 +21,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <sstream>
 #include <thread>
 
 namespace tv
@@ -133,8 +134,13 @@ public:
     BytesFigure f;
     f.Known = true;
     f.BytesPerTet = this->Mapper->GetHostBytesPerTet();
-    f.Note = "vtkTetraMesh model plus the caster's per-tet records (32 B), float points and "
-             "scalars, boundary-face BVH (and the tets' BVH when the camera is inside)";
+    const double model = this->Mapper->GetMesh()->GetHostBytesPerTet();
+    std::ostringstream os;
+    os.precision(3);
+    os << std::fixed << "vtkTetraMesh model " << model << " B plus the caster's "
+       << f.BytesPerTet - model << " B per tet: its per-tet records (32 B), float points and "
+       << "scalars, boundary-face BVH (and the tets' BVH when the camera is inside)";
+    f.Note = os.str();
     return f;
   }
 
