@@ -58,21 +58,14 @@ endif ()
 # Data distributed before the view sees it (TestPluginParallel.py): a torus shell written as
 # a .pvtu of 3 pieces interleaved in runs of 7 cells, read in parallel, or dealt out over the
 # ranks by a Programmable Source; each Method against the serial image of the whole mesh
-<<<<<<< HEAD
-# (200x200). RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
+# (200x200). Plugin.Parallel.Data (serial) also checks the CPU Ray Cast window against the
+# exact reference (the tetravolume package's vtkTetraReferenceRenderer) and that Auto on a
+# software GL draws with the CPU ray caster; Plugin.MPI2.Pvtu.CPU runs CPU Ray Cast and Auto
+# on 2 ranks. RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
 # not the script's 0.5%: measured 1.4% to 1.6% (np 2) and 2.2% (np 3). The cells are split
 # conformingly at the kd-tree planes (tvPlaneSplit), which changed the image by at most
 # 4/255 on 0.01% of the pixels: the pixels off are along the silhouettes of the shell's
 # skins, not at the planes, and come from the parallel render itself (docs/usage.md).
-=======
-# (200x200). Plugin.Parallel.Data (serial) also checks the CPU Ray Cast window against the
-# exact reference (the tetravolume package's vtkTetraReferenceRenderer) and that Auto on a
-# software GL draws with the CPU ray caster;
-# Plugin.MPI2.Pvtu.CPU runs CPU Ray Cast and Auto on 2 ranks. RMSE <= 0.005 (the script's
-# default). Pixels off by > 2/255: at most 3% here, not the script's 0.5%: measured 0.8%
-# (np 2) and 1.4% (np 3), all along the kd-tree planes, where the clipped cells'
-# tetrahedralization is not conforming (README: parallel).
->>>>>>> cpuauto
 # Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
 # representation (the redistribution crash it guards against struck about one run in four).
 # mpirun --timeout and the ctest TIMEOUT turn a hang into a failure.
