@@ -37,7 +37,7 @@ function (tetravolume_add_python_test name script)
   set_tests_properties("${name}" PROPERTIES
     ENVIRONMENT "${_tv_py_env}"
     SKIP_RETURN_CODE 125
-    TIMEOUT 120
+    TIMEOUT 300
     LABELS "python")
 endfunction ()
 

@@ -23,13 +23,13 @@ add_test(NAME Plugin.Serial
     --baseline "${CMAKE_SOURCE_DIR}/Testing/Baseline/TestPluginTetraVolume.png")
 # PV_PLUGIN_PATH empty: LoadPlugin is what loads it here.
 set_tests_properties(Plugin.Serial PROPERTIES
-  ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginSerial TIMEOUT 180 LABELS "plugin")
+  ENVIRONMENT "PV_PLUGIN_PATH=" FIXTURES_SETUP tvPluginSerial TIMEOUT 300 LABELS "plugin")
 
 add_test(NAME Plugin.Autoload
   COMMAND "${TETRAVOLUME_PVBATCH}" "${_tv_plugin_script}" ${_tv_plugin_common}
     --out "${_tv_py_temp}/TestPluginTetraVolumeAutoload.png")
 set_tests_properties(Plugin.Autoload PROPERTIES
-  ENVIRONMENT "PV_PLUGIN_PATH=${TETRAVOLUME_PLUGIN_DIR}" TIMEOUT 120 LABELS "plugin")
+  ENVIRONMENT "PV_PLUGIN_PATH=${TETRAVOLUME_PLUGIN_DIR}" TIMEOUT 240 LABELS "plugin")
 
 # mpirun -np 2 pvbatch: Debian's mpi-default-bin is Open MPI, which refuses root without
 # --allow-run-as-root (and the two OMPI_ variables) and needs --oversubscribe where fewer
@@ -50,7 +50,7 @@ if (TETRAVOLUME_MPIEXEC)
       --out "${_tv_py_temp}/TestPluginTetraVolumeMPI2.png")
   set_tests_properties(Plugin.MPI2 PROPERTIES
     ENVIRONMENT "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${_tv_expat_preload}"
-    FIXTURES_REQUIRED tvPluginSerial PROCESSORS 2 TIMEOUT 240 LABELS "plugin;mpi")
+    FIXTURES_REQUIRED tvPluginSerial PROCESSORS 2 TIMEOUT 400 LABELS "plugin;mpi")
 else ()
   message(STATUS "TetraVolume: no mpiexec; Plugin.MPI2 not added")
 endif ()
@@ -68,7 +68,8 @@ endif ()
 # skins, not at the planes, and come from the parallel render itself (docs/usage.md).
 # Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
 # representation (the redistribution crash it guards against struck about one run in four).
-# mpirun --timeout and the ctest TIMEOUT turn a hang into a failure.
+# mpirun --timeout and the ctest TIMEOUT turn a hang into a failure (bounds of a few minutes:
+# a loaded 2-core machine ran the whole of Plugin.MPI3.Pvtu in about 240 s).
 set(_tv_par_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py")
 set(_tv_par_dir "${_tv_py_temp}/PluginParallel")
 add_test(NAME Plugin.Parallel.Data
@@ -76,7 +77,7 @@ add_test(NAME Plugin.Parallel.Data
     --plugin "$<TARGET_FILE:TetraVolumePlugin>" --write "${_tv_par_dir}")
 set_tests_properties(Plugin.Parallel.Data PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=;PYTHONPATH=${CMAKE_BINARY_DIR}/${TETRAVOLUME_PYTHON_DESTINATION}"
-  FIXTURES_SETUP tvPluginParallel TIMEOUT 120 LABELS "plugin")
+  FIXTURES_SETUP tvPluginParallel TIMEOUT 300 LABELS "plugin")
 if (TETRAVOLUME_MPIEXEC)
   set(_tv_par_env "PV_PLUGIN_PATH=;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;${_tv_expat_preload}")
   function (tetravolume_add_parallel_test name np timeout)
@@ -90,9 +91,9 @@ if (TETRAVOLUME_MPIEXEC)
       FIXTURES_REQUIRED tvPluginParallel PROCESSORS 2 TIMEOUT ${_ctest_timeout}
       LABELS "plugin;mpi")
   endfunction ()
-  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 150 --source pvtu)
-  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu.CPU 2 150 --source pvtu
+  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 300 --source pvtu)
+  tetravolume_add_parallel_test(Plugin.MPI2.Pvtu.CPU 2 300 --source pvtu
     --method cpu_ray_cast --method auto)
-  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 240 --source pvtu --repeat 5)
-  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 150 --source dealt --method cell_projection)
+  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 420 --source pvtu --repeat 5)
+  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 300 --source dealt --method cell_projection)
 endif ()
