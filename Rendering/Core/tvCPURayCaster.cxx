@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvCPURayCaster.h"
 
+#include "tvBlendModes.h"
 #include "tvCPUSegmentIntegration.h"
 #include "tvRayTet.h"
 #include "vtkTetraMesh.h"
@@ -61,6 +62,10 @@ struct CPURayCaster::Impl
   bool PointScalars = true;
   // Transfer function.
   cpu::TransferFunction TF;
+  // Blend mode (tvBlendModes.h): its kernels read the exact TF (SetTransferFunction's).
+  tv::blend::Params Blend;
+  const vtkTetraTransferFunction* BlendTF = nullptr;
+  bool Blending() const { return this->BlendTF && this->Blend.Mode != tv::blend::Composite; }
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
 
@@ -147,6 +152,8 @@ struct Walker
   double Eps = 0.0;
   vtkIdType Chain[MaxChain];
   int NChain = 0;
+  tv::blend::Accumulator Acc;          // the blend mode's per-ray state
+  std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
   explicit Walker(const CPURayCaster::Impl& c)
     : C(c)
@@ -359,6 +366,25 @@ struct Walker
   bool Trace(const double origin[3], const double dir[3], double tmin, double tmax, int mode,
     double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
   {
+    if (!C.Blending())
+    {
+      return this->Walk(origin, dir, tmin, tmax, mode, termination, segs, rgba);
+    }
+    this->Acc = tv::blend::Accumulator();
+    const bool ok = this->Walk(origin, dir, tmin, tmax, mode, 2.0, segs, rgba);
+    double c[4];
+    tv::blend::Resolve(*C.BlendTF, C.Blend, this->Acc, c);
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = static_cast<float>(c[k]);
+    }
+    return ok;
+  }
+
+  /// The walk; composites each segment, or accumulates it for the blend mode.
+  bool Walk(const double origin[3], const double dir[3], double tmin, double tmax, int mode,
+    double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
+  {
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
     const double DD = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
     if (!(tmax > tmin) || !(DD > 0.0) || !std::isfinite(DD))
@@ -500,7 +526,12 @@ struct Walker
           segs->push_back({ cur, toT(zcur), toT(ze), scur, se });
         }
         float piece[4];
-        if (cpu::IntegrateSegment(C.TF, mode, scur, se, static_cast<float>(ze - zcur), piece))
+        if (C.Blending())
+        {
+          tv::blend::AccumulateSegment(*C.BlendTF, C.Blend, scur, se, ze - zcur, this->Acc,
+            this->Pieces);
+        }
+        else if (cpu::IntegrateSegment(C.TF, mode, scur, se, static_cast<float>(ze - zcur), piece))
         {
           const float tr = 1.0f - rgba[3];
           for (int k = 0; k < 4; ++k)
@@ -711,6 +742,12 @@ void CPURayCaster::PrepareInside()
 void CPURayCaster::SetTransferFunction(const vtkTetraTransferFunction& tf)
 {
   this->I->TF.Build(tf);
+  this->I->BlendTF = &tf;
+}
+
+void CPURayCaster::SetBlend(const tv::blend::Params& blend)
+{
+  this->I->Blend = blend;
 }
 
 size_t CPURayCaster::GetHostBytes() const

@@ -35,6 +35,7 @@
 #define tvCPURayCaster_h
 
 #include "tvBVH.h"
+#include "tvBlendModes.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -98,6 +99,13 @@ public:
 
   /// The transfer function to integrate (copied to float; call again after it changes).
   void SetTransferFunction(const vtkTetraTransferFunction& tf);
+
+  /**
+   * The blend mode (tvBlendModes.h; default Composite). The other modes read the exact
+   * transfer function given to SetTransferFunction, which must outlive the renders; they
+   * take every segment (no early termination, no empty-space skipping).
+   */
+  void SetBlend(const tv::blend::Params& blend);
 
   /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
   vtkIdType Render(const Frame& frame);

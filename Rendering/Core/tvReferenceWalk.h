@@ -15,6 +15,7 @@
 #ifndef tvReferenceWalk_h
 #define tvReferenceWalk_h
 
+#include "tvBlendModes.h"
 #include "tvBVH.h"
 #include "tvIsoSurface.h"
 #include "tvRayTet.h"
@@ -60,6 +61,7 @@ struct Context
   const tv::BVH* TetTree = nullptr;
   const vtkTetraTransferFunction* TF = nullptr; // null: walk only
   const tv::iso::Model* Iso = nullptr;           // isosurfaces (null or inactive: none)
+  const tv::blend::Params* Blend = nullptr;      // blend mode (null or Composite: composite)
   const vtkTetraMesh* Mesh = nullptr;            // for the tets' gradients (shading)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
@@ -143,6 +145,8 @@ struct Walker
   vtkIdType Chain[MaxChain];
   int NChain = 0;
   double OpaqueHit = -1.0; // ray parameter of the first opaque isosurface of the last Trace
+  tv::blend::Accumulator Acc;          // the blend mode's per-ray state
+  std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
   explicit Walker(const Context& c)
     : C(c)
@@ -345,7 +349,22 @@ struct Walker
     this->Chain[this->NChain++] = t;
   }
 
+  bool Blending() const { return C.Blend && C.Blend->Mode != tv::blend::Composite; }
+
+  /// The ray's pixel: composited, or the blend mode's mapping of what the walk accumulated.
   bool Trace(const double origin[3], const double dir[3], double tmin, double tmax,
+    std::vector<vtkTetraReferenceRenderer::RaySegment>* segs, double rgba[4])
+  {
+    this->Acc = tv::blend::Accumulator();
+    const bool ok = this->Walk(origin, dir, tmin, tmax, segs, rgba);
+    if (C.TF && this->Blending())
+    {
+      tv::blend::Resolve(*C.TF, *C.Blend, this->Acc, rgba);
+    }
+    return ok;
+  }
+
+  bool Walk(const double origin[3], const double dir[3], double tmin, double tmax,
     std::vector<vtkTetraReferenceRenderer::RaySegment>* segs, double rgba[4])
   {
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -453,7 +472,12 @@ struct Walker
         {
           segs->push_back({ cur, this->Tc + ucur, this->Tc + ue, scur, se });
         }
-        if (C.TF)
+        if (C.TF && this->Blending())
+        {
+          tv::blend::AccumulateSegment(
+            *C.TF, *C.Blend, scur, se, (ue - ucur) * this->Len, this->Acc, this->Pieces);
+        }
+        else if (C.TF)
         {
           double piece[4];
           this->Integrate(cur, scur, se, ucur, ue, piece);

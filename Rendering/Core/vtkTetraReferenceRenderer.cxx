@@ -51,6 +51,7 @@ struct vtkTetraReferenceRenderer::Internals
   vtkMTimeType PropTime = 0;
   tv::iso::Model Iso;
   std::string IsoError;
+  tv::blend::Params Blend;
   std::atomic<vtkIdType> Broken{ 0 };
 };
 
@@ -211,6 +212,11 @@ bool vtkTetraReferenceRenderer::Prepare() const
     I.Iso = tv::iso::Model();
   }
   I.Ctx.Iso = &I.Iso;
+  I.Blend.Mode = this->BlendMode;
+  I.Blend.UnitDistance = prop ? prop->GetScalarOpacityUnitDistance(0) : 1.0;
+  I.Blend.ScalarRange[0] = mesh->GetScalarRange()[0];
+  I.Blend.ScalarRange[1] = mesh->GetScalarRange()[1];
+  I.Ctx.Blend = &I.Blend;
   I.Ctx.Mesh = mesh;
   I.Ctx.Overlaps = mesh->HasOverlaps();
   I.Ctx.MaxSteps = this->MaxStepsPerRay > 0 ? this->MaxStepsPerRay : 4 * nt + 1000;
@@ -273,6 +279,19 @@ bool vtkTetraReferenceRenderer::Render()
     return false;
   }
   const bool iso = this->Impl->Iso.Active();
+  if (!tv::blend::IsSupported(this->BlendMode))
+  {
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is unsupported (composite, maximum, minimum, average and "
+                                   "additive, 0 to 4, are).");
+    return false;
+  }
+  if (iso && this->BlendMode != tv::blend::Composite)
+  {
+    vtkErrorMacro("Isosurfaces with the " << tv::blend::ModeName(this->BlendMode)
+                                          << " blend mode are unsupported (composite only).");
+    return false;
+  }
   const int w = this->Width, h = this->Height;
   vtkNew<vtkMatrix4x4> fwd, inv;
   fwd->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
@@ -396,6 +415,7 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
+  os << indent << "BlendMode: " << tv::blend::ModeName(this->BlendMode) << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "Mesh: " << this->Mesh.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";

@@ -42,6 +42,10 @@
  *    GPU cell projection). GetDepthOutput gives the window depth of the first
  *    opaque surface per pixel. Without isovalues nothing of this runs and the
  *    image is the plain volume's.
+ * 6b. Blend modes (SetBlendMode): maximum, minimum, average and additive
+ *    accumulate per segment, exactly (the extremes at the segment's ends, the
+ *    integrals in closed form per TF piece), and map at the ray's end
+ *    (tvBlendModes.h).
  *
  * 7. Overlapping and inverted tets (deformed meshes: nodes moved across their
  *    neighbours, parts pressed into each other). The answer is defined per
@@ -119,6 +123,17 @@ public:
   vtkGetMacro(IsoSurfaceMode, int);
   ///@}
 
+  ///@{
+  /**
+   * Blend mode, a vtkVolumeMapper::BlendModes value (tv::blend::Mode): COMPOSITE 0
+   * (default), MAXIMUM_INTENSITY 1, MINIMUM_INTENSITY 2, AVERAGE_INTENSITY 3, ADDITIVE 4,
+   * with the meaning of vtkGPUVolumeRayCastMapper on image data (tvBlendModes.h). Other
+   * values make Render fail; so do isosurfaces with a mode other than composite.
+   */
+  vtkSetMacro(BlendMode, int);
+  vtkGetMacro(BlendMode, int);
+  ///@}
+
   /// Render the image; false with an error on bad input (no mesh, TF error, too many isovalues).
   bool Render();
 
@@ -167,6 +182,7 @@ protected:
   vtkSmartPointer<vtkImageData> Output;
   vtkSmartPointer<vtkImageData> DepthOutput;
   int IsoSurfaceMode = IsoSurfacesOff;
+  int BlendMode = 0;
   int Width = 256;
   int Height = 256;
   vtkIdType MaxStepsPerRay = 0;

@@ -96,6 +96,9 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Kernel->SetTransferFunction(*this->TransferFunction);
     this->KernelTFTime = this->TransferFunctionTime;
   }
+  tv::blend::Params blend;
+  this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
+  this->Kernel->SetBlend(blend);
   int vw = 0, vh = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
   if (vw <= 0 || vh <= 0)
@@ -180,6 +183,11 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   int memSize[2] = { w, h }, viewSize[2] = { vw, vh }, inUse[2] = { w, h }, origin[2] = { 0, 0 };
   this->Display->RenderTexture(vol, ren, memSize, viewSize, inUse, origin,
     NearestBoundsDepth(ren, vol, aspect), this->Bytes.data());
+}
+
+bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
+{
+  return tv::blend::IsSupported(mode);
 }
 
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)

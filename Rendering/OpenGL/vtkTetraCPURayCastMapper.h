@@ -76,6 +76,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
   double GetGPUBytesPerTet() const override { return 0.0; }
+
+  /// Every blend mode: composite, maximum, minimum, average and additive (exact per segment).
+  bool SupportsBlendMode(int mode) const override;
   double GetHostBytesPerTet() const override;
 
 protected:

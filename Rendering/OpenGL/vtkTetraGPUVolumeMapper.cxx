@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraGPUVolumeMapper.h"
 
+#include "tvBlendModes.h"
+
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -107,6 +109,13 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
   if (!property)
   {
     this->ReportError("The volume has no vtkVolumeProperty.");
+    return false;
+  }
+  if (!this->SupportsBlendMode(this->BlendMode))
+  {
+    this->ReportError(std::string(this->GetClassName()) + ": blend mode " +
+      std::to_string(this->BlendMode) + " (" + tv::blend::ModeName(this->BlendMode) +
+      ") is unsupported by this method; nothing is drawn.");
     return false;
   }
   this->Mesh->SetScalarMode(this->ScalarMode);
@@ -254,4 +263,20 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "CulledTets: " << this->CulledTets << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
+}
+
+bool vtkTetraGPUVolumeMapper::SupportsBlendMode(int mode) const
+{
+  return mode == tv::blend::Composite;
+}
+
+void vtkTetraGPUVolumeMapper::GetBlendParams(
+  vtkVolume* volume, int& mode, double& unitDistance, double range[2]) const
+{
+  mode = this->BlendMode;
+  vtkVolumeProperty* p = volume ? volume->GetProperty() : nullptr;
+  unitDistance = p ? p->GetScalarOpacityUnitDistance(0) : 1.0;
+  const double* r = this->GetTransferFunctionRange();
+  range[0] = r[0];
+  range[1] = r[1];
 }

@@ -119,6 +119,14 @@ public:
   vtkGetMacro(CulledTets, vtkIdType);
   ///@}
 
+  /**
+   * Whether this method draws a blend mode (vtkVolumeMapper::BlendModes: COMPOSITE 0,
+   * MAXIMUM_INTENSITY 1, MINIMUM_INTENSITY 2, AVERAGE_INTENSITY 3, ADDITIVE 4; the meaning
+   * is vtkGPUVolumeRayCastMapper's on image data, tvBlendModes.h). A frame whose
+   * BlendMode is not supported draws nothing and reports "unsupported". Default: composite.
+   */
+  virtual bool SupportsBlendMode(int mode) const;
+
   /// GPU bytes this mapper allocated for the mesh, per tet (last frame).
   virtual double GetGPUBytesPerTet() const = 0;
   /// Host bytes of the mesh model and this mapper's own per-tet data, per tet.
@@ -142,6 +150,9 @@ protected:
    * when tet t can contribute. Returns true when it was rebuilt.
    */
   bool UpdateVisibility();
+
+  /// This frame's blend parameters: BlendMode, the unit distance, the TF's scalar range.
+  void GetBlendParams(vtkVolume* volume, int& mode, double& unitDistance, double range[2]) const;
 
   /// Report an error once per distinct message (a mapper renders every frame).
   void ReportError(const std::string& message);

@@ -33,6 +33,7 @@ struct KernelOptions
   double Termination = 0.998;
   int Threads = 0;
   const float* Depth = nullptr;
+  int BlendMode = 0; // tv::blend::Mode
 };
 
 // Render with the kernel; false on a setup failure.
@@ -51,6 +52,12 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
     return false;
   }
   rc.SetTransferFunction(*tf);
+  tv::blend::Params blend;
+  blend.Mode = opt.BlendMode;
+  blend.UnitDistance = prop->GetScalarOpacityUnitDistance(0);
+  blend.ScalarRange[0] = mesh->GetScalarRange()[0];
+  blend.ScalarRange[1] = mesh->GetScalarRange()[1];
+  rc.SetBlend(blend);
   vtkNew<vtkMatrix4x4> fwd, inv;
   fwd->DeepCopy(cam->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
   vtkMatrix4x4::Invert(fwd, inv);
@@ -77,9 +84,10 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
 }
 
 inline bool RenderReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
-  int h, std::vector<float>& out)
+  int h, std::vector<float>& out, int blendMode = 0)
 {
   vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetBlendMode(blendMode);
   ref->SetMesh(mesh);
   ref->SetProperty(prop);
   ref->SetCamera(cam);

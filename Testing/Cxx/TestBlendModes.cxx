@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Blend modes (tvBlendModes.h): the per-segment kernels against closed forms and quadrature,
+// the reference renderer on a slab with s = z against the modes' closed forms, and the CPU ray
+// caster against the reference per mode.
+#include "tvBlendModes.h"
+#include "tvCPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace
+{
+// Colour blue -> red and opacity a0 -> a1 over [lo, hi]; unit distance u.
+vtkSmartPointer<vtkVolumeProperty> RampProperty(
+  double lo, double hi, double a0, double a1, double u = 1.0)
+{
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(lo, 0, 0, 1);
+  ctf->AddRGBPoint(hi, 1, 0, 0);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->AddPoint(lo, a0);
+  pwf->AddPoint(hi, a1);
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(u);
+  return p;
+}
+
+// A transfer function with several opacity nodes (the integrals cross them).
+vtkSmartPointer<vtkVolumeProperty> BumpyProperty()
+{
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(0.0, 0.2, 0.3, 1.0);
+  ctf->AddRGBPoint(0.5, 0.9, 0.9, 0.1);
+  ctf->AddRGBPoint(1.0, 1.0, 0.1, 0.1);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->AddPoint(0.0, 0.0);
+  pwf->AddPoint(0.3, 0.6);
+  pwf->AddPoint(0.45, 0.05);
+  pwf->AddPoint(0.7, 0.9);
+  pwf->AddPoint(1.0, 0.2);
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(0.7);
+  return p;
+}
+
+tv::blend::Params MakeParams(int mode, double u, double r0, double r1)
+{
+  tv::blend::Params p;
+  p.Mode = mode;
+  p.UnitDistance = u;
+  p.ScalarRange[0] = r0;
+  p.ScalarRange[1] = r1;
+  return p;
+}
+
+// Composite midpoint rule with n steps of f on [a, b].
+template <typename F>
+double Midpoint(F f, double a, double b, int n)
+{
+  double sum = 0.0;
+  const double h = (b - a) / n;
+  for (int i = 0; i < n; ++i)
+  {
+    sum += f(a + (i + 0.5) * h);
+  }
+  return sum * h;
+}
+
+// The pixel of the ray origin + t dir (t in [0, 1]) by the reference in `mode`.
+void RefPixel(tvtest::RefSetup& r, int mode, const double o[3], const double d[3], double rgba[4])
+{
+  r.Ref->SetBlendMode(mode);
+  ASSERT_TRUE(r.Ref->TraceRay(o, d, 0.0, 1.0, nullptr, rgba));
+}
+} // namespace
+
+TEST(BlendKernel, ModeValuesAreVTKs)
+{
+  EXPECT_EQ(tv::blend::Composite, 0);
+  EXPECT_EQ(tv::blend::Maximum, 1);
+  EXPECT_EQ(tv::blend::Minimum, 2);
+  EXPECT_EQ(tv::blend::Average, 3);
+  EXPECT_EQ(tv::blend::Additive, 4);
+  EXPECT_TRUE(tv::blend::IsSupported(4));
+  EXPECT_FALSE(tv::blend::IsSupported(5)); // VTK's ISOSURFACE_BLEND
+  EXPECT_FALSE(tv::blend::IsSupported(-1));
+}
+
+TEST(BlendKernel, LinearProductIntegralIsExact)
+{
+  // f = 1 + 2t, g = 3 - t on [0, 2]: int (3 + 5t - 2t^2) dt = 6 + 10 - 16/3.
+  EXPECT_NEAR(tv::blend::LinearProductIntegral(1, 5, 3, 1, 2.0), 16.0 - 16.0 / 3.0, 1e-14);
+  // Against midpoint quadrature for arbitrary ends.
+  const double f0 = 0.3, f1 = -0.7, g0 = 1.9, g1 = 0.4, L = 1.7;
+  const double q = Midpoint(
+    [&](double t) {
+      const double u = t / L;
+      return (f0 + (f1 - f0) * u) * (g0 + (g1 - g0) * u);
+    },
+    0.0, L, 20000);
+  EXPECT_NEAR(tv::blend::LinearProductIntegral(f0, f1, g0, g1, L), q, 1e-8);
+}
+
+TEST(BlendKernel, SegmentIntegralMatchesQuadratureAcrossNodes)
+{
+  auto prop = BumpyProperty();
+  vtkNew<vtkTetraTransferFunction> tf;
+  const double range[2] = { -0.2, 1.3 };
+  ASSERT_TRUE(tf->Build(prop, range));
+  const tv::blend::Params p = MakeParams(tv::blend::Additive, 0.7, range[0], range[1]);
+  std::vector<tv::LinearPiece> pieces;
+  const double cases[][3] = { { 0.05, 0.95, 0.8 }, { 0.9, 0.1, 2.0 }, { 0.31, 0.33, 0.01 },
+    { -0.1, 0.2, 1.0 }, { 0.6, 0.6, 0.5 } };
+  for (const auto& c : cases)
+  {
+    const double sf = c[0], sb = c[1], L = c[2];
+    const double q = Midpoint(
+      [&](double t) {
+        const double s = sf + (sb - sf) * t / L;
+        double rgb[3], tau;
+        tf->Evaluate(s, rgb, tau);
+        return tau * tv::blend::Normalized(p, s);
+      },
+      0.0, L, 200000);
+    EXPECT_NEAR(tv::blend::SegmentIntegral(*tf, p, sf, sb, L, pieces), q, 1e-8 * (1 + q))
+      << sf << " -> " << sb << " over " << L;
+  }
+}
+
+TEST(BlendKernel, ResolveMapsEachMode)
+{
+  auto prop = RampProperty(0.0, 1.0, 0.1, 0.5, 2.0);
+  vtkNew<vtkTetraTransferFunction> tf;
+  const double range[2] = { 0.0, 1.0 };
+  ASSERT_TRUE(tf->Build(prop, range));
+  std::vector<tv::LinearPiece> pieces;
+  for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+  {
+    const tv::blend::Params p = MakeParams(mode, 2.0, 0.0, 1.0);
+    tv::blend::Accumulator acc;
+    double rgba[4];
+    tv::blend::Resolve(*tf, p, acc, rgba);
+    EXPECT_EQ(rgba[3], 0.0) << "a ray that meets no volume stays transparent";
+    // Two segments, s: 0.25 -> 0.75 over 1, then 0.75 -> 0.5 over 0.5.
+    tv::blend::AccumulateSegment(*tf, p, 0.25, 0.75, 1.0, acc, pieces);
+    tv::blend::AccumulateSegment(*tf, p, 0.75, 0.5, 0.5, acc, pieces);
+    tv::blend::AccumulateSegment(*tf, p, NAN, 0.5, 0.5, acc, pieces); // skipped
+    tv::blend::Resolve(*tf, p, acc, rgba);
+    EXPECT_DOUBLE_EQ(acc.Length, 1.5);
+    // otf(s) = 0.1 + 0.4 s, n(s) = s: int otf n over each piece in closed form.
+    auto F = [](double s) { return 0.05 * s * s + 0.4 * s * s * s / 3.0; }; // int otf(s) s ds
+    const double I = (F(0.75) - F(0.25)) / 0.5 * 1.0 + (F(0.75) - F(0.5)) / 0.25 * 0.5;
+    if (mode == tv::blend::Maximum || mode == tv::blend::Minimum)
+    {
+      const double s = mode == tv::blend::Maximum ? 0.75 : 0.25;
+      const double a = 0.1 + 0.4 * s;
+      EXPECT_NEAR(rgba[0], s * a, 1e-12);
+      EXPECT_NEAR(rgba[1], 0.0, 1e-12);
+      EXPECT_NEAR(rgba[2], (1 - s) * a, 1e-12);
+      EXPECT_NEAR(rgba[3], a, 1e-12);
+    }
+    else
+    {
+      const double g = mode == tv::blend::Average ? I / 1.5 : I / 2.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_NEAR(rgba[k], g, 1e-12) << tv::blend::ModeName(mode);
+      }
+      EXPECT_EQ(rgba[3], 1.0);
+    }
+  }
+}
+
+// A unit cube of tets with s = z (scaled to [lo, hi]); rays along z and oblique.
+TEST(BlendReference, SlabClosedForms)
+{
+  const double lo = 0.2, hi = 0.4;
+  auto g = tvtest::Box(tvtest::Unit, 3, [&](const double* x) { return lo + (hi - lo) * x[2]; });
+  auto prop = RampProperty(lo, hi, 0.1, 0.5, 0.5);
+  tvtest::RefSetup r(g, prop);
+  const double o[3] = { 0.4, 0.55, -1.0 }, d[3] = { 0.0, 0.0, 3.0 };
+  double rgba[4];
+  // MIP: the TF at the slab's largest scalar; MinIP at the smallest.
+  RefPixel(r, tv::blend::Maximum, o, d, rgba);
+  EXPECT_NEAR(rgba[0], 0.5, 1e-12);
+  EXPECT_NEAR(rgba[2], 0.0, 1e-12);
+  EXPECT_NEAR(rgba[3], 0.5, 1e-12);
+  RefPixel(r, tv::blend::Minimum, o, d, rgba);
+  EXPECT_NEAR(rgba[0], 0.0, 1e-12);
+  EXPECT_NEAR(rgba[2], 0.1, 1e-12);
+  EXPECT_NEAR(rgba[3], 0.1, 1e-12);
+  // n = z along the ray: int_0^1 (0.1 + 0.4 z) z dz = 0.05 + 0.4 / 3.
+  const double I = 0.05 + 0.4 / 3.0;
+  RefPixel(r, tv::blend::Average, o, d, rgba);
+  EXPECT_NEAR(rgba[0], I, 1e-12); // average = integral / length (length 1)
+  EXPECT_NEAR(rgba[1], I, 1e-12);
+  EXPECT_EQ(rgba[3], 1.0);
+  RefPixel(r, tv::blend::Additive, o, d, rgba);
+  EXPECT_NEAR(rgba[0], I / 0.5, 1e-12); // (1 / unit distance) int otf n
+  EXPECT_EQ(rgba[3], 1.0);
+  // Oblique through the bottom and top faces: the chord is longer by 1 / cos; the average
+  // (a mean over the length) is unchanged, the additive sum grows with the chord.
+  const double o2[3] = { 0.2, 0.3, -1.0 }, d2[3] = { 0.9, 0.6, 3.0 };
+  const double chord = std::sqrt(0.3 * 0.3 + 0.2 * 0.2 + 1.0);
+  RefPixel(r, tv::blend::Average, o2, d2, rgba);
+  EXPECT_NEAR(rgba[0], I, 1e-12);
+  RefPixel(r, tv::blend::Additive, o2, d2, rgba);
+  EXPECT_NEAR(rgba[0], chord * I / 0.5, 1e-12);
+  // A ray that misses the slab stays transparent in every mode.
+  const double o3[3] = { 2.0, 2.0, -1.0 };
+  for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+  {
+    RefPixel(r, mode, o3, d, rgba);
+    EXPECT_EQ(rgba[3], 0.0) << tv::blend::ModeName(mode);
+  }
+}
+
+TEST(BlendReference, AverageAndAdditiveIgnoreTheColourAndTheScalarOffset)
+{
+  // VTK's average and additive are grey levels of otf(s) n(s): the same for any colour TF
+  // and for any affine change of s with the TF moved along.
+  const double o[3] = { 0.5, 0.5, -1.0 }, d[3] = { 0.0, 0.0, 3.0 };
+  double px[2][2][4]; // [variant][average, additive][rgba]
+  for (int v = 0; v < 2; ++v)
+  {
+    const double lo = v == 0 ? 0.0 : 5.0, hi = v == 0 ? 1.0 : 9.0;
+    auto g = tvtest::Box(tvtest::Unit, 2, [&](const double* x) { return lo + (hi - lo) * x[2]; });
+    auto prop = RampProperty(lo, hi, 0.3, 0.1, 1.0);
+    if (v == 1)
+    {
+      prop->GetRGBTransferFunction(0)->RemoveAllPoints();
+      prop->GetRGBTransferFunction(0)->AddRGBPoint(lo, 0, 1, 0);
+      prop->GetRGBTransferFunction(0)->AddRGBPoint(hi, 0, 1, 1);
+    }
+    tvtest::RefSetup r(g, prop);
+    RefPixel(r, tv::blend::Average, o, d, px[v][0]);
+    RefPixel(r, tv::blend::Additive, o, d, px[v][1]);
+  }
+  for (int m = 0; m < 2; ++m)
+  {
+    EXPECT_NEAR(px[1][m][0], px[1][m][2], 1e-15) << "grey";
+    EXPECT_NEAR(px[0][m][0], px[1][m][0], 1e-12);
+  }
+  const double (&ref)[2][4] = px[0];
+  // int_0^1 (0.3 - 0.2 z) z dz = 0.15 - 0.2 / 3.
+  EXPECT_NEAR(ref[0][0], 0.15 - 0.2 / 3.0, 1e-12);
+}
+
+TEST(BlendReference, UnsupportedModesAndIsosurfacesFail)
+{
+  auto g = tvtest::Box(tvtest::Unit, 2, [](const double* x) { return x[2]; });
+  auto prop = RampProperty(0.0, 1.0, 0.1, 0.5);
+  tvtest::RefSetup r(g, prop);
+  vtkNew<vtkCamera> cam;
+  r.Ref->SetCamera(cam);
+  r.Ref->SetSize(8, 8);
+  r.Ref->SetBlendMode(5);
+  r.Ref->GlobalWarningDisplayOff();
+  EXPECT_FALSE(r.Ref->Render());
+  r.Ref->SetBlendMode(tv::blend::Maximum);
+  r.Ref->SetIsoSurfaceMode(vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
+  EXPECT_FALSE(r.Ref->Render());
+  r.Ref->SetIsoSurfaceMode(vtkTetraReferenceRenderer::IsoSurfacesOff);
+  EXPECT_TRUE(r.Ref->Render());
+}
+
+// The CPU ray caster against the reference per mode, on a non-linear field with a bumpy TF,
+// perspective, camera outside. Tolerance: float scalars and lengths, 2e-5 per channel.
+TEST(BlendCPURayCaster, MatchesTheReferencePerMode)
+{
+  auto g = tvtest::Box(tvtest::Unit, 6, [](const double* x) {
+    return 0.5 + 0.45 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
+  });
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(g));
+  auto prop = BumpyProperty();
+  vtkNew<vtkCamera> cam;
+  cam->SetPosition(2.2, 1.6, 2.8);
+  cam->SetFocalPoint(0.5, 0.5, 0.5);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetClippingRange(0.5, 10.0);
+  const int w = 48, h = 40;
+  for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
+  {
+    std::vector<float> ref, cpu;
+    ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
+    tv::CPURayCaster rc;
+    tvtest::KernelOptions opt;
+    opt.BlendMode = mode;
+    ASSERT_TRUE(tvtest::RenderKernel(rc, mesh, prop, cam, w, h, cpu, opt));
+    EXPECT_GT(tvtest::Coverage(ref), 0.2) << tv::blend::ModeName(mode);
+    EXPECT_LT(tvtest::MaxAbs(ref, cpu), mode == tv::blend::Composite ? 2e-3 : 2e-5)
+      << tv::blend::ModeName(mode);
+  }
+}
