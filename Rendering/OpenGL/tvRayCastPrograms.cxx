@@ -7,6 +7,8 @@
 #include "vtkShaderProgram.h"
 #include "vtk_glew.h"
 
+#include "tvBlendModeFunctions.h"
+#include "tvBlendModes.h"
 #include "tvIntegration.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvMesh.h"
@@ -16,6 +18,7 @@
 #include "tvRayCastCountFS.h"
 #include "tvRayCastEntryFS.h"
 #include "tvRayCastEntryVS.h"
+#include "tvRayCastResolveFS.h"
 #include "tvRayCastWalkFS.h"
 
 tvRayCastPrograms::tvRayCastPrograms() = default;
@@ -23,7 +26,22 @@ tvRayCastPrograms::~tvRayCastPrograms() = default;
 
 namespace
 {
-std::string Compose(const char* main)
+// The blend mode's defines, from tv::blend::Mode, then its functions.
+std::string BlendModeGLSL(int blendMode)
+{
+  std::string d;
+  const int modes[] = { tv::blend::Composite, tv::blend::Maximum, tv::blend::Minimum,
+    tv::blend::Average, tv::blend::Additive };
+  const char* names[] = { "COMPOSITE", "MAXIMUM", "MINIMUM", "AVERAGE", "ADDITIVE" };
+  for (int k = 0; k < tv::blend::NumberOfModes; ++k)
+  {
+    d += "#define TV_BLEND_" + std::string(names[k]) + " " + std::to_string(modes[k]) + "\n";
+  }
+  d += "#define TV_BLEND_MODE " + std::to_string(blendMode) + "\n";
+  return d + tvBlendModeFunctions;
+}
+
+std::string Compose(const char* main, int blendMode = 0)
 {
   // The shared mesh and integration GLSL, with the tables of the PreIntegrated and
   // PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the ray-casting helpers.
@@ -31,6 +49,7 @@ std::string Compose(const char* main)
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh);
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
   vtkShaderProgram::Substitute(s, "//TV::BVH", tvRayCastBVH);
+  vtkShaderProgram::Substitute(s, "//TV::BlendModes", BlendModeGLSL(blendMode));
   return s;
 }
 
@@ -55,13 +74,30 @@ bool MakeQuad(vtkOpenGLRenderWindow* window, std::unique_ptr<vtkOpenGLQuadHelper
 }
 }
 
-std::string tvRayCastPrograms::WalkSource()
+std::string tvRayCastPrograms::WalkSource(int blendMode)
 {
-  return Compose(tvRayCastWalkFS);
+  return Compose(tvRayCastWalkFS, blendMode);
 }
 
-bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error)
+std::string tvRayCastPrograms::ResolveSource(int blendMode)
 {
+  return Compose(tvRayCastResolveFS, blendMode);
+}
+
+bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error, int blendMode)
+{
+  if (blendMode != this->BlendMode)
+  {
+    for (auto* q : { &this->Walk, &this->Resolve })
+    {
+      if (*q)
+      {
+        (*q)->ReleaseGraphicsResources(window);
+        q->reset();
+      }
+    }
+    this->BlendMode = blendMode;
+  }
   if (this->SpareUnitBase < 0)
   {
     GLint units = 0;
@@ -82,7 +118,12 @@ bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error)
       return false;
     }
   }
-  return MakeQuad(window, this->Walk, WalkSource(), "walk", error) &&
+  if (blendMode != tv::blend::Composite &&
+    !MakeQuad(window, this->Resolve, ResolveSource(blendMode), "resolve", error))
+  {
+    return false;
+  }
+  return MakeQuad(window, this->Walk, WalkSource(blendMode), "walk", error) &&
     MakeQuad(window, this->Count, tvRayCastCountFS, "count", error) &&
     MakeQuad(window, this->Blend, tvRayCastBlendFS, "blend", error);
 }
@@ -110,7 +151,7 @@ void tvRayCastPrograms::ReleaseGraphicsResources(vtkWindow* window)
     this->Entry->ReleaseGraphicsResources(window);
     this->Entry = nullptr;
   }
-  for (auto* q : { &this->Walk, &this->Count, &this->Blend })
+  for (auto* q : { &this->Walk, &this->Count, &this->Blend, &this->Resolve })
   {
     if (*q)
     {

@@ -6,7 +6,11 @@
  * Entry:  tvRayCastEntryVS + tvRayCastEntryFS (boundary faces, entry and peel passes)
  * Walk:   full-screen tvRayCastWalkFS (with tvMesh, tvIntegration, tvRayCastCommon)
  * Count:  full-screen tvRayCastCountFS (pixels that hit the step bound)
+ * Resolve: full-screen tvRayCastResolveFS (blend modes other than composite: the walk's
+ *         accumulators to colours, tvBlendModeFunctions)
  * Blend:  full-screen tvRayCastBlendFS (the float image over the window)
+ * The walk and resolve programs are composed for one blend mode (TV_BLEND_MODE, from
+ * tv::blend::Mode) and rebuilt when it changes.
  * The pieces are joined by substitution at the //TV:: markers; the programs are kept by
  * VTK's shader cache and rebuilt only after ReleaseGraphicsResources.
  */
@@ -27,8 +31,8 @@ public:
   tvRayCastPrograms();
   ~tvRayCastPrograms();
 
-  /// Compile what is missing; false with `error` when a program does not build.
-  bool Ready(vtkOpenGLRenderWindow* window, std::string* error);
+  /// Compile what is missing for `blendMode`; false with `error` when a program does not build.
+  bool Ready(vtkOpenGLRenderWindow* window, std::string* error, int blendMode = 0);
 
   /**
    * Give the samplers a pass does not use their own texture units (GL forbids two sampler
@@ -39,17 +43,22 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /// The walk's fragment shader source (for the tests of its composition).
-  static std::string WalkSource();
+  static std::string WalkSource(int blendMode = 0);
+
+  /// The resolve pass's fragment shader source for `blendMode`.
+  static std::string ResolveSource(int blendMode);
 
   vtkShaderProgram* Entry = nullptr;
   std::unique_ptr<vtkOpenGLQuadHelper> Walk;
   std::unique_ptr<vtkOpenGLQuadHelper> Count;
   std::unique_ptr<vtkOpenGLQuadHelper> Blend;
+  std::unique_ptr<vtkOpenGLQuadHelper> Resolve; // only for a blend mode other than composite
 
 private:
   tvRayCastPrograms(const tvRayCastPrograms&) = delete;
   void operator=(const tvRayCastPrograms&) = delete;
   int SpareUnitBase = -1;
+  int BlendMode = 0; // the mode Walk and Resolve were composed for
 };
 
 #endif

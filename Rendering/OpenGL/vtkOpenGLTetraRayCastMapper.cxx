@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLTetraRayCastMapper.h"
 
+#include "tvBlendModes.h"
 #include "tvBoundaryBVH.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLTransferFunction.h"
@@ -209,6 +210,11 @@ bool vtkOpenGLTetraRayCastMapper::CheckLimits(vtkRenderer* ren, vtkVolume* vol, 
   return true;
 }
 
+bool vtkOpenGLTetraRayCastMapper::SupportsBlendMode(int mode) const
+{
+  return tv::blend::IsSupported(mode);
+}
+
 double vtkOpenGLTetraRayCastMapper::GetGPUBytesPerTet() const
 {
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
@@ -282,6 +288,22 @@ RayFrame ComputeRayFrame(vtkRenderer* ren, const double shift[3])
     }
   }
   return f;
+}
+
+// The blend mode's uniforms (tvBlendModeFunctions.glsl) of a program that uses them.
+void SetBlendUniforms(vtkShaderProgram* prog, const tv::blend::Params& b)
+{
+  const double width = b.ScalarRange[1] - b.ScalarRange[0];
+  const float range[2] = { static_cast<float>(b.ScalarRange[0]),
+    width > 0.0 ? static_cast<float>(1.0 / width) : 0.0f };
+  if (prog->IsUniformUsed("tvBlendRange"))
+  {
+    prog->SetUniform2f("tvBlendRange", range);
+  }
+  if (prog->IsUniformUsed("tvBlendUnit"))
+  {
+    prog->SetUniformf("tvBlendUnit", static_cast<float>(b.UnitDistance));
+  }
 }
 
 void SetRayUniforms(vtkShaderProgram* prog, const RayFrame& f, int w, int h)
@@ -430,7 +452,10 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError("vtkOpenGLTetraRayCastMapper: cannot allocate the float render targets");
     return;
   }
-  if (!I.Programs.Ready(win, &error))
+  tv::blend::Params blend;
+  this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
+  const bool blending = blend.Mode != tv::blend::Composite;
+  if (!I.Programs.Ready(win, &error, blend.Mode))
   {
     this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
     return;
@@ -554,6 +579,11 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     prog->SetUniformi("tvMaxSteps", maxSteps);
     prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
     prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
+    if (blending)
+    {
+      SetBlendUniforms(prog, blend);
+      prog->SetUniformf("tvTermination", 3.0e38f); // the target holds an accumulator
+    }
     const float depthScale[2] = { static_cast<float>(vw) / w, static_cast<float>(vh) / h };
     prog->SetUniform2f("tvDepthScale", depthScale);
     SetRayUniforms(prog, frame, w, h);
@@ -588,6 +618,31 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       this->LayersTruncated = true;
     }
+  }
+  if (blending)
+  {
+    // The accumulators to colours, into the other targets.
+    const int out = 1 - in;
+    T.BindWalk(out);
+    vtkShaderProgram* prog = I.Programs.Resolve->Program;
+    win->GetShaderCache()->ReadyShaderProgram(prog);
+    I.TF.Bind(prog, this->LastIntegrationMode);
+    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+    SetBlendUniforms(prog, blend);
+    vtkTextureObject* inputs[3] = { T.Color[in], T.State[in], T.Stats[in] };
+    const char* names[3] = { "tvColorIn", "tvStateIn", "tvStatsIn" };
+    for (int k = 0; k < 3; ++k)
+    {
+      inputs[k]->Activate();
+      prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
+    }
+    I.Programs.Resolve->Render();
+    for (auto* t : inputs)
+    {
+      t->Deactivate();
+    }
+    I.TF.Unbind();
+    in = out;
   }
   // Pixels of the last state the counting pass keeps: those whose walk hit the step bound
   // (above < 0), or whose ray walked more than `above` layers (the one-pass walk).

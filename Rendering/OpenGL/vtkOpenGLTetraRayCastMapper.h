@@ -219,6 +219,14 @@ public:
 
   double GetGPUBytesPerTet() const override;
 
+  /**
+   * Every blend mode: composite, maximum, minimum, average and additive. The walk
+   * accumulates per segment (the extremes, the integral split at the TF's nodes) in the
+   * colour target and a resolve pass maps it (tvBlendModeFunctions.glsl, the mirror of
+   * tvBlendModes.h); early termination and empty-space skipping are off in those modes.
+   */
+  bool SupportsBlendMode(int mode) const override;
+
   /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
   static bool IsSupported(vtkRenderWindow* window, std::string* why = nullptr);
 

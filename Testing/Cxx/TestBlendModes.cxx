@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Blend modes (tvBlendModes.h): the per-segment kernels against closed forms and quadrature,
-// the reference renderer on a slab with s = z against the modes' closed forms, and the CPU ray
-// caster against the reference per mode.
+// the reference renderer on a slab with s = z against the modes' closed forms, the CPU and GPU
+// ray casters against the reference per mode, and "unsupported" from cell projection.
 #include "tvBlendModes.h"
 #include "tvCPUTestUtils.h"
+#include "tvErrorCapture.h"
+#include "tvGPUTestUtils.h"
 #include "tvReferenceTestUtils.h"
 
 #include "vtkCamera.h"
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -267,12 +271,16 @@ TEST(BlendReference, UnsupportedModesAndIsosurfacesFail)
   vtkNew<vtkCamera> cam;
   r.Ref->SetCamera(cam);
   r.Ref->SetSize(8, 8);
+  vtkNew<tv::ErrorCapture> errors;
+  errors->Watch(r.Ref);
   r.Ref->SetBlendMode(5);
-  r.Ref->GlobalWarningDisplayOff();
   EXPECT_FALSE(r.Ref->Render());
+  EXPECT_TRUE(errors->ErrorContains("unsupported")) << errors->AllErrors();
   r.Ref->SetBlendMode(tv::blend::Maximum);
   r.Ref->SetIsoSurfaceMode(vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
   EXPECT_FALSE(r.Ref->Render());
+  EXPECT_TRUE(errors->ErrorContains("Isosurfaces with the maximum blend mode are unsupported"))
+    << errors->AllErrors();
   r.Ref->SetIsoSurfaceMode(vtkTetraReferenceRenderer::IsoSurfacesOff);
   EXPECT_TRUE(r.Ref->Render());
 }
@@ -304,5 +312,64 @@ TEST(BlendCPURayCaster, MatchesTheReferencePerMode)
     EXPECT_GT(tvtest::Coverage(ref), 0.2) << tv::blend::ModeName(mode);
     EXPECT_LT(tvtest::MaxAbs(ref, cpu), mode == tv::blend::Composite ? 2e-3 : 2e-5)
       << tv::blend::ModeName(mode);
+  }
+}
+
+// The GPU ray caster against the reference per mode, same scene as the CPU's, both peel paths
+// (re-entry from the BVH in one pass, and the entry and peel passes). Tolerance: float in the
+// walk and the integrals, 2e-4 per channel.
+TEST(BlendRayCastMapper, MatchesTheReferencePerMode)
+{
+  auto g = tvtest::Box(tvtest::Unit, 6, [](const double* x) {
+    return 0.5 + 0.45 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
+  });
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(g));
+  auto prop = BumpyProperty();
+  const int w = 48, h = 40;
+  for (int bvh = 0; bvh < 2; ++bvh)
+  {
+    for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
+    {
+      vtkNew<vtkOpenGLTetraRayCastMapper> m;
+      m->SetInputData(g);
+      m->SetBlendMode(mode);
+      m->SetBVHReentry(bvh == 1);
+      m->CaptureFloatImageOn();
+      tvtest::Viewer v(m, prop, w, h);
+      vtkCamera* cam = v.Renderer->GetActiveCamera();
+      cam->SetPosition(2.2, 1.6, 2.8);
+      cam->SetFocalPoint(0.5, 0.5, 0.5);
+      cam->SetViewUp(0, 1, 0);
+      cam->SetClippingRange(0.5, 10.0);
+      v.Window->Render();
+      ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+      const std::vector<float> gpu = tvtest::Capture(m);
+      std::vector<float> ref;
+      ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
+      ASSERT_EQ(gpu.size(), ref.size());
+      EXPECT_GT(tvtest::Coverage(gpu), 0.2) << tv::blend::ModeName(mode);
+      const double tol = mode == tv::blend::Composite ? 2e-3 : 2e-4;
+      EXPECT_LT(tvtest::MaxAbs(ref, gpu), tol) << tv::blend::ModeName(mode) << " bvh " << bvh;
+    }
+  }
+}
+
+// A method without the mode draws nothing and says "unsupported".
+TEST(BlendCellProjection, ReportsUnsupportedModes)
+{
+  auto g = tvtest::Box(tvtest::Unit, 2, [](const double* x) { return x[2]; });
+  auto prop = RampProperty(0.0, 1.0, 0.1, 0.5);
+  for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+  {
+    vtkNew<vtkOpenGLCellProjectionMapper> m;
+    m->SetInputData(g);
+    m->SetBlendMode(mode);
+    vtkNew<tv::ErrorCapture> errors; // an observer: the expected error stays off the output
+    errors->Watch(m);
+    tvtest::Viewer v(m, prop, 16, 16);
+    v.Window->Render();
+    EXPECT_TRUE(errors->ErrorContains("unsupported")) << errors->AllErrors();
+    EXPECT_NE(m->GetLastError().find("unsupported"), std::string::npos) << m->GetLastError();
   }
 }

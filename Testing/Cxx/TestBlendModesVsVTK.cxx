@@ -11,6 +11,7 @@
 // -ln(1 - opacity) / unit distance; docs/design.md, "Blend modes").
 #include "tvBlendModes.h"
 #include "vtkStructuredToTetrahedra.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraCPURayCastMapper.h"
 #include "vtkTetraReferenceRenderer.h"
 #include "vtkTetraMesh.h"
@@ -152,14 +153,9 @@ std::vector<int> AwayFromSilhouette(const std::vector<int>& in)
   return keep;
 }
 
-class BlendVsVTK : public ::testing::TestWithParam<int>
+// Our mapper's float image of the grid's tets against VTK's window, per mode.
+void CompareWithVTK(vtkTetraGPUVolumeMapper* ours, int mode)
 {
-};
-} // namespace
-
-TEST_P(BlendVsVTK, CPURayCasterMatchesVTKOnImageData)
-{
-  const int mode = GetParam();
   auto img = LinearGrid();
   auto prop = Property();
   vtkNew<vtkStructuredToTetrahedra> split;
@@ -178,14 +174,14 @@ TEST_P(BlendVsVTK, CPURayCasterMatchesVTKOnImageData)
   vtkMapper->SetSampleDistance(0.002f);
   const std::vector<float> theirs = RenderWindowRGB(vtkMapper, prop);
 
-  vtkNew<vtkTetraCPURayCastMapper> ours;
   ours->SetInputData(tets);
   ours->SetBlendMode(mode);
   ours->CaptureFloatImageOn();
   RenderWindowRGB(ours, prop);
   ASSERT_TRUE(ours->GetLastError().empty()) << ours->GetLastError();
-  // The mapper's own image, in 8 bits as a window holds it. (Its display through VTK's
-  // vtkRayCastImageDisplayHelper resamples the texture; that step is not the blend's.)
+  // The mapper's own image, in 8 bits as a window holds it. (The CPU ray caster's display
+  // through VTK's vtkRayCastImageDisplayHelper resamples the texture; that step is not the
+  // blend's.)
   vtkNew<vtkFloatArray> cap;
   int size[2];
   ASSERT_TRUE(ours->GetLastFloatImage(cap, size));
@@ -217,12 +213,29 @@ TEST_P(BlendVsVTK, CPURayCasterMatchesVTKOnImageData)
       lit = std::max(lit, static_cast<double>(theirs[3 * p + c]));
     }
   }
-  std::cout << tv::blend::ModeName(mode) << ": " << compared << " pixels compared (" << inside
-            << " inside), max_abs " << maxAbs * 255.0 << "/255, brightest " << lit * 255.0
-            << "/255" << std::endl;
+  std::cout << ours->GetClassName() << " " << tv::blend::ModeName(mode) << ": " << compared
+            << " pixels compared (" << inside << " inside), max_abs " << maxAbs * 255.0
+            << "/255, brightest " << lit * 255.0 << "/255" << std::endl;
   EXPECT_GT(inside, W * H / 5);
   EXPECT_GT(lit, 20.0 / 255.0) << "the image must show something";
   EXPECT_LE(maxAbs, 2.0 / 255.0 + 1e-6);
+}
+
+class BlendVsVTK : public ::testing::TestWithParam<int>
+{
+};
+} // namespace
+
+TEST_P(BlendVsVTK, CPURayCasterMatchesVTKOnImageData)
+{
+  vtkNew<vtkTetraCPURayCastMapper> m;
+  CompareWithVTK(m, GetParam());
+}
+
+TEST_P(BlendVsVTK, GPURayCasterMatchesVTKOnImageData)
+{
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  CompareWithVTK(m, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BlendVsVTK,

@@ -11,6 +11,8 @@
 //     at the same t, and ties on edges and vertices go to a face the ray really leaves through.
 //  2. The segment (s_front, s_back, length) is integrated with tvIntegrate and composited front
 //     to back in float; tets the transfer function makes fully transparent cost one step.
+//     With a blend mode other than composite (TV_BLEND_MODE), the colour target holds the
+//     mode's accumulator instead (tvBlendModeFunctions.glsl), mapped by the resolve pass.
 //  3. Step into the neighbour through that face (its entry face found by searching its
 //     neighbours); stop at the boundary (status 1: the peel pass looks for a re-entry), at
 //     alpha >= tvTermination, at the far plane or an opaque surface (status 0), or at the step
@@ -24,6 +26,7 @@
 //TV::Integration
 //TV::RayCommon
 //TV::BVH
+//TV::BlendModes
 uniform sampler2D tvEntry;
 uniform sampler2D tvColorIn;
 uniform sampler2D tvStateIn;
@@ -374,11 +377,17 @@ void main()
       // 2. integrate
       float L = (tBack - tCur) * rayLength;
       lengthSum += L;
+#if TV_BLEND_MODE != TV_BLEND_COMPOSITE
+      // Every tet counts (a transparent one may hold the maximum); acc is the accumulator.
+      acc = tvBlendAccumulate(acc, sCur, sBack, L);
+      ++integrated;
+#else
       if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
       {
         layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
         ++integrated;
       }
+#endif
       if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
       {
         // At the far plane or opaque geometry, layers entered later may still start before
