@@ -4,6 +4,7 @@
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraMesh.h"
 #include "vtkOpenGLCellProjectionMapper.h"
+#include "tvBlendModes.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
@@ -30,6 +31,7 @@ vtkTetraVolumeMapper::vtkTetraVolumeMapper()
 {
   this->RayCaster = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
   this->Projector = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
+  this->CPURayCaster = vtkSmartPointer<vtkTetraCPURayCastMapper>::New();
 }
 
 vtkTetraVolumeMapper::~vtkTetraVolumeMapper() = default;
@@ -120,6 +122,7 @@ void vtkTetraVolumeMapper::ForwardSettings(
     m->SetInputData(grid);
   }
   m->SetScalarMode(this->ScalarMode);
+  m->SetBlendMode(this->BlendMode);
   if (this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
   {
     m->SelectScalarArray(this->ArrayName);
@@ -210,6 +213,11 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->StepBoundSeen = false; // a new mesh: try ray casting again
     this->LayerBoundSeen = false;
     this->LayerBoundReason.clear();
+  }
+  if (this->Method == CPURayCast)
+  {
+    this->RenderBlendModeFallback(ren, vol, grid);
+    return;
   }
   bool rayCast = this->Method != CellProjection;
   if (this->Method == CellProjection)
@@ -337,16 +345,65 @@ void vtkTetraVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
+  if (this->BlendMode != tv::blend::Composite)
+  {
+    this->RenderBlendModeFallback(ren, vol, grid);
+    return;
+  }
   this->ForwardSettings(this->Projector, grid);
   this->Projector->Render(ren, vol);
   this->LastMethod = CellProjection;
 }
 
+void vtkTetraVolumeMapper::RenderBlendModeFallback(
+  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid)
+{
+  const char* mode = tv::blend::ModeName(this->BlendMode);
+  std::string why;
+  if (!tv::blend::IsSupported(this->BlendMode))
+  {
+    why = "blend mode " + std::to_string(this->BlendMode) + " is unsupported (0 to 4 are)";
+  }
+  else if (this->Method == CellProjection)
+  {
+    why = std::string("the ") + mode +
+      " blend mode is unsupported by cell projection (SetMethod(CellProjection)); the ray "
+      "casters draw it";
+  }
+  else if (this->IsoSurfaceMode != 0)
+  {
+    why = std::string("isosurfaces with the ") + mode +
+      " blend mode are unsupported (only cell projection draws isosurfaces, in composite)";
+  }
+  this->LastMethod = Auto;
+  if (!why.empty())
+  {
+    if (why != this->LastWarnedReason)
+    {
+      vtkErrorMacro(<< why << "; nothing is drawn.");
+      this->LastWarnedReason = why;
+    }
+    return;
+  }
+  if (this->Method != CPURayCast && this->LastFallbackReason != this->LastWarnedReason)
+  {
+    vtkWarningMacro(<< "The " << mode << " blend mode, which cell projection does not draw: "
+                    << "the CPU ray caster draws this frame (" << this->LastFallbackReason
+                    << ").");
+    this->LastWarnedReason = this->LastFallbackReason;
+  }
+  this->ForwardSettings(this->CPURayCaster, grid);
+  this->CPURayCaster->Render(ren, vol);
+  this->LastMethod = CPURayCast;
+}
+
 bool vtkTetraVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const
 {
-  vtkUnstructuredGridVolumeMapper* last =
-    this->LastMethod == RayCast ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->RayCaster)
-                                : this->Projector.Get();
+  vtkUnstructuredGridVolumeMapper* last = this->LastMethod == RayCast
+    ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->RayCaster)
+    : (this->LastMethod == CPURayCast
+          ? static_cast<vtkUnstructuredGridVolumeMapper*>(this->CPURayCaster)
+          : this->Projector.Get());
   auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(last);
   return gpu && this->LastMethod != Auto && gpu->GetLastFloatImage(rgba, size);
 }
@@ -360,6 +417,7 @@ void vtkTetraVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->RayCaster->ReleaseGraphicsResources(window);
   this->Projector->ReleaseGraphicsResources(window);
+  this->CPURayCaster->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

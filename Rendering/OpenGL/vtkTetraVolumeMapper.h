@@ -38,6 +38,13 @@
  *    to the cheapest mode whose estimated image error is <= t
  *    (vtkTetraIntegrationModeSelector).
  *
+ * 4. Blend modes (SetBlendMode, vtkVolumeMapper::BlendModes 0 to 4, the meaning of
+ *    vtkGPUVolumeRayCastMapper on image data): the ray caster draws them all; cell
+ *    projection only composite. A frame in another mode that the ray caster cannot draw
+ *    (any of the fallbacks above) goes to vtkTetraCPURayCastMapper, which draws them all,
+ *    exactly; with SetMethod(CellProjection) or isosurfaces such a frame draws nothing and
+ *    reports the mode as unsupported.
+ *
  * A transfer-function edit re-renders without any table rebuild (Exact mode
  * integrates the nodes directly).
  */
@@ -45,6 +52,7 @@
 #define vtkTetraVolumeMapper_h
 
 #include "vtkOpenGLTetraRayCastMapper.h" // for vtkSmartPointer member
+#include "vtkTetraCPURayCastMapper.h"    // for vtkSmartPointer member
 #include "vtkSmartPointer.h"
 #include "vtkTetraVolumeModule.h" // for export macro
 #include "vtkUnstructuredGrid.h"  // for vtkSmartPointer member
@@ -71,7 +79,8 @@ public:
   {
     Auto = 0,          ///< ray casting where it can run, cell projection otherwise
     RayCast = 1,       ///< vtkOpenGLTetraRayCastMapper only
-    CellProjection = 2 ///< the cell-projection fallback only
+    CellProjection = 2, ///< the cell-projection fallback only
+    CPURayCast = 3      ///< vtkTetraCPURayCastMapper (what Auto falls back to for a blend mode)
   };
 
   enum FallbackReasons
@@ -87,7 +96,7 @@ public:
 
   ///@{
   /// The method (default Auto).
-  vtkSetClampMacro(Method, int, Auto, CellProjection);
+  vtkSetClampMacro(Method, int, Auto, CPURayCast);
   vtkGetMacro(Method, int);
   ///@}
 
@@ -122,7 +131,8 @@ public:
   bool GetScalarRangeOverride(double range[2]) const;
   ///@}
 
-  /// The method the last frame used (RayCast or CellProjection; Auto before any frame).
+  /// The method the last frame used (RayCast, CellProjection or CPURayCast; Auto before any
+  /// frame or when the frame drew nothing).
   vtkGetMacro(LastMethod, int);
 
   /// Why the last frame did not ray cast (NoFallback when it did).
@@ -173,6 +183,8 @@ protected:
   vtkUnstructuredGridBase* PrepareGrid();
   void ForwardSettings(vtkUnstructuredGridVolumeMapper* m, vtkUnstructuredGridBase* grid);
   void Fallback(int code, const std::string& why);
+  /// A frame the ray caster does not draw, in a blend mode cell projection lacks (see above).
+  void RenderBlendModeFallback(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
 
   int Method = Auto;
   int IntegrationMode = 0;
@@ -202,6 +214,7 @@ protected:
 
   vtkSmartPointer<vtkOpenGLTetraRayCastMapper> RayCaster;
   vtkSmartPointer<vtkUnstructuredGridVolumeMapper> Projector;
+  vtkSmartPointer<vtkTetraCPURayCastMapper> CPURayCaster;
   vtkSmartPointer<vtkUnstructuredGrid> Merged;
 
 private:
