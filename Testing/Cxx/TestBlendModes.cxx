@@ -11,6 +11,7 @@
 #include "vtkCamera.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraVolumeMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -371,5 +372,68 @@ TEST(BlendCellProjection, ReportsUnsupportedModes)
     v.Window->Render();
     EXPECT_TRUE(errors->ErrorContains("unsupported")) << errors->AllErrors();
     EXPECT_NE(m->GetLastError().find("unsupported"), std::string::npos) << m->GetLastError();
+  }
+}
+
+// vtkTetraVolumeMapper picks a method that draws the mode: the ray caster, or the CPU ray caster
+// where ray casting falls back; cell projection requested, or isosurfaces, say "unsupported".
+TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
+{
+  auto g = tvtest::Box(tvtest::Unit, 4, [](const double* x) {
+    return 0.5 + 0.4 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
+  });
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(g));
+  auto prop = BumpyProperty();
+  const int w = 40, h = 32;
+  struct Case
+  {
+    int Method, Force, Iso, Expect; // Expect: the method used, Auto (0) for nothing drawn
+  };
+  const Case cases[] = {
+    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0, vtkTetraVolumeMapper::RayCast },
+    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::MissingGLFeatures, 0,
+      vtkTetraVolumeMapper::CPURayCast },
+    { vtkTetraVolumeMapper::CPURayCast, vtkTetraVolumeMapper::NoFallback, 0,
+      vtkTetraVolumeMapper::CPURayCast },
+    { vtkTetraVolumeMapper::CellProjection, vtkTetraVolumeMapper::NoFallback, 0,
+      vtkTetraVolumeMapper::Auto },
+    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 1, vtkTetraVolumeMapper::Auto },
+  };
+  for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+  {
+    for (const Case& c : cases)
+    {
+      vtkNew<vtkTetraVolumeMapper> m;
+      m->SetInputData(g);
+      m->SetBlendMode(mode);
+      m->SetMethod(c.Method);
+      m->SetForceFallbackReasonForTesting(c.Force);
+      m->SetIsoSurfaceMode(c.Iso);
+      m->CaptureFloatImageOn();
+      vtkNew<tv::ErrorCapture> errors;
+      errors->Watch(m);
+      tvtest::Viewer v(m, prop, w, h);
+      vtkCamera* cam = v.Renderer->GetActiveCamera();
+      cam->SetPosition(2.2, 1.6, 2.8);
+      cam->SetFocalPoint(0.5, 0.5, 0.5);
+      cam->SetViewUp(0, 1, 0);
+      cam->SetClippingRange(0.5, 10.0);
+      v.Window->Render();
+      const std::string what = std::string(tv::blend::ModeName(mode)) + " method " +
+        std::to_string(c.Method) + " force " + std::to_string(c.Force) + " iso " +
+        std::to_string(c.Iso);
+      EXPECT_EQ(m->GetLastMethod(), c.Expect) << what;
+      if (c.Expect == vtkTetraVolumeMapper::Auto)
+      {
+        EXPECT_TRUE(errors->ErrorContains("unsupported")) << what << "\n" << errors->AllErrors();
+        continue;
+      }
+      const std::vector<float> img = tvtest::Capture(m);
+      std::vector<float> ref;
+      ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
+      ASSERT_EQ(img.size(), ref.size()) << what;
+      EXPECT_LT(tvtest::MaxAbs(ref, img), 2e-4) << what;
+    }
   }
 }
