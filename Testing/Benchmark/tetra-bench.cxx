@@ -16,6 +16,7 @@
 // --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
 // compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset; --backend egl
 // likewise execs tetra-bench-egl (TV_EGL, TetraVolumeEGL first: a GPU with no X server).
+#include "tvBlendModes.h"
 #include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
@@ -271,6 +272,7 @@ json RunScenes(const std::string& exe, const Args& a, const std::vector<std::str
         { "inverted_tets", rep.InvertedTets }, { "non_manifold_faces", rep.NonManifoldFaces },
         { "boundary_faces", rep.BoundaryFaces }, { "non_tetra_cells", rep.NonTetraCells } };
       sj["array"] = scene.Array;
+      sj["blend_mode"] = tv::blend::ModeName(scene.BlendMode); // vtkVolumeMapper::BlendModes
     }
     sj["results"] = json::array();
     for (const auto& m : list)

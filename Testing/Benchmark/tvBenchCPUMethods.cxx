@@ -46,10 +46,21 @@ public:
     return true;
   }
 
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    if (!this->Mapper->SupportsBlendMode(mode))
+    {
+      reason = "not a blend mode it draws";
+      return false;
+    }
+    return true;
+  }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
     this->Mapper->SetNumberOfThreads(BenchThreads());
     this->Mapper->CaptureFloatImageOn();
     this->Mapper->SetInputData(ctx.Mesh->GetTetrahedralGrid());

@@ -59,6 +59,13 @@ public:
     return true;
   }
 
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    reason = "cell projection draws composite only (the other modes would need GL_MAX / GL_MIN "
+             "and additive blending of float targets and a mapping pass, not built)";
+    return mode == 0;
+  }
+
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;

@@ -65,6 +65,16 @@ public:
   /// False (with `reason`) when the method cannot run on this scene or window.
   virtual bool Supported(const BenchContext& ctx, std::string& reason) = 0;
 
+  /**
+   * Whether the method draws the scene's blend mode (vtkVolumeMapper::BlendModes); false
+   * with `reason` when it does not (the harness reports "unsupported"). Default: composite.
+   */
+  virtual bool SupportsBlendMode(int mode, std::string& reason) const
+  {
+    reason = "draws composite only";
+    return mode == 0;
+  }
+
   /// Build the pipeline (mapper, volume) in ctx.Renderer; no rendering yet.
   virtual bool Setup(const BenchContext& ctx, std::string& error) = 0;
 

@@ -57,6 +57,18 @@ public:
     return true;
   }
 
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    // vtkTetraVolumeMapper draws every mode the ray caster does (by the CPU ray caster where
+    // ray casting falls back).
+    if (!this->RC->SupportsBlendMode(mode))
+    {
+      reason = "not a blend mode it draws";
+      return false;
+    }
+    return true;
+  }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
@@ -74,6 +86,7 @@ public:
       this->RC->SetEmptySpaceSkipping(this->Skipping);
     }
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
+    m->SetBlendMode(ctx.Scene->BlendMode);
     m->SelectScalarArray(ctx.Scene->Array.c_str());
     if (ctx.Scene->CellScalars)
     {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The reference method of tetra-bench and the cache of the reference's images.
 #include "tvBenchMethod.h"
+#include "tvBlendModes.h"
 #include "tvBenchReference.h"
 
 #include "vtkTetraMesh.h"
@@ -184,7 +185,8 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
 {
   Hasher hs;
   hs.Text(std::string(CacheVersion) + "|" + scene.Name + "|" + scene.Array + "|" +
-    (scene.CellScalars ? "cell" : "point") + "|" + std::to_string(w) + "x" + std::to_string(h));
+    (scene.CellScalars ? "cell" : "point") + "|" + std::to_string(w) + "x" + std::to_string(h) +
+    (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()));
   hs.Text("|" + PoseText(scene.Pose(0)) + "|" + PoseText(scene.Pose(1)) + "|");
   hs.Text(TFText(scene.Property));
   hs.Bytes(mesh->GetPoints(), sizeof(double) * 3 * mesh->GetNumberOfPoints());
@@ -247,6 +249,7 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
   r->SetProperty(scene.Property);
   r->SetCamera(cam);
   r->SetSize(w, h);
+  r->SetBlendMode(scene.BlendMode);
   const double rss0 = ResidentBytes();
   for (int k = 0; k < 2; ++k)
   {
@@ -295,6 +298,11 @@ public:
   std::string Name() const override { return "reference"; }
   bool IsReference() const override { return true; }
   bool Supported(const BenchContext&, std::string&) override { return true; }
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    reason = "not a vtkVolumeMapper::BlendModes value the reference draws";
+    return tv::blend::IsSupported(mode);
+  }
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvBenchRun.h"
 #include "tvBenchMethod.h"
+#include "tvBlendModes.h"
 #include "tvBenchReference.h"
 #if defined(TV_OSMESA)
 #include "tvOSMesaWindow.h"
@@ -288,6 +289,11 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   if (!method->Supported(ctx, reason))
   {
     return EmptyResult(name, "unsupported", reason);
+  }
+  if (scene.BlendMode != 0 && !method->SupportsBlendMode(scene.BlendMode, reason))
+  {
+    return EmptyResult(name, "unsupported",
+      "blend mode " + std::string(tv::blend::ModeName(scene.BlendMode)) + ": " + reason);
   }
   if (method->IsReference())
   {

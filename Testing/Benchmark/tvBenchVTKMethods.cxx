@@ -67,6 +67,16 @@ namespace
 class VTKVolumeMethod : public BenchMethod
 {
 public:
+  /// VTK's unstructured-grid mappers: vtkUnstructuredGridVolumeMapper::SetBlendMode is accepted
+  /// and never read (VTK 9.2), so every mode but composite would draw composite.
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    reason = "VTK's mapper accepts SetBlendMode but never reads it (VTK 9.2's "
+             "vtkProjectedTetrahedraMapper, vtkUnstructuredGridVolumeRayCastMapper and "
+             "vtkUnstructuredGridVolumeZSweepMapper draw composite in every mode)";
+    return mode == 0;
+  }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
@@ -305,6 +315,13 @@ public:
   static constexpr int Samples = 128;
   std::string Name() const override { return "vtk-resample"; }
 
+  /// vtkGPUVolumeRayCastMapper on the resampled image draws every mode (VTK's own meaning).
+  bool SupportsBlendMode(int mode, std::string& reason) const override
+  {
+    reason = "not a vtkVolumeMapper::BlendModes value";
+    return mode >= 0 && mode <= 4;
+  }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     if (!VTKVolumeMethod::Supported(ctx, reason))
@@ -347,6 +364,7 @@ protected:
     vtkDataArray* valid = img->GetPointData()->GetArray(this->Resample->GetMaskArrayName());
     auto m = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
     m->SetInputConnection(this->Resample->GetOutputPort());
+    m->SetBlendMode(ctx.Scene->BlendMode);
     if (valid)
     {
       this->Mask->CopyStructure(img);

@@ -22,6 +22,9 @@ bool BuildBluntFinTF10(Scene&, std::string&);
 bool BuildBluntFinTF255(Scene&, std::string&);
 bool BuildLoxPostTF10(Scene&, std::string&);
 bool BuildLoxPostTF255(Scene&, std::string&);
+// tvSceneBlendVariants.cxx: the base scenes in a fixed blend mode.
+bool BuildBluntFinMIP(Scene&, std::string&);
+bool BuildLoxPostMIP(Scene&, std::string&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

@@ -59,6 +59,8 @@ const Entry Table[] = {
   { "bluntfin-tf255", BuildBluntFinTF255, Extra, "bluntfin with a 255-segment TF" },
   { "loxpost-tf10", BuildLoxPostTF10, Extra, "loxpost with a 10-segment TF" },
   { "loxpost-tf255", BuildLoxPostTF255, Extra, "loxpost with a 255-segment TF" },
+  { "bluntfin-mip", BuildBluntFinMIP, Extra, "bluntfin in maximum intensity (blend mode 1)" },
+  { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },

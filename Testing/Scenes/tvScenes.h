@@ -54,6 +54,7 @@ struct Scene
   double AzimuthStep = 15.0;  // degrees per frame
   bool Parallel = false;
   bool Inside = false;        // the eye stays inside the mesh (near plane small)
+  int BlendMode = 0;          // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
   std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
 
   /// Pose k of the path.
