@@ -6,7 +6,7 @@
  * A vtkUnstructuredGridVolumeRepresentation (ParaView 5.11) whose volume mapper is
  * TetraVolume's vtkTetraVolumeMapper, with two more properties:
  *
- * - Method: Auto, Ray Cast, Cell Projection (vtkTetraVolumeMapper::SetMethod);
+ * - Method: Auto, Ray Cast, Cell Projection, CPU Ray Cast (vtkTetraVolumeMapper::SetMethod);
  * - Integration: Auto, Constant, Pre-Integrated, Partial Pre-Integrated, Exact
  *   (vtkTetraVolumeMapper::SetIntegrationMode).
  *
@@ -60,7 +60,8 @@ public:
   {
     METHOD_AUTO = 0,
     METHOD_RAY_CAST = 1,
-    METHOD_CELL_PROJECTION = 2
+    METHOD_CELL_PROJECTION = 2,
+    METHOD_CPU_RAY_CAST = 3
   };
   enum IntegrationValue
   {
@@ -73,7 +74,7 @@ public:
 
   ///@{
   /// Method and integration of the TetraVolume mapper (stored only while there is none).
-  vtkSetClampMacro(Method, int, METHOD_AUTO, METHOD_CELL_PROJECTION);
+  vtkSetClampMacro(Method, int, METHOD_AUTO, METHOD_CPU_RAY_CAST);
   vtkGetMacro(Method, int);
   vtkSetClampMacro(IntegrationMode, int, INTEGRATION_AUTO, INTEGRATION_EXACT);
   vtkGetMacro(IntegrationMode, int);
@@ -94,8 +95,10 @@ public:
 
   /// This rank's piece after the last redistribution (nullptr in serial).
   vtkUnstructuredGrid* GetDistributedPiece() { return this->DistributedPiece; }
-  /// Number of cells of this rank's piece before / after the last redistribution.
+  /// Number of cells of this rank's piece before the last redistribution, after its split
+  /// at the kd-tree planes, and after the redistribution.
   vtkGetMacro(CellsBeforeRedistribution, vtkIdType);
+  vtkGetMacro(CellsAfterSplit, vtkIdType);
   vtkGetMacro(CellsAfterRedistribution, vtkIdType);
 
 protected:
@@ -131,6 +134,7 @@ protected:
   vtkSmartPointer<vtkUnstructuredGrid> DistributedPiece;
   vtkBoundingBox RankBox;
   vtkIdType CellsBeforeRedistribution = 0;
+  vtkIdType CellsAfterSplit = 0;
   vtkIdType CellsAfterRedistribution = 0;
   bool GlobalScalarRangeValid = false;
   double GlobalScalarRange[2] = { 0.0, 1.0 };

@@ -2,15 +2,22 @@
 #include "vtkTetraCPURayCastMapper.h"
 
 #include "tvCPURayCaster.h"
+#include "tvCPUImageFS.h"
+#include "tvScopedVolumeGLState.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
 #include "vtkCamera.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 
@@ -22,22 +29,78 @@ vtkStandardNewMacro(vtkTetraCPURayCastMapper);
 vtkTetraCPURayCastMapper::vtkTetraCPURayCastMapper()
   : Kernel(new tv::CPURayCaster)
 {
-  this->Display = vtkRayCastImageDisplayHelper::New();
-  if (this->Display)
-  {
-    this->Display->PreMultipliedColorsOn();
-  }
+  this->Texture = vtkTextureObject::New();
 }
 
 vtkTetraCPURayCastMapper::~vtkTetraCPURayCastMapper()
 {
-  if (this->Display)
-  {
-    this->Display->Delete();
-  }
+  this->Quad.reset();
+  this->Texture->Delete();
 }
 
-void vtkTetraCPURayCastMapper::ReleaseGraphicsResources(vtkWindow*) {}
+void vtkTetraCPURayCastMapper::ReleaseGraphicsResources(vtkWindow* w)
+{
+  if (this->Quad)
+  {
+    this->Quad->ReleaseGraphicsResources(w);
+    this->Quad.reset();
+  }
+  this->Texture->ReleaseGraphicsResources(w);
+  this->QuadWindow = nullptr;
+}
+
+void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
+{
+  auto* win = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!win)
+  {
+    return;
+  }
+  if (this->QuadWindow && this->QuadWindow != win)
+  {
+    this->ReleaseGraphicsResources(this->QuadWindow); // made in another window's context
+  }
+  if (!this->Quad)
+  {
+    this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, tvCPUImageFS, ""));
+    this->QuadWindow = win;
+    if (!this->Quad->Program)
+    {
+      this->Quad.reset();
+      this->ReportError("The CPU ray caster's image shader does not compile or link.");
+      return;
+    }
+  }
+  else
+  {
+    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+  }
+  this->Texture->SetContext(win);
+  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  if (!this->Texture->Create2DFromRaw(w, h, 4, VTK_FLOAT, this->Image.data()))
+  {
+    this->ReportError("The CPU ray caster's image (" + std::to_string(w) + " x " +
+      std::to_string(h) + ") could not be made a float texture.");
+    return;
+  }
+  int vw = 0, vh = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
+  vtkOpenGLState* ostate = win->GetState();
+  tvScopedVolumeGLState saved(ostate);
+  ostate->vtkglViewport(x0, y0, vw, vh);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDepthMask(GL_FALSE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+  this->Texture->Activate();
+  this->Quad->Program->SetUniformi("tvColor", this->Texture->GetTextureUnit());
+  this->Quad->Render();
+  this->Texture->Deactivate();
+}
 
 double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
 {
@@ -47,29 +110,23 @@ double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
             : 0.0;
 }
 
-namespace
+
+double vtkTetraCPURayCastMapper::ChooseSampleDistance(vtkRenderer* ren)
 {
-// Window depth in [0, 1] of the nearest corner of the volume's bounds (0 when the eye is
-// inside them), the depth vtkUnstructuredGridVolumeRayCastMapper draws its image at.
-float NearestBoundsDepth(vtkRenderer* ren, vtkVolume* vol, double aspect)
-{
-  double b[6];
-  vol->GetBounds(b);
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkMatrix4x4* m = cam->GetCompositeProjectionTransformMatrix(aspect, 0.0, 1.0);
-  double minZ = 1.0;
-  for (int c = 0; c < 8; ++c)
+  const double rate = ren->GetRenderWindow()->GetDesiredUpdateRate();
+  this->LastFrameInteractive =
+    this->AutoAdjustSampleDistances && rate >= this->InteractiveUpdateRate;
+  if (!this->LastFrameInteractive)
   {
-    double p[4] = { b[c & 1], b[2 + ((c >> 1) & 1)], b[4 + ((c >> 2) & 1)], 1.0 }, q[4];
-    m->MultiplyPoint(p, q);
-    if (!(q[3] > 0.0))
-    {
-      return 0.0f;
-    }
-    minZ = std::min(minZ, q[2] / q[3]);
+    return this->ImageSampleDistance;
   }
-  return static_cast<float>(std::min(std::max(minZ, 0.0), 1.0));
-}
+  // The ray casting time goes with the number of rays, 1 / distance^2.
+  const double lo = std::max(this->ImageSampleDistance, this->MinimumInteractiveSampleDistance);
+  const double hi = std::max(lo, this->MaximumImageSampleDistance);
+  const double fit = this->LastFullRayCastSeconds > 0.0
+    ? this->ImageSampleDistance * std::sqrt(this->LastFullRayCastSeconds * rate)
+    : lo;
+  return std::min(std::max(fit, lo), hi);
 }
 
 void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
@@ -105,8 +162,9 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
-  const int w = std::max(1, static_cast<int>(std::lround(vw / this->ImageSampleDistance)));
-  const int h = std::max(1, static_cast<int>(std::lround(vh / this->ImageSampleDistance)));
+  this->LastImageSampleDistance = this->ChooseSampleDistance(ren);
+  const int w = std::max(1, static_cast<int>(std::lround(vw / this->LastImageSampleDistance)));
+  const int h = std::max(1, static_cast<int>(std::lround(vh / this->LastImageSampleDistance)));
   const double aspect = static_cast<double>(vw) / vh;
   // World (the volume's model matrix) to NDC, and its inverse for the rays.
   vtkNew<vtkMatrix4x4> fwd, inv;
@@ -158,6 +216,10 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const double t0 = vtkTimerLog::GetUniversalTime();
   this->BrokenWalks = this->Kernel->Render(f);
   this->LastRayCastMilliseconds = 1e3 * (vtkTimerLog::GetUniversalTime() - t0);
+  if (!this->LastFrameInteractive)
+  {
+    this->LastFullRayCastSeconds = 1e-3 * this->LastRayCastMilliseconds;
+  }
   if (this->BrokenWalks > 0)
   {
     vtkWarningMacro(<< this->BrokenWalks
@@ -170,19 +232,7 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->CapturedSize[0] = w;
     this->CapturedSize[1] = h;
   }
-  if (!this->Display)
-  {
-    return;
-  }
-  this->Bytes.resize(this->Image.size());
-  for (size_t i = 0; i < this->Image.size(); ++i)
-  {
-    const float v = std::min(std::max(this->Image[i], 0.0f), 1.0f);
-    this->Bytes[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
-  int memSize[2] = { w, h }, viewSize[2] = { vw, vh }, inUse[2] = { w, h }, origin[2] = { 0, 0 };
-  this->Display->RenderTexture(vol, ren, memSize, viewSize, inUse, origin,
-    NearestBoundsDepth(ren, vol, aspect), this->Bytes.data());
+  this->DrawImage(ren, w, h);
 }
 
 bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
@@ -196,6 +246,13 @@ void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "MinimumInteractiveSampleDistance: " << this->MinimumInteractiveSampleDistance
+     << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "LastFrameInteractive: " << this->LastFrameInteractive << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "LastRayCastMilliseconds: " << this->LastRayCastMilliseconds << "\n";
 }
