@@ -389,6 +389,7 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
   struct Case
   {
     int Method, Force, Iso, Expect; // Expect: the method used, Auto (0) for nothing drawn
+    bool GPURules = true; // SetAllowSoftwareGL: the GPU methods' rules on this software GL
   };
   const Case cases[] = {
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0, vtkTetraVolumeMapper::RayCast },
@@ -399,6 +400,9 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
     { vtkTetraVolumeMapper::CellProjection, vtkTetraVolumeMapper::NoFallback, 0,
       vtkTetraVolumeMapper::Auto },
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 1, vtkTetraVolumeMapper::Auto },
+    // Auto's own choice on a software GL: the CPU ray caster, which draws every mode.
+    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0,
+      vtkTetraVolumeMapper::CPURayCast, false },
   };
   for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
   {
@@ -410,6 +414,7 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
       m->SetMethod(c.Method);
       m->SetForceFallbackReasonForTesting(c.Force);
       m->SetIsoSurfaceMode(c.Iso);
+      m->SetAllowSoftwareGL(c.GPURules);
       m->CaptureFloatImageOn();
       vtkNew<tv::ErrorCapture> errors;
       errors->Watch(m);
