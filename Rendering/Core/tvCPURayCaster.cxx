@@ -17,6 +17,12 @@ CPURayCaster::~CPURayCaster() = default;
 void CPURayCaster::SetTransferFunction(const vtkTetraTransferFunction& tf)
 {
   this->I->TF.Build(tf);
+  this->I->BlendTF = &tf;
+}
+
+void CPURayCaster::SetBlend(const tv::blend::Params& blend)
+{
+  this->I->Blend = blend;
 }
 
 bool CPURayCaster::TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,

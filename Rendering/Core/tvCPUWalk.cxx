@@ -72,16 +72,34 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
     return true;
   }
   const float stop = static_cast<float>(std::min(termination, 2.0));
-  return tv::walk::Walk(*this, this->Chain, zmin, zmax,
+  const bool blending = C.Blending();
+  this->Acc = tv::blend::Accumulator();
+  const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1) {
       if (segs)
       {
         segs->push_back({ cur, this->Tc + z0 / this->Len, this->Tc + z1 / this->Len, s0, s1 });
       }
+      if (blending)
+      {
+        // Another blend mode: every segment counts, no early termination.
+        tv::blend::AccumulateSegment(*C.BlendTF, C.Blend, s0, s1, z1 - z0, this->Acc, this->Pieces);
+        return false;
+      }
       // The segment's integration and its compositing: the one call per segment.
       return cpu::IntegrateAndComposite(C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba) &&
         rgba[3] >= stop;
     });
+  if (blending)
+  {
+    double c[4];
+    tv::blend::Resolve(*C.BlendTF, C.Blend, this->Acc, c);
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = static_cast<float>(c[k]);
+    }
+  }
+  return ok;
 }
 } // namespace cpu
 } // namespace tv

@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include "tvBlendModes.h"
+
 #include <mutex>
 #include <vector>
 
@@ -47,6 +49,10 @@ struct CPURayCaster::Impl
   bool PointScalars = true;
   // Transfer function.
   cpu::TransferFunction TF;
+  // Blend mode (tvBlendModes.h): its kernels read the exact TF (SetTransferFunction's).
+  tv::blend::Params Blend;
+  const vtkTetraTransferFunction* BlendTF = nullptr;
+  bool Blending() const { return this->BlendTF && this->Blend.Mode != tv::blend::Composite; }
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
 
@@ -92,6 +98,8 @@ struct RayWalker
   vtkIdType MaxSteps = 0;
   double Tc = 0.0, Len = 1.0; // ray parameter t = Tc + z / Len
   tv::walk::Chain Chain;
+  tv::blend::Accumulator Acc;          // the blend mode's per-ray state
+  std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
   explicit RayWalker(const CPURayCaster::Impl& c)
     : C(c)

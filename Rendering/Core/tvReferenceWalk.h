@@ -16,6 +16,7 @@
 #ifndef tvReferenceWalk_h
 #define tvReferenceWalk_h
 
+#include "tvBlendModes.h"
 #include "tvBVH.h"
 #include "tvIsoSurface.h"
 #include "tvRayTet.h"
@@ -53,6 +54,7 @@ struct Context
   const tv::BVH* TetTree = nullptr;
   const vtkTetraTransferFunction* TF = nullptr; // null: walk only
   const tv::iso::Model* Iso = nullptr;           // isosurfaces (null or inactive: none)
+  const tv::blend::Params* Blend = nullptr;      // blend mode (null or Composite: composite)
   const vtkTetraMesh* Mesh = nullptr;            // for the tets' gradients (shading)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
@@ -107,6 +109,8 @@ struct Walker
   double X0[3] = { 0, 0, 0 }; // the ray's near point
   tv::walk::Chain Chain;
   double OpaqueHit = -1.0; // ray parameter of the first opaque isosurface of the last Trace
+  tv::blend::Accumulator Acc;          // the blend mode's per-ray state
+  std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
   explicit Walker(const Context& c)
     : C(c)
@@ -221,7 +225,22 @@ struct Walker
     }
   }
 
+  bool Blending() const { return C.Blend && C.Blend->Mode != tv::blend::Composite; }
+
+  /// The ray's pixel: composited, or the blend mode's mapping of what the walk accumulated.
   bool Trace(const double origin[3], const double dir[3], double tmin, double tmax,
+    std::vector<vtkTetraReferenceRenderer::RaySegment>* segs, double rgba[4])
+  {
+    this->Acc = tv::blend::Accumulator();
+    const bool ok = this->Walk(origin, dir, tmin, tmax, segs, rgba);
+    if (C.TF && this->Blending())
+    {
+      tv::blend::Resolve(*C.TF, *C.Blend, this->Acc, rgba);
+    }
+    return ok;
+  }
+
+  bool Walk(const double origin[3], const double dir[3], double tmin, double tmax,
     std::vector<vtkTetraReferenceRenderer::RaySegment>* segs, double rgba[4])
   {
     rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -255,6 +274,12 @@ struct Walker
         if (!C.TF)
         {
           return false;
+        }
+        if (this->Blending())
+        {
+          tv::blend::AccumulateSegment(
+            *C.TF, *C.Blend, s0, s1, (u1 - u0) * this->Len, this->Acc, this->Pieces);
+          return false; // every segment counts
         }
         double piece[4];
         this->Integrate(cur, s0, s1, u0, u1, piece);

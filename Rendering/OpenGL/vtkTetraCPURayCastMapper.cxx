@@ -153,6 +153,9 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->Kernel->SetTransferFunction(*this->TransferFunction);
     this->KernelTFTime = this->TransferFunctionTime;
   }
+  tv::blend::Params blend;
+  this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
+  this->Kernel->SetBlend(blend);
   int vw = 0, vh = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
   if (vw <= 0 || vh <= 0)
@@ -230,6 +233,11 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->CapturedSize[1] = h;
   }
   this->DrawImage(ren, w, h);
+}
+
+bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
+{
+  return tv::blend::IsSupported(mode);
 }
 
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)

@@ -110,6 +110,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* w) override;
 
   double GetGPUBytesPerTet() const override { return 0.0; }
+
+  /// Every blend mode: composite, maximum, minimum, average and additive (exact per segment).
+  bool SupportsBlendMode(int mode) const override;
   double GetHostBytesPerTet() const override;
 
 protected:

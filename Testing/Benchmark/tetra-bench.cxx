@@ -17,6 +17,7 @@
 // compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset; --backend egl
 // likewise execs tetra-bench-egl (TV_EGL, TetraVolumeEGL first: a GPU with no X server).
 // --gl-info prints the GL the backend gets (vendor, renderer, version) and runs nothing.
+#include "tvBlendModes.h"
 #include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
@@ -272,6 +273,7 @@ json RunScenes(const std::string& exe, const Args& a, const std::vector<std::str
         { "inverted_tets", rep.InvertedTets }, { "non_manifold_faces", rep.NonManifoldFaces },
         { "boundary_faces", rep.BoundaryFaces }, { "non_tetra_cells", rep.NonTetraCells } };
       sj["array"] = scene.Array;
+      sj["blend_mode"] = tv::blend::ModeName(scene.BlendMode); // vtkVolumeMapper::BlendModes
     }
     sj["results"] = json::array();
     for (const auto& m : list)
