@@ -61,6 +61,23 @@ vtkSmartPointer<vtkVolumeProperty> BumpyProperty()
   return p;
 }
 
+/// The unit box of n^3 cubes (6 tets each) with a smooth scalar of several TF crossings.
+vtkSmartPointer<vtkUnstructuredGrid> BumpyBox(int n, double amplitude)
+{
+  return tvtest::Box(tvtest::Unit, n, [amplitude](const double* x) {
+    return 0.5 + amplitude * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
+  });
+}
+
+/// The view of the per-method tests: perspective, from outside the box.
+void AimAtTheBox(vtkCamera* cam)
+{
+  cam->SetPosition(2.2, 1.6, 2.8);
+  cam->SetFocalPoint(0.5, 0.5, 0.5);
+  cam->SetViewUp(0, 1, 0);
+  cam->SetClippingRange(0.5, 10.0);
+}
+
 tv::blend::Params MakeParams(int mode, double u, double r0, double r1)
 {
   tv::blend::Params p;
@@ -290,17 +307,12 @@ TEST(BlendReference, UnsupportedModesAndIsosurfacesFail)
 // perspective, camera outside. Tolerance: float scalars and lengths, 2e-5 per channel.
 TEST(BlendCPURayCaster, MatchesTheReferencePerMode)
 {
-  auto g = tvtest::Box(tvtest::Unit, 6, [](const double* x) {
-    return 0.5 + 0.45 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
-  });
+  auto g = BumpyBox(6, 0.45);
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(g));
   auto prop = BumpyProperty();
   vtkNew<vtkCamera> cam;
-  cam->SetPosition(2.2, 1.6, 2.8);
-  cam->SetFocalPoint(0.5, 0.5, 0.5);
-  cam->SetViewUp(0, 1, 0);
-  cam->SetClippingRange(0.5, 10.0);
+  AimAtTheBox(cam);
   const int w = 48, h = 40;
   for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
   {
@@ -321,9 +333,7 @@ TEST(BlendCPURayCaster, MatchesTheReferencePerMode)
 // walk and the integrals, 2e-4 per channel.
 TEST(BlendRayCastMapper, MatchesTheReferencePerMode)
 {
-  auto g = tvtest::Box(tvtest::Unit, 6, [](const double* x) {
-    return 0.5 + 0.45 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
-  });
+  auto g = BumpyBox(6, 0.45);
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(g));
   auto prop = BumpyProperty();
@@ -339,10 +349,7 @@ TEST(BlendRayCastMapper, MatchesTheReferencePerMode)
       m->CaptureFloatImageOn();
       tvtest::Viewer v(m, prop, w, h);
       vtkCamera* cam = v.Renderer->GetActiveCamera();
-      cam->SetPosition(2.2, 1.6, 2.8);
-      cam->SetFocalPoint(0.5, 0.5, 0.5);
-      cam->SetViewUp(0, 1, 0);
-      cam->SetClippingRange(0.5, 10.0);
+      AimAtTheBox(cam);
       v.Window->Render();
       ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
       const std::vector<float> gpu = tvtest::Capture(m);
@@ -379,9 +386,7 @@ TEST(BlendCellProjection, ReportsUnsupportedModes)
 // where ray casting falls back; cell projection requested, or isosurfaces, say "unsupported".
 TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
 {
-  auto g = tvtest::Box(tvtest::Unit, 4, [](const double* x) {
-    return 0.5 + 0.4 * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
-  });
+  auto g = BumpyBox(4, 0.4);
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(g));
   auto prop = BumpyProperty();
@@ -420,10 +425,7 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
       errors->Watch(m);
       tvtest::Viewer v(m, prop, w, h);
       vtkCamera* cam = v.Renderer->GetActiveCamera();
-      cam->SetPosition(2.2, 1.6, 2.8);
-      cam->SetFocalPoint(0.5, 0.5, 0.5);
-      cam->SetViewUp(0, 1, 0);
-      cam->SetClippingRange(0.5, 10.0);
+      AimAtTheBox(cam);
       v.Window->Render();
       const std::string what = std::string(tv::blend::ModeName(mode)) + " method " +
         std::to_string(c.Method) + " force " + std::to_string(c.Force) + " iso " +
