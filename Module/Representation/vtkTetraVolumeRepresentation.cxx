@@ -25,6 +25,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPartitionedDataSet.h"
 #include "tvPlaneSplit.h"
+#include "vtkVersionMacros.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <algorithm>
@@ -199,6 +200,16 @@ vtkSmartPointer<vtkUnstructuredGrid> CleanGrid(vtkUnstructuredGrid* in)
 }
 }
 
+// VTK 9.3 changed vtkRedistributeDataSetFilter::SplitDataSet's signature (a partitioning
+// strategy's PartitionInformation in place of the cuts). There the conforming split is not
+// hooked in: the filter's own SPLIT_BOUNDARY_CELLS clips the boundary cells at the planes and
+// they are tetrahedralized after the exchange, as before the split existed.
+#if VTK_MAJOR_VERSION > 9 || (VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION >= 3)
+#define TV_CONFORMING_SPLIT 0
+#else
+#define TV_CONFORMING_SPLIT 1
+#endif
+
 namespace
 {
 /// vtkRedistributeDataSetFilter whose cells are first split at the planes between the
@@ -217,6 +228,7 @@ public:
   vtkIdType CellsAfterSplit = 0;
 
 protected:
+#if TV_CONFORMING_SPLIT
   vtkTetraSplitRedistribute() { this->SetBoundaryMode(ASSIGN_TO_ONE_REGION); }
 
   vtkSmartPointer<vtkPartitionedDataSet> SplitDataSet(
@@ -242,6 +254,9 @@ protected:
     this->CellsAfterSplit = split->GetNumberOfCells();
     return this->Superclass::SplitDataSet(split, cuts);
   }
+#else
+  vtkTetraSplitRedistribute() { this->SetBoundaryMode(SPLIT_BOUNDARY_CELLS); }
+#endif
 
 private:
   vtkTetraSplitRedistribute(const vtkTetraSplitRedistribute&) = delete;
@@ -390,8 +405,10 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   merge->ToleranceIsAbsoluteOn();
   merge->SetAbsoluteTolerance(0.0);
   merge->RemoveUnusedPointsOn();
-  merge->SetInputData(
-    CleanGrid(vtkUnstructuredGrid::SafeDownCast(redistribute->GetOutputDataObject(0))));
+  // (Tetrahedra: what SPLIT_BOUNDARY_CELLS leaves where the conforming split is not hooked in;
+  // the split's output is tetrahedra already.)
+  merge->SetInputData(Tetrahedra(
+    CleanGrid(vtkUnstructuredGrid::SafeDownCast(redistribute->GetOutputDataObject(0)))));
   merge->Update();
   this->DistributedPiece = CleanGrid(merge->GetOutput());
   this->CellsAfterRedistribution = this->DistributedPiece->GetNumberOfCells();
