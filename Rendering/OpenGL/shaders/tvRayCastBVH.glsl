@@ -40,6 +40,19 @@ float tvBoxEnter(int n, vec3 inv, float tlo, float thi)
   return tn <= tf ? max(tn, 0.0) : -1.0;
 }
 
+// Boundary face `item` of the tree's leaves (its corners, plane normal and orientation).
+tvFace tvBVHFace(int item)
+{
+  vec4 c0 = texelFetch(tvBVHCorners, 3 * item);
+  tvFace F;
+  F.A = c0.xyz;
+  F.B = texelFetch(tvBVHCorners, 3 * item + 1).xyz;
+  F.C = texelFetch(tvBVHCorners, 3 * item + 2).xyz;
+  F.n = cross(F.B - F.A, F.C - F.A);
+  F.outward = c0.w;
+  return F;
+}
+
 // The boundary entry of the ray that the mode asks for:
 //  mode 0: the nearest crossing at t >= 0 of either orientation (the entry pass);
 //  mode 1: the nearest front face with t > tKey, or t >= tKey - eps when `advanced` (the peel);
@@ -88,13 +101,7 @@ bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, ou
       for (int i = 0; i < count; ++i)
       {
         int item = first + i;
-        vec4 c0 = texelFetch(tvBVHCorners, 3 * item);
-        tvFace F;
-        F.A = c0.xyz;
-        F.B = texelFetch(tvBVHCorners, 3 * item + 1).xyz;
-        F.C = texelFetch(tvBVHCorners, 3 * item + 2).xyz;
-        F.n = cross(F.B - F.A, F.C - F.A);
-        F.outward = c0.w;
+        tvFace F = tvBVHFace(item);
         float dn;
         float t = tvFaceCrossing(F, dn);
         bool back = dn > 0.0;
@@ -205,13 +212,7 @@ void tvCollectEntries(float tKey, int tetKey, float tMax)
       for (int i = 0; i < count; ++i)
       {
         int item = first + i;
-        vec4 c0 = texelFetch(tvBVHCorners, 3 * item);
-        tvFace F;
-        F.A = c0.xyz;
-        F.B = texelFetch(tvBVHCorners, 3 * item + 1).xyz;
-        F.C = texelFetch(tvBVHCorners, 3 * item + 2).xyz;
-        F.n = cross(F.B - F.A, F.C - F.A);
-        F.outward = c0.w;
+        tvFace F = tvBVHFace(item);
         float dn;
         float t = tvFaceCrossing(F, dn);
         if (!(dn < 0.0) || isinf(t) || isnan(t) || !(t >= 0.0) || !(t < tMax) ||
