@@ -84,29 +84,12 @@ public:
 
   bool RenderFrame(const CameraPose& pose, std::string& error) override
   {
-    ApplyPose(pose, this->Ctx.Renderer->GetActiveCamera());
-    this->Ctx.Window->Render();
-    this->Ctx.Window->WaitForCompletion();
-    if (!this->Mapper->GetLastError().empty())
-    {
-      error = this->Mapper->GetLastError();
-      return false;
-    }
-    return true;
+    return RenderMapperFrame(this->Ctx, this->Mapper.Get(), pose, error);
   }
 
   bool ReadImage(std::vector<float>& rgba, std::string& error) override
   {
-    vtkNew<vtkFloatArray> a;
-    int size[2] = { 0, 0 };
-    if (!this->Mapper->GetLastFloatImage(a, size) || size[0] != this->Ctx.Width ||
-      size[1] != this->Ctx.Height)
-    {
-      error = "no float image from the CPU ray caster";
-      return false;
-    }
-    rgba.assign(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
-    return true;
+    return ReadMapperFloatImage(this->Ctx, this->Mapper.Get(), rgba, error, "no float image from the CPU ray caster");
   }
 
   bool ReadbackIsFloat() const override { return true; }

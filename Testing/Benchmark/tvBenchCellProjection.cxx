@@ -90,29 +90,12 @@ public:
 
   bool RenderFrame(const CameraPose& pose, std::string& error) override
   {
-    ApplyPose(pose, this->Ctx.Renderer->GetActiveCamera());
-    this->Ctx.Window->Render();
-    this->Ctx.Window->WaitForCompletion();
-    if (!this->Mapper->GetLastError().empty())
-    {
-      error = this->Mapper->GetLastError();
-      return false;
-    }
-    return true;
+    return RenderMapperFrame(this->Ctx, this->Mapper.Get(), pose, error);
   }
 
   bool ReadImage(std::vector<float>& rgba, std::string& error) override
   {
-    vtkNew<vtkFloatArray> data;
-    int size[2] = { 0, 0 };
-    if (!this->Mapper->GetLastFloatImage(data, size) || size[0] != this->Ctx.Width ||
-      size[1] != this->Ctx.Height)
-    {
-      error = "the mapper captured no float image of the window's size";
-      return false;
-    }
-    rgba.assign(data->GetPointer(0), data->GetPointer(0) + 4 * static_cast<size_t>(size[0]) * size[1]);
-    return true;
+    return ReadMapperFloatImage(this->Ctx, this->Mapper.Get(), rgba, error, "the mapper captured no float image of the window's size");
   }
 
   bool ReadbackIsFloat() const override { return true; }

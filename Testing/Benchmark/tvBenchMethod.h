@@ -22,6 +22,11 @@
 
 #include "tvScenes.h"
 
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -118,6 +123,40 @@ public:
   /// Remove what Setup added to the renderer.
   virtual void TearDown() {}
 };
+
+/// RenderFrame of a method with one mapper: the pose, a frame, glFinish; false with the
+/// mapper's error when the frame left one (GetLastError).
+template <class Mapper>
+bool RenderMapperFrame(
+  const BenchContext& ctx, Mapper* mapper, const CameraPose& pose, std::string& error)
+{
+  ApplyPose(pose, ctx.Renderer->GetActiveCamera());
+  ctx.Window->Render();
+  ctx.Window->WaitForCompletion();
+  if (!mapper->GetLastError().empty())
+  {
+    error = mapper->GetLastError();
+    return false;
+  }
+  return true;
+}
+
+/// ReadImage of a method whose mapper captures its float image (GetLastFloatImage): that
+/// image, which must have the window's size, else false with `missing` as the error.
+template <class Mapper>
+bool ReadMapperFloatImage(const BenchContext& ctx, Mapper* mapper, std::vector<float>& rgba,
+  std::string& error, const char* missing)
+{
+  vtkNew<vtkFloatArray> data;
+  int size[2] = { 0, 0 };
+  if (!mapper->GetLastFloatImage(data, size) || size[0] != ctx.Width || size[1] != ctx.Height)
+  {
+    error = missing;
+    return false;
+  }
+  rgba.assign(data->GetPointer(0), data->GetPointer(0) + 4 * static_cast<size_t>(size[0]) * size[1]);
+  return true;
+}
 
 using BenchMethodFactory = std::function<std::unique_ptr<BenchMethod>()>;
 
