@@ -138,7 +138,8 @@ public:
   ///@}
 
   ///@{
-  /// A ray stops when its opacity reaches this (default 0.99).
+  /// A ray stops when its opacity reaches this (default 0.998, as the CPU ray caster's: a
+  /// pixel differs from the full integral by at most 1 - 0.998 per channel, below 1/255).
   vtkSetClampMacro(EarlyTerminationAlpha, double, 0.0, 1.0);
   vtkGetMacro(EarlyTerminationAlpha, double);
   ///@}
@@ -251,7 +252,7 @@ protected:
   long long MaxTextureBufferSizeForTesting = 0;
   int MaxLayers = 64;
   bool BVHReentry = true;
-  double EarlyTerminationAlpha = 0.99;
+  double EarlyTerminationAlpha = 0.998;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
   bool InteractiveReduction = false;

@@ -135,3 +135,13 @@ if (TARGET tetra-bench-osmesa)
     LABELS "headless")
 endif ()
 
+
+# montage.py (what ./run demo writes beside the images): the tiles of a small run checked
+# pixel for pixel against the images they are made of (test_montage.py).
+if (Python3_EXECUTABLE)
+  add_test(NAME tetra-bench.montage
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_montage.py"
+      "$<TARGET_FILE:tetra-bench>" "${CMAKE_CURRENT_SOURCE_DIR}/montage.py"
+      "${CMAKE_CURRENT_BINARY_DIR}/montage-test")
+  set_tests_properties(tetra-bench.montage PROPERTIES TIMEOUT 300)
+endif ()

@@ -233,25 +233,27 @@ void CheckModes(const tv::Scene& s, const double bounds[4])
 }
 
 // Bounds: twice the rmse measured on llvmpipe at 128x128 (Constant, PreIntegrated,
-// PartialPreIntegrated, Exact), floor 1e-5 for the modes that are exact up to float.
+// PartialPreIntegrated, Exact), floor 1e-5 for the modes that are exact up to float. The
+// scenes' TF spans the 5th to 95th percentile at a tenth of the radius (tvScenes.cxx), so
+// the approximate modes show their error.
 TEST(CellProjection, Grid16ModesAgainstReference)
 {
-  // measured 4.7e-3, 8.8e-5, 6.3e-6, 6.3e-6 (MPVO order)
-  const double bounds[4] = { 1e-2, 2e-4, 1.3e-5, 1.3e-5 };
+  // measured 1.47e-2, 1.18e-3, 7.7e-6, 7.7e-6 (MPVO order)
+  const double bounds[4] = { 3e-2, 2.4e-3, 1.6e-5, 1.6e-5 };
   CheckModes(GetScene("grid16"), bounds);
 }
 
 TEST(CellProjection, BluntfinModesAgainstReference)
 {
-  // measured 8.4e-5, 2.2e-5, 2.0e-6, 2.0e-6 (XMPVO order: the fin makes it non-convex)
-  const double bounds[4] = { 2e-4, 5e-5, 1e-5, 1e-5 };
+  // measured 1.35e-3, 6.0e-4, 8.0e-6, 8.0e-6 (XMPVO order: the fin makes it non-convex)
+  const double bounds[4] = { 2.7e-3, 1.2e-3, 1.6e-5, 1.6e-5 };
   CheckModes(GetScene("bluntfin"), bounds);
 }
 
 TEST(CellProjection, TorusModesAgainstReference)
 {
-  // measured 2.0e-3, 8.0e-5, 1.15e-5, 1.15e-5 (XMPVO order: the torus is not convex)
-  const double bounds[4] = { 4e-3, 1.6e-4, 2.3e-5, 2.3e-5 };
+  // measured 6.2e-3, 2.3e-4, 1.7e-5, 1.7e-5 (XMPVO order: the torus is not convex)
+  const double bounds[4] = { 1.24e-2, 4.6e-4, 3.4e-5, 3.4e-5 };
   std::string error;
   const tv::Scene* s = FindScene("torus", error);
   if (!s)
@@ -276,16 +278,16 @@ TEST(CellProjection, SliversModesAgainstReference)
 // rmse 2.8e-3).
 TEST(CellProjection, GrazingModesAgainstReference)
 {
-  // measured 3.2e-3, 8.5e-5, 7.8e-6, 7.8e-6 (MPVO order)
-  const double bounds[4] = { 6.5e-3, 1.7e-4, 1.6e-5, 1.6e-5 };
+  // measured 6.2e-3, 1.15e-3, 1.5e-5, 1.5e-5 (MPVO order)
+  const double bounds[4] = { 1.25e-2, 2.3e-3, 3e-5, 3e-5 };
   CheckModes(GetScene("grazing"), bounds);
 }
 
 // A non-convex mesh (rays leave and re-enter) in the meantime.
 TEST(CellProjection, NotchedGridModesAgainstReference)
 {
-  // measured 2.7e-3, 5.4e-5, 6.3e-6, 6.3e-6
-  const double bounds[4] = { 6e-3, 1.2e-4, 1.3e-5, 1.3e-5 };
+  // measured 1.69e-2, 1.31e-3, 7.7e-6, 7.7e-6
+  const double bounds[4] = { 3.4e-2, 2.6e-3, 1.6e-5, 1.6e-5 };
   CheckModes(NotchedGrid(), bounds);
 }
 

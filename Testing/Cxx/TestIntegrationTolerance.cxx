@@ -358,8 +358,10 @@ vtkSmartPointer<vtkVolumeProperty> SmoothProperty(const tv::Scene& s)
   vtkNew<vtkTetraMesh> mesh;
   EXPECT_TRUE(tv::BuildSceneMesh(s, mesh));
   const double lo = mesh->GetScalarRange()[0], hi = mesh->GetScalarRange()[1];
+  // Half the mesh's radius as the unit distance (five times the scene's own): thin enough
+  // that each of the three tolerances below has its own cheapest mode.
   return Property({ { lo, 0.0 }, { 0.5 * (lo + hi), 0.3 }, { hi, 0.1 } }, lo, hi,
-    s.Property->GetScalarOpacityUnitDistance());
+    5.0 * s.Property->GetScalarOpacityUnitDistance());
 }
 
 tv::Scene Scene(const std::string& name)

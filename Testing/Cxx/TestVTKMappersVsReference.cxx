@@ -108,9 +108,9 @@ TEST_F(VTKMappersVsReference, Grid16)
   std::string error;
   ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
   const Case cases[] = {
-    { "grid16", "vtk-projected-tetra", 0.020 }, // measured 0.0132 (+50%)
-    { "grid16", "vtk-bunyk", 0.045 },           // measured 0.0359 (+25%)
-    { "grid16", "vtk-zsweep", 0.045 },          // measured 0.0340 (+30%)
+    { "grid16", "vtk-projected-tetra", 0.070 }, // measured 0.0475 (+50%)
+    { "grid16", "vtk-bunyk", 0.095 },           // measured 0.0758 (+25%)
+    { "grid16", "vtk-zsweep", 0.089 },          // measured 0.0683 (+30%)
   };
   for (const auto& c : cases)
   {
@@ -124,9 +124,9 @@ TEST_F(VTKMappersVsReference, BluntFin)
   std::string error;
   ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
   const Case cases[] = {
-    { "bluntfin", "vtk-projected-tetra", 0.005 }, // measured 0.0022 (x2.3)
-    // Bunyk draws 2.6 times the reference's mean alpha on bluntfin (projected tetra: 0.95).
-    { "bluntfin", "vtk-bunyk", 0.035, 2.58 }, // measured 0.0263 (+33%), alpha ratio 2.58
+    { "bluntfin", "vtk-projected-tetra", 0.035 }, // measured 0.0153 (x2.3)
+    // Bunyk draws 1.6 times the reference's mean alpha on bluntfin (projected tetra: 0.94).
+    { "bluntfin", "vtk-bunyk", 0.100, 1.59 }, // measured 0.0752 (+33%), alpha ratio 1.59
   };
   for (const auto& c : cases)
   {
@@ -141,8 +141,8 @@ TEST_F(VTKMappersVsReference, ZSweepBluntFin)
   tv::Scene scene;
   std::string error;
   ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
-  // ZSweep draws 4.2 times the reference's mean alpha on bluntfin.
-  Check(scene, { "bluntfin", "vtk-zsweep", 0.075, 4.24 }); // measured 0.0571 (+31%), ratio 4.24
+  // ZSweep draws 2.1 times the reference's mean alpha on bluntfin.
+  Check(scene, { "bluntfin", "vtk-zsweep", 0.170, 2.08 }); // measured 0.1292 (+31%), ratio 2.08
 }
 
 // Constant colour (1, 0.5, 0.25) and opacity 0.4: no integration error, so what is left is the
@@ -157,8 +157,8 @@ TEST_F(VTKMappersVsReference, ConstantTransferFunction)
   MakeConstant(scene);
   const Case cases[] = {
     { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0012 .. 0.0059 (x2)
-    { "grid16-constant", "vtk-bunyk", 0.045 },           // measured 0.0339 (+33%)
-    { "grid16-constant", "vtk-zsweep", 0.014 },          // measured 0.0092 (+50%)
+    { "grid16-constant", "vtk-bunyk", 0.056 },           // measured 0.0419 (+33%)
+    { "grid16-constant", "vtk-zsweep", 0.032 },          // measured 0.0214 (+50%)
   };
   for (const auto& c : cases)
   {

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <vector>
 
 namespace tv
 {
@@ -264,6 +265,64 @@ vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, doub
   return p;
 }
 
+// The recipe's range: the 5th to the 95th percentile of the values, so that a field whose
+// values crowd into a narrow band (a free stream, a far field) still spreads over the TF's
+// nodes; its unit distance: a tenth of the mesh's radius (at half the radius the real-data
+// scenes were nearly black).
+constexpr double RecipeLowQuantile = 0.05;
+constexpr double RecipeHighQuantile = 0.95;
+constexpr double RecipeUnitDistance = 0.1;
+
+void RecipeRange(vtkDataArray* a, double r[2])
+{
+  // The values (the magnitude of a vector array), NaN and infinities left out.
+  const int nc = a->GetNumberOfComponents();
+  std::vector<double> v;
+  v.reserve(static_cast<size_t>(a->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    double x = 0.0;
+    if (nc == 1)
+    {
+      x = a->GetComponent(i, 0);
+    }
+    else
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double y = a->GetComponent(i, c);
+        x += y * y;
+      }
+      x = std::sqrt(x);
+    }
+    if (std::isfinite(x))
+    {
+      v.push_back(x);
+    }
+  }
+  r[0] = 0.0;
+  r[1] = 1.0;
+  if (v.empty())
+  {
+    return;
+  }
+  auto at = [&v](double q) {
+    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+  };
+  const double lo = at(RecipeLowQuantile), hi = at(RecipeHighQuantile);
+  if (hi > lo)
+  {
+    r[0] = lo;
+    r[1] = hi;
+  }
+  else
+  {
+    a->GetRange(r, nc == 1 ? 0 : -1);
+  }
+}
+
 void FrameScene(Scene& s)
 {
   double b[6];
@@ -361,8 +420,8 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
           error = "scene " + name + " has no array " + s.Array;
           return false;
         }
-        a->GetRange(r, -1 + (a->GetNumberOfComponents() == 1 ? 1 : 0));
-        s.Property = MakeRecipeProperty(r[0], r[1], 0.5 * s.Radius);
+        RecipeRange(a, r);
+        s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
       }
       return true;
     }
@@ -408,8 +467,8 @@ bool MakeMeshScene(const std::string& file, const std::string& array, Scene& s, 
   s.Array = a->GetName() ? a->GetName() : "";
   FrameScene(s);
   double r[2];
-  a->GetRange(r, a->GetNumberOfComponents() == 1 ? 0 : -1);
-  s.Property = MakeRecipeProperty(r[0], r[1], 0.5 * s.Radius);
+  RecipeRange(a, r);
+  s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
   return true;
 }
 

@@ -6,7 +6,7 @@
  *
  * A scene is a mesh, the scalar array to render, a volume property (colour
  * TF, opacity TF with real structure, unit distance), a camera path and an
- * image size. The TF recipe depends only on the array's range, so any mesh
+ * image size. The TF recipe depends only on the array's values (its 5th to 95th percentile), so any mesh
  * file gets the same kind of TF (MakeMeshScene).
  */
 #ifndef tvScenes_h
@@ -18,6 +18,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkDataArray;
 class vtkTetraMesh;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -76,6 +77,10 @@ bool MakeScene(const std::string& name, Scene& scene, std::string& error);
 /// A scene from a mesh file (.vtu, .vtk, .node) with the TF recipe on `array`.
 bool MakeMeshScene(const std::string& file, const std::string& array, Scene& scene,
   std::string& error);
+
+/// The range the TF recipe spans for an array: from its 5th to its 95th percentile (of the
+/// magnitude for a vector array; NaN and infinities left out), else its range.
+void RecipeRange(vtkDataArray* a, double r[2]);
 
 /// The TF recipe (several nodes and a narrow spike) over [lo, hi]; unit distance from the mesh size.
 vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance);

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""Every method of a tetra-bench run side by side, each over its error image.
+
+usage: montage.py BENCH.json IMAGES_DIR [--gain 10] [--columns 6]
+
+For each scene of BENCH.json whose view 0 images are in IMAGES_DIR (tetra-bench --images),
+writes IMAGES_DIR/<scene>-montage.png: one tile per method that ran (status ok), in the run's
+order, the reference first. A tile is the method's image, its label (method, ms per frame,
+rmse against the reference) and below it gain * |image - reference| (8-bit RGB, clamped), so
+that what each method does and where it is wrong read at a glance. A method that did not run
+gets a tile with its status and reason instead of images. Prints one line per montage.
+"""
+import argparse
+import json
+import os
+import textwrap
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+import vtkmodules.vtkRenderingFreeType  # noqa: F401 (registers the text renderer)
+
+LABEL_H = 34
+GAP = 4
+
+
+def read_png(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)
+    return a[::-1, :, :3].astype(np.float64)  # top row first
+
+
+def write_png(path, rgb):
+    h, w, _ = rgb.shape
+    img = vtkImageData()
+    img.SetDimensions(w, h, 1)
+    flat = np.ascontiguousarray(rgb[::-1]).reshape(-1, 3).astype(np.uint8)
+    img.GetPointData().SetScalars(numpy_to_vtk(flat, deep=True))
+    wr = vtkPNGWriter()
+    wr.SetFileName(path)
+    wr.SetInputData(img)
+    wr.Write()
+
+
+def text_block(lines, width, height, size=12):
+    """White text on black, `lines` from the top-left, as an RGB array of width x height."""
+    out = np.zeros((height, width, 3))
+    prop = vtkTextProperty()
+    prop.SetFontSize(size)
+    prop.SetColor(1.0, 1.0, 1.0)
+    prop.SetFontFamilyToCourier()
+    renderer = vtkTextRenderer.GetInstance()
+    y = 2
+    for line in lines:
+        img = vtkImageData()
+        dims = [0, 0]
+        if not renderer.RenderString(prop, line, img, dims, 72):
+            continue
+        w, h, _ = img.GetDimensions()
+        a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(h, w, -1)[::-1]
+        tw, th = min(dims[0], width - 4, w), min(dims[1], height - y, h)
+        if tw <= 0 or th <= 0:
+            break
+        alpha = a[:th, :tw, 3:4] / 255.0
+        out[y:y + th, 2:2 + tw] = np.maximum(out[y:y + th, 2:2 + tw], 255.0 * alpha)
+        y += th + 2
+    return out
+
+
+def label_of(res):
+    name = res.get("method", "?")
+    if res.get("status") != "ok":
+        return [name, str(res.get("status"))]
+    ms = res.get("ms_per_frame")
+    rmse = res.get("rmse")
+    second = "%.0f ms" % ms if isinstance(ms, (int, float)) else ""
+    if isinstance(rmse, (int, float)) and name != "reference":
+        second += "  rmse %.1e" % rmse
+    return [name, second]
+
+
+def tile(res, images, ref, gain, w, h):
+    """The label over the image over the error image (or the reason, for a method that did
+    not run)."""
+    col = [text_block(label_of(res), w, LABEL_H)]
+    path = os.path.join(images, "%s-%s.png" % (res["scene"], res["method"]))
+    if res.get("status") == "ok" and os.path.exists(path):
+        img = read_png(path)
+        if img.shape[:2] != (h, w):
+            raise SystemExit("%s is %dx%d, not %dx%d" % (path, img.shape[1], img.shape[0], w, h))
+        col.append(img)
+        if ref is not None and res["method"] != "reference":
+            col.append(np.clip(np.abs(img - ref) * gain, 0, 255))
+        else:
+            col.append(text_block(["(the reference:", " errors are", " against it)"], w, h))
+    else:
+        why = str(res.get("reason") or res.get("error") or "no image")
+        col.append(text_block(textwrap.wrap(why, max(8, w // 8))[:12], w, 2 * h))
+    return np.concatenate(col, axis=0)
+
+
+def montage(scene, images, gain, columns):
+    results = [dict(r, scene=scene["name"]) for r in scene.get("results", [])]
+    results.sort(key=lambda r: r.get("method") != "reference")
+    ref_path = os.path.join(images, "%s-reference.png" % scene["name"])
+    ref = read_png(ref_path) if os.path.exists(ref_path) else None
+    first = next((os.path.join(images, "%s-%s.png" % (scene["name"], r["method"]))
+                  for r in results if r.get("status") == "ok"
+                  and os.path.exists(os.path.join(images, "%s-%s.png" % (scene["name"],
+                                                                          r["method"])))),
+                 None)
+    if first is None:
+        return None
+    h, w, _ = read_png(first).shape
+    tiles = [tile(r, images, ref, gain, w, h) for r in results]
+    columns = min(columns, len(tiles))
+    th = LABEL_H + 2 * h
+    rows = []
+    for i in range(0, len(tiles), columns):
+        row = tiles[i:i + columns]
+        row += [np.zeros((th, w, 3))] * (columns - len(row))
+        gap = np.full((th, GAP, 3), 96.0)
+        parts = []
+        for t in row:
+            parts += [t, gap]
+        rows.append(np.concatenate(parts[:-1], axis=1))
+        rows.append(np.full((GAP, rows[-1].shape[1], 3), 96.0))
+    out = os.path.join(images, "%s-montage.png" % scene["name"])
+    write_png(out, np.concatenate(rows[:-1], axis=0))
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("json")
+    p.add_argument("images")
+    p.add_argument("--gain", type=float, default=10.0)
+    p.add_argument("--columns", type=int, default=6)
+    args = p.parse_args()
+    with open(args.json) as f:
+        bench = json.load(f)
+    made = 0
+    for scene in bench.get("scenes", []):
+        out = montage(scene, args.images, args.gain, max(1, args.columns))
+        if out:
+            print("montage: %s (errors x%g against the reference)" % (out, args.gain))
+            made += 1
+    if made == 0:
+        raise SystemExit("montage.py: no scene of %s has images in %s" % (args.json, args.images))
+
+
+if __name__ == "__main__":
+    main()
