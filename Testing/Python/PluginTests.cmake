@@ -61,15 +61,17 @@ endif ()
 # (200x200). Plugin.Parallel.Data (serial) also checks the CPU Ray Cast window against the
 # exact reference (the tetravolume package's vtkTetraReferenceRenderer) and that Auto on a
 # software GL draws with the CPU ray caster; Plugin.MPI2.Pvtu.CPU runs CPU Ray Cast and Auto
-# on 2 ranks. RMSE <= 0.005 (the script's default). Pixels off by > 2/255: at most 3% here,
-# not the script's 0.5%: measured 1.4% to 1.6% (np 2) and 2.2% (np 3). The cells are split
-# conformingly at the kd-tree planes (tvPlaneSplit), which changed the image by at most
-# 4/255 on 0.01% of the pixels: the pixels off are along the silhouettes of the shell's
-# skins, not at the planes, and come from the parallel render itself (docs/usage.md).
-# Plugin.MPI3.Pvtu renders 5 times per Method in one mpirun, each time with a new view and
-# representation (the redistribution crash it guards against struck about one run in four).
-# mpirun --timeout and the ctest TIMEOUT turn a hang into a failure (bounds of a few minutes:
-# a loaded 2-core machine ran the whole of Plugin.MPI3.Pvtu in about 240 s).
+# on 2 ranks, Plugin.MPI3.Dealt Cell Projection and CPU Ray Cast on 3. Bounds: the script's defaults, RMSE <= 0.005 and at most 0.5% of the pixels off
+# by > 2/255. The views render with FXAA off: ParaView 5.11 applies the view's FXAA (on by
+# default) to the composited image of a parallel render and not to a serial one, which was
+# the whole of the earlier 1.4% to 2.2% of pixels off, along the silhouettes. Measured
+# without it (a 2-core machine, load 9 to 12): np 2 GPU methods rmse 0.00052, max 12/255,
+# 0.06% of pixels off; np 3 rmse 0.00135, max 18/255, 0.33% (along one kd-tree plane and a
+# stretch of silhouette); CPU Ray Cast np 2 rmse 0.00036, max 2/255, 0%.
+# Plugin.MPI3.Pvtu renders 10 times per Method (Ray Cast and Cell Projection) in one mpirun,
+# each time with a new view and representation (the redistribution crash it guards against
+# struck about one run in four). mpirun --timeout and the ctest TIMEOUT turn a hang into a
+# failure (bounds of a few minutes: a loaded 2-core machine ran 10 repeats in about 200 s).
 set(_tv_par_script "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParallel.py")
 set(_tv_par_dir "${_tv_py_temp}/PluginParallel")
 add_test(NAME Plugin.Parallel.Data
@@ -85,7 +87,7 @@ if (TETRAVOLUME_MPIEXEC)
       COMMAND "${TETRAVOLUME_MPIEXEC}" ${_tv_mpi_flags} --timeout ${timeout} -np ${np}
         "${TETRAVOLUME_PVBATCH}" "${_tv_par_script}"
         --plugin "$<TARGET_FILE:TetraVolumePlugin>" --parallel "${_tv_par_dir}"
-        --out "${_tv_py_temp}" --bad-max 0.03 ${ARGN})
+        --out "${_tv_py_temp}" ${ARGN})
     math(EXPR _ctest_timeout "${timeout} + 30")
     set_tests_properties("${name}" PROPERTIES ENVIRONMENT "${_tv_par_env}"
       FIXTURES_REQUIRED tvPluginParallel PROCESSORS 2 TIMEOUT ${_ctest_timeout}
@@ -94,6 +96,7 @@ if (TETRAVOLUME_MPIEXEC)
   tetravolume_add_parallel_test(Plugin.MPI2.Pvtu 2 300 --source pvtu)
   tetravolume_add_parallel_test(Plugin.MPI2.Pvtu.CPU 2 300 --source pvtu
     --method cpu_ray_cast --method auto)
-  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 420 --source pvtu --repeat 5)
-  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 300 --source dealt --method cell_projection)
+  tetravolume_add_parallel_test(Plugin.MPI3.Pvtu 3 600 --source pvtu --repeat 10)
+  tetravolume_add_parallel_test(Plugin.MPI3.Dealt 3 300 --source dealt --method cell_projection
+    --method cpu_ray_cast)
 endif ()

@@ -16,8 +16,9 @@
       dealt: a Programmable Source that, on every rank, deals the cells of torus.vtu out in
              runs of 7 over the ranks itself (no reader's piece logic involved).
     Each Method (--method, repeatable; default Ray Cast and Cell Projection) is rendered and
-    compared with its serial reference: RMSE <= 0.005 and at most 0.5% of the pixels off by
-    more than 2/255 (any channel). Auto on a software GL: rank 0 drew with the CPU caster.
+    compared with its serial reference (FXAA off in both: see render()): RMSE <= 0.005 and
+    at most 0.5% of the pixels off by more than 2/255 (any channel). Auto on a software GL:
+    rank 0 drew with the CPU caster.
 --repeat K: render K times, each time with a fresh view and representation, so the
     representation's redistribution runs K times in one mpirun (parallel only).
 Exit status 0 pass, 1 fail (the script raises).
@@ -101,6 +102,12 @@ def render(source, method, path, reference=False):
     view = CreateRenderView()
     view.ViewSize = SIZE
     view.OrientationAxesVisibility = 0
+    # FXAA off. The view's UseFXAA (on by default) acts on a parallel render only: there
+    # vtkSynchronizedRenderers runs FXAA over the composited image on rank 0 (a soft
+    # one-pixel edge along every silhouette: 1.4% of the pixels off by > 2/255 at np 2),
+    # while a serial pvbatch's renderer gets no FXAA pass (vtkPVSynchronizedRenderer's pass
+    # chain: its serial image is the same bit for bit with UseFXAA on or off).
+    view.UseFXAA = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
     rep = Show(source, view)
@@ -158,8 +165,13 @@ def check_method(method, text, where):
 
 
 def compare(img, ref):
+    """RMSE, the fraction of pixels off by more than 2/255 in any channel, the difference.
+    A PNG against a PNG differs by whole 1/255 steps, and a difference of exactly two steps,
+    computed in floating point, can come out a hair above 2/255: the bound has a margin of
+    1e-6/255 so that such a pixel does not count as off."""
     diff = abs(img - ref)
-    return float((diff ** 2).mean() ** 0.5), float((diff.max(axis=2) > 2.0 / 255.0).mean()), diff
+    bad = diff.max(axis=2) > (2.0 + 1e-6) / 255.0
+    return float((diff ** 2).mean() ** 0.5), float(bad.mean()), diff
 
 
 def write(args):
