@@ -18,6 +18,7 @@
 
 #include "tvBlendModes.h"
 #include "tvBVH.h"
+#include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvRayTet.h"
 #include "tvSegmentIntegration.h"
@@ -55,6 +56,7 @@ struct Context
   const vtkTetraTransferFunction* TF = nullptr; // null: walk only
   const tv::iso::Model* Iso = nullptr;           // isosurfaces (null or inactive: none)
   const tv::blend::Params* Blend = nullptr;      // blend mode (null or Composite: composite)
+  const tv::clip::Planes* Clip = nullptr;        // clipping planes (null or none: no clipping)
   const vtkTetraMesh* Mesh = nullptr;            // for the tets' gradients (shading)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
@@ -265,8 +267,20 @@ struct Walker
     }
     this->Eps = this->ZeroStep = 1e-12 * C.Diag / this->Len;
     this->RecoverStep = 1e3 * this->Eps;
+    // Clipping planes: the walk ends at t_out, and each segment is cut to [t_in, t_out].
+    const bool clipping = C.Clip && C.Clip->Active();
+    double keep = tmin;
+    if (clipping && !tv::clip::WalkRange(*C.Clip, origin, dir, true, tmin, tmax, keep))
+    {
+      return true; // nothing of the ray is kept
+    }
+    const double uIn = keep - this->Tc;
     return tv::walk::Walk(*this, this->Chain, tmin - this->Tc, tmax - this->Tc,
       [&](vtkIdType cur, double u0, double u1, double s0, double s1) {
+        if (clipping && !tv::clip::CutSegment(uIn, HUGE_VAL, u0, u1, s0, s1))
+        {
+          return false; // before t_in
+        }
         if (segs)
         {
           segs->push_back({ cur, this->Tc + u0, this->Tc + u1, s0, s1 });

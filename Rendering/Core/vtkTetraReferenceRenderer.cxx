@@ -3,6 +3,7 @@
 
 #include "tvBVH.h"
 #include "tvBoundaryBVH.h"
+#include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvReferenceWalk.h"
 #include "vtkTetraMesh.h"
@@ -16,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #if __has_include("vtkSMP.h")
 #include "vtkSMP.h" // VTK_SMP_ENABLE_STDTHREAD (VTK >= 9.1)
@@ -52,6 +54,8 @@ struct vtkTetraReferenceRenderer::Internals
   tv::iso::Model Iso;
   std::string IsoError;
   tv::blend::Params Blend;
+  tv::clip::Planes Clip;
+  std::string ClipError;
   std::atomic<vtkIdType> Broken{ 0 };
 };
 
@@ -97,6 +101,20 @@ void vtkTetraReferenceRenderer::SetSize(int width, int height)
     this->Height = height;
     this->Modified();
   }
+}
+
+void vtkTetraReferenceRenderer::SetClippingPlanes(vtkPlaneCollection* planes)
+{
+  if (this->ClippingPlanes != planes)
+  {
+    this->ClippingPlanes = planes;
+    this->Modified();
+  }
+}
+
+vtkPlaneCollection* vtkTetraReferenceRenderer::GetClippingPlanes() const
+{
+  return this->ClippingPlanes;
 }
 
 vtkImageData* vtkTetraReferenceRenderer::GetDepthOutput()
@@ -217,6 +235,9 @@ bool vtkTetraReferenceRenderer::Prepare() const
   I.Blend.ScalarRange[0] = mesh->GetScalarRange()[0];
   I.Blend.ScalarRange[1] = mesh->GetScalarRange()[1];
   I.Ctx.Blend = &I.Blend;
+  // The clipping planes: read every call (at most 6), as a plane may have moved.
+  tv::clip::FromCollection(this->ClippingPlanes, I.Clip, I.ClipError);
+  I.Ctx.Clip = &I.Clip;
   I.Ctx.Mesh = mesh;
   I.Ctx.Overlaps = mesh->HasOverlaps();
   I.Ctx.MaxSteps = this->MaxStepsPerRay > 0 ? this->MaxStepsPerRay : 4 * nt + 1000;
@@ -276,6 +297,11 @@ bool vtkTetraReferenceRenderer::Render()
   if (!this->Impl->IsoError.empty())
   {
     vtkErrorMacro(<< "Cannot draw the isosurfaces: " << this->Impl->IsoError << ".");
+    return false;
+  }
+  if (!this->Impl->ClipError.empty())
+  {
+    vtkErrorMacro(<< "Cannot clip: " << this->Impl->ClipError << ".");
     return false;
   }
   const bool iso = this->Impl->Iso.Active();
@@ -416,6 +442,7 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "BlendMode: " << tv::blend::ModeName(this->BlendMode) << "\n";
+  os << indent << "ClippingPlanes: " << this->ClippingPlanes.Get() << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "Mesh: " << this->Mesh.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";

@@ -46,6 +46,11 @@
  *    accumulate per segment, exactly (the extremes at the segment's ends, the
  *    integrals in closed form per TF piece), and map at the ray's end
  *    (tvBlendModes.h).
+ * 6c. Clipping planes (SetClippingPlanes, at most 6, VTK's convention: a plane keeps the
+ *    side its normal points to): the ray's kept parameter interval [t_in, t_out] is
+ *    computed once (tvClipPlanes.h); the walk ends at t_out and every segment is cut to
+ *    the interval, its scalar interpolated linearly, so the clipped image is exact in every
+ *    mode and with isosurfaces. A ray with an empty interval is not walked.
  *
  * 7. Overlapping and inverted tets (deformed meshes: nodes moved across their
  *    neighbours, parts pressed into each other). The answer is defined per
@@ -83,6 +88,7 @@
 
 class vtkCamera;
 class vtkImageData;
+class vtkPlaneCollection;
 class vtkTetraMesh;
 class vtkTetraTransferFunction;
 class vtkVolumeProperty;
@@ -134,6 +140,16 @@ public:
   vtkGetMacro(BlendMode, int);
   ///@}
 
+  ///@{
+  /**
+   * Clipping planes in the mesh's coordinates (null or empty: none; at most 6, more make
+   * Render fail): a vtkPlane keeps the points x with (x - origin) . normal >= 0, as
+   * vtkAbstractMapper::SetClippingPlanes does for vtkGPUVolumeRayCastMapper.
+   */
+  void SetClippingPlanes(vtkPlaneCollection* planes);
+  vtkPlaneCollection* GetClippingPlanes() const;
+  ///@}
+
   /// Render the image; false with an error on bad input (no mesh, TF error, too many isovalues).
   bool Render();
 
@@ -181,6 +197,7 @@ protected:
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkImageData> Output;
   vtkSmartPointer<vtkImageData> DepthOutput;
+  vtkSmartPointer<vtkPlaneCollection> ClippingPlanes;
   int IsoSurfaceMode = IsoSurfacesOff;
   int BlendMode = 0;
   int Width = 256;
