@@ -25,6 +25,11 @@ void CPURayCaster::SetBlend(const tv::blend::Params& blend)
   this->I->Blend = blend;
 }
 
+void CPURayCaster::SetClipPlanes(const tv::clip::Planes& planes)
+{
+  this->I->Clip = planes;
+}
+
 bool CPURayCaster::TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,
   std::vector<Segment>* segments, double rgba[4], int mode)
 {

@@ -37,6 +37,7 @@
 
 #include "tvBVH.h"
 #include "tvBlendModes.h"
+#include "tvClipPlanes.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -107,6 +108,14 @@ public:
    * take every segment (no early termination, no empty-space skipping).
    */
   void SetBlend(const tv::blend::Params& blend);
+
+  /**
+   * Clipping planes in the rays' frame (the mesh's coordinates; default none,
+   * tvClipPlanes.h). A ray starts at t_in, inside the mesh when the plane cuts it (where
+   * tets overlap it starts at its near point and its segments before t_in are cut), and
+   * ends at t_out; a ray whose kept interval is empty is not walked.
+   */
+  void SetClipPlanes(const tv::clip::Planes& planes);
 
   /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
   vtkIdType Render(const Frame& frame);

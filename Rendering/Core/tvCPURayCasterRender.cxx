@@ -115,7 +115,8 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
     return 0;
   }
   const Unprojector unproject{ fr.InverseComposite };
-  if (!I.HaveTetTree.load() && NearPlaneMeetsMesh(I, unproject, w, h))
+  // Rays start inside the mesh at the near plane, or at a clipping plane.
+  if (!I.HaveTetTree.load() && (I.Clip.Active() || NearPlaneMeetsMesh(I, unproject, w, h)))
   {
     this->PrepareInside();
   }

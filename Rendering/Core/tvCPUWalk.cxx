@@ -66,16 +66,26 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   int mode, double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+  double tkeep = tmin; // clipping planes: segments before tkeep are cut (tvClipPlanes.h)
+  if (C.Clip.Active() && !tv::clip::WalkRange(C.Clip, origin, dir, C.Overlaps, tmin, tmax, tkeep))
+  {
+    return true; // nothing of the ray is kept
+  }
   double zmin, zmax;
   if (!this->SetRay(origin, dir, tmin, tmax, zmin, zmax))
   {
     return true;
   }
+  const double zkeep = (tkeep - this->Tc) * this->Len;
   const float stop = static_cast<float>(std::min(termination, 2.0));
   const bool blending = C.Blending();
   this->Acc = tv::blend::Accumulator();
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1) {
+      if (z0 < zkeep && !tv::clip::CutSegment(zkeep, HUGE_VAL, z0, z1, s0, s1))
+      {
+        return false;
+      }
       if (segs)
       {
         segs->push_back({ cur, this->Tc + z0 / this->Len, this->Tc + z1 / this->Len, s0, s1 });

@@ -53,6 +53,8 @@ struct CPURayCaster::Impl
   tv::blend::Params Blend;
   const vtkTetraTransferFunction* BlendTF = nullptr;
   bool Blending() const { return this->BlendTF && this->Blend.Mode != tv::blend::Composite; }
+  // Clipping planes (tvClipPlanes.h), in the rays' frame.
+  tv::clip::Planes Clip;
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
 

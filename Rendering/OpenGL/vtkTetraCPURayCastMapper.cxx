@@ -180,6 +180,13 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       m[4 * r + c] = inv->GetElement(r, c);
     }
   }
+  // The clipping planes in the rays' frame (the mesh's: the volume's matrix maps it to the world).
+  tv::clip::Planes clip;
+  if (!this->GetClipPlanes(&vol->GetMatrix()->Element[0][0], clip))
+  {
+    return;
+  }
+  this->Kernel->SetClipPlanes(clip);
   // The depth of what is already drawn: every ray ends there.
   std::vector<float> full(static_cast<size_t>(vw) * vh);
   ren->GetRenderWindow()->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, full.data());

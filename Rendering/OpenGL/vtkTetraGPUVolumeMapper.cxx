@@ -2,6 +2,7 @@
 #include "vtkTetraGPUVolumeMapper.h"
 
 #include "tvBlendModes.h"
+#include "tvClipPlanes.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
@@ -268,6 +269,19 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 bool vtkTetraGPUVolumeMapper::SupportsBlendMode(int mode) const
 {
   return mode == tv::blend::Composite;
+}
+
+bool vtkTetraGPUVolumeMapper::GetClipPlanes(const double frameToWorld[16], tv::clip::Planes& planes)
+{
+  tv::clip::Planes world;
+  std::string error;
+  if (!tv::clip::FromCollection(this->ClippingPlanes, world, error))
+  {
+    this->ReportError("Cannot clip: " + error + ".");
+    return false;
+  }
+  planes = tv::clip::Transform(world, frameToWorld);
+  return true;
 }
 
 void vtkTetraGPUVolumeMapper::GetBlendParams(

@@ -31,6 +31,13 @@ class vtkFloatArray;
 class vtkTetraIntegrationModeSelector;
 class vtkTetraMesh;
 class vtkTetraTransferFunction;
+namespace tv
+{
+namespace clip
+{
+struct Planes;
+}
+}
 
 class VTKTETRAVOLUME_EXPORT vtkTetraGPUVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -154,6 +161,13 @@ protected:
   /// This frame's blend parameters: BlendMode, the unit distance, the TF's scalar range.
   void GetBlendParams(vtkVolume* volume, int& mode, double& unitDistance, double range[2]) const;
 
+  /**
+   * This frame's clipping planes (vtkAbstractMapper::ClippingPlanes, in world coordinates,
+   * at most tv::clip::MaxPlanes = 6) in the frame of a method's rays: frameToWorld
+   * (row-major 4x4) maps that frame's points to the world. False, with the error reported,
+   * for more planes than that or a degenerate plane.
+   */
+  bool GetClipPlanes(const double frameToWorld[16], tv::clip::Planes& planes);
   /// Report an error once per distinct message (a mapper renders every frame).
   void ReportError(const std::string& message);
 
