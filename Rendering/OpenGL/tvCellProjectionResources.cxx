@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvCellProjectionResources.h"
 
+#include "tvOpenGLClipPlanes.h"
+
 #include "tvCellProjectionBlendFS.h"
 #include "tvCellProjectionDepthFS.h"
 #include "tvCellProjectionFS.h"
@@ -235,6 +237,7 @@ bool tvCellProjectionResources::Project(
   {
     this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
     this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
+    tvOpenGLClipPlanes::Compose(this->FS);
     this->FSIso = this->FS;
     vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
     vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
@@ -264,6 +267,7 @@ bool tvCellProjectionResources::Project(
   program->SetUniformi("tvParallel", frame.Parallel);
   program->SetUniform3f("tvRayDir", frame.RayDir);
   program->SetUniform2f("tvClipRange", frame.ClipRange);
+  tvOpenGLClipPlanes::SetUniforms(program, frame.Clip);
   if (iso)
   {
     const tv::iso::Model& m = frame.Iso;

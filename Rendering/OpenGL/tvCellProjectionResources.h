@@ -20,6 +20,7 @@
 #ifndef tvCellProjectionResources_h
 #define tvCellProjectionResources_h
 
+#include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLMeshBuffers.h"
@@ -69,6 +70,7 @@ public:
     float RayDir[3];   // eye-space direction of projection (parallel)
     float ClipRange[2]; // near, far
     tv::iso::Model Iso; // isosurfaces (inactive: none)
+    tv::clip::Planes Clip; // clipping planes in eye space (none: no clipping)
   };
 
   /**

@@ -9,6 +9,7 @@
 
 #include "tvBlendModeFunctions.h"
 #include "tvBlendModes.h"
+#include "tvOpenGLClipPlanes.h"
 #include "tvIntegration.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvMesh.h"
@@ -50,6 +51,7 @@ std::string Compose(const char* main, int blendMode = 0)
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
   vtkShaderProgram::Substitute(s, "//TV::BVH", tvRayCastBVH);
   vtkShaderProgram::Substitute(s, "//TV::BlendModes", BlendModeGLSL(blendMode));
+  tvOpenGLClipPlanes::Compose(s);
   return s;
 }
 

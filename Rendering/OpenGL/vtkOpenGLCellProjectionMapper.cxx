@@ -310,6 +310,13 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   ToColumnMajor(mcvc, frame.MCVC);
   ToColumnMajor(vcdc, frame.VCDC);
   ToColumnMajor(inv, frame.InvVCDC);
+  // The clipping planes in eye space, where the fragments' rays are.
+  vtkNew<vtkMatrix4x4> eyeToWorld;
+  vtkMatrix4x4::Invert(cam->GetModelViewTransformMatrix(), eyeToWorld);
+  if (!this->GetClipPlanes(&eyeToWorld->Element[0][0], frame.Clip))
+  {
+    return;
+  }
 
   if (!res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error))
   {

@@ -2,6 +2,7 @@
 #include "vtkOpenGLTetraRayCastMapper.h"
 
 #include "tvBlendModes.h"
+#include "tvOpenGLClipPlanes.h"
 #include "tvBoundaryBVH.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLTransferFunction.h"
@@ -455,6 +456,13 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   tv::blend::Params blend;
   this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
   const bool blending = blend.Mode != tv::blend::Composite;
+  tv::clip::Planes clip; // in the rays' frame, the mesh's shifted one
+  const double* sh = I.Mesh.GetShift();
+  const double shiftToWorld[16] = { 1, 0, 0, sh[0], 0, 1, 0, sh[1], 0, 0, 1, sh[2], 0, 0, 0, 1 };
+  if (!this->GetClipPlanes(shiftToWorld, clip))
+  {
+    return;
+  }
   if (!I.Programs.Ready(win, &error, blend.Mode))
   {
     this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
@@ -587,6 +595,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const float depthScale[2] = { static_cast<float>(vw) / w, static_cast<float>(vh) / h };
     prog->SetUniform2f("tvDepthScale", depthScale);
     SetRayUniforms(prog, frame, w, h);
+    tvOpenGLClipPlanes::SetUniforms(prog, clip);
     I.Programs.Walk->Render();
     for (auto* t : inputs)
     {

@@ -135,6 +135,7 @@ void vtkTetraVolumeMapper::ForwardSettings(
   }
   m->SetScalarMode(this->ScalarMode);
   m->SetBlendMode(this->BlendMode);
+  m->SetClippingPlanes(this->ClippingPlanes);
   if (this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
   {
     m->SelectScalarArray(this->ArrayName);

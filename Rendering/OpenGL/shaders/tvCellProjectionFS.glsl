@@ -7,6 +7,7 @@
 // scalars follow from the barycentric coordinates at both ends, and the segment
 // (s_f, s_b, l) is integrated by the integration mode (tvIntegration.glsl). Output:
 // premultiplied RGBA, composited back to front by blending (ONE, ONE_MINUS_SRC_ALPHA).
+// Clipping planes cut [tIn, tOut] to the ray's kept interval (tvClipPlanesFS.glsl).
 // Categorical cell data (tvCategorical) takes the cell's colour and attenuation instead.
 // With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl) the segment is split at the surfaces
 // it crosses, and output 1 gets the window depth of the first opaque surface (1: none),
@@ -14,6 +15,7 @@
 //TV::Mesh
 //TV::Integration
 //TV::IsoSurface
+//TV::ClipPlanes
 uniform mat4 tvInvVCDC;    // clip -> eye
 #ifdef TV_ISOSURFACES
 uniform mat4 tvVCDC;       // eye -> clip (depth of an opaque surface)
@@ -98,6 +100,12 @@ void main()
         discard;
       }
     }
+  }
+  // Clipping planes (tvClipPlanesFS.glsl, in eye space): the segment is cut to the ray's kept
+  // interval; the barycentric coordinates, hence the scalars, are linear along it.
+  if (!tvClipRay(o, d, tIn, tOut))
+  {
+    discard;
   }
   if (tvCategorical != 0)
   {

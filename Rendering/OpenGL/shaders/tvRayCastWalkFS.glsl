@@ -19,6 +19,8 @@
 //     bound (status 2, counted by the mapper).
 // A pixel whose entry is a back face starts inside the mesh: walk backwards from that face
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
+// Clipping planes (tvClipPlanesFS.glsl) end the ray at t_out, as the far plane does, and cut
+// the segments before t_in (the walk goes through them).
 // Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
 // tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, entry tet, t_entry),
 // statistics (steps, integrated steps, summed segment length, backward steps).
@@ -27,6 +29,7 @@
 //TV::RayCommon
 //TV::BVH
 //TV::BlendModes
+//TV::ClipPlanes
 uniform sampler2D tvEntry;
 uniform sampler2D tvColorIn;
 uniform sampler2D tvStateIn;
@@ -176,6 +179,12 @@ void main()
     return;
   }
   float tEnd = tvOpaqueT(ivec2((vec2(px) + 0.5) * tvDepthScale));
+  // Clipping planes: the ray ends at t_out, its segments before tKeep = t_in are cut.
+  float tKeep = -3.0e38;
+  if (!tvClipRay(tvRayOrigin, tvRayDir, tKeep, tEnd))
+  {
+    return;
+  }
   float rayLength = length(tvRayDir);
   float tCur = entry.x;
   int tet = int(entry.y + 0.5);
@@ -374,17 +383,21 @@ void main()
       {
         sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
       }
-      // 2. integrate
-      float L = (tBack - tCur) * rayLength;
+      // 2. integrate (the part from tKeep on: the scalar is linear along the segment)
+      float tFront = max(tCur, tKeep);
+      float sFront = tFront > tCur && tBack > tCur
+        ? mix(sCur, sBack, min((tFront - tCur) / (tBack - tCur), 1.0))
+        : sCur;
+      float L = max(tBack - tFront, 0.0) * rayLength;
       lengthSum += L;
 #if TV_BLEND_MODE != TV_BLEND_COMPOSITE
       // Every tet counts (a transparent one may hold the maximum); acc is the accumulator.
-      acc = tvBlendAccumulate(acc, sCur, sBack, L);
+      acc = tvBlendAccumulate(acc, sFront, sBack, L);
       ++integrated;
 #else
       if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
       {
-        layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
+        layer = tvCompositeFrontToBack(layer, tvIntegrate(sFront, sBack, L));
         ++integrated;
       }
 #endif
