@@ -3,6 +3,7 @@
 // the reference renderer on a slab with s = z against the modes' closed forms, the CPU and GPU
 // ray casters against the reference per mode, and "unsupported" from cell projection.
 #include "tvBlendModes.h"
+#include "tvBumpyBox.h"
 #include "tvCPUTestUtils.h"
 #include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
@@ -24,6 +25,10 @@
 
 namespace
 {
+using tvtest::AimAtTheBox;
+using tvtest::BumpyBox;
+using tvtest::BumpyProperty;
+
 // Colour blue -> red and opacity a0 -> a1 over [lo, hi]; unit distance u.
 vtkSmartPointer<vtkVolumeProperty> RampProperty(
   double lo, double hi, double a0, double a1, double u = 1.0)
@@ -39,43 +44,6 @@ vtkSmartPointer<vtkVolumeProperty> RampProperty(
   p->SetScalarOpacity(pwf);
   p->SetScalarOpacityUnitDistance(u);
   return p;
-}
-
-// A transfer function with several opacity nodes (the integrals cross them).
-vtkSmartPointer<vtkVolumeProperty> BumpyProperty()
-{
-  vtkNew<vtkColorTransferFunction> ctf;
-  ctf->AddRGBPoint(0.0, 0.2, 0.3, 1.0);
-  ctf->AddRGBPoint(0.5, 0.9, 0.9, 0.1);
-  ctf->AddRGBPoint(1.0, 1.0, 0.1, 0.1);
-  vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->AddPoint(0.0, 0.0);
-  pwf->AddPoint(0.3, 0.6);
-  pwf->AddPoint(0.45, 0.05);
-  pwf->AddPoint(0.7, 0.9);
-  pwf->AddPoint(1.0, 0.2);
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  p->SetColor(ctf);
-  p->SetScalarOpacity(pwf);
-  p->SetScalarOpacityUnitDistance(0.7);
-  return p;
-}
-
-/// The unit box of n^3 cubes (6 tets each) with a smooth scalar of several TF crossings.
-vtkSmartPointer<vtkUnstructuredGrid> BumpyBox(int n, double amplitude)
-{
-  return tvtest::Box(tvtest::Unit, n, [amplitude](const double* x) {
-    return 0.5 + amplitude * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
-  });
-}
-
-/// The view of the per-method tests: perspective, from outside the box.
-void AimAtTheBox(vtkCamera* cam)
-{
-  cam->SetPosition(2.2, 1.6, 2.8);
-  cam->SetFocalPoint(0.5, 0.5, 0.5);
-  cam->SetViewUp(0, 1, 0);
-  cam->SetClippingRange(0.5, 10.0);
 }
 
 tv::blend::Params MakeParams(int mode, double u, double r0, double r1)
