@@ -59,11 +59,14 @@ public:
     return true;
   }
 
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
     this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
+    this->Mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
     this->Mapper->SetNumberOfThreads(BenchThreads());
     this->Mapper->CaptureFloatImageOn();
     this->Mapper->SetInputData(ctx.Mesh->GetTetrahedralGrid());

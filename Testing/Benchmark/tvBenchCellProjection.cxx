@@ -66,10 +66,13 @@ public:
     return mode == 0;
   }
 
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;
     this->Mapper->SetInputData(ctx.Scene->Grid);
+    this->Mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
     this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
     if (ctx.Scene->CellScalars)
     {

@@ -24,6 +24,7 @@
 
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkPlaneCollection.h" // the scenes' clipping planes (MakeClipPlanes)
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
@@ -78,6 +79,17 @@ public:
   {
     reason = "draws composite only";
     return mode == 0;
+  }
+
+  /**
+   * Whether the method honours the scene's clipping planes (vtkAbstractMapper::
+   * SetClippingPlanes); false with `reason` when it does not (the harness reports
+   * "unsupported"). Default: it does not.
+   */
+  virtual bool SupportsClipPlanes(std::string& reason) const
+  {
+    reason = "ignores clipping planes";
+    return false;
   }
 
   /// Build the pipeline (mapper, volume) in ctx.Renderer; no rendering yet.

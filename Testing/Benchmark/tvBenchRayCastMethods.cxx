@@ -73,6 +73,8 @@ public:
     return true;
   }
 
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
@@ -92,6 +94,7 @@ public:
     }
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
     m->SetBlendMode(ctx.Scene->BlendMode);
+    m->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
     m->SelectScalarArray(ctx.Scene->Array.c_str());
     if (ctx.Scene->CellScalars)
     {

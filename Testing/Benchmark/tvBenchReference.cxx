@@ -187,6 +187,13 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
   hs.Text(std::string(CacheVersion) + "|" + scene.Name + "|" + scene.Array + "|" +
     (scene.CellScalars ? "cell" : "point") + "|" + std::to_string(w) + "x" + std::to_string(h) +
     (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()));
+  for (const auto& p : scene.ClipPlanes)
+  {
+    char b[200];
+    std::snprintf(b, sizeof(b), "|clip%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[0], p[1], p[2], p[3],
+      p[4], p[5]);
+    hs.Text(b);
+  }
   hs.Text("|" + PoseText(scene.Pose(0)) + "|" + PoseText(scene.Pose(1)) + "|");
   hs.Text(TFText(scene.Property));
   hs.Bytes(mesh->GetPoints(), sizeof(double) * 3 * mesh->GetNumberOfPoints());
@@ -250,6 +257,7 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
   r->SetCamera(cam);
   r->SetSize(w, h);
   r->SetBlendMode(scene.BlendMode);
+  r->SetClippingPlanes(MakeClipPlanes(scene));
   const double rss0 = ResidentBytes();
   for (int k = 0; k < 2; ++k)
   {
@@ -303,6 +311,8 @@ public:
     reason = "not a vtkVolumeMapper::BlendModes value the reference draws";
     return tv::blend::IsSupported(mode);
   }
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;

@@ -386,6 +386,10 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
     return EmptyResult(name, "unsupported",
       "blend mode " + std::string(tv::blend::ModeName(scene.BlendMode)) + ": " + reason);
   }
+  if (!scene.ClipPlanes.empty() && !method->SupportsClipPlanes(reason))
+  {
+    return EmptyResult(name, "unsupported", "clipping planes: " + reason);
+  }
   if (method->IsReference())
   {
     return RunReference(scene, mesh, o);

@@ -77,6 +77,16 @@ public:
     return mode == 0;
   }
 
+  /// VTK 9.2's unstructured-grid mappers accept AddClippingPlane and draw the whole volume
+  /// (measured: a plane through the middle of a volume changes no pixel by more than 1/255).
+  bool SupportsClipPlanes(std::string& reason) const override
+  {
+    reason = "VTK's mapper accepts AddClippingPlane but ignores the planes (VTK 9.2's "
+             "vtkProjectedTetrahedraMapper, vtkUnstructuredGridVolumeRayCastMapper and "
+             "vtkUnstructuredGridVolumeZSweepMapper draw the whole volume)";
+    return false;
+  }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
@@ -322,6 +332,9 @@ public:
     return mode >= 0 && mode <= 4;
   }
 
+  /// vtkGPUVolumeRayCastMapper on the resampled image honours clipping planes (VTK's own).
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     if (!VTKVolumeMethod::Supported(ctx, reason))
@@ -365,6 +378,7 @@ protected:
     auto m = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
     m->SetInputConnection(this->Resample->GetOutputPort());
     m->SetBlendMode(ctx.Scene->BlendMode);
+    m->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
     if (valid)
     {
       this->Mask->CopyStructure(img);

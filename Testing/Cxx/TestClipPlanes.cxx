@@ -622,3 +622,44 @@ TEST(ClipTetraVolumeMapper, PassesThePlanesToItsMethod)
   v.Window->Render();
   EXPECT_TRUE(errors->ErrorContains("unsupported (at most 6)")) << errors->AllErrors();
 }
+
+// Overlapping tets (the stability scene "tangled"): the CPU ray caster starts at the near
+// plane and cuts at t_in so that every layer is entered; the GPU ray caster peels every layer
+// and cuts. A plane through the scene's centre, facing away from the camera.
+TEST(ClipOverlappingMesh, MethodsMatchTheReference)
+{
+  tv::Scene s;
+  std::string e;
+  ASSERT_TRUE(tv::MakeScene("tangled", s, e)) << e;
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(tv::BuildSceneMesh(s, mesh));
+  ASSERT_TRUE(mesh->HasOverlaps());
+  const tv::CameraPose pose = s.Pose(0);
+  vtkNew<vtkCamera> cam;
+  tv::ApplyPose(pose, cam);
+  double n[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    n[k] = s.Center[k] - pose.Position[k];
+  }
+  vtkNew<vtkPlaneCollection> planes;
+  planes->AddItem(MakePlane(s.Center[0], s.Center[1], s.Center[2], n[0], n[1] + 0.3, n[2]));
+  const std::vector<float> ref = Reference(mesh, s.Property, cam, W, H, planes);
+  ExpectPartlyClipped(ref, Reference(mesh, s.Property, cam, W, H, nullptr));
+  tv::CPURayCaster rc;
+  rc.SetClipPlanes(ToPlanes(planes));
+  std::vector<float> cpu;
+  ASSERT_TRUE(tvtest::RenderKernel(rc, mesh, s.Property, cam, W, H, cpu));
+  ExpectClose(cpu, ref, 2e-3, "cpu tangled");
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->SetInputData(s.Grid);
+  m->SelectScalarArray(s.Array.c_str());
+  m->SetScalarModeToUsePointFieldData();
+  m->SetClippingPlanes(planes);
+  m->CaptureFloatImageOn();
+  tvtest::Viewer v(m, s.Property, W, H);
+  tv::ApplyPose(pose, v.Renderer->GetActiveCamera());
+  v.Window->Render();
+  ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+  ExpectClose(tvtest::Capture(m), ref, 2e-3, "ray cast tangled");
+}

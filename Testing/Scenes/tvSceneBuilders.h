@@ -26,6 +26,7 @@ bool BuildLoxPostTF255(Scene&, std::string&);
 // tvSceneBlendVariants.cxx: the base scenes in a fixed blend mode.
 bool BuildBluntFinMIP(Scene&, std::string&);
 bool BuildLoxPostMIP(Scene&, std::string&);
+bool BuildTorusClip(Scene&, std::string&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

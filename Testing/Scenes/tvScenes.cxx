@@ -17,6 +17,8 @@
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkStructuredGrid.h"
 #include "vtkUnstructuredGrid.h"
@@ -63,6 +65,7 @@ const Entry Table[] = {
   { "loxpost-tf255", BuildLoxPostTF255, Extra, "loxpost with a 255-segment TF" },
   { "bluntfin-mip", BuildBluntFinMIP, Extra, "bluntfin in maximum intensity (blend mode 1)" },
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
+  { "torus-clip", BuildTorusClip, Extra, "torus cut by two clipping planes (rays start inside the tube)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -314,6 +317,23 @@ bool BuildSceneMesh(const Scene& s, vtkTetraMesh* mesh)
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName(s.Array.c_str());
   return mesh->Build(s.Grid);
+}
+
+vtkSmartPointer<vtkPlaneCollection> MakeClipPlanes(const Scene& scene)
+{
+  if (scene.ClipPlanes.empty())
+  {
+    return nullptr;
+  }
+  auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
+  for (const auto& p : scene.ClipPlanes)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(p[0], p[1], p[2]);
+    plane->SetNormal(p[3], p[4], p[5]);
+    planes->AddItem(plane);
+  }
+  return planes;
 }
 
 void ApplyPose(const CameraPose& p, vtkCamera* c)

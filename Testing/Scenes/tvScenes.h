@@ -14,10 +14,12 @@
 
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
 class vtkCamera;
+class vtkPlaneCollection;
 class vtkTetraMesh;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
@@ -56,6 +58,8 @@ struct Scene
   bool Inside = false;        // the eye stays inside the mesh (near plane small)
   int BlendMode = 0;          // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
   std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
+  // Clipping planes (world): origin and normal each; the normal points to the kept side.
+  std::vector<std::array<double, 6>> ClipPlanes;
 
   /// Pose k of the path.
   CameraPose Pose(int k) const;
@@ -83,6 +87,9 @@ vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, doub
 /// Build `mesh` (vtkTetraMesh) from the scene's grid with the scene's array (point or cell
 /// data, by name); false when the mesh rejects it (it reports why).
 bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh);
+
+/// The scene's clipping planes as a collection for SetClippingPlanes (null when it has none).
+vtkSmartPointer<vtkPlaneCollection> MakeClipPlanes(const Scene& scene);
 
 /// Set a VTK camera to a pose (including its clipping range).
 void ApplyPose(const CameraPose& pose, vtkCamera* camera);
