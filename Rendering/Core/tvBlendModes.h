@@ -26,6 +26,7 @@
 #ifndef tvBlendModes_h
 #define tvBlendModes_h
 
+#include "tvModes.h"
 #include "tvTransferFunctionPieces.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -38,17 +39,8 @@ namespace tv
 {
 namespace blend
 {
-/// The values of vtkVolumeMapper::BlendModes that the tet methods implement.
-enum Mode : int
-{
-  Composite = 0,
-  Maximum = 1,
-  Minimum = 2,
-  Average = 3,
-  Additive = 4
-};
-
-constexpr int NumberOfModes = 5;
+// Mode (the values of vtkVolumeMapper::BlendModes that the tet methods implement) and
+// NumberOfModes are in tvModes.h.
 
 /// True for the modes of this header (VTK's isosurface and slice blends are not).
 inline bool IsSupported(int mode)

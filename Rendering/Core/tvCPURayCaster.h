@@ -37,6 +37,7 @@
 
 #include "tvBVH.h"
 #include "tvBlendModes.h"
+#include "tvModes.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -53,12 +54,12 @@ namespace tv
 class CPURayCaster
 {
 public:
-  /// Integration modes (the values of vtkTetraGPUVolumeMapper::IntegrationModes).
+  /// Integration modes (those of tv::integration::Mode, tvModes.h, that the kernel has).
   enum Modes
   {
-    Constant = 1,
-    PartialPreIntegrated = 3,
-    Exact = 4
+    Constant = integration::Constant,
+    PartialPreIntegrated = integration::PartialPreIntegrated,
+    Exact = integration::Exact
   };
 
   struct TetRecord

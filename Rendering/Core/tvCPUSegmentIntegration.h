@@ -26,6 +26,7 @@
 #ifndef tvCPUSegmentIntegration_h
 #define tvCPUSegmentIntegration_h
 
+#include "tvModes.h"
 #include "tvSegmentIntegration.h"
 #include "vtkPartialPreIntegrationTable.h"
 #include "vtkTetraTransferFunction.h"
@@ -245,7 +246,7 @@ inline bool IntegrateSegment(
   {
     return false;
   }
-  if (mode == 1)
+  if (mode == integration::Constant)
   {
     float cf[3], cb[3], tf0, tb0;
     tf.Evaluate(sf, cf, tf0);
@@ -259,7 +260,7 @@ inline bool IntegrateSegment(
     out[3] = alpha;
     return true;
   }
-  const bool table = mode == 3;
+  const bool table = mode == integration::PartialPreIntegrated;
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   const int n = static_cast<int>(tf.S.size());
   const float ds = sb - sf;

@@ -39,6 +39,7 @@
 #ifndef tvIsoSurface_h
 #define tvIsoSurface_h
 
+#include "tvModes.h"
 #include "tvSegmentIntegration.h"
 
 #include "vtkColorTransferFunction.h"
@@ -55,16 +56,7 @@ namespace tv
 {
 namespace iso
 {
-/// Most isovalues a volume property may hold (uniform arrays of this size in the shader).
-constexpr int MaxSurfaces = 8;
-
-/// What a renderer does with the property's isovalues (IsoSurfaceMode).
-enum Modes
-{
-  Off = 0,        ///< ignore them: the volume alone (VTK's composite blend)
-  WithVolume = 1, ///< the surfaces inside the volume
-  Only = 2        ///< the surfaces without the volume
-};
+// MaxSurfaces and Modes (the isosurface mode) are in tvModes.h.
 
 struct Model
 {

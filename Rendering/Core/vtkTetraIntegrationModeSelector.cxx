@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraIntegrationModeSelector.h"
 
+#include "tvModes.h"
 #include "tvSegmentIntegration.h"
 #include "vtkPartialPreIntegrationTable.h"
 #include "vtkPreIntegrationTable.h"
@@ -18,6 +19,18 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkTetraIntegrationModeSelector);
+
+namespace
+{
+// The public enum mirrors the values the shaders and kernels share.
+using M = vtkTetraIntegrationModeSelector;
+namespace N = tv::integration;
+static_assert(tv::SameValue(M::Constant, N::Constant) &&
+    tv::SameValue(M::PreIntegrated, N::PreIntegrated) &&
+    tv::SameValue(M::PartialPreIntegrated, N::PartialPreIntegrated) &&
+    tv::SameValue(M::Exact, N::Exact),
+  "vtkTetraIntegrationModeSelector::Modes mirrors tv::integration::Mode (tvModes.h)");
+}
 
 namespace
 {

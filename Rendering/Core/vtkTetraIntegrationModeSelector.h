@@ -4,7 +4,7 @@
  * @brief   picks the cheapest integration mode whose estimated image error meets a tolerance
  *
  * The GPU mappers integrate a ray segment (s_f, s_b, l) in one of four modes
- * (vtkTetraGPUVolumeMapper::IntegrationModes, same values here): Constant
+ * (tv::integration::Mode of tvModes.h, same values here): Constant
  * (colour and attenuation averaged at the ends, closed form), PreIntegrated
  * (Roettger, Kraus & Ertl 2000: vtkPreIntegrationTable), PartialPreIntegrated
  * (Moreland & Angel 2004: vtkPartialPreIntegrationTable) and Exact (split at
@@ -94,7 +94,7 @@ public:
   vtkTypeMacro(vtkTetraIntegrationModeSelector, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// The modes (the values of vtkTetraGPUVolumeMapper::IntegrationModes).
+  /// The modes (the values of tv::integration::Mode, tvModes.h).
   enum Modes
   {
     Constant = 1,

@@ -109,7 +109,7 @@ public:
   vtkGetMacro(MaxStepsPerRay, vtkIdType);
   ///@}
 
-  /// What to do with the property's isovalues (the values of vtkOpenGLCellProjectionMapper).
+  /// What to do with the property's isovalues (the values of tv::iso::Modes, tvModes.h).
   enum IsoSurfaceModes
   {
     IsoSurfacesOff = 0,        ///< ignore them (default; a new property holds one, 0)

@@ -6,6 +6,7 @@
 #include "tvCellProjectionFS.h"
 #include "tvCellProjectionVS.h"
 #include "tvIsoSurfaceFS.h"
+#include "tvShaderDefines.h"
 
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -327,7 +328,8 @@ void tvCellProjectionResources::Blend(vtkOpenGLRenderWindow* window, const Frame
 {
   if (!this->Quad)
   {
-    this->Quad.reset(new vtkOpenGLQuadHelper(window, nullptr, tvCellProjectionBlendFS, ""));
+    this->Quad.reset(new vtkOpenGLQuadHelper(
+      window, nullptr, tv::WithShaderDefines(tvCellProjectionBlendFS).c_str(), ""));
   }
   else
   {
@@ -353,7 +355,8 @@ void tvCellProjectionResources::WriteIsoDepth(vtkOpenGLRenderWindow* window, con
 {
   if (!this->DepthQuad)
   {
-    this->DepthQuad.reset(new vtkOpenGLQuadHelper(window, nullptr, tvCellProjectionDepthFS, ""));
+    this->DepthQuad.reset(new vtkOpenGLQuadHelper(
+      window, nullptr, tv::WithShaderDefines(tvCellProjectionDepthFS).c_str(), ""));
   }
   else
   {

@@ -3,7 +3,8 @@
 
 #include "vtkPartialPreIntegrationTable.h"
 #include "vtkPreIntegrationTable.h"
-#include "vtkTetraGPUVolumeMapper.h"
+#include "tvModes.h"
+#include "tvShaderDefines.h"
 #include "vtkTetraTransferFunction.h"
 
 #include "tvIntegration.h"
@@ -50,7 +51,7 @@ bool tvOpenGLIntegrationTables::Update(vtkOpenGLRenderWindow* window, int mode,
     }
     this->PsiBytes = static_cast<size_t>(n) * n * sizeof(float);
   }
-  if (mode == vtkTetraGPUVolumeMapper::PreIntegrated)
+  if (mode == tv::integration::PreIntegrated)
   {
     bool rebuilt = false;
     if (!this->PreInt->Update(tf, scalarRange, maxLength, &rebuilt))
@@ -133,7 +134,7 @@ void tvOpenGLIntegrationTables::ReleaseGraphicsResources(vtkWindow* window)
 
 std::string tvOpenGLIntegrationTables::ComposeShader(const std::string& source)
 {
-  std::string s = source;
+  std::string s = tv::WithShaderDefines(source);
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh, false);
   vtkShaderProgram::Substitute(s, "//TV::Integration", tvIntegration, false);
   return s;

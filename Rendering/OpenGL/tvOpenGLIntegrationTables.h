@@ -12,9 +12,9 @@
  * type). Both are sampled with linear filtering at texel centres, which is
  * what the tables' CPU Lookup/Psi reproduce.
  *
- * A program using them is composed with ComposeShader(), which inserts
- * tvMesh.glsl and tvIntegration.glsl at the markers //TV::Mesh and
- * //TV::Integration.
+ * A program using them is composed with ComposeShader(), which inserts the
+ * defines of tvModes.h (tvShaderDefines.h), and tvMesh.glsl and tvIntegration.glsl at
+ * the markers //TV::Mesh and //TV::Integration.
  */
 #ifndef tvOpenGLIntegrationTables_h
 #define tvOpenGLIntegrationTables_h
@@ -39,7 +39,7 @@ public:
   ~tvOpenGLIntegrationTables();
 
   /**
-   * Make the textures current for `mode` (vtkTetraGPUVolumeMapper::IntegrationModes).
+   * Make the textures current for `mode` (tv::integration::Mode, tvModes.h).
    * Returns false with `error` on a failure.
    */
   bool Update(vtkOpenGLRenderWindow* window, int mode, vtkTetraTransferFunction* tf,
@@ -58,7 +58,8 @@ public:
   /// GPU bytes of both tables.
   size_t GetGPUBytes() const { return this->PreIntBytes + this->PsiBytes; }
 
-  /// `source` with //TV::Mesh and //TV::Integration replaced by the shared GLSL.
+  /// `source` with the defines of tvModes.h, and //TV::Mesh and //TV::Integration replaced by
+  /// the shared GLSL.
   static std::string ComposeShader(const std::string& source);
 
 private:

@@ -11,6 +11,7 @@
 #include "tvBlendModes.h"
 #include "tvIntegration.h"
 #include "tvOpenGLIntegrationTables.h"
+#include "tvShaderDefines.h"
 #include "tvMesh.h"
 #include "tvRayCastBVH.h"
 #include "tvRayCastBlendFS.h"
@@ -26,25 +27,17 @@ tvRayCastPrograms::~tvRayCastPrograms() = default;
 
 namespace
 {
-// The blend mode's defines, from tv::blend::Mode, then its functions.
+// The program's blend mode (one of the TV_BLEND_* of tvModes.h), then its functions.
 std::string BlendModeGLSL(int blendMode)
 {
-  std::string d;
-  const int modes[] = { tv::blend::Composite, tv::blend::Maximum, tv::blend::Minimum,
-    tv::blend::Average, tv::blend::Additive };
-  const char* names[] = { "COMPOSITE", "MAXIMUM", "MINIMUM", "AVERAGE", "ADDITIVE" };
-  for (int k = 0; k < tv::blend::NumberOfModes; ++k)
-  {
-    d += "#define TV_BLEND_" + std::string(names[k]) + " " + std::to_string(modes[k]) + "\n";
-  }
-  d += "#define TV_BLEND_MODE " + std::to_string(blendMode) + "\n";
-  return d + tvBlendModeFunctions;
+  return "#define TV_BLEND_MODE " + std::to_string(blendMode) + "\n" + tvBlendModeFunctions;
 }
 
 std::string Compose(const char* main, int blendMode = 0)
 {
-  // The shared mesh and integration GLSL, with the tables of the PreIntegrated and
-  // PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the ray-casting helpers.
+  // The defines of tvModes.h and the shared mesh and integration GLSL, with the tables of the
+  // PreIntegrated and PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the
+  // ray-casting helpers.
   std::string s = tvOpenGLIntegrationTables::ComposeShader(main);
   vtkShaderProgram::Substitute(s, "//TV::Mesh", tvMesh);
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
@@ -124,8 +117,8 @@ bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error,
     return false;
   }
   return MakeQuad(window, this->Walk, WalkSource(blendMode), "walk", error) &&
-    MakeQuad(window, this->Count, tvRayCastCountFS, "count", error) &&
-    MakeQuad(window, this->Blend, tvRayCastBlendFS, "blend", error);
+    MakeQuad(window, this->Count, tv::WithShaderDefines(tvRayCastCountFS), "count", error) &&
+    MakeQuad(window, this->Blend, tv::WithShaderDefines(tvRayCastBlendFS), "blend", error);
 }
 
 void tvRayCastPrograms::SetSpareSamplers(vtkShaderProgram* program, bool pointScalars)

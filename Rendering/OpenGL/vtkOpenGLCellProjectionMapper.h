@@ -132,7 +132,7 @@ public:
   /// Longest edge of the current mesh (the longest segment inside a tet).
   vtkGetMacro(LongestEdge, double);
 
-  /// What to do with the volume property's isovalues.
+  /// What to do with the volume property's isovalues (the values of tv::iso::Modes, tvModes.h).
   enum IsoSurfaceModes
   {
     IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)

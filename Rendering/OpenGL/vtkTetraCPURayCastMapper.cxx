@@ -4,6 +4,7 @@
 #include "tvCPURayCaster.h"
 #include "tvCPUImageFS.h"
 #include "tvScopedVolumeGLState.h"
+#include "tvShaderDefines.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -62,7 +63,8 @@ void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
   }
   if (!this->Quad)
   {
-    this->Quad.reset(new vtkOpenGLQuadHelper(win, nullptr, tvCPUImageFS, ""));
+    this->Quad.reset(new vtkOpenGLQuadHelper(
+      win, nullptr, tv::WithShaderDefines(tvCPUImageFS).c_str(), ""));
     this->QuadWindow = win;
     if (!this->Quad->Program)
     {

@@ -2,6 +2,7 @@
 #include "vtkTetraGPUVolumeMapper.h"
 
 #include "tvBlendModes.h"
+#include "tvModes.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
@@ -22,23 +23,21 @@
 vtkTetraGPUVolumeMapper::vtkTetraGPUVolumeMapper() = default;
 vtkTetraGPUVolumeMapper::~vtkTetraGPUVolumeMapper() = default;
 
+namespace
+{
+// The public enum mirrors the values the shaders and kernels share.
+using M = vtkTetraGPUVolumeMapper;
+namespace N = tv::integration;
+static_assert(tv::SameValue(M::Auto, N::Auto) && tv::SameValue(M::Constant, N::Constant) &&
+    tv::SameValue(M::PreIntegrated, N::PreIntegrated) &&
+    tv::SameValue(M::PartialPreIntegrated, N::PartialPreIntegrated) &&
+    tv::SameValue(M::Exact, N::Exact),
+  "vtkTetraGPUVolumeMapper::IntegrationModes mirrors tv::integration::Mode (tvModes.h)");
+}
+
 const char* vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(int mode)
 {
-  switch (mode)
-  {
-    case Auto:
-      return "Auto";
-    case Constant:
-      return "Constant";
-    case PreIntegrated:
-      return "PreIntegrated";
-    case PartialPreIntegrated:
-      return "PartialPreIntegrated";
-    case Exact:
-      return "Exact";
-    default:
-      return "Unknown";
-  }
+  return tv::integration::ModeName(mode);
 }
 
 void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)

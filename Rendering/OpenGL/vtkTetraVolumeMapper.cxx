@@ -5,6 +5,7 @@
 #include "vtkTetraMesh.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "tvBlendModes.h"
+#include "tvModes.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
@@ -31,6 +32,11 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkTetraVolumeMapper);
+
+// The clamps of SetIntegrationMode and SetIsoSurfaceMode span the modes of tvModes.h.
+static_assert(tv::integration::First == 0 && tv::integration::Last == 4 &&
+    tv::iso::Off == 0 && tv::iso::Only == 2,
+  "vtkTetraVolumeMapper's mode clamps mirror tvModes.h");
 
 namespace
 {
@@ -253,12 +259,12 @@ void vtkTetraVolumeMapper::DeclineCPU(const std::string& why, bool warn)
 
 std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid) const
 {
-  if (this->IsoSurfaceMode != 0)
+  if (this->IsoSurfaceMode != tv::iso::Off)
   {
     return "isosurfaces were asked for (SetIsoSurfaceMode), which the CPU ray caster does not "
            "draw";
   }
-  if (this->IntegrationMode == vtkTetraGPUVolumeMapper::PreIntegrated)
+  if (this->IntegrationMode == tv::integration::PreIntegrated)
   {
     return "pre-integration (the (s_f, s_b, l) table of Roettger et al. 2000) was asked for, "
            "which the CPU ray caster does not have";
@@ -454,7 +460,7 @@ void vtkTetraVolumeMapper::RenderGPU(
     rayCast = false;
     this->Fallback(MissingGLFeatures, why);
   }
-  if (rayCast && this->IsoSurfaceMode != 0)
+  if (rayCast && this->IsoSurfaceMode != tv::iso::Off)
   {
     rayCast = false;
     this->Fallback(IsoSurfaces,
@@ -589,7 +595,7 @@ void vtkTetraVolumeMapper::RenderBlendModeFallback(
       " blend mode is unsupported by cell projection (SetMethod(CellProjection)); the ray "
       "casters draw it";
   }
-  else if (this->IsoSurfaceMode != 0)
+  else if (this->IsoSurfaceMode != tv::iso::Off)
   {
     why = std::string("isosurfaces with the ") + mode +
       " blend mode are unsupported (only cell projection draws isosurfaces, in composite)";

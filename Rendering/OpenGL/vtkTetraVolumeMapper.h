@@ -124,7 +124,8 @@ public:
   ///@}
 
   ///@{
-  /// Integration mode of the GPU mappers (vtkTetraGPUVolumeMapper::IntegrationModes; default Auto).
+  /// Integration mode of the GPU mappers (vtkTetraGPUVolumeMapper::IntegrationModes,
+  /// the values of tvModes.h; default Auto).
   vtkSetClampMacro(IntegrationMode, int, 0, 4);
   vtkGetMacro(IntegrationMode, int);
   ///@}
@@ -132,8 +133,8 @@ public:
   ///@{
   /**
    * Isosurfaces of the property's isovalues (vtkOpenGLCellProjectionMapper::
-   * IsoSurfaceModes: 0 off (default), 1 with the volume, 2 alone); anything but
-   * off renders by cell projection.
+   * IsoSurfaceModes, the values of tvModes.h: 0 off (default), 1 with the volume,
+   * 2 alone); anything but off renders by cell projection.
    */
   vtkSetClampMacro(IsoSurfaceMode, int, 0, 2);
   vtkGetMacro(IsoSurfaceMode, int);

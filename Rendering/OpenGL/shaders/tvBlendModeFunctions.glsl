@@ -1,6 +1,6 @@
 // TetraVolume blend modes in GLSL: the mirror of Rendering/Core/tvBlendModes.h. The mode
 // comes as TV_BLEND_MODE with the values TV_BLEND_* of tv::blend::Mode, defined (from that
-// enum) when the program is composed. Needs tvIntegration.glsl (the TF nodes, tvAt,
+// enum, tvModes.h) when the program is composed. Needs tvIntegration.glsl (the TF nodes, tvAt,
 // tvFindInterval, tvEvaluate) with the node list bound.
 // Per ray the accumulator is vec4(s_max, s_min, int tau n dt, length inside the volume);
 // length 0: no volume met yet.

@@ -9,7 +9,7 @@
 //   tvNodeScalar: R32F buffer texture, node scalars, increasing
 //   tvNodeValue:  RGBA32F buffer texture, node colour (rgb) and attenuation (a)
 //   tvNumNodes, tvClampLow, tvClampHigh
-//   tvIntegrationMode: 1 Constant, 2 PreIntegrated, 3 PartialPreIntegrated, 4 Exact
+//   tvIntegrationMode: TV_INTEGRATION_* (tvModes.h)
 //   tvPreIntTable (sampler3D), tvPreIntRange (smin, 1 / (smax - smin), 1 / Lmax)
 //   tvPsiTable (sampler2D, psi(gamma_f, gamma_b), gamma = D / (1 + D))
 
@@ -285,15 +285,15 @@ vec4 tvIntegrate(float sf, float sb, float L)
   {
     return vec4(0.0);
   }
-  if (tvIntegrationMode == 2)
+  if (tvIntegrationMode == TV_INTEGRATION_PREINTEGRATED)
   {
     return tvIntegratePreIntegrated(sf, sb, L);
   }
-  if (tvIntegrationMode == 3)
+  if (tvIntegrationMode == TV_INTEGRATION_PARTIAL_PREINTEGRATED)
   {
     return tvIntegratePartial(sf, sb, L);
   }
-  if (tvIntegrationMode == 1)
+  if (tvIntegrationMode == TV_INTEGRATION_CONSTANT)
   {
     return tvIntegrateConstant(sf, sb, L);
   }

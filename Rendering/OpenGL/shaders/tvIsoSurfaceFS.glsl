@@ -2,9 +2,9 @@
 // projection's fragment shader only when the volume property has isovalues).
 // GLSL mirror of Rendering/Core/tvIsoSurface.h (tv::iso::ShadeSurface,
 // tv::iso::IntegrateWithSurfaces), which the exact reference uses: the two must match.
-// Needs tvIntegrate and tvCompositeFrontToBack (tvIntegration.glsl).
+// Needs tvIntegrate and tvCompositeFrontToBack (tvIntegration.glsl); TV_MAX_ISOSURFACES is
+// tv::iso::MaxSurfaces (tvModes.h).
 #define TV_ISOSURFACES 1
-#define TV_MAX_ISOSURFACES 8
 uniform int tvNumIso;                          // isovalues in use
 uniform float tvIsoValues[TV_MAX_ISOSURFACES]; // increasing
 uniform vec4 tvIsoColors[TV_MAX_ISOSURFACES];  // colour at the value (rgb), opacity (a)

@@ -8,7 +8,7 @@
 // (camera inside, or the near plane cutting the mesh), and the walk first goes backwards
 // from that face to the tet that holds t = 0.
 // Peel pass (tvPeel == 1): only front faces, only for pixels whose last walk left the mesh
-// (state status 1), and only crossings strictly behind that exit; the nearest is kept.
+// (state status TV_WALK_LEFT_MESH), and only crossings strictly behind that exit; the nearest is kept.
 // Peel in entry order (tvOverlaps == 1, a mesh whose tets may overlap): the front faces after
 // the last layer's entry (t, tet) in lexicographic order, so that a layer that starts inside
 // another one's span (overlapping tets, interpenetrating parts) is walked too. Depth is t
@@ -47,7 +47,7 @@ void main()
     vec4 st = texelFetch(tvStateIn, ivec2(gl_FragCoord.xy), 0);
     if (tvOverlaps != 0)
     {
-      if (back || st.y != 1.0 || !(t > st.w || (t == st.w && float(tet) > st.z)))
+      if (back || st.y != float(TV_WALK_LEFT_MESH) || !(t > st.w || (t == st.w && float(tet) > st.z)))
       {
         discard;
       }
@@ -56,7 +56,7 @@ void main()
     {
       float eps = 1e-6 * max(1.0, abs(st.x));
       bool advanced = st.x - st.w > eps;
-      if (back || st.y != 1.0 || !(t > st.x || (advanced && t >= st.x - eps)))
+      if (back || st.y != float(TV_WALK_LEFT_MESH) || !(t > st.x || (advanced && t >= st.x - eps)))
       {
         discard;
       }

@@ -14,9 +14,9 @@
 //     With a blend mode other than composite (TV_BLEND_MODE), the colour target holds the
 //     mode's accumulator instead (tvBlendModeFunctions.glsl), mapped by the resolve pass.
 //  3. Step into the neighbour through that face (its entry face found by searching its
-//     neighbours); stop at the boundary (status 1: the peel pass looks for a re-entry), at
-//     alpha >= tvTermination, at the far plane or an opaque surface (status 0), or at the step
-//     bound (status 2, counted by the mapper).
+//     neighbours); stop at the boundary (status TV_WALK_LEFT_MESH: the peel pass looks for a
+//     re-entry), at alpha >= tvTermination, at the far plane or an opaque surface
+//     (TV_WALK_DONE), or at the step bound (TV_WALK_STEP_BOUND, counted by the mapper).
 // A pixel whose entry is a back face starts inside the mesh: walk backwards from that face
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
 // Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
@@ -152,7 +152,7 @@ void main()
   vec4 stats = texelFetch(tvStatsIn, px, 0);
   vec4 entry = texelFetch(tvEntry, px, 0);
   // No entry in this layer: the pixel is finished (keeping a step-bound or lost flag).
-  float prevStatus = state.y >= 2.0 ? state.y : 0.0;
+  float prevStatus = state.y >= float(TV_WALK_STEP_BOUND) ? state.y : float(TV_WALK_DONE);
   gl_FragData[0] = acc;
   gl_FragData[1] = vec4(state.x, prevStatus, state.z, 0.0);
   gl_FragData[2] = stats;
@@ -188,7 +188,7 @@ void main()
   tvLoadTet(tet, ids, p);
   ivec4 nb = texelFetch(tvNeighbors, tet);
   float sCur = 0.0;
-  float status = 2.0;
+  float status = float(TV_WALK_STEP_BOUND);
   int steps = 0;
   int backSteps = 0;
   int integrated = 0;
@@ -246,7 +246,7 @@ void main()
     }
     if (!found)
     {
-      gl_FragData[1] = vec4(tCur, 2.0, inShader ? 1.0 : state.z + 1.0, 0.0);
+      gl_FragData[1] = vec4(tCur, float(TV_WALK_STEP_BOUND), inShader ? 1.0 : state.z + 1.0, 0.0);
       gl_FragData[2] = stats + vec4(0.0, 0.0, 0.0, float(backSteps));
       return;
     }
@@ -266,12 +266,12 @@ void main()
     tStart = tCur;
     if (tCur >= tEnd)
     {
-      status = 0.0;
+      status = float(TV_WALK_DONE);
       break;
     }
     vec4 layer = vec4(0.0);
     float alphaIn = acc.a;
-    status = 2.0;
+    status = float(TV_WALK_STEP_BOUND);
     for (int layerSteps = 0; layerSteps < tvMaxSteps; ++layerSteps, ++steps)
     {
       // 1. exit face
@@ -334,7 +334,7 @@ void main()
         }
         if (bestFace < 0)
         {
-          status = 3.0; // lost: no face to leave through
+          status = float(TV_WALK_LOST); // no face to leave through
           break;
         }
         best = clamp(best, tCur, max(tCur, tEnd));
@@ -391,8 +391,9 @@ void main()
       if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
       {
         // At the far plane or opaque geometry, layers entered later may still start before
-        // it when tets overlap: the peel goes on (status 1) for them.
-        status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination ? 1.0 : 0.0;
+        // it when tets overlap: the peel goes on (TV_WALK_LEFT_MESH) for them.
+        status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination
+          ? float(TV_WALK_LEFT_MESH) : float(TV_WALK_DONE);
         tCur = tBack;
         ++steps;
         break;
@@ -402,7 +403,7 @@ void main()
       tCur = tExit;
       if (next < 0)
       {
-        status = 1.0;
+        status = float(TV_WALK_LEFT_MESH);
         ++steps;
         break;
       }
@@ -440,7 +441,7 @@ void main()
       sCur = tvUseCellScalars != 0 ? cs : sExit;
     }
     acc = tvCompositeFrontToBack(acc, layer);
-    if (status != 1.0 || !inShader)
+    if (status != float(TV_WALK_LEFT_MESH) || !inShader)
     {
       break;
     }
@@ -457,12 +458,12 @@ void main()
     bool more = tvNextEntry(key, keyTet, tEnd, tn, nt, nf);
     if (!more)
     {
-      status = 0.0;
+      status = float(TV_WALK_DONE);
       break;
     }
     if (layers >= tvLayerLimit)
     {
-      status = 0.0;
+      status = float(TV_WALK_DONE);
       layers = tvLayerLimit + 1; // cut: the mapper reports the truncated layers
       break;
     }
