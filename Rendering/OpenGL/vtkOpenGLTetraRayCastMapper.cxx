@@ -355,6 +355,145 @@ int vtkOpenGLTetraRayCastMapper::EstimateLayers(vtkRenderer* ren, vtkVolume* vol
   return most;
 }
 
+// One frame's window, targets and parameters, shared by the passes of Render.
+struct vtkOpenGLTetraRayCastMapper::Pass
+{
+  vtkOpenGLRenderWindow* Window = nullptr;
+  vtkOpenGLState* State = nullptr;
+  RayFrame Frame;
+  tv::blend::Params Blend;
+  bool Blending = false;
+  bool Overlaps = false;
+  bool InShader = false; // every layer's entry from the BVH, in the walk itself
+  int MaxSteps = 0;
+  long long LayerLimit = 1;
+  int Width = 0, Height = 0;                                  // the targets
+  int ViewportWidth = 0, ViewportHeight = 0, X0 = 0, Y0 = 0; // the renderer's tile
+};
+
+bool vtkOpenGLTetraRayCastMapper::UploadBoundary(vtkOpenGLRenderWindow* win, std::string& error)
+{
+  Internals& I = *this->Impl;
+  if (I.BoundaryMeshTime == this->Mesh->GetTopologyTime() && I.BoundaryTexture->GetHandle() != 0)
+  {
+    return true;
+  }
+  const auto& faces = this->Mesh->GetBoundaryFaces();
+  std::vector<int32_t> codes(faces.begin(), faces.end());
+  if (codes.empty())
+  {
+    codes.push_back(0);
+  }
+  I.BoundaryTexture->SetContext(win);
+  I.BoundaryTexture->SetInternalFormat(GL_R32I);
+  I.BoundaryTexture->SetFormat(GL_RED_INTEGER);
+  I.BoundaryTexture->SetDataType(GL_INT);
+  if (!I.BoundaryBuffer->Upload(codes, vtkOpenGLBufferObject::TextureBuffer) ||
+    !I.BoundaryTexture->CreateTextureBuffer(
+      static_cast<unsigned int>(codes.size()), 1, VTK_INT, I.BoundaryBuffer))
+  {
+    error = "uploading the boundary faces failed";
+    return false;
+  }
+  I.BoundaryFaces = static_cast<long long>(faces.size());
+  I.BoundaryBytes = codes.size() * sizeof(int32_t);
+  if (!I.UploadBVH(win, this->Mesh, error))
+  {
+    return false;
+  }
+  I.BoundaryMeshTime = this->Mesh->GetTopologyTime();
+  return true;
+}
+
+bool vtkOpenGLTetraRayCastMapper::UploadVisibility(vtkOpenGLRenderWindow* win, std::string& error)
+{
+  Internals& I = *this->Impl;
+  const bool visibilityChanged = this->UpdateVisibility();
+  if (!visibilityChanged && I.VisibleTexture->GetHandle() != 0 &&
+    I.VisibleMeshTime == this->Mesh->GetBuildTime())
+  {
+    return true;
+  }
+  I.VisibleTexture->SetContext(win);
+  I.VisibleTexture->SetInternalFormat(GL_R8); // normalized: the shader reads 0 or 1/255
+  I.VisibleTexture->SetFormat(GL_RED);
+  I.VisibleTexture->SetDataType(GL_UNSIGNED_BYTE);
+  if (!I.VisibleBuffer->Upload(this->Visible, vtkOpenGLBufferObject::TextureBuffer) ||
+    !I.VisibleTexture->CreateTextureBuffer(static_cast<unsigned int>(this->Mesh->GetNumberOfTets()),
+      1, VTK_UNSIGNED_CHAR, I.VisibleBuffer))
+  {
+    error = "uploading the visibility flags failed";
+    return false;
+  }
+  I.VisibleBytes = this->Visible.size();
+  I.VisibleMeshTime = this->Mesh->GetBuildTime();
+  return true;
+}
+
+bool vtkOpenGLTetraRayCastMapper::UploadInputs(vtkOpenGLRenderWindow* win, std::string& error)
+{
+  Internals& I = *this->Impl;
+  if (!I.Mesh.Update(win, this->Mesh, true, error) || !this->UploadBoundary(win, error) ||
+    !this->UploadVisibility(win, error))
+  {
+    return false;
+  }
+  std::string tableError;
+  if (!I.TF.Update(win, *this->TransferFunction) ||
+    !I.Tables.Update(win, this->LastIntegrationMode, this->TransferFunction,
+      this->GetTransferFunctionRange(),
+      this->Mesh->GetLongestEdge() > 0 ? this->Mesh->GetLongestEdge() : 1.0, tableError))
+  {
+    error = "uploading the transfer function failed" +
+      (tableError.empty() ? std::string() : ": " + tableError);
+    return false;
+  }
+  return true;
+}
+
+bool vtkOpenGLTetraRayCastMapper::SetUpPass(
+  vtkRenderer* ren, vtkVolume* vol, Pass& p, std::string& error)
+{
+  Internals& I = *this->Impl;
+  ren->GetTiledSizeAndOrigin(&p.ViewportWidth, &p.ViewportHeight, &p.X0, &p.Y0);
+  if (p.ViewportWidth <= 0 || p.ViewportHeight <= 0)
+  {
+    return false; // nothing to draw, no error
+  }
+  // While the camera moves (the interactor raises the desired update rate), optionally cast
+  // half the rays in each direction; the still frame that follows is full size.
+  this->LastReduced = this->InteractiveReduction &&
+    p.Window->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
+  p.Width = this->LastReduced ? (p.ViewportWidth + 1) / 2 : p.ViewportWidth;
+  p.Height = this->LastReduced ? (p.ViewportHeight + 1) / 2 : p.ViewportHeight;
+  if (!I.Targets.Resize(p.Window, p.Width, p.Height))
+  {
+    error = "cannot allocate the float render targets";
+    return false;
+  }
+  this->GetBlendParams(vol, p.Blend.Mode, p.Blend.UnitDistance, p.Blend.ScalarRange);
+  p.Blending = p.Blend.Mode != tv::blend::Composite;
+  if (!I.Programs.Ready(p.Window, &error, p.Blend.Mode))
+  {
+    return false;
+  }
+  p.Frame = ComputeRayFrame(ren, I.Mesh.GetShift());
+  p.Overlaps = this->Mesh->HasOverlaps();
+  p.MaxSteps = this->MaxStepsPerRay;
+  if (p.MaxSteps <= 0)
+  {
+    const double c = std::cbrt(static_cast<double>(this->Mesh->GetNumberOfTets()));
+    p.MaxSteps = static_cast<int>(std::min(4096.0 + 8.0 * c * c, 1.0e7));
+  }
+  // With the BVH, the walk finds every layer's entry itself: no entry or peel pass.
+  p.InShader = this->BVHReentry && I.HaveBVH;
+  // Every peel pass takes, per pixel, a boundary face strictly after the last one in the
+  // order the peel uses, so a ray has at most as many layers as there are boundary faces;
+  // passes beyond MaxLayers go on (with a warning) up to that and HardLayerLimit.
+  p.LayerLimit = std::max<long long>(1, std::min<long long>(HardLayerLimit, I.BoundaryFaces + 1));
+  return true;
+}
+
 void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* win = ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
@@ -372,112 +511,27 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     return;
   }
-  Internals& I = *this->Impl;
-  if (!I.Mesh.Update(win, this->Mesh, true, error))
+  Pass p;
+  p.Window = win;
+  p.State = win->GetState();
+  if (!this->UploadInputs(win, error) || !this->SetUpPass(ren, vol, p, error))
   {
-    this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
-    return;
-  }
-  const vtkIdType nt = this->Mesh->GetNumberOfTets();
-  if (I.BoundaryMeshTime != this->Mesh->GetTopologyTime() || I.BoundaryTexture->GetHandle() == 0)
-  {
-    const auto& faces = this->Mesh->GetBoundaryFaces();
-    std::vector<int32_t> codes(faces.begin(), faces.end());
-    if (codes.empty())
-    {
-      codes.push_back(0);
-    }
-    I.BoundaryTexture->SetContext(win);
-    I.BoundaryTexture->SetInternalFormat(GL_R32I);
-    I.BoundaryTexture->SetFormat(GL_RED_INTEGER);
-    I.BoundaryTexture->SetDataType(GL_INT);
-    if (!I.BoundaryBuffer->Upload(codes, vtkOpenGLBufferObject::TextureBuffer) ||
-      !I.BoundaryTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(codes.size()), 1, VTK_INT, I.BoundaryBuffer))
-    {
-      this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the boundary faces failed");
-      return;
-    }
-    I.BoundaryFaces = static_cast<long long>(faces.size());
-    I.BoundaryBytes = codes.size() * sizeof(int32_t);
-    if (!I.UploadBVH(win, this->Mesh, error))
+    if (!error.empty())
     {
       this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
-      return;
     }
-    I.BoundaryMeshTime = this->Mesh->GetTopologyTime();
-  }
-  const bool visibilityChanged = this->UpdateVisibility();
-  if (visibilityChanged || I.VisibleTexture->GetHandle() == 0 ||
-    I.VisibleMeshTime != this->Mesh->GetBuildTime())
-  {
-    I.VisibleTexture->SetContext(win);
-    I.VisibleTexture->SetInternalFormat(GL_R8); // normalized: the shader reads 0 or 1/255
-    I.VisibleTexture->SetFormat(GL_RED);
-    I.VisibleTexture->SetDataType(GL_UNSIGNED_BYTE);
-    if (!I.VisibleBuffer->Upload(this->Visible, vtkOpenGLBufferObject::TextureBuffer) ||
-      !I.VisibleTexture->CreateTextureBuffer(
-        static_cast<unsigned int>(nt), 1, VTK_UNSIGNED_CHAR, I.VisibleBuffer))
-    {
-      this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the visibility flags failed");
-      return;
-    }
-    I.VisibleBytes = this->Visible.size();
-    I.VisibleMeshTime = this->Mesh->GetBuildTime();
-  }
-  std::string tableError;
-  if (!I.TF.Update(win, *this->TransferFunction) ||
-    !I.Tables.Update(win, this->LastIntegrationMode, this->TransferFunction,
-      this->GetTransferFunctionRange(),
-      this->Mesh->GetLongestEdge() > 0 ? this->Mesh->GetLongestEdge() : 1.0, tableError))
-  {
-    this->ReportError("vtkOpenGLTetraRayCastMapper: uploading the transfer function failed" +
-      (tableError.empty() ? std::string() : ": " + tableError));
     return;
   }
-  int vw = 0, vh = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
-  if (vw <= 0 || vh <= 0)
-  {
-    return;
-  }
-  // While the camera moves (the interactor raises the desired update rate), optionally cast
-  // half the rays in each direction; the still frame that follows is full size.
-  this->LastReduced = this->InteractiveReduction &&
-    win->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
-  const int w = this->LastReduced ? (vw + 1) / 2 : vw;
-  const int h = this->LastReduced ? (vh + 1) / 2 : vh;
-  if (!I.Targets.Resize(win, w, h))
-  {
-    this->ReportError("vtkOpenGLTetraRayCastMapper: cannot allocate the float render targets");
-    return;
-  }
-  tv::blend::Params blend;
-  this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
-  const bool blending = blend.Mode != tv::blend::Composite;
-  if (!I.Programs.Ready(win, &error, blend.Mode))
-  {
-    this->ReportError("vtkOpenGLTetraRayCastMapper: " + error);
-    return;
-  }
-  const RayFrame frame = ComputeRayFrame(ren, I.Mesh.GetShift());
-  const bool overlaps = this->Mesh->HasOverlaps();
-  int maxSteps = this->MaxStepsPerRay;
-  if (maxSteps <= 0)
-  {
-    const double c = std::cbrt(static_cast<double>(nt));
-    maxSteps = static_cast<int>(std::min(4096.0 + 8.0 * c * c, 1.0e7));
-  }
-
-  vtkOpenGLState* ostate = win->GetState();
+  Internals& I = *this->Impl;
+  vtkOpenGLState* ostate = p.State;
   tvScopedVolumeGLState saved(ostate);
 
   tvRayCastTargets& T = I.Targets;
   T.FBO->SaveCurrentBindingsAndBuffers();
   // The scene's depth (opaque geometry drawn before the volume), read from the current target.
-  T.CopyOpaqueDepth(x0, y0, vw, vh);
+  T.CopyOpaqueDepth(p.X0, p.Y0, p.ViewportWidth, p.ViewportHeight);
 
-  ostate->vtkglViewport(0, 0, w, h);
+  ostate->vtkglViewport(0, 0, p.Width, p.Height);
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   ostate->vtkglDisable(GL_BLEND);
   ostate->vtkglDisable(GL_CULL_FACE);
@@ -494,119 +548,139 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     glGenQueries(1, &I.Query);
     glGenQueries(1, &I.CountQuery);
   }
-  auto drawFaces = [&](bool peel, int stateIn) -> bool {
-    T.BindEntry();
-    ostate->vtkglClearColor(0, -1, 0, 0);
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    vtkShaderProgram* prog = I.Programs.Entry;
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    I.Mesh.Bind(prog);
-    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
-    I.BoundaryTexture->Activate();
-    prog->SetUniformi("tvBoundaryFaces", I.BoundaryTexture->GetTextureUnit());
-    T.State[stateIn]->Activate();
-    prog->SetUniformi("tvStateIn", T.State[stateIn]->GetTextureUnit());
-    prog->SetUniformi("tvPeel", peel ? 1 : 0);
-    prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
-    SetRayUniforms(prog, frame, w, h);
-    I.EmptyVAO->Bind();
-    if (peel)
-    {
-      glBeginQuery(GL_ANY_SAMPLES_PASSED, I.Query);
-    }
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * I.BoundaryFaces));
-    GLuint any = 1;
-    if (peel)
-    {
-      glEndQuery(GL_ANY_SAMPLES_PASSED);
-      glGetQueryObjectuiv(I.Query, GL_QUERY_RESULT, &any);
-    }
-    I.EmptyVAO->Release();
-    T.State[stateIn]->Deactivate();
-    I.BoundaryTexture->Deactivate();
-    I.Mesh.Unbind();
-    ostate->vtkglDisable(GL_DEPTH_TEST);
-    return any != 0;
-  };
-
-  // With the BVH, the walk finds every layer's entry itself: no entry or peel pass.
-  const bool inShader = this->BVHReentry && I.HaveBVH;
-  if (!inShader)
+  int in = this->WalkLayers(p);
+  if (p.Blending)
   {
-    drawFaces(false, 0);
+    in = this->ResolveBlend(p, in);
+  }
+  if (p.InShader)
+  {
+    this->MeasureLayers(p, in);
+  }
+  this->WarnAboutLayers(p);
+  this->StepBoundHits = this->CountPixels(p, in, -1);
+  if (this->StepBoundHits > 0)
+  {
+    vtkWarningMacro(<< this->StepBoundHits << " rays hit the walk's step bound (" << p.MaxSteps
+                    << ") or found no exit face.");
+  }
+  this->LastWindow = win;
+  this->LastColor = in;
+  this->ReadBackResults(p, in);
+  glDisable(GL_DEPTH_CLAMP);
+  T.FBO->RestorePreviousBindingsAndBuffers();
+  this->BlendOntoWindow(p, in);
+}
+
+bool vtkOpenGLTetraRayCastMapper::DrawBoundaryFaces(const Pass& p, bool peel, int stateIn)
+{
+  Internals& I = *this->Impl;
+  tvRayCastTargets& T = I.Targets;
+  vtkOpenGLState* ostate = p.State;
+  T.BindEntry();
+  ostate->vtkglClearColor(0, -1, 0, 0);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LESS);
+  vtkShaderProgram* prog = I.Programs.Entry;
+  p.Window->GetShaderCache()->ReadyShaderProgram(prog);
+  I.Mesh.Bind(prog);
+  I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+  I.BoundaryTexture->Activate();
+  prog->SetUniformi("tvBoundaryFaces", I.BoundaryTexture->GetTextureUnit());
+  T.State[stateIn]->Activate();
+  prog->SetUniformi("tvStateIn", T.State[stateIn]->GetTextureUnit());
+  prog->SetUniformi("tvPeel", peel ? 1 : 0);
+  prog->SetUniformi("tvOverlaps", p.Overlaps ? 1 : 0);
+  SetRayUniforms(prog, p.Frame, p.Width, p.Height);
+  I.EmptyVAO->Bind();
+  if (peel)
+  {
+    glBeginQuery(GL_ANY_SAMPLES_PASSED, I.Query);
+  }
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(3 * I.BoundaryFaces));
+  GLuint any = 1;
+  if (peel)
+  {
+    glEndQuery(GL_ANY_SAMPLES_PASSED);
+    glGetQueryObjectuiv(I.Query, GL_QUERY_RESULT, &any);
+  }
+  I.EmptyVAO->Release();
+  T.State[stateIn]->Deactivate();
+  I.BoundaryTexture->Deactivate();
+  I.Mesh.Unbind();
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  return any != 0;
+}
+
+void vtkOpenGLTetraRayCastMapper::WalkLayer(const Pass& p, int in, int out)
+{
+  Internals& I = *this->Impl;
+  tvRayCastTargets& T = I.Targets;
+  T.BindWalk(out);
+  vtkShaderProgram* prog = I.Programs.Walk->Program;
+  p.Window->GetShaderCache()->ReadyShaderProgram(prog);
+  I.Mesh.Bind(prog);
+  I.TF.Bind(prog, this->LastIntegrationMode);
+  I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+  I.Tables.Bind(prog);
+  vtkTextureObject* inputs[9] = { T.Entry, T.Color[in], T.State[in], T.Stats[in], T.OpaqueDepth,
+    I.VisibleTexture, I.BVHNodeTexture, I.BVHItemTexture, I.BVHCornerTexture };
+  const char* names[9] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn", "tvOpaqueDepth",
+    "tvVisible", "tvBVHNodes", "tvBVHItems", "tvBVHCorners" };
+  for (int k = 0; k < 9; ++k)
+  {
+    inputs[k]->Activate();
+    prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
+  }
+  prog->SetUniformi("tvInShaderEntry", p.InShader ? 1 : 0);
+  prog->SetUniformi("tvLayerLimit", static_cast<int>(p.LayerLimit));
+  prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
+  prog->SetUniformi("tvMaxSteps", p.MaxSteps);
+  prog->SetUniformi("tvOverlaps", p.Overlaps ? 1 : 0);
+  prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
+  if (p.Blending)
+  {
+    SetBlendUniforms(prog, p.Blend);
+    prog->SetUniformf("tvTermination", 3.0e38f); // the target holds an accumulator
+  }
+  const float depthScale[2] = { static_cast<float>(p.ViewportWidth) / p.Width,
+    static_cast<float>(p.ViewportHeight) / p.Height };
+  prog->SetUniform2f("tvDepthScale", depthScale);
+  SetRayUniforms(prog, p.Frame, p.Width, p.Height);
+  I.Programs.Walk->Render();
+  for (auto* t : inputs)
+  {
+    t->Deactivate();
+  }
+  I.Tables.Unbind();
+  I.TF.Unbind();
+  I.Mesh.Unbind();
+}
+
+int vtkOpenGLTetraRayCastMapper::WalkLayers(const Pass& p)
+{
+  if (!p.InShader)
+  {
+    this->DrawBoundaryFaces(p, false, 0);
   }
   int in = 0;
   this->LastLayers = 0;
   this->LayerBoundHit = false;
   this->LayersTruncated = false;
-  // Every peel pass takes, per pixel, a boundary face strictly after the last one in the
-  // order the peel uses, so a ray has at most as many layers as there are boundary faces;
-  // passes beyond MaxLayers go on (with a warning) up to that and HardLayerLimit.
-  const long long layerLimit =
-    std::max<long long>(1, std::min<long long>(HardLayerLimit, I.BoundaryFaces + 1));
-  for (int layer = 0; layer < layerLimit; ++layer)
+  for (int layer = 0; layer < p.LayerLimit; ++layer)
   {
     const int out = 1 - in;
-    T.BindWalk(out);
-    vtkShaderProgram* prog = I.Programs.Walk->Program;
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    I.Mesh.Bind(prog);
-    I.TF.Bind(prog, this->LastIntegrationMode);
-    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
-    I.Tables.Bind(prog);
-    vtkTextureObject* inputs[5] = { T.Entry, T.Color[in], T.State[in], T.Stats[in], T.OpaqueDepth };
-    const char* names[5] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn", "tvOpaqueDepth" };
-    for (int k = 0; k < 5; ++k)
-    {
-      inputs[k]->Activate();
-      prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
-    }
-    I.VisibleTexture->Activate();
-    prog->SetUniformi("tvVisible", I.VisibleTexture->GetTextureUnit());
-    I.BVHNodeTexture->Activate();
-    prog->SetUniformi("tvBVHNodes", I.BVHNodeTexture->GetTextureUnit());
-    I.BVHItemTexture->Activate();
-    prog->SetUniformi("tvBVHItems", I.BVHItemTexture->GetTextureUnit());
-    I.BVHCornerTexture->Activate();
-    prog->SetUniformi("tvBVHCorners", I.BVHCornerTexture->GetTextureUnit());
-    prog->SetUniformi("tvInShaderEntry", inShader ? 1 : 0);
-    prog->SetUniformi("tvLayerLimit", static_cast<int>(layerLimit));
-    prog->SetUniformi("tvUseVisible", this->EmptySpaceSkipping ? 1 : 0);
-    prog->SetUniformi("tvMaxSteps", maxSteps);
-    prog->SetUniformi("tvOverlaps", overlaps ? 1 : 0);
-    prog->SetUniformf("tvTermination", static_cast<float>(this->EarlyTerminationAlpha));
-    if (blending)
-    {
-      SetBlendUniforms(prog, blend);
-      prog->SetUniformf("tvTermination", 3.0e38f); // the target holds an accumulator
-    }
-    const float depthScale[2] = { static_cast<float>(vw) / w, static_cast<float>(vh) / h };
-    prog->SetUniform2f("tvDepthScale", depthScale);
-    SetRayUniforms(prog, frame, w, h);
-    I.Programs.Walk->Render();
-    for (auto* t : inputs)
-    {
-      t->Deactivate();
-    }
-    I.VisibleTexture->Deactivate();
-    I.BVHNodeTexture->Deactivate();
-    I.BVHItemTexture->Deactivate();
-    I.BVHCornerTexture->Deactivate();
-    I.Tables.Unbind();
-    I.TF.Unbind();
-    I.Mesh.Unbind();
+    this->WalkLayer(p, in, out);
     in = out;
     this->LastLayers = layer + 1;
-    if (inShader)
+    if (p.InShader)
     {
       break; // every layer walked
     }
-    bool more = drawFaces(true, in);
-    if (!more)
+    if (!this->DrawBoundaryFaces(p, true, in))
     {
       break;
     }
@@ -614,121 +688,133 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       this->LayerBoundHit = true; // going on past MaxLayers
     }
-    if (layer + 1 == layerLimit)
+    if (layer + 1 == p.LayerLimit)
     {
       this->LayersTruncated = true;
     }
   }
-  if (blending)
+  return in;
+}
+
+int vtkOpenGLTetraRayCastMapper::ResolveBlend(const Pass& p, int in)
+{
+  // The accumulators to colours, into the other targets.
+  Internals& I = *this->Impl;
+  tvRayCastTargets& T = I.Targets;
+  const int out = 1 - in;
+  T.BindWalk(out);
+  vtkShaderProgram* prog = I.Programs.Resolve->Program;
+  p.Window->GetShaderCache()->ReadyShaderProgram(prog);
+  I.TF.Bind(prog, this->LastIntegrationMode);
+  I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
+  SetBlendUniforms(prog, p.Blend);
+  vtkTextureObject* inputs[3] = { T.Color[in], T.State[in], T.Stats[in] };
+  const char* names[3] = { "tvColorIn", "tvStateIn", "tvStatsIn" };
+  for (int k = 0; k < 3; ++k)
   {
-    // The accumulators to colours, into the other targets.
-    const int out = 1 - in;
-    T.BindWalk(out);
-    vtkShaderProgram* prog = I.Programs.Resolve->Program;
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    I.TF.Bind(prog, this->LastIntegrationMode);
-    I.Programs.SetSpareSamplers(prog, this->Mesh->HasPointScalars());
-    SetBlendUniforms(prog, blend);
-    vtkTextureObject* inputs[3] = { T.Color[in], T.State[in], T.Stats[in] };
-    const char* names[3] = { "tvColorIn", "tvStateIn", "tvStatsIn" };
-    for (int k = 0; k < 3; ++k)
-    {
-      inputs[k]->Activate();
-      prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
-    }
-    I.Programs.Resolve->Render();
-    for (auto* t : inputs)
-    {
-      t->Deactivate();
-    }
-    I.TF.Unbind();
-    in = out;
+    inputs[k]->Activate();
+    prog->SetUniformi(names[k], inputs[k]->GetTextureUnit());
   }
+  I.Programs.Resolve->Render();
+  for (auto* t : inputs)
+  {
+    t->Deactivate();
+  }
+  I.TF.Unbind();
+  return out;
+}
+
+long long vtkOpenGLTetraRayCastMapper::CountPixels(const Pass& p, int in, int above)
+{
   // Pixels of the last state the counting pass keeps: those whose walk hit the step bound
   // (above < 0), or whose ray walked more than `above` layers (the one-pass walk).
-  auto countPixels = [&](int above) -> long long {
-    T.BindCount();
-    vtkShaderProgram* prog = I.Programs.Count->Program;
-    win->GetShaderCache()->ReadyShaderProgram(prog);
-    T.State[in]->Activate();
-    prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
-    prog->SetUniformi("tvLayersAbove", above);
-    glBeginQuery(GL_SAMPLES_PASSED, I.CountQuery);
-    I.Programs.Count->Render();
-    glEndQuery(GL_SAMPLES_PASSED);
-    GLuint samples = 0;
-    glGetQueryObjectuiv(I.CountQuery, GL_QUERY_RESULT, &samples);
-    T.State[in]->Deactivate();
-    return static_cast<long long>(samples);
-  };
-  if (inShader)
-  {
-    // The most layers of any ray: doubling, then bisection, on counts of pixels above k.
-    int lo = 0, hi = 1; // max(1, layers) lies in (lo, hi] once countPixels(hi) == 0
-    while (hi <= layerLimit && countPixels(hi) > 0)
-    {
-      lo = hi;
-      hi *= 2;
-    }
-    hi = std::min<int>(hi, static_cast<int>(layerLimit) + 1);
-    while (hi - lo > 1)
-    {
-      const int mid = lo + (hi - lo) / 2;
-      (countPixels(mid) > 0 ? lo : hi) = mid;
-    }
-    this->LastLayers = std::max(1, hi);
-    this->LayersTruncated = this->LastLayers > layerLimit;
-    this->LastLayers = std::min<int>(this->LastLayers, static_cast<int>(layerLimit));
-    this->LayerBoundHit = this->LastLayers > this->MaxLayers;
-  }
-  if (this->LayerBoundHit || this->LayersTruncated)
-  {
-    std::ostringstream msg;
-    if (this->LayersTruncated)
-    {
-      msg << "rays cross more than " << layerLimit << " boundary layers (the hard limit of "
-          << HardLayerLimit << " passes, or the mesh's " << I.BoundaryFaces
-          << " boundary faces): the image misses the layers behind them";
-    }
-    else if (inShader)
-    {
-      msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
-          << "): the walk went on through " << this->LastLayers
-          << " in all (one pass, each re-entry from the boundary faces' BVH)";
-    }
-    else
-    {
-      msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
-          << "): peeling went on in further passes, " << this->LastLayers << " in all";
-    }
-    if (msg.str() != this->LastLayerWarning)
-    {
-      vtkWarningMacro(<< msg.str() << ".");
-      this->LastLayerWarning = msg.str();
-    }
-  }
+  Internals& I = *this->Impl;
+  tvRayCastTargets& T = I.Targets;
+  T.BindCount();
+  vtkShaderProgram* prog = I.Programs.Count->Program;
+  p.Window->GetShaderCache()->ReadyShaderProgram(prog);
+  T.State[in]->Activate();
+  prog->SetUniformi("tvStateIn", T.State[in]->GetTextureUnit());
+  prog->SetUniformi("tvLayersAbove", above);
+  glBeginQuery(GL_SAMPLES_PASSED, I.CountQuery);
+  I.Programs.Count->Render();
+  glEndQuery(GL_SAMPLES_PASSED);
+  GLuint samples = 0;
+  glGetQueryObjectuiv(I.CountQuery, GL_QUERY_RESULT, &samples);
+  T.State[in]->Deactivate();
+  return static_cast<long long>(samples);
+}
 
-  this->StepBoundHits = countPixels(-1);
-  if (this->StepBoundHits > 0)
+void vtkOpenGLTetraRayCastMapper::MeasureLayers(const Pass& p, int in)
+{
+  // The most layers of any ray: doubling, then bisection, on counts of pixels above k.
+  const long long layerLimit = p.LayerLimit;
+  int lo = 0, hi = 1; // max(1, layers) lies in (lo, hi] once CountPixels(hi) == 0
+  while (hi <= layerLimit && this->CountPixels(p, in, hi) > 0)
   {
-    vtkWarningMacro(<< this->StepBoundHits << " rays hit the walk's step bound (" << maxSteps
-                    << ") or found no exit face.");
+    lo = hi;
+    hi *= 2;
   }
-  this->LastWindow = win;
-  this->LastColor = in;
+  hi = std::min<int>(hi, static_cast<int>(layerLimit) + 1);
+  while (hi - lo > 1)
+  {
+    const int mid = lo + (hi - lo) / 2;
+    (this->CountPixels(p, in, mid) > 0 ? lo : hi) = mid;
+  }
+  this->LastLayers = std::max(1, hi);
+  this->LayersTruncated = this->LastLayers > layerLimit;
+  this->LastLayers = std::min<int>(this->LastLayers, static_cast<int>(layerLimit));
+  this->LayerBoundHit = this->LastLayers > this->MaxLayers;
+}
+
+void vtkOpenGLTetraRayCastMapper::WarnAboutLayers(const Pass& p)
+{
+  if (!this->LayerBoundHit && !this->LayersTruncated)
+  {
+    return;
+  }
+  std::ostringstream msg;
+  if (this->LayersTruncated)
+  {
+    msg << "rays cross more than " << p.LayerLimit << " boundary layers (the hard limit of "
+        << HardLayerLimit << " passes, or the mesh's " << this->Impl->BoundaryFaces
+        << " boundary faces): the image misses the layers behind them";
+  }
+  else if (p.InShader)
+  {
+    msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
+        << "): the walk went on through " << this->LastLayers
+        << " in all (one pass, each re-entry from the boundary faces' BVH)";
+  }
+  else
+  {
+    msg << "rays cross more boundary layers than MaxLayers (" << this->MaxLayers
+        << "): peeling went on in further passes, " << this->LastLayers << " in all";
+  }
+  if (msg.str() != this->LastLayerWarning)
+  {
+    vtkWarningMacro(<< msg.str() << ".");
+    this->LastLayerWarning = msg.str();
+  }
+}
+
+void vtkOpenGLTetraRayCastMapper::ReadBackResults(const Pass& p, int in)
+{
+  tvRayCastTargets& T = this->Impl->Targets;
+  const size_t pixels = static_cast<size_t>(p.Width) * p.Height;
   if (this->CaptureFloatImage)
   {
-    this->CapturedImage.resize(static_cast<size_t>(w) * h * 4);
+    this->CapturedImage.resize(pixels * 4);
     T.Read(T.Color[in], this->CapturedImage.data());
-    this->CapturedSize[0] = w;
-    this->CapturedSize[1] = h;
+    this->CapturedSize[0] = p.Width;
+    this->CapturedSize[1] = p.Height;
   }
   if (this->CollectStatistics)
   {
-    std::vector<float> stats(static_cast<size_t>(w) * h * 4);
+    std::vector<float> stats(pixels * 4);
     T.Read(T.Stats[in], stats.data());
     this->LastStatistics = Statistics();
-    this->SegmentLengths.resize(static_cast<size_t>(w) * h);
+    this->SegmentLengths.resize(pixels);
     for (size_t i = 0; i < this->SegmentLengths.size(); ++i)
     {
       this->LastStatistics.Steps += stats[4 * i];
@@ -738,21 +824,24 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->SegmentLengths[i] = stats[4 * i + 2];
     }
   }
-  glDisable(GL_DEPTH_CLAMP);
-  T.FBO->RestorePreviousBindingsAndBuffers();
+}
 
+void vtkOpenGLTetraRayCastMapper::BlendOntoWindow(const Pass& p, int in)
+{
   // Premultiplied "over" onto the window.
-  ostate->vtkglViewport(x0, y0, vw, vh);
+  Internals& I = *this->Impl;
+  vtkOpenGLState* ostate = p.State;
+  ostate->vtkglViewport(p.X0, p.Y0, p.ViewportWidth, p.ViewportHeight);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDepthMask(GL_FALSE);
   vtkShaderProgram* prog = I.Programs.Blend->Program;
-  win->GetShaderCache()->ReadyShaderProgram(prog);
-  T.Color[in]->Activate();
-  prog->SetUniformi("tvColor", T.Color[in]->GetTextureUnit());
+  p.Window->GetShaderCache()->ReadyShaderProgram(prog);
+  I.Targets.Color[in]->Activate();
+  prog->SetUniformi("tvColor", I.Targets.Color[in]->GetTextureUnit());
   I.Programs.Blend->Render();
-  T.Color[in]->Deactivate();
+  I.Targets.Color[in]->Deactivate();
 }
 
 bool vtkOpenGLTetraRayCastMapper::ReadBackLastFloatImage()

@@ -95,6 +95,7 @@
 #include <string>
 #include <vector>
 
+class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkVolume;
@@ -269,6 +270,33 @@ protected:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+
+  ///@{
+  /**
+   * The steps of Render. UploadInputs brings the mesh, its boundary faces and BVH, the
+   * visibility flags and the transfer function to the GPU; SetUpPass sizes the targets and
+   * readies the programs for one frame (false with an empty `error`: nothing to draw).
+   * WalkLayers runs the entry pass and, per boundary layer, a walk pass (WalkLayer) and a
+   * peel pass (DrawBoundaryFaces), or one walk pass when the walk re-enters from the BVH,
+   * and returns the target that holds the result; ResolveBlend maps a blend mode's
+   * accumulators to colours; CountPixels counts the pixels past the step bound (above < 0)
+   * or past `above` layers; MeasureLayers finds the most layers of a one-pass walk.
+   */
+  struct Pass;
+  bool UploadInputs(vtkOpenGLRenderWindow* win, std::string& error);
+  bool UploadBoundary(vtkOpenGLRenderWindow* win, std::string& error);
+  bool UploadVisibility(vtkOpenGLRenderWindow* win, std::string& error);
+  bool SetUpPass(vtkRenderer* ren, vtkVolume* vol, Pass& p, std::string& error);
+  bool DrawBoundaryFaces(const Pass& p, bool peel, int stateIn);
+  void WalkLayer(const Pass& p, int in, int out);
+  int WalkLayers(const Pass& p);
+  int ResolveBlend(const Pass& p, int in);
+  long long CountPixels(const Pass& p, int in, int above);
+  void MeasureLayers(const Pass& p, int in);
+  void WarnAboutLayers(const Pass& p);
+  void ReadBackResults(const Pass& p, int in);
+  void BlendOntoWindow(const Pass& p, int in);
+  ///@}
 
 private:
   vtkOpenGLTetraRayCastMapper(const vtkOpenGLTetraRayCastMapper&) = delete;
