@@ -144,6 +144,275 @@ int tvFaceTowards(ivec4 nb, int from)
   return -1;
 }
 
+// A pixel whose entry is a back face starts inside the mesh: backwards from that face to the
+// tet holding t = 0. Leave each tet through the face the ray enters it by (largest crossing),
+// until that crossing is at or before t = 0; false when the step bound comes first.
+bool tvWalkBackwards(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec4 nb,
+  inout int entryFace, inout float tCur, inout float sCur, inout int backSteps)
+{
+  int cameFrom = entryFace;
+  bool found = false;
+  for (; backSteps < tvMaxSteps; ++backSteps)
+  {
+    float best = -1e30;
+    int bestFace = -1;
+    for (int f = 0; f < 4; ++f)
+    {
+      if (f == cameFrom)
+      {
+        continue;
+      }
+      float dn;
+      float t = tvFaceCrossing(tvMakeFace(ids, p, f), dn);
+      if (dn < 0.0 && t > best)
+      {
+        best = t;
+        bestFace = f;
+      }
+    }
+    if (bestFace < 0 || best <= 0.0)
+    {
+      tCur = 0.0;
+      entryFace = -1;
+      sCur = tvTetScalar(p, tvRayOrigin);
+      found = true;
+      break;
+    }
+    int next = nb[bestFace];
+    if (next < 0)
+    {
+      // The ray enters the mesh at t > 0 after all: start there.
+      tCur = best;
+      entryFace = bestFace;
+      tvFace F = tvMakeFace(ids, p, bestFace);
+      sCur = tvFaceScalar(F, tvRayOrigin + best * tvRayDir);
+      found = true;
+      break;
+    }
+    ivec4 nnb = texelFetch(tvNeighbors, next);
+    cameFrom = tvFaceTowards(nnb, tet);
+    tet = next;
+    nb = nnb;
+    tvLoadTet(tet, ids, p);
+  }
+  return found;
+}
+
+// 1. The face the ray leaves the tet by (-1: none, the walk is lost), its crossing t (best)
+// and the face itself (exitF).
+// On an edge or a vertex several faces tie (up to rounding); an interior face wins the
+// tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
+// than leaving it and skipping, at the peel, the tets it re-enters at the same t.
+// Faces of (almost) no area, like the sides of a sliver, have no direction in float:
+// they are never crossed.
+int tvExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float tCur, float tEnd,
+  out float best, out tvFace exitF)
+{
+  float minN2 = tvMinFaceN2(p);
+  best = 1e30;
+  int bestFace = -1;
+  bool bestInterior = false;
+  for (int f = 0; f < 4; ++f)
+  {
+    if (f == entryFace)
+    {
+      continue;
+    }
+    tvFace F = tvMakeFace(ids, p, f);
+    float dn;
+    float t = tvFaceCrossing(F, dn);
+    if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
+    {
+      continue;
+    }
+    bool interior = nb[f] >= 0;
+    float tie = tvTieEpsilon * max(1.0, abs(best));
+    bool better = bestFace < 0 || t < best - tie ||
+      (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
+    if (better)
+    {
+      best = bestFace < 0 || t < best ? t : best;
+      bestFace = f;
+      bestInterior = interior;
+      exitF = F;
+    }
+  }
+  if (bestFace < 0)
+  {
+    // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
+    // Leave through the nearest face the ray crosses the other way; with none, the walk
+    // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
+    for (int f = 0; f < 4; ++f)
+    {
+      if (f == entryFace)
+      {
+        continue;
+      }
+      tvFace F = tvMakeFace(ids, p, f);
+      float dn;
+      float t = tvFaceCrossing(F, dn);
+      bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
+      if (usable && (bestFace < 0 || t < best))
+      {
+        best = t;
+        bestFace = f;
+        exitF = F;
+      }
+    }
+    if (bestFace < 0)
+    {
+      return -1; // lost: no face to leave through
+    }
+    best = clamp(best, tCur, max(tCur, tEnd));
+  }
+  if (bestFace >= 0 && best <= tCur + tvTieEpsilon * max(1.0, abs(tCur)) &&
+    tvIsFlat(p))
+  {
+    // A flat tet is crossed at one t, and its faces' outward signs mean nothing: leave it
+    // through the other face whose triangle holds the crossing point (the flat tet's
+    // triangles overlap in its plane), towards the neighbour that reaches furthest along
+    // the ray, so that a walk does not wander among the flat tets of a collapsed layer.
+    vec3 X = tvRayOrigin + tCur * tvRayDir;
+    float reach = 0.0;
+    for (int f = 0; f < 4; ++f)
+    {
+      tvFace F = tvMakeFace(ids, p, f);
+      if (f == entryFace || nb[f] < 0 || !(dot(F.n, F.n) > minN2) || !tvFaceHolds(F, X))
+      {
+        continue;
+      }
+      float r = tvNeighborReach(nb[f], ids, f, X);
+      if (r > reach)
+      {
+        reach = r;
+        bestFace = f;
+        exitF = F;
+        best = tCur;
+      }
+    }
+  }
+  return bestFace;
+}
+
+// 3. Into the neighbour `next` across the exit face: reuse the three shared corners; fetch
+// only the one opposite the entry face.
+void tvEnterNeighbor(int next, float sExit, inout int tet, inout ivec4 ids, inout vec4 p[4],
+  inout ivec4 nb, inout int entryFace, inout float sCur)
+{
+  ivec4 nnb = texelFetch(tvNeighbors, next);
+  int back = tvFaceTowards(nnb, tet);
+  ivec4 nids = tvTetPoints(next);
+  vec4 np[4];
+  float cs = tvUseCellScalars != 0 ? texelFetch(tvCellScalars, next).r : 0.0;
+  for (int j = 0; j < 4; ++j)
+  {
+    bool have = false;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (!have && ids[i] == nids[j])
+      {
+        np[j] = p[i];
+        have = true;
+      }
+    }
+    if (!have)
+    {
+      np[j] = tvPoint(nids[j]);
+    }
+    if (tvUseCellScalars != 0)
+    {
+      np[j].w = cs;
+    }
+  }
+  ids = nids;
+  p = np;
+  nb = nnb;
+  tet = next;
+  entryFace = back;
+  sCur = tvUseCellScalars != 0 ? cs : sExit;
+}
+
+// One layer: walk from (tet, tCur) until the ray leaves the mesh, reaches tEnd (the far plane
+// or an opaque surface), becomes opaque or hits the step bound; the layer's colour in `layer`
+// (with a blend mode, the accumulator `acc` instead). Returns the status (TV_WALK_*).
+float tvWalkLayer(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec4 nb,
+  inout int entryFace, inout float tCur, inout float sCur, inout vec4 acc, out vec4 layer,
+  float tEnd, float rayLength, inout int steps, inout int integrated, inout float lengthSum)
+{
+  layer = vec4(0.0);
+  float alphaIn = acc.a;
+  float status = float(TV_WALK_STEP_BOUND);
+  for (int layerSteps = 0; layerSteps < tvMaxSteps; ++layerSteps, ++steps)
+  {
+    float best;
+    tvFace exitF;
+    int bestFace = tvExitFace(ids, p, nb, entryFace, tCur, tEnd, best, exitF);
+    if (bestFace < 0)
+    {
+      status = float(TV_WALK_LOST); // no face to leave through
+      break;
+    }
+    float tExit = max(best, tCur);
+    bool clipped = tExit >= tEnd;
+    float tBack = min(tExit, tEnd);
+    float sExit = tvUseCellScalars != 0 ? p[0].w : tvFaceScalar(exitF, tvRayOrigin + tExit * tvRayDir);
+    float sBack = sExit;
+    if (clipped && tExit > tCur)
+    {
+      sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
+    }
+    // 2. integrate
+    float L = (tBack - tCur) * rayLength;
+    lengthSum += L;
+#if TV_BLEND_MODE != TV_BLEND_COMPOSITE
+    // Every tet counts (a transparent one may hold the maximum); acc is the accumulator.
+    acc = tvBlendAccumulate(acc, sCur, sBack, L);
+    ++integrated;
+#else
+    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
+    {
+      layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
+      ++integrated;
+    }
+#endif
+    if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
+    {
+      // At the far plane or opaque geometry, layers entered later may still start before
+      // it when tets overlap: the peel goes on (TV_WALK_LEFT_MESH) for them.
+      status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination
+        ? float(TV_WALK_LEFT_MESH) : float(TV_WALK_DONE);
+      tCur = tBack;
+      ++steps;
+      break;
+    }
+    // 3. step to the neighbour
+    int next = nb[bestFace];
+    tCur = tExit;
+    if (next < 0)
+    {
+      status = float(TV_WALK_LEFT_MESH);
+      ++steps;
+      break;
+    }
+    tvEnterNeighbor(next, sExit, tet, ids, p, nb, entryFace, sCur);
+  }
+  return status;
+}
+
+// Left the mesh (or, with overlaps, stopped at the far plane or an opaque surface): the
+// next layer's entry from the BVH, as the peel pass would find it (false: none before tEnd).
+// The peel's criteria as keys in (t, tet) order: with overlaps, after this layer's entry;
+// otherwise strictly after the exit, or from just before it when the layer advanced.
+bool tvFindNextLayer(float tCur, float tStart, int firstTet, float tEnd, out float tn,
+  out int nt, out int nf)
+{
+  float eps = 1e-6 * max(1.0, abs(tCur));
+  bool advanced = tCur - tStart > eps;
+  float key = tvOverlaps != 0 ? tStart : (advanced ? tCur - eps : tCur);
+  int keyTet = tvOverlaps != 0 ? firstTet : (advanced ? -1 : 0x7fffffff);
+  return tvNextEntry(key, keyTet, tEnd, tn, nt, nf);
+}
+
 void main()
 {
   ivec2 px = ivec2(texCoord * tvTargetSize); // the quad's pixel (as gl_FragCoord.xy)
@@ -197,54 +466,7 @@ void main()
 
   if (inside)
   {
-    // Backwards from the exit face to the tet holding t = 0: leave each tet through the face
-    // the ray enters it by (largest crossing), until that crossing is at or before t = 0.
-    int cameFrom = entryFace;
-    bool found = false;
-    for (; backSteps < tvMaxSteps; ++backSteps)
-    {
-      float best = -1e30;
-      int bestFace = -1;
-      for (int f = 0; f < 4; ++f)
-      {
-        if (f == cameFrom)
-        {
-          continue;
-        }
-        float dn;
-        float t = tvFaceCrossing(tvMakeFace(ids, p, f), dn);
-        if (dn < 0.0 && t > best)
-        {
-          best = t;
-          bestFace = f;
-        }
-      }
-      if (bestFace < 0 || best <= 0.0)
-      {
-        tCur = 0.0;
-        entryFace = -1;
-        sCur = tvTetScalar(p, tvRayOrigin);
-        found = true;
-        break;
-      }
-      int next = nb[bestFace];
-      if (next < 0)
-      {
-        // The ray enters the mesh at t > 0 after all: start there.
-        tCur = best;
-        entryFace = bestFace;
-        tvFace F = tvMakeFace(ids, p, bestFace);
-        sCur = tvFaceScalar(F, tvRayOrigin + best * tvRayDir);
-        found = true;
-        break;
-      }
-      ivec4 nnb = texelFetch(tvNeighbors, next);
-      cameFrom = tvFaceTowards(nnb, tet);
-      tet = next;
-      nb = nnb;
-      tvLoadTet(tet, ids, p);
-    }
-    if (!found)
+    if (!tvWalkBackwards(tet, ids, p, nb, entryFace, tCur, sCur, backSteps))
     {
       gl_FragData[1] = vec4(tCur, float(TV_WALK_STEP_BOUND), inShader ? 1.0 : state.z + 1.0, 0.0);
       gl_FragData[2] = stats + vec4(0.0, 0.0, 0.0, float(backSteps));
@@ -269,193 +491,17 @@ void main()
       status = float(TV_WALK_DONE);
       break;
     }
-    vec4 layer = vec4(0.0);
-    float alphaIn = acc.a;
-    status = float(TV_WALK_STEP_BOUND);
-    for (int layerSteps = 0; layerSteps < tvMaxSteps; ++layerSteps, ++steps)
-    {
-      // 1. exit face
-      // On an edge or a vertex several faces tie (up to rounding); an interior face wins the
-      // tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
-      // than leaving it and skipping, at the peel, the tets it re-enters at the same t.
-      // Faces of (almost) no area, like the sides of a sliver, have no direction in float:
-      // they are never crossed.
-      float minN2 = tvMinFaceN2(p);
-      float best = 1e30;
-      int bestFace = -1;
-      bool bestInterior = false;
-      tvFace exitF;
-      for (int f = 0; f < 4; ++f)
-      {
-        if (f == entryFace)
-        {
-          continue;
-        }
-        tvFace F = tvMakeFace(ids, p, f);
-        float dn;
-        float t = tvFaceCrossing(F, dn);
-        if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
-        {
-          continue;
-        }
-        bool interior = nb[f] >= 0;
-        float tie = tvTieEpsilon * max(1.0, abs(best));
-        bool better = bestFace < 0 || t < best - tie ||
-          (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
-        if (better)
-        {
-          best = bestFace < 0 || t < best ? t : best;
-          bestFace = f;
-          bestInterior = interior;
-          exitF = F;
-        }
-      }
-      if (bestFace < 0)
-      {
-        // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
-        // Leave through the nearest face the ray crosses the other way; with none, the walk
-        // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
-        for (int f = 0; f < 4; ++f)
-        {
-          if (f == entryFace)
-          {
-            continue;
-          }
-          tvFace F = tvMakeFace(ids, p, f);
-          float dn;
-          float t = tvFaceCrossing(F, dn);
-          bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
-          if (usable && (bestFace < 0 || t < best))
-          {
-            best = t;
-            bestFace = f;
-            exitF = F;
-          }
-        }
-        if (bestFace < 0)
-        {
-          status = float(TV_WALK_LOST); // no face to leave through
-          break;
-        }
-        best = clamp(best, tCur, max(tCur, tEnd));
-      }
-      if (bestFace >= 0 && best <= tCur + tvTieEpsilon * max(1.0, abs(tCur)) &&
-        tvIsFlat(p))
-      {
-        // A flat tet is crossed at one t, and its faces' outward signs mean nothing: leave it
-        // through the other face whose triangle holds the crossing point (the flat tet's
-        // triangles overlap in its plane), towards the neighbour that reaches furthest along
-        // the ray, so that a walk does not wander among the flat tets of a collapsed layer.
-        vec3 X = tvRayOrigin + tCur * tvRayDir;
-        float reach = 0.0;
-        for (int f = 0; f < 4; ++f)
-        {
-          tvFace F = tvMakeFace(ids, p, f);
-          if (f == entryFace || nb[f] < 0 || !(dot(F.n, F.n) > minN2) || !tvFaceHolds(F, X))
-          {
-            continue;
-          }
-          float r = tvNeighborReach(nb[f], ids, f, X);
-          if (r > reach)
-          {
-            reach = r;
-            bestFace = f;
-            exitF = F;
-            best = tCur;
-          }
-        }
-      }
-      float tExit = max(best, tCur);
-      bool clipped = tExit >= tEnd;
-      float tBack = min(tExit, tEnd);
-      float sExit = tvUseCellScalars != 0 ? p[0].w : tvFaceScalar(exitF, tvRayOrigin + tExit * tvRayDir);
-      float sBack = sExit;
-      if (clipped && tExit > tCur)
-      {
-        sBack = mix(sCur, sExit, (tBack - tCur) / (tExit - tCur));
-      }
-      // 2. integrate
-      float L = (tBack - tCur) * rayLength;
-      lengthSum += L;
-#if TV_BLEND_MODE != TV_BLEND_COMPOSITE
-      // Every tet counts (a transparent one may hold the maximum); acc is the accumulator.
-      acc = tvBlendAccumulate(acc, sCur, sBack, L);
-      ++integrated;
-#else
-      if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
-      {
-        layer = tvCompositeFrontToBack(layer, tvIntegrate(sCur, sBack, L));
-        ++integrated;
-      }
-#endif
-      if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
-      {
-        // At the far plane or opaque geometry, layers entered later may still start before
-        // it when tets overlap: the peel goes on (TV_WALK_LEFT_MESH) for them.
-        status = clipped && tvOverlaps != 0 && 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) < tvTermination
-          ? float(TV_WALK_LEFT_MESH) : float(TV_WALK_DONE);
-        tCur = tBack;
-        ++steps;
-        break;
-      }
-      // 3. step to the neighbour
-      int next = nb[bestFace];
-      tCur = tExit;
-      if (next < 0)
-      {
-        status = float(TV_WALK_LEFT_MESH);
-        ++steps;
-        break;
-      }
-      ivec4 nnb = texelFetch(tvNeighbors, next);
-      int back = tvFaceTowards(nnb, tet);
-      // Reuse the three shared corners; fetch only the one opposite the entry face.
-      ivec4 nids = tvTetPoints(next);
-      vec4 np[4];
-      float cs = tvUseCellScalars != 0 ? texelFetch(tvCellScalars, next).r : 0.0;
-      for (int j = 0; j < 4; ++j)
-      {
-        bool have = false;
-        for (int i = 0; i < 4; ++i)
-        {
-          if (!have && ids[i] == nids[j])
-          {
-            np[j] = p[i];
-            have = true;
-          }
-        }
-        if (!have)
-        {
-          np[j] = tvPoint(nids[j]);
-        }
-        if (tvUseCellScalars != 0)
-        {
-          np[j].w = cs;
-        }
-      }
-      ids = nids;
-      p = np;
-      nb = nnb;
-      tet = next;
-      entryFace = back;
-      sCur = tvUseCellScalars != 0 ? cs : sExit;
-    }
+    vec4 layer;
+    status = tvWalkLayer(tet, ids, p, nb, entryFace, tCur, sCur, acc, layer, tEnd, rayLength,
+      steps, integrated, lengthSum);
     acc = tvCompositeFrontToBack(acc, layer);
     if (status != float(TV_WALK_LEFT_MESH) || !inShader)
     {
       break;
     }
-    // Left the mesh (or, with overlaps, stopped at the far plane or an opaque surface): the
-    // next layer's entry from the BVH, as the peel pass would find it.
-    // The peel's criteria as keys in (t, tet) order: with overlaps, after this layer's entry;
-    // otherwise strictly after the exit, or from just before it when the layer advanced.
     float tn;
     int nt, nf;
-    float eps = 1e-6 * max(1.0, abs(tCur));
-    bool advanced = tCur - tStart > eps;
-    float key = tvOverlaps != 0 ? tStart : (advanced ? tCur - eps : tCur);
-    int keyTet = tvOverlaps != 0 ? firstTet : (advanced ? -1 : 0x7fffffff);
-    bool more = tvNextEntry(key, keyTet, tEnd, tn, nt, nf);
+    bool more = tvFindNextLayer(tCur, tStart, firstTet, tEnd, tn, nt, nf);
     if (!more)
     {
       status = float(TV_WALK_DONE);
