@@ -65,33 +65,31 @@ std::string Tail(const std::string& text, int lines)
   }
   return t;
 }
-} // namespace
-
-int vtkTetGenTetrahedralize::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+/// Enough finite points with an extent along every axis (false with `error` otherwise).
+bool CheckPoints(vtkPointSet* input, std::string& error)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  this->TetGenOutput.clear();
-  if (!input || input->GetNumberOfPoints() < 4)
+  std::ostringstream msg;
+  const vtkIdType np = input ? input->GetNumberOfPoints() : 0;
+  if (np < 4)
   {
-    vtkErrorMacro("The input has " << (input ? input->GetNumberOfPoints() : 0)
-                                   << " points; at least 4 are needed.");
-    return 0;
+    msg << "The input has " << np << " points; at least 4 are needed.";
+    error = msg.str();
+    return false;
   }
-  const vtkIdType np = input->GetNumberOfPoints();
   if (np > 0x7fffffff / 3)
   {
-    vtkErrorMacro("The input has " << np << " points, more than TetGen can index.");
-    return 0;
+    msg << "The input has " << np << " points, more than TetGen can index.";
+    error = msg.str();
+    return false;
   }
   for (vtkIdType p = 0; p < np; ++p)
   {
     const double* x = input->GetPoint(p);
     if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
     {
-      vtkErrorMacro("Point " << p << " has a non-finite coordinate.");
-      return 0;
+      msg << "Point " << p << " has a non-finite coordinate.";
+      error = msg.str();
+      return false;
     }
   }
   double bounds[6];
@@ -100,109 +98,139 @@ int vtkTetGenTetrahedralize::RequestData(
   {
     if (!(bounds[2 * a + 1] > bounds[2 * a]))
     {
-      vtkErrorMacro("The points have no extent along "
-        << "xyz"[a] << ": they enclose no volume.");
-      return 0;
+      msg << "The points have no extent along " << "xyz"[a] << ": they enclose no volume.";
+      error = msg.str();
+      return false;
     }
   }
-  vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
-  const bool plc = surface && surface->GetNumberOfPolys() > 0;
+  return true;
+}
 
-  tetgenio in;
-  in.firstnumber = 0;
-  std::vector<vtkIdType> local(static_cast<size_t>(np), plc ? -1 : 0);
-  if (plc)
+/// How often each (undirected) edge of a surface is used, and by which polygon last.
+struct EdgeUse
+{
+  int Count = 0;
+  vtkIdType Poly = -1;
+};
+
+/**
+ * The edges of the surface's polygons, with the points they use marked 0 in `local`; false
+ * with `error` for a polygon of fewer than 3 points, a point out of range or a repeated one.
+ */
+bool CountEdges(vtkPolyData* surface, vtkIdType np, std::unordered_map<uint64_t, EdgeUse>& edges,
+  std::vector<vtkIdType>& local, std::string& error)
+{
+  std::ostringstream msg;
+  edges.reserve(static_cast<size_t>(3 * surface->GetNumberOfPolys()));
+  vtkCellArray* polys = surface->GetPolys();
+  vtkNew<vtkIdList> ids;
+  vtkIdType poly = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(ids); ++poly)
   {
-    if (surface->GetNumberOfStrips() > 0)
+    const vtkIdType n = ids->GetNumberOfIds();
+    if (n < 3)
     {
-      vtkErrorMacro("The surface has "
-        << surface->GetNumberOfStrips()
-        << " triangle strips; convert them first (vtkTriangleFilter).");
-      return 0;
+      msg << "Polygon " << poly << " has " << n << " points; a facet needs at least 3.";
+      error = msg.str();
+      return false;
     }
-    // Closedness: every (undirected) edge is used by exactly two polygons.
-    struct EdgeUse
+    for (vtkIdType k = 0; k < n; ++k)
     {
-      int Count = 0;
-      vtkIdType Poly = -1;
-    };
-    std::unordered_map<uint64_t, EdgeUse> edges;
-    edges.reserve(static_cast<size_t>(3 * surface->GetNumberOfPolys()));
-    vtkCellArray* polys = surface->GetPolys();
-    vtkNew<vtkIdList> ids;
-    vtkIdType poly = 0;
-    for (polys->InitTraversal(); polys->GetNextCell(ids); ++poly)
-    {
-      const vtkIdType n = ids->GetNumberOfIds();
-      if (n < 3)
+      vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % n);
+      if (a < 0 || a >= np || b < 0 || b >= np)
       {
-        vtkErrorMacro("Polygon " << poly << " has " << n << " points; a facet needs at least 3.");
-        return 0;
+        msg << "Polygon " << poly << " refers to point " << (a < 0 || a >= np ? a : b)
+            << ", out of range [0, " << np - 1 << "].";
+        error = msg.str();
+        return false;
       }
-      for (vtkIdType k = 0; k < n; ++k)
+      if (a == b)
       {
-        vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % n);
-        if (a < 0 || a >= np || b < 0 || b >= np)
-        {
-          vtkErrorMacro("Polygon " << poly << " refers to point " << (a < 0 || a >= np ? a : b)
-                                   << ", out of range [0, " << np - 1 << "].");
-          return 0;
-        }
-        if (a == b)
-        {
-          vtkErrorMacro("Polygon " << poly << " repeats point " << a << " (a degenerate edge).");
-          return 0;
-        }
-        if (a > b)
-        {
-          std::swap(a, b);
-        }
-        EdgeUse& e = edges[(static_cast<uint64_t>(a) << 32) | static_cast<uint64_t>(b)];
-        ++e.Count;
-        e.Poly = poly;
-        local[static_cast<size_t>(a)] = 0;
-        local[static_cast<size_t>(b)] = 0;
+        msg << "Polygon " << poly << " repeats point " << a << " (a degenerate edge).";
+        error = msg.str();
+        return false;
       }
-    }
-    vtkIdType open = 0, nonManifold = 0;
-    uint64_t firstOpen = 0, firstNonManifold = 0;
-    vtkIdType openPoly = -1, nonManifoldPoly = -1;
-    for (const auto& e : edges)
-    {
-      if (e.second.Count == 1 && open++ == 0)
+      if (a > b)
       {
-        firstOpen = e.first;
-        openPoly = e.second.Poly;
+        std::swap(a, b);
       }
-      else if (e.second.Count > 2 && nonManifold++ == 0)
-      {
-        firstNonManifold = e.first;
-        nonManifoldPoly = e.second.Poly;
-      }
-    }
-    if (open > 0 || nonManifold > 0)
-    {
-      std::ostringstream msg;
-      msg << "The surface is not closed: ";
-      if (open > 0)
-      {
-        msg << open << " edges belong to one polygon only (first: edge " << (firstOpen >> 32) << "-"
-            << (firstOpen & 0xffffffffu) << " of polygon " << openPoly << ")";
-      }
-      if (nonManifold > 0)
-      {
-        msg << (open > 0 ? "; " : "") << nonManifold
-            << " edges belong to more than two polygons (first: edge " << (firstNonManifold >> 32)
-            << "-" << (firstNonManifold & 0xffffffffu) << " of polygon " << nonManifoldPoly << ")";
-      }
-      msg << ". Every edge must be shared by exactly two polygons (merge duplicate points with "
-             "vtkCleanPolyData, fill holes with vtkFillHolesFilter).";
-      vtkErrorMacro(<< msg.str());
-      return 0;
+      EdgeUse& e = edges[(static_cast<uint64_t>(a) << 32) | static_cast<uint64_t>(b)];
+      ++e.Count;
+      e.Poly = poly;
+      local[static_cast<size_t>(a)] = 0;
+      local[static_cast<size_t>(b)] = 0;
     }
   }
-  // Points: all of a point set, those used by the polygons of a surface.
-  std::vector<vtkIdType> used;
+  return true;
+}
+
+/**
+ * Closedness of a surface: every (undirected) edge is used by exactly two polygons. Marks
+ * the points the polygons use 0 in `local`; false with `error` naming the first bad edge.
+ */
+bool CheckClosedSurface(
+  vtkPolyData* surface, vtkIdType np, std::vector<vtkIdType>& local, std::string& error)
+{
+  std::ostringstream msg;
+  if (surface->GetNumberOfStrips() > 0)
+  {
+    msg << "The surface has " << surface->GetNumberOfStrips()
+        << " triangle strips; convert them first (vtkTriangleFilter).";
+    error = msg.str();
+    return false;
+  }
+  std::unordered_map<uint64_t, EdgeUse> edges;
+  if (!CountEdges(surface, np, edges, local, error))
+  {
+    return false;
+  }
+  vtkIdType open = 0, nonManifold = 0;
+  uint64_t firstOpen = 0, firstNonManifold = 0;
+  vtkIdType openPoly = -1, nonManifoldPoly = -1;
+  for (const auto& e : edges)
+  {
+    if (e.second.Count == 1 && open++ == 0)
+    {
+      firstOpen = e.first;
+      openPoly = e.second.Poly;
+    }
+    else if (e.second.Count > 2 && nonManifold++ == 0)
+    {
+      firstNonManifold = e.first;
+      nonManifoldPoly = e.second.Poly;
+    }
+  }
+  if (open == 0 && nonManifold == 0)
+  {
+    return true;
+  }
+  msg << "The surface is not closed: ";
+  if (open > 0)
+  {
+    msg << open << " edges belong to one polygon only (first: edge " << (firstOpen >> 32) << "-"
+        << (firstOpen & 0xffffffffu) << " of polygon " << openPoly << ")";
+  }
+  if (nonManifold > 0)
+  {
+    msg << (open > 0 ? "; " : "") << nonManifold
+        << " edges belong to more than two polygons (first: edge " << (firstNonManifold >> 32)
+        << "-" << (firstNonManifold & 0xffffffffu) << " of polygon " << nonManifoldPoly << ")";
+  }
+  msg << ". Every edge must be shared by exactly two polygons (merge duplicate points with "
+         "vtkCleanPolyData, fill holes with vtkFillHolesFilter).";
+  error = msg.str();
+  return false;
+}
+
+/**
+ * TetGen's input: the points marked 0 in `local` (all of a point set, those the polygons of
+ * a surface use), renumbered in `local`, with their input ids in `used`; the polygons of
+ * `surface` (nullptr for a point set) as facets.
+ */
+void FillTetGenInput(vtkPointSet* input, vtkPolyData* surface, std::vector<vtkIdType>& local,
+  std::vector<vtkIdType>& used, tetgenio& in)
+{
+  const vtkIdType np = input->GetNumberOfPoints();
   for (vtkIdType p = 0; p < np; ++p)
   {
     if (local[static_cast<size_t>(p)] == 0)
@@ -217,70 +245,39 @@ int vtkTetGenTetrahedralize::RequestData(
   {
     input->GetPoint(used[i], in.pointlist + 3 * i);
   }
-  if (plc)
+  if (!surface)
   {
-    vtkCellArray* polys = surface->GetPolys();
-    in.numberoffacets = static_cast<int>(polys->GetNumberOfCells());
-    in.facetlist = new tetgenio::facet[in.numberoffacets];
-    vtkNew<vtkIdList> ids;
-    int f = 0;
-    for (polys->InitTraversal(); polys->GetNextCell(ids); ++f)
+    return;
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  in.numberoffacets = static_cast<int>(polys->GetNumberOfCells());
+  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  vtkNew<vtkIdList> ids;
+  int f = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(ids); ++f)
+  {
+    tetgenio::facet& facet = in.facetlist[f];
+    facet.numberofpolygons = 1;
+    facet.polygonlist = new tetgenio::polygon[1];
+    facet.numberofholes = 0;
+    facet.holelist = nullptr;
+    tetgenio::polygon& pg = facet.polygonlist[0];
+    pg.numberofvertices = static_cast<int>(ids->GetNumberOfIds());
+    pg.vertexlist = new int[pg.numberofvertices];
+    for (int k = 0; k < pg.numberofvertices; ++k)
     {
-      tetgenio::facet& facet = in.facetlist[f];
-      facet.numberofpolygons = 1;
-      facet.polygonlist = new tetgenio::polygon[1];
-      facet.numberofholes = 0;
-      facet.holelist = nullptr;
-      tetgenio::polygon& pg = facet.polygonlist[0];
-      pg.numberofvertices = static_cast<int>(ids->GetNumberOfIds());
-      pg.vertexlist = new int[pg.numberofvertices];
-      for (int k = 0; k < pg.numberofvertices; ++k)
-      {
-        pg.vertexlist[k] = static_cast<int>(local[static_cast<size_t>(ids->GetId(k))]);
-      }
+      pg.vertexlist[k] = static_cast<int>(local[static_cast<size_t>(ids->GetId(k))]);
     }
   }
+}
 
-  std::ostringstream sw;
-  sw.precision(17);
-  sw << (plc ? "pzQ" : "zQ");
-  if (this->QualityRatio > 0.0)
-  {
-    sw << "q" << this->QualityRatio;
-    if (this->MinDihedralAngle > 0.0)
-    {
-      sw << "/" << this->MinDihedralAngle;
-    }
-  }
-  if (this->MaxVolume > 0.0)
-  {
-    sw << "a" << this->MaxVolume;
-  }
-  if (this->ExtraSwitches)
-  {
-    sw << this->ExtraSwitches;
-  }
-  this->Switches = sw.str();
-  tv::TetGenRunOptions options;
-  options.Isolate = this->Isolate;
-  options.TimeLimit = this->TimeLimit;
-  tv::TetGenMesh out;
-  std::string failure;
-  if (tv::RunTetGen(in, this->Switches, options, out, failure, this->TetGenOutput) &&
-    out.Tets.empty())
-  {
-    failure = "TetGen produced no tetrahedra";
-  }
-  if (!failure.empty())
-  {
-    const std::string said = Tail(this->TetGenOutput, 4);
-    vtkErrorMacro(<< failure << " with switches '" << this->Switches << "' on "
-                  << (plc ? "a surface of " : "a point set of ") << used.size() << " points"
-                  << (said.empty() ? std::string(".") : ". TetGen said:\n" + said));
-    return 0;
-  }
-
-  // Output: TetGen's points (the input's first, then Steiner points) and positive tets.
+/**
+ * The grid of TetGen's points (the input's first, then Steiner points) and tets, each
+ * oriented positively, with TetGen's region attribute as the cell array "region"; false
+ * with `error` for a tet whose point is out of range.
+ */
+bool MakeOutput(const tv::TetGenMesh& out, vtkUnstructuredGrid* output, std::string& error)
+{
   const vtkIdType np2 = static_cast<vtkIdType>(out.Points.size() / 3);
   const vtkIdType nt = static_cast<vtkIdType>(out.Tets.size() / static_cast<size_t>(out.Corners));
   vtkNew<vtkPoints> pts;
@@ -301,9 +298,10 @@ int vtkTetGenTetrahedralize::RequestData(
       v[k] = out.Tets[static_cast<size_t>(t * out.Corners + k)];
       if (v[k] < 0 || v[k] >= np2)
       {
-        vtkErrorMacro(
-          "TetGen returned tetrahedron " << t << " with point " << v[k] << " out of range.");
-        return 0;
+        std::ostringstream msg;
+        msg << "TetGen returned tetrahedron " << t << " with point " << v[k] << " out of range.";
+        error = msg.str();
+        return false;
       }
       pts->GetPoint(v[k], x[k]);
     }
@@ -335,7 +333,85 @@ int vtkTetGenTetrahedralize::RequestData(
     }
     output->GetCellData()->AddArray(region);
   }
+  return true;
+}
+} // namespace
+
+int vtkTetGenTetrahedralize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  this->TetGenOutput.clear();
+  std::string error;
+  if (!CheckPoints(input, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkPolyData* surface = vtkPolyData::SafeDownCast(input);
+  const bool plc = surface && surface->GetNumberOfPolys() > 0;
+  std::vector<vtkIdType> local(static_cast<size_t>(np), plc ? -1 : 0);
+  if (plc && !CheckClosedSurface(surface, np, local, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  tetgenio in;
+  in.firstnumber = 0;
+  std::vector<vtkIdType> used;
+  FillTetGenInput(input, plc ? surface : nullptr, local, used, in);
+
+  this->Switches = this->MakeSwitches(plc);
+  tv::TetGenRunOptions options;
+  options.Isolate = this->Isolate;
+  options.TimeLimit = this->TimeLimit;
+  tv::TetGenMesh out;
+  std::string failure;
+  if (tv::RunTetGen(in, this->Switches, options, out, failure, this->TetGenOutput) &&
+    out.Tets.empty())
+  {
+    failure = "TetGen produced no tetrahedra";
+  }
+  if (!failure.empty())
+  {
+    const std::string said = Tail(this->TetGenOutput, 4);
+    vtkErrorMacro(<< failure << " with switches '" << this->Switches << "' on "
+                  << (plc ? "a surface of " : "a point set of ") << used.size() << " points"
+                  << (said.empty() ? std::string(".") : ". TetGen said:\n" + said));
+    return 0;
+  }
+  if (!MakeOutput(out, output, error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
   return 1;
+}
+
+std::string vtkTetGenTetrahedralize::MakeSwitches(bool plc) const
+{
+  std::ostringstream sw;
+  sw.precision(17);
+  sw << (plc ? "pzQ" : "zQ");
+  if (this->QualityRatio > 0.0)
+  {
+    sw << "q" << this->QualityRatio;
+    if (this->MinDihedralAngle > 0.0)
+    {
+      sw << "/" << this->MinDihedralAngle;
+    }
+  }
+  if (this->MaxVolume > 0.0)
+  {
+    sw << "a" << this->MaxVolume;
+  }
+  if (this->ExtraSwitches)
+  {
+    sw << this->ExtraSwitches;
+  }
+  return sw.str();
 }
 
 void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)

@@ -87,6 +87,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// TetGen's switches for a surface (plc) or a point set, from the settings.
+  std::string MakeSwitches(bool plc) const;
 
   double QualityRatio = 2.0;
   double MinDihedralAngle = 0.0;
