@@ -108,6 +108,139 @@ int NodesInside(const std::vector<double>& S, double lo, double hi)
   auto b = std::lower_bound(S.begin(), S.end(), hi);
   return b > a ? static_cast<int>(b - a) : 0;
 }
+
+// Tet t's sample segments: its end values and up to 3 TF nodes inside, between every pair,
+// over its longest edge and a quarter of it, each with its exact integral; `pieces` counts
+// the exact integration's pieces. NaN scalars and degenerate tets give none.
+void SampleTet(vtkTetraMesh* mesh, vtkTetraTransferFunction* tf, vtkIdType t,
+  std::vector<Segment>& segs, long long& pieces)
+{
+  const std::vector<double>& S = tf->GetNodeScalars();
+  const double* pts = mesh->GetPoints();
+  const int32_t* tets = mesh->GetTets();
+  double r[2];
+  mesh->GetTetScalarRange(t, r);
+  if (std::isnan(r[0]) || std::isnan(r[1]))
+  {
+    return;
+  }
+  const double* p[4];
+  for (int v = 0; v < 4; ++v)
+  {
+    p[v] = pts + 3 * static_cast<size_t>(tets[4 * t + v]);
+  }
+  double longest = 0.0;
+  for (int a = 0; a < 4; ++a)
+  {
+    for (int b = a + 1; b < 4; ++b)
+    {
+      const double d[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
+      longest = std::max(longest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    }
+  }
+  if (!(longest > 0.0))
+  {
+    return;
+  }
+  double values[5] = { r[0], r[1] };
+  int nv = r[1] > r[0] ? 2 : 1;
+  auto first = std::upper_bound(S.begin(), S.end(), r[0]);
+  const int inside = NodesInside(S, r[0], r[1]);
+  for (int j = 0; j < std::min(inside, 3); ++j)
+  {
+    const int idx = inside <= 3 ? j : (inside - 1) * j / 2; // evenly spread when many
+    values[nv++] = *(first + idx);
+  }
+  for (int a = 0; a < nv; ++a)
+  {
+    for (int b = 0; b < nv; ++b)
+    {
+      if (a == b && nv > 1)
+      {
+        continue;
+      }
+      for (double len : { longest, 0.25 * longest })
+      {
+        Segment s{ values[a], values[b], len, {} };
+        tf->IntegrateSegment(s.SF, s.SB, s.L, s.Exact);
+        pieces += 1 + NodesInside(S, std::min(s.SF, s.SB), std::max(s.SF, s.SB));
+        segs.push_back(s);
+      }
+    }
+  }
+}
+
+// The segments of every stride-th tet (ns of them), in parallel; `pieces` as in SampleTet,
+// `seconds` the time of the exact integrations.
+std::vector<Segment> SampleSegments(vtkTetraMesh* mesh, vtkTetraTransferFunction* tf,
+  vtkIdType stride, vtkIdType ns, long long& pieces, double& seconds)
+{
+  vtkSMPThreadLocal<std::vector<Segment>> localSegments;
+  vtkSMPThreadLocal<long long> localPieces;
+  const auto start = std::chrono::steady_clock::now();
+  vtkSMPTools::For(0, ns, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<Segment>& segs = localSegments.Local();
+    long long& count = localPieces.Local();
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      SampleTet(mesh, tf, k * stride, segs, count);
+    }
+  });
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::vector<Segment> segments;
+  for (auto& v : localSegments)
+  {
+    segments.insert(segments.end(), v.begin(), v.end());
+  }
+  pieces = 0;
+  for (long long p : localPieces)
+  {
+    pieces += p;
+  }
+  return segments;
+}
+
+// One mode's errors over the sample, in parallel (`integrate(segment, rgba)` is the mode).
+template <typename Integrate>
+Accum ModeErrors(const std::vector<Segment>& segments, const Integrate& integrate)
+{
+  vtkSMPThreadLocal<Accum> local;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(segments.size()), [&](vtkIdType b, vtkIdType e) {
+    Accum& acc = local.Local();
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      const Segment& s = segments[i];
+      double rgba[4];
+      integrate(s, rgba);
+      acc.Add(SegmentError(s.Exact, rgba), s.Exact[3]);
+    }
+  });
+  Accum total;
+  for (const Accum& a : local)
+  {
+    total.Merge(a);
+  }
+  return total;
+}
+
+// Mean pieces of a segment between two scalars uniform over the range (1 + the chance, per
+// node inside, that the node lies between them).
+double MeanPiecesPerSegment(const std::vector<double>& S, const double range[2])
+{
+  double meanPieces = 1.0;
+  if (range[1] > range[0])
+  {
+    for (double s : S)
+    {
+      if (s > range[0] && s < range[1])
+      {
+        const double u = (s - range[0]) / (range[1] - range[0]);
+        meanPieces += 2.0 * u * (1.0 - u); // P(a node lies between two uniform scalars)
+      }
+    }
+  }
+  return meanPieces;
+}
 }
 
 vtkTetraIntegrationModeSelector::vtkTetraIntegrationModeSelector() = default;
@@ -128,10 +261,8 @@ std::string vtkTetraIntegrationModeSelector::GetSkipReason(int mode) const
   return mode >= Constant && mode <= Exact ? this->SkipReasons[mode] : std::string();
 }
 
-int vtkTetraIntegrationModeSelector::Select(
-  vtkTetraMesh* mesh, vtkTetraTransferFunction* tf, bool all)
+void vtkTetraIntegrationModeSelector::ResetEstimates()
 {
-  const auto start = std::chrono::steady_clock::now();
   ++this->NumberOfEstimates;
   for (int m = 0; m < 5; ++m)
   {
@@ -144,6 +275,37 @@ int vtkTetraIntegrationModeSelector::Select(
   this->SegmentsPerRay = 0.0;
   this->PredictedTableBuildSeconds = 0.0;
   this->TableBuildWork = 0.0;
+}
+
+bool vtkTetraIntegrationModeSelector::PrepareTable(
+  vtkTetraTransferFunction* tf, const double range[2], double maxLength, double secondsPerPiece)
+{
+  int tns, tnl;
+  this->Table->ChooseResolution(tf, range, maxLength, tns, tnl);
+  const double meanPieces = MeanPiecesPerSegment(tf->GetNodeScalars(), range);
+  this->TableBuildWork = static_cast<double>(tns) * tns * (tnl - 1) * meanPieces;
+  this->PredictedTableBuildSeconds = this->TableBuildWork * secondsPerPiece;
+  if (this->TableBuildWork > this->MaxTableBuildWork)
+  {
+    this->SkipReasons[PreIntegrated] = "table rebuild of " +
+      std::to_string(static_cast<long long>(this->TableBuildWork)) + " piece integrations (" +
+      std::to_string(tns) + "^2 x " + std::to_string(tnl) + ", about " +
+      std::to_string(this->PredictedTableBuildSeconds) + " s) > MaxTableBuildWork, paid on every TF edit";
+    return false;
+  }
+  if (!this->Table->Update(tf, range, maxLength))
+  {
+    this->SkipReasons[PreIntegrated] = "the pre-integration table could not be built";
+    return false;
+  }
+  return true;
+}
+
+int vtkTetraIntegrationModeSelector::Select(
+  vtkTetraMesh* mesh, vtkTetraTransferFunction* tf, bool all)
+{
+  const auto start = std::chrono::steady_clock::now();
+  this->ResetEstimates();
   auto finish = [this, start](int mode) {
     this->SelectedMode = mode;
     this->LastEstimateSeconds =
@@ -169,82 +331,9 @@ int vtkTetraIntegrationModeSelector::Select(
   const vtkIdType nt = mesh->GetNumberOfTets();
   const vtkIdType stride = std::max<vtkIdType>(1, nt / this->NumberOfSampleTets);
   const vtkIdType ns = (nt + stride - 1) / stride;
-  const std::vector<double>& S = tf->GetNodeScalars();
-  const double* pts = mesh->GetPoints();
-  const int32_t* tets = mesh->GetTets();
-  vtkSMPThreadLocal<std::vector<Segment>> localSegments;
-  vtkSMPThreadLocal<long long> localPieces;
-  const auto exactStart = std::chrono::steady_clock::now();
-  vtkSMPTools::For(0, ns, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<Segment>& segs = localSegments.Local();
-    long long& pieces = localPieces.Local();
-    for (vtkIdType k = begin; k < end; ++k)
-    {
-      const vtkIdType t = k * stride;
-      double r[2];
-      mesh->GetTetScalarRange(t, r);
-      if (std::isnan(r[0]) || std::isnan(r[1]))
-      {
-        continue;
-      }
-      const double* p[4];
-      for (int v = 0; v < 4; ++v)
-      {
-        p[v] = pts + 3 * static_cast<size_t>(tets[4 * t + v]);
-      }
-      double longest = 0.0;
-      for (int a = 0; a < 4; ++a)
-      {
-        for (int b = a + 1; b < 4; ++b)
-        {
-          const double d[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
-          longest = std::max(longest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-        }
-      }
-      if (!(longest > 0.0))
-      {
-        continue;
-      }
-      double values[5] = { r[0], r[1] };
-      int nv = r[1] > r[0] ? 2 : 1;
-      auto first = std::upper_bound(S.begin(), S.end(), r[0]);
-      const int inside = NodesInside(S, r[0], r[1]);
-      for (int j = 0; j < std::min(inside, 3); ++j)
-      {
-        const int idx = inside <= 3 ? j : (inside - 1) * j / 2; // evenly spread when many
-        values[nv++] = *(first + idx);
-      }
-      for (int a = 0; a < nv; ++a)
-      {
-        for (int b = 0; b < nv; ++b)
-        {
-          if (a == b && nv > 1)
-          {
-            continue;
-          }
-          for (double len : { longest, 0.25 * longest })
-          {
-            Segment s{ values[a], values[b], len, {} };
-            tf->IntegrateSegment(s.SF, s.SB, s.L, s.Exact);
-            pieces += 1 + NodesInside(S, std::min(s.SF, s.SB), std::max(s.SF, s.SB));
-            segs.push_back(s);
-          }
-        }
-      }
-    }
-  });
-  const double exactSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - exactStart).count();
-  std::vector<Segment> segments;
-  for (auto& v : localSegments)
-  {
-    segments.insert(segments.end(), v.begin(), v.end());
-  }
   long long pieces = 0;
-  for (long long p : localPieces)
-  {
-    pieces += p;
-  }
+  double exactSeconds = 0.0;
+  const std::vector<Segment> segments = SampleSegments(mesh, tf, stride, ns, pieces, exactSeconds);
   this->NumberOfSegments = static_cast<long long>(segments.size());
   if (segments.empty())
   {
@@ -259,26 +348,11 @@ int vtkTetraIntegrationModeSelector::Select(
   this->SegmentsPerRay = std::ceil(6.0 * std::cbrt(static_cast<double>(nt)));
   const double n = this->SegmentsPerRay;
 
-  // 2. One mode's errors over the sample, in parallel.
+  // 2. One mode's errors over the sample, and 3. its ray bound.
   auto estimate = [&](int mode, const auto& integrate) {
-    vtkSMPThreadLocal<Accum> local;
-    vtkSMPTools::For(0, static_cast<vtkIdType>(segments.size()), [&](vtkIdType b, vtkIdType e) {
-      Accum& acc = local.Local();
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        const Segment& s = segments[i];
-        double rgba[4];
-        integrate(s, rgba);
-        acc.Add(SegmentError(s.Exact, rgba), s.Exact[3]);
-      }
-    });
-    Accum total;
-    for (const Accum& a : local)
-    {
-      total.Merge(a);
-    }
+    const Accum total = ModeErrors(segments, integrate);
     this->SegmentErrors[mode] = total.EMax;
-    this->Estimates[mode] = total.RayBound(n); // 3. the ray bound
+    this->Estimates[mode] = total.RayBound(n);
     return this->Estimates[mode];
   };
 
@@ -292,36 +366,8 @@ int vtkTetraIntegrationModeSelector::Select(
 
   // PreIntegrated: predict the table's rebuild from the measured seconds per piece.
   const double maxLength = mesh->GetLongestEdge() > 0 ? mesh->GetLongestEdge() : 1.0;
-  int tns, tnl;
-  this->Table->ChooseResolution(tf, range, maxLength, tns, tnl);
-  double meanPieces = 1.0;
-  if (range[1] > range[0])
-  {
-    for (double s : S)
-    {
-      if (s > range[0] && s < range[1])
-      {
-        const double u = (s - range[0]) / (range[1] - range[0]);
-        meanPieces += 2.0 * u * (1.0 - u); // P(a node lies between two uniform scalars)
-      }
-    }
-  }
-  const double secondsPerPiece = pieces > 0 ? exactSeconds / pieces : 0.0;
-  this->TableBuildWork = static_cast<double>(tns) * tns * (tnl - 1) * meanPieces;
-  this->PredictedTableBuildSeconds = this->TableBuildWork * secondsPerPiece;
   bool preIntOk = false;
-  if (this->TableBuildWork > this->MaxTableBuildWork)
-  {
-    this->SkipReasons[PreIntegrated] = "table rebuild of " +
-      std::to_string(static_cast<long long>(this->TableBuildWork)) + " piece integrations (" +
-      std::to_string(tns) + "^2 x " + std::to_string(tnl) + ", about " +
-      std::to_string(this->PredictedTableBuildSeconds) + " s) > MaxTableBuildWork, paid on every TF edit";
-  }
-  else if (!this->Table->Update(tf, range, maxLength))
-  {
-    this->SkipReasons[PreIntegrated] = "the pre-integration table could not be built";
-  }
-  else
+  if (this->PrepareTable(tf, range, maxLength, pieces > 0 ? exactSeconds / pieces : 0.0))
   {
     vtkPreIntegrationTable* table = this->Table;
     preIntOk = estimate(PreIntegrated, [table](const Segment& s, double rgba[4]) {

@@ -174,6 +174,12 @@ protected:
   std::string SkipReasons[5];
   vtkNew<vtkPreIntegrationTable> Table;
 
+  /// Select's steps: clear the last estimate; predict the (s_f, s_b, l) table's rebuild and
+  /// build it (false, with the skip reason, when it is over MaxTableBuildWork or fails).
+  void ResetEstimates();
+  bool PrepareTable(
+    vtkTetraTransferFunction* tf, const double range[2], double maxLength, double secondsPerPiece);
+
 private:
   vtkTetraIntegrationModeSelector(const vtkTetraIntegrationModeSelector&) = delete;
   void operator=(const vtkTetraIntegrationModeSelector&) = delete;
