@@ -88,34 +88,25 @@ bool FaceIsBehind(const ProjectedFace& B, const ProjectedFace& F, double eps,
   const double tf = tv::RayPlane(o, d, F.Plane, F.Plane[3]);
   return std::isfinite(tb) && std::isfinite(tf) && (tf - tb) * len >= -eps;
 }
-} // namespace
-
-void vtkXMPVOVisibilitySort::AddViewConstraints()
+// What ProjectBoundaryFaces makes of a boundary face.
+enum FaceKind : uint8_t
 {
-  this->BoundaryConstraints = 0;
-  this->SkippedFaces = 0;
-  if (this->MeshConvex)
-  {
-    return;
-  }
-  const std::vector<int64_t>& boundary = this->Mesh->GetBoundaryFaces();
-  const bool par = this->ViewParallel;
-  tv::ViewFrame frame;
-  frame.Set(this->ViewEye, this->ViewForward, nullptr, par);
-  double bounds[6];
-  this->Mesh->GetBounds(bounds);
-  double scale = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    scale = std::max({ scale, std::fabs(bounds[2 * k] - this->ViewEye[k]),
-      std::fabs(bounds[2 * k + 1] - this->ViewEye[k]), bounds[2 * k + 1] - bounds[2 * k] });
-  }
+  SkippedFace = 0, // edge-on or of no screen area
+  EntryFace = 1,
+  ExitFace = 2,
+  UnprojectedFace = 3 // a corner at or behind the eye (counted as skipped)
+};
 
-  // Classify and project the boundary faces (0: skipped, 1: entry, 2: exit).
+// Classify and project the boundary faces (FaceKind per face), in parallel.
+void ProjectBoundaryFaces(vtkTetraMesh* mesh, const tv::ViewFrame& frame, const double key[3],
+  bool par, double scale, bool threads, std::vector<ProjectedFace>& faces,
+  std::vector<uint8_t>& kind)
+{
+  const std::vector<int64_t>& boundary = mesh->GetBoundaryFaces();
   const vtkIdType nb = static_cast<vtkIdType>(boundary.size());
-  std::vector<ProjectedFace> faces(nb);
-  std::vector<uint8_t> kind(nb, 0);
-  tv::ParallelFor(this->UseThreads, nb, MinParallelFaces, [&](vtkIdType b0, vtkIdType b1) {
+  faces.assign(nb, ProjectedFace());
+  kind.assign(nb, SkippedFace);
+  tv::ParallelFor(threads, nb, MinParallelFaces, [&](vtkIdType b0, vtkIdType b1) {
     for (vtkIdType i = b0; i < b1; ++i)
     {
       const int32_t t = static_cast<int32_t>(boundary[i] / 4);
@@ -123,12 +114,12 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       ProjectedFace& pf = faces[i];
       pf.Tet = t;
       double n[3], d;
-      this->Mesh->GetFacePlane(t, f, n, d);
+      mesh->GetFacePlane(t, f, n, d);
       pf.Plane[0] = n[0];
       pf.Plane[1] = n[1];
       pf.Plane[2] = n[2];
       pf.Plane[3] = d;
-      const double* k = this->ViewKey;
+      const double* k = key;
       const double s = par ? -(n[0] * k[0] + n[1] * k[1] + n[2] * k[2])
                            : n[0] * k[0] + n[1] * k[1] + n[2] * k[2] - d;
       if (s == 0.0)
@@ -139,13 +130,13 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       for (int v = 0; v < 3 && ok; ++v)
       {
         double x[3];
-        this->Mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
+        mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
         std::copy(x, x + 3, pf.X + 3 * v);
         ok = frame.Project(x, pf.Tri + 2 * v, 1e-9 * scale);
       }
       if (!ok)
       {
-        kind[i] = 3;
+        kind[i] = UnprojectedFace;
         continue;
       }
       tv::MakeCounterClockwise(pf.Tri, 3);
@@ -158,19 +149,142 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       pf.Box[1] = std::max({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
       pf.Box[2] = std::min({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
       pf.Box[3] = std::max({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
-      kind[i] = s > 0.0 ? 1 : 2;
+      kind[i] = s > 0.0 ? EntryFace : ExitFace;
       pf.Side = s > 0.0 ? 1.0 : -1.0;
     }
   });
-  std::vector<int32_t> entry, exits;
-  double box[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (vtkIdType i = 0; i < nb; ++i)
+}
+
+// A screen grid of the entry faces' boxes (CSR: the faces of bin b are Items[Start[b] ..
+// Start[b + 1])), over Box, the entry faces' bounding box.
+struct EntryGrid
+{
+  int G = 1;
+  double Box[4] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  double WX = 1.0, WY = 1.0;
+  std::vector<int64_t> Start;
+  std::vector<int32_t> Items;
+
+  int CellX(double x) const
   {
-    if (kind[i] == 3)
+    return std::min(this->G - 1, std::max(0, static_cast<int>((x - this->Box[0]) / this->WX)));
+  }
+  int CellY(double y) const
+  {
+    return std::min(this->G - 1, std::max(0, static_cast<int>((y - this->Box[2]) / this->WY)));
+  }
+
+  // Calls f(bin) for every bin the box b covers.
+  template <typename F>
+  void ForBins(const double b[4], const F& f) const
+  {
+    for (int y = this->CellY(b[2]); y <= this->CellY(b[3]); ++y)
+    {
+      for (int x = this->CellX(b[0]); x <= this->CellX(b[1]); ++x)
+      {
+        f(x, y, static_cast<size_t>(y) * this->G + x);
+      }
+    }
+  }
+
+  void Build(const std::vector<ProjectedFace>& faces, const std::vector<int32_t>& entry)
+  {
+    this->G = std::max(
+      1, std::min(1024, static_cast<int>(std::sqrt(static_cast<double>(entry.size())))));
+    this->WX = std::max((this->Box[1] - this->Box[0]) / this->G, 1e-300);
+    this->WY = std::max((this->Box[3] - this->Box[2]) / this->G, 1e-300);
+    this->Start.assign(static_cast<size_t>(this->G) * this->G + 1, 0);
+    for (int32_t e : entry)
+    {
+      this->ForBins(faces[e].Box, [&](int, int, size_t bin) { ++this->Start[bin + 1]; });
+    }
+    for (size_t b = 1; b < this->Start.size(); ++b)
+    {
+      this->Start[b] += this->Start[b - 1];
+    }
+    this->Items.resize(this->Start.back());
+    std::vector<int64_t> fill(this->Start.begin(), this->Start.end() - 1);
+    for (int32_t e : entry)
+    {
+      this->ForBins(faces[e].Box, [&](int, int, size_t bin) { this->Items[fill[bin]++] = e; });
+    }
+  }
+};
+
+using EdgeList = std::vector<std::pair<int32_t, int32_t>>;
+
+// Exit face B against the entry faces it overlaps on screen: (F's tet, B's tet) for each F
+// behind B. A pair is tested in the bin of its overlap's lower corner only.
+void ConstrainExitFace(const std::vector<ProjectedFace>& faces, const EntryGrid& grid,
+  const ProjectedFace& B, double eps, const tv::ViewFrame& frame, EdgeList& edges)
+{
+  const double* box = grid.Box;
+  if (B.Box[1] < box[0] || B.Box[0] > box[1] || B.Box[3] < box[2] || B.Box[2] > box[3])
+  {
+    return;
+  }
+  double clip[2 * 16];
+  grid.ForBins(B.Box, [&](int x, int y, size_t bin) {
+    for (int64_t k = grid.Start[bin]; k < grid.Start[bin + 1]; ++k)
+    {
+      const ProjectedFace& F = faces[grid.Items[k]];
+      if (F.Tet == B.Tet)
+      {
+        continue;
+      }
+      const double lx = std::max(B.Box[0], F.Box[0]), ly = std::max(B.Box[2], F.Box[2]);
+      if (lx > std::min(B.Box[1], F.Box[1]) || ly > std::min(B.Box[3], F.Box[3]) ||
+        grid.CellX(lx) != x || grid.CellY(ly) != y)
+      {
+        continue;
+      }
+      const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
+      if (m < 3 || !(tv::PolygonArea2(clip, m) > 1e-9 * std::min(B.Area2, F.Area2)))
+      {
+        continue;
+      }
+      if (FaceIsBehind(B, F, eps, frame))
+      {
+        edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
+      }
+    }
+  });
+}
+} // namespace
+
+void vtkXMPVOVisibilitySort::AddViewConstraints()
+{
+  this->BoundaryConstraints = 0;
+  this->SkippedFaces = 0;
+  if (this->MeshConvex)
+  {
+    return;
+  }
+  tv::ViewFrame frame;
+  frame.Set(this->ViewEye, this->ViewForward, nullptr, this->ViewParallel);
+  double bounds[6];
+  this->Mesh->GetBounds(bounds);
+  double scale = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    scale = std::max({ scale, std::fabs(bounds[2 * k] - this->ViewEye[k]),
+      std::fabs(bounds[2 * k + 1] - this->ViewEye[k]), bounds[2 * k + 1] - bounds[2 * k] });
+  }
+
+  std::vector<ProjectedFace> faces;
+  std::vector<uint8_t> kind;
+  ProjectBoundaryFaces(this->Mesh, frame, this->ViewKey, this->ViewParallel, scale,
+    this->UseThreads, faces, kind);
+  std::vector<int32_t> entry, exits;
+  EntryGrid grid;
+  double* box = grid.Box;
+  for (size_t i = 0; i < kind.size(); ++i)
+  {
+    if (kind[i] == UnprojectedFace)
     {
       ++this->SkippedFaces;
     }
-    else if (kind[i] == 1)
+    else if (kind[i] == EntryFace)
     {
       entry.push_back(static_cast<int32_t>(i));
       box[0] = std::min(box[0], faces[i].Box[0]);
@@ -178,7 +292,7 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
       box[2] = std::min(box[2], faces[i].Box[2]);
       box[3] = std::max(box[3], faces[i].Box[3]);
     }
-    else if (kind[i] == 2)
+    else if (kind[i] == ExitFace)
     {
       exits.push_back(static_cast<int32_t>(i));
     }
@@ -187,89 +301,19 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
   {
     return;
   }
-
-  // Screen grid of the entry faces' boxes (CSR).
-  const int g = std::max(1, std::min(1024, static_cast<int>(std::sqrt(static_cast<double>(entry.size())))));
-  const double wx = std::max((box[1] - box[0]) / g, 1e-300), wy = std::max((box[3] - box[2]) / g, 1e-300);
-  auto cellX = [&](double x) { return std::min(g - 1, std::max(0, static_cast<int>((x - box[0]) / wx))); };
-  auto cellY = [&](double y) { return std::min(g - 1, std::max(0, static_cast<int>((y - box[2]) / wy))); };
-  std::vector<int64_t> start(static_cast<size_t>(g) * g + 1, 0);
-  for (int32_t e : entry)
-  {
-    const ProjectedFace& pf = faces[e];
-    for (int y = cellY(pf.Box[2]); y <= cellY(pf.Box[3]); ++y)
-    {
-      for (int x = cellX(pf.Box[0]); x <= cellX(pf.Box[1]); ++x)
-      {
-        ++start[static_cast<size_t>(y) * g + x + 1];
-      }
-    }
-  }
-  for (size_t b = 1; b < start.size(); ++b)
-  {
-    start[b] += start[b - 1];
-  }
-  std::vector<int32_t> items(start.back());
-  {
-    std::vector<int64_t> fill(start.begin(), start.end() - 1);
-    for (int32_t e : entry)
-    {
-      const ProjectedFace& pf = faces[e];
-      for (int y = cellY(pf.Box[2]); y <= cellY(pf.Box[3]); ++y)
-      {
-        for (int x = cellX(pf.Box[0]); x <= cellX(pf.Box[1]); ++x)
-        {
-          items[fill[static_cast<size_t>(y) * g + x]++] = e;
-        }
-      }
-    }
-  }
+  grid.Build(faces, entry);
 
   // Exit faces against the entry faces they overlap on screen.
   const double eps = 1e-9 * scale;
-  vtkSMPThreadLocal<std::vector<std::pair<int32_t, int32_t>>> local;
-  tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(exits.size()), MinParallelFaces, [&](vtkIdType i0, vtkIdType i1) {
-    auto& edges = local.Local();
-    double clip[2 * 16];
-    for (vtkIdType i = i0; i < i1; ++i)
-    {
-      const ProjectedFace& B = faces[exits[i]];
-      if (B.Box[1] < box[0] || B.Box[0] > box[1] || B.Box[3] < box[2] || B.Box[2] > box[3])
+  vtkSMPThreadLocal<EdgeList> local;
+  tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(exits.size()), MinParallelFaces,
+    [&](vtkIdType i0, vtkIdType i1) {
+      EdgeList& edges = local.Local();
+      for (vtkIdType i = i0; i < i1; ++i)
       {
-        continue;
+        ConstrainExitFace(faces, grid, faces[exits[i]], eps, frame, edges);
       }
-      for (int y = cellY(B.Box[2]); y <= cellY(B.Box[3]); ++y)
-      {
-        for (int x = cellX(B.Box[0]); x <= cellX(B.Box[1]); ++x)
-        {
-          const size_t bin = static_cast<size_t>(y) * g + x;
-          for (int64_t k = start[bin]; k < start[bin + 1]; ++k)
-          {
-            const ProjectedFace& F = faces[items[k]];
-            if (F.Tet == B.Tet)
-            {
-              continue;
-            }
-            const double lx = std::max(B.Box[0], F.Box[0]), ly = std::max(B.Box[2], F.Box[2]);
-            if (lx > std::min(B.Box[1], F.Box[1]) || ly > std::min(B.Box[3], F.Box[3]) ||
-              cellX(lx) != x || cellY(ly) != y)
-            {
-              continue;
-            }
-            const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
-            if (m < 3 || !(tv::PolygonArea2(clip, m) > 1e-9 * std::min(B.Area2, F.Area2)))
-            {
-              continue;
-            }
-            if (FaceIsBehind(B, F, eps, frame))
-            {
-              edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
-            }
-          }
-        }
-      }
-    }
-  });
+    });
 
   // CSR by source tet.
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
