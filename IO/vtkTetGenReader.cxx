@@ -268,6 +268,193 @@ void AddAttributes(vtkFieldData* fd, const std::vector<double>& values, long lon
     first += g.second;
   }
 }
+/// The points of a .node file: how many, the index of the first and the file.
+struct NodeRange
+{
+  long long Count = 0;
+  long long Base = 0;
+  std::string Path;
+};
+
+/// Read the .node file `path` into the points and point data of `grid` (throws ParseError).
+NodeRange ReadNodes(const std::string& path, vtkUnstructuredGrid* grid, vtkObject* self)
+{
+  NodeRange nodes;
+  TetGenFile node;
+  if (!node.Open(path))
+  {
+    node.Fail("cannot open the file");
+  }
+  node.Require("the header <#points> <dimension> <#attributes> <#boundary markers>");
+  if (node.Tokens.size() > 4)
+  {
+    node.ExpectCount(4, "#points, dimension, #attributes, #boundary markers");
+  }
+  const long long np = node.Count(0, 0, 0, std::numeric_limits<int>::max() - 1, "#points");
+  if (np == 0)
+  {
+    node.FailHere(
+      "0 points: the points are in a .poly or .smesh file, which this reader does not read");
+  }
+  node.Count(1, 3, 3, 3, "dimension");
+  const long long na = node.Count(2, 0, 0, 1000, "#attributes");
+  const long long nm = node.Count(3, 0, 0, 1, "#boundary markers");
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->Allocate(Reserve(np));
+  std::vector<double> attr;
+  vtkNew<vtkIntArray> markers;
+  markers->SetName("boundary_marker");
+  const size_t nodeValues = static_cast<size_t>(4 + na + nm);
+  const std::string nodeWhat = "index, x, y, z" +
+    (na ? ", " + std::to_string(na) + " attribute(s)" : std::string()) + (nm ? ", marker" : "");
+  for (long long i = 0; i < np; ++i)
+  {
+    node.Require("point " + std::to_string(i + nodes.Base) + " of " + std::to_string(np));
+    node.ExpectCount(nodeValues, nodeWhat);
+    node.Index(i, nodes.Base, "point");
+    pts->InsertNextPoint(node.Real(1, "(x)"), node.Real(2, "(y)"), node.Real(3, "(z)"));
+    for (long long a = 0; a < na; ++a)
+    {
+      attr.push_back(node.Real(static_cast<size_t>(4 + a), "(attribute)", false));
+    }
+    if (nm)
+    {
+      markers->InsertNextValue(static_cast<int>(node.Int(nodeValues - 1, "(boundary marker)")));
+    }
+  }
+  if (node.Next())
+  {
+    vtkWarningWithObjectMacro(self, << node.Path << ": line " << node.Line
+                                    << ": values after the " << np
+                                    << " points announced in the header are ignored.");
+  }
+  grid->SetPoints(pts);
+  AddAttributes(
+    grid->GetPointData(), attr, na, ArrayNames(node.Comments, "point_arrays:", na), "attribute");
+  if (nm)
+  {
+    grid->GetPointData()->AddArray(markers);
+  }
+  nodes.Count = np;
+  nodes.Path = node.Path;
+  return nodes;
+}
+
+/// Read the open .ele file into the tets and cell data of `grid` (throws ParseError).
+void ReadElements(TetGenFile& ele, const NodeRange& nodes, vtkUnstructuredGrid* grid,
+  vtkObject* self)
+{
+  ele.Require("the header <#tetrahedra> <nodes per tetrahedron> <#region attributes>");
+  if (ele.Tokens.size() > 3)
+  {
+    ele.ExpectCount(3, "#tetrahedra, nodes per tetrahedron, #region attributes");
+  }
+  const long long nt = ele.Count(0, 0, 0, std::numeric_limits<int>::max(), "#tetrahedra");
+  const long long nc = ele.Count(1, 4, 4, 10, "nodes per tetrahedron");
+  if (nc != 4 && nc != 10)
+  {
+    ele.FailHere("expected 4 or 10 nodes per tetrahedron, found " + std::to_string(nc));
+  }
+  const long long nr = ele.Count(2, 0, 0, 1000, "#region attributes");
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateEstimate(Reserve(nt), 4);
+  std::vector<double> region;
+  long long tbase = 0;
+  const size_t eleValues = static_cast<size_t>(1 + nc + nr);
+  const std::string eleWhat = "index, " + std::to_string(nc) + " nodes" +
+    (nr ? ", " + std::to_string(nr) + " region attribute(s)" : std::string());
+  for (long long t = 0; t < nt; ++t)
+  {
+    ele.Require("tetrahedron " + std::to_string(t + tbase) + " of " + std::to_string(nt));
+    ele.ExpectCount(eleValues, eleWhat);
+    ele.Index(t, tbase, "tetrahedron");
+    vtkIdType ids[4];
+    for (long long k = 0; k < nc; ++k)
+    {
+      const long long v = ele.Int(static_cast<size_t>(1 + k), "(node index)");
+      if (v < nodes.Base || v >= nodes.Base + nodes.Count)
+      {
+        ele.FailHere("node index " + std::to_string(v) + " of tetrahedron " +
+          std::to_string(t + tbase) + " is out of range: expected " + std::to_string(nodes.Base) +
+          " to " + std::to_string(nodes.Base + nodes.Count - 1) + " (the points of " + nodes.Path +
+        ")");
+      }
+      if (k < 4)
+      {
+        ids[k] = static_cast<vtkIdType>(v - nodes.Base);
+      }
+    }
+    cells->InsertNextCell(4, ids);
+    for (long long a = 0; a < nr; ++a)
+    {
+      region.push_back(ele.Real(static_cast<size_t>(1 + nc + a), "(region attribute)", false));
+    }
+  }
+  if (ele.Next())
+  {
+    vtkWarningWithObjectMacro(self, << ele.Path << ": line " << ele.Line
+                                    << ": values after the " << nt
+                                    << " tetrahedra announced in the header are ignored.");
+  }
+  if (nc == 10)
+  {
+    vtkWarningWithObjectMacro(self, << ele.Path
+      << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
+  }
+  grid->SetCells(VTK_TETRA, cells);
+  AddAttributes(
+    grid->GetCellData(), region, nr, ArrayNames(ele.Comments, "cell_arrays:", nr), "region");
+}
+
+/// Read the open .face file into the field data of `grid` (throws ParseError).
+void ReadFaceList(TetGenFile& face, const NodeRange& nodes, vtkUnstructuredGrid* grid)
+{
+  face.Require("the header <#faces> <#boundary markers>");
+  const long long nf = face.Count(0, 0, 0, std::numeric_limits<int>::max(), "#faces");
+  const long long fm = face.Count(1, 0, 0, 1, "#boundary markers");
+  vtkNew<vtkIdTypeArray> fp;
+  fp->SetName("face_points");
+  fp->SetNumberOfComponents(3);
+  fp->Allocate(3 * Reserve(nf));
+  vtkNew<vtkIntArray> fmark;
+  fmark->SetName("face_marker");
+  long long fbase = 0;
+  for (long long f = 0; f < nf; ++f)
+  {
+    face.Require("face " + std::to_string(f + fbase) + " of " + std::to_string(nf));
+    // -nn adds the two adjacent tetrahedra after the marker.
+    if (face.Tokens.size() != static_cast<size_t>(4 + fm) &&
+      face.Tokens.size() != static_cast<size_t>(6 + fm))
+    {
+      face.ExpectCount(
+        static_cast<size_t>(4 + fm), fm ? "index, 3 nodes, marker" : "index, 3 nodes");
+    }
+    face.Index(f, fbase, "face");
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const long long v = face.Int(static_cast<size_t>(1 + k), "(node index)");
+      if (v < nodes.Base || v >= nodes.Base + nodes.Count)
+      {
+        face.FailHere("node index " + std::to_string(v) + " of face " +
+          std::to_string(f + fbase) + " is out of range: expected " + std::to_string(nodes.Base) +
+          " to " + std::to_string(nodes.Base + nodes.Count - 1));
+      }
+      ids[k] = static_cast<vtkIdType>(v - nodes.Base);
+    }
+    fp->InsertNextTypedTuple(ids);
+    if (fm)
+    {
+      fmark->InsertNextValue(static_cast<int>(face.Int(4, "(boundary marker)")));
+    }
+  }
+  grid->GetFieldData()->AddArray(fp);
+  if (fm)
+  {
+    grid->GetFieldData()->AddArray(fmark);
+  }
+}
 } // namespace
 
 std::string vtkTetGenReader::GetBaseName() const
@@ -297,65 +484,7 @@ int vtkTetGenReader::RequestData(
   vtkNew<vtkUnstructuredGrid> grid;
   try
   {
-    // .node
-    TetGenFile node;
-    if (!node.Open(base + ".node"))
-    {
-      node.Fail("cannot open the file");
-    }
-    node.Require("the header <#points> <dimension> <#attributes> <#boundary markers>");
-    if (node.Tokens.size() > 4)
-    {
-      node.ExpectCount(4, "#points, dimension, #attributes, #boundary markers");
-    }
-    const long long np = node.Count(0, 0, 0, std::numeric_limits<int>::max() - 1, "#points");
-    if (np == 0)
-    {
-      node.FailHere(
-        "0 points: the points are in a .poly or .smesh file, which this reader does not read");
-    }
-    node.Count(1, 3, 3, 3, "dimension");
-    const long long na = node.Count(2, 0, 0, 1000, "#attributes");
-    const long long nm = node.Count(3, 0, 0, 1, "#boundary markers");
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    pts->Allocate(Reserve(np));
-    std::vector<double> attr;
-    vtkNew<vtkIntArray> markers;
-    markers->SetName("boundary_marker");
-    long long pbase = 0;
-    const size_t nodeValues = static_cast<size_t>(4 + na + nm);
-    const std::string nodeWhat = "index, x, y, z" +
-      (na ? ", " + std::to_string(na) + " attribute(s)" : std::string()) + (nm ? ", marker" : "");
-    for (long long i = 0; i < np; ++i)
-    {
-      node.Require("point " + std::to_string(i + pbase) + " of " + std::to_string(np));
-      node.ExpectCount(nodeValues, nodeWhat);
-      node.Index(i, pbase, "point");
-      pts->InsertNextPoint(node.Real(1, "(x)"), node.Real(2, "(y)"), node.Real(3, "(z)"));
-      for (long long a = 0; a < na; ++a)
-      {
-        attr.push_back(node.Real(static_cast<size_t>(4 + a), "(attribute)", false));
-      }
-      if (nm)
-      {
-        markers->InsertNextValue(static_cast<int>(node.Int(nodeValues - 1, "(boundary marker)")));
-      }
-    }
-    if (node.Next())
-    {
-      vtkWarningMacro(<< node.Path << ": line " << node.Line << ": values after the " << np
-                      << " points announced in the header are ignored.");
-    }
-    grid->SetPoints(pts);
-    AddAttributes(
-      grid->GetPointData(), attr, na, ArrayNames(node.Comments, "point_arrays:", na), "attribute");
-    if (nm)
-    {
-      grid->GetPointData()->AddArray(markers);
-    }
-
-    // .ele
+    const NodeRange nodes = ReadNodes(base + ".node", grid, this);
     TetGenFile ele;
     if (!ele.Open(base + ".ele"))
     {
@@ -363,114 +492,12 @@ int vtkTetGenReader::RequestData(
     }
     else
     {
-      ele.Require("the header <#tetrahedra> <nodes per tetrahedron> <#region attributes>");
-      if (ele.Tokens.size() > 3)
-      {
-        ele.ExpectCount(3, "#tetrahedra, nodes per tetrahedron, #region attributes");
-      }
-      const long long nt = ele.Count(0, 0, 0, std::numeric_limits<int>::max(), "#tetrahedra");
-      const long long nc = ele.Count(1, 4, 4, 10, "nodes per tetrahedron");
-      if (nc != 4 && nc != 10)
-      {
-        ele.FailHere("expected 4 or 10 nodes per tetrahedron, found " + std::to_string(nc));
-      }
-      const long long nr = ele.Count(2, 0, 0, 1000, "#region attributes");
-      vtkNew<vtkCellArray> cells;
-      cells->AllocateEstimate(Reserve(nt), 4);
-      std::vector<double> region;
-      long long tbase = 0;
-      const size_t eleValues = static_cast<size_t>(1 + nc + nr);
-      const std::string eleWhat = "index, " + std::to_string(nc) + " nodes" +
-        (nr ? ", " + std::to_string(nr) + " region attribute(s)" : std::string());
-      for (long long t = 0; t < nt; ++t)
-      {
-        ele.Require("tetrahedron " + std::to_string(t + tbase) + " of " + std::to_string(nt));
-        ele.ExpectCount(eleValues, eleWhat);
-        ele.Index(t, tbase, "tetrahedron");
-        vtkIdType ids[4];
-        for (long long k = 0; k < nc; ++k)
-        {
-          const long long v = ele.Int(static_cast<size_t>(1 + k), "(node index)");
-          if (v < pbase || v >= pbase + np)
-          {
-            ele.FailHere("node index " + std::to_string(v) + " of tetrahedron " +
-              std::to_string(t + tbase) + " is out of range: expected " + std::to_string(pbase) +
-              " to " + std::to_string(pbase + np - 1) + " (the points of " + node.Path + ")");
-          }
-          if (k < 4)
-          {
-            ids[k] = static_cast<vtkIdType>(v - pbase);
-          }
-        }
-        cells->InsertNextCell(4, ids);
-        for (long long a = 0; a < nr; ++a)
-        {
-          region.push_back(ele.Real(static_cast<size_t>(1 + nc + a), "(region attribute)", false));
-        }
-      }
-      if (ele.Next())
-      {
-        vtkWarningMacro(<< ele.Path << ": line " << ele.Line << ": values after the " << nt
-                        << " tetrahedra announced in the header are ignored.");
-      }
-      if (nc == 10)
-      {
-        vtkWarningMacro(<< ele.Path
-                        << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
-      }
-      grid->SetCells(VTK_TETRA, cells);
-      AddAttributes(
-        grid->GetCellData(), region, nr, ArrayNames(ele.Comments, "cell_arrays:", nr), "region");
+      ReadElements(ele, nodes, grid, this);
     }
-
-    // .face (optional)
-    TetGenFile face;
+    TetGenFile face; // optional
     if (this->ReadFaces && face.Open(base + ".face"))
     {
-      face.Require("the header <#faces> <#boundary markers>");
-      const long long nf = face.Count(0, 0, 0, std::numeric_limits<int>::max(), "#faces");
-      const long long fm = face.Count(1, 0, 0, 1, "#boundary markers");
-      vtkNew<vtkIdTypeArray> fp;
-      fp->SetName("face_points");
-      fp->SetNumberOfComponents(3);
-      fp->Allocate(3 * Reserve(nf));
-      vtkNew<vtkIntArray> fmark;
-      fmark->SetName("face_marker");
-      long long fbase = 0;
-      for (long long f = 0; f < nf; ++f)
-      {
-        face.Require("face " + std::to_string(f + fbase) + " of " + std::to_string(nf));
-        // -nn adds the two adjacent tetrahedra after the marker.
-        if (face.Tokens.size() != static_cast<size_t>(4 + fm) &&
-          face.Tokens.size() != static_cast<size_t>(6 + fm))
-        {
-          face.ExpectCount(
-            static_cast<size_t>(4 + fm), fm ? "index, 3 nodes, marker" : "index, 3 nodes");
-        }
-        face.Index(f, fbase, "face");
-        vtkIdType ids[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          const long long v = face.Int(static_cast<size_t>(1 + k), "(node index)");
-          if (v < pbase || v >= pbase + np)
-          {
-            face.FailHere("node index " + std::to_string(v) + " of face " +
-              std::to_string(f + fbase) + " is out of range: expected " + std::to_string(pbase) +
-              " to " + std::to_string(pbase + np - 1));
-          }
-          ids[k] = static_cast<vtkIdType>(v - pbase);
-        }
-        fp->InsertNextTypedTuple(ids);
-        if (fm)
-        {
-          fmark->InsertNextValue(static_cast<int>(face.Int(4, "(boundary marker)")));
-        }
-      }
-      grid->GetFieldData()->AddArray(fp);
-      if (fm)
-      {
-        grid->GetFieldData()->AddArray(fmark);
-      }
+      ReadFaceList(face, nodes, grid);
     }
   }
   catch (const ParseError& e)

@@ -155,24 +155,20 @@ bool TriangulateFace(const vtkIdType* f, vtkIdType n, vtkPoints* points,
   }
   return true;
 }
-}
+using Triangles = std::vector<std::array<vtkIdType, 3>>;
 
-bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points,
-  PolyhedronSplit& out, std::string& why)
+/**
+ * 1. The face stream's checks: ids in range, faces of 3 points or more, a closed manifold
+ * surface consistently oriented. The faces' triangles (wound as the faces) into `tris`, the
+ * sorted vertex ids into out.Vertices; false with `why` otherwise.
+ */
+bool CheckFaces(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points,
+  PolyhedronSplit& out, Triangles& tris, std::string& why)
 {
-  out = PolyhedronSplit();
   std::ostringstream msg;
   const vtkIdType np = points ? points->GetNumberOfPoints() : 0;
-  if (!faces || nfaces < 4)
-  {
-    msg << "it has " << (faces ? nfaces : 0) << " faces in its face stream; a closed polyhedron has at least 4";
-    why = msg.str();
-    return false;
-  }
-  // 1. Ids in range, faces of 3 points or more; each undirected edge (a < b) counts its uses
-  // as a -> b and as b -> a.
+  // Each undirected edge (a < b) counts its uses as a -> b and as b -> a.
   std::map<std::pair<vtkIdType, vtkIdType>, std::array<int, 2>> edges;
-  std::vector<std::array<vtkIdType, 3>> tris; // the fans, wound as the faces
   const vtkIdType* f = faces;
   for (vtkIdType face = 0; face < nfaces; ++face)
   {
@@ -228,24 +224,31 @@ bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points
   }
   std::sort(out.Vertices.begin(), out.Vertices.end());
   out.Vertices.erase(std::unique(out.Vertices.begin(), out.Vertices.end()), out.Vertices.end());
+  return true;
+}
 
-  // 2. Volume over the fans, relative to the first vertex (no cancellation far from 0).
-  auto P = [&](vtkIdType id, double p[3]) { points->GetPoint(id, p); };
+/**
+ * 2. The volume over the fans, relative to the first vertex (no cancellation far from 0),
+ * into out.Volume, with `tris` turned outward; false with `why` when it encloses none.
+ */
+bool OrientOutward(vtkPoints* points, PolyhedronSplit& out, Triangles& tris, std::string& why)
+{
+  std::ostringstream msg;
   double ref[3];
-  P(out.Vertices[0], ref);
+  points->GetPoint(out.Vertices[0], ref);
   double volume = 0.0, a[3], b[3], c[3];
   for (const auto& t : tris)
   {
-    P(t[0], a);
-    P(t[1], b);
-    P(t[2], c);
+    points->GetPoint(t[0], a);
+    points->GetPoint(t[1], b);
+    points->GetPoint(t[2], c);
     volume += Det(a, b, c, ref);
   }
   volume /= 6.0;
   double lo[3] = { ref[0], ref[1], ref[2] }, hi[3] = { ref[0], ref[1], ref[2] };
   for (vtkIdType id : out.Vertices)
   {
-    P(id, a);
+    points->GetPoint(id, a);
     for (int i = 0; i < 3; ++i)
     {
       lo[i] = std::min(lo[i], a[i]);
@@ -269,21 +272,31 @@ bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points
       std::swap(t[1], t[2]);
     }
   }
+  return true;
+}
 
-  // 3. The apex: the smallest id, the mean of the points, the centroid.
-  // The centroid as a combination of the points: each fan tet (ref, a, b, c) adds a quarter
-  // of its volume fraction to each of its four points.
+/**
+ * The weights of the points (out.Vertices) in the mean of the points and in the centroid.
+ * The centroid as a combination of the points: each fan tet (ref, a, b, c) adds a quarter of
+ * its volume fraction to each of its four points.
+ */
+void ApexWeights(vtkPoints* points, const PolyhedronSplit& out, const Triangles& tris,
+  std::vector<double>& meanWeights, std::vector<double>& centroidWeights)
+{
   const size_t nv = out.Vertices.size();
-  std::vector<double> meanWeights(nv, 1.0 / nv), centroidWeights(nv, 0.0);
+  meanWeights.assign(nv, 1.0 / nv);
+  centroidWeights.assign(nv, 0.0);
   auto index = [&](vtkIdType id) {
     return static_cast<size_t>(
       std::lower_bound(out.Vertices.begin(), out.Vertices.end(), id) - out.Vertices.begin());
   };
+  double ref[3], a[3], b[3], c[3];
+  points->GetPoint(out.Vertices[0], ref);
   for (const auto& t : tris)
   {
-    P(t[0], a);
-    P(t[1], b);
-    P(t[2], c);
+    points->GetPoint(t[0], a);
+    points->GetPoint(t[1], b);
+    points->GetPoint(t[2], c);
     const double w = Det(a, b, c, ref) / 6.0 / out.Volume / 4.0;
     centroidWeights[0] += w; // ref is Vertices[0]
     for (vtkIdType id : t)
@@ -291,20 +304,77 @@ bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points
       centroidWeights[index(id)] += w;
     }
   }
-  auto combine = [&](const std::vector<double>& w, double x[3]) {
-    x[0] = x[1] = x[2] = 0.0;
-    for (size_t i = 0; i < nv; ++i)
+}
+
+/// The point with weights `w` on the points out.Vertices.
+void Combine(vtkPoints* points, const PolyhedronSplit& out, const std::vector<double>& w,
+  double x[3])
+{
+  double a[3];
+  x[0] = x[1] = x[2] = 0.0;
+  for (size_t i = 0; i < out.Vertices.size(); ++i)
+  {
+    points->GetPoint(out.Vertices[i], a);
+    for (int k = 0; k < 3; ++k)
     {
-      P(out.Vertices[i], a);
-      for (int k = 0; k < 3; ++k)
-      {
-        x[k] += w[i] * a[k];
-      }
+      x[k] += w[i] * a[k];
     }
-  };
+  }
+}
+
+/**
+ * The tets from `apex` to the triangles (those not at v0 when the apex is the point v0,
+ * v0 >= 0; the new point otherwise) into `tets`; false when one of them has a volume of
+ * minVolume or less (the polyhedron is not star-shaped from the apex).
+ */
+bool StarFrom(vtkPoints* points, const Triangles& tris, const double apex[3], vtkIdType v0,
+  double minVolume, std::vector<vtkIdType>& tets)
+{
+  double a[3], b[3], c[3];
+  tets.clear();
+  for (const auto& t : tris)
+  {
+    if (v0 >= 0 && (t[0] == v0 || t[1] == v0 || t[2] == v0))
+    {
+      continue;
+    }
+    points->GetPoint(t[0], a);
+    points->GetPoint(t[1], b);
+    points->GetPoint(t[2], c);
+    if (!(Det(a, b, c, apex) / 6.0 > minVolume))
+    {
+      return false;
+    }
+    tets.insert(tets.end(), { v0 >= 0 ? v0 : PolyhedronSplit::NewPoint, t[0], t[1], t[2] });
+  }
+  return true;
+}
+}
+
+bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points,
+  PolyhedronSplit& out, std::string& why)
+{
+  out = PolyhedronSplit();
+  if (!faces || nfaces < 4)
+  {
+    std::ostringstream msg;
+    msg << "it has " << (faces ? nfaces : 0) << " faces in its face stream; a closed polyhedron has at least 4";
+    why = msg.str();
+    return false;
+  }
+  Triangles tris; // the fans, wound as the faces
+  if (!CheckFaces(nfaces, faces, points, out, tris, why) ||
+    !OrientOutward(points, out, tris, why))
+  {
+    return false;
+  }
+
+  // 3. The apex: the smallest id, the mean of the points, the centroid.
+  std::vector<double> meanWeights, centroidWeights;
+  ApexWeights(points, out, tris, meanWeights, centroidWeights);
   double mean[3], centroid[3];
-  combine(meanWeights, mean);
-  combine(centroidWeights, centroid);
+  Combine(points, out, meanWeights, mean);
+  Combine(points, out, centroidWeights, centroid);
   // A tet thinner than this fraction of the cell would be a sliver of rounding, not volume.
   const double minVolume = 1e-9 * out.Volume;
   const vtkIdType v0 = out.Vertices[0];
@@ -313,32 +383,14 @@ bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points
     double apex[3];
     if (candidate == 0)
     {
-      P(v0, apex);
+      points->GetPoint(v0, apex);
     }
     else
     {
       std::copy(candidate == 1 ? mean : centroid, (candidate == 1 ? mean : centroid) + 3, apex);
     }
-    bool star = true;
     std::vector<vtkIdType> tets;
-    for (const auto& t : tris)
-    {
-      if (candidate == 0 && (t[0] == v0 || t[1] == v0 || t[2] == v0))
-      {
-        continue;
-      }
-      P(t[0], a);
-      P(t[1], b);
-      P(t[2], c);
-      if (!(Det(a, b, c, apex) / 6.0 > minVolume))
-      {
-        star = false;
-        break;
-      }
-      tets.insert(tets.end(),
-        { candidate == 0 ? v0 : PolyhedronSplit::NewPoint, t[0], t[1], t[2] });
-    }
-    if (star)
+    if (StarFrom(points, tris, apex, candidate == 0 ? v0 : -1, minVolume, tets))
     {
       out.Tets.swap(tets);
       out.AddedPoint = candidate != 0;

@@ -171,14 +171,11 @@ bool RayInterval(const double planes[4][4], const double o[3], const double d[3]
 }
 } // namespace
 
-void VisibilityOrderChecker::FindPairs()
+void VisibilityOrderChecker::ProjectTets(double box[4])
 {
-  this->FrontBack.clear();
-  this->Skipped = 0;
-  this->UnresolvedPairs = 0;
   const int64_t n = static_cast<int64_t>(this->Tets.size());
-  double box[4] = { std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-    std::numeric_limits<double>::max(), -std::numeric_limits<double>::max() };
+  box[0] = box[2] = std::numeric_limits<double>::max();
+  box[1] = box[3] = -std::numeric_limits<double>::max();
   double scale = 0.0;
   for (int64_t i = 0; i < n; ++i)
   {
@@ -216,6 +213,16 @@ void VisibilityOrderChecker::FindPairs()
     box[2] = std::min(box[2], t.Box[2]);
     box[3] = std::max(box[3], t.Box[3]);
   }
+}
+
+void VisibilityOrderChecker::FindPairs()
+{
+  this->FrontBack.clear();
+  this->Skipped = 0;
+  this->UnresolvedPairs = 0;
+  const int64_t n = static_cast<int64_t>(this->Tets.size());
+  double box[4];
+  this->ProjectTets(box);
   if (!(box[1] >= box[0]) || !(box[3] >= box[2]))
   {
     return;

@@ -72,6 +72,9 @@ public:
 
 private:
   void FindPairs();
+  // Project the tets (their hulls, areas and boxes; Skip when behind the eye) and the box
+  // of all of them.
+  void ProjectTets(double box[4]);
 
   struct Tet
   {

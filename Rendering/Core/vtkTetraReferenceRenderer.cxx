@@ -256,9 +256,44 @@ vtkIdType vtkTetraReferenceRenderer::FindContainingTet(const double x[3]) const
   return this->Impl->Ctx.Locate(x, l);
 }
 
-bool vtkTetraReferenceRenderer::Render()
+namespace
 {
-  this->BrokenWalks = 0;
+// The near (p[0]) and far (p[1]) points of the ray through NDC (x, y), with m the inverse
+// of the composite projection (row-major).
+void PixelRay(const double m[16], double x, double y, double p[2][3])
+{
+  for (int e = 0; e < 2; ++e)
+  {
+    const double z = e == 0 ? -1.0 : 1.0;
+    double q[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      q[r] = m[4 * r] * x + m[4 * r + 1] * y + m[4 * r + 2] * z + m[4 * r + 3];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      p[e][k] = q[k] / q[3];
+    }
+  }
+}
+
+// Window depth of the point q: its NDC z through the composite projection mf (row-major).
+float WindowDepth(const double mf[16], const double q[3])
+{
+  double z = 0.0, wc = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    z += mf[8 + c] * q[c];
+    wc += mf[12 + c] * q[c];
+  }
+  z += mf[11];
+  wc += mf[15];
+  return static_cast<float>(std::min(std::max(0.5 * z / wc + 0.5, 0.0), 1.0));
+}
+}
+
+bool vtkTetraReferenceRenderer::CheckInputs()
+{
   if (!this->Mesh || this->Mesh->GetNumberOfTets() == 0)
   {
     vtkErrorMacro("No mesh, or a mesh without tetrahedra (call vtkTetraMesh::Build first).");
@@ -289,7 +324,6 @@ bool vtkTetraReferenceRenderer::Render()
     vtkErrorMacro(<< "Cannot draw the isosurfaces: " << this->Impl->IsoError << ".");
     return false;
   }
-  const bool iso = this->Impl->Iso.Active();
   if (!tv::blend::IsSupported(this->BlendMode))
   {
     vtkErrorMacro("Blend mode " << this->BlendMode
@@ -297,12 +331,23 @@ bool vtkTetraReferenceRenderer::Render()
                                    "additive, 0 to 4, are).");
     return false;
   }
-  if (iso && this->BlendMode != tv::blend::Composite)
+  if (this->Impl->Iso.Active() && this->BlendMode != tv::blend::Composite)
   {
     vtkErrorMacro("Isosurfaces with the " << tv::blend::ModeName(this->BlendMode)
                                           << " blend mode are unsupported (composite only).");
     return false;
   }
+  return true;
+}
+
+bool vtkTetraReferenceRenderer::Render()
+{
+  this->BrokenWalks = 0;
+  if (!this->CheckInputs())
+  {
+    return false;
+  }
+  const bool iso = this->Impl->Iso.Active();
   const int w = this->Width, h = this->Height;
   vtkNew<vtkMatrix4x4> fwd, inv;
   fwd->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
@@ -345,22 +390,8 @@ bool vtkTetraReferenceRenderer::Render()
     {
       for (int i = 0; i < w; ++i)
       {
-        const double x = 2.0 * (i + 0.5) / w - 1.0;
-        const double y = 2.0 * (j + 0.5) / h - 1.0;
         double p[2][3];
-        for (int e = 0; e < 2; ++e)
-        {
-          const double z = e == 0 ? -1.0 : 1.0;
-          double q[4];
-          for (int r = 0; r < 4; ++r)
-          {
-            q[r] = m[4 * r] * x + m[4 * r + 1] * y + m[4 * r + 2] * z + m[4 * r + 3];
-          }
-          for (int k = 0; k < 3; ++k)
-          {
-            p[e][k] = q[k] / q[3];
-          }
-        }
+        PixelRay(m, 2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, p);
         const double d[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
         double rgba[4];
         if (!walker.Trace(p[0], d, 0.0, 1.0, nullptr, rgba))
@@ -369,21 +400,12 @@ bool vtkTetraReferenceRenderer::Render()
         }
         if (iso && walker.OpaqueHit >= 0.0)
         {
-          // Window depth of the hit: its NDC z through the composite projection.
-          double q[3], z = 0.0, wc = 0.0;
+          double q[3];
           for (int k = 0; k < 3; ++k)
           {
             q[k] = p[0][k] + walker.OpaqueHit * d[k];
           }
-          for (int c = 0; c < 3; ++c)
-          {
-            z += mf[8 + c] * q[c];
-            wc += mf[12 + c] * q[c];
-          }
-          z += mf[11];
-          wc += mf[15];
-          depth[static_cast<size_t>(j) * w + i] =
-            static_cast<float>(std::min(std::max(0.5 * z / wc + 0.5, 0.0), 1.0));
+          depth[static_cast<size_t>(j) * w + i] = WindowDepth(mf, q);
         }
         float* o = img + 4 * (static_cast<size_t>(j) * w + i);
         for (int c = 0; c < 4; ++c)

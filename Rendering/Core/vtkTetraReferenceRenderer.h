@@ -175,6 +175,7 @@ protected:
   ~vtkTetraReferenceRenderer() override;
 
   bool Prepare() const; // structures for the current mesh, TF for the current property
+  bool CheckInputs();   // what Render needs (false with an error message)
 
   vtkSmartPointer<vtkTetraMesh> Mesh;
   vtkSmartPointer<vtkVolumeProperty> Property;
