@@ -42,6 +42,15 @@ enum Mode : int
 constexpr int First = Auto;
 constexpr int Last = Exact;
 
+/// Whether class C's public enum (Constant, PreIntegrated, PartialPreIntegrated, Exact) has
+/// these values (for a static_assert in C's source).
+template <typename C>
+constexpr bool Mirrors()
+{
+  return SameValue(C::Constant, Constant) && SameValue(C::PreIntegrated, PreIntegrated) &&
+    SameValue(C::PartialPreIntegrated, PartialPreIntegrated) && SameValue(C::Exact, Exact);
+}
+
 /// Name of a mode, for messages and the benchmark ("Constant", "Exact", ...).
 inline const char* ModeName(int mode)
 {
@@ -63,6 +72,15 @@ enum Modes
   WithVolume = 1, ///< the surfaces inside the volume
   Only = 2        ///< the surfaces without the volume
 };
+
+/// Whether class C's public enum (IsoSurfacesOff, IsoSurfacesWithVolume, IsoSurfacesOnly)
+/// has these values (for a static_assert in C's source).
+template <typename C>
+constexpr bool Mirrors()
+{
+  return SameValue(C::IsoSurfacesOff, Off) && SameValue(C::IsoSurfacesWithVolume, WithVolume) &&
+    SameValue(C::IsoSurfacesOnly, Only);
+}
 } // namespace iso
 
 namespace blend

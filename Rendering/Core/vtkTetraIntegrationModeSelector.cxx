@@ -20,17 +20,9 @@
 
 vtkStandardNewMacro(vtkTetraIntegrationModeSelector);
 
-namespace
-{
 // The public enum mirrors the values the shaders and kernels share.
-using M = vtkTetraIntegrationModeSelector;
-namespace N = tv::integration;
-static_assert(tv::SameValue(M::Constant, N::Constant) &&
-    tv::SameValue(M::PreIntegrated, N::PreIntegrated) &&
-    tv::SameValue(M::PartialPreIntegrated, N::PartialPreIntegrated) &&
-    tv::SameValue(M::Exact, N::Exact),
+static_assert(tv::integration::Mirrors<vtkTetraIntegrationModeSelector>(),
   "vtkTetraIntegrationModeSelector::Modes mirrors tv::integration::Mode (tvModes.h)");
-}
 
 namespace
 {

@@ -33,16 +33,9 @@
 
 vtkStandardNewMacro(vtkTetraReferenceRenderer);
 
-namespace
-{
 // The public enum mirrors the values the shaders and kernels share.
-using M = vtkTetraReferenceRenderer;
-namespace N = tv::iso;
-static_assert(tv::SameValue(M::IsoSurfacesOff, N::Off) &&
-    tv::SameValue(M::IsoSurfacesWithVolume, N::WithVolume) &&
-    tv::SameValue(M::IsoSurfacesOnly, N::Only),
+static_assert(tv::iso::Mirrors<vtkTetraReferenceRenderer>(),
   "vtkTetraReferenceRenderer::IsoSurfaceModes mirrors tv::iso::Modes (tvModes.h)");
-}
 
 using tv::reference::Context;
 using tv::reference::Walker;

@@ -28,16 +28,9 @@
 
 vtkStandardNewMacro(vtkOpenGLCellProjectionMapper);
 
-namespace
-{
 // The public enum mirrors the values the shaders and kernels share.
-using M = vtkOpenGLCellProjectionMapper;
-namespace N = tv::iso;
-static_assert(tv::SameValue(M::IsoSurfacesOff, N::Off) &&
-    tv::SameValue(M::IsoSurfacesWithVolume, N::WithVolume) &&
-    tv::SameValue(M::IsoSurfacesOnly, N::Only),
+static_assert(tv::iso::Mirrors<vtkOpenGLCellProjectionMapper>(),
   "vtkOpenGLCellProjectionMapper::IsoSurfaceModes mirrors tv::iso::Modes (tvModes.h)");
-}
 
 vtkOpenGLCellProjectionMapper::vtkOpenGLCellProjectionMapper()
   : Resources(new tvCellProjectionResources)

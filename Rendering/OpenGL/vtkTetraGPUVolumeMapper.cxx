@@ -23,17 +23,10 @@
 vtkTetraGPUVolumeMapper::vtkTetraGPUVolumeMapper() = default;
 vtkTetraGPUVolumeMapper::~vtkTetraGPUVolumeMapper() = default;
 
-namespace
-{
 // The public enum mirrors the values the shaders and kernels share.
-using M = vtkTetraGPUVolumeMapper;
-namespace N = tv::integration;
-static_assert(tv::SameValue(M::Auto, N::Auto) && tv::SameValue(M::Constant, N::Constant) &&
-    tv::SameValue(M::PreIntegrated, N::PreIntegrated) &&
-    tv::SameValue(M::PartialPreIntegrated, N::PartialPreIntegrated) &&
-    tv::SameValue(M::Exact, N::Exact),
+static_assert(tv::integration::Mirrors<vtkTetraGPUVolumeMapper>() &&
+    tv::SameValue(vtkTetraGPUVolumeMapper::Auto, tv::integration::Auto),
   "vtkTetraGPUVolumeMapper::IntegrationModes mirrors tv::integration::Mode (tvModes.h)");
-}
 
 const char* vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(int mode)
 {
