@@ -345,27 +345,24 @@ int ExecHeadless(const std::string& backend, const char* argv0, char* argv[])
   return 3;
 }
 #endif
-} // namespace
-
-int main(int argc, char* argv[])
+// The command line's values that are not in Args.
+struct Cli
 {
-  Args a;
-  for (int i = 0; i < argc; ++i)
-  {
-    a.Command += (i ? " " : "") + std::string(i ? argv[i] : "tetra-bench");
-  }
-#if defined(TV_OSMESA)
-  a.Backend = "osmesa";
-#elif defined(TV_EGL)
-  a.Backend = "egl";
-#endif
-  std::vector<std::string> scenes, methods;
-  CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
-                "(TetraVolume docs/design.md section 6)" };
-  std::string methodHelp = "methods, comma-separated, or 'all':";
+  std::vector<std::string> Scenes, Methods;
+  std::string MethodHelp;
+  CLI::Option* SizeOpt = nullptr;
+  CLI::Option* FramesOpt = nullptr;
+  CLI::Option* TimeoutOpt = nullptr;
+  bool GLInfo = false;
+  std::string Replot;
+};
+
+void AddOptions(CLI::App& app, Args& a, Cli& c)
+{
+  c.MethodHelp = "methods, comma-separated, or 'all':";
   for (const auto& e : tv::BenchMethods())
   {
-    methodHelp += std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
+    c.MethodHelp += std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
   }
   std::string sceneHelp = "scenes, comma-separated:";
   for (const auto& s : tv::AllSceneNames())
@@ -377,11 +374,11 @@ int main(int argc, char* argv[])
   {
     sceneHelp += " " + s;
   }
-  app.add_option("--scene", scenes, sceneHelp)->delimiter(',');
-  app.add_option("--method", methods, methodHelp)->delimiter(',');
-  auto* sizeOpt = app.add_option("--size", a.Size, "image width and height (suite: 128)")
+  app.add_option("--scene", c.Scenes, sceneHelp)->delimiter(',');
+  app.add_option("--method", c.Methods, c.MethodHelp)->delimiter(',');
+  c.SizeOpt = app.add_option("--size", a.Size, "image width and height (suite: 128)")
     ->check(CLI::Range(8, 8192));
-  auto* framesOpt = app.add_option("--frames", a.Frames,
+  c.FramesOpt = app.add_option("--frames", a.Frames,
     "timed frames over the camera path, after one warm-up (suite: 2)")->check(CLI::Range(1, 100000));
   app.add_option("--json", a.Json, "output JSON file");
   app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
@@ -402,23 +399,25 @@ int main(int argc, char* argv[])
   app.add_option("--check-limit", a.CheckLimit,
     "suite: check the sorts' order on meshes of at most this many tets")->check(CLI::NonNegativeNumber);
   app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
-  auto* timeoutOpt = app.add_option("--timeout-s", a.TimeoutS,
+  c.TimeoutOpt = app.add_option("--timeout-s", a.TimeoutS,
     "wall-clock bound per scene and method (seconds; default 600, suite 120)")
     ->check(CLI::PositiveNumber);
-  bool glInfo = false;
-  app.add_flag("--gl-info", glInfo,
+  app.add_flag("--gl-info", c.GLInfo,
     "print the backend's GL vendor, renderer and version as JSON on stdout (no run); "
     "exit 1 when no context can be made");
-  std::string replot;
-  app.add_option("--replot", replot,
+  app.add_option("--replot", c.Replot,
     "draw --chart and/or --markdown from an existing tetra-bench JSON file (no run)");
   app.add_flag("--worker", a.Worker)->group("");
   app.add_option("--worker-out", a.WorkerOut)->group("");
   app.add_flag("--sort-worker", a.SortWorker)->group("");
-  CLI11_PARSE(app, argc, argv);
-  tv::BenchThreads() = a.Threads;
+}
 
+// -1: go on; else the exit code (a headless executable run under the wrong conditions, or
+// tetra-bench handing a headless backend to its executable).
+int CheckBackend(const Args& a, char* argv[])
+{
 #if defined(TV_OSMESA) || defined(TV_EGL)
+  (void)argv;
 #if defined(TV_OSMESA)
   const std::string self = "osmesa";
 #else
@@ -449,97 +448,100 @@ int main(int argc, char* argv[])
     return ExecHeadless(a.Backend, argv[0], argv);
   }
 #endif
-  if (glInfo)
-  {
-    json info;
-    std::string error;
-    if (!tv::GLInfo(info, error))
-    {
-      std::cerr << "tetra-bench: --gl-info: " << error << "\n";
-      return 1;
-    }
-    std::cout << info.dump() << "\n";
-    return 0;
-  }
-  if (a.Sort)
-  {
-    if (a.Json.empty())
-    {
-      std::cerr << "tetra-bench: --sort needs --json FILE\n";
-      return 2;
-    }
-    return tvRunSortBench(scenes.empty() ? tv::StandardSceneNames() : scenes, a.Frames, a.Json);
-  }
-  if (!replot.empty())
-  {
-    std::string error;
-    try
-    {
-      std::ifstream f(replot);
-      const json doc = json::parse(f);
-      if (a.Chart.empty() && a.Markdown.empty())
-      {
-        std::cerr << "tetra-bench: --replot needs --chart FILE.png and/or --markdown FILE.md\n";
-        return 2;
-      }
-      if (!a.Chart.empty() && !tv::WriteChart(doc, a.Chart, error))
-      {
-        std::cerr << "tetra-bench: chart: " << error << "\n";
-        return 1;
-      }
-      if (!a.Markdown.empty() && !tv::WriteMarkdown(doc, a.Markdown, error))
-      {
-        std::cerr << "tetra-bench: markdown: " << error << "\n";
-        return 1;
-      }
-    }
-    catch (const std::exception& e)
-    {
-      std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
-      return 1;
-    }
-    std::cerr << "tetra-bench: wrote " << a.Chart << (a.Chart.empty() ? "" : " ") << a.Markdown << "\n";
-    return 0;
-  }
-  a.Scenes = Split(scenes);
-  a.Methods = Split(methods);
-  if (a.Worker)
-  {
-    return a.SortWorker ? RunSortWorker(a) : RunWorker(a);
-  }
-  const bool suite = !a.Suite.empty();
-  if (suite)
-  {
-    // The suite's defaults: a moderate size and few frames, so it runs in minutes on llvmpipe.
-    a.Size = sizeOpt->count() ? a.Size : 128;
-    a.Frames = framesOpt->count() ? a.Frames : 2;
-    a.TimeoutS = timeoutOpt->count() ? a.TimeoutS : 120;
-    if (a.Scenes.empty())
-    {
-      a.Scenes = tv::StabilitySceneNames();
-    }
-    if (a.Methods.empty())
-    {
-      a.Methods = { "all" };
-    }
-    if (!a.Mesh.empty())
-    {
-      std::cerr << "tetra-bench: --suite runs the registry's adversarial scenes, not --mesh\n";
-      return 2;
-    }
-  }
+  return -1;
+}
 
+// Print the backend's GL as JSON (--gl-info).
+int PrintGLInfo()
+{
+  json info;
+  std::string error;
+  if (!tv::GLInfo(info, error))
+  {
+    std::cerr << "tetra-bench: --gl-info: " << error << "\n";
+    return 1;
+  }
+  std::cout << info.dump() << "\n";
+  return 0;
+}
+
+// The chart and the Markdown of `doc`, where asked for (each announced when `announce`).
+bool WriteFigures(const json& doc, const Args& a, bool announce)
+{
+  std::string error;
+  if (!a.Chart.empty() && !tv::WriteChart(doc, a.Chart, error))
+  {
+    std::cerr << "tetra-bench: chart: " << error << "\n";
+    return false;
+  }
+  if (announce && !a.Chart.empty())
+  {
+    std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
+  }
+  if (!a.Markdown.empty() && !tv::WriteMarkdown(doc, a.Markdown, error))
+  {
+    std::cerr << "tetra-bench: markdown: " << error << "\n";
+    return false;
+  }
+  if (announce && !a.Markdown.empty())
+  {
+    std::cerr << "tetra-bench: wrote " << a.Markdown << "\n";
+  }
+  return true;
+}
+
+// --replot: the chart and/or the Markdown of an existing JSON file.
+int Replot(const std::string& replot, const Args& a)
+{
+  try
+  {
+    std::ifstream f(replot);
+    const json doc = json::parse(f);
+    if (a.Chart.empty() && a.Markdown.empty())
+    {
+      std::cerr << "tetra-bench: --replot needs --chart FILE.png and/or --markdown FILE.md\n";
+      return 2;
+    }
+    if (!WriteFigures(doc, a, false))
+    {
+      return 1;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "tetra-bench: wrote " << a.Chart << (a.Chart.empty() ? "" : " ") << a.Markdown << "\n";
+  return 0;
+}
+
+// The suite's defaults: a moderate size and few frames, so it runs in minutes on llvmpipe.
+bool ApplySuiteDefaults(Args& a, const Cli& c)
+{
+  a.Size = c.SizeOpt->count() ? a.Size : 128;
+  a.Frames = c.FramesOpt->count() ? a.Frames : 2;
+  a.TimeoutS = c.TimeoutOpt->count() ? a.TimeoutS : 120;
+  if (a.Scenes.empty())
+  {
+    a.Scenes = tv::StabilitySceneNames();
+  }
+  if (a.Methods.empty())
+  {
+    a.Methods = { "all" };
+  }
   if (!a.Mesh.empty())
   {
-    a.Scenes = { a.Mesh };
+    std::cerr << "tetra-bench: --suite runs the registry's adversarial scenes, not --mesh\n";
+    return false;
   }
-  if (a.Scenes.empty() || a.Methods.empty() || a.Json.empty())
-  {
-    std::cerr << "tetra-bench: --scene (or --mesh), --method and --json are required\n"
-              << app.help();
-    return 2;
-  }
-  std::vector<std::string> list;
+  return true;
+}
+
+// The methods to run (`all` expanded), the reference first: it fills the image cache the
+// others compare against. False for an unknown method.
+bool MethodList(const Args& a, const std::string& methodHelp, std::vector<std::string>& list)
+{
   for (const auto& m : a.Methods)
   {
     if (m == "all")
@@ -559,12 +561,81 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "tetra-bench: unknown method '" << m << "'\n" << methodHelp << "\n";
-      return 2;
+      return false;
     }
   }
-  // The reference first: it fills the image cache the others compare against.
   std::stable_partition(list.begin(), list.end(), [](const std::string& m) { return m == "reference"; });
   list.erase(std::unique(list.begin(), list.end()), list.end());
+  return true;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Args a;
+  for (int i = 0; i < argc; ++i)
+  {
+    a.Command += (i ? " " : "") + std::string(i ? argv[i] : "tetra-bench");
+  }
+#if defined(TV_OSMESA)
+  a.Backend = "osmesa";
+#elif defined(TV_EGL)
+  a.Backend = "egl";
+#endif
+  CLI::App app{ "tetra-bench: speed and accuracy of tetrahedral volume rendering methods "
+                "(TetraVolume docs/design.md section 6)" };
+  Cli c;
+  AddOptions(app, a, c);
+  CLI11_PARSE(app, argc, argv);
+  tv::BenchThreads() = a.Threads;
+  const int backendExit = CheckBackend(a, argv);
+  if (backendExit >= 0)
+  {
+    return backendExit;
+  }
+  if (c.GLInfo)
+  {
+    return PrintGLInfo();
+  }
+  if (a.Sort)
+  {
+    if (a.Json.empty())
+    {
+      std::cerr << "tetra-bench: --sort needs --json FILE\n";
+      return 2;
+    }
+    return tvRunSortBench(c.Scenes.empty() ? tv::StandardSceneNames() : c.Scenes, a.Frames, a.Json);
+  }
+  if (!c.Replot.empty())
+  {
+    return Replot(c.Replot, a);
+  }
+  a.Scenes = Split(c.Scenes);
+  a.Methods = Split(c.Methods);
+  if (a.Worker)
+  {
+    return a.SortWorker ? RunSortWorker(a) : RunWorker(a);
+  }
+  const bool suite = !a.Suite.empty();
+  if (suite && !ApplySuiteDefaults(a, c))
+  {
+    return 2;
+  }
+  if (!a.Mesh.empty())
+  {
+    a.Scenes = { a.Mesh };
+  }
+  if (a.Scenes.empty() || a.Methods.empty() || a.Json.empty())
+  {
+    std::cerr << "tetra-bench: --scene (or --mesh), --method and --json are required\n"
+              << app.help();
+    return 2;
+  }
+  std::vector<std::string> list;
+  if (!MethodList(a, c.MethodHelp, list))
+  {
+    return 2;
+  }
   if (!a.Mesh.empty() && !std::ifstream(a.Mesh).good())
   {
     std::cerr << "tetra-bench: cannot open --mesh " << a.Mesh << "\n";
@@ -597,25 +668,9 @@ int main(int argc, char* argv[])
   {
     return 1;
   }
-  if (!a.Chart.empty())
+  if (!WriteFigures(doc, a, true))
   {
-    std::string error;
-    if (!tv::WriteChart(doc, a.Chart, error))
-    {
-      std::cerr << "tetra-bench: chart: " << error << "\n";
-      return 1;
-    }
-    std::cerr << "tetra-bench: wrote " << a.Chart << "\n";
-  }
-  if (!a.Markdown.empty())
-  {
-    std::string error;
-    if (!tv::WriteMarkdown(doc, a.Markdown, error))
-    {
-      std::cerr << "tetra-bench: markdown: " << error << "\n";
-      return 1;
-    }
-    std::cerr << "tetra-bench: wrote " << a.Markdown << "\n";
+    return 1;
   }
   // Failures (timeout, crashed, error) are results in the JSON, not a failure of the tool.
   if (failures)

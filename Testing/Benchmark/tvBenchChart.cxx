@@ -79,12 +79,10 @@ vtkSmartPointer<vtkTable> MakeTable(const std::vector<const Mark*>& marks)
   t->AddColumn(y);
   return t;
 }
-} // namespace
-
-bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string& error)
+/// The marks of the results with a time and an rmse > 0; the methods with rmse 0 in `zero`.
+bool ReadMarks(const nlohmann::json& doc, std::vector<Mark>& marks, std::set<std::string>& zero,
+  std::string& error)
 {
-  std::vector<Mark> marks;
-  std::set<std::string> zero;
   try
   {
     for (const auto& s : doc.at("scenes"))
@@ -108,6 +106,188 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
   catch (const std::exception& ex)
   {
     error = std::string("bad JSON document: ") + ex.what();
+    return false;
+  }
+  return true;
+}
+
+/// Log axes over `range` (xmin, xmax, ymin, ymax with a margin; nullptr: automatic), shown
+/// or hidden.
+void SetAxes(vtkChart* chart, bool visible, const double* range)
+{
+  vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* ay = chart->GetAxis(vtkAxis::LEFT);
+  ax->SetTitle("ms per frame");
+  ay->SetTitle("RMSE");
+  ax->SetLogScale(true);
+  ay->SetLogScale(true);
+  ax->SetBehavior(vtkAxis::FIXED);
+  ay->SetBehavior(vtkAxis::FIXED);
+  if (range)
+  {
+    ax->SetUnscaledRange(range[0] / 1.5, range[1] * 1.5);
+    ay->SetUnscaledRange(range[2] / 2.0, range[3] * 2.0);
+  }
+  for (vtkAxis* a : { ax, ay })
+  {
+    a->SetVisible(visible);
+    a->SetGridVisible(visible);
+    a->SetLabelsVisible(visible);
+    a->SetTicksVisible(visible);
+    a->SetAxisVisible(visible);
+    a->SetTitleVisible(visible);
+  }
+}
+
+/// Marker and colour of method i: the family names the marker, the rank within the family
+/// the colour, so no two methods look alike.
+void StyleMethod(vtkPlotPoints* pts, const std::vector<std::string>& methods, size_t i)
+{
+  const std::string family = FamilyOf(methods[i]);
+  int rank = 0;
+  for (size_t j = 0; j < i; ++j)
+  {
+    rank += FamilyOf(methods[j]) == family;
+  }
+  const double* c = Palette[rank % (sizeof(Palette) / sizeof(Palette[0]))];
+  pts->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
+    static_cast<unsigned char>(255 * c[2]), 255);
+  pts->SetMarkerStyle(family == "vtk-" ? vtkPlotPoints::CIRCLE
+      : family == "cp-"                ? vtkPlotPoints::SQUARE
+      : family == "rc-"                ? vtkPlotPoints::DIAMOND
+                                       : vtkPlotPoints::CROSS);
+  pts->SetMarkerSize(10);
+  pts->SetLabel(methods[i]);
+}
+
+/// The grey line of a Pareto front through `marks`.
+vtkPlot* AddParetoLine(vtkChartXY* chart, const std::vector<const Mark*>& marks)
+{
+  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+  line->SetInputData(MakeTable(marks), 0, 1);
+  line->SetColor(150, 150, 150, 255);
+  line->SetWidth(1.5);
+  return line;
+}
+
+/// One scene's panel: its marks, one plot per method, and its Pareto front joined.
+void ScenePanel(vtkChartXY* chart, const std::string& scene, const std::vector<Mark>& marks,
+  const std::vector<std::string>& methods, const double* range)
+{
+  chart->SetTitle(scene);
+  chart->GetTitleProperties()->SetFontSize(14);
+  chart->SetShowLegend(false);
+  SetAxes(chart, true, range);
+  std::vector<const Mark*> here;
+  for (const auto& m : marks)
+  {
+    if (m.Scene == scene)
+    {
+      here.push_back(&m);
+    }
+  }
+  // This scene's Pareto front: sorted by time, keep a mark when its error is below all
+  // faster marks' errors.
+  std::sort(here.begin(), here.end(), [](const Mark* a, const Mark* b) {
+    return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse);
+  });
+  std::vector<const Mark*> front;
+  double best = 1e300;
+  for (const Mark* m : here)
+  {
+    if (m->Rmse < best)
+    {
+      front.push_back(m);
+      best = m->Rmse;
+    }
+  }
+  if (front.size() >= 2)
+  {
+    AddParetoLine(chart, front);
+  }
+  for (size_t i = 0; i < methods.size(); ++i)
+  {
+    std::vector<const Mark*> sel;
+    for (const Mark* m : here)
+    {
+      if (m->Method == methods[i])
+      {
+        sel.push_back(m);
+      }
+    }
+    if (sel.empty())
+    {
+      continue;
+    }
+    auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+    pts->SetInputData(MakeTable(sel), 0, 1);
+    StyleMethod(pts, methods, i);
+  }
+}
+
+/// The legend panel: every method's marker (its points lie outside the axis range, and the
+/// axes are hidden), the Pareto line, and what is not shown.
+void LegendPanel(vtkChartXY* chart, const std::vector<std::string>& methods,
+  const std::set<std::string>& zero, bool empty, const double* range)
+{
+  std::string title = "ms per frame against RMSE (log axes, the same in every panel)";
+  if (!zero.empty())
+  {
+    title += "\nnot shown (rmse 0):";
+    for (const auto& z : zero)
+    {
+      title += " " + z;
+    }
+  }
+  if (empty)
+  {
+    title += "\nno result with rmse > 0 to show";
+  }
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(12);
+  SetAxes(chart, false, range);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->SetInline(true);
+  const Mark outside{ (range ? range[1] : 0.0) * 100.0, (range ? range[3] : 0.0) * 100.0, "", "" };
+  const std::vector<const Mark*> one{ &outside };
+  AddParetoLine(chart, { &outside, &outside })->SetLabel("Pareto front of the scene");
+  for (size_t i = 0; i < methods.size(); ++i)
+  {
+    auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+    pts->SetInputData(MakeTable(one), 0, 1);
+    StyleMethod(pts, methods, i);
+  }
+}
+
+/// The view's image as a PNG file.
+bool WritePNG(vtkContextView* view, const std::string& file, std::string& error)
+{
+  view->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->GetRenderWindow());
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    error = "cannot write " + file;
+    return false;
+  }
+  return true;
+}
+} // namespace
+
+bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string& error)
+{
+  std::vector<Mark> marks;
+  std::set<std::string> zero;
+  if (!ReadMarks(doc, marks, zero, error))
+  {
     return false;
   }
 
@@ -147,174 +327,27 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
   matrix->SetGutter(vtkVector2f(50.f, 75.f));
 
   // One axis range for all panels, with a margin.
-  double xmin = 1e300, xmax = 0, ymin = 1e300, ymax = 0;
+  double range[4] = { 1e300, 0, 1e300, 0 };
   for (const auto& m : marks)
   {
-    xmin = std::min(xmin, m.Ms);
-    xmax = std::max(xmax, m.Ms);
-    ymin = std::min(ymin, m.Rmse);
-    ymax = std::max(ymax, m.Rmse);
+    range[0] = std::min(range[0], m.Ms);
+    range[1] = std::max(range[1], m.Ms);
+    range[2] = std::min(range[2], m.Rmse);
+    range[3] = std::max(range[3], m.Rmse);
   }
-  auto setAxes = [&](vtkChart* chart, bool visible) {
-    vtkAxis* ax = chart->GetAxis(vtkAxis::BOTTOM);
-    vtkAxis* ay = chart->GetAxis(vtkAxis::LEFT);
-    ax->SetTitle("ms per frame");
-    ay->SetTitle("RMSE");
-    ax->SetLogScale(true);
-    ay->SetLogScale(true);
-    ax->SetBehavior(vtkAxis::FIXED);
-    ay->SetBehavior(vtkAxis::FIXED);
-    if (!marks.empty())
-    {
-      ax->SetUnscaledRange(xmin / 1.5, xmax * 1.5);
-      ay->SetUnscaledRange(ymin / 2.0, ymax * 2.0);
-    }
-    for (vtkAxis* a : { ax, ay })
-    {
-      a->SetVisible(visible);
-      a->SetGridVisible(visible);
-      a->SetLabelsVisible(visible);
-      a->SetTicksVisible(visible);
-      a->SetAxisVisible(visible);
-      a->SetTitleVisible(visible);
-    }
-  };
-  // Marker and colour of method i: the family names the marker, the rank within the family
-  // the colour, so no two methods look alike.
-  auto style = [&](vtkPlotPoints* pts, size_t i) {
-    const std::string family = FamilyOf(methods[i]);
-    int rank = 0;
-    for (size_t j = 0; j < i; ++j)
-    {
-      rank += FamilyOf(methods[j]) == family;
-    }
-    const double* c = Palette[rank % (sizeof(Palette) / sizeof(Palette[0]))];
-    pts->SetColor(static_cast<unsigned char>(255 * c[0]), static_cast<unsigned char>(255 * c[1]),
-      static_cast<unsigned char>(255 * c[2]), 255);
-    pts->SetMarkerStyle(family == "vtk-" ? vtkPlotPoints::CIRCLE
-        : family == "cp-"                ? vtkPlotPoints::SQUARE
-        : family == "rc-"                ? vtkPlotPoints::DIAMOND
-                                         : vtkPlotPoints::CROSS);
-    pts->SetMarkerSize(10);
-    pts->SetLabel(methods[i]);
-  };
-
+  const double* axes = marks.empty() ? nullptr : range;
   for (size_t k = 0; k < scenes.size(); ++k)
   {
     const int col = static_cast<int>(k) % cols, row = rows - 1 - static_cast<int>(k) / cols;
-    auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
-    chart->SetTitle(scenes[k]);
-    chart->GetTitleProperties()->SetFontSize(14);
-    chart->SetShowLegend(false);
-    setAxes(chart, true);
-
-    std::vector<const Mark*> here;
-    for (const auto& m : marks)
-    {
-      if (m.Scene == scenes[k])
-      {
-        here.push_back(&m);
-      }
-    }
-    // This scene's Pareto front: sorted by time, keep a mark when its error is below all
-    // faster marks' errors.
-    std::sort(here.begin(), here.end(), [](const Mark* a, const Mark* b) {
-      return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse);
-    });
-    std::vector<const Mark*> front;
-    double best = 1e300;
-    for (const Mark* m : here)
-    {
-      if (m->Rmse < best)
-      {
-        front.push_back(m);
-        best = m->Rmse;
-      }
-    }
-    if (front.size() >= 2)
-    {
-      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-      line->SetInputData(MakeTable(front), 0, 1);
-      line->SetColor(150, 150, 150, 255);
-      line->SetWidth(1.5);
-    }
-    for (size_t i = 0; i < methods.size(); ++i)
-    {
-      std::vector<const Mark*> sel;
-      for (const Mark* m : here)
-      {
-        if (m->Method == methods[i])
-        {
-          sel.push_back(m);
-        }
-      }
-      if (sel.empty())
-      {
-        continue;
-      }
-      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-      pts->SetInputData(MakeTable(sel), 0, 1);
-      style(pts, i);
-    }
+    ScenePanel(vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))), scenes[k],
+      marks, methods, axes);
   }
-
-  // The legend panel: every method's marker (its points lie outside the axis range, and the
-  // axes are hidden), the Pareto line, and what is not shown.
-  {
-    const int k = cells - 1;
-    const int col = k % cols, row = rows - 1 - k / cols;
-    matrix->SetChartSpan(vtkVector2i(col, row), vtkVector2i(cols - col, 1));
-    auto* chart = vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row)));
-    std::string title = "ms per frame against RMSE (log axes, the same in every panel)";
-    if (!zero.empty())
-    {
-      title += "\nnot shown (rmse 0):";
-      for (const auto& z : zero)
-      {
-        title += " " + z;
-      }
-    }
-    if (marks.empty())
-    {
-      title += "\nno result with rmse > 0 to show";
-    }
-    chart->SetTitle(title);
-    chart->GetTitleProperties()->SetFontSize(12);
-    setAxes(chart, false);
-    chart->SetShowLegend(true);
-    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
-    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-    chart->GetLegend()->SetInline(true);
-    const Mark outside{ xmax * 100.0, ymax * 100.0, "", "" };
-    const std::vector<const Mark*> one{ &outside };
-    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
-    line->SetInputData(MakeTable({ &outside, &outside }), 0, 1);
-    line->SetColor(150, 150, 150, 255);
-    line->SetWidth(1.5);
-    line->SetLabel("Pareto front of the scene");
-    for (size_t i = 0; i < methods.size(); ++i)
-    {
-      auto* pts = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-      pts->SetInputData(MakeTable(one), 0, 1);
-      style(pts, i);
-    }
-  }
-
-  view->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    error = "cannot write " + file;
-    return false;
-  }
-  return true;
+  const int k = cells - 1;
+  const int col = k % cols, row = rows - 1 - k / cols;
+  matrix->SetChartSpan(vtkVector2i(col, row), vtkVector2i(cols - col, 1));
+  LegendPanel(vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))), methods, zero,
+    marks.empty(), axes);
+  return WritePNG(view, file, error);
 }
 
 } // namespace tv

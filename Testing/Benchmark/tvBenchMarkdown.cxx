@@ -71,14 +71,27 @@ const json& Array(const json& j, const char* key)
   static const json empty = json::array();
   return j.contains(key) && j[key].is_array() ? j[key] : empty;
 }
-} // namespace
-
-std::string SuiteMarkdown(const json& doc)
+// A table's header row (`head` then the columns) and its rule row (`rule` then one per
+// column).
+void TableHeader(std::ostream& md, const std::string& head, const std::string& rule,
+  const std::vector<std::string>& columns)
 {
-  const double limit = doc.contains("suite") && doc["suite"].contains("rmse_limit")
-    ? doc["suite"]["rmse_limit"].get<double>()
-    : SuiteRmseLimit();
-  std::ostringstream md;
+  md << head;
+  for (const auto& c : columns)
+  {
+    md << " " << c << " |";
+  }
+  md << "\n" << rule;
+  for (size_t i = 0; i < columns.size(); ++i)
+  {
+    md << "---|";
+  }
+  md << "\n";
+}
+
+// The machine, the suite's settings and the legend.
+void SuiteIntro(const json& doc, double limit, std::ostream& md)
+{
   const json machine = doc.value("machine", json::object());
   md << "Machine: " << Text(machine, "gl_renderer") << ", OpenGL " << Text(machine, "gl_version")
      << ", " << machine.value("cpus", json(nullptr)).dump() << " CPUs, backend "
@@ -93,7 +106,11 @@ std::string SuiteMarkdown(const json& doc)
   md << "\n\nEach cell: `ok` and the rmse against the exact reference (worst of views 0 and 1), "
      << "or the failure: **inaccurate** (rmse > " << Num(json(limit)) << "), **NaN**, "
      << "unsupported, **timeout**, **crashed** (the worker died of a signal) or **error**.\n\n";
+}
 
+// One row per scene and one column per method, each cell the verdict; then the failures.
+void SuiteTable(const json& doc, double limit, std::ostream& md)
+{
   // Columns: the methods in the order of the first scene that lists them.
   std::vector<std::string> methods;
   for (const auto& s : Array(doc, "scenes"))
@@ -107,17 +124,7 @@ std::string SuiteMarkdown(const json& doc)
       }
     }
   }
-  md << "| scene | tets |";
-  for (const auto& m : methods)
-  {
-    md << " " << m << " |";
-  }
-  md << "\n|---|---:|";
-  for (size_t i = 0; i < methods.size(); ++i)
-  {
-    md << "---|";
-  }
-  md << "\n";
+  TableHeader(md, "| scene | tets |", "|---|---:|", methods);
   std::vector<std::string> failures;
   for (const auto& s : Array(doc, "scenes"))
   {
@@ -160,83 +167,90 @@ std::string SuiteMarkdown(const json& doc)
       md << Cell(f) << "\n";
     }
   }
+}
 
-  if (doc.contains("sorts") && !doc["sorts"].empty())
+// The visibility sorts' order violations and cycles per scene.
+void SortsTable(const json& doc, std::ostream& md)
+{
+  std::vector<std::string> sorts, scenes;
+  for (const auto& r : doc["sorts"])
   {
-    std::vector<std::string> sorts, scenes;
-    for (const auto& r : doc["sorts"])
+    const std::string so = Text(r, "sort"), sc = Text(r, "scene");
+    if (std::find(sorts.begin(), sorts.end(), so) == sorts.end())
     {
-      const std::string so = Text(r, "sort"), sc = Text(r, "scene");
-      if (std::find(sorts.begin(), sorts.end(), so) == sorts.end())
-      {
-        sorts.push_back(so);
-      }
-      if (std::find(scenes.begin(), scenes.end(), sc) == scenes.end())
-      {
-        scenes.push_back(sc);
-      }
+      sorts.push_back(so);
     }
-    md << "\nVisibility sorts on the same scenes (the tets the mappers render, camera pose 1): "
-       << "order violations (overlapping pairs in the wrong order, plus cells missing or "
-       << "repeated; `unchecked` above the check limit) / cycles found (`-`: the sort does not "
-       << "look for cycles).\n\n| scene |";
+    if (std::find(scenes.begin(), scenes.end(), sc) == scenes.end())
+    {
+      scenes.push_back(sc);
+    }
+  }
+  md << "\nVisibility sorts on the same scenes (the tets the mappers render, camera pose 1): "
+     << "order violations (overlapping pairs in the wrong order, plus cells missing or "
+     << "repeated; `unchecked` above the check limit) / cycles found (`-`: the sort does not "
+     << "look for cycles).\n\n";
+  TableHeader(md, "| scene |", "|---|", sorts);
+  std::vector<std::string> sortFailures;
+  for (const auto& sc : scenes)
+  {
+    md << "| " << sc << " |";
     for (const auto& so : sorts)
     {
-      md << " " << so << " |";
-    }
-    md << "\n|---|";
-    for (size_t i = 0; i < sorts.size(); ++i)
-    {
-      md << "---|";
+      const json* found = nullptr;
+      for (const auto& r : doc["sorts"])
+      {
+        if (Text(r, "scene") == sc && Text(r, "sort") == so)
+        {
+          found = &r;
+        }
+      }
+      if (!found)
+      {
+        md << " - |";
+        continue;
+      }
+      const json& r = *found;
+      const std::string st = r.contains("status") ? Text(r, "status") : "ok";
+      if (st != "ok")
+      {
+        md << " **" << st << "** |";
+        sortFailures.push_back("- " + sc + ", " + so + ": " + st + ": " + Text(r, "reason"));
+        continue;
+      }
+      const std::string v = r["violations"].is_number() ? r["violations"].dump() : "unchecked";
+      const std::string c = r["cycles_found"].is_number() ? r["cycles_found"].dump() : "-";
+      md << " " << v << " / " << c << " |";
+      if (r["violations"].is_number() && r["violations"].get<long long>() > 0)
+      {
+        sortFailures.push_back("- " + sc + ", " + so + ": " + v + " order violations of " +
+          r.value("overlapping_pairs", json(nullptr)).dump() + " overlapping pairs" +
+          (c != "-" && c != "0" ? " (" + c + " cycles found)" : ""));
+      }
     }
     md << "\n";
-    std::vector<std::string> sortFailures;
-    for (const auto& sc : scenes)
+  }
+  if (!sortFailures.empty())
+  {
+    md << "\n";
+    for (const auto& f : sortFailures)
     {
-      md << "| " << sc << " |";
-      for (const auto& so : sorts)
-      {
-        const json* found = nullptr;
-        for (const auto& r : doc["sorts"])
-        {
-          if (Text(r, "scene") == sc && Text(r, "sort") == so)
-          {
-            found = &r;
-          }
-        }
-        if (!found)
-        {
-          md << " - |";
-          continue;
-        }
-        const json& r = *found;
-        const std::string st = r.contains("status") ? Text(r, "status") : "ok";
-        if (st != "ok")
-        {
-          md << " **" << st << "** |";
-          sortFailures.push_back("- " + sc + ", " + so + ": " + st + ": " + Text(r, "reason"));
-          continue;
-        }
-        const std::string v = r["violations"].is_number() ? r["violations"].dump() : "unchecked";
-        const std::string c = r["cycles_found"].is_number() ? r["cycles_found"].dump() : "-";
-        md << " " << v << " / " << c << " |";
-        if (r["violations"].is_number() && r["violations"].get<long long>() > 0)
-        {
-          sortFailures.push_back("- " + sc + ", " + so + ": " + v + " order violations of " +
-            r.value("overlapping_pairs", json(nullptr)).dump() + " overlapping pairs" +
-            (c != "-" && c != "0" ? " (" + c + " cycles found)" : ""));
-        }
-      }
-      md << "\n";
+      md << Cell(f) << "\n";
     }
-    if (!sortFailures.empty())
-    {
-      md << "\n";
-      for (const auto& f : sortFailures)
-      {
-        md << Cell(f) << "\n";
-      }
-    }
+  }
+}
+} // namespace
+
+std::string SuiteMarkdown(const json& doc)
+{
+  const double limit = doc.contains("suite") && doc["suite"].contains("rmse_limit")
+    ? doc["suite"]["rmse_limit"].get<double>()
+    : SuiteRmseLimit();
+  std::ostringstream md;
+  SuiteIntro(doc, limit, md);
+  SuiteTable(doc, limit, md);
+  if (doc.contains("sorts") && !doc["sorts"].empty())
+  {
+    SortsTable(doc, md);
   }
   return md.str();
 }

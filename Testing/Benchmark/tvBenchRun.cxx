@@ -341,6 +341,196 @@ bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh, std::string& error)
   return true;
 }
 
+// The timed path: one warm-up frame, the median of o.Frames frames over the camera path, then
+// the first frame once the camera moves. False with `what` (and `error`) when a frame fails.
+bool TimeCameraPath(BenchMethod& method, const Scene& scene, vtkTetraMesh* mesh,
+  const std::string& name, const BenchOptions& o, json& res, std::string& error, std::string& what)
+{
+  double t0 = 0.0;
+  if (o.AccuracyOnly)
+  {
+    res["timing"] = "not measured (accuracy only)";
+  }
+  // One warm-up frame, then the timed path.
+  else if (!method.RenderFrame(scene.Pose(0), error))
+  {
+    what = "warm-up frame failed";
+    return false;
+  }
+  const int frames = o.AccuracyOnly ? 0 : std::max(1, o.Frames);
+  std::vector<double> times;
+  for (int k = 0; k < frames; ++k)
+  {
+    t0 = Now();
+    if (!method.RenderFrame(scene.Pose(k), error))
+    {
+      what = "frame " + std::to_string(k) + " failed";
+      return false;
+    }
+    times.push_back(1000.0 * (Now() - t0));
+    std::ostringstream os;
+    os << "frame " << k + 1 << " of " << frames << " (" << times.back() << " ms)";
+    Progress(o, scene, name, os.str());
+  }
+  const double tets = static_cast<double>(mesh->GetNumberOfTets());
+  if (frames > 0)
+  {
+    const double ms = Median(times);
+    res["ms_per_frame"] = ms;
+    res["frames_timed"] = frames;
+    res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
+  }
+  // The first frame once the camera moves (a reduced one where the method has a level of
+  // detail): pose 1 after the still path.
+  if (frames > 0 && method.BeginInteraction())
+  {
+    t0 = Now();
+    const bool ok = method.RenderFrame(scene.Pose(1), error);
+    const double ms = 1000.0 * (Now() - t0);
+    method.EndInteraction();
+    if (!ok)
+    {
+      what = "interactive frame failed";
+      return false;
+    }
+    res["first_interactive_ms"] = ms;
+  }
+
+  return true;
+}
+
+// A TF change (edit, frame, undo, frame) and a time step (new scalar values on the same
+// cells, frame, the old values back, frame). False with `what` when a frame fails.
+bool TimeEdits(BenchMethod& method, const Scene& scene, vtkTetraMesh* mesh,
+  const BenchOptions& o, json& res, std::string& error, std::string& what)
+{
+  double t0 = 0.0;
+  std::vector<double> tf;
+  for (int step = 0; step < (o.AccuracyOnly ? 0 : 2); ++step)
+  {
+    std::string why;
+    if (!method.ChangeTransferFunction(step, why))
+    {
+      res["tf_change_note"] = why;
+      break;
+    }
+    t0 = Now();
+    if (!method.RenderFrame(scene.Pose(0), error))
+    {
+      what = "frame after a TF change failed";
+      return false;
+    }
+    tf.push_back(1000.0 * (Now() - t0));
+  }
+  if (tf.size() == 2)
+  {
+    res["tf_change_ms"] = 0.5 * (tf[0] + tf[1]);
+  }
+
+  // Time step: new scalar values on the same cells, frame, the old values back, frame.
+  if (!o.AccuracyOnly)
+  {
+    std::vector<double> ts;
+    for (int step = 0; step < 2; ++step)
+    {
+      ScalarTimeStep change;
+      std::string why;
+      if (step == 0 && !change.Apply(scene, mesh, why))
+      {
+        res["time_step_note"] = why;
+        break;
+      }
+      t0 = Now();
+      const bool ok = method.RenderFrame(scene.Pose(0), error);
+      ts.push_back(1000.0 * (Now() - t0));
+      change.Restore();
+      if (!ok)
+      {
+        what = "frame after a time step failed";
+        return false;
+      }
+    }
+    if (ts.size() == 2)
+    {
+      res["time_step_ms"] = 0.5 * (ts[0] + ts[1]);
+    }
+  }
+
+  return true;
+}
+
+// The memory figures and the method's own notes; rss0 and rss1 the resident bytes before
+// the setup and after the first frame.
+void MemoryAndNotes(BenchMethod& method, double tets, double rss0, double rss1, json& res)
+{
+  const BytesFigure gpu = method.GpuBytesPerTet();
+  res["bytes_per_tet"] = gpu.Known ? json(gpu.BytesPerTet) : json(nullptr);
+  res["bytes_per_tet_note"] = gpu.Note;
+  const BytesFigure host = method.HostBytesPerTet();
+  if (host.Known)
+  {
+    res["host_bytes_per_tet"] = host.BytesPerTet;
+    res["host_bytes_per_tet_note"] = host.Note;
+  }
+  else
+  {
+    res["host_bytes_per_tet"] = tets > 0 ? (rss1 - rss0) / tets : 0.0;
+    res["host_bytes_per_tet_note"] = "resident-set growth over setup + first frame / tets "
+                                     "(includes the GL driver's memory; " + host.Note + ")";
+  }
+  for (const auto& kv : method.Notes())
+  {
+    res[kv.first] = kv.second;
+  }
+  for (const auto& kv : method.NumericNotes())
+  {
+    // Whole numbers (counts such as "threads") as JSON integers.
+    const double v = kv.second;
+    if (std::isfinite(v) && std::floor(v) == v && std::fabs(v) < 9e15)
+    {
+      res[kv.first] = static_cast<long long>(v);
+    }
+    else
+    {
+      res[kv.first] = v;
+    }
+  }
+}
+
+// The accuracy of views 0 and 1 against the reference (NaNs alone without one), after the
+// raw images where TETRA_BENCH_DUMP asks for them.
+void AccuracyOf(const std::string& name, const std::vector<float> (&img)[2], bool haveRef,
+  const ReferenceImages& ref, const std::string& refError, int w, int h, json& res)
+{
+  // Debugging aid: TETRA_BENCH_DUMP=DIR writes view 0 of the method and of the reference as
+  // raw premultiplied float RGBA (w*h*4, row 0 bottom): DIR/<method>.raw, DIR/ref.raw.
+  if (const char* dump = getenv("TETRA_BENCH_DUMP"))
+  {
+    std::ofstream(std::string(dump) + "/" + name + ".raw", std::ios::binary)
+      .write(reinterpret_cast<const char*>(img[0].data()), img[0].size() * sizeof(float));
+    if (haveRef)
+    {
+      std::ofstream(std::string(dump) + "/ref.raw", std::ios::binary)
+        .write(reinterpret_cast<const char*>(ref.Image[0].data()), ref.Image[0].size() * sizeof(float));
+    }
+  }
+  if (haveRef)
+  {
+    Accuracy(res, img, ref, w, h);
+  }
+  else
+  {
+    // No reference: no accuracy figure, but NaNs are still counted.
+    long long nan = 0;
+    for (auto& i : img)
+    {
+      nan += vtkTetraImageMetrics::Compare(i.data(), i.data(), static_cast<long long>(w) * h).NaNPixels;
+    }
+    res["nan_pixels"] = nan;
+    res["accuracy"] = "no reference images: " + refError;
+  }
+}
+
 json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string& name,
   const BenchOptions& o, json* machine)
 {
@@ -432,162 +622,14 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   res["readback"] = method->ReadbackIsFloat() ? "float" : "8bit";
   SaveImage(o, scene, name, img[0], w, h);
 
-  if (o.AccuracyOnly)
+  std::string what;
+  if (!TimeCameraPath(*method, scene, mesh, name, o, res, error, what) ||
+    !TimeEdits(*method, scene, mesh, o, res, error, what))
   {
-    res["timing"] = "not measured (accuracy only)";
+    return fail(what);
   }
-  // One warm-up frame, then the timed path.
-  else if (!method->RenderFrame(scene.Pose(0), error))
-  {
-    return fail("warm-up frame failed");
-  }
-  const int frames = o.AccuracyOnly ? 0 : std::max(1, o.Frames);
-  std::vector<double> times;
-  for (int k = 0; k < frames; ++k)
-  {
-    t0 = Now();
-    if (!method->RenderFrame(scene.Pose(k), error))
-    {
-      return fail("frame " + std::to_string(k) + " failed");
-    }
-    times.push_back(1000.0 * (Now() - t0));
-    std::ostringstream os;
-    os << "frame " << k + 1 << " of " << frames << " (" << times.back() << " ms)";
-    Progress(o, scene, name, os.str());
-  }
-  const double tets = static_cast<double>(mesh->GetNumberOfTets());
-  if (frames > 0)
-  {
-    const double ms = Median(times);
-    res["ms_per_frame"] = ms;
-    res["frames_timed"] = frames;
-    res["tets_per_s"] = ms > 0 ? json(tets / (ms / 1000.0)) : json(nullptr);
-  }
-  // The first frame once the camera moves (a reduced one where the method has a level of
-  // detail): pose 1 after the still path.
-  if (frames > 0 && method->BeginInteraction())
-  {
-    t0 = Now();
-    const bool ok = method->RenderFrame(scene.Pose(1), error);
-    const double ms = 1000.0 * (Now() - t0);
-    method->EndInteraction();
-    if (!ok)
-    {
-      return fail("interactive frame failed");
-    }
-    res["first_interactive_ms"] = ms;
-  }
-
-  // TF change: edit, frame, undo, frame.
-  std::vector<double> tf;
-  for (int step = 0; step < (o.AccuracyOnly ? 0 : 2); ++step)
-  {
-    std::string why;
-    if (!method->ChangeTransferFunction(step, why))
-    {
-      res["tf_change_note"] = why;
-      break;
-    }
-    t0 = Now();
-    if (!method->RenderFrame(scene.Pose(0), error))
-    {
-      return fail("frame after a TF change failed");
-    }
-    tf.push_back(1000.0 * (Now() - t0));
-  }
-  if (tf.size() == 2)
-  {
-    res["tf_change_ms"] = 0.5 * (tf[0] + tf[1]);
-  }
-
-  // Time step: new scalar values on the same cells, frame, the old values back, frame.
-  if (!o.AccuracyOnly)
-  {
-    std::vector<double> ts;
-    for (int step = 0; step < 2; ++step)
-    {
-      ScalarTimeStep change;
-      std::string why;
-      if (step == 0 && !change.Apply(scene, mesh, why))
-      {
-        res["time_step_note"] = why;
-        break;
-      }
-      t0 = Now();
-      const bool ok = method->RenderFrame(scene.Pose(0), error);
-      ts.push_back(1000.0 * (Now() - t0));
-      change.Restore();
-      if (!ok)
-      {
-        return fail("frame after a time step failed");
-      }
-    }
-    if (ts.size() == 2)
-    {
-      res["time_step_ms"] = 0.5 * (ts[0] + ts[1]);
-    }
-  }
-
-  const BytesFigure gpu = method->GpuBytesPerTet();
-  res["bytes_per_tet"] = gpu.Known ? json(gpu.BytesPerTet) : json(nullptr);
-  res["bytes_per_tet_note"] = gpu.Note;
-  const BytesFigure host = method->HostBytesPerTet();
-  if (host.Known)
-  {
-    res["host_bytes_per_tet"] = host.BytesPerTet;
-    res["host_bytes_per_tet_note"] = host.Note;
-  }
-  else
-  {
-    res["host_bytes_per_tet"] = tets > 0 ? (rss1 - rss0) / tets : 0.0;
-    res["host_bytes_per_tet_note"] = "resident-set growth over setup + first frame / tets "
-                                     "(includes the GL driver's memory; " + host.Note + ")";
-  }
-  for (const auto& kv : method->Notes())
-  {
-    res[kv.first] = kv.second;
-  }
-  for (const auto& kv : method->NumericNotes())
-  {
-    // Whole numbers (counts such as "threads") as JSON integers.
-    const double v = kv.second;
-    if (std::isfinite(v) && std::floor(v) == v && std::fabs(v) < 9e15)
-    {
-      res[kv.first] = static_cast<long long>(v);
-    }
-    else
-    {
-      res[kv.first] = v;
-    }
-  }
-
-  // Debugging aid: TETRA_BENCH_DUMP=DIR writes view 0 of the method and of the reference as
-  // raw premultiplied float RGBA (w*h*4, row 0 bottom): DIR/<method>.raw, DIR/ref.raw.
-  if (const char* dump = getenv("TETRA_BENCH_DUMP"))
-  {
-    std::ofstream(std::string(dump) + "/" + name + ".raw", std::ios::binary)
-      .write(reinterpret_cast<const char*>(img[0].data()), img[0].size() * sizeof(float));
-    if (haveRef)
-    {
-      std::ofstream(std::string(dump) + "/ref.raw", std::ios::binary)
-        .write(reinterpret_cast<const char*>(ref.Image[0].data()), ref.Image[0].size() * sizeof(float));
-    }
-  }
-  if (haveRef)
-  {
-    Accuracy(res, img, ref, w, h);
-  }
-  else
-  {
-    // No reference: no accuracy figure, but NaNs are still counted.
-    long long nan = 0;
-    for (auto& i : img)
-    {
-      nan += vtkTetraImageMetrics::Compare(i.data(), i.data(), static_cast<long long>(w) * h).NaNPixels;
-    }
-    res["nan_pixels"] = nan;
-    res["accuracy"] = "no reference images: " + refError;
-  }
+  MemoryAndNotes(*method, static_cast<double>(mesh->GetNumberOfTets()), rss0, rss1, res);
+  AccuracyOf(name, img, haveRef, ref, refError, w, h, res);
   method->TearDown();
   return res;
 }
