@@ -210,6 +210,77 @@ private:
   std::vector<std::vector<std::vector<double>>> OpacityStates, ColorStates;
 };
 
+// The GL errors pending on `gl`'s context, as " 0x...." codes ("" when none).
+std::string GLErrorCodes(vtkOpenGLRenderWindow* gl)
+{
+  gl->MakeCurrent();
+  std::string codes;
+  for (int guard = 0; guard < 16; ++guard)
+  {
+    const GLenum e = glGetError();
+    if (e == GL_NO_ERROR)
+    {
+      break;
+    }
+    char buf[16];
+    std::snprintf(buf, sizeof(buf), " 0x%04x", e);
+    codes += buf;
+  }
+  return codes;
+}
+
+// `pool` random poses (seeded; every third one inside the mesh, so inside and outside views
+// both occur in every cycle).
+void MakePoses(const tv::Scene& scene, const double bounds[6], int pool, std::mt19937& rng,
+  std::vector<tv::CameraPose>& poses, std::vector<bool>& insidePose)
+{
+  for (int i = 0; i < pool; ++i)
+  {
+    const bool inside = pool > 1 && i % 3 == 1;
+    insidePose.push_back(inside);
+    poses.push_back(RandomPose(scene, bounds, inside, rng));
+  }
+}
+
+long long CountNonFinite(const std::vector<float>& img)
+{
+  long long bad = 0;
+  for (float v : img)
+  {
+    bad += std::isfinite(v) ? 0 : 1;
+  }
+  return bad;
+}
+
+// One trace line: the frame, its pose and TF state, the eye's distance, the memory.
+void PrintTrace(const std::string& name, const tv::Scene& scene, const tv::CameraPose& pose,
+  int k, int i, bool inside, bool edit, double live)
+{
+  const double dx = pose.Position[0] - scene.Center[0], dy = pose.Position[1] - scene.Center[1],
+               dz = pose.Position[2] - scene.Center[2];
+  const struct mallinfo2 mi = mallinfo2();
+  std::printf("soak %s: frame %d (pose %d%s, TF %d%s, eye at %.2f radii), resident set %.1f "
+              "MiB, malloc in use %.1f MiB (%.1f MiB of it mmapped)\n",
+    name.c_str(), k + 1, i, inside ? ", inside" : "", i / TFEvery, edit ? " applied" : "",
+    std::sqrt(dx * dx + dy * dy + dz * dz) / scene.Radius, live / 1048576.0,
+    (mi.uordblks + mi.hblkhd) / 1048576.0, mi.hblkhd / 1048576.0);
+}
+
+// The largest growth of the cycles' end values over the first (bytes), and the values in
+// MiB in `ends`.
+double CycleGrowth(const std::vector<double>& cycleEnd, std::string& ends)
+{
+  double worst = 0.0;
+  for (size_t c = 0; c < cycleEnd.size(); ++c)
+  {
+    worst = std::max(worst, cycleEnd[c] - cycleEnd[0]);
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%s%.1f", c ? " " : "", cycleEnd[c] / 1048576.0);
+    ends += buf;
+  }
+  return worst;
+}
+
 class Soak : public testing::TestWithParam<std::string>
 {
 };
@@ -270,22 +341,7 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   }
   ASSERT_TRUE(method->Setup(ctx, error)) << name << ": " << error;
 
-  auto glErrors = [&]() {
-    gl->MakeCurrent();
-    std::string codes;
-    for (int guard = 0; guard < 16; ++guard)
-    {
-      const GLenum e = glGetError();
-      if (e == GL_NO_ERROR)
-      {
-        break;
-      }
-      char buf[16];
-      std::snprintf(buf, sizeof(buf), " 0x%04x", e);
-      codes += buf;
-    }
-    return codes;
-  };
+  auto glErrors = [gl]() { return GLErrorCodes(gl); };
   EXPECT_EQ(glErrors(), "") << "GL errors after setup";
 
   // The pools: `pool` random poses (seeded; every third one inside the mesh, so inside and
@@ -293,12 +349,7 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   std::mt19937 rng(20261212u);
   std::vector<tv::CameraPose> poses;
   std::vector<bool> insidePose;
-  for (int i = 0; i < pool; ++i)
-  {
-    const bool inside = pool > 1 && i % 3 == 1;
-    insidePose.push_back(inside);
-    poses.push_back(RandomPose(scene, bounds, inside, rng));
-  }
+  MakePoses(scene, bounds, pool, rng, poses, insidePose);
   const int tfStates = (pool + TFEvery - 1) / TFEvery;
   TFPool tf(scene.Property, tfStates, rng);
   // TV_SOAK_LEAK_KB: a deliberate leak of that many KiB a frame (written, so resident), to
@@ -328,12 +379,7 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
                          << ": GL errors";
     ASSERT_TRUE(method->ReadImage(img, error)) << name << " frame " << k << ": " << error;
     ASSERT_EQ(img.size(), 4u * Size * Size);
-    long long bad = 0;
-    for (float v : img)
-    {
-      bad += std::isfinite(v) ? 0 : 1;
-    }
-    ASSERT_EQ(bad, 0) << name << " frame " << k << (inside ? " (inside)" : " (outside)")
+    ASSERT_EQ(CountNonFinite(img), 0) << name << " frame " << k << (inside ? " (inside)" : " (outside)")
                       << ": NaN/Inf values in the image";
     if (leakBytes > 0)
     {
@@ -347,14 +393,7 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
     }
     if ((k + 1) % trace == 0)
     {
-      const double dx = pose.Position[0] - scene.Center[0], dy = pose.Position[1] - scene.Center[1],
-                   dz = pose.Position[2] - scene.Center[2];
-      const struct mallinfo2 mi = mallinfo2();
-      std::printf("soak %s: frame %d (pose %d%s, TF %d%s, eye at %.2f radii), resident set %.1f "
-                  "MiB, malloc in use %.1f MiB (%.1f MiB of it mmapped)\n",
-        name.c_str(), k + 1, i, inside ? ", inside" : "", i / TFEvery, edit ? " applied" : "",
-        std::sqrt(dx * dx + dy * dy + dz * dz) / scene.Radius, live / 1048576.0,
-        (mi.uordblks + mi.hblkhd) / 1048576.0, mi.hblkhd / 1048576.0);
+      PrintTrace(name, scene, pose, k, i, inside, edit, live);
     }
   }
   const double seconds =
@@ -364,16 +403,8 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   // driver high-water mark of the schedule has been reached; the end of each later cycle is
   // the same frame again and must not hold more memory than the end of the first.
   ASSERT_GE(cycleEnd.size(), 2u);
-  double worst = 0.0;
   std::string ends;
-  for (size_t c = 0; c < cycleEnd.size(); ++c)
-  {
-    worst = std::max(worst, cycleEnd[c] - cycleEnd[0]);
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%s%.1f", c ? " " : "", cycleEnd[c] / 1048576.0);
-    ends += buf;
-  }
-  const double growthMiB = worst / 1048576.0;
+  const double growthMiB = CycleGrowth(cycleEnd, ends) / 1048576.0;
   std::printf("soak %s: %d frames (%d inside, %d TF edits) in %.1f s, %.1f ms/frame; live "
               "resident set at the end of each cycle: %s MiB (growth over the first %.2f MiB, "
               "bound %.1f; peak of the run %.1f MiB)\n",
