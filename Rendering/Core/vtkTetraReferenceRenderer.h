@@ -115,7 +115,7 @@ public:
   vtkGetMacro(MaxStepsPerRay, vtkIdType);
   ///@}
 
-  /// What to do with the property's isovalues (the values of vtkOpenGLCellProjectionMapper).
+  /// What to do with the property's isovalues (the values of tv::iso::Modes, tvModes.h).
   enum IsoSurfaceModes
   {
     IsoSurfacesOff = 0,        ///< ignore them (default; a new property holds one, 0)
@@ -191,6 +191,7 @@ protected:
   ~vtkTetraReferenceRenderer() override;
 
   bool Prepare() const; // structures for the current mesh, TF for the current property
+  bool CheckInputs();   // what Render needs (false with an error message)
 
   vtkSmartPointer<vtkTetraMesh> Mesh;
   vtkSmartPointer<vtkVolumeProperty> Property;

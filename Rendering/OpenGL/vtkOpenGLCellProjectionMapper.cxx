@@ -28,6 +28,10 @@
 
 vtkStandardNewMacro(vtkOpenGLCellProjectionMapper);
 
+// The public enum mirrors the values the shaders and kernels share.
+static_assert(tv::iso::Mirrors<vtkOpenGLCellProjectionMapper>(),
+  "vtkOpenGLCellProjectionMapper::IsoSurfaceModes mirrors tv::iso::Modes (tvModes.h)");
+
 vtkOpenGLCellProjectionMapper::vtkOpenGLCellProjectionMapper()
   : Resources(new tvCellProjectionResources)
 {

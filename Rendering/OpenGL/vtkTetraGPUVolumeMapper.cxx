@@ -3,6 +3,7 @@
 
 #include "tvBlendModes.h"
 #include "tvClipPlanes.h"
+#include "tvModes.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
@@ -23,23 +24,14 @@
 vtkTetraGPUVolumeMapper::vtkTetraGPUVolumeMapper() = default;
 vtkTetraGPUVolumeMapper::~vtkTetraGPUVolumeMapper() = default;
 
+// The public enum mirrors the values the shaders and kernels share.
+static_assert(tv::integration::Mirrors<vtkTetraGPUVolumeMapper>() &&
+    tv::SameValue(vtkTetraGPUVolumeMapper::Auto, tv::integration::Auto),
+  "vtkTetraGPUVolumeMapper::IntegrationModes mirrors tv::integration::Mode (tvModes.h)");
+
 const char* vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(int mode)
 {
-  switch (mode)
-  {
-    case Auto:
-      return "Auto";
-    case Constant:
-      return "Constant";
-    case PreIntegrated:
-      return "PreIntegrated";
-    case PartialPreIntegrated:
-      return "PartialPreIntegrated";
-    case Exact:
-      return "Exact";
-    default:
-      return "Unknown";
-  }
+  return tv::integration::ModeName(mode);
 }
 
 void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)
