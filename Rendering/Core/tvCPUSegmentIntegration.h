@@ -34,6 +34,12 @@
 #include <cmath>
 #include <vector>
 
+#if defined(__GNUC__)
+#define TV_CPU_INLINE inline __attribute__((always_inline)) // the per-segment hot path
+#else
+#define TV_CPU_INLINE inline
+#endif
+
 namespace tv
 {
 namespace cpu
@@ -43,6 +49,7 @@ constexpr int OccupancyBins = 256;
 struct TransferFunction
 {
   std::vector<float> S, RGB, Tau;
+  std::vector<float> Slope; // per interval i: d(r, g, b, tau) / ds (0 on a zero-width interval)
   bool ClampLow = true, ClampHigh = true;
   bool LowOpaque = false, HighOpaque = false;
   float BinScale = 0.0f;
@@ -58,6 +65,7 @@ struct TransferFunction
     this->ClampLow = tf.GetClampLow();
     this->ClampHigh = tf.GetClampHigh();
     this->Prefix.assign(OccupancyBins + 1, 0);
+    this->Slope.clear();
     if (n == 0)
     {
       return;
@@ -73,6 +81,17 @@ struct TransferFunction
       this->Prefix[b + 1] = this->Prefix[b] + (tf.MaxAttenuation(a, c) > 0.0 ? 1 : 0);
     }
     this->PsiTable = vtkPartialPreIntegrationTable::GetSharedTable();
+    this->Slope.assign(4 * static_cast<size_t>(std::max(n - 1, 0)), 0.0f);
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const double width = static_cast<double>(this->S[i + 1]) - this->S[i];
+      for (int c = 0; c < 4; ++c)
+      {
+        const double a = c < 3 ? this->RGB[3 * i + c] : this->Tau[i];
+        const double b = c < 3 ? this->RGB[3 * i + 3 + c] : this->Tau[i + 1];
+        this->Slope[4 * i + c] = width > 0.0 ? static_cast<float>((b - a) / width) : 0.0f;
+      }
+    }
   }
 
   /// True when the attenuation is zero over the whole range [lo, hi] (or a scalar is NaN).
@@ -104,6 +123,18 @@ struct TransferFunction
       1;
   }
 
+  /// FindInterval(s), checking first the interval `hint` (the last segment's end along a ray).
+  int FindInterval(float s, int hint) const
+  {
+    const int n = static_cast<int>(this->S.size());
+    if (hint >= -1 && hint < n && (hint < 0 || this->S[hint] <= s) &&
+      (hint + 1 >= n || s < this->S[hint + 1]))
+    {
+      return hint;
+    }
+    return this->FindInterval(s);
+  }
+
   // Colour and attenuation at s on interval i (vtkTetraTransferFunction's semantics).
   void At(int i, float s, float rgb[3], float& tau) const
   {
@@ -120,12 +151,28 @@ struct TransferFunction
       tau = (keep || onNode) ? this->Tau[k] : 0.0f;
       return;
     }
-    const float w = this->S[i + 1] > this->S[i] ? (s - this->S[i]) / (this->S[i + 1] - this->S[i]) : 0.0f;
+    if (s == this->S[i + 1] && this->S[i + 1] > this->S[i])
+    {
+      this->AtNode(i + 1, rgb, tau); // the interval's end exactly (its start: d = 0 below)
+      return;
+    }
+    const float d = s - this->S[i];
+    const float* k = this->Slope.data() + 4 * i;
     for (int c = 0; c < 3; ++c)
     {
-      rgb[c] = this->RGB[3 * i + c] * (1.0f - w) + this->RGB[3 * i + 3 + c] * w;
+      rgb[c] = this->RGB[3 * i + c] + d * k[c];
     }
-    tau = this->Tau[i] * (1.0f - w) + this->Tau[i + 1] * w;
+    tau = this->Tau[i] + d * k[3];
+  }
+
+  /// At(i, S[node]) for node i or i + 1 of an interior interval i: the node's own values.
+  void AtNode(int node, float rgb[3], float& tau) const
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = this->RGB[3 * node + c];
+    }
+    tau = this->Tau[node];
   }
 
   void Evaluate(float s, float rgb[3], float& tau) const
@@ -152,16 +199,15 @@ struct TransferFunction
 };
 
 /// 1 - exp(-x) for 0 <= x <= 0.25: Taylor to x^7 (relative error < x^7 / 40320 < 1.6e-9),
-/// in place of expm1f where optical depths are small (most segments of most scenes).
+/// in place of expm1f where optical depths are small (most segments of most scenes). Estrin's
+/// scheme: x (c0 + c1 x + ... + c6 x^6) in 4 dependent steps rather than Horner's 7.
 inline float OneMinusExpSmall(float x)
 {
-  return x *
-    (1.0f -
-      x *
-        (1.0f / 2 -
-          x *
-            (1.0f / 6 -
-              x * (1.0f / 24 - x * (1.0f / 120 - x * (1.0f / 720 - x * (1.0f / 5040)))))));
+  const float x2 = x * x, x4 = x2 * x2;
+  const float p01 = 1.0f - x * (1.0f / 2), p23 = 1.0f / 6 - x * (1.0f / 24);
+  const float p45 = 1.0f / 120 - x * (1.0f / 720);
+  const float p = p01 + x2 * p23 + x4 * (p45 + x2 * (1.0f / 5040));
+  return x * p;
 }
 
 constexpr float SmallDepth = 0.25f; // where OneMinusExpSmall replaces expm1f
@@ -173,7 +219,7 @@ inline float OneMinusExp(float x)
 }
 
 /// 1 - psi(D_f, D_b) (D >= 0).
-inline float OneMinusPsi(float Df, float Db)
+TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
 {
   const float q = Db - Df;
   const float m = std::max(Df, Db);
@@ -210,12 +256,15 @@ inline float OneMinusPsi(float Df, float Db)
 }
 
 /// One linear piece, premultiplied (front values first).
-inline void IntegratePiece(const TransferFunction& tf, bool table, const float cf[3],
+TV_CPU_INLINE void IntegratePiece(const TransferFunction& tf, bool table, const float cf[3],
   const float cb[3], float tauf, float taub, float length, float out[4])
 {
   const float Df = std::max(tauf, 0.0f) * length;
   const float Db = std::max(taub, 0.0f) * length;
-  const float alpha = OneMinusExp(0.5f * (Df + Db)); // 1 - zeta
+  const float x = 0.5f * (Df + Db);
+  // 1 - zeta; below 1e-3 (most pieces of thin media) Taylor to x^4 (relative error < 1e-14).
+  const float alpha = x < 1e-3f ? x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24))))
+                                : OneMinusExp(x);
   const float a = table ? 1.0f - tf.TablePsi(Df, Db) : OneMinusPsi(Df, Db);
   const float b = alpha - a; // psi - zeta
   for (int i = 0; i < 3; ++i)
@@ -236,10 +285,11 @@ inline void Composite(float acc[4], const float seg[4])
 
 /**
  * The segment sf -> sb of length L in mode (tv::CPURayCaster::Modes values: 1 Constant,
- * 3 PartialPreIntegrated, 4 Exact). False (out untouched) when it is transparent.
+ * 3 PartialPreIntegrated, 4 Exact). False (out untouched) when it is transparent. hint: the
+ * TF interval of sf if known (FindInterval's), updated to that of sb (-2: unknown).
  */
-inline bool IntegrateSegment(
-  const TransferFunction& tf, int mode, float sf, float sb, float length, float out[4])
+TV_CPU_INLINE bool IntegrateSegment(const TransferFunction& tf, int mode, float sf, float sb,
+  float length, float out[4], int& hint)
 {
   if (!(length > 0.0f) || tf.Transparent(std::min(sf, sb), std::max(sf, sb)))
   {
@@ -263,12 +313,13 @@ inline bool IntegrateSegment(
   out[0] = out[1] = out[2] = out[3] = 0.0f;
   const int n = static_cast<int>(tf.S.size());
   const float ds = sb - sf;
-  int i = tf.FindInterval(sf);
+  int i = tf.FindInterval(sf, hint);
   if (ds == 0.0f)
   {
     float c[3], tau;
     tf.At(i, sf, c, tau);
     IntegratePiece(tf, table, c, c, tau, tau, length, out);
+    hint = i;
     return true;
   }
   const float perScalar = length / std::fabs(ds);
@@ -280,15 +331,10 @@ inline bool IntegrateSegment(
   float s0 = sf;
   for (int guard = 0; guard <= n + 1; ++guard)
   {
-    float edge;
-    if (dir > 0)
-    {
-      edge = (i + 1 < n) ? std::min(tf.S[i + 1], sb) : sb;
-    }
-    else
-    {
-      edge = (i >= 0) ? std::max(tf.S[i], sb) : sb;
-    }
+    // The piece's end: the interval's node in the walk's direction, or sb.
+    const int node = dir > 0 ? i + 1 : i;
+    const bool inside = node >= 0 && node < n;
+    const float edge = !inside ? sb : (dir > 0 ? std::min(tf.S[node], sb) : std::max(tf.S[node], sb));
     const float pieceLength = std::fabs(edge - s0) * perScalar;
     if (pieceLength > 0.0f)
     {
@@ -308,17 +354,27 @@ inline bool IntegrateSegment(
     s0 = edge;
     i += dir;
   }
+  hint = i;
   return true;
 }
+
+/// IntegrateSegment with no interval hint.
+inline bool IntegrateSegment(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float out[4])
+{
+  int hint = -2;
+  return IntegrateSegment(tf, mode, sf, sb, length, out, hint);
+}
+
 /**
  * The segment integrated as IntegrateSegment and composited behind acc (premultiplied,
  * front to back). False (acc untouched) when the segment is transparent.
  */
-inline bool IntegrateAndComposite(
-  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4])
+TV_CPU_INLINE bool IntegrateAndComposite(const TransferFunction& tf, int mode, float sf,
+  float sb, float length, float acc[4], int& hint)
 {
   float piece[4];
-  if (!IntegrateSegment(tf, mode, sf, sb, length, piece))
+  if (!IntegrateSegment(tf, mode, sf, sb, length, piece, hint))
   {
     return false;
   }

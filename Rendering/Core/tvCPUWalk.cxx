@@ -56,7 +56,6 @@ bool RayWalker::SetRay(
     this->E[2][k] = static_cast<float>(d[k]);
     this->Dd[k] = this->E[2][k];
   }
-  std::fill(this->CachedId, this->CachedId + 4, -1);
   zmin = (tmin - this->Tc) * this->Len;
   zmax = (tmax - this->Tc) * this->Len;
   return true;
@@ -74,6 +73,7 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   const float stop = static_cast<float>(std::min(termination, 2.0));
   const bool blending = C.Blending();
   this->Acc = tv::blend::Accumulator();
+  int hint = -2; // the TF interval of the last segment's end
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1) {
       if (segs)
@@ -87,7 +87,8 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
         return false;
       }
       // The segment's integration and its compositing: the one call per segment.
-      return cpu::IntegrateAndComposite(C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba) &&
+      return cpu::IntegrateAndComposite(
+               C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
         rgba[3] >= stop;
     });
   if (blending)

@@ -138,36 +138,27 @@ struct RayWalker
     return s;
   }
 
-  // The vertices of the last tet loaded, in the frame: a step into a neighbour transforms
-  // only the vertex it does not share (ToFrame is deterministic, so the values are the same).
-  mutable int32_t CachedId[4] = { -1, -1, -1, -1 };
-  mutable float Cached[4][3];
-
+  // Every vertex is transformed on every visit (no cache of the last tet's vertices: its
+  // lookup cost more in mispredicted branches than the transform); ToFrame is deterministic,
+  // so a vertex has the same frame coordinates in every tet and boundary face.
   void LoadTet(vtkIdType t, double side[4][4], double z[4], int32_t nb[4]) const
   {
     const CPURayCaster::TetRecord& r = C.Tets[t];
+#if defined(__GNUC__)
+    // The next tet is one of the neighbours: fetch their records while this one is worked
+    // on (the walk is a chain of dependent loads otherwise).
+    for (int k = 0; k < 4; ++k)
+    {
+      __builtin_prefetch(C.Tets.data() + (r.N[k] >= 0 ? (r.N[k] >> 2) : t));
+    }
+#endif
     float X[4][3];
     for (int k = 0; k < 4; ++k)
     {
-      const int32_t id = r.V[k];
-      int j = 0;
-      while (j < 4 && this->CachedId[j] != id)
-      {
-        ++j;
-      }
-      if (j < 4)
-      {
-        std::copy(this->Cached[j], this->Cached[j] + 3, X[k]);
-      }
-      else
-      {
-        this->ToFrame(id, X[k]);
-      }
+      this->ToFrame(r.V[k], X[k]);
       z[k] = X[k][2];
       nb[k] = r.N[k] >= 0 ? (r.N[k] >> 2) : -1;
     }
-    std::copy(r.V, r.V + 4, this->CachedId);
-    std::copy(&X[0][0], &X[0][0] + 12, &this->Cached[0][0]);
     for (int i = 0; i < 4; ++i)
     {
       side[i][i] = 0.0;

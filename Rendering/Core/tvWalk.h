@@ -37,6 +37,12 @@
 #include <cmath>
 #include <cstdint>
 
+#if defined(__GNUC__)
+#define TV_WALK_INLINE inline __attribute__((always_inline)) // once per step
+#else
+#define TV_WALK_INLINE inline
+#endif
+
 namespace tv
 {
 namespace walk
@@ -138,7 +144,7 @@ vtkIdType Locate(const tv::BVH& tree, const double x[3], double floor, double go
 }
 
 /// The sides of face f's edges in its winding.
-inline void FaceSides(const double side[4][4], int f, double e[3])
+TV_WALK_INLINE void FaceSides(const double side[4][4], int f, double e[3])
 {
   const int* fv = vtkTetraMesh::FaceVertex[f];
   e[0] = side[fv[0]][fv[1]];
@@ -151,7 +157,7 @@ inline void FaceSides(const double side[4][4], int f, double e[3])
  * crossing's barycentric weights w (of the face's vertices in FaceVertex order); -1 when
  * every way out leads back into the chain. nb: the neighbours' tet ids (-1: boundary).
  */
-inline int ExitFace(
+TV_WALK_INLINE int ExitFace(
   const double side[4][4], int entry, const int32_t nb[4], const Chain& chain, double w[3])
 {
   // The ray leaves through the other layer of faces than the one it entered by: for a
@@ -171,17 +177,19 @@ inline int ExitFace(
   // (the unique best key of the rules below).
   if (out == tv::Crossing::Leaving)
   {
-    int only = -1, count = 0;
+    // The faces left through their interior, as a bit mask (no data-dependent branches).
+    unsigned mask = 0;
     for (int f = 0; f < 4; ++f)
     {
       FaceSides(side, f, e);
-      if (f != entry && e[0] > 0.0 && e[1] > 0.0 && e[2] > 0.0)
-      {
-        only = f;
-        ++count;
-      }
+      mask |= static_cast<unsigned>((e[0] > 0.0) & (e[1] > 0.0) & (e[2] > 0.0)) << f;
     }
-    if (count == 1 && (nb[only] < 0 || !chain.Has(nb[only])))
+    if (entry >= 0)
+    {
+      mask &= ~(1u << entry);
+    }
+    const int only = (mask & 1u) ? 0 : ((mask & 2u) ? 1 : ((mask & 4u) ? 2 : 3));
+    if (mask != 0 && (mask & (mask - 1)) == 0 && (nb[only] < 0 || !chain.Has(nb[only])))
     {
       FaceSides(side, only, e);
       tv::CrossingWeights(e[0], e[1], e[2], w);
@@ -309,7 +317,7 @@ struct State
  * Returns f, or -1 when lost (every way out leads back into the chain).
  */
 template <class G>
-int Step(const G& g, const Chain& chain, const State<typename G::Real>& st, double zmax,
+TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::Real>& st, double zmax,
   double& ze, typename G::Real& se, bool& last, int32_t nb[4])
 {
   using Real = typename G::Real;
