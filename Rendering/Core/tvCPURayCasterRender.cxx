@@ -112,6 +112,10 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
   const int w = fr.Width, h = fr.Height;
   if (w <= 0 || h <= 0 || !fr.RGBA || !fr.InverseComposite || I.Tets.empty())
   {
+    if (w > 0 && h > 0 && fr.RGBA)
+    {
+      std::fill(fr.RGBA, fr.RGBA + 4 * static_cast<size_t>(w) * h, 0.0f); // nothing to draw
+    }
     return 0;
   }
   const Unprojector unproject{ fr.InverseComposite };

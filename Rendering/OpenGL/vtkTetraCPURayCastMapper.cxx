@@ -181,15 +181,16 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   // The depth of what is already drawn: every ray ends there.
-  std::vector<float> full(static_cast<size_t>(vw) * vh);
+  // (The buffers keep their size between frames: no allocation or clearing per frame; the
+  // kernel writes every pixel of the image.)
+  std::vector<float>& full = this->WindowDepth;
+  full.resize(static_cast<size_t>(vw) * vh);
   ren->GetRenderWindow()->GetZbufferData(x0, y0, x0 + vw - 1, y0 + vh - 1, full.data());
-  if (w == vw && h == vh)
-  {
-    this->Depth.swap(full);
-  }
-  else
+  const float* depth = full.data();
+  if (w != vw || h != vh)
   {
     this->Depth.resize(static_cast<size_t>(w) * h);
+    depth = this->Depth.data();
     for (int j = 0; j < h; ++j)
     {
       const int fj = std::min(vh - 1, static_cast<int>((j + 0.5) * vh / h));
@@ -200,12 +201,12 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
     }
   }
-  this->Image.assign(static_cast<size_t>(w) * h * 4, 0.0f);
+  this->Image.resize(static_cast<size_t>(w) * h * 4);
   tv::CPURayCaster::Frame f;
   f.InverseComposite = m;
   f.Width = w;
   f.Height = h;
-  f.WindowDepth = this->Depth.data();
+  f.WindowDepth = depth;
   f.RGBA = this->Image.data();
   f.Mode = this->LastIntegrationMode == Constant
     ? tv::CPURayCaster::Constant

@@ -145,6 +145,7 @@ protected:
   vtkWindow* QuadWindow = nullptr;
   std::vector<float> Image;
   std::vector<float> Depth;
+  std::vector<float> WindowDepth; // the viewport's depth, kept between frames (no reallocation)
 
 private:
   vtkTetraCPURayCastMapper(const vtkTetraCPURayCastMapper&) = delete;
