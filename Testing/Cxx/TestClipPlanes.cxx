@@ -71,6 +71,20 @@ void InsideView(vtkCamera* cam, vtkPlaneCollection* planes)
   planes->AddItem(MakePlane(0.5, 0.5, 0.45, 0.3, 0.2, 1.0));
 }
 
+/// The per-method tests' two views: outside (aimed at the box, MethodPlanes()) or inside
+/// (InsideView and its plane). Returns the view's planes.
+vtkSmartPointer<vtkPlaneCollection> PlaceCamera(vtkCamera* cam, bool inside)
+{
+  if (!inside)
+  {
+    AimAtTheBox(cam);
+    return MethodPlanes();
+  }
+  auto planes = vtkSmartPointer<vtkPlaneCollection>::New();
+  InsideView(cam, planes);
+  return planes;
+}
+
 /// The reference image with planes, a blend mode and an isosurface mode.
 std::vector<float> Reference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
   int h, vtkPlaneCollection* planes, int mode = 0, int iso = 0)
@@ -453,16 +467,7 @@ TEST(ClipCPURayCaster, MatchesTheReference)
   for (int inside = 0; inside < 2; ++inside)
   {
     vtkNew<vtkCamera> cam;
-    vtkSmartPointer<vtkPlaneCollection> planes = MethodPlanes();
-    if (inside)
-    {
-      planes = vtkSmartPointer<vtkPlaneCollection>::New();
-      InsideView(cam, planes);
-    }
-    else
-    {
-      AimAtTheBox(cam);
-    }
+    vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
     for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
     {
       const std::string what = std::string("cpu ") + (inside ? "inside " : "outside ") +
@@ -505,16 +510,7 @@ TEST(ClipRayCastMapper, MatchesTheReference)
         m->CaptureFloatImageOn();
         tvtest::Viewer v(m, prop, W, H);
         vtkCamera* cam = v.Renderer->GetActiveCamera();
-        vtkSmartPointer<vtkPlaneCollection> planes = MethodPlanes();
-        if (inside)
-        {
-          planes = vtkSmartPointer<vtkPlaneCollection>::New();
-          InsideView(cam, planes);
-        }
-        else
-        {
-          AimAtTheBox(cam);
-        }
+        vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
         m->SetClippingPlanes(planes);
         v.Window->Render();
         ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
@@ -546,16 +542,7 @@ TEST(ClipCellProjection, MatchesTheReference)
       m->CaptureFloatImageOn();
       tvtest::Viewer v(m, prop, W, H);
       vtkCamera* cam = v.Renderer->GetActiveCamera();
-      vtkSmartPointer<vtkPlaneCollection> planes = MethodPlanes();
-      if (inside)
-      {
-        planes = vtkSmartPointer<vtkPlaneCollection>::New();
-        InsideView(cam, planes);
-      }
-      else
-      {
-        AimAtTheBox(cam);
-      }
+      vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
       m->SetClippingPlanes(planes);
       v.Window->Render();
       ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
