@@ -49,6 +49,23 @@ tv::clip::Planes ToPlanes(vtkPlaneCollection* c)
   return p;
 }
 
+/// Six planes keeping the box [b0, b1] x [b2, b3] x [b4, b5].
+vtkSmartPointer<vtkPlaneCollection> BoxPlanes(const double b[6])
+{
+  auto c = vtkSmartPointer<vtkPlaneCollection>::New();
+  for (int a = 0; a < 3; ++a)
+  {
+    double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
+    o[a] = b[2 * a];
+    n[a] = 1.0;
+    c->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
+    o[a] = b[2 * a + 1];
+    n[a] = -1.0;
+    c->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
+  }
+  return c;
+}
+
 /// The planes of the per-method tests: an oblique plane through the box's centre that keeps
 /// the half away from the camera (rays start inside the mesh), and x <= 0.8.
 vtkSmartPointer<vtkPlaneCollection> MethodPlanes()
@@ -179,17 +196,7 @@ TEST(ClipKernel, APlaneParallelToTheRayKeepsAllOrNothing)
 TEST(ClipKernel, SixPlanesMakeABox)
 {
   const double b[6] = { 0.2, 0.7, 0.1, 0.9, 0.3, 0.6 };
-  vtkNew<vtkPlaneCollection> c;
-  for (int a = 0; a < 3; ++a)
-  {
-    double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
-    o[a] = b[2 * a];
-    n[a] = 1.0;
-    c->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
-    o[a] = b[2 * a + 1];
-    n[a] = -1.0;
-    c->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
-  }
+  vtkSmartPointer<vtkPlaneCollection> c = BoxPlanes(b);
   const tv::clip::Planes p = ToPlanes(c);
   ASSERT_EQ(p.Count, 6);
   std::mt19937 rng(7);
@@ -410,17 +417,7 @@ TEST(ClipReference, ParallelPlaneAndSixPlaneBox)
   // Six planes making the box [0.2, 0.7] x [0.1, 0.9] x [0.3, 0.6]: an oblique ray through it
   // integrates over its chord in that box.
   const double b[6] = { 0.2, 0.7, 0.1, 0.9, 0.3, 0.6 };
-  vtkNew<vtkPlaneCollection> box;
-  for (int a = 0; a < 3; ++a)
-  {
-    double o[3] = { 0, 0, 0 }, n[3] = { 0, 0, 0 };
-    o[a] = b[2 * a];
-    n[a] = 1.0;
-    box->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
-    o[a] = b[2 * a + 1];
-    n[a] = -1.0;
-    box->AddItem(MakePlane(o[0], o[1], o[2], n[0], n[1], n[2]));
-  }
+  vtkSmartPointer<vtkPlaneCollection> box = BoxPlanes(b);
   const double o[3] = { 0.3, 0.3, -0.5 }, e[3] = { 0.6, 0.7, 1.5 };
   const double dd[3] = { e[0] - o[0], e[1] - o[1], e[2] - o[2] };
   RefPixel(r, box, tv::blend::Composite, o, dd, rgba);
