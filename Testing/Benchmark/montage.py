@@ -85,15 +85,18 @@ def label_of(res):
     return [name, second]
 
 
-def tile(res, images, ref, gain, w, h):
+def image_path(images, scene, method):
+    return os.path.join(images, "%s-%s.png" % (scene, method))
+
+
+def tile(res, img, ref, gain, w, h):
     """The label over the image over the error image (or the reason, for a method that did
-    not run)."""
+    not run); `img` is the method's image, None where it has none."""
     col = [text_block(label_of(res), w, LABEL_H)]
-    path = os.path.join(images, "%s-%s.png" % (res["scene"], res["method"]))
-    if res.get("status") == "ok" and os.path.exists(path):
-        img = read_png(path)
+    if img is not None:
         if img.shape[:2] != (h, w):
-            raise SystemExit("%s is %dx%d, not %dx%d" % (path, img.shape[1], img.shape[0], w, h))
+            raise SystemExit("%s is %dx%d, not %dx%d" % (
+                image_path("", res["scene"], res["method"]), img.shape[1], img.shape[0], w, h))
         col.append(img)
         if ref is not None and res["method"] != "reference":
             col.append(np.clip(np.abs(img - ref) * gain, 0, 255))
@@ -106,19 +109,23 @@ def tile(res, images, ref, gain, w, h):
 
 
 def montage(scene, images, gain, columns):
-    results = [dict(r, scene=scene["name"]) for r in scene.get("results", [])]
+    name = scene["name"]
+    results = [dict(r, scene=name) for r in scene.get("results", [])]
     results.sort(key=lambda r: r.get("method") != "reference")
-    ref_path = os.path.join(images, "%s-reference.png" % scene["name"])
-    ref = read_png(ref_path) if os.path.exists(ref_path) else None
-    first = next((os.path.join(images, "%s-%s.png" % (scene["name"], r["method"]))
-                  for r in results if r.get("status") == "ok"
-                  and os.path.exists(os.path.join(images, "%s-%s.png" % (scene["name"],
-                                                                          r["method"])))),
-                 None)
-    if first is None:
+    # Each image read once: the methods that ran and wrote one, and the reference.
+    imgs = {}
+    for r in results:
+        path = image_path(images, name, r["method"])
+        if r.get("status") == "ok" and os.path.exists(path):
+            imgs[r["method"]] = read_png(path)
+    if not imgs:
         return None
-    h, w, _ = read_png(first).shape
-    tiles = [tile(r, images, ref, gain, w, h) for r in results]
+    ref_path = image_path(images, name, "reference")
+    ref = imgs.get("reference")
+    if ref is None and os.path.exists(ref_path):
+        ref = read_png(ref_path)
+    h, w, _ = next(iter(imgs.values())).shape
+    tiles = [tile(r, imgs.get(r["method"]), ref, gain, w, h) for r in results]
     columns = min(columns, len(tiles))
     th = LABEL_H + 2 * h
     rows = []
@@ -131,7 +138,7 @@ def montage(scene, images, gain, columns):
             parts += [t, gap]
         rows.append(np.concatenate(parts[:-1], axis=1))
         rows.append(np.full((GAP, rows[-1].shape[1], 3), 96.0))
-    out = os.path.join(images, "%s-montage.png" % scene["name"])
+    out = image_path(images, name, "montage")
     write_png(out, np.concatenate(rows[:-1], axis=0))
     return out
 
