@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="representations">
     <!-- ParaView's unstructured-grid volume representation (all its properties, subproxies
-         and its SI class) with the TetraVolume mapper and two more properties. -->
+         and its SI class) with the TetraVolume mapper and three more properties. -->
     <RepresentationProxy name="TetraVolumeRepresentation"
                          class="vtkTetraVolumeRepresentation"
                          processes="client|renderserver|dataserver"
@@ -49,6 +49,28 @@
           the transfer function needs.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BlendMode"
+                         command="SetBlendMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Composite" />
+          <Entry value="1" text="Maximum Intensity" />
+          <Entry value="2" text="Minimum Intensity" />
+          <Entry value="3" text="Average Intensity" />
+          <Entry value="4" text="Additive" />
+        </EnumerationDomain>
+        <Documentation>
+          How the samples along a ray combine, as for the Volume representation of image
+          data (vtkVolumeMapper::BlendModes): Composite (emission and absorption),
+          Maximum / Minimum Intensity (the transfer functions at the largest / smallest
+          scalar on the ray), Average Intensity (colour times opacity averaged over the
+          ray's length in the mesh), Additive (the integral of opacity), exact per cell.
+          Ray Cast and CPU Ray Cast draw every mode; Cell Projection draws Composite only
+          and reports the others as an error; Auto draws them with the CPU ray caster
+          (the reason is logged).
+        </Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -71,6 +93,7 @@
           <PropertyGroup label="Tetra Volume">
             <Property name="Method" />
             <Property name="Integration" />
+            <Property name="BlendMode" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraVolumeRepresentation.h"
 
-#include "vtkAbstractVolumeMapper.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCommunicator.h"
@@ -26,90 +25,63 @@
 #include "vtkPartitionedDataSet.h"
 #include "tvPlaneSplit.h"
 #include "vtkVersionMacros.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-// ============================================================================================
-// The mapper behind 'Tetra Volume': vtkTetraVolumeMapper. The properties' values pass
-// unchanged: Method 0 Auto, 1 Ray Cast, 2 Cell Projection, 3 CPU Ray Cast
-// (vtkTetraVolumeMapper::Methods);
-// Integration 0..4 (vtkTetraGPUVolumeMapper::IntegrationModes).
-// ============================================================================================
-vtkAbstractVolumeMapper* vtkTetraVolumeRepresentation::CreateTetraVolumeMapper()
-{
-  return vtkTetraVolumeMapper::New();
-}
-
-void vtkTetraVolumeRepresentation::ApplyScalarRange(
-  vtkAbstractVolumeMapper* mapper, const double* range)
-{
-  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
-  {
-    if (range)
-    {
-      m->SetScalarRangeOverride(range[0], range[1]);
-    }
-    else
-    {
-      m->ClearScalarRangeOverride();
-    }
-  }
-}
-
-void vtkTetraVolumeRepresentation::ApplyTetraVolumeSettings(
-  vtkAbstractVolumeMapper* mapper, int method, int mode)
-{
-  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(mapper))
-  {
-    m->SetMethod(method);
-    m->SetIntegrationMode(mode);
-  }
-}
-// ============================================================================================
+// The properties' values pass to vtkTetraVolumeMapper unchanged: Method 0 Auto, 1 Ray Cast,
+// 2 Cell Projection, 3 CPU Ray Cast (vtkTetraVolumeMapper::Methods); Integration 0..4
+// (vtkTetraGPUVolumeMapper::IntegrationModes); BlendMode 0..4 (vtkVolumeMapper::BlendModes).
+static_assert(int(vtkTetraVolumeRepresentation::METHOD_CPU_RAY_CAST) ==
+    int(vtkTetraVolumeMapper::CPURayCast),
+  "Method values are vtkTetraVolumeMapper::Methods");
+static_assert(int(vtkTetraVolumeRepresentation::INTEGRATION_EXACT) ==
+    int(vtkTetraGPUVolumeMapper::Exact),
+  "Integration values are vtkTetraGPUVolumeMapper::IntegrationModes");
+static_assert(int(vtkTetraVolumeRepresentation::BLEND_ADDITIVE) ==
+    int(vtkVolumeMapper::ADDITIVE_BLEND),
+  "BlendMode values are vtkVolumeMapper::BlendModes");
 
 vtkStandardNewMacro(vtkTetraVolumeRepresentation);
 
 vtkTetraVolumeRepresentation::vtkTetraVolumeRepresentation()
+  : TetraMapper(vtkSmartPointer<vtkTetraVolumeMapper>::New())
 {
-  this->TetraMapper = CreateTetraVolumeMapper();
-  if (this->TetraMapper)
-  {
-    this->AddVolumeMapper(TetraMapperName(), this->TetraMapper);
-    this->Superclass::SetActiveVolumeMapper(TetraMapperName());
-  }
+  this->AddVolumeMapper(TetraMapperName(), this->TetraMapper);
+  this->Superclass::SetActiveVolumeMapper(TetraMapperName());
 }
 
-vtkTetraVolumeRepresentation::~vtkTetraVolumeRepresentation()
-{
-  if (this->TetraMapper)
-  {
-    this->TetraMapper->Delete(); // the superclass's map holds its own reference
-    this->TetraMapper = nullptr;
-  }
-}
+vtkTetraVolumeRepresentation::~vtkTetraVolumeRepresentation() = default;
 
-void vtkTetraVolumeRepresentation::SetActiveVolumeMapper(const char* name)
+void vtkTetraVolumeRepresentation::SetActiveVolumeMapper(const char*)
 {
-  this->Superclass::SetActiveVolumeMapper(this->TetraMapper ? TetraMapperName() : name);
+  this->Superclass::SetActiveVolumeMapper(TetraMapperName());
 }
 
 void vtkTetraVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
-  if (this->TetraMapper)
+  this->TetraMapper->SetMethod(this->Method);
+  this->TetraMapper->SetIntegrationMode(this->IntegrationMode);
+  this->TetraMapper->SetBlendMode(this->BlendMode);
+  // The global range, while it is the range of the array being rendered (an array chosen
+  // since the last redistribution falls back on each piece's own range).
+  std::string name;
+  int association = -1;
+  this->GetRenderedArray(name, association);
+  const bool valid = this->GlobalScalarRangeValid && name == this->GlobalScalarRangeArray &&
+    association == this->GlobalScalarRangeAssociation;
+  if (valid)
   {
-    ApplyTetraVolumeSettings(this->TetraMapper, this->Method, this->IntegrationMode);
-    // The global range, while it is the range of the array being rendered (an array chosen
-    // since the last redistribution falls back on each piece's own range).
-    std::string name;
-    int association = -1;
-    this->GetRenderedArray(name, association);
-    const bool valid = this->GlobalScalarRangeValid && name == this->GlobalScalarRangeArray &&
-      association == this->GlobalScalarRangeAssociation;
-    ApplyScalarRange(this->TetraMapper, valid ? this->GlobalScalarRange : nullptr);
+    this->TetraMapper->SetScalarRangeOverride(
+      this->GlobalScalarRange[0], this->GlobalScalarRange[1]);
+  }
+  else
+  {
+    this->TetraMapper->ClearScalarRangeOverride();
   }
 }
 
@@ -487,13 +459,10 @@ void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Method: " << this->Method << "\n";
   os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
-  os << indent << "UsesTetraVolumeMapper: " << this->GetUsesTetraVolumeMapper() << "\n";
-  if (auto* m = vtkTetraVolumeMapper::SafeDownCast(this->TetraMapper))
-  {
-    // What the mapper drew the last frame with (vtkTetraVolumeMapper::Methods) and why.
-    os << indent << "LastMethod: " << m->GetLastMethod() << "\n";
-    os << indent << "LastFallbackReason: " << m->GetLastFallbackReason() << "\n";
-  }
+  os << indent << "BlendMode: " << this->BlendMode << "\n";
+  // What the mapper drew the last frame with (vtkTetraVolumeMapper::Methods) and why.
+  os << indent << "LastMethod: " << this->TetraMapper->GetLastMethod() << "\n";
+  os << indent << "LastFallbackReason: " << this->TetraMapper->GetLastFallbackReason() << "\n";
   os << indent << "CellsBeforeRedistribution: " << this->CellsBeforeRedistribution << "\n";
   os << indent << "CellsAfterSplit: " << this->CellsAfterSplit << "\n";
   os << indent << "CellsAfterRedistribution: " << this->CellsAfterRedistribution << "\n";

@@ -4,11 +4,14 @@
  * @brief   ParaView representation "Tetra Volume": unstructured grids through TetraVolume
  *
  * A vtkUnstructuredGridVolumeRepresentation (ParaView 5.11) whose volume mapper is
- * TetraVolume's vtkTetraVolumeMapper, with two more properties:
+ * TetraVolume's vtkTetraVolumeMapper, with three more properties:
  *
  * - Method: Auto, Ray Cast, Cell Projection, CPU Ray Cast (vtkTetraVolumeMapper::SetMethod);
  * - Integration: Auto, Constant, Pre-Integrated, Partial Pre-Integrated, Exact
- *   (vtkTetraVolumeMapper::SetIntegrationMode).
+ *   (vtkTetraVolumeMapper::SetIntegrationMode);
+ * - BlendMode: Composite, Maximum Intensity, Minimum Intensity, Average Intensity, Additive
+ *   (vtkVolumeMapper::BlendModes, as the 'Volume' representation of image data offers them;
+ *   vtkTetraVolumeMapper::SetBlendMode).
  *
  * Everything else is the superclass's: non-tetrahedral cells are tetrahedralized by its
  * vtkVolumeRepresentationPreprocessor, the colour and opacity come from ParaView's colour
@@ -27,11 +30,8 @@
  * (vtkTetraVolumeMapper::SetScalarRangeOverride), so every rank builds the transfer function
  * a serial render of the whole data builds.
  *
- * The mapper is made in one place, CreateTetraVolumeMapper() (see the .cxx). While it
- * returns nullptr (vtkTetraVolumeMapper not yet in the module), the representation renders
- * with the superclass's mapper, the one ParaView's own "Volume" representation uses
- * (vtkProjectedTetrahedraMapper), and Method / Integration are only stored;
- * GetUsesTetraVolumeMapper() says which case holds.
+ * The mapper is registered with the superclass (AddVolumeMapper) under TetraMapperName() and
+ * kept active: ParaView's own mappers are never selected.
  */
 #ifndef vtkTetraVolumeRepresentation_h
 #define vtkTetraVolumeRepresentation_h
@@ -44,8 +44,8 @@
 
 #include <string> // for GlobalScalarRangeArray
 
-class vtkAbstractVolumeMapper;
 class vtkMultiProcessController;
+class vtkTetraVolumeMapper;
 
 class VTKTETRAVOLUMEREPRESENTATION_EXPORT vtkTetraVolumeRepresentation
   : public vtkUnstructuredGridVolumeRepresentation
@@ -72,19 +72,27 @@ public:
     INTEGRATION_EXACT = 4
   };
 
+  enum BlendModeValue
+  {
+    BLEND_COMPOSITE = 0,
+    BLEND_MAXIMUM_INTENSITY = 1,
+    BLEND_MINIMUM_INTENSITY = 2,
+    BLEND_AVERAGE_INTENSITY = 3,
+    BLEND_ADDITIVE = 4
+  };
+
   ///@{
-  /// Method and integration of the TetraVolume mapper (stored only while there is none).
+  /// Method, integration and blend mode of the TetraVolume mapper.
   vtkSetClampMacro(Method, int, METHOD_AUTO, METHOD_CPU_RAY_CAST);
   vtkGetMacro(Method, int);
   vtkSetClampMacro(IntegrationMode, int, INTEGRATION_AUTO, INTEGRATION_EXACT);
   vtkGetMacro(IntegrationMode, int);
+  vtkSetClampMacro(BlendMode, int, BLEND_COMPOSITE, BLEND_ADDITIVE);
+  vtkGetMacro(BlendMode, int);
   ///@}
 
-  /// 1 when the volume is drawn by vtkTetraVolumeMapper, 0 on the fallback mapper.
-  int GetUsesTetraVolumeMapper() const { return this->TetraMapper ? 1 : 0; }
-
-  /// Keeps the TetraVolume mapper active; ParaView's SelectMapper (inherited from the base
-  /// proxy, not exposed) only chooses among ParaView's mappers on the fallback.
+  /// Keeps the TetraVolume mapper active whatever name is asked for: ParaView's
+  /// SelectMapper (inherited from the base proxy, not exposed) would choose one of its own.
   void SetActiveVolumeMapper(const char* name) override;
 
   /// The name under which the TetraVolume mapper is registered (AddVolumeMapper).
@@ -105,7 +113,8 @@ protected:
   vtkTetraVolumeRepresentation();
   ~vtkTetraVolumeRepresentation() override;
 
-  /// Superclass's parameters (array, scalar mode, property), then Method / Integration.
+  /// Superclass's parameters (array, scalar mode, property), then Method / Integration /
+  /// BlendMode and the global scalar range.
   void UpdateMapperParameters() override;
 
   /// Superclass (preprocessor), then, in parallel, RedistributeForOrderedCompositing.
@@ -116,21 +125,15 @@ protected:
   /// changes the calls made. Sets DistributedPiece and RankBox.
   void RedistributeForOrderedCompositing();
 
-  /// The TetraVolume mapper, or nullptr while the module has none (see the .cxx).
-  static vtkAbstractVolumeMapper* CreateTetraVolumeMapper();
-  /// Give the mapper made by CreateTetraVolumeMapper the scalar range to build its transfer
-  /// function over (nullptr: its input's own range).
-  static void ApplyScalarRange(vtkAbstractVolumeMapper* mapper, const double* range);
   /// The array the superclass tells the mapper to render (empty name, -1: none).
   void GetRenderedArray(std::string& name, int& association);
   /// Collective: the range of the rendered array over every rank's piece (GlobalScalarRange).
   void ReduceScalarRange(vtkMultiProcessController* controller, vtkUnstructuredGrid* piece);
-  /// Push Method / Integration to the mapper made by CreateTetraVolumeMapper.
-  static void ApplyTetraVolumeSettings(vtkAbstractVolumeMapper* mapper, int method, int mode);
 
   int Method = METHOD_AUTO;
   int IntegrationMode = INTEGRATION_AUTO;
-  vtkAbstractVolumeMapper* TetraMapper = nullptr;
+  int BlendMode = BLEND_COMPOSITE;
+  vtkSmartPointer<vtkTetraVolumeMapper> TetraMapper;
   vtkSmartPointer<vtkUnstructuredGrid> DistributedPiece;
   vtkBoundingBox RankBox;
   vtkIdType CellsBeforeRedistribution = 0;

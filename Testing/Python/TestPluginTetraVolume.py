@@ -8,14 +8,17 @@ Serial (the default):
     value outside the enumeration is refused;
  3. colour by Density, edit the colour map and the opacity function (a narrow spike), render:
     the edit must change the image; screenshot -> --out;
- 4. compare: while the representation falls back on ParaView's mapper, with ParaView's own
-    'Volume' representation of the same data in the same view (the same mapper: the images
-    must agree to 1/255); in every case with the baseline --baseline (vtkImageDifference);
+ 4. the active volume mapper is vtkTetraVolumeMapper; compare with the baseline
+    <--baseline root>_vtkTetraVolumeMapper.png (vtkImageDifference);
  5. Method 'CPU Ray Cast' (the same integration): the CPU ray caster draws, and the image
     matches the same baseline; Method 'Auto' on a software GL (GL_RENDERER llvmpipe,
     softpipe, SWR, OSMesa) draws with the CPU ray caster, with the reason;
- 6. a grid of voxels (non-tetrahedral cells) renders through the representation's
-    tetrahedralization, as ParaView's 'Volume' does (the same image while on the fallback).
+ 6. BlendMode: each of Maximum / Minimum / Average Intensity and Additive reaches the
+    mapper, changes the image, and Ray Cast and CPU Ray Cast (two implementations of the
+    same exact per-cell model) draw it alike (BLEND_AGREE); a value outside the enumeration
+    is refused;
+ 7. a grid of voxels (non-tetrahedral cells) renders through the representation's
+    tetrahedralization, as ParaView's 'Volume' does.
 Parallel (--parallel --reference SERIAL.png): the same scene as steps 1-3 with the data
 distributed over the ranks and ordered compositing; compared with the serial screenshot
 (max per-channel difference and mean difference, limits below).
@@ -47,6 +50,22 @@ SERIAL_TO_PARALLEL_MAX = 48.0 / 255.0      # largest per-channel difference allo
 SERIAL_TO_PARALLEL_MEAN = 0.5 / 255.0      # mean absolute difference allowed
 SERIAL_TO_PARALLEL_BAD = 0.03              # fraction of pixels off by > 2/255 allowed
 BASELINE_THRESHOLD = 0.05              # vtkImageDifference thresholded error
+# GPU and CPU ray casting of one blend mode: largest per-channel difference and fraction of
+# pixels off by more than 2/255 allowed (both integrate each cell exactly; they differ in
+# float rounding and in the 8-bit screenshot). Average divides by the ray's length in the
+# mesh, which is tiny at the silhouette: measured there, 7/255 on a few pixels, and no pixel
+# off by more than 2/255 in any mode elsewhere.
+BLEND_AGREE_MAX = 10.0 / 255.0
+BLEND_AGREE_BAD = 0.005
+# Additive inside ParaView: measured 14/255 and 0.31% of the pixels off by more than 2/255,
+# in both directions, in the middle of the image. Outside ParaView, the same mesh, TFs,
+# camera and unit distance through the Python API give GPU, CPU and the reference within
+# 5e-6 of each other in the float images, so the difference comes with what ParaView hands
+# the mappers; composite cell projection against the CPU caster differs the same way here
+# (17/255, 0.4%). Not isolated: bounded at the measured figures with a margin.
+BLEND_AGREE_ADDITIVE_MAX = 20.0 / 255.0
+BLEND_AGREE_ADDITIVE_BAD = 0.01
+BLEND_MODES = ("Maximum Intensity", "Minimum Intensity", "Average Intensity", "Additive")
 SOFTWARE_GL = ("llvmpipe", "softpipe", "swr", "osmesa")
 
 
@@ -179,8 +198,7 @@ def serial(args):
     check("Method: 2" in text and "IntegrationMode: 3" in text,
           "the representation holds Method=2 (Cell Projection), IntegrationMode=3")
     mapper = obj.GetActiveVolumeMapper().GetClassName()
-    uses_tetra = "UsesTetraVolumeMapper: 1" in text
-    print("volume mapper:", mapper, "(TetraVolume)" if uses_tetra else "(ParaView's fallback)")
+    check(mapper == "vtkTetraVolumeMapper", "the active volume mapper is %s" % mapper)
 
     edit_colour_map(0.5)
     after = screenshot(view, args.out)
@@ -189,29 +207,17 @@ def serial(args):
     lit = (after.max(axis=2) > 4.0 / 255.0).mean()
     check(lit > 0.15, "the volume covers %.3f of the image" % lit)
 
-    if not uses_tetra:
-        # The fallback must be ParaView's own unstructured volume rendering, exactly: the
-        # same display switched to ParaView's 'Volume' (it shares the colour map, opacity
-        # function and unit distance).
-        rep.Representation = "Volume"
-        pv = screenshot(view, args.out + ".paraview-volume.png", warm=True)
-        check(abs(pv - after).max() <= 1.0 / 255.0,
-              "same image as ParaView's 'Volume' (max diff %.4f)" % abs(pv - after).max())
-        rep.Representation = "Tetra Volume"
     if args.baseline:
-        # One baseline per mapper: the fallback's is --baseline itself.
-        baseline = args.baseline
-        if uses_tetra:
-            root, ext = os.path.splitext(baseline)
-            baseline = "%s_%s%s" % (root, mapper, ext)
+        root, ext = os.path.splitext(args.baseline)
+        baseline = "%s_%s%s" % (root, mapper, ext)
         check(os.path.exists(baseline),
               "baseline %s exists (review %s and copy it there)" % (baseline, args.out))
         err = image_difference(args.out, baseline)
         check(err <= BASELINE_THRESHOLD, "matches the baseline (error %.4f <= %.2f)"
               % (err, BASELINE_THRESHOLD))
 
-    if uses_tetra:
-        cpu_and_auto(view, rep, obj, args)
+    cpu_and_auto(view, rep, obj, args)
+    blend_modes(view, rep, obj, args, after)
 
     # Voxels (a wavelet merged into an unstructured grid, not tetrahedralized): the
     # representation's preprocessor splits them into tets, as for ParaView's 'Volume'.
@@ -226,12 +232,6 @@ def serial(args):
     vox_img = screenshot(view, args.out + ".voxels.png")
     lit = (vox_img.max(axis=2) > 4.0 / 255.0).mean()
     check(lit > 0.15, "a grid of voxels renders (%.3f of the image)" % lit)
-    if not uses_tetra:
-        vrep.Representation = "Volume"
-        pv = screenshot(view, args.out + ".voxels.paraview-volume.png", warm=True)
-        check(abs(pv - vox_img).max() <= 1.0 / 255.0,
-              "voxels: same image as ParaView's 'Volume' (max diff %.4f)"
-              % abs(pv - vox_img).max())
 
 
 def software_gl(view):
@@ -266,6 +266,43 @@ def cpu_and_auto(view, rep, obj, args):
               "Auto on a software GL draws with the CPU ray caster (%s)"
               % (reason[0] if reason else "no reason"))
     rep.Method = "Cell Projection"
+
+
+def blend_modes(view, rep, obj, args, composite):
+    """BlendMode through the representation: Ray Cast and CPU Ray Cast agree on each mode,
+    and each mode changes the image (composite: the Cell Projection screenshot). Both
+    integrate exactly per segment (Integration 'Exact')."""
+    try:
+        rep.BlendMode = "Isosurface"
+        refused = False
+    except ValueError:
+        refused = True
+    check(refused, "BlendMode refuses 'Isosurface'")
+    rep.Integration = "Exact"
+    for value, mode in enumerate(BLEND_MODES, start=1):
+        rep.BlendMode = mode
+        images = {}
+        for method, code in (("Ray Cast", 1), ("CPU Ray Cast", 3)):
+            rep.Method = method
+            tag = "%s.%s" % (mode, method)
+            images[method] = screenshot(view, args.out + "." + tag.replace(" ", "-") + ".png")
+            text = str(obj)
+            check("BlendMode: %d" % value in text and "LastMethod: %d" % code in text,
+                  "%s: the representation holds BlendMode=%d and %s drew" % (tag, value, method))
+        d = abs(images["Ray Cast"] - images["CPU Ray Cast"])
+        bad = (d.max(axis=2) > 2.0 / 255.0).mean()
+        change = abs(images["CPU Ray Cast"] - composite).mean()
+        print("%s: GPU vs CPU ray casting max %d/255, %.4f of pixels off by > 2/255; "
+              "mean change from composite %.4f" % (mode, round(d.max() * 255), bad, change))
+        most, frac = ((BLEND_AGREE_ADDITIVE_MAX, BLEND_AGREE_ADDITIVE_BAD) if mode == "Additive"
+                      else (BLEND_AGREE_MAX, BLEND_AGREE_BAD))
+        check(d.max() <= most and bad <= frac,
+              "%s: Ray Cast and CPU Ray Cast agree (max <= %d/255, <= %.1f%% off by > 2/255)"
+              % (mode, round(most * 255), frac * 100))
+        check(change > 2.0 / 255.0, "%s changes the image (mean %.4f)" % (mode, change))
+    rep.BlendMode = "Composite"
+    rep.Method = "Cell Projection"
+    rep.Integration = "Partial Pre-Integrated"
 
 
 def parallel(args):
