@@ -157,6 +157,29 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
     {
       xs.push_back(lo + (hi - lo) * i / (FineSamples - 1));
     }
+    // Every node of either function inside the range is a sample too: a piecewise-linear
+    // opacity (ParaView's, beside a colour map in a non-RGB space such as its default
+    // Diverging) is then kept exactly, and its value at a narrow peak does not depend on
+    // where the uniform grid, and so the range the caller passes, happens to fall.
+    double v[6];
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      opacity->GetNodeValue(i, v);
+      if (v[0] > lo && v[0] < hi)
+      {
+        xs.push_back(v[0]);
+      }
+    }
+    for (int i = 0; color && i < color->GetSize(); ++i)
+    {
+      color->GetNodeValue(i, v);
+      if (v[0] > lo && v[0] < hi)
+      {
+        xs.push_back(v[0]);
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   }
   // At a function's own node take the node's value: VTK's evaluation at exactly the first
   // node of a function that does not clamp returns 0, not the node's value.

@@ -40,7 +40,8 @@ public:
   vtkTypeMacro(vtkTetraTransferFunction, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Number of uniform samples used for functions that are not piecewise linear.
+  /// Number of uniform samples used for functions that are not piecewise linear (the
+  /// functions' own nodes inside the range are added to them).
   static constexpr int FineSamples = 1024;
 
   /**

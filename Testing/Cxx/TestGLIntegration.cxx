@@ -9,7 +9,9 @@
 #include "vtkTetraGPUVolumeMapper.h"
 #include "vtkTetraTransferFunction.h"
 
+#include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -268,4 +270,46 @@ TEST(GLIntegration, ModesMatchTheCPU)
     EXPECT_LT(piExact.Max, unit > 0.1 ? 0.03 : 0.08);
     EXPECT_LT(piExact.Mean, unit > 0.1 ? 7e-4 : 3.5e-3);
   }
+}
+
+// A colour map in a non-RGB space (ParaView's default, Diverging) is resampled at
+// vtkTetraTransferFunction::FineSamples points plus the functions' own nodes, so one segment
+// crosses hundreds of nodes. Exact integration splits it at every one of them: the same
+// IntegrateSegment. A segment here crosses up to about 330 nodes, each piece composited in
+// float: measured max 3.9e-5 (0.27 with the former cap of 64 pieces a segment). Bound 1e-4.
+TEST(GLIntegration, ExactCrossesEveryNodeOfAResampledTF)
+{
+  GPUIntegrator gpu;
+  ASSERT_NE(gpu.GL, nullptr);
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->SetColorSpaceToDiverging();
+  ctf->AddRGBPoint(0.0, 0.23, 0.30, 0.75);
+  ctf->AddRGBPoint(0.5, 0.87, 0.87, 0.87);
+  ctf->AddRGBPoint(1.0, 0.71, 0.02, 0.15);
+  vtkNew<vtkPiecewiseFunction> pwf; // a narrow spike, as a user draws in the editor
+  pwf->AddPoint(0.0, 0.0);
+  pwf->AddPoint(0.40, 0.02);
+  pwf->AddPoint(0.44, 0.8);
+  pwf->AddPoint(0.48, 0.02);
+  pwf->AddPoint(1.0, 0.3);
+  vtkNew<vtkTetraTransferFunction> tf;
+  const double range[2] = { 0.0, 1.0 };
+  ASSERT_TRUE(tf->Build(ctf, pwf, 0.5, range));
+  ASSERT_FALSE(tf->GetPiecewiseLinear());
+  ASSERT_GT(tf->GetNumberOfNodes(), vtkTetraTransferFunction::FineSamples);
+  // Every opacity node is a node of the resampled function.
+  for (double x : { 0.40, 0.44, 0.48 })
+  {
+    const std::vector<double>& s = tf->GetNodeScalars();
+    EXPECT_TRUE(std::find(s.begin(), s.end(), x) != s.end()) << x;
+  }
+  const double maxLength = 0.3;
+  const std::vector<float> samples = MakeSamples(maxLength, 11);
+  const auto ex = Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Exact, samples, range, maxLength),
+    samples, [&](double sf, double sb, double L, double out[4]) {
+      tf->IntegrateSegment(sf, sb, L, out);
+    });
+  Report("Exact over a resampled TF vs IntegrateSegment", ex);
+  EXPECT_TRUE(ex.Finite);
+  EXPECT_LT(ex.Max, 1e-4);
 }

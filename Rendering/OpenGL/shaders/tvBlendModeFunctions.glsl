@@ -34,14 +34,14 @@ float tvBlendIntegral(float sf, float sb, float L)
   }
   float sum = 0.0;
   float s0 = sf;
-  for (int k = 0; k < 64; ++k)
+  for (int k = 0; k <= tvNumNodes; ++k) // at most tvNumNodes nodes crossed (tvIntegrateSplit)
   {
     float edge = sb;
-    if (k < 63 && dir > 0 && i + 1 < tvNumNodes)
+    if (k < tvNumNodes && dir > 0 && i + 1 < tvNumNodes)
     {
       edge = min(texelFetch(tvNodeScalar, i + 1).r, sb);
     }
-    else if (k < 63 && dir < 0 && i >= 0)
+    else if (k < tvNumNodes && dir < 0 && i >= 0)
     {
       edge = max(texelFetch(tvNodeScalar, i).r, sb);
     }

@@ -211,8 +211,9 @@ vec4 tvPiece(bool tablePsi, vec3 cf, vec3 cb, float tf, float tb, float L)
   return tvLinearPiece(cf, cb, tf, tb, L);
 }
 
-// Split at every node crossed, each piece by tvPiece (at most 64 pieces a segment; a segment
-// crossing more nodes than that integrates the rest as one piece).
+// Split at every node crossed, each piece by tvPiece. A segment crosses at most tvNumNodes
+// nodes, so tvNumNodes + 1 pieces cover it; the loop is bounded by that (a transfer function
+// resampled at 1024 points, as one in a non-RGB colour space is, crosses hundreds per segment).
 vec4 tvIntegrateSplit(float sf, float sb, float L, bool tablePsi)
 {
   vec4 acc = vec4(0.0);
@@ -234,7 +235,7 @@ vec4 tvIntegrateSplit(float sf, float sb, float L, bool tablePsi)
     i -= 1;
   }
   float s0 = sf;
-  for (int k = 0; k < 64; ++k)
+  for (int k = 0; k <= tvNumNodes; ++k)
   {
     float edge;
     if (dir > 0)
@@ -245,7 +246,7 @@ vec4 tvIntegrateSplit(float sf, float sb, float L, bool tablePsi)
     {
       edge = (i >= 0) ? max(texelFetch(tvNodeScalar, i).r, sb) : sb;
     }
-    if (k == 63)
+    if (k == tvNumNodes)
     {
       edge = sb;
     }
