@@ -11,11 +11,11 @@ Serial (the default):
  4. the active volume mapper is vtkTetraVolumeMapper; compare with the baseline
     <--baseline root>_vtkTetraVolumeMapper.png (vtkImageDifference);
  5. Method 'CPU Ray Cast' (the same integration): the CPU ray caster draws, and the image
-    matches the same baseline; Method 'Auto' on a software GL (GL_RENDERER llvmpipe,
+    matches the same baseline and the Cell Projection one (AGREE_MAX, AGREE_BAD); Method 'Auto' on a software GL (GL_RENDERER llvmpipe,
     softpipe, SWR, OSMesa) draws with the CPU ray caster, with the reason;
  6. BlendMode: each of Maximum / Minimum / Average Intensity and Additive reaches the
     mapper, changes the image, and Ray Cast and CPU Ray Cast (two implementations of the
-    same exact per-cell model) draw it alike (BLEND_AGREE); a value outside the enumeration
+    same exact per-cell model) draw it alike (AGREE_MAX, AGREE_BAD); a value outside the enumeration
     is refused;
  7. a grid of voxels (non-tetrahedral cells) renders through the representation's
     tetrahedralization, as ParaView's 'Volume' does.
@@ -50,21 +50,12 @@ SERIAL_TO_PARALLEL_MAX = 48.0 / 255.0      # largest per-channel difference allo
 SERIAL_TO_PARALLEL_MEAN = 0.5 / 255.0      # mean absolute difference allowed
 SERIAL_TO_PARALLEL_BAD = 0.03              # fraction of pixels off by > 2/255 allowed
 BASELINE_THRESHOLD = 0.05              # vtkImageDifference thresholded error
-# GPU and CPU ray casting of one blend mode: largest per-channel difference and fraction of
-# pixels off by more than 2/255 allowed (both integrate each cell exactly; they differ in
-# float rounding and in the 8-bit screenshot). Average divides by the ray's length in the
-# mesh, which is tiny at the silhouette: measured there, 7/255 on a few pixels, and no pixel
-# off by more than 2/255 in any mode elsewhere.
-BLEND_AGREE_MAX = 10.0 / 255.0
-BLEND_AGREE_BAD = 0.005
-# Additive inside ParaView: measured 14/255 and 0.31% of the pixels off by more than 2/255,
-# in both directions, in the middle of the image. Outside ParaView, the same mesh, TFs,
-# camera and unit distance through the Python API give GPU, CPU and the reference within
-# 5e-6 of each other in the float images, so the difference comes with what ParaView hands
-# the mappers; composite cell projection against the CPU caster differs the same way here
-# (17/255, 0.4%). Not isolated: bounded at the measured figures with a margin.
-BLEND_AGREE_ADDITIVE_MAX = 20.0 / 255.0
-BLEND_AGREE_ADDITIVE_BAD = 0.01
+# Two methods of the same exact per-cell model (GPU and CPU ray casting per blend mode, cell
+# projection and the CPU caster in composite): largest per-channel difference and fraction of
+# pixels off by more than 2/255 allowed. They differ in float rounding and in the 8-bit
+# screenshot: measured at most 1/255 and no pixel off by more than 2/255.
+AGREE_MAX = 3.0 / 255.0
+AGREE_BAD = 0.001
 BLEND_MODES = ("Maximum Intensity", "Minimum Intensity", "Average Intensity", "Additive")
 SOFTWARE_GL = ("llvmpipe", "softpipe", "swr", "osmesa")
 
@@ -216,7 +207,7 @@ def serial(args):
         check(err <= BASELINE_THRESHOLD, "matches the baseline (error %.4f <= %.2f)"
               % (err, BASELINE_THRESHOLD))
 
-    cpu_and_auto(view, rep, obj, args)
+    cpu_and_auto(view, rep, obj, args, after)
     blend_modes(view, rep, obj, args, after)
 
     # Voxels (a wavelet merged into an unstructured grid, not tetrahedralized): the
@@ -241,8 +232,9 @@ def software_gl(view):
     return bool(lines) and any(n in lines[0].lower() for n in SOFTWARE_GL)
 
 
-def cpu_and_auto(view, rep, obj, args):
-    """Method 'CPU Ray Cast' against the baseline; 'Auto' on a software GL on the CPU."""
+def cpu_and_auto(view, rep, obj, args, projected):
+    """Method 'CPU Ray Cast' against the baseline and the Cell Projection screenshot
+    (`projected`, the same integration); 'Auto' on a software GL on the CPU."""
     rep.Method = "CPU Ray Cast"
     out = args.out + ".cpu-ray-cast.png"
     cpu = screenshot(view, out)
@@ -251,6 +243,13 @@ def cpu_and_auto(view, rep, obj, args):
           "Method 'CPU Ray Cast': the representation holds Method=3, the CPU ray caster drew")
     lit = (cpu.max(axis=2) > 4.0 / 255.0).mean()
     check(lit > 0.15, "CPU Ray Cast: the volume covers %.3f of the image" % lit)
+    d = abs(cpu - projected)
+    bad = (d.max(axis=2) > 2.0 / 255.0).mean()
+    print("CPU Ray Cast vs Cell Projection: max %d/255, %.4f of pixels off by > 2/255"
+          % (round(d.max() * 255), bad))
+    check(d.max() <= AGREE_MAX and bad <= AGREE_BAD,
+          "CPU Ray Cast and Cell Projection agree (max <= %d/255, <= %.1f%% off by > 2/255)"
+          % (round(AGREE_MAX * 255), AGREE_BAD * 100))
     if args.baseline:
         root, ext = os.path.splitext(args.baseline)
         err = image_difference(out, "%s_vtkTetraVolumeMapper%s" % (root, ext))
@@ -294,11 +293,9 @@ def blend_modes(view, rep, obj, args, composite):
         change = abs(images["CPU Ray Cast"] - composite).mean()
         print("%s: GPU vs CPU ray casting max %d/255, %.4f of pixels off by > 2/255; "
               "mean change from composite %.4f" % (mode, round(d.max() * 255), bad, change))
-        most, frac = ((BLEND_AGREE_ADDITIVE_MAX, BLEND_AGREE_ADDITIVE_BAD) if mode == "Additive"
-                      else (BLEND_AGREE_MAX, BLEND_AGREE_BAD))
-        check(d.max() <= most and bad <= frac,
+        check(d.max() <= AGREE_MAX and bad <= AGREE_BAD,
               "%s: Ray Cast and CPU Ray Cast agree (max <= %d/255, <= %.1f%% off by > 2/255)"
-              % (mode, round(most * 255), frac * 100))
+              % (mode, round(AGREE_MAX * 255), AGREE_BAD * 100))
         check(change > 2.0 / 255.0, "%s changes the image (mean %.4f)" % (mode, change))
     rep.BlendMode = "Composite"
     rep.Method = "Cell Projection"
