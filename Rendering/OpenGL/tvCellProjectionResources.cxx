@@ -2,15 +2,14 @@
 #include "tvCellProjectionResources.h"
 
 #include "tvOpenGLClipPlanes.h"
+#include "tvOpenGLQuad.h"
 
-#include "tvCellProjectionBlendFS.h"
 #include "tvCellProjectionDepthFS.h"
 #include "tvCellProjectionFS.h"
 #include "tvCellProjectionVS.h"
 #include "tvIsoSurfaceFS.h"
 #include "tvShaderDefines.h"
 
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -27,48 +26,21 @@ tvCellProjectionResources::~tvCellProjectionResources() = default;
 
 bool tvCellProjectionResources::UploadOrder(vtkOpenGLRenderWindow* window, std::string& error)
 {
-  if (this->Order.empty())
-  {
-    return true;
-  }
-  if (!this->OrderBuffer->Upload(this->Order, vtkOpenGLBufferObject::TextureBuffer))
-  {
-    error = "uploading the visibility order failed";
-    return false;
-  }
-  if (this->OrderTexels != this->Order.size() || this->OrderTexture->GetHandle() == 0)
-  {
-    this->OrderTexture->SetContext(window);
-    this->OrderTexture->SetInternalFormat(GL_R32I);
-    this->OrderTexture->SetFormat(GL_RED_INTEGER);
-    this->OrderTexture->SetDataType(GL_INT);
-    if (!this->OrderTexture->CreateTextureBuffer(
-          static_cast<unsigned int>(this->Order.size()), 1, VTK_INT, this->OrderBuffer))
-    {
-      error = "creating the order buffer texture failed";
-      return false;
-    }
-    this->OrderTexels = this->Order.size();
-  }
-  this->OrderBytes = this->Order.size() * sizeof(int32_t);
-  return true;
+  return this->Order.empty() ||
+    this->OrderTexels.Upload(window, this->Order, 1, "the visibility order", error);
 }
 
 bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, std::string& error)
 {
-  if (!this->CellColorsDirty && this->CellColorTexture->GetHandle() != 0)
+  if (!this->CellColorsDirty && this->CellColorTexels.IsReady())
   {
     return true;
   }
   // Not categorical: one texel, so that the sampler always has a texture of its type.
   const std::vector<float> placeholder(4, 0.0f);
   const std::vector<float>& data = this->CellColors.empty() ? placeholder : this->CellColors;
-  this->CellColorTexture->SetContext(window);
-  if (!this->CellColorBuffer->Upload(data, vtkOpenGLBufferObject::TextureBuffer) ||
-    !this->CellColorTexture->CreateTextureBuffer(
-      static_cast<unsigned int>(data.size() / 4), 4, VTK_FLOAT, this->CellColorBuffer))
+  if (!this->CellColorTexels.Upload(window, data, 4, "the categorical cell colours", error))
   {
-    error = "uploading the categorical cell colours failed";
     return false;
   }
   this->CellColorBytes = this->CellColors.size() * sizeof(float);
@@ -133,89 +105,6 @@ bool tvCellProjectionResources::EnsureTargets(
   return true;
 }
 
-bool tvCellProjectionResources::CopySceneDepth(
-  vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
-{
-  // The opaque scene's depth, from the framebuffer the renderer draws into. A single-sample
-  // source is copied depth to depth (glCopyTexSubImage2D converts formats); a multisampled
-  // one is resolved by a depth blit, which needs the source's exact depth format.
-  vtkOpenGLState* state = window->GetState();
-  GLint source = 0, samples = 0;
-  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &source);
-  glGetIntegerv(GL_SAMPLE_BUFFERS, &samples);
-  state->PushReadFramebufferBinding();
-  state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<unsigned int>(source));
-  int format = 0; // 0: float 32, 1: fixed 24, 2: fixed 16, 3: depth 24 + stencil 8, 4: fixed 32
-  if (samples > 0)
-  {
-    const GLenum attachment = source == 0 ? GL_DEPTH : GL_DEPTH_ATTACHMENT;
-    const GLenum stencilAttachment = source == 0 ? GL_STENCIL : GL_STENCIL_ATTACHMENT;
-    GLint bits = 0, type = 0, stencil = 0, stencilObject = GL_NONE;
-    glGetFramebufferAttachmentParameteriv(
-      GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
-    glGetFramebufferAttachmentParameteriv(
-      GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
-    // Sizes of an absent attachment may not be queried (GL_INVALID_OPERATION).
-    glGetFramebufferAttachmentParameteriv(
-      GL_READ_FRAMEBUFFER, stencilAttachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &stencilObject);
-    if (stencilObject != GL_NONE)
-    {
-      glGetFramebufferAttachmentParameteriv(
-        GL_READ_FRAMEBUFFER, stencilAttachment, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
-    }
-    format = type == GL_FLOAT ? 0 : (stencil > 0 ? 3 : (bits <= 16 ? 2 : (bits <= 24 ? 1 : 4)));
-  }
-  if (format != this->DepthFormat || this->DepthSize[0] != frame.Size[0] ||
-    this->DepthSize[1] != frame.Size[1] || this->Depth->GetHandle() == 0)
-  {
-    this->Depth->SetContext(window);
-    this->Depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    const bool ok = format == 3
-      ? this->Depth->AllocateDepthStencil(frame.Size[0], frame.Size[1])
-      : this->Depth->AllocateDepth(frame.Size[0], frame.Size[1],
-          format == 0 ? vtkTextureObject::Float32
-                      : (format == 1 ? vtkTextureObject::Fixed24
-                                     : (format == 2 ? vtkTextureObject::Fixed16
-                                                    : vtkTextureObject::Fixed32)));
-    if (!ok)
-    {
-      state->PopReadFramebufferBinding();
-      error = "allocating the depth copy failed";
-      return false;
-    }
-    this->DepthFormat = format;
-    this->DepthSize[0] = frame.Size[0];
-    this->DepthSize[1] = frame.Size[1];
-    if (samples > 0)
-    {
-      this->DepthFramebuffer->SetContext(window);
-      state->PushDrawFramebufferBinding();
-      this->DepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-      this->DepthFramebuffer->AddDepthAttachment(this->Depth);
-      state->PopDrawFramebufferBinding();
-    }
-  }
-  if (samples == 0)
-  {
-    this->Depth->Activate();
-    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, frame.Origin[0], frame.Origin[1], frame.Size[0],
-      frame.Size[1]);
-    this->Depth->Deactivate();
-  }
-  else
-  {
-    state->PushDrawFramebufferBinding();
-    this->DepthFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-    state->vtkglBlitFramebuffer(frame.Origin[0], frame.Origin[1], frame.Origin[0] + frame.Size[0],
-      frame.Origin[1] + frame.Size[1], 0, 0, frame.Size[0], frame.Size[1], GL_DEPTH_BUFFER_BIT,
-      GL_NEAREST);
-    state->PopDrawFramebufferBinding();
-  }
-  state->PopReadFramebufferBinding();
-  return true;
-}
-
 bool tvCellProjectionResources::Project(
   vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
 {
@@ -253,21 +142,28 @@ bool tvCellProjectionResources::Project(
   this->Mesh.Bind(program);
   this->TF.Bind(program, frame.Mode);
   this->Tables.Bind(program);
-  this->OrderTexture->Activate();
-  this->Depth->Activate();
-  this->CellColorTexture->Activate();
-  program->SetUniformi("tvCellColors", this->CellColorTexture->GetTextureUnit());
+  this->OrderTexels.Bind(program, "tvOrder");
+  vtkTextureObject* depth = this->SceneDepth.GetTexture();
+  depth->Activate();
+  this->CellColorTexels.Bind(program, "tvCellColors");
   program->SetUniformi("tvCategorical", this->CellColors.empty() ? 0 : 1);
-  program->SetUniformi("tvOrder", this->OrderTexture->GetTextureUnit());
-  program->SetUniformi("tvDepth", this->Depth->GetTextureUnit());
-  program->SetUniformMatrix4x4("tvMCVC", const_cast<float*>(frame.MCVC));
-  program->SetUniformMatrix4x4("tvVCDC", const_cast<float*>(frame.VCDC));
-  program->SetUniformMatrix4x4("tvInvVCDC", const_cast<float*>(frame.InvVCDC));
+  program->SetUniformi("tvDepth", depth->GetTextureUnit());
+  const tvCameraFrame& cam = frame.Camera;
+  float mcvc[16], vcdc[16], dcvc[16], rayDir[3];
+  tvCameraFrame::ToGLSL(cam.MeshToView, mcvc);
+  tvCameraFrame::ToGLSL(cam.ViewToClip, vcdc);
+  tvCameraFrame::ToGLSL(cam.ClipToView, dcvc);
+  tvCameraFrame::ToGLSL3(cam.ViewDirection, rayDir);
+  program->SetUniformMatrix4x4("tvMCVC", mcvc);
+  program->SetUniformMatrix4x4("tvVCDC", vcdc);
+  program->SetUniformMatrix4x4("tvInvVCDC", dcvc);
   const float viewport[2] = { static_cast<float>(frame.Size[0]), static_cast<float>(frame.Size[1]) };
   program->SetUniform2f("tvViewportSize", viewport);
-  program->SetUniformi("tvParallel", frame.Parallel);
-  program->SetUniform3f("tvRayDir", frame.RayDir);
-  program->SetUniform2f("tvClipRange", frame.ClipRange);
+  program->SetUniformi("tvParallel", cam.Parallel ? 1 : 0);
+  program->SetUniform3f("tvRayDir", rayDir);
+  const float clipRange[2] = { static_cast<float>(cam.ClipRange[0]),
+    static_cast<float>(cam.ClipRange[1]) };
+  program->SetUniform2f("tvClipRange", clipRange);
   tvOpenGLClipPlanes::SetUniforms(program, frame.Clip);
   if (iso)
   {
@@ -290,7 +186,7 @@ bool tvCellProjectionResources::Project(
     program->SetUniformi("tvIsoOnly", m.SurfacesOnly ? 1 : 0);
     program->SetUniformi("tvIsoShade", m.Shade ? 1 : 0);
     program->SetUniform4f("tvIsoLight", light);
-    program->SetUniformMatrix4x4("tvVCDC", const_cast<float*>(frame.VCDC));
+    program->SetUniformMatrix4x4("tvVCDC", vcdc);
   }
 
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -319,56 +215,22 @@ bool tvCellProjectionResources::Project(
   }
   state->vtkglCullFace(GL_BACK);
   state->vtkglDisable(GL_CULL_FACE);
-  this->CellColorTexture->Deactivate();
-  this->Depth->Deactivate();
-  this->OrderTexture->Deactivate();
+  this->CellColorTexels.Unbind();
+  depth->Deactivate();
+  this->OrderTexels.Unbind();
   this->Tables.Unbind();
   this->TF.Unbind();
   this->Mesh.Unbind();
   return true;
 }
 
-void tvCellProjectionResources::Blend(vtkOpenGLRenderWindow* window, const Frame& frame)
+bool tvCellProjectionResources::WriteIsoDepth(
+  vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
 {
-  if (!this->Quad)
+  if (!tv::ReadyQuad(window, this->DepthQuad, tv::WithShaderDefines(tvCellProjectionDepthFS),
+        "isosurface depth", error))
   {
-    this->Quad.reset(new vtkOpenGLQuadHelper(
-      window, nullptr, tv::WithShaderDefines(tvCellProjectionBlendFS).c_str(), ""));
-  }
-  else
-  {
-    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
-  }
-  if (!this->Quad->Program)
-  {
-    return;
-  }
-  vtkOpenGLState* state = window->GetState();
-  state->vtkglViewport(frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1]);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDepthMask(GL_FALSE);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  this->Color->Activate();
-  this->Quad->Program->SetUniformi("tvColor", this->Color->GetTextureUnit());
-  this->Quad->Render();
-  this->Color->Deactivate();
-}
-
-void tvCellProjectionResources::WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame)
-{
-  if (!this->DepthQuad)
-  {
-    this->DepthQuad.reset(new vtkOpenGLQuadHelper(
-      window, nullptr, tv::WithShaderDefines(tvCellProjectionDepthFS).c_str(), ""));
-  }
-  else
-  {
-    window->GetShaderCache()->ReadyShaderProgram(this->DepthQuad->Program);
-  }
-  if (!this->DepthQuad->Program)
-  {
-    return;
+    return false;
   }
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
@@ -383,6 +245,7 @@ void tvCellProjectionResources::WriteIsoDepth(vtkOpenGLRenderWindow* window, con
   this->DepthQuad->Program->SetUniformi("tvIsoDepth", this->IsoDepth->GetTextureUnit());
   this->DepthQuad->Render();
   this->IsoDepth->Deactivate();
+  return true;
 }
 
 bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Frame& frame,
@@ -396,7 +259,7 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   vtkOpenGLState* state = window->GetState();
   tvScopedVolumeGLState saved(state);
 
-  if (!this->CopySceneDepth(window, frame, error))
+  if (!this->SceneDepth.Copy(window, frame.Origin, frame.Size, error))
   {
     return false;
   }
@@ -405,23 +268,17 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   this->Framebuffer->Bind();
   this->Framebuffer->ActivateDrawBuffers(frame.Iso.Active() ? 2 : 1);
   const bool ok = this->Project(window, frame, error);
-  if (ok && capture)
-  {
-    capture->resize(static_cast<size_t>(frame.Size[0]) * frame.Size[1] * 4);
-    this->Framebuffer->ActivateReadBuffer(0);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, frame.Size[0], frame.Size[1], GL_RGBA, GL_FLOAT, capture->data());
-  }
   state->PopFramebufferBindings();
-  if (ok)
+  if (!ok)
   {
-    this->Blend(window, frame);
-    if (frame.Iso.Active() && !this->Order.empty())
-    {
-      this->WriteIsoDepth(window, frame);
-    }
+    return false;
   }
-  return ok;
+  if (capture)
+  {
+    tvOpenGLImageComposite::Read(window, this->Framebuffer, this->Color, *capture);
+  }
+  return this->Composite.Blend(window, this->Color, frame.Origin, frame.Size, error) &&
+    (!frame.Iso.Active() || this->Order.empty() || this->WriteIsoDepth(window, frame, error));
 }
 
 void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
@@ -429,16 +286,12 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Mesh.ReleaseGraphicsResources(window);
   this->TF.ReleaseGraphicsResources(window);
   this->Tables.ReleaseGraphicsResources(window);
-  this->OrderTexture->ReleaseGraphicsResources(window);
-  this->OrderBuffer->ReleaseGraphicsResources();
-  this->OrderTexels = 0;
-  this->CellColorTexture->ReleaseGraphicsResources(window);
-  this->CellColorBuffer->ReleaseGraphicsResources();
+  this->OrderTexels.ReleaseGraphicsResources(window);
+  this->CellColorTexels.ReleaseGraphicsResources(window);
   this->CellColorsDirty = true;
   this->Color->ReleaseGraphicsResources(window);
-  this->Depth->ReleaseGraphicsResources(window);
-  this->DepthFramebuffer->ReleaseGraphicsResources(window);
-  this->DepthSize[0] = this->DepthSize[1] = 0;
+  this->SceneDepth.ReleaseGraphicsResources(window);
+  this->Composite.ReleaseGraphicsResources(window);
   this->Framebuffer->ReleaseGraphicsResources(window);
   this->TargetSize[0] = this->TargetSize[1] = 0;
   this->IsoDepth->ReleaseGraphicsResources(window);
@@ -449,9 +302,4 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
     this->DepthQuad.reset();
   }
   this->VAO->ReleaseGraphicsResources();
-  if (this->Quad)
-  {
-    this->Quad->ReleaseGraphicsResources(window);
-    this->Quad.reset();
-  }
 }

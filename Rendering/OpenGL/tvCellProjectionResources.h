@@ -20,10 +20,14 @@
 #ifndef tvCellProjectionResources_h
 #define tvCellProjectionResources_h
 
+#include "tvCameraFrame.h"
 #include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
+#include "tvOpenGLBufferTexture.h"
+#include "tvOpenGLImageComposite.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLMeshBuffers.h"
+#include "tvOpenGLSceneDepth.h"
 #include "tvOpenGLTransferFunction.h"
 
 #include "vtkNew.h"
@@ -33,7 +37,6 @@
 #include <string>
 #include <vector>
 
-class vtkOpenGLBufferObject;
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
@@ -57,18 +60,13 @@ public:
   /// Call after CellColors changed.
   void CellColorsModified() { this->CellColorsDirty = true; }
 
-  /// Matrices (column-major floats) of one frame.
+  /// One frame: the camera, the viewport and what is drawn.
   struct Frame
   {
-    float MCVC[16];    // shifted model -> eye
-    float VCDC[16];    // eye -> clip
-    float InvVCDC[16]; // clip -> eye
+    tvCameraFrame Camera; // in the mesh's shifted frame (Mesh.GetShift())
     int Origin[2];     // renderer's lower-left pixel in the window
     int Size[2];       // renderer's size in pixels
     int Mode;          // integration mode
-    int Parallel;      // parallel projection
-    float RayDir[3];   // eye-space direction of projection (parallel)
-    float ClipRange[2]; // near, far
     tv::iso::Model Iso; // isosurfaces (inactive: none)
     tv::clip::Planes Clip; // clipping planes in eye space (none: no clipping)
   };
@@ -83,7 +81,7 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /// GPU bytes of the order buffer.
-  size_t GetOrderBytes() const { return this->OrderBytes; }
+  size_t GetOrderBytes() const { return this->OrderTexels.GetBytes(); }
   /// GPU bytes of the categorical colours (16 per tet when in use).
   size_t GetCellColorBytes() const { return this->CellColorBytes; }
 
@@ -95,30 +93,21 @@ private:
   bool UploadCellColors(vtkOpenGLRenderWindow* window, std::string& error);
   bool EnsureTargets(
     vtkOpenGLRenderWindow* window, const int size[2], bool isoDepth, std::string& error);
-  bool CopySceneDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
-  void Blend(vtkOpenGLRenderWindow* window, const Frame& frame);
-  void WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame);
+  bool WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
 
-  vtkNew<vtkOpenGLBufferObject> OrderBuffer;
-  vtkNew<vtkTextureObject> OrderTexture;
-  size_t OrderTexels = 0;
-  size_t OrderBytes = 0;
-  vtkNew<vtkOpenGLBufferObject> CellColorBuffer;
-  vtkNew<vtkTextureObject> CellColorTexture;
+  tvOpenGLBufferTexture OrderTexels;
+  tvOpenGLBufferTexture CellColorTexels;
   bool CellColorsDirty = true;
   size_t CellColorBytes = 0;
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkTextureObject> Color;
-  vtkNew<vtkTextureObject> Depth;
-  vtkNew<vtkOpenGLFramebufferObject> DepthFramebuffer; // resolves a multisampled depth
-  int DepthFormat = -1;
-  int DepthSize[2] = { 0, 0 };
+  tvOpenGLSceneDepth SceneDepth;
+  tvOpenGLImageComposite Composite;
   int TargetSize[2] = { 0, 0 };
   vtkNew<vtkTextureObject> IsoDepth; // R32F, nearest opaque isosurface (isovalues only)
   bool IsoDepthAttached = false;
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
   std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
   std::string VS;
   std::string FS;

@@ -4,7 +4,6 @@
 #include "tvGPULayout.h"
 #include "vtkTetraMesh.h"
 
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -32,7 +31,7 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
     return false;
   }
   if (mesh == this->LastMesh && mesh->GetBuildTime() == this->LastMeshTime &&
-    (this->HaveNeighbors || !withNeighbors) && this->TetTexture->GetHandle() != 0)
+    (this->HaveNeighbors || !withNeighbors) && this->Tets.IsReady())
   {
     return true;
   }
@@ -64,52 +63,26 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
       static_cast<float>(p[3 * i + 2] - this->Shift[2]),
       this->CellScalars ? 0.0f : static_cast<float>(s[i]) };
   }
-  for (auto* t : { this->PointTexture.Get(), this->TetTexture.Get(), this->NeighborTexture.Get(),
-         this->CellScalarTexture.Get() })
-  {
-    t->SetContext(window);
-  }
-  bool ok = this->PointBuffer->Upload(reinterpret_cast<const float*>(points.data()), 4 * np,
-              vtkOpenGLBufferObject::TextureBuffer) &&
-    this->PointTexture->CreateTextureBuffer(np, 4, VTK_FLOAT, this->PointBuffer);
+  bool ok = this->Points.Upload(window, reinterpret_cast<const float*>(points.data()),
+    static_cast<size_t>(np), 4, "the mesh's points", error);
   // The tets and neighbours change with the topology only: a new scalar field or time step
   // on the same cells re-uploads the points (which carry the point scalars) and nothing else.
   const bool topology = mesh != this->LastMesh ||
-    mesh->GetTopologyTime() != this->LastTopologyTime || this->TetTexture->GetHandle() == 0 ||
+    mesh->GetTopologyTime() != this->LastTopologyTime || !this->Tets.IsReady() ||
     (withNeighbors && !this->HaveNeighbors);
   if (ok && topology)
   {
-    // Integer buffer textures: VTK cannot deduce an integer internal format by itself.
-    for (auto* t : { this->TetTexture.Get(), this->NeighborTexture.Get() })
-    {
-      t->SetInternalFormat(GL_RGBA32I);
-      t->SetFormat(GL_RGBA_INTEGER);
-      t->SetDataType(GL_INT);
-    }
-    ok = this->TetBuffer->Upload(mesh->GetTets(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
-      this->TetTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->TetBuffer);
-    this->TopologyBytes = nt * 16;
-    this->HaveNeighbors = false;
-    if (ok && withNeighbors)
-    {
-      ok = this->NeighborBuffer->Upload(
-             mesh->GetNeighbors(), 4 * nt, vtkOpenGLBufferObject::TextureBuffer) &&
-        this->NeighborTexture->CreateTextureBuffer(nt, 4, VTK_INT, this->NeighborBuffer);
-      this->TopologyBytes += nt * 16;
-      this->HaveNeighbors = ok;
-    }
+    ok = this->UploadTopology(window, mesh, withNeighbors, error);
   }
-  this->Bytes = np * 16 + this->TopologyBytes;
+  this->Bytes = this->Points.GetBytes() + this->TopologyBytes;
   if (ok && this->CellScalars)
   {
-    std::vector<float> cs(s, s + nt);
-    ok = this->CellScalarBuffer->Upload(cs, vtkOpenGLBufferObject::TextureBuffer) &&
-      this->CellScalarTexture->CreateTextureBuffer(nt, 1, VTK_FLOAT, this->CellScalarBuffer);
-    this->Bytes += nt * 4;
+    const std::vector<float> cs(s, s + nt);
+    ok = this->CellScalarTexels.Upload(window, cs, 1, "the cell scalars", error);
+    this->Bytes += this->CellScalarTexels.GetBytes();
   }
   if (!ok)
   {
-    error = "uploading the mesh buffers failed";
     this->LastMesh = nullptr;
     return false;
   }
@@ -119,62 +92,97 @@ bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* me
   return true;
 }
 
+bool tvOpenGLMeshBuffers::UploadTopology(
+  vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors, std::string& error)
+{
+  const size_t nt = static_cast<size_t>(mesh->GetNumberOfTets());
+  this->HaveNeighbors = false;
+  this->BoundaryFaceCount = 0;
+  if (!this->Tets.Upload(window, mesh->GetTets(), nt, 4, "the tets", error))
+  {
+    return false;
+  }
+  this->TopologyBytes = this->Tets.GetBytes();
+  if (!withNeighbors)
+  {
+    return true;
+  }
+  // The boundary faces as tet * 4 + face codes; one placeholder texel for a mesh without any.
+  const auto& faces = mesh->GetBoundaryFaces();
+  std::vector<int32_t> codes(faces.begin(), faces.end());
+  if (codes.empty())
+  {
+    codes.push_back(0);
+  }
+  if (!this->Neighbors.Upload(window, mesh->GetNeighbors(), nt, 4, "the neighbours", error) ||
+    !this->BoundaryFaces.Upload(window, codes, 1, "the boundary faces", error))
+  {
+    return false;
+  }
+  this->TopologyBytes += this->Neighbors.GetBytes() + this->BoundaryFaces.GetBytes();
+  this->HaveNeighbors = true;
+  this->BoundaryFaceCount = static_cast<long long>(faces.size());
+  return true;
+}
+
 void tvOpenGLMeshBuffers::Bind(vtkShaderProgram* program)
 {
-  this->PointTexture->Activate();
-  this->TetTexture->Activate();
-  program->SetUniformi("tvPoints", this->PointTexture->GetTextureUnit());
-  program->SetUniformi("tvTets", this->TetTexture->GetTextureUnit());
+  this->Points.Bind(program, "tvPoints");
+  this->Tets.Bind(program, "tvTets");
   // A sampler that is not uploaded still points at a texture of its own type: two samplers
   // of different types on one unit make the draw fail (GL_INVALID_OPERATION).
   if (this->HaveNeighbors)
   {
-    this->NeighborTexture->Activate();
-    program->SetUniformi("tvNeighbors", this->NeighborTexture->GetTextureUnit());
+    this->Neighbors.Bind(program, "tvNeighbors");
   }
   else
   {
-    program->SetUniformi("tvNeighbors", this->TetTexture->GetTextureUnit());
+    program->SetUniformi("tvNeighbors", this->Tets.GetTexture()->GetTextureUnit());
   }
   if (this->CellScalars)
   {
-    this->CellScalarTexture->Activate();
-    program->SetUniformi("tvCellScalars", this->CellScalarTexture->GetTextureUnit());
+    this->CellScalarTexels.Bind(program, "tvCellScalars");
   }
   else
   {
-    program->SetUniformi("tvCellScalars", this->PointTexture->GetTextureUnit());
+    program->SetUniformi("tvCellScalars", this->Points.GetTexture()->GetTextureUnit());
   }
   program->SetUniformi("tvUseCellScalars", this->CellScalars ? 1 : 0);
+  this->BindsBoundaryFaces = this->HaveNeighbors && program->IsUniformUsed("tvBoundaryFaces");
+  if (this->BindsBoundaryFaces)
+  {
+    this->BoundaryFaces.Bind(program, "tvBoundaryFaces");
+  }
 }
 
 void tvOpenGLMeshBuffers::Unbind()
 {
-  this->PointTexture->Deactivate();
-  this->TetTexture->Deactivate();
+  this->Points.Unbind();
+  this->Tets.Unbind();
   if (this->HaveNeighbors)
   {
-    this->NeighborTexture->Deactivate();
+    this->Neighbors.Unbind();
   }
   if (this->CellScalars)
   {
-    this->CellScalarTexture->Deactivate();
+    this->CellScalarTexels.Unbind();
+  }
+  if (this->BindsBoundaryFaces)
+  {
+    this->BoundaryFaces.Unbind();
+    this->BindsBoundaryFaces = false;
   }
 }
 
 void tvOpenGLMeshBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto* t : { this->PointTexture.Get(), this->TetTexture.Get(), this->NeighborTexture.Get(),
-         this->CellScalarTexture.Get() })
+  for (auto* b : { &this->Points, &this->Tets, &this->Neighbors, &this->CellScalarTexels,
+         &this->BoundaryFaces })
   {
-    t->ReleaseGraphicsResources(window);
-  }
-  for (auto* b : { this->PointBuffer.Get(), this->TetBuffer.Get(), this->NeighborBuffer.Get(),
-         this->CellScalarBuffer.Get() })
-  {
-    b->ReleaseGraphicsResources();
+    b->ReleaseGraphicsResources(window);
   }
   this->LastMesh = nullptr;
   this->HaveNeighbors = false;
+  this->BoundaryFaceCount = 0;
   this->Bytes = 0;
 }

@@ -10,6 +10,8 @@
  *   tvNeighbors  RGBA32I per tet: the tet across face f (opposite vertex f), -1 on the boundary
  *                (uploaded only when asked: the ray caster needs it, cell projection does not)
  *   tvCellScalars R32F per tet (only for cell scalars)
+ *   tvBoundaryFaces R32I per boundary face: tet * 4 + face (with the neighbours; the entry
+ *                and peel passes of the ray caster rasterize them)
  * Coordinates are stored relative to the mesh's centre (GetShift) so that a
  * mesh far from the origin keeps its float precision; shaders work in that
  * shifted frame. Uploads happen only when the mesh (or its scalars) changed.
@@ -19,16 +21,15 @@
 #ifndef tvOpenGLMeshBuffers_h
 #define tvOpenGLMeshBuffers_h
 
-#include "vtkNew.h"
+#include "tvOpenGLBufferTexture.h"
+
 #include "vtkType.h"
 
 #include <string>
 
-class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTetraMesh;
-class vtkTextureObject;
 class vtkWindow;
 
 class tvOpenGLMeshBuffers
@@ -39,14 +40,15 @@ public:
 
   /**
    * Upload the mesh when it changed since the last call (its MTime), with the
-   * neighbour table when withNeighbors. Returns false and sets `error` when
-   * the mesh exceeds the GL's buffer-texture limit or an upload failed.
+   * neighbour table and the boundary faces (what a walk through the mesh needs) when
+   * withNeighbors. Returns false and sets `error` when the mesh exceeds the GL's
+   * buffer-texture limit or an upload failed.
    */
   bool Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors,
     std::string& error);
 
   /// Activate the textures and set tvPoints, tvTets, tvNeighbors, tvCellScalars,
-  /// tvUseCellScalars on the bound program.
+  /// tvUseCellScalars on the bound program, and tvBoundaryFaces where the program uses it.
   void Bind(vtkShaderProgram* program);
   void Unbind();
 
@@ -58,6 +60,9 @@ public:
   /// GPU bytes allocated for the mesh (all buffers).
   size_t GetGPUBytes() const { return this->Bytes; }
 
+  /// The boundary faces uploaded with the neighbours (0 without them).
+  long long GetNumberOfBoundaryFaces() const { return this->BoundaryFaceCount; }
+
   /// The GL's largest buffer texture, in texels.
   static long long GetMaxTextureBufferSize();
 
@@ -65,14 +70,16 @@ private:
   tvOpenGLMeshBuffers(const tvOpenGLMeshBuffers&) = delete;
   void operator=(const tvOpenGLMeshBuffers&) = delete;
 
-  vtkNew<vtkOpenGLBufferObject> PointBuffer;
-  vtkNew<vtkOpenGLBufferObject> TetBuffer;
-  vtkNew<vtkOpenGLBufferObject> NeighborBuffer;
-  vtkNew<vtkOpenGLBufferObject> CellScalarBuffer;
-  vtkNew<vtkTextureObject> PointTexture;
-  vtkNew<vtkTextureObject> TetTexture;
-  vtkNew<vtkTextureObject> NeighborTexture;
-  vtkNew<vtkTextureObject> CellScalarTexture;
+  bool UploadTopology(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors,
+    std::string& error);
+
+  tvOpenGLBufferTexture Points;
+  tvOpenGLBufferTexture Tets;
+  tvOpenGLBufferTexture Neighbors;
+  tvOpenGLBufferTexture CellScalarTexels;
+  tvOpenGLBufferTexture BoundaryFaces;
+  long long BoundaryFaceCount = 0;
+  bool BindsBoundaryFaces = false; // the bound program uses tvBoundaryFaces
   vtkTetraMesh* LastMesh = nullptr;
   vtkMTimeType LastMeshTime = 0;     // the points and scalars (vtkTetraMesh::GetBuildTime)
   vtkMTimeType LastTopologyTime = 0; // the tets and neighbours (GetTopologyTime)

@@ -3,16 +3,14 @@
 
 #include "vtkTetraTransferFunction.h"
 
-#include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
-#include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 tvOpenGLTransferFunction::tvOpenGLTransferFunction() = default;
 tvOpenGLTransferFunction::~tvOpenGLTransferFunction() = default;
 
-bool tvOpenGLTransferFunction::Update(vtkOpenGLRenderWindow* window, const vtkTetraTransferFunction& tf)
+bool tvOpenGLTransferFunction::Update(
+  vtkOpenGLRenderWindow* window, const vtkTetraTransferFunction& tf, std::string& error)
 {
   const int n = tf.GetNumberOfNodes();
   std::vector<float> scalars(n), values(4 * n);
@@ -28,7 +26,7 @@ bool tvOpenGLTransferFunction::Update(vtkOpenGLRenderWindow* window, const vtkTe
   this->ClampLow = tf.GetClampLow() ? 1 : 0;
   this->ClampHigh = tf.GetClampHigh() ? 1 : 0;
   if (n == this->NumNodes && scalars == this->LastScalars && values == this->LastValues &&
-    this->ScalarTexture->GetHandle() != 0)
+    this->Scalars.IsReady())
   {
     return true;
   }
@@ -37,15 +35,8 @@ bool tvOpenGLTransferFunction::Update(vtkOpenGLRenderWindow* window, const vtkTe
     this->NumNodes = 0;
     return true;
   }
-  this->ScalarTexture->SetContext(window);
-  this->ValueTexture->SetContext(window);
-  if (!this->ScalarBuffer->Upload(scalars, vtkOpenGLBufferObject::TextureBuffer) ||
-    !this->ValueBuffer->Upload(values, vtkOpenGLBufferObject::TextureBuffer))
-  {
-    return false;
-  }
-  if (!this->ScalarTexture->CreateTextureBuffer(n, 1, VTK_FLOAT, this->ScalarBuffer) ||
-    !this->ValueTexture->CreateTextureBuffer(n, 4, VTK_FLOAT, this->ValueBuffer))
+  if (!this->Scalars.Upload(window, scalars, 1, "the transfer function's node scalars", error) ||
+    !this->Values.Upload(window, values, 4, "the transfer function's node values", error))
   {
     return false;
   }
@@ -60,10 +51,8 @@ void tvOpenGLTransferFunction::Bind(vtkShaderProgram* program, int integrationMo
 {
   if (this->NumNodes > 0)
   {
-    this->ScalarTexture->Activate();
-    this->ValueTexture->Activate();
-    program->SetUniformi("tvNodeScalar", this->ScalarTexture->GetTextureUnit());
-    program->SetUniformi("tvNodeValue", this->ValueTexture->GetTextureUnit());
+    this->Scalars.Bind(program, "tvNodeScalar");
+    this->Values.Bind(program, "tvNodeValue");
   }
   program->SetUniformi("tvNumNodes", this->NumNodes);
   program->SetUniformi("tvClampLow", this->ClampLow);
@@ -75,17 +64,15 @@ void tvOpenGLTransferFunction::Unbind()
 {
   if (this->NumNodes > 0)
   {
-    this->ScalarTexture->Deactivate();
-    this->ValueTexture->Deactivate();
+    this->Scalars.Unbind();
+    this->Values.Unbind();
   }
 }
 
 void tvOpenGLTransferFunction::ReleaseGraphicsResources(vtkWindow* window)
 {
-  this->ScalarTexture->ReleaseGraphicsResources(window);
-  this->ValueTexture->ReleaseGraphicsResources(window);
-  this->ScalarBuffer->ReleaseGraphicsResources();
-  this->ValueBuffer->ReleaseGraphicsResources();
+  this->Scalars.ReleaseGraphicsResources(window);
+  this->Values.ReleaseGraphicsResources(window);
   this->LastScalars.clear();
   this->LastValues.clear();
   this->NumNodes = 0;

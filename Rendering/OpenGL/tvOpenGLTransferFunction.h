@@ -12,16 +12,14 @@
 #ifndef tvOpenGLTransferFunction_h
 #define tvOpenGLTransferFunction_h
 
-#include "vtkNew.h"
-#include "vtkSmartPointer.h"
+#include "tvOpenGLBufferTexture.h"
 
+#include <string>
 #include <vector>
 
-class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTetraTransferFunction;
-class vtkTextureObject;
 class vtkWindow;
 
 class tvOpenGLTransferFunction
@@ -30,8 +28,9 @@ public:
   tvOpenGLTransferFunction();
   ~tvOpenGLTransferFunction();
 
-  /// Upload when the nodes differ from the last upload; returns false on a GL failure.
-  bool Update(vtkOpenGLRenderWindow* window, const vtkTetraTransferFunction& tf);
+  /// Upload when the nodes differ from the last upload; false with `error` on a GL failure.
+  bool Update(
+    vtkOpenGLRenderWindow* window, const vtkTetraTransferFunction& tf, std::string& error);
 
   /// Activate the textures and set tvNodeScalar, tvNodeValue, tvNumNodes, tvClamp*,
   /// tvIntegrationMode on the bound program.
@@ -47,10 +46,8 @@ private:
   tvOpenGLTransferFunction(const tvOpenGLTransferFunction&) = delete;
   void operator=(const tvOpenGLTransferFunction&) = delete;
 
-  vtkNew<vtkOpenGLBufferObject> ScalarBuffer;
-  vtkNew<vtkOpenGLBufferObject> ValueBuffer;
-  vtkNew<vtkTextureObject> ScalarTexture;
-  vtkNew<vtkTextureObject> ValueTexture;
+  tvOpenGLBufferTexture Scalars;
+  tvOpenGLBufferTexture Values;
   std::vector<float> LastScalars;
   std::vector<float> LastValues;
   int NumNodes = 0;

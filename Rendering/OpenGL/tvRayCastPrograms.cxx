@@ -12,10 +12,10 @@
 #include "tvOpenGLClipPlanes.h"
 #include "tvIntegration.h"
 #include "tvOpenGLIntegrationTables.h"
+#include "tvOpenGLQuad.h"
 #include "tvShaderDefines.h"
 #include "tvMesh.h"
 #include "tvRayCastBVH.h"
-#include "tvRayCastBlendFS.h"
 #include "tvRayCastCommon.h"
 #include "tvRayCastCountFS.h"
 #include "tvRayCastEntryFS.h"
@@ -47,26 +47,6 @@ std::string Compose(const char* main, int blendMode = 0)
   tvOpenGLClipPlanes::Compose(s);
   return s;
 }
-
-bool MakeQuad(vtkOpenGLRenderWindow* window, std::unique_ptr<vtkOpenGLQuadHelper>& quad,
-  const std::string& fs, const char* name, std::string* error)
-{
-  if (quad && quad->Program)
-  {
-    return true;
-  }
-  quad.reset(new vtkOpenGLQuadHelper(window, nullptr, fs.c_str(), ""));
-  if (!quad->Program)
-  {
-    if (error)
-    {
-      *error = std::string("the ") + name + " shader program does not compile or link";
-    }
-    quad.reset();
-    return false;
-  }
-  return true;
-}
 }
 
 std::string tvRayCastPrograms::WalkSource(int blendMode)
@@ -79,7 +59,7 @@ std::string tvRayCastPrograms::ResolveSource(int blendMode)
   return Compose(tvRayCastResolveFS, blendMode);
 }
 
-bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error, int blendMode)
+bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string& error, int blendMode)
 {
   if (blendMode != this->BlendMode)
   {
@@ -106,21 +86,17 @@ bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string* error,
     this->Entry = window->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (!this->Entry)
     {
-      if (error)
-      {
-        *error = "the entry/peel shader program does not compile or link";
-      }
+      error = "the entry/peel shader program does not compile or link";
       return false;
     }
   }
   if (blendMode != tv::blend::Composite &&
-    !MakeQuad(window, this->Resolve, ResolveSource(blendMode), "resolve", error))
+    !tv::ReadyQuad(window, this->Resolve, ResolveSource(blendMode), "resolve", error))
   {
     return false;
   }
-  return MakeQuad(window, this->Walk, WalkSource(blendMode), "walk", error) &&
-    MakeQuad(window, this->Count, tv::WithShaderDefines(tvRayCastCountFS), "count", error) &&
-    MakeQuad(window, this->Blend, tv::WithShaderDefines(tvRayCastBlendFS), "blend", error);
+  return tv::ReadyQuad(window, this->Walk, WalkSource(blendMode), "walk", error) &&
+    tv::ReadyQuad(window, this->Count, tv::WithShaderDefines(tvRayCastCountFS), "count", error);
 }
 
 void tvRayCastPrograms::SetSpareSamplers(vtkShaderProgram* program, bool pointScalars)
@@ -146,7 +122,7 @@ void tvRayCastPrograms::ReleaseGraphicsResources(vtkWindow* window)
     this->Entry->ReleaseGraphicsResources(window);
     this->Entry = nullptr;
   }
-  for (auto* q : { &this->Walk, &this->Count, &this->Blend, &this->Resolve })
+  for (auto* q : { &this->Walk, &this->Count, &this->Resolve })
   {
     if (*q)
     {

@@ -8,7 +8,6 @@
  * Count:  full-screen tvRayCastCountFS (pixels that hit the step bound)
  * Resolve: full-screen tvRayCastResolveFS (blend modes other than composite: the walk's
  *         accumulators to colours, tvBlendModeFunctions)
- * Blend:  full-screen tvRayCastBlendFS (the float image over the window)
  * The walk and resolve programs are composed for one blend mode (TV_BLEND_MODE, from
  * tv::blend::Mode) and rebuilt when it changes.
  * The pieces are joined by substitution at the //TV:: markers; the programs are kept by
@@ -32,7 +31,7 @@ public:
   ~tvRayCastPrograms();
 
   /// Compile what is missing for `blendMode`; false with `error` when a program does not build.
-  bool Ready(vtkOpenGLRenderWindow* window, std::string* error, int blendMode = 0);
+  bool Ready(vtkOpenGLRenderWindow* window, std::string& error, int blendMode = 0);
 
   /**
    * Give the samplers a pass does not use their own texture units (GL forbids two sampler
@@ -51,7 +50,6 @@ public:
   vtkShaderProgram* Entry = nullptr;
   std::unique_ptr<vtkOpenGLQuadHelper> Walk;
   std::unique_ptr<vtkOpenGLQuadHelper> Count;
-  std::unique_ptr<vtkOpenGLQuadHelper> Blend;
   std::unique_ptr<vtkOpenGLQuadHelper> Resolve; // only for a blend mode other than composite
 
 private:

@@ -9,7 +9,6 @@
  *   Color[2]     premultiplied RGBA so far (ping-pong between layers)
  *   State[2]     (t at exit, status, entry tet, t at entry)
  *   Stats[2]     (steps, integrated steps, summed length, backward steps)
- *   OpaqueDepth  the scene's depth buffer at the viewport's size, copied before the volume
  */
 #ifndef tvRayCastTargets_h
 #define tvRayCastTargets_h
@@ -30,18 +29,11 @@ public:
   /// (Re)allocate for a w x h viewport; false on a GL failure.
   bool Resize(vtkOpenGLRenderWindow* window, int w, int h);
 
-  /// Copy the depth of the current framebuffer at (x, y, w, h) (the viewport: OpaqueDepth
-  /// keeps the viewport's size when the targets are reduced; a depth blit cannot scale).
-  void CopyOpaqueDepth(int x, int y, int w, int h);
-
   /// Bind the framebuffer with `n` colour attachments and optionally the entry depth.
   void BindEntry();
   void BindWalk(int out);
   void BindCount();
   void Unbind();
-
-  /// Read back a colour texture's RGBA (w * h * 4 floats, row 0 at the bottom).
-  void Read(vtkTextureObject* tex, float* rgba);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
@@ -53,10 +45,7 @@ public:
   vtkNew<vtkTextureObject> Color[2];
   vtkNew<vtkTextureObject> State[2];
   vtkNew<vtkTextureObject> Stats[2];
-  vtkNew<vtkTextureObject> OpaqueDepth;
   vtkNew<vtkTextureObject> Scratch; // colour target of the counting pass
-  int OpaqueDepthFormat = -2;
-  unsigned int CopyFBO = 0; // draw side of the depth blit
 
 private:
   tvRayCastTargets(const tvRayCastTargets&) = delete;

@@ -213,26 +213,12 @@ bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
   return true;
 }
 
-namespace
-{
-void ToColumnMajor(vtkMatrix4x4* m, float out[16])
-{
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
-    }
-  }
-}
-}
-
 void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
   if (!window)
   {
-    this->ReportError("vtkOpenGLCellProjectionMapper needs an OpenGL render window.");
+    this->ReportError("Cell projection needs an OpenGL render window.");
     return;
   }
   this->CapturedImage.clear();
@@ -258,11 +244,11 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const int mode = this->LastIntegrationMode;
   if (!res.Mesh.Update(window, this->Mesh, false, error) ||
-    !res.TF.Update(window, *this->TransferFunction) ||
+    !res.TF.Update(window, *this->TransferFunction, error) ||
     !res.Tables.Update(window, mode, this->TransferFunction, this->GetTransferFunctionRange(),
       this->LongestEdge > 0 ? this->LongestEdge : 1.0, error))
   {
-    this->ReportError(error.empty() ? "uploading the transfer function failed" : error);
+    this->ReportError("Cannot upload the mesh or the transfer function: " + error + ".");
     return;
   }
   this->LastTableRebuilt = res.Tables.GetLastUpdateRebuilt();
@@ -278,45 +264,13 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   frame.Mode = mode;
-  vtkCamera* cam = ren->GetActiveCamera();
-  vtkNew<vtkMatrix4x4> shift, modelShift, mcvc, vcdc, inv;
-  const double* sh = res.Mesh.GetShift();
-  for (int k = 0; k < 3; ++k)
+  if (!frame.Camera.Compute(ren, vol->GetMatrix(), res.Mesh.GetShift()))
   {
-    shift->SetElement(k, 3, sh[k]);
+    return;
   }
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), shift, modelShift);
-  vtkMatrix4x4::Multiply4x4(cam->GetModelViewTransformMatrix(), modelShift, mcvc);
-  const double aspect = static_cast<double>(frame.Size[0]) / frame.Size[1];
-  vcdc->DeepCopy(cam->GetProjectionTransformMatrix(aspect, -1, 1));
-  vtkMatrix4x4::Invert(vcdc, inv);
-  frame.Parallel = cam->GetParallelProjection() ? 1 : 0;
-  double range[2];
-  cam->GetClippingRange(range);
-  frame.ClipRange[0] = static_cast<float>(range[0]);
-  frame.ClipRange[1] = static_cast<float>(range[1]);
-  {
-    // Direction of projection in eye space: from the near to the far plane at the centre.
-    double a[4] = { 0, 0, -1, 1 }, b[4] = { 0, 0, 1, 1 };
-    inv->MultiplyPoint(a, a);
-    inv->MultiplyPoint(b, b);
-    double d[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      d[k] = b[k] / b[3] - a[k] / a[3];
-    }
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    for (int k = 0; k < 3; ++k)
-    {
-      frame.RayDir[k] = static_cast<float>(n > 0 ? d[k] / n : (k == 2 ? -1.0 : 0.0));
-    }
-  }
-  ToColumnMajor(mcvc, frame.MCVC);
-  ToColumnMajor(vcdc, frame.VCDC);
-  ToColumnMajor(inv, frame.InvVCDC);
   // The clipping planes in eye space, where the fragments' rays are.
   vtkNew<vtkMatrix4x4> eyeToWorld;
-  vtkMatrix4x4::Invert(cam->GetModelViewTransformMatrix(), eyeToWorld);
+  vtkMatrix4x4::Invert(ren->GetActiveCamera()->GetModelViewTransformMatrix(), eyeToWorld);
   if (!this->GetClipPlanes(&eyeToWorld->Element[0][0], frame.Clip))
   {
     return;
@@ -325,7 +279,7 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error))
   {
     this->CapturedImage.clear();
-    this->ReportError(error);
+    this->ReportError("Cannot draw: " + error + ".");
     return;
   }
   this->LastIsoSurfaces = frame.Iso.Count;

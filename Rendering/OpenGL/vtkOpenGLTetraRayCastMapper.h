@@ -95,6 +95,7 @@
 #include <string>
 #include <vector>
 
+struct tvRayCastFrame;
 class vtkOpenGLRenderWindow;
 class vtkRenderWindow;
 class vtkRenderer;
@@ -230,14 +231,14 @@ public:
   bool SupportsBlendMode(int mode) const override;
 
   /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
-  static bool IsSupported(vtkRenderWindow* window, std::string* why = nullptr);
+  static bool IsSupported(vtkRenderWindow* window, std::string& why);
 
   /**
    * Whether the volume's mesh fits the GL's buffer limits (GL_MAX_TEXTURE_BUFFER_SIZE for
    * tets, points and boundary faces; tet ids exact in float, < 2^24). Builds the mesh
    * (PrepareInput) when needed; false with `why` when it does not fit or cannot be built.
    */
-  bool CheckLimits(vtkRenderer* ren, vtkVolume* vol, std::string* why);
+  bool CheckLimits(vtkRenderer* ren, vtkVolume* vol, std::string& why);
 
   ///@{
   /// Use this instead of the GL's GL_MAX_TEXTURE_BUFFER_SIZE when > 0 (tests of the limits).
@@ -266,7 +267,6 @@ protected:
   std::string LastLayerWarning;
   Statistics LastStatistics;
   vtkRenderWindow* LastWindow = nullptr; // not owned: only for ReadBackLastFloatImage
-  int LastColor = -1;
   std::vector<float> SegmentLengths;
 
   struct Internals;
@@ -274,29 +274,17 @@ protected:
 
   ///@{
   /**
-   * The steps of Render. UploadInputs brings the mesh, its boundary faces and BVH, the
-   * visibility flags and the transfer function to the GPU; SetUpPass sizes the targets and
-   * readies the programs for one frame (false with an empty `error`: nothing to draw).
-   * WalkLayers runs the entry pass and, per boundary layer, a walk pass (WalkLayer) and a
-   * peel pass (DrawBoundaryFaces), or one walk pass when the walk re-enters from the BVH,
-   * and returns the target that holds the result; ResolveBlend maps a blend mode's
-   * accumulators to colours; CountPixels counts the pixels past the step bound (above < 0)
-   * or past `above` layers; MeasureLayers finds the most layers of a one-pass walk.
+   * The steps of Render; the passes themselves are tvRayCastPasses. UploadInputs brings the
+   * mesh with its boundary faces, their BVH, the visibility flags and the transfer function
+   * to the GPU; SetUpFrame decides the frame (camera, sizes, modes, bounds) and readies the
+   * targets and programs (false with an empty `error`: nothing to draw); WarnAboutLayers
+   * reports the layer bound once per message; ReadBackResults reads the float image and the
+   * statistics back when asked.
    */
-  struct Pass;
   bool UploadInputs(vtkOpenGLRenderWindow* win, std::string& error);
-  bool UploadBoundary(vtkOpenGLRenderWindow* win, std::string& error);
-  bool UploadVisibility(vtkOpenGLRenderWindow* win, std::string& error);
-  bool SetUpPass(vtkRenderer* ren, vtkVolume* vol, Pass& p, std::string& error);
-  bool DrawBoundaryFaces(const Pass& p, bool peel, int stateIn);
-  void WalkLayer(const Pass& p, int in, int out);
-  int WalkLayers(const Pass& p);
-  int ResolveBlend(const Pass& p, int in);
-  long long CountPixels(const Pass& p, int in, int above);
-  void MeasureLayers(const Pass& p, int in);
-  void WarnAboutLayers(const Pass& p);
-  void ReadBackResults(const Pass& p, int in);
-  void BlendOntoWindow(const Pass& p, int in);
+  bool SetUpFrame(vtkRenderer* ren, vtkVolume* vol, tvRayCastFrame& frame, std::string& error);
+  void WarnAboutLayers(const tvRayCastFrame& frame);
+  void ReadBackResults(vtkOpenGLRenderWindow* win);
   ///@}
 
 private:

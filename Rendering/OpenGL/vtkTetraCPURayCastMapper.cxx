@@ -2,22 +2,15 @@
 #include "vtkTetraCPURayCastMapper.h"
 
 #include "tvCPURayCaster.h"
-#include "tvCPUImageFS.h"
-#include "tvScopedVolumeGLState.h"
-#include "tvShaderDefines.h"
+#include "tvCameraFrame.h"
+#include "tvOpenGLImageComposite.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
-#include "vtkCamera.h"
-#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLShaderCache.h"
-#include "vtkOpenGLState.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
@@ -29,25 +22,20 @@ vtkStandardNewMacro(vtkTetraCPURayCastMapper);
 
 vtkTetraCPURayCastMapper::vtkTetraCPURayCastMapper()
   : Kernel(new tv::CPURayCaster)
+  , Composite(new tvOpenGLImageComposite)
 {
   this->Texture = vtkTextureObject::New();
 }
 
 vtkTetraCPURayCastMapper::~vtkTetraCPURayCastMapper()
 {
-  this->Quad.reset();
   this->Texture->Delete();
 }
 
 void vtkTetraCPURayCastMapper::ReleaseGraphicsResources(vtkWindow* w)
 {
-  if (this->Quad)
-  {
-    this->Quad->ReleaseGraphicsResources(w);
-    this->Quad.reset();
-  }
+  this->Composite->ReleaseGraphicsResources(w);
   this->Texture->ReleaseGraphicsResources(w);
-  this->QuadWindow = nullptr;
 }
 
 void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
@@ -57,25 +45,9 @@ void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
   {
     return;
   }
-  if (this->QuadWindow && this->QuadWindow != win)
+  if (this->Texture->GetContext() && this->Texture->GetContext() != win)
   {
-    this->ReleaseGraphicsResources(this->QuadWindow); // made in another window's context
-  }
-  if (!this->Quad)
-  {
-    this->Quad.reset(new vtkOpenGLQuadHelper(
-      win, nullptr, tv::WithShaderDefines(tvCPUImageFS).c_str(), ""));
-    this->QuadWindow = win;
-    if (!this->Quad->Program)
-    {
-      this->Quad.reset();
-      this->ReportError("The CPU ray caster's image shader does not compile or link.");
-      return;
-    }
-  }
-  else
-  {
-    win->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+    this->Texture->ReleaseGraphicsResources(this->Texture->GetContext()); // another context's
   }
   this->Texture->SetContext(win);
   this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
@@ -88,20 +60,13 @@ void vtkTetraCPURayCastMapper::DrawImage(vtkRenderer* ren, int w, int h)
       std::to_string(h) + ") could not be made a float texture.");
     return;
   }
-  int vw = 0, vh = 0, x0 = 0, y0 = 0;
-  ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
-  vtkOpenGLState* ostate = win->GetState();
-  tvScopedVolumeGLState saved(ostate);
-  ostate->vtkglViewport(x0, y0, vw, vh);
-  ostate->vtkglEnable(GL_BLEND);
-  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglDepthMask(GL_FALSE);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-  this->Texture->Activate();
-  this->Quad->Program->SetUniformi("tvColor", this->Texture->GetTextureUnit());
-  this->Quad->Render();
-  this->Texture->Deactivate();
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  std::string error;
+  if (!this->Composite->Blend(win, this->Texture, origin, size, error))
+  {
+    this->ReportError("Cannot draw the CPU ray caster's image: " + error + ".");
+  }
 }
 
 double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
@@ -167,24 +132,16 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastImageSampleDistance = this->ChooseSampleDistance(ren);
   const int w = std::max(1, static_cast<int>(std::lround(vw / this->LastImageSampleDistance)));
   const int h = std::max(1, static_cast<int>(std::lround(vh / this->LastImageSampleDistance)));
-  const double aspect = static_cast<double>(vw) / vh;
-  // World (the volume's model matrix) to NDC, and its inverse for the rays.
-  vtkNew<vtkMatrix4x4> fwd, inv;
-  vtkMatrix4x4::Multiply4x4(
-    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0),
-    vol->GetMatrix(), fwd);
-  vtkMatrix4x4::Invert(fwd, inv);
-  double m[16];
-  for (int r = 0; r < 4; ++r)
+  // The rays unproject NDC into the mesh's frame (the volume's matrix places it).
+  tvCameraFrame camera;
+  const double noShift[3] = { 0, 0, 0 };
+  if (!camera.Compute(ren, vol->GetMatrix(), noShift))
   {
-    for (int c = 0; c < 4; ++c)
-    {
-      m[4 * r + c] = inv->GetElement(r, c);
-    }
+    return;
   }
-  // The clipping planes in the rays' frame (the mesh's: the volume's matrix maps it to the world).
+  // The clipping planes in the rays' frame.
   tv::clip::Planes clip;
-  if (!this->GetClipPlanes(&vol->GetMatrix()->Element[0][0], clip))
+  if (!this->GetClipPlanes(camera.MeshToWorld, clip))
   {
     return;
   }
@@ -212,7 +169,7 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->Image.resize(static_cast<size_t>(w) * h * 4);
   tv::CPURayCaster::Frame f;
-  f.InverseComposite = m;
+  f.InverseComposite = camera.ClipToMesh;
   f.Width = w;
   f.Height = h;
   f.WindowDepth = depth;

@@ -32,7 +32,7 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
-class vtkOpenGLQuadHelper;
+class tvOpenGLImageComposite;
 class vtkTextureObject;
 class vtkWindow;
 namespace tv
@@ -140,9 +140,8 @@ protected:
   /// Draw Image (w x h) over the renderer's viewport (premultiplied "over").
   void DrawImage(vtkRenderer* ren, int w, int h);
 
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<tvOpenGLImageComposite> Composite;
   vtkTextureObject* Texture = nullptr;
-  vtkWindow* QuadWindow = nullptr;
   std::vector<float> Image;
   std::vector<float> Depth;
   std::vector<float> WindowDepth; // the viewport's depth, kept between frames (no reallocation)

@@ -456,7 +456,7 @@ void vtkTetraVolumeMapper::RenderGPU(
     rayCast = false;
     this->Fallback(MissingGLFeatures, "the GL lacks what ray casting needs (forced for testing)");
   }
-  else if (rayCast && !vtkOpenGLTetraRayCastMapper::IsSupported(ren->GetRenderWindow(), &why))
+  else if (rayCast && !vtkOpenGLTetraRayCastMapper::IsSupported(ren->GetRenderWindow(), why))
   {
     rayCast = false;
     this->Fallback(MissingGLFeatures, why);
@@ -471,7 +471,7 @@ void vtkTetraVolumeMapper::RenderGPU(
   if (rayCast)
   {
     this->ForwardSettings(this->RayCaster, grid);
-    if (!this->RayCaster->CheckLimits(ren, vol, &why))
+    if (!this->RayCaster->CheckLimits(ren, vol, why))
     {
       rayCast = false;
       this->Fallback(BufferLimits, why);

@@ -54,7 +54,7 @@ public:
       reason = "no mesh";
       return false;
     }
-    if (!this->Automatic && !vtkOpenGLTetraRayCastMapper::IsSupported(ctx.Window, &reason))
+    if (!this->Automatic && !vtkOpenGLTetraRayCastMapper::IsSupported(ctx.Window, reason))
     {
       return false;
     }

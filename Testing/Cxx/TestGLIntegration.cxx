@@ -84,7 +84,7 @@ struct GPUIntegrator
     this->GL->MakeCurrent();
     std::vector<float> out(4 * N * N, -1.0f);
     std::string error;
-    EXPECT_TRUE(this->TF.Update(this->GL, *tf));
+    EXPECT_TRUE(this->TF.Update(this->GL, *tf, error)) << error;
     EXPECT_TRUE(this->Tables.Update(this->GL, mode, tf, range, maxLength, error)) << error;
     this->Samples->SetContext(this->GL);
     this->Samples->SetInternalFormat(GL_RGBA32F);
