@@ -48,6 +48,44 @@ bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, 
   return true;
 }
 
+namespace
+{
+// A float colour target of `components` (1 or 4) with nearest sampling.
+bool AllocateTarget(
+  vtkOpenGLRenderWindow* window, vtkTextureObject* t, const int size[2], int components)
+{
+  t->SetContext(window);
+  t->SetInternalFormat(components == 4 ? GL_RGBA32F : GL_R32F);
+  t->SetFormat(components == 4 ? GL_RGBA : GL_RED);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  return t->Allocate2D(size[0], size[1], components, VTK_FLOAT);
+}
+
+// The isosurfaces' uniforms (tvIsoSurfaceFS.glsl).
+void SetIsoSurfaceUniforms(vtkShaderProgram* program, const tv::iso::Model& m)
+{
+  float values[tv::iso::MaxSurfaces] = {};
+  float colors[tv::iso::MaxSurfaces][4] = {};
+  for (int k = 0; k < m.Count; ++k)
+  {
+    values[k] = static_cast<float>(m.Values[k]);
+    for (int c = 0; c < 4; ++c)
+    {
+      colors[k][c] = static_cast<float>(m.Colors[k][c]);
+    }
+  }
+  const float light[4] = { static_cast<float>(m.Ambient), static_cast<float>(m.Diffuse),
+    static_cast<float>(m.Specular), static_cast<float>(m.SpecularPower) };
+  program->SetUniformi("tvNumIso", m.Count);
+  program->SetUniform1fv("tvIsoValues", tv::iso::MaxSurfaces, values);
+  program->SetUniform4fv("tvIsoColors", tv::iso::MaxSurfaces, colors);
+  program->SetUniformi("tvIsoOnly", m.SurfacesOnly ? 1 : 0);
+  program->SetUniformi("tvIsoShade", m.Shade ? 1 : 0);
+  program->SetUniform4f("tvIsoLight", light);
+}
+}
+
 bool tvCellProjectionResources::EnsureTargets(
   vtkOpenGLRenderWindow* window, const int size[2], bool isoDepth, std::string& error)
 {
@@ -57,12 +95,7 @@ bool tvCellProjectionResources::EnsureTargets(
   {
     return true;
   }
-  this->Color->SetContext(window);
-  this->Color->SetInternalFormat(GL_RGBA32F);
-  this->Color->SetFormat(GL_RGBA);
-  this->Color->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->Color->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (!this->Color->Allocate2D(size[0], size[1], 4, VTK_FLOAT))
+  if (!AllocateTarget(window, this->Color, size, 4))
   {
     error = "allocating the float target failed";
     return false;
@@ -74,12 +107,7 @@ bool tvCellProjectionResources::EnsureTargets(
   this->IsoDepthAttached = false;
   if (isoDepth)
   {
-    this->IsoDepth->SetContext(window);
-    this->IsoDepth->SetInternalFormat(GL_R32F);
-    this->IsoDepth->SetFormat(GL_RED);
-    this->IsoDepth->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->IsoDepth->SetMagnificationFilter(vtkTextureObject::Nearest);
-    if (!this->IsoDepth->Allocate2D(size[0], size[1], 1, VTK_FLOAT))
+    if (!AllocateTarget(window, this->IsoDepth, size, 1))
     {
       window->GetState()->PopFramebufferBindings();
       error = "allocating the isosurface depth target failed";
@@ -167,26 +195,7 @@ bool tvCellProjectionResources::Project(
   tvOpenGLClipPlanes::SetUniforms(program, frame.Clip);
   if (iso)
   {
-    const tv::iso::Model& m = frame.Iso;
-    float values[tv::iso::MaxSurfaces] = {};
-    float colors[tv::iso::MaxSurfaces][4] = {};
-    for (int k = 0; k < m.Count; ++k)
-    {
-      values[k] = static_cast<float>(m.Values[k]);
-      for (int c = 0; c < 4; ++c)
-      {
-        colors[k][c] = static_cast<float>(m.Colors[k][c]);
-      }
-    }
-    const float light[4] = { static_cast<float>(m.Ambient), static_cast<float>(m.Diffuse),
-      static_cast<float>(m.Specular), static_cast<float>(m.SpecularPower) };
-    program->SetUniformi("tvNumIso", m.Count);
-    program->SetUniform1fv("tvIsoValues", tv::iso::MaxSurfaces, values);
-    program->SetUniform4fv("tvIsoColors", tv::iso::MaxSurfaces, colors);
-    program->SetUniformi("tvIsoOnly", m.SurfacesOnly ? 1 : 0);
-    program->SetUniformi("tvIsoShade", m.Shade ? 1 : 0);
-    program->SetUniform4f("tvIsoLight", light);
-    program->SetUniformMatrix4x4("tvVCDC", vcdc);
+    SetIsoSurfaceUniforms(program, frame.Iso);
   }
 
   state->vtkglDisable(GL_DEPTH_TEST);

@@ -42,32 +42,28 @@ void Formats(int vtkType, int components, unsigned int& internal, unsigned int& 
 bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const float* data,
   size_t texels, int components, const char* what, std::string& error)
 {
-  const bool ok = this->Buffer->Upload(data, texels * components,
-    vtkOpenGLBufferObject::TextureBuffer);
-  return this->Finish(window, ok, texels, components, VTK_FLOAT,
-    texels * components * sizeof(float), what, error);
+  return this->Finish(window, data, texels, components, VTK_FLOAT, sizeof(float), what, error);
 }
 
 bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const int32_t* data,
   size_t texels, int components, const char* what, std::string& error)
 {
-  const bool ok = this->Buffer->Upload(data, texels * components,
-    vtkOpenGLBufferObject::TextureBuffer);
-  return this->Finish(window, ok, texels, components, VTK_INT,
-    texels * components * sizeof(int32_t), what, error);
+  return this->Finish(window, data, texels, components, VTK_INT, sizeof(int32_t), what, error);
 }
 
 bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const unsigned char* data,
   size_t texels, const char* what, std::string& error)
 {
-  const bool ok = this->Buffer->Upload(data, texels, vtkOpenGLBufferObject::TextureBuffer);
-  return this->Finish(window, ok, texels, 1, VTK_UNSIGNED_CHAR, texels, what, error);
+  return this->Finish(window, data, texels, 1, VTK_UNSIGNED_CHAR, 1, what, error);
 }
 
-bool tvOpenGLBufferTexture::Finish(vtkOpenGLRenderWindow* window, bool uploaded, size_t texels,
-  int components, int vtkType, size_t bytes, const char* what, std::string& error)
+bool tvOpenGLBufferTexture::Finish(vtkOpenGLRenderWindow* window, const void* data,
+  size_t texels, int components, int vtkType, size_t valueBytes, const char* what,
+  std::string& error)
 {
-  bool ok = uploaded;
+  const size_t bytes = texels * components * valueBytes;
+  bool ok = this->Buffer->Upload(
+    static_cast<const unsigned char*>(data), bytes, vtkOpenGLBufferObject::TextureBuffer);
   if (ok &&
     (this->Texture->GetHandle() == 0 || this->Texture->GetContext() != window ||
       this->Texels != texels || this->Components != components || this->Type != vtkType))

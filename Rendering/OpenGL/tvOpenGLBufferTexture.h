@@ -71,8 +71,8 @@ private:
   tvOpenGLBufferTexture(const tvOpenGLBufferTexture&) = delete;
   void operator=(const tvOpenGLBufferTexture&) = delete;
 
-  bool Finish(vtkOpenGLRenderWindow* window, bool uploaded, size_t texels, int components,
-    int vtkType, size_t bytes, const char* what, std::string& error);
+  bool Finish(vtkOpenGLRenderWindow* window, const void* data, size_t texels, int components,
+    int vtkType, size_t valueBytes, const char* what, std::string& error);
 
   vtkNew<vtkOpenGLBufferObject> Buffer;
   vtkNew<vtkTextureObject> Texture;

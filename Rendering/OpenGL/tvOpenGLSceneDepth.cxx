@@ -58,6 +58,10 @@ bool tvOpenGLSceneDepth::Allocate(
   this->ResolveAttached = false;
   this->Texture->ReleaseGraphicsResources(window);
   this->Texture->SetContext(window);
+  // vtkTextureObject keeps the internal format and type of an earlier allocation: forget
+  // them, so that the new format is the one allocated.
+  this->Texture->SetInternalFormat(0);
+  this->Texture->SetDataType(0);
   this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
   this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -79,6 +83,9 @@ bool tvOpenGLSceneDepth::Allocate(
     this->ResolveFramebuffer->SetContext(window);
     state->PushDrawFramebufferBinding();
     this->ResolveFramebuffer->Bind(GL_DRAW_FRAMEBUFFER);
+    // The framebuffer does not attach the same texture object again by itself, whose GL
+    // texture is a new one now: detach it first.
+    this->ResolveFramebuffer->RemoveDepthAttachment();
     this->ResolveFramebuffer->AddDepthAttachment(this->Texture);
     state->PopDrawFramebufferBinding();
     this->ResolveAttached = true;

@@ -106,9 +106,8 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
   }
   if (!this->SupportsBlendMode(this->BlendMode))
   {
-    this->ReportError(std::string(this->GetClassName()) + ": blend mode " +
-      std::to_string(this->BlendMode) + " (" + tv::blend::ModeName(this->BlendMode) +
-      ") is unsupported by this method; nothing is drawn.");
+    this->ReportError("Blend mode " + std::to_string(this->BlendMode) + " (" +
+      tv::blend::ModeName(this->BlendMode) + ") is unsupported by this method; nothing is drawn.");
     return false;
   }
   this->Mesh->SetScalarMode(this->ScalarMode);
