@@ -38,14 +38,14 @@ constexpr int W = 40, H = 30; // the framebuffers of the GL tests
 struct Context
 {
   vtkNew<vtkRenderWindow> Window;
-  vtkNew<vtkRenderer> Renderer;
   vtkOpenGLRenderWindow* GL = nullptr;
   Context()
   {
-    this->Window->SetSize(W, H);
+    vtkNew<vtkRenderer> renderer;
+    this->Window->AddRenderer(renderer);
     this->Window->SetOffScreenRendering(1);
-    this->Window->AddRenderer(this->Renderer);
-    this->Window->Render();
+    this->Window->SetSize(W, H);
+    this->Window->Render(); // makes the context
     this->GL = vtkOpenGLRenderWindow::SafeDownCast(this->Window);
     this->GL->MakeCurrent();
   }
