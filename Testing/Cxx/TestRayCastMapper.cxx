@@ -190,6 +190,40 @@ TEST(RayCastMapper, Grid16MatchesReference)
   EXPECT_LE(m->GetGPUBytesPerTet(), 48.0);
 }
 
+// The volume's matrix places the mesh (as for cell projection and the CPU ray caster): a
+// volume moved by an offset, seen from a camera moved by the same offset, is the reference
+// image of the mesh where it is, seen from the camera where it was.
+TEST(RayCastMapper, FollowsTheVolumesMatrix)
+{
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  const double offset[3] = { 0.4, -0.25, 0.3 };
+  tv::Scene s;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  SelectArray(m, s);
+  Viewer v(m, s.Property);
+  v.Volume->SetPosition(offset[0], offset[1], offset[2]);
+  vtkCamera* cam = v.Renderer->GetActiveCamera();
+  tv::ApplyPose(s.Pose(0), cam);
+  double p[3], f[3];
+  cam->GetPosition(p);
+  cam->GetFocalPoint(f);
+  cam->SetPosition(p[0] + offset[0], p[1] + offset[1], p[2] + offset[2]);
+  cam->SetFocalPoint(f[0] + offset[0], f[1] + offset[1], f[2] + offset[2]);
+  v.Window->Render();
+  const std::vector<float> img = Capture(m);
+  vtkNew<vtkCamera> back; // the camera as rendered, moved back by the offset
+  back->DeepCopy(cam);
+  back->SetPosition(p);
+  back->SetFocalPoint(f);
+  const std::vector<float> ref = Reference(s.Grid, s.Array, s.CellScalars, s.Property, back);
+  ASSERT_EQ(img.size(), ref.size());
+  const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("grid16 moved", r);
+  EXPECT_LE(r.RMSE, ExactBound);
+  EXPECT_GT(Coverage(img), 0.1); // the mesh is in view
+}
+
 TEST(RayCastMapper, BluntFinMatchesReference)
 {
   tv::Scene s;
