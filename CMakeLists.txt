@@ -20,9 +20,9 @@ option(TETRAVOLUME_BUILD_TESTING "Unit, image and scripted tests" ON)
 # transitively (without them, generation stops at "VTK::hdf5 contains hdf5::hdf5 but the
 # target was not found").
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOImage IOParallel IOParallelXML ImagingCore
-  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 glew
+  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem CommonTransforms
+  FiltersCore FiltersGeneral FiltersGeometry IOLegacy IOXML IOXMLParser IOImage IOParallel IOParallelXML ImagingCore
+  RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 glew opengl
   ChartsCore ViewsContext2D RenderingContext2D RenderingContextOpenGL2
   RenderingFreeType InteractionStyle FiltersSources CommonComputationalGeometry
   OPTIONAL_COMPONENTS hdf5 netcdf)
@@ -37,18 +37,19 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 include(GNUInstallDirs)
 
-# vtk_module_build adds a module's own folder with add_subdirectory, so the module that the
-# top-level vtk.module declares is built from a generated folder that includes
-# cmake/TetraVolumeModule.cmake (the real list of sources).
-set(_tv_module_dir "${CMAKE_BINARY_DIR}/module")
-configure_file(vtk.module "${_tv_module_dir}/vtk.module" COPYONLY)
-file(WRITE "${_tv_module_dir}/CMakeLists.txt.in"
-  "set(TETRAVOLUME_SOURCE_DIR \"${CMAKE_SOURCE_DIR}\")\ninclude(\"${CMAKE_SOURCE_DIR}/cmake/TetraVolumeModule.cmake\")\n")
-configure_file("${_tv_module_dir}/CMakeLists.txt.in" "${_tv_module_dir}/CMakeLists.txt" COPYONLY)
-
+# Three VTK modules, each in the folder of its vtk.module (docs/design.md, "Modules"):
+#   TetraVolume::Core    Rendering/Core    GL-free kernels and classes
+#   TetraVolume::IO      IO                readers, writers, TetGen meshing (TetGen private)
+#   TetraVolume::OpenGL  Rendering/OpenGL  the mappers and their shaders (depends on Core)
+# as VTK separates RenderingVolume from RenderingVolumeOpenGL2: the dependencies each
+# vtk.module lists are all its sources can link against.
+include(cmake/TetraVolumeModule.cmake)
 vtk_module_scan(
-  MODULE_FILES "${_tv_module_dir}/vtk.module"
-  REQUEST_MODULES TetraVolume::TetraVolume
+  MODULE_FILES
+    "${CMAKE_SOURCE_DIR}/Rendering/Core/vtk.module"
+    "${CMAKE_SOURCE_DIR}/IO/vtk.module"
+    "${CMAKE_SOURCE_DIR}/Rendering/OpenGL/vtk.module"
+  REQUEST_MODULES TetraVolume::Core TetraVolume::IO TetraVolume::OpenGL
   PROVIDES_MODULES _tv_modules
   HIDE_MODULES_FROM_CACHE ON)
 vtk_module_build(
@@ -57,6 +58,7 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TetraVolume"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/TetraVolume"
   VERSION "${PROJECT_VERSION}")
+set(TETRAVOLUME_MODULES ${_tv_modules})
 
 include(cmake/TetraVolumeInstall.cmake)
 if (TETRAVOLUME_WRAP_PYTHON)

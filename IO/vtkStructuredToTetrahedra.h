@@ -22,10 +22,10 @@
 #ifndef vtkStructuredToTetrahedra_h
 #define vtkStructuredToTetrahedra_h
 
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeIOModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
-class VTKTETRAVOLUME_EXPORT vtkStructuredToTetrahedra : public vtkUnstructuredGridAlgorithm
+class VTKTETRAVOLUMEIO_EXPORT vtkStructuredToTetrahedra : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkStructuredToTetrahedra* New();

@@ -36,12 +36,12 @@
 #ifndef vtkTetGenReader_h
 #define vtkTetGenReader_h
 
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeIOModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string> // for std::string
 
-class VTKTETRAVOLUME_EXPORT vtkTetGenReader : public vtkUnstructuredGridAlgorithm
+class VTKTETRAVOLUMEIO_EXPORT vtkTetGenReader : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkTetGenReader* New();

@@ -34,12 +34,12 @@
 #ifndef vtkTetGenTetrahedralize_h
 #define vtkTetGenTetrahedralize_h
 
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeIOModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <string> // for std::string
 
-class VTKTETRAVOLUME_EXPORT vtkTetGenTetrahedralize : public vtkUnstructuredGridAlgorithm
+class VTKTETRAVOLUMEIO_EXPORT vtkTetGenTetrahedralize : public vtkUnstructuredGridAlgorithm
 {
 public:
   static vtkTetGenTetrahedralize* New();

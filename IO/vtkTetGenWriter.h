@@ -22,13 +22,13 @@
 #define vtkTetGenWriter_h
 
 #include "vtkAlgorithm.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeIOModule.h" // for export macro
 
 #include <string> // for std::string
 
 class vtkUnstructuredGrid;
 
-class VTKTETRAVOLUME_EXPORT vtkTetGenWriter : public vtkAlgorithm
+class VTKTETRAVOLUMEIO_EXPORT vtkTetGenWriter : public vtkAlgorithm
 {
 public:
   static vtkTetGenWriter* New();

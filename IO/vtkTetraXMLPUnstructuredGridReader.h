@@ -10,10 +10,10 @@
 #ifndef vtkTetraXMLPUnstructuredGridReader_h
 #define vtkTetraXMLPUnstructuredGridReader_h
 
-#include "vtkTetraVolumeModule.h" // export macro
+#include "vtkTetraVolumeIOModule.h" // export macro
 #include "vtkXMLPUnstructuredGridReader.h"
 
-class VTKTETRAVOLUME_EXPORT vtkTetraXMLPUnstructuredGridReader : public vtkXMLPUnstructuredGridReader
+class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLPUnstructuredGridReader : public vtkXMLPUnstructuredGridReader
 {
 public:
   static vtkTetraXMLPUnstructuredGridReader* New();

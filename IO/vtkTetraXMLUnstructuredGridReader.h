@@ -21,10 +21,10 @@
 #ifndef vtkTetraXMLUnstructuredGridReader_h
 #define vtkTetraXMLUnstructuredGridReader_h
 
-#include "vtkTetraVolumeModule.h" // export macro
+#include "vtkTetraVolumeIOModule.h" // export macro
 #include "vtkXMLUnstructuredGridReader.h"
 
-class VTKTETRAVOLUME_EXPORT vtkTetraXMLUnstructuredGridReader : public vtkXMLUnstructuredGridReader
+class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLUnstructuredGridReader : public vtkXMLUnstructuredGridReader
 {
 public:
   static vtkTetraXMLUnstructuredGridReader* New();

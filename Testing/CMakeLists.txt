@@ -7,13 +7,16 @@ set(TETRAVOLUME_CACHE_DIR "${CMAKE_BINARY_DIR}/cache")
 file(MAKE_DIRECTORY "${TETRAVOLUME_CACHE_DIR}")
 
 # The named scenes of the design (section 3), one definition for tests, benchmark and demo.
-file(GLOB _tv_scene_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Scenes/*.cxx")
+# Testing/Support's sources (tvVisibilityOrderChecker: the brute-force order check of the sort
+# tests and the benchmark) are compiled with it; the .c files there are preload libraries.
+file(GLOB _tv_scene_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Scenes/*.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Support/*.cxx")
 add_library(TetraVolumeScenes STATIC ${_tv_scene_sources})
 target_include_directories(TetraVolumeScenes PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Scenes" "${CMAKE_CURRENT_SOURCE_DIR}/Support")
 target_compile_definitions(TetraVolumeScenes PUBLIC
   TETRAVOLUME_DATA_DIR="${TETRAVOLUME_DATA_DIR}"
   TETRAVOLUME_CACHE_DIR="${TETRAVOLUME_CACHE_DIR}")
-target_link_libraries(TetraVolumeScenes PUBLIC TetraVolume::TetraVolume
+target_link_libraries(TetraVolumeScenes PUBLIC TetraVolume::Core TetraVolume::IO
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingVolume
   VTK::IOParallel VTK::IOLegacy VTK::IOXML VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources
   VTK::CommonComputationalGeometry)
@@ -24,7 +27,7 @@ file(GLOB _tv_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx
 foreach (_t IN LISTS _tv_tests)
   get_filename_component(_name "${_t}" NAME_WE)
   add_executable(${_name} "${_t}")
-  target_link_libraries(${_name} PRIVATE TetraVolumeScenes TetraVolume::TetraVolume
+  target_link_libraries(${_name} PRIVATE TetraVolumeScenes TetraVolume::OpenGL
     GTest::gtest GTest::gtest_main
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
     VTK::IOImage VTK::IOParallelXML)

@@ -1,11 +1,13 @@
-# Python wrapping of TetraVolume::TetraVolume into the package `tetravolume`, and the install
-# rules that make the build usable from a prefix (library, headers, CMake package, Python).
+# Python wrapping of the three modules (TetraVolume::Core, ::IO, ::OpenGL) into the package
+# `tetravolume`, one extension module each (tetravolume.vtkTetraVolumeCore, ...IO, ...OpenGL),
+# whose classes tetravolume/__init__.py gathers; and the install rules that make the build
+# usable from a prefix (libraries, headers, CMake package, Python).
 #
 # Build tree:   build/lib/python3.11/site-packages/tetravolume/{__init__.py,vtkTetraVolume*.so}
 # Install tree: <prefix>/lib/python3.11/site-packages/tetravolume/...
 # `./run env` prints the PYTHONPATH / LD_LIBRARY_PATH / PV_PLUGIN_PATH for the build tree.
 #
-# Every public header of the module (Rendering/Core, Rendering/OpenGL, IO: vtk*.h) is wrapped;
+# Every public header of the modules (Rendering/Core, Rendering/OpenGL, IO: vtk*.h) is wrapped;
 # a class added there later (the GPU mappers) is wrapped with no change here. Members the
 # wrapper cannot express (nested structs such as vtkTetraMesh::Report, std::vector, raw
 # pointers without a size hint, constexpr arrays) are skipped by vtkWrapPython; the class
@@ -24,7 +26,7 @@ set(TETRAVOLUME_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/${TETRAVOLUME_PYTHON_DES
   CACHE INTERNAL "tetravolume package in the build tree")
 
 vtk_module_wrap_python(
-  MODULES TetraVolume::TetraVolume
+  MODULES ${TETRAVOLUME_MODULES}
   TARGET TetraVolume::TetraVolumePython
   WRAPPED_MODULES _tv_wrapped_modules
   PYTHON_PACKAGE "tetravolume"

@@ -4,8 +4,11 @@
     mesh = tetravolume.vtkTetraMesh()
     mesh.Build(grid)
 
-Every public class of the C++ module is here (vtkTetraMesh, vtkTetraTransferFunction,
-vtkStructuredToTetrahedra, the mappers when they are built, ...). The VTK rendering modules
+Every public class of the three C++ modules is here: TetraVolume::Core (vtkTetraMesh,
+vtkTetraTransferFunction, vtkTetraReferenceRenderer, ...), TetraVolume::IO
+(vtkStructuredToTetrahedra, vtkTetGenReader, ...) and TetraVolume::OpenGL (the mappers); each
+class also stays in the extension module of its own C++ module (tetravolume.vtkTetraVolumeCore,
+tetravolume.vtkTetraVolumeIO, tetravolume.vtkTetraVolumeOpenGL). The VTK rendering modules
 whose object factories the mappers and render windows need are imported too, so a script
 needs nothing else from vtkmodules to render.
 """
@@ -31,7 +34,9 @@ from vtkmodules import vtkRenderingVolumeOpenGL2 as _vtkRenderingVolumeOpenGL2  
 from vtkmodules import vtkRenderingFreeType as _vtkRenderingFreeType  # noqa: F401
 from vtkmodules import vtkInteractionStyle as _vtkInteractionStyle  # noqa: F401
 
-from .vtkTetraVolume import *  # noqa: F401,F403
+from .vtkTetraVolumeCore import *  # noqa: F401,F403
+from .vtkTetraVolumeIO import *  # noqa: F401,F403
+from .vtkTetraVolumeOpenGL import *  # noqa: F401,F403
 
 # The mapper classes of the module, as far as this build has them.
 MAPPER_CLASS_NAMES = ("vtkTetraVolumeMapper", "vtkOpenGLTetraRayCastMapper",

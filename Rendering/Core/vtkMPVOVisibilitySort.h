@@ -75,13 +75,13 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"       // for the external mesh
 #include "vtkTetraMesh.h"          // for vtkNew member
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 #include "vtkVisibilitySort.h"
 
 #include <cstdint>
 #include <vector>
 
-class VTKTETRAVOLUME_EXPORT vtkMPVOVisibilitySort : public vtkVisibilitySort
+class VTKTETRAVOLUMECORE_EXPORT vtkMPVOVisibilitySort : public vtkVisibilitySort
 {
 public:
   static vtkMPVOVisibilitySort* New();

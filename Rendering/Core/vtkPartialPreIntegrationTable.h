@@ -33,11 +33,11 @@
 #define vtkPartialPreIntegrationTable_h
 
 #include "vtkObject.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 class vtkTetraTransferFunction;
 
-class VTKTETRAVOLUME_EXPORT vtkPartialPreIntegrationTable : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkPartialPreIntegrationTable : public vtkObject
 {
 public:
   static vtkPartialPreIntegrationTable* New();

@@ -40,13 +40,13 @@
 #define vtkPreIntegrationTable_h
 
 #include "vtkObject.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <vector>
 
 class vtkTetraTransferFunction;
 
-class VTKTETRAVOLUME_EXPORT vtkPreIntegrationTable : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkPreIntegrationTable : public vtkObject
 {
 public:
   static vtkPreIntegrationTable* New();

@@ -13,11 +13,11 @@
 #define vtkTetraImageMetrics_h
 
 #include "vtkObject.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 class vtkImageData;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraImageMetrics : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkTetraImageMetrics : public vtkObject
 {
 public:
   static vtkTetraImageMetrics* New();

@@ -79,7 +79,7 @@
 
 #include "vtkNew.h"
 #include "vtkObject.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <string>
 
@@ -87,7 +87,7 @@ class vtkPreIntegrationTable;
 class vtkTetraMesh;
 class vtkTetraTransferFunction;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraIntegrationModeSelector : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkTetraIntegrationModeSelector : public vtkObject
 {
 public:
   static vtkTetraIntegrationModeSelector* New();

@@ -46,7 +46,7 @@
 #include "vtkObject.h"
 #include "vtkTimeStamp.h" // for BuildStamp
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <cstdint>
 #include <string>
@@ -55,7 +55,7 @@
 class vtkDataSet;
 class vtkUnstructuredGrid;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraMesh : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkTetraMesh : public vtkObject
 {
 public:
   static vtkTetraMesh* New();

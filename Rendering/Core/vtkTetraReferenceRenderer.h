@@ -81,7 +81,7 @@
 
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"       // for members
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
@@ -93,7 +93,7 @@ class vtkTetraMesh;
 class vtkTetraTransferFunction;
 class vtkVolumeProperty;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraReferenceRenderer : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkTetraReferenceRenderer : public vtkObject
 {
 public:
   static vtkTetraReferenceRenderer* New();

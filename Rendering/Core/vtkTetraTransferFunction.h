@@ -25,7 +25,7 @@
 #define vtkTetraTransferFunction_h
 
 #include "vtkObject.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <vector>
 
@@ -33,7 +33,7 @@ class vtkColorTransferFunction;
 class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraTransferFunction : public vtkObject
+class VTKTETRAVOLUMECORE_EXPORT vtkTetraTransferFunction : public vtkObject
 {
 public:
   static vtkTetraTransferFunction* New();

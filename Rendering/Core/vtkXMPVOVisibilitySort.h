@@ -58,7 +58,7 @@
 
 #include "vtkMPVOVisibilitySort.h"
 
-class VTKTETRAVOLUME_EXPORT vtkXMPVOVisibilitySort : public vtkMPVOVisibilitySort
+class VTKTETRAVOLUMECORE_EXPORT vtkXMPVOVisibilitySort : public vtkMPVOVisibilitySort
 {
 public:
   static vtkXMPVOVisibilitySort* New();

@@ -20,7 +20,7 @@
 #define tvOpenGLIntegrationTables_h
 
 #include "vtkNew.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 #include "vtkType.h"
 
 #include <string>
@@ -32,7 +32,7 @@ class vtkTetraTransferFunction;
 class vtkTextureObject;
 class vtkWindow;
 
-class VTKTETRAVOLUME_EXPORT tvOpenGLIntegrationTables
+class VTKTETRAVOLUMEOPENGL_EXPORT tvOpenGLIntegrationTables
 {
 public:
   tvOpenGLIntegrationTables();

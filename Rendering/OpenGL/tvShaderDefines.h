@@ -10,7 +10,7 @@
 #ifndef tvShaderDefines_h
 #define tvShaderDefines_h
 
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 
 #include <string>
 
@@ -21,7 +21,7 @@ namespace tv
  * //VTK::System::Dec marker, which every TetraVolume main shader begins with; a source
  * without the marker (a snippet) gets them at its start.
  */
-VTKTETRAVOLUME_EXPORT std::string WithShaderDefines(
+VTKTETRAVOLUMEOPENGL_EXPORT std::string WithShaderDefines(
   const std::string& source, const std::string& extra = std::string());
 }
 

@@ -96,7 +96,7 @@ class vtkVisibilitySort;
 class vtkWindow;
 class tvCellProjectionResources;
 
-class VTKTETRAVOLUME_EXPORT vtkOpenGLCellProjectionMapper : public vtkTetraGPUVolumeMapper
+class VTKTETRAVOLUMEOPENGL_EXPORT vtkOpenGLCellProjectionMapper : public vtkTetraGPUVolumeMapper
 {
 public:
   static vtkOpenGLCellProjectionMapper* New();

@@ -89,7 +89,7 @@
 #define vtkOpenGLTetraRayCastMapper_h
 
 #include "vtkTetraGPUVolumeMapper.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 
 #include <memory>
 #include <string>
@@ -101,7 +101,7 @@ class vtkRenderer;
 class vtkVolume;
 class vtkWindow;
 
-class VTKTETRAVOLUME_EXPORT vtkOpenGLTetraRayCastMapper : public vtkTetraGPUVolumeMapper
+class VTKTETRAVOLUMEOPENGL_EXPORT vtkOpenGLTetraRayCastMapper : public vtkTetraGPUVolumeMapper
 {
 public:
   static vtkOpenGLTetraRayCastMapper* New();

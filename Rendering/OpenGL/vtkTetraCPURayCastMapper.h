@@ -27,7 +27,7 @@
 #define vtkTetraCPURayCastMapper_h
 
 #include "vtkTetraGPUVolumeMapper.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
@@ -40,7 +40,7 @@ namespace tv
 class CPURayCaster;
 }
 
-class VTKTETRAVOLUME_EXPORT vtkTetraCPURayCastMapper : public vtkTetraGPUVolumeMapper
+class VTKTETRAVOLUMEOPENGL_EXPORT vtkTetraCPURayCastMapper : public vtkTetraGPUVolumeMapper
 {
 public:
   static vtkTetraCPURayCastMapper* New();

@@ -21,7 +21,7 @@
 #define vtkTetraGPUVolumeMapper_h
 
 #include "vtkNew.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 #include <string>
@@ -39,7 +39,7 @@ struct Planes;
 }
 }
 
-class VTKTETRAVOLUME_EXPORT vtkTetraGPUVolumeMapper : public vtkUnstructuredGridVolumeMapper
+class VTKTETRAVOLUMEOPENGL_EXPORT vtkTetraGPUVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
 public:
   vtkTypeMacro(vtkTetraGPUVolumeMapper, vtkUnstructuredGridVolumeMapper);

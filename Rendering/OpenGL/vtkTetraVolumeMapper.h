@@ -74,7 +74,7 @@
 #include "vtkOpenGLTetraRayCastMapper.h" // for vtkSmartPointer member
 #include "vtkTetraCPURayCastMapper.h"    // for vtkSmartPointer member
 #include "vtkSmartPointer.h"
-#include "vtkTetraVolumeModule.h" // for export macro
+#include "vtkTetraVolumeOpenGLModule.h" // for export macro
 #include "vtkUnstructuredGrid.h"  // for vtkSmartPointer member
 #include "vtkUnstructuredGridVolumeMapper.h"
 
@@ -82,7 +82,7 @@
 
 class vtkFloatArray;
 
-class VTKTETRAVOLUME_EXPORT vtkTetraVolumeMapper : public vtkUnstructuredGridVolumeMapper
+class VTKTETRAVOLUMEOPENGL_EXPORT vtkTetraVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
 public:
   static vtkTetraVolumeMapper* New();

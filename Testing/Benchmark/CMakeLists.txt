@@ -20,7 +20,7 @@ set(_tv_bench_window_sources
 list(REMOVE_ITEM _tv_bench_sources ${_tv_bench_window_sources})
 add_library(TetraVolumeBenchMethods STATIC ${_tv_bench_sources})
 target_include_directories(TetraVolumeBenchMethods PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CLI11_INCLUDE_DIR}")
-target_link_libraries(TetraVolumeBenchMethods PUBLIC TetraVolumeScenes TetraVolume::TetraVolume
+target_link_libraries(TetraVolumeBenchMethods PUBLIC TetraVolumeScenes TetraVolume::OpenGL
   nlohmann_json::nlohmann_json ${_tv_bench_vtk})
 target_compile_options(TetraVolumeBenchMethods PRIVATE -Wall -Wextra)
 
@@ -116,7 +116,7 @@ endif ()
 # --backend osmesa renders the same images as the X backend (Xvfb here) with no X server.
 if (TARGET tetra-bench-osmesa)
   add_executable(tetra-bench-compare tetra-bench-compare.cxx)
-  target_link_libraries(tetra-bench-compare PRIVATE TetraVolume::TetraVolume nlohmann_json::nlohmann_json)
+  target_link_libraries(tetra-bench-compare PRIVATE TetraVolume::Core nlohmann_json::nlohmann_json)
   target_compile_options(tetra-bench-compare PRIVATE -Wall -Wextra)
   target_include_directories(tetra-bench-compare PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Support")
   set(_tv_osm "${CMAKE_CURRENT_BINARY_DIR}/osmesa-vs-x")

@@ -6,7 +6,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(TetraVolumeSortBench STATIC "${CMAKE_CURRENT_LIST_DIR}/tvSortBench.cxx")
 target_include_directories(TetraVolumeSortBench PUBLIC "${CMAKE_CURRENT_LIST_DIR}")
-target_link_libraries(TetraVolumeSortBench PUBLIC TetraVolumeScenes TetraVolume::TetraVolume
+target_link_libraries(TetraVolumeSortBench PUBLIC TetraVolumeScenes TetraVolume::Core
   VTK::CommonCore VTK::RenderingCore nlohmann_json::nlohmann_json)
 target_compile_options(TetraVolumeSortBench PRIVATE -Wall -Wextra)
 

@@ -1,5 +1,5 @@
 # The install + find_package(TetraVolume) test (included from Testing/CMakeLists.txt).
-if (TARGET TetraVolume::TetraVolume)
+if (TARGET TetraVolume::OpenGL)
   add_test(NAME TetraVolume.Downstream
     COMMAND "${CMAKE_COMMAND}"
       "-DBUILD_DIR=${CMAKE_BINARY_DIR}"

@@ -19,8 +19,12 @@ file(REMOVE_RECURSE "${PREFIX}" "${WORK_DIR}")
 tv_run("${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix "${PREFIX}")
 foreach (_f IN ITEMS
     lib/cmake/TetraVolume/TetraVolumeConfig.cmake
+    lib/cmake/TetraVolume/TetraVolume-targets.cmake
     include/TetraVolume/vtkTetraMesh.h
-    include/TetraVolume/vtkTetraVolumeModule.h)
+    include/TetraVolume/vtkTetraVolumeCoreModule.h
+    include/TetraVolume/vtkTetraVolumeIOModule.h
+    include/TetraVolume/vtkTetraVolumeOpenGLModule.h
+    include/TetraVolume/vtkTetraVolumeMapper.h)
   if (NOT EXISTS "${PREFIX}/${_f}")
     message(FATAL_ERROR "install is missing ${_f}")
   endif ()
@@ -31,3 +35,4 @@ tv_run("${CMAKE_COMMAND}" --build "${WORK_DIR}")
 # The installed library is found through the executable's RUNPATH (install prefix), not the
 # build tree: the test's environment has no LD_LIBRARY_PATH into the build.
 tv_run("${WORK_DIR}/tv-downstream" "${MESH}" "${TETS}")
+tv_run("${WORK_DIR}/tv-downstream-compat" "${MESH}" "${TETS}")

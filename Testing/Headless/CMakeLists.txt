@@ -3,7 +3,7 @@
 # shim over eglGetProcAddress: a GPU with no X server), and their tests.
 set(_tv_tmp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${_tv_tmp}")
-set(_tv_render_libs TetraVolumeScenes TetraVolume::TetraVolume
+set(_tv_render_libs TetraVolumeScenes TetraVolume::OpenGL
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::IOImage)
 # The shim must be in the executable's dynamic symbol table to take precedence over
 # libGLX's definitions for libGLEW (which is not on the executable's own link line).
