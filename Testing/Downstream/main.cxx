@@ -1,10 +1,17 @@
-// Builds a vtkTetraMesh from a legacy .vtk unstructured grid through an installed
-// TetraVolume; prints the tet count and exits non-zero when the mesh cannot be built.
+// Uses each module of an installed TetraVolume once: builds a vtkTetraMesh (TetraVolume::Core)
+// from a legacy .vtk unstructured grid and from the tetrahedra vtkStructuredToTetrahedra
+// (TetraVolume::IO) makes of a 2x2x2-cell image, and hands the mesh to a vtkTetraVolumeMapper
+// (TetraVolume::OpenGL; no window is opened). Prints the counts; exits non-zero when a count
+// differs from the expected one or a mesh cannot be built.
 #include "vtkNew.h"
+#include "vtkRTAnalyticSource.h"
+#include "vtkStructuredToTetrahedra.h"
 #include "vtkTetraMesh.h"
+#include "vtkTetraVolumeMapper.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
 
+#include <cstdlib>
 #include <iostream>
 
 int main(int argc, char* argv[])
@@ -26,5 +33,25 @@ int main(int argc, char* argv[])
   const long expected = std::atol(argv[2]);
   std::cout << "tets " << mesh->GetNumberOfTets() << " points " << mesh->GetNumberOfPoints()
             << " boundary faces " << mesh->GetBoundaryFaces().size() << "\n";
-  return mesh->GetNumberOfTets() == expected ? 0 : 1;
+
+  // Six tets per hexahedral cell (vtkStructuredToTetrahedra's split).
+  vtkNew<vtkRTAnalyticSource> image;
+  image->SetWholeExtent(0, 2, 0, 2, 0, 2);
+  vtkNew<vtkStructuredToTetrahedra> tetrahedralize;
+  tetrahedralize->SetInputConnection(image->GetOutputPort());
+  tetrahedralize->Update();
+  vtkNew<vtkTetraMesh> split;
+  const bool splitBuilt = split->Build(tetrahedralize->GetOutput());
+  std::cout << "split tets " << split->GetNumberOfTets() << "\n";
+
+  vtkNew<vtkTetraVolumeMapper> mapper;
+  mapper->SetInputData(tetrahedralize->GetOutput());
+  const bool mapperOk = mapper->IsA("vtkUnstructuredGridVolumeMapper") &&
+    mapper->GetInput() == tetrahedralize->GetOutput();
+  std::cout << "mapper " << mapper->GetClassName() << (mapperOk ? " takes" : " rejects")
+            << " the grid\n";
+  return mesh->GetNumberOfTets() == expected && splitBuilt && split->GetNumberOfTets() == 48 &&
+      mapperOk
+    ? 0
+    : 1;
 }
