@@ -3,6 +3,9 @@
 interoperate with vtkmodules objects, and the members the wrapper cannot express (the nested
 vtkTetraMesh::Report, std::vector returns) are left out without losing the class."""
 
+import glob
+import os
+
 import tetravolume
 from vtkmodules.test import Testing
 from vtkmodules.vtkCommonCore import vtkObject, vtkVersion
@@ -13,6 +16,9 @@ from vtkmodules.vtkImagingCore import vtkRTAnalyticSource
 CORE_CLASSES = ("vtkTetraMesh", "vtkTetraTransferFunction", "vtkTetraImageMetrics",
                 "vtkStructuredToTetrahedra", "vtkTetraReferenceRenderer")
 MAPPERS = ("vtkTetraVolumeMapper", "vtkOpenGLTetraRayCastMapper", "vtkOpenGLCellProjectionMapper")
+# The extension module of each C++ module, by the folder of its vtk.module.
+MODULE_FOLDERS = {"vtkTetraVolumeCore": "Rendering/Core", "vtkTetraVolumeIO": "IO",
+                  "vtkTetraVolumeOpenGL": "Rendering/OpenGL"}
 
 
 class TestTetraVolumeImport(Testing.vtkTest):
@@ -23,7 +29,23 @@ class TestTetraVolumeImport(Testing.vtkTest):
             self.assertTrue(isinstance(obj, vtkObject), name)
             self.assertEqual(obj.GetClassName(), name)
             # The wrapped module belongs to the package, not to vtkmodules.
-            self.assertEqual(cls.__module__, "tetravolume.vtkTetraVolume")
+            self.assertTrue(cls.__module__.startswith("tetravolume.vtkTetraVolume"), cls.__module__)
+
+    def testEveryPublicClassFromItsModule(self):
+        # Every public header (vtk*.h) of the three module folders is a class of the package,
+        # and the class comes from the extension module of its own folder's C++ module.
+        root = os.environ["TETRAVOLUME_SOURCE_DIR"]
+        count = 0
+        for module, folder in MODULE_FOLDERS.items():
+            headers = sorted(glob.glob(os.path.join(root, folder, "vtk*.h")))
+            self.assertTrue(headers, folder)
+            for h in headers:
+                name = os.path.basename(h)[:-2]
+                self.assertTrue(hasattr(tetravolume, name), name)
+                self.assertEqual(getattr(tetravolume, name).__module__,
+                                 "tetravolume." + module, name)
+                count += 1
+        self.assertGreaterEqual(count, len(CORE_CLASSES + MAPPERS))
 
     def testSameVTK(self):
         # A tetravolume algorithm accepts a vtkmodules algorithm's port and its output is a
