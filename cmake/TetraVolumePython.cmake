@@ -41,8 +41,8 @@ if (NOT _tv_wrapped_modules)
   message(FATAL_ERROR "TetraVolume: vtk_module_wrap_python wrapped nothing")
 endif ()
 
-# The package's __init__.py: the wrapped module plus the VTK rendering modules whose object
-# factories the mappers need (OpenGL2 render window, volume mappers).
+# The package's __init__.py: the three wrapped modules plus the VTK rendering modules whose
+# object factories the mappers need (OpenGL2 render window, volume mappers).
 configure_file("${CMAKE_SOURCE_DIR}/cmake/tetravolume_init.py"
   "${TETRAVOLUME_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
 configure_file("${CMAKE_SOURCE_DIR}/cmake/tetravolume_meshfile.py"

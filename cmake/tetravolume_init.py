@@ -27,8 +27,8 @@ except ModuleNotFoundError as _e:  # another interpreter than the one VTK's Pyth
         % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from _e
 
 # Object-factory overrides: vtkRenderWindow -> vtkXOpenGLRenderWindow, the OpenGL volume
-# mappers, text and interaction. Imported before the wrapped module so that classes created
-# from it find them.
+# mappers, text and interaction. Imported before the wrapped modules so that the classes
+# created from those find them.
 from vtkmodules import vtkRenderingOpenGL2 as _vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules import vtkRenderingVolumeOpenGL2 as _vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules import vtkRenderingFreeType as _vtkRenderingFreeType  # noqa: F401
@@ -38,7 +38,7 @@ from .vtkTetraVolumeCore import *  # noqa: F401,F403
 from .vtkTetraVolumeIO import *  # noqa: F401,F403
 from .vtkTetraVolumeOpenGL import *  # noqa: F401,F403
 
-# The mapper classes of the module, as far as this build has them.
+# The mapper classes of TetraVolume::OpenGL, as far as this build has them.
 MAPPER_CLASS_NAMES = ("vtkTetraVolumeMapper", "vtkOpenGLTetraRayCastMapper",
                       "vtkOpenGLCellProjectionMapper")
 
