@@ -23,6 +23,9 @@ target_link_libraries(TetraVolumeScenes PUBLIC TetraVolume::Core TetraVolume::IO
 target_compile_options(TetraVolumeScenes PRIVATE -Wall -Wextra)
 
 # GoogleTest: each Testing/Cxx/Test*.cxx is one executable; ctest counts every TEST.
+# The tests that use the benchmark's method classes: Benchmark/CMakeLists.txt links them with
+# TetraVolumeBench and initializes the VTK modules those need (one vtk_module_autoinit a target).
+set(TETRAVOLUME_BENCH_TESTS TestVTKMappersVsReference TestSoak)
 file(GLOB _tv_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Cxx/Test*.cxx")
 foreach (_t IN LISTS _tv_tests)
   get_filename_component(_name "${_t}" NAME_WE)
@@ -32,6 +35,12 @@ foreach (_t IN LISTS _tv_tests)
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType
     VTK::IOImage VTK::IOParallelXML)
   target_compile_options(${_name} PRIVATE -Wall -Wextra)
+  # VTK's OpenGL overrides: its render window and its own volume mappers (the tests compare
+  # with vtkProjectedTetrahedraMapper). TetraVolume::OpenGL does not bring the latter: it
+  # does not use them.
+  if (NOT _name IN_LIST TETRAVOLUME_BENCH_TESTS)
+    vtk_module_autoinit(TARGETS ${_name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+  endif ()
   # A loaded machine runs VTK's ZSweep on bluntfin (a minute a frame when idle) several times slower.
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1500)
 endforeach ()

@@ -76,7 +76,7 @@ if (TARGET TestVisibilitySortInVTKMapper)
 endif ()
 
 # The image tests of VTK's mappers against the reference and the soak reuse the method classes.
-foreach (_t IN ITEMS TestVTKMappersVsReference TestSoak)
+foreach (_t IN LISTS TETRAVOLUME_BENCH_TESTS)
   if (TARGET ${_t})
     target_link_libraries(${_t} PRIVATE TetraVolumeBench VTK::opengl)
     vtk_module_autoinit(TARGETS ${_t} MODULES ${_tv_bench_vtk})
