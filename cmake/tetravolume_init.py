@@ -4,8 +4,11 @@
     mesh = tetravolume.vtkTetraMesh()
     mesh.Build(grid)
 
-Every public class of the C++ module is here (vtkTetraMesh, vtkTetraTransferFunction,
-vtkStructuredToTetrahedra, the mappers when they are built, ...). The VTK rendering modules
+Every public class of the three C++ modules is here: TetraVolume::Core (vtkTetraMesh,
+vtkTetraTransferFunction, vtkTetraReferenceRenderer, ...), TetraVolume::IO
+(vtkStructuredToTetrahedra, vtkTetGenReader, ...) and TetraVolume::OpenGL (the mappers); each
+class also stays in the extension module of its own C++ module (tetravolume.vtkTetraVolumeCore,
+tetravolume.vtkTetraVolumeIO, tetravolume.vtkTetraVolumeOpenGL). The VTK rendering modules
 whose object factories the mappers and render windows need are imported too, so a script
 needs nothing else from vtkmodules to render.
 """
@@ -24,16 +27,18 @@ except ModuleNotFoundError as _e:  # another interpreter than the one VTK's Pyth
         % (_sys.executable, _sys.version_info[0], _sys.version_info[1])) from _e
 
 # Object-factory overrides: vtkRenderWindow -> vtkXOpenGLRenderWindow, the OpenGL volume
-# mappers, text and interaction. Imported before the wrapped module so that classes created
-# from it find them.
+# mappers, text and interaction. Imported before the wrapped modules so that the classes
+# created from those find them.
 from vtkmodules import vtkRenderingOpenGL2 as _vtkRenderingOpenGL2  # noqa: F401
 from vtkmodules import vtkRenderingVolumeOpenGL2 as _vtkRenderingVolumeOpenGL2  # noqa: F401
 from vtkmodules import vtkRenderingFreeType as _vtkRenderingFreeType  # noqa: F401
 from vtkmodules import vtkInteractionStyle as _vtkInteractionStyle  # noqa: F401
 
-from .vtkTetraVolume import *  # noqa: F401,F403
+from .vtkTetraVolumeCore import *  # noqa: F401,F403
+from .vtkTetraVolumeIO import *  # noqa: F401,F403
+from .vtkTetraVolumeOpenGL import *  # noqa: F401,F403
 
-# The mapper classes of the module, as far as this build has them.
+# The mapper classes of TetraVolume::OpenGL, as far as this build has them.
 MAPPER_CLASS_NAMES = ("vtkTetraVolumeMapper", "vtkOpenGLTetraRayCastMapper",
                       "vtkOpenGLCellProjectionMapper")
 
