@@ -18,6 +18,7 @@ void CPURayCaster::SetTransferFunction(const vtkTetraTransferFunction& tf)
 {
   this->I->TF.Build(tf);
   this->I->BlendTF = &tf;
+  this->I->SkipDirty = true;
 }
 
 void CPURayCaster::SetBlend(const tv::blend::Params& blend)

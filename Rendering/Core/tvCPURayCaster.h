@@ -26,7 +26,9 @@
  *   where the piece's optical depth is <= 2, relative error < 2e-7, tv::Psi beyond), Constant
  *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
  *   the shared vtkPartialPreIntegrationTable). A segment over which the TF's attenuation is zero
- *   is walked through and not integrated (a conservative 256-bin occupancy of the TF).
+ *   is walked through and not integrated (a conservative 256-bin occupancy of the TF); runs
+ *   of at least 64 transparent tets are jumped, the walk re-entering the visible tets through
+ *   a BVH of their faces on the run (tvCPUEmptySpace.cxx).
  * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
  *   1 - Termination = 0.002 < 1/255 per channel).
  * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
@@ -80,6 +82,8 @@ public:
     int Mode = Exact;
     double Termination = 0.998;
     int Threads = 0; // <= 0: all cores
+    // Jump the long runs of TF-transparent tets (tvCPUEmptySpace.cxx; the same image).
+    bool EmptySpaceSkipping = true;
   };
 
   struct Segment
@@ -135,6 +139,9 @@ public:
 
   /// Bytes held for the mesh (topology, points, scalars, trees).
   size_t GetHostBytes() const;
+
+  /// Tets that the last frame's empty-space skipping jumps (0: none, or no skipping).
+  vtkIdType GetSkippedTets() const;
 
   /// Number of rebuilds of the topology (tests: a new scalar array must not redo it).
   int GetTopologyBuilds() const { return this->TopologyBuilds; }

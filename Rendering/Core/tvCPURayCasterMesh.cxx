@@ -41,7 +41,7 @@ bool SameTopology(const CPURayCaster::Impl& I, vtkTetraMesh* mesh, const double 
   {
     for (int k = 0; k < 4; ++k)
     {
-      const int32_t n = I.Tets[t].N[k];
+      const int32_t n = CPURayCaster::Impl::NAny(I.Tets[t].N[k]);
       same = same && I.Tets[t].V[k] == T[4 * t + k] && (n < 0 ? -1 : n >> 2) == N[4 * t + k];
     }
   }
@@ -100,18 +100,24 @@ void BuildTopology(CPURayCaster::Impl& I, vtkTetraMesh* mesh, const double cente
   }
   I.Diag = dg > 0.0 ? std::sqrt(dg) : 1.0;
   I.Boundary = mesh->GetBoundaryFaces();
-  std::vector<double> boxes(6 * I.Boundary.size());
-  for (size_t i = 0; i < I.Boundary.size(); ++i)
-  {
-    const int f = static_cast<int>(I.Boundary[i] & 3);
-    VertexBox(I, I.Boundary[i] >> 2, vtkTetraMesh::FaceVertex[f], 3, &boxes[6 * i]);
-  }
-  I.BoundaryTree.Build(boxes, 1e-6 * I.Diag);
+  I.BuildFaceTree(I.Boundary, I.BoundaryTree);
   std::lock_guard<std::mutex> guard(I.TreeLock);
   I.TetTree = tv::BVH();
   I.HaveTetTree = false;
 }
 } // namespace
+
+void CPURayCaster::Impl::BuildFaceTree(const std::vector<int64_t>& faces, tv::BVH& tree) const
+{
+  std::vector<double> boxes(6 * faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    const int f = static_cast<int>(faces[i] & 3);
+    VertexBox(*this, faces[i] >> 2, vtkTetraMesh::FaceVertex[f], 3, &boxes[6 * i]);
+  }
+  tree = tv::BVH();
+  tree.Build(boxes, 1e-6 * this->Diag);
+}
 
 bool CPURayCaster::SetMesh(vtkTetraMesh* mesh, std::string& error)
 {
@@ -150,6 +156,7 @@ bool CPURayCaster::SetMesh(vtkTetraMesh* mesh, std::string& error)
   {
     I.S[i] = static_cast<float>(S[i]);
   }
+  I.SkipDirty = true;
   return true;
 }
 
@@ -178,6 +185,7 @@ size_t CPURayCaster::GetHostBytes() const
   const Impl& I = *this->I;
   return I.Tets.capacity() * sizeof(TetRecord) + I.P.capacity() * sizeof(float) +
     I.S.capacity() * sizeof(float) + I.Boundary.capacity() * sizeof(int64_t) +
-    I.BoundaryTree.GetBytes() + (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
+    I.BoundaryTree.GetBytes() + I.Skipped.capacity() * sizeof(uint64_t) +
+    I.VisibleBoundary.capacity() * sizeof(int64_t) + I.VisibleTree.GetBytes() + (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
 }
 } // namespace tv

@@ -83,6 +83,10 @@ bool TracePixel(cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unp
     const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     tmax = ((q[0] - p0[0]) * d[0] + (q[1] - p0[1]) * d[1] + (q[2] - p0[2]) * d[2]) / dd;
   }
+  if (fr.EmptySpaceSkipping)
+  {
+    return walker.TraceSkipping(p0, d, 0.0, tmax, fr.Mode, fr.Termination, fr.RGBA + 4 * pix);
+  }
   return walker.Trace(p0, d, 0.0, tmax, fr.Mode, fr.Termination, nullptr, fr.RGBA + 4 * pix);
 }
 
@@ -123,6 +127,10 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
   if (!I.HaveTetTree.load() && (I.Clip.Active() || NearPlaneMeetsMesh(I, unproject, w, h)))
   {
     this->PrepareInside();
+  }
+  if (I.SkipDirty)
+  {
+    I.BuildEmptySpace(); // once per transfer function and scalars
   }
   const int tx = (w + Tile - 1) / Tile, ty = (h + Tile - 1) / Tile;
   std::atomic<vtkIdType> broken{ 0 };

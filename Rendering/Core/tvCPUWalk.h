@@ -47,6 +47,16 @@ struct CPURayCaster::Impl
   // Scalars (per mesh and array).
   std::vector<float> S;
   bool PointScalars = true;
+  // Empty-space skipping (tvCPUEmptySpace.cxx), per transfer function and scalars: the
+  // records of the walked tets mark a skipped neighbour as NSkipped(n) (< -1), the skipped
+  // tets' bits are set in Skipped, and the walk re-enters the walked tets through the faces
+  // of VisibleBoundary (boundary faces of walked tets and faces into skipped tets).
+  bool SkipDirty = true;
+  bool SkipActive = false;
+  vtkIdType SkippedTets = 0;
+  std::vector<uint64_t> Skipped;
+  std::vector<int64_t> VisibleBoundary;
+  tv::BVH VisibleTree;
   // Transfer function.
   cpu::TransferFunction TF;
   // Blend mode (tvBlendModes.h): its kernels read the exact TF (SetTransferFunction's).
@@ -57,6 +67,21 @@ struct CPURayCaster::Impl
   tv::clip::Planes Clip;
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
+
+  /// A record's neighbour entry of a skipped neighbour, and back (an involution on < -1).
+  static int32_t NSkipped(int32_t n) { return -2 - n; }
+  /// The neighbour entry n (neighbour * 4 + face back, or -1), whether skipped or not.
+  static int32_t NAny(int32_t n) { return n < -1 ? NSkipped(n) : n; }
+  bool IsSkipped(int64_t t) const
+  {
+    return this->SkipActive && ((this->Skipped[t >> 6] >> (t & 63)) & 1u);
+  }
+
+  /// The BVH of the faces (tet * 4 + face) of `faces`, boxes padded as the mesh's.
+  void BuildFaceTree(const std::vector<int64_t>& faces, tv::BVH& tree) const;
+
+  /// (Re)build the empty-space skipping for the current transfer function and scalars.
+  void BuildEmptySpace();
 
   /// x relative to Center.
   vtkIdType Locate(const double x[3], double lambda[4]) const
@@ -97,6 +122,7 @@ struct RayWalker
   double Od[3], Dd[3]; // the same in double for the BVH (t = z)
   double Eps = 0.0, ZeroStep = 0.0, RecoverStep = 0.0;
   bool Overlaps = false, PointScalars = true;
+  bool Skip = false; // this ray jumps the skipped tets (empty-space skipping)
   vtkIdType MaxSteps = 0;
   double Tc = 0.0, Len = 1.0; // ray parameter t = Tc + z / Len
   tv::walk::Chain Chain;
@@ -124,7 +150,7 @@ struct RayWalker
 
   // tv::walk geometry.
   const int32_t* Vertices(vtkIdType t) const { return C.Tets[t].V; }
-  int Back(vtkIdType t, int f) const { return C.Tets[t].N[f] & 3; }
+  int Back(vtkIdType t, int f) const { return CPURayCaster::Impl::NAny(C.Tets[t].N[f]) & 3; }
   float CellScalar(vtkIdType t) const { return C.S[t]; }
   float ScalarAt(vtkIdType tet, const int32_t* ids, const double* w, int n) const
   {
@@ -159,7 +185,9 @@ struct RayWalker
     {
       this->ToFrame(r.V[k], X[k]);
       z[k] = X[k][2];
-      nb[k] = r.N[k] >= 0 ? (r.N[k] >> 2) : -1;
+      // A skipped neighbour is a boundary for a skipping ray, a neighbour for the others.
+      const int32_t n = this->Skip ? r.N[k] : CPURayCaster::Impl::NAny(r.N[k]);
+      nb[k] = n >= 0 ? (n >> 2) : -1;
     }
     for (int i = 0; i < 4; ++i)
     {
@@ -182,7 +210,11 @@ struct RayWalker
       const double pad = 1e-6 * C.Diag;
       inBox = inBox && x[k] >= C.Bounds[2 * k] - pad && x[k] <= C.Bounds[2 * k + 1] + pad;
     }
-    const vtkIdType t = (!start || inBox) ? C.Locate(x, lambda) : -1;
+    vtkIdType t = (!start || inBox) ? C.Locate(x, lambda) : -1;
+    if (t >= 0 && this->Skip && C.IsSkipped(t))
+    {
+      t = -1; // a skipping ray starts at the next walked tet (NextEntry)
+    }
     if (t >= 0)
     {
       s = this->ScalarAt(t, C.Tets[t].V, lambda, 4);
@@ -193,8 +225,10 @@ struct RayWalker
   template <class Leaf>
   void BoundaryFaces(double lo, double& hi, Leaf&& leaf) const
   {
-    C.BoundaryTree.Ray(this->Od, this->Dd, lo, hi, [&](int64_t item, double& h) {
-      const int64_t bf = C.Boundary[item];
+    const tv::BVH& tree = this->Skip ? C.VisibleTree : C.BoundaryTree;
+    const std::vector<int64_t>& faces = this->Skip ? C.VisibleBoundary : C.Boundary;
+    tree.Ray(this->Od, this->Dd, lo, hi, [&](int64_t item, double& h) {
+      const int64_t bf = faces[item];
       const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
       const int f = static_cast<int>(bf & 3);
       const int32_t* v = C.Tets[t].V;
@@ -221,6 +255,16 @@ struct RayWalker
    */
   bool Trace(const double origin[3], const double dir[3], double tmin, double tmax, int mode,
     double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4]);
+
+  /// Trace with empty-space skipping where the mesh has it and the blend mode allows it.
+  bool TraceSkipping(const double origin[3], const double dir[3], double tmin, double tmax,
+    int mode, double termination, float rgba[4])
+  {
+    this->Skip = C.SkipActive && !C.Blending() && !C.Overlaps;
+    const bool ok = this->Trace(origin, dir, tmin, tmax, mode, termination, nullptr, rgba);
+    this->Skip = false;
+    return ok;
+  }
 };
 } // namespace cpu
 } // namespace tv

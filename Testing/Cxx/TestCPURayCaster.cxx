@@ -4,7 +4,7 @@
 // edges), re-entry of non-convex meshes, images against the reference (grid16, bluntfin,
 // torus; camera inside; cell scalars; NaN scalars), the integration modes against their double
 // definitions, the early-termination bound, thread-count invariance, the opaque depth bound
-// and the topology kept across a new scalar array.
+// and the topology kept across a new scalar array; empty-space skipping keeps the image.
 #include "tvCPUSegmentIntegration.h"
 #include "tvCPUTestUtils.h"
 #include "tvReferenceTestUtils.h"
@@ -529,4 +529,73 @@ TEST(CPURayCaster, NewScalarsKeepTheTopology)
   EXPECT_LE(vtkTetraImageMetrics::Compare(img.data(), ref.data(), 64 * 64).RMSE, 1.0 / 255.0);
   // Host memory: the compact layout stays within 64 bytes per tet (camera outside: no tets' tree).
   EXPECT_LE(static_cast<double>(rc.GetHostBytes()) / mesh2->GetNumberOfTets(), 64.0);
+}
+
+// Empty-space skipping jumps runs of TF-transparent tets: the image is the one without it
+// (outside, camera inside, cell scalars, a non-convex mesh), and it does skip tets there.
+TEST(CPURayCaster, EmptySpaceSkippingKeepsTheImage)
+{
+  SceneSetup st("bluntfin");
+  vtkNew<vtkPointDataToCellData> p2c;
+  p2c->SetInputData(st.Scene.Grid);
+  p2c->Update();
+  vtkNew<vtkTetraMesh> cellMesh;
+  ASSERT_TRUE(BuildWith(p2c->GetOutput(), st.Scene.Array, true, cellMesh));
+  auto check = [&](vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam,
+                 const std::string& what) {
+    tv::CPURayCaster rc;
+    std::vector<float> skip, walk;
+    KernelOptions opt;
+    ASSERT_TRUE(RenderKernel(rc, mesh, prop, cam, 96, 96, skip, opt)) << what;
+    EXPECT_GT(rc.GetSkippedTets(), 0) << what << ": the TF should leave runs to skip";
+    opt.EmptySpaceSkipping = false;
+    ASSERT_TRUE(RenderKernel(rc, mesh, prop, cam, 96, 96, walk, opt)) << what;
+    EXPECT_GT(Coverage(walk), 0.05) << what << ": the view should show the volume";
+    EXPECT_LE(MaxAbs(skip, walk), 1e-5) << what;
+    std::cout << what << ": " << rc.GetSkippedTets() << " tets skipped, max_abs "
+              << MaxAbs(skip, walk) << "\n";
+  };
+  for (int pose : { 0, 1 })
+  {
+    st.Pose(pose);
+    check(st.Mesh, st.Scene.Property, st.Camera, "bluntfin pose " + std::to_string(pose));
+    check(cellMesh, st.Scene.Property, st.Camera, "bluntfin cells pose " + std::to_string(pose));
+  }
+  // The camera inside the mesh, in the transparent space around the fin.
+  double b[6];
+  st.Mesh->GetBounds(b);
+  vtkNew<vtkCamera> inside;
+  inside->SetPosition(0.5 * (b[0] + b[1]), b[2] + 0.05 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
+  inside->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
+  inside->SetViewUp(0, 0, 1);
+  inside->SetViewAngle(70);
+  inside->SetClippingRange(1e-3 * (b[3] - b[2]), 10.0 * (b[3] - b[2]));
+  check(st.Mesh, st.Scene.Property, inside, "bluntfin inside");
+  // A non-convex mesh: blocks around a hole, the TF opaque only at one end of the scalar.
+  auto f = [](const double* x) { return x[0] + x[2]; };
+  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> grids;
+  for (const auto& bx : std::vector<std::array<double, 6>>{ { 0, 1, 0, 1, 0, 1 },
+         { 1, 2, 0, 1, 0, 1 }, { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } })
+  {
+    grids.push_back(Box(bx.data(), 6, f));
+  }
+  vtkNew<vtkTetraMesh> blocks;
+  ASSERT_TRUE(blocks->Build(Merge(grids)));
+  vtkNew<vtkVolumeProperty> prop;
+  prop->DeepCopy(st.Scene.Property);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(2.5, 0.0);
+  opacity->AddPoint(3.0, 0.8);
+  opacity->AddPoint(3.5, 0.0);
+  opacity->AddPoint(5.0, 0.0);
+  prop->SetScalarOpacity(opacity);
+  prop->SetScalarOpacityUnitDistance(0.3);
+  vtkNew<vtkCamera> cam;
+  cam->SetPosition(1.5, -6.0, 1.2);
+  cam->SetFocalPoint(1.5, 0.5, 1.0);
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(40);
+  cam->SetClippingRange(0.1, 20.0);
+  check(blocks, prop, cam, "non-convex blocks");
 }

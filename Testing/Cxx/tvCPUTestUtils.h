@@ -34,6 +34,7 @@ struct KernelOptions
   int Threads = 0;
   const float* Depth = nullptr;
   int BlendMode = 0; // tv::blend::Mode
+  bool EmptySpaceSkipping = true;
 };
 
 // Render with the kernel; false on a setup failure.
@@ -79,6 +80,7 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
   f.Termination = opt.Termination;
   f.Threads = opt.Threads;
   f.WindowDepth = opt.Depth;
+  f.EmptySpaceSkipping = opt.EmptySpaceSkipping;
   EXPECT_EQ(rc.Render(f), 0) << "broken walks";
   return true;
 }
