@@ -11,11 +11,12 @@
  * transparent, as every segment through it has a NaN end), so every segment of it integrates
  * to nothing. The connected runs of transparent tets (through shared faces) of at least
  * MinSkippedRun tets are skipped: their faces count as boundary faces for the walk, which
- * leaves the walked tets there and re-enters them through the next face of VisibleBoundary
+ * leaves the walked tets there and re-enters them through the next face of VisibleTree
  * (the walked tets' faces on the mesh boundary or on a skipped tet), exactly as it re-enters a
  * non-convex mesh. The segments skipped are those that integrate to zero, so the image is the
  * walk's without skipping (the tie rules at an edge may pick another of the tets that meet
- * there). Smaller runs are walked (a step and no integration: cheaper than a BVH query).
+ * there). Smaller runs are walked (a step and no integration: cheaper than a BVH query), and
+ * so is everything when the runs skipped hold fewer than MinSkippedPerFace tets per face.
  */
 #include "tvCPUWalk.h"
 
@@ -27,6 +28,10 @@ namespace tv
 namespace
 {
 constexpr vtkIdType MinSkippedRun = 64; // transparent tets in a run worth a BVH query
+// Skipped tets per face of the visible boundary for skipping to pay (the faces' BVH costs
+// about 50 bytes a face, and a ray's re-entry a query; on torus 5,218 tets would be skipped
+// behind 26,138 faces, on bluntfin 97,046 behind 12,262).
+constexpr vtkIdType MinSkippedPerFace = 2;
 
 // Is tet t transparent under the TF (every segment through it integrates to zero)?
 bool TransparentTet(const CPURayCaster::Impl& I, vtkIdType t)
@@ -118,37 +123,39 @@ void CPURayCaster::Impl::BuildEmptySpace()
       n = NAny(n);
     }
   }
-  this->VisibleBoundary.clear();
   this->VisibleTree = tv::BVH();
   this->SkippedTets = this->Overlaps || this->TF.S.empty() ? 0 : MarkSkipped(*this, this->Skipped);
-  if (this->SkippedTets == 0)
+  auto skipped = [this](int64_t t) { return (this->Skipped[t >> 6] >> (t & 63)) & 1u; };
+  const int64_t nt = static_cast<int64_t>(this->Tets.size());
+  std::vector<int64_t> faces; // of the walked tets, on the boundary or on a skipped tet
+  for (int64_t t = 0; this->SkippedTets > 0 && t < nt; ++t)
   {
+    for (int k = 0; !skipped(t) && k < 4; ++k)
+    {
+      const int32_t n = this->Tets[t].N[k];
+      if (n < 0 || skipped(n >> 2))
+      {
+        faces.push_back(4 * t + k);
+      }
+    }
+  }
+  if (this->SkippedTets < MinSkippedPerFace * static_cast<vtkIdType>(faces.size()) ||
+    this->SkippedTets == 0)
+  {
+    this->SkippedTets = 0;
     this->Skipped.clear();
     return;
   }
-  auto skipped = [this](int64_t t) { return (this->Skipped[t >> 6] >> (t & 63)) & 1u; };
-  const int64_t nt = static_cast<int64_t>(this->Tets.size());
-  for (int64_t t = 0; t < nt; ++t)
+  for (const int64_t bf : faces)
   {
-    if (skipped(t))
-    {
-      continue;
-    }
-    for (int k = 0; k < 4; ++k)
-    {
-      int32_t& n = this->Tets[t].N[k];
-      if (n >= 0 && skipped(n >> 2))
-      {
-        n = NSkipped(n);
-      }
-      if (n < 0)
-      {
-        this->VisibleBoundary.push_back(4 * t + k);
-      }
-    }
+    int32_t& n = this->Tets[bf >> 2].N[bf & 3];
+    n = n >= 0 ? NSkipped(n) : n;
   }
-  this->VisibleBoundary.shrink_to_fit();
-  this->BuildFaceTree(this->VisibleBoundary, this->VisibleTree);
+  this->BuildFaceTree(faces, this->VisibleTree);
+  for (int64_t& item : this->VisibleTree.Items)
+  {
+    item = faces[item]; // the face itself: no list beside the tree
+  }
   this->SkipActive = true;
 }
 

@@ -117,6 +117,7 @@ void CPURayCaster::Impl::BuildFaceTree(const std::vector<int64_t>& faces, tv::BV
   }
   tree = tv::BVH();
   tree.Build(boxes, 1e-6 * this->Diag);
+  tree.Nodes.shrink_to_fit(); // Build reserves a node per item; about 2/3 are used
 }
 
 bool CPURayCaster::SetMesh(vtkTetraMesh* mesh, std::string& error)
@@ -186,6 +187,6 @@ size_t CPURayCaster::GetHostBytes() const
   return I.Tets.capacity() * sizeof(TetRecord) + I.P.capacity() * sizeof(float) +
     I.S.capacity() * sizeof(float) + I.Boundary.capacity() * sizeof(int64_t) +
     I.BoundaryTree.GetBytes() + I.Skipped.capacity() * sizeof(uint64_t) +
-    I.VisibleBoundary.capacity() * sizeof(int64_t) + I.VisibleTree.GetBytes() + (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
+    I.VisibleTree.GetBytes() + (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
 }
 } // namespace tv

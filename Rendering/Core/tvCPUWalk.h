@@ -50,12 +50,12 @@ struct CPURayCaster::Impl
   // Empty-space skipping (tvCPUEmptySpace.cxx), per transfer function and scalars: the
   // records of the walked tets mark a skipped neighbour as NSkipped(n) (< -1), the skipped
   // tets' bits are set in Skipped, and the walk re-enters the walked tets through the faces
-  // of VisibleBoundary (boundary faces of walked tets and faces into skipped tets).
+  // of VisibleTree (boundary faces of walked tets and faces into skipped tets; its items are
+  // the faces, tet * 4 + face).
   bool SkipDirty = true;
   bool SkipActive = false;
   vtkIdType SkippedTets = 0;
   std::vector<uint64_t> Skipped;
-  std::vector<int64_t> VisibleBoundary;
   tv::BVH VisibleTree;
   // Transfer function.
   cpu::TransferFunction TF;
@@ -225,10 +225,11 @@ struct RayWalker
   template <class Leaf>
   void BoundaryFaces(double lo, double& hi, Leaf&& leaf) const
   {
-    const tv::BVH& tree = this->Skip ? C.VisibleTree : C.BoundaryTree;
-    const std::vector<int64_t>& faces = this->Skip ? C.VisibleBoundary : C.Boundary;
+    // The visible boundary's tree holds the faces themselves (tvCPUEmptySpace.cxx).
+    const bool skip = this->Skip;
+    const tv::BVH& tree = skip ? C.VisibleTree : C.BoundaryTree;
     tree.Ray(this->Od, this->Dd, lo, hi, [&](int64_t item, double& h) {
-      const int64_t bf = faces[item];
+      const int64_t bf = skip ? item : C.Boundary[item];
       const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
       const int f = static_cast<int>(bf & 3);
       const int32_t* v = C.Tets[t].V;
