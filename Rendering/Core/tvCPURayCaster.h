@@ -27,8 +27,9 @@
  *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
  *   the shared vtkPartialPreIntegrationTable). A segment over which the TF's attenuation is zero
  *   is walked through and not integrated (a conservative 256-bin occupancy of the TF); runs
- *   of at least 64 transparent tets are jumped, the walk re-entering the visible tets through
- *   a BVH of their faces on the run (tvCPUEmptySpace.cxx).
+ *   of at least 64 transparent tets are jumped where they hold at least two tets per face
+ *   around them, the walk re-entering the visible tets through a BVH of those faces
+ *   (tvCPUEmptySpace.cxx).
  * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
  *   1 - Termination = 0.002 < 1/255 per channel).
  * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
