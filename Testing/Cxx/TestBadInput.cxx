@@ -2,6 +2,7 @@
 // Bad input to the mesh model and the transfer function: each case gets a specific error
 // (naming the cell, point, array or limit), never a crash, and Build returns false.
 #include "tvErrorCapture.h"
+#include "tvMeshTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -31,17 +32,7 @@ namespace
 // Two tets sharing a face, with a point array "s" (1 component) and nothing else.
 vtkSmartPointer<vtkUnstructuredGrid> TwoTets()
 {
-  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> p;
-  p->InsertNextPoint(0, 0, 0);
-  p->InsertNextPoint(1, 0, 0);
-  p->InsertNextPoint(0, 1, 0);
-  p->InsertNextPoint(0, 0, 1);
-  p->InsertNextPoint(1, 1, 1);
-  g->SetPoints(p);
-  vtkIdType a[4] = { 0, 1, 2, 3 }, b[4] = { 1, 2, 3, 4 };
-  g->InsertNextCell(VTK_TETRA, 4, a);
-  g->InsertNextCell(VTK_TETRA, 4, b);
+  vtkSmartPointer<vtkUnstructuredGrid> g = tvtest::CornerTets(true);
   vtkNew<vtkDoubleArray> s;
   s->SetName("s");
   for (int i = 0; i < 5; ++i)

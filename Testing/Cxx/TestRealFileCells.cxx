@@ -7,6 +7,7 @@
 // linear cells (the scalar is affine, so any tetrahedralization of it is the same field).
 #include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
+#include "tvMeshTestUtils.h"
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -266,16 +267,7 @@ double LitFraction(const std::vector<float>& rgba)
   return rgba.empty() ? 0.0 : double(lit) / (rgba.size() / 4);
 }
 
-double MeshVolume(vtkTetraMesh* mesh)
-{
-  double v = 0.0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    EXPECT_GT(mesh->GetTetSignedVolume(t), 0.0) << "tet " << t;
-    v += mesh->GetTetSignedVolume(t);
-  }
-  return v;
-}
+using tvtest::MeshVolume;
 
 struct Built
 {

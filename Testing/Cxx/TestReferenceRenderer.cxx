@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkTetraReferenceRenderer against analytic cases and an independent quadrature; cameras
 // (perspective, parallel, inside the mesh), cell scalars, NaN scalars, bad input.
+#include "tvMeshTestUtils.h"
 #include "tvReferenceTestUtils.h"
 
 #include <random>
@@ -51,21 +52,9 @@ TEST(ReferenceRenderer, ConstantSlabIsClosedForm)
 // (b) A single tet with a linear scalar along an axis, against an independent quadrature.
 TEST(ReferenceRenderer, SingleTetMatchesQuadrature)
 {
-  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> p;
-  p->InsertNextPoint(0, 0, 0);
-  p->InsertNextPoint(1, 0, 0);
-  p->InsertNextPoint(0, 1, 0);
-  p->InsertNextPoint(0, 0, 1);
-  g->SetPoints(p);
-  vtkIdType ids[4] = { 0, 1, 2, 3 };
-  g->InsertNextCell(VTK_TETRA, 4, ids);
+  vtkSmartPointer<vtkUnstructuredGrid> g = tvtest::CornerTets();
   auto f = [](const double* x) { return 0.2 + 0.5 * x[0] + 0.3 * x[1] + 0.6 * x[2]; };
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (int i = 0; i < 4; ++i)
-    s->InsertNextValue(f(p->GetPoint(i)));
-  g->GetPointData()->SetScalars(s);
+  tvtest::SetPointField(g, "s", f);
   auto prop = tv::MakeRecipeProperty(0.2, 0.8, 0.2);
   RefSetup st(g, prop);
   for (int i = 1; i < 10; ++i)

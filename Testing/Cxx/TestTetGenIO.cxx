@@ -33,16 +33,7 @@
 
 namespace
 {
-/// All messages of one kind, one per line.
-std::string Text(const std::vector<std::string>& messages)
-{
-  std::string s;
-  for (const auto& m : messages)
-  {
-    s += m + "\n";
-  }
-  return s;
-}
+using tv::Text;
 
 std::string Dir()
 {

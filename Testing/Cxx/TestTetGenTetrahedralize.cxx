@@ -38,16 +38,7 @@
 
 namespace
 {
-/// All messages of one kind, one per line.
-std::string Text(const std::vector<std::string>& messages)
-{
-  std::string s;
-  for (const auto& m : messages)
-  {
-    s += m + "\n";
-  }
-  return s;
-}
+using tv::Text;
 
 /// A closed triangulated box (shared corner points), centred at c with edge lengths s.
 vtkSmartPointer<vtkPolyData> Box(double cx, double cy, double cz, double sx, double sy, double sz)

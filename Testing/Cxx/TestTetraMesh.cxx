@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkTetraMesh: adjacency, boundary, gradients, validation report.
+#include "tvMeshTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetraMesh.h"
 
@@ -22,28 +23,8 @@ namespace
 {
 vtkSmartPointer<vtkUnstructuredGrid> SingleTet(bool inverted)
 {
-  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> p;
-  p->InsertNextPoint(0, 0, 0);
-  p->InsertNextPoint(1, 0, 0);
-  p->InsertNextPoint(0, 1, 0);
-  p->InsertNextPoint(0, 0, 1);
-  g->SetPoints(p);
-  vtkIdType ids[4] = { 0, 1, 2, 3 };
-  if (inverted)
-  {
-    std::swap(ids[1], ids[2]);
-  }
-  g->InsertNextCell(VTK_TETRA, 4, ids);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (int i = 0; i < 4; ++i)
-  {
-    double x[3];
-    p->GetPoint(i, x);
-    s->InsertNextValue(1.0 + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]);
-  }
-  g->GetPointData()->SetScalars(s);
+  vtkSmartPointer<vtkUnstructuredGrid> g = tvtest::CornerTets(false, inverted);
+  tvtest::SetPointField(g, "s", [](const double* x) { return 1.0 + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; });
   return g;
 }
 }

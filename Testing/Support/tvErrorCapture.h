@@ -12,6 +12,30 @@
 
 namespace tv
 {
+/// Messages one per line (for a failure's report).
+inline std::string Text(const std::vector<std::string>& messages)
+{
+  std::string s;
+  for (const auto& m : messages)
+  {
+    s += m + "\n";
+  }
+  return s;
+}
+
+/// True when some message contains `part`.
+inline bool Contains(const std::vector<std::string>& messages, const std::string& part)
+{
+  for (const auto& m : messages)
+  {
+    if (m.find(part) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 class ErrorCapture : public vtkCommand
 {
 public:
@@ -28,37 +52,9 @@ public:
     object->AddObserver(vtkCommand::WarningEvent, this);
   }
   /// True when some error message contains `part`.
-  bool ErrorContains(const std::string& part) const
-  {
-    for (const auto& e : this->Errors)
-    {
-      if (e.find(part) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-  bool WarningContains(const std::string& part) const
-  {
-    for (const auto& e : this->Warnings)
-    {
-      if (e.find(part) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-  std::string AllErrors() const
-  {
-    std::string s;
-    for (const auto& e : this->Errors)
-    {
-      s += e + "\n";
-    }
-    return s;
-  }
+  bool ErrorContains(const std::string& part) const { return Contains(this->Errors, part); }
+  bool WarningContains(const std::string& part) const { return Contains(this->Warnings, part); }
+  std::string AllErrors() const { return Text(this->Errors); }
   std::vector<std::string> Errors;
   std::vector<std::string> Warnings;
 };
