@@ -198,98 +198,129 @@ void Print(const std::string& what, const vtkTetraImageMetrics::Result& r)
             << r.BadPixels << " nan_pixels " << r.NaNPixels << "\n";
 }
 
-/// rmse of each mode against the reference on pose 0 of a scene.
-void CheckModes(const tv::Scene& s, const double bounds[4])
+/// A cell projection mapper on the scene's array in its own window, capturing its float image.
+struct CellProjectionView
 {
-  const std::string name = s.Name;
+  vtkNew<vtkOpenGLCellProjectionMapper> Mapper;
+  Viewer View;
+
+  explicit CellProjectionView(const tv::Scene& s, int samples = 0)
+    : View(s, Mapper, W, H, samples)
+  {
+    this->Mapper->SetInputData(s.Grid);
+    SelectArray(this->Mapper, s);
+    this->Mapper->CaptureFloatImageOn();
+  }
+  /// Renders pose `k` of the scene and returns the mapper's float image.
+  Image Render(const tv::Scene& s, int k)
+  {
+    this->View.Pose(s, k);
+    this->View.Window->Render();
+    return Capture(this->Mapper);
+  }
+};
+
+/// VTK's vtkProjectedTetrahedraMapper on pose `k` of the scene: the window's RGBA readback.
+Image RenderProjectedTetra(const tv::Scene& s, int k)
+{
+  vtkNew<vtkProjectedTetrahedraMapper> pt;
+  pt->SetInputData(s.Grid);
+  SelectArray(pt, s);
+  Viewer vp(s, pt);
+  vp.Pose(s, k);
+  vp.Window->Render();
+  vtkNew<vtkFloatArray> rgba;
+  vp.Window->GetRGBAPixelData(0, 0, W - 1, H - 1, 0, rgba);
+  return Image(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * W * H);
+}
+
+/// One scene of the per-mode comparison and its rmse bounds (Constant, PreIntegrated,
+/// PartialPreIntegrated, Exact).
+struct ModeCase
+{
+  const char* Name;
+  double Bounds[4];
+};
+
+/// The scene of a case: the registry's, or the notched grid built here.
+const tv::Scene* CaseScene(const ModeCase& c, std::string& error)
+{
+  if (std::string(c.Name) == "notched")
+  {
+    static const tv::Scene notched = NotchedGrid();
+    return &notched;
+  }
+  return FindScene(c.Name, error);
+}
+
+class CellProjectionModes : public ::testing::TestWithParam<ModeCase>
+{
+};
+}
+
+// rmse of each mode against the reference on pose 0 of a scene.
+TEST_P(CellProjectionModes, AgainstReference)
+{
+  const ModeCase& c = GetParam();
+  std::string error;
+  const tv::Scene* scene = CaseScene(c, error);
+  if (!scene && std::string(c.Name) == "torus")
+  {
+    GTEST_SKIP() << "no torus scene in this build: " << error;
+  }
+  ASSERT_NE(scene, nullptr) << error;
+  const tv::Scene& s = *scene;
   const Image ref = Reference(s, 0);
   ASSERT_GT(Coverage(ref), 0.05) << "the reference sees the volume";
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 0);
+  CellProjectionView v(s);
+  vtkOpenGLCellProjectionMapper* m = v.Mapper;
+  v.View.Pose(s, 0);
   const int modes[4] = { vtkTetraGPUVolumeMapper::Constant, vtkTetraGPUVolumeMapper::PreIntegrated,
     vtkTetraGPUVolumeMapper::PartialPreIntegrated, vtkTetraGPUVolumeMapper::Exact };
   for (int k = 0; k < 4; ++k)
   {
     m->SetIntegrationMode(modes[k]);
     const auto t0 = std::chrono::steady_clock::now();
-    v.Window->Render();
+    v.View.Window->Render();
     const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
     const Image img = Capture(m);
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
     const auto r = Compare(img, ref);
-    Print(name + " " + vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(modes[k]) + " (" +
+    Print(s.Name + " " + vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(modes[k]) + " (" +
         std::to_string(ms) + " ms, sort " + m->GetLastSortName() + ")",
       r);
     EXPECT_TRUE(r.Valid);
     EXPECT_EQ(r.NaNPixels, 0);
-    EXPECT_LT(r.RMSE, bounds[k]) << name << " mode " << modes[k];
+    EXPECT_LT(r.RMSE, c.Bounds[k]) << s.Name << " mode " << modes[k];
   }
-}
 }
 
 // Bounds: twice the rmse measured on llvmpipe at 128x128 (Constant, PreIntegrated,
 // PartialPreIntegrated, Exact), floor 1e-5 for the modes that are exact up to float. The
 // scenes' TF spans the 5th to 95th percentile at a tenth of the radius (tvScenes.cxx), so
 // the approximate modes show their error.
-TEST(CellProjection, Grid16ModesAgainstReference)
-{
-  // measured 1.47e-2, 1.18e-3, 7.7e-6, 7.7e-6 (MPVO order)
-  const double bounds[4] = { 3e-2, 2.4e-3, 1.6e-5, 1.6e-5 };
-  CheckModes(GetScene("grid16"), bounds);
-}
-
-TEST(CellProjection, BluntfinModesAgainstReference)
-{
-  // measured 1.35e-3, 6.0e-4, 8.0e-6, 8.0e-6 (XMPVO order: the fin makes it non-convex)
-  const double bounds[4] = { 2.7e-3, 1.2e-3, 1.6e-5, 1.6e-5 };
-  CheckModes(GetScene("bluntfin"), bounds);
-}
-
-TEST(CellProjection, TorusModesAgainstReference)
-{
-  // measured 6.2e-3, 2.3e-4, 1.7e-5, 1.7e-5 (XMPVO order: the torus is not convex)
-  const double bounds[4] = { 1.24e-2, 4.6e-4, 3.4e-5, 3.4e-5 };
-  std::string error;
-  const tv::Scene* s = FindScene("torus", error);
-  if (!s)
-  {
-    GTEST_SKIP() << "no torus scene in this build: " << error;
-  }
-  CheckModes(*s, bounds);
-}
-
-// Zero-volume tets and tets thinner than float resolves (vtkTetraMesh::GetFlatTets) among
-// normal ones: skipped, their float planes are noise (before, every mode was at rmse 0.1).
-TEST(CellProjection, SliversModesAgainstReference)
-{
-  // measured 9.6e-3, 4.7e-4, 3.5e-5, 3.5e-5 (tetra-bench, 128x128, view 0)
-  const double bounds[4] = { 2e-2, 1e-3, 7e-5, 7e-5 };
-  CheckModes(GetScene("slivers"), bounds);
-}
-
-// A view along the faces of a regular grid: pixel rays lie in tet faces and edges, where a
-// face's plane bounds nothing (its root is noise) and the rasterizer gives the pixel to one
-// of the tets sharing the face (before, such pixels lost or doubled their segment: Exact at
-// rmse 2.8e-3).
-TEST(CellProjection, GrazingModesAgainstReference)
-{
-  // measured 6.2e-3, 1.15e-3, 1.5e-5, 1.5e-5 (MPVO order)
-  const double bounds[4] = { 1.25e-2, 2.3e-3, 3e-5, 3e-5 };
-  CheckModes(GetScene("grazing"), bounds);
-}
-
-// A non-convex mesh (rays leave and re-enter) in the meantime.
-TEST(CellProjection, NotchedGridModesAgainstReference)
-{
-  // measured 1.69e-2, 1.31e-3, 7.7e-6, 7.7e-6
-  const double bounds[4] = { 3.4e-2, 2.6e-3, 1.6e-5, 1.6e-5 };
-  CheckModes(NotchedGrid(), bounds);
-}
+INSTANTIATE_TEST_SUITE_P(Scenes, CellProjectionModes,
+  ::testing::Values(
+    // measured 1.47e-2, 1.18e-3, 7.7e-6, 7.7e-6 (MPVO order)
+    ModeCase{ "grid16", { 3e-2, 2.4e-3, 1.6e-5, 1.6e-5 } },
+    // measured 1.35e-3, 6.0e-4, 8.0e-6, 8.0e-6 (XMPVO order: the fin makes it non-convex)
+    ModeCase{ "bluntfin", { 2.7e-3, 1.2e-3, 1.6e-5, 1.6e-5 } },
+    // measured 6.2e-3, 2.3e-4, 1.7e-5, 1.7e-5 (XMPVO order: the torus is not convex)
+    ModeCase{ "torus", { 1.24e-2, 4.6e-4, 3.4e-5, 3.4e-5 } },
+    // Zero-volume tets and tets thinner than float resolves (vtkTetraMesh::GetFlatTets) among
+    // normal ones: skipped, their float planes are noise (before, every mode was at rmse 0.1).
+    // measured 9.6e-3, 4.7e-4, 3.5e-5, 3.5e-5 (tetra-bench, 128x128, view 0)
+    ModeCase{ "slivers", { 2e-2, 1e-3, 7e-5, 7e-5 } },
+    // A view along the faces of a regular grid: pixel rays lie in tet faces and edges, where a
+    // face's plane bounds nothing (its root is noise) and the rasterizer gives the pixel to one
+    // of the tets sharing the face (before, such pixels lost or doubled their segment: Exact at
+    // rmse 2.8e-3). measured 6.2e-3, 1.15e-3, 1.5e-5, 1.5e-5 (MPVO order)
+    ModeCase{ "grazing", { 1.25e-2, 2.3e-3, 3e-5, 3e-5 } },
+    // A non-convex mesh (rays leave and re-enter) in the meantime.
+    // measured 1.69e-2, 1.31e-3, 7.7e-6, 7.7e-6
+    ModeCase{ "notched", { 3.4e-2, 2.6e-3, 1.6e-5, 1.6e-5 } }),
+  [](const ::testing::TestParamInfo<ModeCase>& i) { return std::string(i.param.Name); });
 
 // The camera inside the mesh: tets cut by the near plane are clipped, not dropped.
 TEST(CellProjection, CameraInsideLosesNoCells)
@@ -297,28 +328,13 @@ TEST(CellProjection, CameraInsideLosesNoCells)
   const tv::Scene& s = GetScene("inside");
   const Image ref = Reference(s, 0);
   ASSERT_GT(Coverage(ref), 0.5);
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 0);
-  v.Window->Render();
-  const auto r = Compare(Capture(m), ref);
+  CellProjectionView v(s);
+  const auto r = Compare(v.Render(s, 0), ref);
   Print("inside, cp-exact", r);
   EXPECT_EQ(r.NaNPixels, 0);
   EXPECT_LT(r.RMSE, 1e-5); // measured 3.4e-6
   // VTK's projected tetrahedra drop the tets cut by the near plane.
-  vtkNew<vtkProjectedTetrahedraMapper> pt;
-  pt->SetInputData(s.Grid);
-  SelectArray(pt, s);
-  Viewer vp(s, pt);
-  vp.Pose(s, 0);
-  vp.Window->Render();
-  vtkNew<vtkFloatArray> rgba;
-  vp.Window->GetRGBAPixelData(0, 0, W - 1, H - 1, 0, rgba);
-  const Image ptImg(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * W * H);
-  Print("inside, vtk-projected-tetra (window readback)", Compare(ptImg, ref));
+  Print("inside, vtk-projected-tetra (window readback)", Compare(RenderProjectedTetra(s, 0), ref));
 }
 
 // Perspective and parallel projection agree with the reference.
@@ -327,32 +343,15 @@ TEST(CellProjection, ParallelProjection)
   tv::Scene s = GetScene("grid16");
   s.Parallel = true;
   const Image ref = Reference(s, 1);
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 1);
-  v.Window->Render();
-  const auto r = Compare(Capture(m), ref);
+  CellProjectionView v(s);
+  const auto r = Compare(v.Render(s, 1), ref);
   Print("grid16 parallel, cp-exact", r);
   EXPECT_LT(r.RMSE, 1e-5); // measured 7.7e-7
 }
 
 namespace
 {
-Image WindowRGB(vtkRenderWindow* w, int width, int height)
-{
-  vtkNew<vtkFloatArray> rgba;
-  w->GetRGBAPixelData(0, 0, width - 1, height - 1, 0, rgba);
-  Image img(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * width * height);
-  for (size_t i = 3; i < img.size(); i += 4)
-  {
-    img[i] = 0.0f; // the window's alpha is not the volume's: compare colour only
-  }
-  return img;
-}
-
+/// The colour of an image, alpha set to 0 (a window's alpha is not the volume's).
 Image DropAlpha(Image img)
 {
   for (size_t i = 3; i < img.size(); i += 4)
@@ -360,6 +359,14 @@ Image DropAlpha(Image img)
     img[i] = 0.0f;
   }
   return img;
+}
+
+/// The window's RGB readback as an image with alpha 0.
+Image WindowRGB(vtkRenderWindow* w)
+{
+  vtkNew<vtkFloatArray> rgba;
+  w->GetRGBAPixelData(0, 0, W - 1, H - 1, 0, rgba);
+  return DropAlpha(Image(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * W * H));
 }
 }
 
@@ -385,23 +392,10 @@ TEST(CellProjection, AgreesWithProjectedTetraOnASmoothScene)
   ASSERT_GT(Coverage(refRGBA), 0.2);
   const Image ref = DropAlpha(refRGBA);
 
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 0);
-  v.Window->Render();
-  const Image ours = DropAlpha(Capture(m));
-  const Image oursWindow = WindowRGB(v.Window, W, H);
-
-  vtkNew<vtkProjectedTetrahedraMapper> pt;
-  pt->SetInputData(s.Grid);
-  SelectArray(pt, s);
-  Viewer vp(s, pt);
-  vp.Pose(s, 0);
-  vp.Window->Render();
-  const Image ptImg = WindowRGB(vp.Window, W, H);
+  CellProjectionView v(s);
+  const Image ours = DropAlpha(v.Render(s, 0));
+  const Image oursWindow = WindowRGB(v.View.Window);
+  const Image ptImg = DropAlpha(RenderProjectedTetra(s, 0));
 
   const auto ptErr = Compare(ptImg, ref);
   const auto ourErr = Compare(ours, ref);
@@ -427,15 +421,11 @@ TEST(CellProjection, TransferFunctionEdit)
   pwf->DeepCopy(s.Property->GetScalarOpacity());
   p->SetScalarOpacity(pwf);
   s.Property = p;
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
+  CellProjectionView cp(s);
+  vtkOpenGLCellProjectionMapper* m = cp.Mapper;
+  Viewer& v = cp.View;
   m->SetIntegrationMode(vtkTetraGPUVolumeMapper::Exact);
-  Viewer v(s, m);
-  v.Pose(s, 0);
-  v.Window->Render();
-  const Image before = Capture(m);
+  const Image before = cp.Render(s, 0);
   double range[2];
   pwf->GetRange(range);
   pwf->AddPoint(range[0] + 0.25 * (range[1] - range[0]), 0.8);
@@ -463,14 +453,10 @@ namespace
 void CheckOpaqueClipping(int samples)
 {
   const tv::Scene& s = GetScene("grid16");
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m, W, H, samples);
-  v.Pose(s, 0);
-  v.Window->Render();
-  const Image without = Capture(m);
+  CellProjectionView cp(s, samples);
+  vtkOpenGLCellProjectionMapper* m = cp.Mapper;
+  Viewer& v = cp.View;
+  const Image without = cp.Render(s, 0);
   const double radius = 0.15;
   vtkNew<vtkSphereSource> sphere;
   sphere->SetCenter(s.Center);
@@ -534,13 +520,10 @@ TEST(CellProjection, OpaqueGeometryClipsTheVolumeMultisampled)
 TEST(CellProjection, CulledTetsAreNotDrawn)
 {
   tv::Scene s = GetScene("bluntfin");
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(s.Grid);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 0);
-  v.Window->Render();
+  CellProjectionView cp(s);
+  vtkOpenGLCellProjectionMapper* m = cp.Mapper;
+  Viewer& v = cp.View;
+  cp.Render(s, 0);
   const vtkIdType nt = m->GetMesh()->GetNumberOfTets();
   std::cout << "bluntfin: " << m->GetCulledTets() << " of " << nt << " tets culled; drawn "
             << m->GetLastDrawnTets() << "; GPU bytes per tet " << m->GetGPUBytesPerTet() << "\n";
@@ -611,17 +594,12 @@ TEST(CellProjection, CategoricalCellData)
   pose.Far = 5.0;
   s.Poses = { pose };
 
-  vtkNew<vtkOpenGLCellProjectionMapper> m;
-  m->SetInputData(g);
-  SelectArray(m, s);
-  m->CaptureFloatImageOn();
-  Viewer v(s, m);
-  v.Pose(s, 0);
-  v.Window->Render();
+  CellProjectionView cp(s);
+  vtkOpenGLCellProjectionMapper* m = cp.Mapper;
+  const Image img = cp.Render(s, 0);
   ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
   EXPECT_TRUE(m->GetLastCategorical());
   EXPECT_EQ(m->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Constant);
-  const Image img = Capture(m);
   ASSERT_EQ(img.size(), 4u * W * H);
   // A ray at x in slab k crosses the unit cube along z: length 1 in material k.
   double worst = 0.0;

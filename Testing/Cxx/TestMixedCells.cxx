@@ -3,6 +3,7 @@
 // report), 2D cells dropped with a warning, the volume kept; bad ids, coordinates and arrays are
 // errors that name what is wrong.
 #include "tvErrorCapture.h"
+#include "tvMeshTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraXMLUnstructuredGridReader.h"
@@ -32,16 +33,7 @@
 
 namespace
 {
-/// All messages of one kind, one per line.
-std::string Text(const std::vector<std::string>& messages)
-{
-  std::string s;
-  for (const auto& m : messages)
-  {
-    s += m + "\n";
-  }
-  return s;
-}
+using tv::Text;
 
 vtkSmartPointer<vtkUnstructuredGrid> ReadLegacy(const std::string& file)
 {
@@ -134,34 +126,26 @@ double SolidVolume(vtkUnstructuredGrid* g, vtkIdType& tets, vtkIdType& other3D, 
   return v;
 }
 
-double MeshVolume(vtkTetraMesh* mesh)
-{
-  double v = 0.0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    EXPECT_GT(mesh->GetTetSignedVolume(t), 0.0) << "tet " << t;
-    v += mesh->GetTetSignedVolume(t);
-  }
-  return v;
-}
+using tvtest::MeshVolume;
 
-/// Four points, a tet, and whatever the test adds.
+/// Two tets sharing a face, and whatever the test adds.
 vtkSmartPointer<vtkUnstructuredGrid> OneTet()
 {
-  auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> p;
-  p->InsertNextPoint(0, 0, 0);
-  p->InsertNextPoint(1, 0, 0);
-  p->InsertNextPoint(0, 1, 0);
-  p->InsertNextPoint(0, 0, 1);
-  p->InsertNextPoint(1, 1, 1);
-  g->SetPoints(p);
-  vtkIdType ids[4] = { 0, 1, 2, 3 };
-  g->InsertNextCell(VTK_TETRA, 4, ids);
-  vtkIdType ids2[4] = { 1, 2, 3, 4 };
-  g->InsertNextCell(VTK_TETRA, 4, ids2);
-  return g;
+  return tvtest::CornerTets(true);
 }
+
+/// A geometry or topology fault put into the two tets (with point scalars "s" = 1), and the
+/// error it must give.
+struct BadInputCase
+{
+  const char* Name;
+  void (*Corrupt)(vtkUnstructuredGrid* g);
+  const char* Error;
+};
+
+class MixedCellsBadInput : public ::testing::TestWithParam<BadInputCase>
+{
+};
 } // namespace
 
 TEST(MixedCells, UGridExIsTetrahedralizedWithAReport)
@@ -270,41 +254,36 @@ TEST(MixedCells, PureTetFileBuildsWithoutNotes)
   EXPECT_NEAR(MeshVolume(mesh), volume, 1e-12 * volume);
 }
 
-TEST(MixedCells, OutOfRangePointIdIsAnErrorNamingTheCell)
+TEST_P(MixedCellsBadInput, IsAnErrorNamingWhatIsWrong)
 {
+  const BadInputCase& c = GetParam();
   vtkSmartPointer<vtkUnstructuredGrid> g = OneTet();
-  vtkIdType bad[4] = { 0, 1, 2, 99 };
-  g->InsertNextCell(VTK_TETRA, 4, bad);
+  c.Corrupt(g);
   vtkNew<vtkDoubleArray> s;
   s->SetName("s");
-  s->SetNumberOfTuples(5);
+  s->SetNumberOfTuples(g->GetNumberOfPoints());
   s->FillValue(1.0);
   g->GetPointData()->SetScalars(s);
   vtkNew<vtkTetraMesh> mesh;
   vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
   EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(Text(m->Errors).find("Cell 2 refers to point 99, outside [0, 5)"), std::string::npos)
-    << Text(m->Errors);
+  EXPECT_NE(Text(m->Errors).find(c.Error), std::string::npos) << Text(m->Errors);
   EXPECT_EQ(mesh->GetNumberOfTets(), 0);
 }
 
-TEST(MixedCells, NaNCoordinateIsAnErrorNamingThePoint)
-{
-  vtkSmartPointer<vtkUnstructuredGrid> g = OneTet();
-  g->GetPoints()->SetPoint(3, 0.0, std::nan(""), 1.0);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  s->SetNumberOfTuples(5);
-  s->FillValue(1.0);
-  g->GetPointData()->SetScalars(s);
-  vtkNew<vtkTetraMesh> mesh;
-  vtkNew<tv::ErrorCapture> m;
-  m->Watch(mesh);
-  EXPECT_FALSE(mesh->Build(g));
-  EXPECT_NE(Text(m->Errors).find("Point 3 has a non-finite coordinate"), std::string::npos)
-    << Text(m->Errors);
-}
+INSTANTIATE_TEST_SUITE_P(Faults, MixedCellsBadInput,
+  ::testing::Values(
+    BadInputCase{ "OutOfRangePointIdNamesTheCell",
+      [](vtkUnstructuredGrid* g) {
+        vtkIdType bad[4] = { 0, 1, 2, 99 };
+        g->InsertNextCell(VTK_TETRA, 4, bad);
+      },
+      "Cell 2 refers to point 99, outside [0, 5)" },
+    BadInputCase{ "NaNCoordinateNamesThePoint",
+      [](vtkUnstructuredGrid* g) { g->GetPoints()->SetPoint(3, 0.0, std::nan(""), 1.0); },
+      "Point 3 has a non-finite coordinate" }),
+  [](const ::testing::TestParamInfo<BadInputCase>& i) { return std::string(i.param.Name); });
 
 TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
 {

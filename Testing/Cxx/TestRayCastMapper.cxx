@@ -170,60 +170,67 @@ vtkSmartPointer<vtkUnstructuredGrid> UShape()
 }
 }
 
-TEST(RayCastMapper, Grid16MatchesReference)
+namespace
+{
+/// A registry scene the test cannot go on without.
+tv::Scene LoadScene(const char* name)
 {
   tv::Scene s;
   std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  EXPECT_TRUE(tv::MakeScene(name, s, error)) << error;
+  return s;
+}
+
+/// rc-exact on a registry scene: its poses and the number of layers the peeling takes.
+struct SceneCase
+{
+  const char* Name;
+  int Poses;
+  int MinLayers;
+  int MaxLayers;
+};
+
+class RayCastScenes : public ::testing::TestWithParam<SceneCase>
+{
+};
+}
+
+TEST_P(RayCastScenes, MatchReference)
+{
+  const SceneCase& c = GetParam();
+  tv::Scene s;
+  std::string error;
+  if (!tv::MakeScene(c.Name, s, error))
+  {
+    if (std::string(c.Name) == "torus")
+    {
+      GTEST_SKIP() << "torus scene not available: " << error;
+    }
+    FAIL() << error;
+  }
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   long long hits = -1;
-  for (int k = 0; k < 2; ++k)
+  for (int k = 0; k < c.Poses; ++k)
   {
     auto r = CompareWithReference(s, s.Pose(k), m, &hits);
-    Print("grid16", r);
+    Print(c.Name, r);
     EXPECT_TRUE(r.Valid);
     EXPECT_LE(r.RMSE, ExactBound);
     EXPECT_EQ(r.NaNPixels, 0);
     EXPECT_EQ(hits, 0);
   }
-  EXPECT_EQ(m->GetLastLayers(), 1);
+  EXPECT_GE(m->GetLastLayers(), c.MinLayers);
+  EXPECT_LE(m->GetLastLayers(), c.MaxLayers);
+  EXPECT_FALSE(m->GetLayerBoundHit());
   EXPECT_LE(m->GetGPUBytesPerTet(), 48.0);
 }
 
-TEST(RayCastMapper, BluntFinMatchesReference)
-{
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("bluntfin", s, error)) << error;
-  vtkNew<vtkOpenGLTetraRayCastMapper> m;
-  long long hits = -1;
-  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
-  Print("bluntfin", r);
-  EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, ExactBound);
-  EXPECT_EQ(r.NaNPixels, 0);
-  EXPECT_EQ(hits, 0);
-}
-
-TEST(RayCastMapper, TorusMatchesReference)
-{
-  tv::Scene s;
-  std::string error;
-  if (!tv::MakeScene("torus", s, error))
-  {
-    GTEST_SKIP() << "torus scene not available: " << error;
-  }
-  vtkNew<vtkOpenGLTetraRayCastMapper> m;
-  long long hits = -1;
-  auto r = CompareWithReference(s, s.Pose(0), m, &hits);
-  Print("torus", r);
-  EXPECT_TRUE(r.Valid);
-  EXPECT_LE(r.RMSE, ExactBound);
-  EXPECT_EQ(r.NaNPixels, 0);
-  EXPECT_EQ(hits, 0);
-  EXPECT_GE(m->GetLastLayers(), 2);
-  EXPECT_FALSE(m->GetLayerBoundHit());
-}
+// grid16 is convex (one layer); the torus is not (two or more); bluntfin's layers are not
+// bounded here.
+INSTANTIATE_TEST_SUITE_P(Scenes, RayCastScenes,
+  ::testing::Values(SceneCase{ "grid16", 2, 1, 1 }, SceneCase{ "bluntfin", 1, 1, 1 << 30 },
+    SceneCase{ "torus", 1, 2, 1 << 30 }),
+  [](const ::testing::TestParamInfo<SceneCase>& i) { return std::string(i.param.Name); });
 
 TEST(RayCastMapper, NonConvexReentryMatchesReference)
 {
@@ -256,9 +263,8 @@ TEST(RayCastMapper, NonConvexReentryMatchesReference)
 
 TEST(RayCastMapper, CameraInsideMatchesReference)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   tv::CameraPose pose;
   const double eye[3] = { 0.42, 0.47, 0.38 }, at[3] = { 0.9, 0.7, 0.95 };
   std::copy(eye, eye + 3, pose.Position);
@@ -283,9 +289,8 @@ TEST(RayCastMapper, CameraInsideMatchesReference)
 // The summed segment length of every pixel equals the ray's chord through the cube [0,1]^3.
 TEST(RayCastMapper, WalkIsWatertight)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->CollectStatisticsOn();
   m->SetEarlyTerminationAlpha(1.0); // walk every ray to its exit
@@ -348,9 +353,8 @@ TEST(RayCastMapper, WalkIsWatertight)
 
 TEST(RayCastMapper, TransferFunctionEditRerenders)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   SelectArray(m, s);
   Viewer v(m, s.Property);
@@ -376,9 +380,8 @@ TEST(RayCastMapper, TransferFunctionEditRerenders)
 
 TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("bluntfin", s, error)) << error;
+  tv::Scene s = LoadScene("bluntfin");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->CollectStatisticsOn();
   SelectArray(m, s);
@@ -407,9 +410,8 @@ TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
 // faces, which the peeling must cross at the same t (re-entry at the exit point).
 TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkIdList> left, right, pts;
   for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
   {
@@ -448,9 +450,8 @@ TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
 // each direction: it equals the reference at half the size; the still frame is full size.
 TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->InteractiveReductionOn();
   SelectArray(m, s);
@@ -479,9 +480,8 @@ TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
 // gives the reference image of the camera whose far clipping plane is at D.
 TEST(RayCastMapper, OpaqueGeometryStopsRays)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
+  tv::Scene s = LoadScene("grid16");
+  ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   SelectArray(m, s);
   Viewer v(m, s.Property);
@@ -519,29 +519,46 @@ TEST(RayCastMapper, OpaqueGeometryStopsRays)
   EXPECT_GT(unclipped.RMSE, 10.0 * std::max(r.RMSE, 1e-4)); // the plane does hide a part
 }
 
-TEST(RayCastMapper, TableModesMatchReference)
+namespace
 {
-  // The PreIntegrated and PartialPreIntegrated modes through the shared tables
-  // (tvOpenGLIntegrationTables). Measured at 128x128 (grid16 / torus): rc-preint
-  // 1.18e-3 / 2.25e-4 (table resolution at the opacity spike), rc-partial 2.6e-7 / 2.6e-7
-  // (psi table). Bounds: about twice those.
-  for (const char* name : { "grid16", "torus" })
-  {
-    const double preIntBound = std::string(name) == "grid16" ? 2.4e-3 : 4.5e-4;
-    tv::Scene s;
-    std::string error;
-    ASSERT_TRUE(tv::MakeScene(name, s, error)) << error;
-    for (int mode : { vtkTetraGPUVolumeMapper::PreIntegrated, vtkTetraGPUVolumeMapper::PartialPreIntegrated })
-    {
-      vtkNew<vtkOpenGLTetraRayCastMapper> m;
-      m->SetIntegrationMode(mode);
-      auto r = CompareWithReference(s, s.Pose(0), m);
-      Print(name, r);
-      EXPECT_TRUE(r.Valid);
-      EXPECT_EQ(m->GetLastIntegrationMode(), mode);
-      EXPECT_LE(r.RMSE, mode == vtkTetraGPUVolumeMapper::PreIntegrated ? preIntBound : 2e-5)
-        << name;
-      EXPECT_EQ(r.NaNPixels, 0);
-    }
-  }
+/// A table mode on a registry scene and its rmse bound.
+struct TableCase
+{
+  const char* Scene;
+  int Mode;
+  double Bound;
+};
+
+class RayCastTableModes : public ::testing::TestWithParam<TableCase>
+{
+};
 }
+
+// The PreIntegrated and PartialPreIntegrated modes through the shared tables
+// (tvOpenGLIntegrationTables).
+TEST_P(RayCastTableModes, MatchReference)
+{
+  const TableCase& c = GetParam();
+  tv::Scene s = LoadScene(c.Scene);
+  ASSERT_FALSE(HasFailure());
+  vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  m->SetIntegrationMode(c.Mode);
+  auto r = CompareWithReference(s, s.Pose(0), m);
+  Print(c.Scene, r);
+  EXPECT_TRUE(r.Valid);
+  EXPECT_EQ(m->GetLastIntegrationMode(), c.Mode);
+  EXPECT_LE(r.RMSE, c.Bound) << c.Scene;
+  EXPECT_EQ(r.NaNPixels, 0);
+}
+
+// Measured at 128x128 (grid16 / torus): rc-preint 1.18e-3 / 2.25e-4 (table resolution at the
+// opacity spike), rc-partial 2.6e-7 / 2.6e-7 (psi table). Bounds: about twice those.
+INSTANTIATE_TEST_SUITE_P(Scenes, RayCastTableModes,
+  ::testing::Values(TableCase{ "grid16", vtkTetraGPUVolumeMapper::PreIntegrated, 2.4e-3 },
+    TableCase{ "grid16", vtkTetraGPUVolumeMapper::PartialPreIntegrated, 2e-5 },
+    TableCase{ "torus", vtkTetraGPUVolumeMapper::PreIntegrated, 4.5e-4 },
+    TableCase{ "torus", vtkTetraGPUVolumeMapper::PartialPreIntegrated, 2e-5 }),
+  [](const ::testing::TestParamInfo<TableCase>& i) {
+    return std::string(i.param.Scene) + "_" +
+      vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(i.param.Mode);
+  });

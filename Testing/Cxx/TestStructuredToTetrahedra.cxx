@@ -188,59 +188,49 @@ void CheckDataKept(vtkDataSet* in, vtkUnstructuredGrid* out, const int dims[3])
 }
 } // namespace
 
-TEST(StructuredToTetrahedra, CartesianImageData)
+namespace
 {
-  vtkNew<vtkImageData> img;
-  const int dims[3] = { 5, 4, 3 };
+vtkSmartPointer<vtkDataSet> CartesianImage(const int dims[3])
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
   img->SetDimensions(dims[0], dims[1], dims[2]);
   img->SetSpacing(0.5, 0.5, 0.5);
   img->SetOrigin(-1, 2, 0.25);
-  AddIndexArrays(img, dims);
-  vtkSmartPointer<vtkUnstructuredGrid> g = Split(img);
-  CheckConformingBlock(g, dims, 2.0 * 1.5 * 1.0);
-  CheckDataKept(img, g, dims);
+  return img;
 }
 
-TEST(StructuredToTetrahedra, RegularImageDataWithAFlippedAxis)
+/// Unequal spacings, one negative: the split must still give positively oriented tets.
+vtkSmartPointer<vtkDataSet> FlippedImage(const int dims[3])
 {
-  // Unequal spacings, one negative: the split must still give positively oriented tets.
-  vtkNew<vtkImageData> img;
-  const int dims[3] = { 3, 6, 4 };
+  auto img = vtkSmartPointer<vtkImageData>::New();
   img->SetDimensions(dims[0], dims[1], dims[2]);
   img->SetSpacing(0.3, -0.1, 2.0);
-  AddIndexArrays(img, dims);
-  vtkSmartPointer<vtkUnstructuredGrid> g = Split(img);
-  CheckConformingBlock(g, dims, 0.6 * 0.5 * 6.0);
-  CheckDataKept(img, g, dims);
+  return img;
 }
 
-TEST(StructuredToTetrahedra, RectilinearGrid)
+vtkSmartPointer<vtkDataSet> Rectilinear(const int dims[3])
 {
-  vtkNew<vtkRectilinearGrid> rg;
-  const int dims[3] = { 4, 3, 5 };
+  auto rg = vtkSmartPointer<vtkRectilinearGrid>::New();
   rg->SetDimensions(dims[0], dims[1], dims[2]);
-  const double xs[4] = { 0, 0.1, 0.5, 2.0 }, ys[3] = { -1, 0, 3 }, zs[5] = { 0, 1, 1.5, 1.75, 4 };
-  vtkNew<vtkDoubleArray> x, y, z;
-  for (double v : xs)
-    x->InsertNextValue(v);
-  for (double v : ys)
-    y->InsertNextValue(v);
-  for (double v : zs)
-    z->InsertNextValue(v);
-  rg->SetXCoordinates(x);
-  rg->SetYCoordinates(y);
-  rg->SetZCoordinates(z);
-  AddIndexArrays(rg, dims);
-  vtkSmartPointer<vtkUnstructuredGrid> g = Split(rg);
-  CheckConformingBlock(g, dims, 2.0 * 4.0 * 4.0);
-  CheckDataKept(rg, g, dims);
+  const std::vector<double> xyz[3] = { { 0, 0.1, 0.5, 2.0 }, { -1, 0, 3 }, { 0, 1, 1.5, 1.75, 4 } };
+  vtkNew<vtkDoubleArray> axis[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    for (double v : xyz[a])
+    {
+      axis[a]->InsertNextValue(v);
+    }
+  }
+  rg->SetXCoordinates(axis[0]);
+  rg->SetYCoordinates(axis[1]);
+  rg->SetZCoordinates(axis[2]);
+  return rg;
 }
 
-TEST(StructuredToTetrahedra, CurvilinearStructuredGridWithBlanking)
+/// A sheared, bent block (a piece of an annulus).
+vtkSmartPointer<vtkDataSet> Curvilinear(const int dims[3])
 {
-  // A sheared, bent block (a piece of an annulus); volumes are not checked, topology is.
-  vtkNew<vtkStructuredGrid> sg;
-  const int dims[3] = { 6, 5, 4 };
+  auto sg = vtkSmartPointer<vtkStructuredGrid>::New();
   sg->SetDimensions(dims[0], dims[1], dims[2]);
   vtkNew<vtkPoints> pts;
   for (int k = 0; k < dims[2]; ++k)
@@ -251,13 +241,50 @@ TEST(StructuredToTetrahedra, CurvilinearStructuredGridWithBlanking)
         pts->InsertNextPoint(r * std::cos(a), r * std::sin(a), 0.3 * k + 0.05 * i);
       }
   sg->SetPoints(pts);
+  return sg;
+}
+
+/// One structured block: how it is made, its dimensions and its volume (-1: not checked).
+struct BlockCase
+{
+  const char* Name;
+  vtkSmartPointer<vtkDataSet> (*Make)(const int dims[3]);
+  int Dims[3];
+  double Volume;
+};
+
+class StructuredBlock : public ::testing::TestWithParam<BlockCase>
+{
+};
+}
+
+TEST_P(StructuredBlock, IsConformingAndKeepsItsData)
+{
+  const BlockCase& c = GetParam();
+  vtkSmartPointer<vtkDataSet> block = c.Make(c.Dims);
+  AddIndexArrays(block, c.Dims);
+  vtkSmartPointer<vtkUnstructuredGrid> g = Split(block);
+  CheckConformingBlock(g, c.Dims, c.Volume);
+  CheckDataKept(block, g, c.Dims);
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, StructuredBlock,
+  ::testing::Values(BlockCase{ "CartesianImageData", CartesianImage, { 5, 4, 3 }, 2.0 * 1.5 * 1.0 },
+    BlockCase{ "RegularImageDataWithAFlippedAxis", FlippedImage, { 3, 6, 4 }, 0.6 * 0.5 * 6.0 },
+    BlockCase{ "RectilinearGrid", Rectilinear, { 4, 3, 5 }, 2.0 * 4.0 * 4.0 },
+    // Volumes are not checked, topology is.
+    BlockCase{ "CurvilinearStructuredGrid", Curvilinear, { 6, 5, 4 }, -1.0 }),
+  [](const ::testing::TestParamInfo<BlockCase>& i) { return std::string(i.param.Name); });
+
+// A blanked cell is skipped: 6 tets fewer, the other tets keep their hex's data.
+TEST(StructuredToTetrahedra, CurvilinearStructuredGridWithBlanking)
+{
+  const int dims[3] = { 6, 5, 4 };
+  vtkSmartPointer<vtkDataSet> block = Curvilinear(dims);
+  auto* sg = vtkStructuredGrid::SafeDownCast(block);
   AddIndexArrays(sg, dims);
-  vtkSmartPointer<vtkUnstructuredGrid> g = Split(sg);
-  CheckConformingBlock(g, dims);
-  CheckDataKept(sg, g, dims);
-  // A blanked cell is skipped: 6 tets fewer, the other tets keep their hex's data.
   sg->BlankCell(7);
-  g = Split(sg);
+  vtkSmartPointer<vtkUnstructuredGrid> g = Split(sg);
   EXPECT_EQ(g->GetNumberOfCells(), 6 * (5 * 4 * 3 - 1));
   vtkDataArray* c = g->GetCellData()->GetArray("c");
   ASSERT_NE(c, nullptr);
