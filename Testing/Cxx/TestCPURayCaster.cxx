@@ -25,57 +25,8 @@ namespace
 {
 using KSegments = std::vector<tv::CPURayCaster::Segment>;
 
-double KLength(const KSegments& segs, const double d[3])
-{
-  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  double sum = 0.0;
-  for (auto& s : segs)
-  {
-    sum += (s.T1 - s.T0) * len;
-  }
-  return sum;
-}
-
-// Contiguous (when asked), increasing, no tet twice, each midpoint inside its tet (float
-// positions: barycentric >= -1e-4).
-void KCheckWalk(const vtkTetraMesh* mesh, const KSegments& segs, const double o[3],
-  const double d[3], bool contiguous, const std::string& what)
-{
-  std::set<vtkIdType> seen;
-  for (size_t k = 0; k < segs.size(); ++k)
-  {
-    const auto& s = segs[k];
-    ASSERT_LT(s.T0, s.T1) << what;
-    ASSERT_TRUE(seen.insert(s.Tet).second) << what << ": tet " << s.Tet << " twice";
-    if (k > 0)
-    {
-      ASSERT_GE(s.T0, segs[k - 1].T1 - 1e-6) << what;
-      if (contiguous)
-      {
-        ASSERT_NEAR(s.T0, segs[k - 1].T1, 1e-6) << what;
-      }
-    }
-    const double tm = 0.5 * (s.T0 + s.T1);
-    const double x[3] = { o[0] + tm * d[0], o[1] + tm * d[1], o[2] + tm * d[2] };
-    double p[4][3];
-    for (int v = 0; v < 4; ++v)
-    {
-      mesh->GetTetPoint(s.Tet, v, p[v]);
-    }
-    const double V = tv::reference::Volume6(p[0], p[1], p[2], p[3]);
-    if (std::fabs(V) < 1e-12)
-    {
-      continue;
-    }
-    const double l[4] = { tv::reference::Volume6(x, p[1], p[2], p[3]) / V,
-      tv::reference::Volume6(p[0], x, p[2], p[3]) / V, tv::reference::Volume6(p[0], p[1], x, p[3]) / V,
-      tv::reference::Volume6(p[0], p[1], p[2], x) / V };
-    for (double li : l)
-    {
-      ASSERT_GE(li, -1e-4) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
-    }
-  }
-}
+// The float walk's tolerances: gap 1e-6, barycentric >= -1e-4 (float positions).
+const WalkTolerance FloatWalk{ 1e-6, 1e-4, 1e-12 };
 
 bool BuildWith(vtkDataSet* g, const std::string& array, bool cells, vtkTetraMesh* m)
 {
@@ -129,52 +80,17 @@ TEST(CPURayCaster, WalkIsWatertight)
   const double c[3] = { 1, 1, 1 };
   ASSERT_TRUE(tf->Build(ConstantProperty(0.5, c, 0.5, 1.0), mesh->GetScalarRange()));
   rc.SetTransferFunction(*tf);
-  std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> rays;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int r = 0; r < 300; ++r)
-  {
-    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
-    for (int k = 0; k < 3; ++k)
-    {
-      d[k] = b[k] - a[k];
-      o[k] = a[k] - 3.0 * d[k];
-    }
-    rays.push_back({ o, d });
-  }
-  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
-    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
-  for (int i = 1; i < 8; ++i)
-  {
-    for (int j = 1; j < 8; ++j)
-    {
-      for (const auto& d : dirs)
-      {
-        // Through the grid vertex (i, j, 4) / 8 (axis rays: along grid edges) and in grid planes.
-        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
-        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
-        for (const auto& x : { v, w })
-        {
-          std::array<double, 3> o;
-          for (int k = 0; k < 3; ++k)
-          {
-            o[k] = x[k] - 2.0 * d[k];
-          }
-          rays.push_back({ o, d });
-        }
-      }
-    }
-  }
+  const std::vector<Ray> rays = WatertightRays();
   int n = 0;
-  for (auto& r : rays)
+  for (const Ray& r : rays)
   {
     KSegments segs;
     double rgba[4];
     const std::string what = "ray " + std::to_string(n++);
     ASSERT_TRUE(rc.TraceRay(r.first.data(), r.second.data(), 0.0, 10.0, &segs, rgba)) << what;
     const double chord = Chord(r.first.data(), r.second.data(), Unit);
-    EXPECT_NEAR(KLength(segs, r.second.data()), chord, 1e-5) << what;
-    KCheckWalk(mesh, segs, r.first.data(), r.second.data(), true, what);
+    EXPECT_NEAR(Length(segs, r.second.data()), chord, 1e-5) << what;
+    CheckWalk(mesh, segs, r.first.data(), r.second.data(), true, what, FloatWalk);
   }
 }
 
@@ -254,8 +170,8 @@ TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
     double rgba[4];
     const std::string what = "ray " + std::to_string(n++);
     ASSERT_TRUE(rc.TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
-    EXPECT_NEAR(KLength(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
-    KCheckWalk(mesh, segs, o, d, false, what);
+    EXPECT_NEAR(Length(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
+    CheckWalk(mesh, segs, o, d, false, what, FloatWalk);
   }
 }
 
@@ -306,8 +222,8 @@ TEST(CPURayCaster, ReentersNonConvexMeshes)
     {
       chord += Chord(o, d, b.data());
     }
-    EXPECT_NEAR(KLength(segs, d), chord, 1e-5) << "ray " << r;
-    KCheckWalk(mesh, segs, o, d, false, "ray " + std::to_string(r));
+    EXPECT_NEAR(Length(segs, d), chord, 1e-5) << "ray " << r;
+    CheckWalk(mesh, segs, o, d, false, "ray " + std::to_string(r), FloatWalk);
     for (size_t k = 1; k < segs.size(); ++k)
     {
       reentries += segs[k].T0 > segs[k - 1].T1 + 1e-6 ? 1 : 0;

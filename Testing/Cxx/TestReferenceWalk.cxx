@@ -16,39 +16,9 @@ using namespace tvtest;
 TEST(ReferenceWalk, WalkIsWatertight)
 {
   RefSetup st(tv::MakeGridMesh(8));
-  std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> rays;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int r = 0; r < 300; ++r)
-  {
-    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
-    for (int k = 0; k < 3; ++k)
-    {
-      d[k] = b[k] - a[k];
-      o[k] = a[k] - 3.0 * d[k];
-    }
-    rays.push_back({ o, d });
-  }
-  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
-    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
-  for (int i = 1; i < 8; ++i)
-    for (int j = 1; j < 8; ++j)
-      for (const auto& d : dirs)
-      {
-        // Through the grid vertex (i, j, 4) / 8 (for axis rays: along grid edges), and in
-        // grid planes (k / 8 with an irrational offset in the other coordinate).
-        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
-        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
-        for (const auto& x : { v, w })
-        {
-          std::array<double, 3> o;
-          for (int k = 0; k < 3; ++k)
-            o[k] = x[k] - 2.0 * d[k];
-          rays.push_back({ o, d });
-        }
-      }
+  const std::vector<Ray> rays = WatertightRays();
   int n = 0;
-  for (auto& r : rays)
+  for (const Ray& r : rays)
   {
     Segments segs;
     double rgba[4];

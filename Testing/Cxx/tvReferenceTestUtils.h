@@ -5,6 +5,7 @@
 #define tvReferenceTestUtils_h
 
 #include "tvScenes.h"
+#include "tvWalk.h"
 #include "vtkStructuredToTetrahedra.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -30,6 +31,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -140,7 +142,9 @@ inline double Chord(const double o[3], const double d[3], const double b[6])
   return t1 > t0 ? (t1 - t0) * len : 0.0;
 }
 
-inline double Length(const Segments& segs, const double d[3])
+/// The summed length of a walk's segments (any segment type with T0 and T1) along o + t d.
+template <class Segment>
+inline double Length(const std::vector<Segment>& segs, const double d[3])
 {
   const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   double sum = 0.0;
@@ -149,10 +153,21 @@ inline double Length(const Segments& segs, const double d[3])
   return sum;
 }
 
+/// What a walk may be off by: the gap between consecutive segments (in t), how far outside
+/// its tet a segment's midpoint may lie (barycentric), and the 6x volume of a flat tet. The
+/// defaults are the double reference's.
+struct WalkTolerance
+{
+  double Gap = 1e-12;
+  double Outside = 1e-9;
+  double Flat = 1e-14;
+};
+
 // The walk's invariants on one ray: contiguous (when `contiguous`), increasing, no tet twice,
 // each segment's midpoint inside its tet.
-inline void CheckWalk(const vtkTetraMesh* mesh, const Segments& segs, const double o[3],
-  const double d[3], bool contiguous, const std::string& what)
+template <class Segment>
+inline void CheckWalk(const vtkTetraMesh* mesh, const std::vector<Segment>& segs, const double o[3],
+  const double d[3], bool contiguous, const std::string& what, const WalkTolerance& tol = {})
 {
   std::set<vtkIdType> seen;
   for (size_t k = 0; k < segs.size(); ++k)
@@ -162,33 +177,66 @@ inline void CheckWalk(const vtkTetraMesh* mesh, const Segments& segs, const doub
     ASSERT_TRUE(seen.insert(s.Tet).second) << what << ": tet " << s.Tet << " twice";
     if (k > 0)
     {
-      ASSERT_GE(s.T0, segs[k - 1].T1 - 1e-12) << what;
+      ASSERT_GE(s.T0, segs[k - 1].T1 - tol.Gap) << what;
       if (contiguous)
       {
-        ASSERT_NEAR(s.T0, segs[k - 1].T1, 1e-12) << what;
+        ASSERT_NEAR(s.T0, segs[k - 1].T1, tol.Gap) << what;
       }
     }
-    // Midpoint in the tet (barycentric coordinates >= -1e-9).
+    // Midpoint in the tet (barycentric coordinates >= -tol.Outside).
     const double tm = 0.5 * (s.T0 + s.T1);
     const double x[3] = { o[0] + tm * d[0], o[1] + tm * d[1], o[2] + tm * d[2] };
     double p[4][3];
     for (int v = 0; v < 4; ++v)
       mesh->GetTetPoint(s.Tet, v, p[v]);
-    auto vol = [](const double* a, const double* b, const double* c, const double* e) {
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
-      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-        u[2] * (v[0] * w[1] - v[1] * w[0]);
-    };
-    const double V = vol(p[0], p[1], p[2], p[3]);
-    if (std::fabs(V) < 1e-14)
+    using tv::walk::Volume6;
+    const double V = Volume6(p[0], p[1], p[2], p[3]);
+    if (std::fabs(V) < tol.Flat)
       continue; // a flat tet: its segment has no interior to check
-    const double l[4] = { vol(x, p[1], p[2], p[3]) / V, vol(p[0], x, p[2], p[3]) / V,
-      vol(p[0], p[1], x, p[3]) / V, vol(p[0], p[1], p[2], x) / V };
+    const double l[4] = { Volume6(x, p[1], p[2], p[3]) / V, Volume6(p[0], x, p[2], p[3]) / V,
+      Volume6(p[0], p[1], x, p[3]) / V, Volume6(p[0], p[1], p[2], x) / V };
     for (double li : l)
-      ASSERT_GE(li, -1e-9) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
+      ASSERT_GE(li, -tol.Outside) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
   }
+}
+
+using Ray = std::pair<std::array<double, 3>, std::array<double, 3>>;
+
+/// Rays (origin, direction) through the unit cube split as an 8^3 grid: 300 random ones, and
+/// rays through the grid vertices (i, j, 4) / 8 (for axis rays: along grid edges) and in grid
+/// planes (k / 8 with an irrational offset in the other coordinate).
+inline std::vector<Ray> WatertightRays()
+{
+  std::vector<Ray> rays;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int r = 0; r < 300; ++r)
+  {
+    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = b[k] - a[k];
+      o[k] = a[k] - 3.0 * d[k];
+    }
+    rays.push_back({ o, d });
+  }
+  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
+    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
+  for (int i = 1; i < 8; ++i)
+    for (int j = 1; j < 8; ++j)
+      for (const auto& d : dirs)
+      {
+        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
+        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
+        for (const auto& x : { v, w })
+        {
+          std::array<double, 3> o;
+          for (int k = 0; k < 3; ++k)
+            o[k] = x[k] - 2.0 * d[k];
+          rays.push_back({ o, d });
+        }
+      }
+  return rays;
 }
 
 // The full integral along a segment whose scalar goes linearly from sf to sb over L, with
