@@ -10,7 +10,7 @@
 // design (attenuation opacity / unit distance, where VTK's opacity correction amounts to
 // -ln(1 - opacity) / unit distance; docs/design.md, "Blend modes").
 #include "tvBlendModes.h"
-#include "vtkStructuredToTetrahedra.h"
+#include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraCPURayCastMapper.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -158,10 +158,7 @@ void CompareWithVTK(vtkTetraGPUVolumeMapper* ours, int mode)
 {
   auto img = LinearGrid();
   auto prop = Property();
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(img);
-  split->Update();
-  vtkUnstructuredGrid* tets = split->GetOutput();
+  vtkSmartPointer<vtkUnstructuredGrid> tets = tv::SplitToTetrahedra(img);
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(tets));
   ASSERT_DOUBLE_EQ(mesh->GetScalarRange()[0], img->GetScalarRange()[0]);

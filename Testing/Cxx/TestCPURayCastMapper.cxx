@@ -34,15 +34,7 @@ vtkSmartPointer<vtkTetraCPURayCastMapper> MakeMapper(const tv::Scene& s)
 {
   auto m = vtkSmartPointer<vtkTetraCPURayCastMapper>::New();
   m->SetInputData(s.Grid);
-  if (s.CellScalars)
-  {
-    m->SetScalarModeToUseCellFieldData();
-  }
-  else
-  {
-    m->SetScalarModeToUsePointFieldData();
-  }
-  m->SelectScalarArray(s.Array.c_str());
+  tv::SelectSceneArray(s, m);
   m->CaptureFloatImageOn();
   return m;
 }

@@ -118,9 +118,7 @@ tv::Scene NotchedGrid()
 
 void SelectArray(vtkUnstructuredGridVolumeMapper* m, const tv::Scene& s)
 {
-  m->SetScalarMode(s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-                                 : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  m->SelectScalarArray(s.Array.c_str());
+  tv::SelectSceneArray(s, m);
 }
 
 /// A window with one renderer and the scene's volume under mapper `m`.

@@ -308,15 +308,7 @@ Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, dou
   Outcome out;
   vtkNew<vtkTetraVolumeMapper> m;
   m->SetInputData(s.Grid);
-  if (s.CellScalars)
-  {
-    m->SetScalarModeToUseCellFieldData();
-  }
-  else
-  {
-    m->SetScalarModeToUsePointFieldData();
-  }
-  m->SelectScalarArray(s.Array.c_str());
+  tv::SelectSceneArray(s, m);
   m->CaptureFloatImageOn();
   m->SetIntegrationTolerance(tolerance);
   m->AllowSoftwareGLOn(); // the GPU ray caster's modes, on llvmpipe too

@@ -52,9 +52,7 @@ constexpr double ExactBound = 2e-5;
 
 void SelectArray(vtkOpenGLTetraRayCastMapper* m, const tv::Scene& s)
 {
-  m->SetScalarMode(
-    s.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
-  m->SelectScalarArray(s.Array.c_str());
+  tv::SelectSceneArray(s, m);
   m->SetInputData(s.Grid);
   m->CaptureFloatImageOn();
 }
@@ -412,27 +410,10 @@ TEST(RayCastMapper, CrackBetweenUnmergedBlocksIsCrossed)
 {
   tv::Scene s = LoadScene("grid16");
   ASSERT_FALSE(HasFailure());
-  vtkNew<vtkIdList> left, right, pts;
-  for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
-  {
-    s.Grid->GetCellPoints(c, pts);
-    double x = 0.0;
-    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
-    {
-      x += s.Grid->GetPoint(pts->GetId(k))[0] / pts->GetNumberOfIds();
-    }
-    (x < 0.5 ? left : right)->InsertNextId(c);
-  }
   vtkNew<vtkAppendFilter> append;
   append->MergePointsOff();
-  for (vtkIdList* ids : { left.Get(), right.Get() })
+  for (const auto& block : tvtest::SplitAtHalfX(s.Grid))
   {
-    vtkNew<vtkExtractCells> ex;
-    ex->SetInputData(s.Grid);
-    ex->SetCellList(ids);
-    ex->Update();
-    vtkNew<vtkUnstructuredGrid> block;
-    block->ShallowCopy(ex->GetOutput());
     append->AddInputData(block);
   }
   append->Update();

@@ -54,7 +54,7 @@ TEST(ReferenceRenderer, SingleTetMatchesQuadrature)
 {
   vtkSmartPointer<vtkUnstructuredGrid> g = tvtest::CornerTets();
   auto f = [](const double* x) { return 0.2 + 0.5 * x[0] + 0.3 * x[1] + 0.6 * x[2]; };
-  tvtest::SetPointField(g, "s", f);
+  tv::SetPointField(g, "s", f);
   auto prop = tv::MakeRecipeProperty(0.2, 0.8, 0.2);
   RefSetup st(g, prop);
   for (int i = 1; i < 10; ++i)

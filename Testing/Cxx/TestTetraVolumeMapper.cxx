@@ -94,6 +94,24 @@ void ExpectFallbackDraws(Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s,
   }
   EXPECT_GT(sum, 50.0); // something was drawn
 }
+
+/// The last frame's float image against the reference of the viewer's camera.
+vtkTetraImageMetrics::Result CompareWithReference(
+  Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s, const char* what)
+{
+  std::vector<float> img = Capture(m);
+  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
+  EXPECT_EQ(img.size(), ref.size()) << what;
+  if (img.size() != ref.size())
+  {
+    vtkTetraImageMetrics::Result none;
+    none.RMSE = 1.0;
+    return none;
+  }
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print(what, r);
+  return r;
+}
 }
 
 TEST(TetraVolumeMapper, AutoRayCastsAndMatchesReference)
@@ -105,11 +123,7 @@ TEST(TetraVolumeMapper, AutoRayCastsAndMatchesReference)
   EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
   EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::NoFallback);
   EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Exact);
-  std::vector<float> img = Capture(m);
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
-  ASSERT_EQ(img.size(), ref.size());
-  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
-  Print("auto grid16", r);
+  auto r = CompareWithReference(v, m, s, "auto grid16");
   EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
 }
@@ -129,31 +143,8 @@ TEST(TetraVolumeMapper, ConstantTransferFunctionPicksConstant)
   Viewer v(m, s.Property);
   v.Render(s.Pose(0));
   EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::Constant);
-  std::vector<float> img = Capture(m);
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
-  ASSERT_EQ(img.size(), ref.size());
-  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
-  Print("auto grid16, constant TF", r);
+  auto r = CompareWithReference(v, m, s, "auto grid16, constant TF");
   EXPECT_LE(r.RMSE, ExactBound);
-}
-
-TEST(TetraVolumeMapper, FallbackMissingGLFeatures)
-{
-  tv::Scene s = Grid16();
-  auto m = MakeMapper(s);
-  m->SetForceFallbackReasonForTesting(vtkTetraVolumeMapper::MissingGLFeatures);
-  Viewer v(m, s.Property);
-  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::MissingGLFeatures);
-}
-
-TEST(TetraVolumeMapper, FallbackBufferLimits)
-{
-  tv::Scene s = Grid16();
-  auto m = MakeMapper(s);
-  m->SetMaxTextureBufferSizeForTesting(10000); // grid16 has 24,576 tets
-  Viewer v(m, s.Property);
-  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::BufferLimits);
-  EXPECT_NE(m->GetLastFallbackReason().find("24576 tets"), std::string::npos);
 }
 
 TEST(TetraVolumeMapper, FallbackAfterStepBound)
@@ -174,41 +165,62 @@ TEST(TetraVolumeMapper, FallbackAfterStepBound)
   EXPECT_EQ(m->GetRayCastMapper()->GetStepBoundHits(), 0);
 }
 
-TEST(TetraVolumeMapper, CellProjectionOnRequest)
+namespace
 {
+/// A fallback forced on grid16: how, the reason code it must give, and a part of the reason
+/// text (nullptr: any).
+struct FallbackCase
+{
+  const char* Name;
+  void (*Force)(vtkTetraVolumeMapper* m);
+  int Reason;
+  const char* Text;
+};
+
+class TetraVolumeMapperFallback : public ::testing::TestWithParam<FallbackCase>
+{
+};
+}
+
+TEST_P(TetraVolumeMapperFallback, DrawsTheFrame)
+{
+  const FallbackCase& c = GetParam();
   tv::Scene s = Grid16();
   auto m = MakeMapper(s);
-  m->SetMethod(vtkTetraVolumeMapper::CellProjection);
+  c.Force(m);
   Viewer v(m, s.Property);
-  ExpectFallbackDraws(v, m, s, vtkTetraVolumeMapper::Requested);
+  ExpectFallbackDraws(v, m, s, c.Reason);
+  if (c.Text)
+  {
+    EXPECT_NE(m->GetLastFallbackReason().find(c.Text), std::string::npos)
+      << m->GetLastFallbackReason();
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Reasons, TetraVolumeMapperFallback,
+  ::testing::Values(
+    FallbackCase{ "MissingGLFeatures",
+      [](vtkTetraVolumeMapper* m) {
+        m->SetForceFallbackReasonForTesting(vtkTetraVolumeMapper::MissingGLFeatures);
+      },
+      vtkTetraVolumeMapper::MissingGLFeatures, nullptr },
+    // grid16 has 24,576 tets
+    FallbackCase{ "BufferLimits",
+      [](vtkTetraVolumeMapper* m) { m->SetMaxTextureBufferSizeForTesting(10000); },
+      vtkTetraVolumeMapper::BufferLimits, "24576 tets" },
+    FallbackCase{ "CellProjectionOnRequest",
+      [](vtkTetraVolumeMapper* m) { m->SetMethod(vtkTetraVolumeMapper::CellProjection); },
+      vtkTetraVolumeMapper::Requested, nullptr }),
+  [](const ::testing::TestParamInfo<FallbackCase>& i) { return std::string(i.param.Name); });
 
 TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
 {
   tv::Scene s = Grid16();
   // Two blocks, x < 0.5 and x >= 0.5 by cell centre, each with its own copy of the points.
-  vtkNew<vtkIdList> left, right;
-  vtkNew<vtkIdList> pts;
-  for (vtkIdType c = 0; c < s.Grid->GetNumberOfCells(); ++c)
-  {
-    s.Grid->GetCellPoints(c, pts);
-    double x = 0.0;
-    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
-    {
-      x += s.Grid->GetPoint(pts->GetId(k))[0] / pts->GetNumberOfIds();
-    }
-    (x < 0.5 ? left : right)->InsertNextId(c);
-  }
   vtkNew<vtkMultiBlockDataSet> mb;
   int b = 0;
-  for (vtkIdList* ids : { left.Get(), right.Get() })
+  for (const auto& block : tvtest::SplitAtHalfX(s.Grid))
   {
-    vtkNew<vtkExtractCells> ex;
-    ex->SetInputData(s.Grid);
-    ex->SetCellList(ids);
-    ex->Update();
-    vtkNew<vtkUnstructuredGrid> block;
-    block->ShallowCopy(ex->GetOutput());
     mb->SetBlock(b++, block);
   }
   vtkNew<vtkTetraVolumeMapper> m;
@@ -224,34 +236,9 @@ TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
   ASSERT_NE(m->GetRenderedGrid(), nullptr);
   EXPECT_EQ(m->GetRenderedGrid()->GetNumberOfPoints(), s.Grid->GetNumberOfPoints());
   EXPECT_EQ(m->GetRayCastMapper()->GetLastLayers(), 1); // no internal boundary to peel
-  std::vector<float> img = Capture(m);
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
-  ASSERT_EQ(img.size(), ref.size());
-  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
-  Print("auto multiblock grid16", r);
+  auto r = CompareWithReference(v, m, s, "auto multiblock grid16");
   EXPECT_LE(r.RMSE, ExactBound);
   EXPECT_EQ(r.NaNPixels, 0);
-}
-
-namespace
-{
-/// The last frame's float image against the reference of the viewer's camera.
-vtkTetraImageMetrics::Result CompareWithReference(
-  Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s, const char* what)
-{
-  std::vector<float> img = Capture(m);
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
-  EXPECT_EQ(img.size(), ref.size()) << what;
-  if (img.size() != ref.size())
-  {
-    vtkTetraImageMetrics::Result none;
-    none.RMSE = 1.0;
-    return none;
-  }
-  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
-  Print(what, r);
-  return r;
-}
 }
 
 TEST(TetraVolumeMapper, SoftwareGLRendererNames)

@@ -12,7 +12,9 @@
 
 #include "vtkAbstractMapper.h"
 #include "vtkCamera.h"
+#include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -117,6 +119,35 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
     depth->assign(z->GetPointer(0), z->GetPointer(0) + z->GetNumberOfTuples());
   }
   return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * a->GetNumberOfTuples());
+}
+
+/// The grid's cells in two blocks, x < 0.5 and x >= 0.5 by cell centre, each with its own
+/// copy of the points (so that their interface is a crack of coincident boundary faces).
+inline std::vector<vtkSmartPointer<vtkUnstructuredGrid>> SplitAtHalfX(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkIdList> left, right, pts;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCellPoints(c, pts);
+    double x = 0.0;
+    for (vtkIdType k = 0; k < pts->GetNumberOfIds(); ++k)
+    {
+      x += grid->GetPoint(pts->GetId(k))[0] / pts->GetNumberOfIds();
+    }
+    (x < 0.5 ? left : right)->InsertNextId(c);
+  }
+  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> blocks;
+  for (vtkIdList* ids : { left.Get(), right.Get() })
+  {
+    vtkNew<vtkExtractCells> ex;
+    ex->SetInputData(grid);
+    ex->SetCellList(ids);
+    ex->Update();
+    auto block = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    block->ShallowCopy(ex->GetOutput());
+    blocks.push_back(block);
+  }
+  return blocks;
 }
 
 inline void Print(const char* what, const vtkTetraImageMetrics::Result& r)

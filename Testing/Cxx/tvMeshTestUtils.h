@@ -6,8 +6,6 @@
 #include "vtkTetraMesh.h"
 
 #include "vtkCellType.h"
-#include "vtkDoubleArray.h"
-#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
@@ -15,7 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include <functional>
 #include <utility>
 
 namespace tvtest
@@ -47,19 +44,6 @@ inline vtkSmartPointer<vtkUnstructuredGrid> CornerTets(bool second = false, bool
     g->InsertNextCell(VTK_TETRA, 4, b);
   }
   return g;
-}
-
-/// Point scalars `name` = f(x) on the grid's points, made the active scalars.
-inline void SetPointField(
-  vtkUnstructuredGrid* g, const char* name, const std::function<double(const double*)>& f)
-{
-  vtkNew<vtkDoubleArray> s;
-  s->SetName(name);
-  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
-  {
-    s->InsertNextValue(f(g->GetPoint(i)));
-  }
-  g->GetPointData()->SetScalars(s);
 }
 
 /// The summed volume of a built mesh's tets, each expected positive.

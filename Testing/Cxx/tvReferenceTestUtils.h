@@ -48,20 +48,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Box(const double b[6], int n, const 
   img->SetDimensions(n + 1, n + 1, n + 1);
   img->SetOrigin(b[0], b[2], b[4]);
   img->SetSpacing((b[1] - b[0]) / n, (b[3] - b[2]) / n, (b[5] - b[4]) / n);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (vtkIdType p = 0; p < img->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    img->GetPoint(p, x);
-    s->InsertNextValue(f(x));
-  }
-  img->GetPointData()->SetScalars(s);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(img);
-  split->Update();
-  vtkSmartPointer<vtkUnstructuredGrid> g = split->GetOutput();
-  return g;
+  tv::SetPointField(img, "s", f);
+  return tv::SplitToTetrahedra(img);
 }
 
 // Several grids in one, coincident points merged (so shared faces become interior).

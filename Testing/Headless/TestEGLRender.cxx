@@ -16,6 +16,7 @@
  */
 #include "tvEGLWindow.h"
 #include "tvScenes.h"
+#include "tvWritePNG.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -118,22 +119,6 @@ Image WindowImage(vtkRenderWindow* win, int size, const Image& ref)
     out[i] = (i % 4 == 3) ? ref[i] : px->GetValue(i);
   }
   return out;
-}
-
-void WritePng(const std::string& file, int size, const Image& rgba)
-{
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(size, size, 1);
-  img->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  auto* p = static_cast<unsigned char*>(img->GetScalarPointer());
-  for (size_t i = 0; i < rgba.size(); ++i)
-  {
-    p[i] = static_cast<unsigned char>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
-  }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.c_str());
-  writer->SetInputData(img);
-  writer->Write();
 }
 
 double Coverage(const Image& img)
@@ -279,9 +264,9 @@ int main(int argc, char* argv[])
 
   if (!opt.Png.empty())
   {
-    WritePng(opt.Png + "-vtkTetraVolumeMapper.png", opt.Size, autoWin);
-    WritePng(opt.Png + "-vtkOpenGLCellProjectionMapper.png", opt.Size, cpWin);
-    WritePng(opt.Png + "-reference.png", opt.Size, ref);
+    tv::WritePNG(opt.Png + "-vtkTetraVolumeMapper.png", opt.Size, opt.Size, autoWin);
+    tv::WritePNG(opt.Png + "-vtkOpenGLCellProjectionMapper.png", opt.Size, opt.Size, cpWin);
+    tv::WritePNG(opt.Png + "-reference.png", opt.Size, opt.Size, ref);
   }
   std::cout << (ok ? "passed" : "FAILED") << "\n";
   return ok ? 0 : 1;

@@ -16,6 +16,7 @@
  * Exit status: 0 pass, 1 fail, 2 usage.
  */
 #include "tvScenes.h"
+#include "tvWritePNG.h"
 #ifdef TV_OSMESA
 #include "tvOSMesaWindow.h"
 
@@ -104,21 +105,6 @@ bool ReadRaw(const std::string& file, int& w, int& h, std::vector<float>& rgba)
   return static_cast<bool>(f.read(reinterpret_cast<char*>(rgba.data()), rgba.size() * sizeof(float)));
 }
 
-void WritePng(const std::string& file, int w, int h, const std::vector<float>& rgba)
-{
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(w, h, 1);
-  img->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  auto* p = static_cast<unsigned char*>(img->GetScalarPointer());
-  for (size_t i = 0; i < rgba.size(); ++i)
-  {
-    p[i] = static_cast<unsigned char>(std::lround(std::clamp(rgba[i], 0.0f, 1.0f) * 255.0f));
-  }
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.c_str());
-  writer->SetInputData(img);
-  writer->Write();
-}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -175,15 +161,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkProjectedTetrahedraMapper> mapper;
   mapper->SetInputData(scene.Grid);
-  if (scene.CellScalars)
-  {
-    mapper->SetScalarModeToUseCellFieldData();
-  }
-  else
-  {
-    mapper->SetScalarModeToUsePointFieldData();
-  }
-  mapper->SelectScalarArray(scene.Array.c_str());
+  tv::SelectSceneArray(scene, mapper);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(scene.Property);
@@ -218,7 +196,7 @@ int main(int argc, char* argv[])
   std::cout << "covered " << covered << " of " << opt.Size << "x" << opt.Size << "\n";
   if (!opt.Png.empty())
   {
-    WritePng(opt.Png, opt.Size, opt.Size, rgba);
+    tv::WritePNG(opt.Png, opt.Size, opt.Size, rgba);
   }
   if (covered < 0.05)
   {

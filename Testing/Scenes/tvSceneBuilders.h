@@ -5,6 +5,8 @@
 
 #include "tvScenes.h"
 
+class vtkPiecewiseFunction;
+
 namespace tv
 {
 // tvScenes.cxx: grids and the PLOT3D data sets.
@@ -40,6 +42,9 @@ bool BuildOpaque(Scene&, std::string&);
 bool BuildThin(Scene&, std::string&);
 bool BuildMixed(Scene&, std::string&);
 bool BuildNaNScalars(Scene&, std::string&);
+// The blue-yellow-red colour ramp over [lo, hi] with the opacity `pwf` (linear interpolation).
+vtkSmartPointer<vtkVolumeProperty> RampProperty(
+  vtkPiecewiseFunction* pwf, double lo, double hi, double unit);
 // tvSceneDeformed.cxx: deformed FEA meshes (folded hexahedra, a crumpled shell, many layers).
 bool BuildTangled(Scene&, std::string&);
 bool BuildCrumpled(Scene&, std::string&);

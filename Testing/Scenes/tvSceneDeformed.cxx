@@ -66,22 +66,15 @@ vtkSmartPointer<vtkUnstructuredGrid> NewGrid(vtkPoints* pts, vtkDoubleArray* f)
 
 // A smooth TF for the deformed scenes: they test geometry, so opacity varies gently
 // (no spike), and stays low enough that every overlapping layer shows.
-vtkSmartPointer<vtkVolumeProperty> SoftProperty(double lo, double hi, double opacity, double unit)
+vtkSmartPointer<vtkVolumeProperty> SoftProperty(vtkDataArray* f, double opacity, double unit)
 {
-  vtkNew<vtkColorTransferFunction> ctf;
-  ctf->AddRGBPoint(lo, 0.1, 0.3, 1.0);
-  ctf->AddRGBPoint(0.5 * (lo + hi), 1.0, 1.0, 0.3);
-  ctf->AddRGBPoint(hi, 1.0, 0.2, 0.1);
+  double r[2];
+  f->GetRange(r);
   vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->AddPoint(lo, 0.3 * opacity);
-  pwf->AddPoint(0.5 * (lo + hi), opacity);
-  pwf->AddPoint(hi, 0.6 * opacity);
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  p->SetColor(ctf);
-  p->SetScalarOpacity(pwf);
-  p->SetScalarOpacityUnitDistance(unit);
-  p->SetInterpolationTypeToLinear();
-  return p;
+  pwf->AddPoint(r[0], 0.3 * opacity);
+  pwf->AddPoint(0.5 * (r[0] + r[1]), opacity);
+  pwf->AddPoint(r[1], 0.6 * opacity);
+  return RampProperty(pwf, r[0], r[1], unit);
 }
 }
 
@@ -120,9 +113,7 @@ bool BuildTangled(Scene& s, std::string&)
   s.Grid = g;
   s.Azimuth0 = 25.0;
   s.Elevation = 35.0;
-  double r[2];
-  f->GetRange(r);
-  s.Property = SoftProperty(r[0], r[1], 0.5, 0.4);
+  s.Property = SoftProperty(f, 0.5, 0.4);
   return true;
 }
 
@@ -175,9 +166,7 @@ bool BuildCrumpled(Scene& s, std::string&)
   s.Grid = g;
   s.Azimuth0 = 20.0;
   s.Elevation = 30.0;
-  double r[2];
-  f->GetRange(r);
-  s.Property = SoftProperty(r[0], r[1], 0.6, 0.05);
+  s.Property = SoftProperty(f, 0.6, 0.05);
   return true;
 }
 
@@ -202,10 +191,8 @@ bool BuildLayers100(Scene& s, std::string&)
       0.01 * p);
   }
   s.Grid = g;
-  double r[2];
-  f->GetRange(r);
   // About 0.011 opacity per plate: ~0.65 after the stack, so no ray stops early.
-  s.Property = SoftProperty(r[0], r[1], 0.4, 0.13);
+  s.Property = SoftProperty(f, 0.4, 0.13);
   // Down z, a slight tilt so that rays cross the plates at different (x, y).
   for (int k = 0; k < 2; ++k)
   {

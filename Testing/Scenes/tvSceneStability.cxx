@@ -37,20 +37,14 @@ double Field(const double x[3])
 // scaled by 1 / `size`, so the field is the same whatever the placement).
 void AddField(vtkUnstructuredGrid* g, const double origin[3] = nullptr, double size = 1.0)
 {
-  vtkNew<vtkDoubleArray> f;
-  f->SetName("scalar");
-  f->SetNumberOfTuples(g->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    g->GetPoint(p, x);
+  SetPointField(g, "scalar", [&](const double p[3]) {
+    double x[3] = { p[0], p[1], p[2] };
     for (int k = 0; k < 3 && origin; ++k)
     {
       x[k] = (x[k] - origin[k]) / size;
     }
-    f->SetValue(p, Field(x));
-  }
-  g->GetPointData()->SetScalars(f);
+    return Field(x);
+  });
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> Box(int nx, int ny, int nz, const double lo[3], const double hi[3])
@@ -59,11 +53,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Box(int nx, int ny, int nz, const double lo
   img->SetDimensions(nx + 1, ny + 1, nz + 1);
   img->SetOrigin(lo[0], lo[1], lo[2]);
   img->SetSpacing((hi[0] - lo[0]) / nx, (hi[1] - lo[1]) / ny, (hi[2] - lo[2]) / nz);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(img);
-  split->Update();
-  vtkSmartPointer<vtkUnstructuredGrid> g = split->GetOutput();
-  return g;
+  return SplitToTetrahedra(img);
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> Append(std::initializer_list<vtkUnstructuredGrid*> parts)
@@ -222,10 +212,7 @@ bool BuildSlivers(Scene& s, std::string&)
   rg->SetXCoordinates(xs);
   rg->SetYCoordinates(ys);
   rg->SetZCoordinates(zs);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(rg);
-  split->Update();
-  s.Grid = split->GetOutput();
+  s.Grid = SplitToTetrahedra(rg);
   AddField(s.Grid);
   return true;
 }
@@ -257,10 +244,7 @@ bool BuildScales(Scene& s, std::string&)
   rg->SetXCoordinates(xs);
   rg->SetYCoordinates(ys);
   rg->SetZCoordinates(zs);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(rg);
-  split->Update();
-  s.Grid = split->GetOutput();
+  s.Grid = SplitToTetrahedra(rg);
   const double origin[3] = { offset, offset, offset };
   AddField(s.Grid, origin, 1.0);
   return true;
@@ -323,9 +307,8 @@ bool BuildInside(Scene& s, std::string& error)
   return true;
 }
 
-namespace
-{
-vtkSmartPointer<vtkVolumeProperty> PropertyFrom(vtkPiecewiseFunction* pwf, double lo, double hi, double unit)
+vtkSmartPointer<vtkVolumeProperty> RampProperty(
+  vtkPiecewiseFunction* pwf, double lo, double hi, double unit)
 {
   vtkNew<vtkColorTransferFunction> ctf;
   ctf->AddRGBPoint(lo, 0.1, 0.3, 1.0);
@@ -337,7 +320,6 @@ vtkSmartPointer<vtkVolumeProperty> PropertyFrom(vtkPiecewiseFunction* pwf, doubl
   p->SetScalarOpacityUnitDistance(unit);
   p->SetInterpolationTypeToLinear();
   return p;
-}
 }
 
 bool BuildStepTF(Scene& s, std::string&)
@@ -360,7 +342,7 @@ bool BuildStepTF(Scene& s, std::string&)
   pwf->AddPoint(r[0] + 0.8505 * w, 1.0);
   pwf->AddPoint(r[0] + 0.851 * w, 0.0);
   pwf->AddPoint(r[1], 0.0);
-  s.Property = PropertyFrom(pwf, r[0], r[1], 0.3);
+  s.Property = RampProperty(pwf, r[0], r[1], 0.3);
   return true;
 }
 
@@ -372,7 +354,7 @@ bool BuildOpaque(Scene& s, std::string& e)
   vtkNew<vtkPiecewiseFunction> pwf;
   pwf->AddPoint(r[0], 0.2);
   pwf->AddPoint(r[1], 1.0);
-  s.Property = PropertyFrom(pwf, r[0], r[1], 1e-4); // alpha saturates within one tet
+  s.Property = RampProperty(pwf, r[0], r[1], 1e-4); // alpha saturates within one tet
   return true;
 }
 
@@ -389,7 +371,7 @@ bool BuildThin(Scene& s, std::string&)
   vtkNew<vtkPiecewiseFunction> pwf;
   pwf->AddPoint(r[0], 0.05);
   pwf->AddPoint(r[1], 0.15);
-  s.Property = PropertyFrom(pwf, r[0], r[1], 80.0);
+  s.Property = RampProperty(pwf, r[0], r[1], 80.0);
   LookDownZ(s, 0.5, 4.0, true);
   return true;
 }

@@ -138,16 +138,7 @@ bool BuildTorus(Scene& s, std::string& error)
       error = "torus scene: TetGen failed (switches " + tetgen->GetSwitches() + ")";
       return false;
     }
-    vtkNew<vtkDoubleArray> f;
-    f->SetName("scalar");
-    f->SetNumberOfTuples(grid->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
-    {
-      double x[3];
-      grid->GetPoint(p, x);
-      f->SetValue(p, TorusField(x));
-    }
-    grid->GetPointData()->SetScalars(f);
+    SetPointField(grid, "scalar", [](const double x[3]) { return TorusField(x); });
     // Write under a private name, then rename: tests running in parallel may race here.
     const std::string tmp = cache + ".tmp" + std::to_string(getpid());
     vtkNew<vtkXMLUnstructuredGridWriter> writer;

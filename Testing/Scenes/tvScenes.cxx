@@ -7,6 +7,7 @@
 #include "vtkTetraMesh.h"
 
 #include "vtkAbstractMapper.h" // VTK_SCALAR_MODE_*, VTK_GET_ARRAY_BY_NAME
+#include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -122,10 +123,7 @@ bool ReadPlot3D(Scene& s, const std::string& dir, const std::string& xyz, const 
     return false;
   }
   only->GetPointData()->AddArray(a);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(only);
-  split->Update();
-  s.Grid = split->GetOutput();
+  s.Grid = SplitToTetrahedra(only);
   s.Array = array;
   return true;
 }
@@ -161,21 +159,8 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n)
   img->SetDimensions(n + 1, n + 1, n + 1);
   img->SetSpacing(1.0 / n, 1.0 / n, 1.0 / n);
   img->SetOrigin(0, 0, 0);
-  vtkNew<vtkDoubleArray> f;
-  f->SetName("scalar");
-  f->SetNumberOfTuples(img->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < img->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    img->GetPoint(p, x);
-    f->SetValue(p, Field(x[0], x[1], x[2]));
-  }
-  img->GetPointData()->SetScalars(f);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(img);
-  split->Update();
-  vtkSmartPointer<vtkUnstructuredGrid> out = split->GetOutput();
-  return out;
+  SetPointField(img, "scalar", [](const double x[3]) { return Field(x[0], x[1], x[2]); });
+  return SplitToTetrahedra(img);
 }
 
 bool BuildGrid16(Scene& s, std::string&) { return BuildGrid(s, 16); }
@@ -376,6 +361,36 @@ bool BuildSceneMesh(const Scene& s, vtkTetraMesh* mesh)
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName(s.Array.c_str());
   return mesh->Build(s.Grid);
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> SplitToTetrahedra(vtkDataObject* structured)
+{
+  vtkNew<vtkStructuredToTetrahedra> split;
+  split->SetInputData(structured);
+  split->Update();
+  return split->GetOutput();
+}
+
+void SetPointField(
+  vtkDataSet* data, const char* name, const std::function<double(const double x[3])>& f)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(data->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < data->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    data->GetPoint(p, x);
+    a->SetValue(p, f(x));
+  }
+  data->GetPointData()->SetScalars(a);
+}
+
+void SelectSceneArray(const Scene& scene, vtkAbstractVolumeMapper* mapper)
+{
+  mapper->SetScalarMode(
+    scene.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mapper->SelectScalarArray(scene.Array.c_str());
 }
 
 vtkSmartPointer<vtkPlaneCollection> MakeClipPlanes(const Scene& scene)

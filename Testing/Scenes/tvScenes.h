@@ -15,10 +15,14 @@
 #include "vtkSmartPointer.h"
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkAbstractVolumeMapper;
 class vtkCamera;
+class vtkDataObject;
+class vtkDataSet;
 class vtkDataArray;
 class vtkPlaneCollection;
 class vtkTetraMesh;
@@ -92,6 +96,16 @@ vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, doub
 /// Build `mesh` (vtkTetraMesh) from the scene's grid with the scene's array (point or cell
 /// data, by name); false when the mesh rejects it (it reports why).
 bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh);
+
+/// The tets of a structured data set (or a multiblock of them) by vtkStructuredToTetrahedra.
+vtkSmartPointer<vtkUnstructuredGrid> SplitToTetrahedra(vtkDataObject* structured);
+
+/// Point scalars `name` = f(x) over the data set's points, made its active scalars.
+void SetPointField(
+  vtkDataSet* data, const char* name, const std::function<double(const double x[3])>& f);
+
+/// Select the scene's array (point or cell data, by name) on a volume mapper.
+void SelectSceneArray(const Scene& scene, vtkAbstractVolumeMapper* mapper);
 
 /// The scene's clipping planes as a collection for SetClippingPlanes (null when it has none).
 vtkSmartPointer<vtkPlaneCollection> MakeClipPlanes(const Scene& scene);
