@@ -41,22 +41,13 @@ public:
 
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
-    if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
-    {
-      reason = "no mesh";
-      return false;
-    }
-    return true;
+    return HasTetMesh(ctx, reason);
   }
 
   bool SupportsBlendMode(int mode, std::string& reason) const override
   {
-    if (!this->Mapper->SupportsBlendMode(mode))
-    {
-      reason = "not a blend mode it draws";
-      return false;
-    }
-    return true;
+    reason = "not a blend mode it draws";
+    return this->Mapper->SupportsBlendMode(mode);
   }
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
@@ -70,15 +61,7 @@ public:
     this->Mapper->SetNumberOfThreads(BenchThreads());
     this->Mapper->CaptureFloatImageOn();
     this->Mapper->SetInputData(ctx.Mesh->GetTetrahedralGrid());
-    this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
-    if (ctx.Scene->CellScalars)
-    {
-      this->Mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      this->Mapper->SetScalarModeToUsePointFieldData();
-    }
+    SelectSceneArray(*ctx.Scene, this->Mapper);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(ctx.Scene->Property);
     ctx.Renderer->AddVolume(this->Volume);
@@ -119,11 +102,7 @@ public:
 
   BytesFigure GpuBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Known = true;
-    f.BytesPerTet = 0.0;
-    f.Note = "no GPU memory (the image is drawn as one texture)";
-    return f;
+    return BytesFigure{ true, 0.0, "no GPU memory (the image is drawn as one texture)" };
   }
 
   BytesFigure HostBytesPerTet() const override

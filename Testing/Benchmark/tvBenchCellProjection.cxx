@@ -73,15 +73,7 @@ public:
     this->Ctx = ctx;
     this->Mapper->SetInputData(ctx.Scene->Grid);
     this->Mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
-    this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
-    if (ctx.Scene->CellScalars)
-    {
-      this->Mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      this->Mapper->SetScalarModeToUsePointFieldData();
-    }
+    SelectSceneArray(*ctx.Scene, this->Mapper);
     this->Mapper->SetIntegrationMode(this->Mode);
     this->Mapper->CaptureFloatImageOn();
     this->Volume->SetMapper(this->Mapper);
@@ -110,20 +102,16 @@ public:
 
   BytesFigure GpuBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Known = this->Mapper->GetMesh()->GetNumberOfTets() > 0;
-    f.BytesPerTet = this->Mapper->GetGPUBytesPerTet();
-    f.Note = "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated";
-    return f;
+    return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
+      this->Mapper->GetGPUBytesPerTet(),
+      "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated" };
   }
 
   BytesFigure HostBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Known = this->Mapper->GetMesh()->GetNumberOfTets() > 0;
-    f.BytesPerTet = this->Mapper->GetHostBytesPerTet();
-    f.Note = "vtkTetraMesh model + visibility flags";
-    return f;
+    return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
+      this->Mapper->GetHostBytesPerTet(),
+      "vtkTetraMesh model + visibility flags" };
   }
 
   std::vector<std::pair<std::string, std::string>> Notes() const override

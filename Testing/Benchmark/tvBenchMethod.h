@@ -136,6 +136,10 @@ public:
   virtual void TearDown() {}
 };
 
+/// Supported's first check: the scene and its tetrahedral mesh are there, else false with
+/// "no mesh".
+bool HasTetMesh(const BenchContext& ctx, std::string& reason);
+
 /// RenderFrame of a method with one mapper: the pose, a frame, glFinish; false with the
 /// mapper's error when the frame left one (GetLastError).
 template <class Mapper>

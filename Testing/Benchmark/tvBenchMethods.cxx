@@ -3,6 +3,7 @@
 #include "tvBenchMethod.h"
 
 #include "vtkPiecewiseFunction.h"
+#include "vtkTetraMesh.h"
 #include "vtkVolumeProperty.h"
 
 namespace tv
@@ -67,6 +68,16 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "estimated to meet it; see \"integration\", \"estimated_error\")" },
   };
   return table;
+}
+
+bool HasTetMesh(const BenchContext& ctx, std::string& reason)
+{
+  if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
+  {
+    reason = "no mesh";
+    return false;
+  }
+  return true;
 }
 
 int& BenchThreads()

@@ -49,9 +49,8 @@ public:
 
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
-    if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
+    if (!HasTetMesh(ctx, reason))
     {
-      reason = "no mesh";
       return false;
     }
     if (!this->Automatic && !vtkOpenGLTetraRayCastMapper::IsSupported(ctx.Window, &reason))
@@ -65,12 +64,8 @@ public:
   {
     // vtkTetraVolumeMapper draws every mode the ray caster does (by the CPU ray caster where
     // ray casting falls back).
-    if (!this->RC->SupportsBlendMode(mode))
-    {
-      reason = "not a blend mode it draws";
-      return false;
-    }
-    return true;
+    reason = "not a blend mode it draws";
+    return this->RC->SupportsBlendMode(mode);
   }
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
@@ -95,15 +90,7 @@ public:
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
     m->SetBlendMode(ctx.Scene->BlendMode);
     m->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
-    m->SelectScalarArray(ctx.Scene->Array.c_str());
-    if (ctx.Scene->CellScalars)
-    {
-      m->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      m->SetScalarModeToUsePointFieldData();
-    }
+    SelectSceneArray(*ctx.Scene, m);
     this->Volume->SetMapper(m);
     this->Volume->SetProperty(ctx.Scene->Property);
     ctx.Renderer->AddVolume(this->Volume);

@@ -346,20 +346,13 @@ public:
   }
   BytesFigure GpuBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Known = true;
-    f.BytesPerTet = 0.0;
-    f.Note = "CPU renderer: no GPU memory";
-    return f;
+    return BytesFigure{ true, 0.0, "CPU renderer: no GPU memory" };
   }
   BytesFigure HostBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Known = this->Images.HostBytesPerTet >= 0.0;
-    f.BytesPerTet = this->Images.HostBytesPerTet;
-    f.Note = "resident-set growth over the first reference render, per tet (measured when the "
-             "images were rendered)";
-    return f;
+    return BytesFigure{ this->Images.HostBytesPerTet >= 0.0, this->Images.HostBytesPerTet,
+      "resident-set growth over the first reference render, per tet (measured when the "
+      "images were rendered)" };
   }
   const ReferenceImages& GetImages() const { return this->Images; }
 

@@ -3,6 +3,7 @@
 #include "tvBenchMethod.h"
 #include "tvBlendModes.h"
 #include "tvBenchReference.h"
+#include "tvMedian.h"
 #if defined(TV_OSMESA)
 #include "tvOSMesaWindow.h"
 #elif defined(TV_EGL)
@@ -42,17 +43,6 @@ namespace
 double Now()
 {
   return vtkTimerLog::GetUniversalTime();
-}
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /// "OpenGL renderer string:  X" from vtkOpenGLRenderWindow::ReportCapabilities.

@@ -89,12 +89,7 @@ public:
 
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
-    if (!ctx.Scene || !ctx.Mesh || !ctx.Mesh->GetTetrahedralGrid())
-    {
-      reason = "no mesh";
-      return false;
-    }
-    return true;
+    return HasTetMesh(ctx, reason);
   }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
@@ -105,15 +100,7 @@ public:
     {
       return false;
     }
-    this->Mapper->SelectScalarArray(ctx.Scene->Array.c_str());
-    if (ctx.Scene->CellScalars)
-    {
-      this->Mapper->SetScalarModeToUseCellFieldData();
-    }
-    else
-    {
-      this->Mapper->SetScalarModeToUsePointFieldData();
-    }
+    SelectSceneArray(*ctx.Scene, this->Mapper);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(ctx.Scene->Property);
     ctx.Renderer->AddVolume(this->Volume);
@@ -152,16 +139,12 @@ public:
 
   BytesFigure GpuBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Note = this->GpuNote();
-    return f;
+    return BytesFigure{ false, 0.0, this->GpuNote() };
   }
 
   BytesFigure HostBytesPerTet() const override
   {
-    BytesFigure f;
-    f.Note = "VTK's mapper does not report its allocations";
-    return f;
+    return BytesFigure{ false, 0.0, "VTK's mapper does not report its allocations" };
   }
 
   void TearDown() override

@@ -2,6 +2,7 @@
 #include "tvSortBench.h"
 
 #include "tvScenes.h"
+#include "tvMedian.h"
 #include "tvVisibilityOrderChecker.h"
 #include "vtkMPVOVisibilitySort.h"
 #include "vtkXMPVOVisibilitySort.h"
@@ -63,17 +64,6 @@ double RunOnce(vtkVisibilitySort* sort, std::vector<vtkIdType>* order)
   return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // Median ms over poses 1..frames (pose 0 warms up); max cycles seen.
 double TimeSort(const tv::Scene& scene, vtkUnstructuredGrid* grid, const std::string& name,
   bool threads, int frames, long long& cycles, int* convex = nullptr)
@@ -100,7 +90,7 @@ double TimeSort(const tv::Scene& scene, vtkUnstructuredGrid* grid, const std::st
       }
     }
   }
-  return Median(ms);
+  return tv::Median(ms);
 }
 } // namespace
 
