@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkStructuredToTetrahedra.h"
 
+#include "tvTetVolume.h"
+
 #include "vtkAppendFilter.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -41,24 +43,6 @@ int vtkStructuredToTetrahedra::FillInputPortInformation(int, vtkInformation* inf
 
 namespace
 {
-double Volume6(vtkPoints* pts, const vtkIdType v[4])
-{
-  double p[4][3];
-  for (int k = 0; k < 4; ++k)
-  {
-    pts->GetPoint(v[k], p[k]);
-  }
-  double a[3], b[3], c[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    a[i] = p[1][i] - p[0][i];
-    b[i] = p[2][i] - p[0][i];
-    c[i] = p[3][i] - p[0][i];
-  }
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-    a[2] * (b[0] * c[1] - b[1] * c[0]);
-}
-
 // One structured block (dims from the dataset) to tets; returns false when it is not structured.
 bool SplitBlock(vtkDataSet* in, vtkUnstructuredGrid* out)
 {
@@ -134,7 +118,7 @@ bool SplitBlock(vtkDataSet* in, vtkUnstructuredGrid* out)
             v[s + 1] = pid(c[0], c[1], c[2]);
           }
           v[3] = pid(i + 1, j + 1, k + 1);
-          if (Volume6(pts, v) < 0.0)
+          if (tv::TetVolume6(pts, v) < 0.0)
           {
             std::swap(v[2], v[3]);
           }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetGenTetrahedralize.h"
 
+#include "tvTetVolume.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -292,7 +294,6 @@ bool MakeOutput(const tv::TetGenMesh& out, vtkUnstructuredGrid* output, std::str
   for (vtkIdType t = 0; t < nt; ++t)
   {
     vtkIdType v[4];
-    double x[4][3];
     for (int k = 0; k < 4; ++k)
     {
       v[k] = out.Tets[static_cast<size_t>(t * out.Corners + k)];
@@ -303,18 +304,8 @@ bool MakeOutput(const tv::TetGenMesh& out, vtkUnstructuredGrid* output, std::str
         error = msg.str();
         return false;
       }
-      pts->GetPoint(v[k], x[k]);
     }
-    double a[3], b[3], c[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      a[i] = x[1][i] - x[0][i];
-      b[i] = x[2][i] - x[0][i];
-      c[i] = x[3][i] - x[0][i];
-    }
-    const double vol6 = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-    if (vol6 < 0.0)
+    if (tv::TetVolume6(pts, v) < 0.0)
     {
       std::swap(v[2], v[3]);
     }

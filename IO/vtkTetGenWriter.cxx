@@ -76,6 +76,22 @@ struct FileCloser
 };
 using File = std::unique_ptr<FILE, FileCloser>;
 
+/// `path` opened for writing, with the writer's header line and, when the file carries
+/// attributes, the comment that names them; null when it cannot be opened.
+File OpenForWriting(const std::string& path, const std::string& comment, int attributes)
+{
+  File f(std::fopen(path.c_str(), "w"));
+  if (f)
+  {
+    std::fprintf(f.get(), "# Written by vtkTetGenWriter\n");
+    if (attributes > 0)
+    {
+      std::fprintf(f.get(), "%s\n", comment.c_str());
+    }
+  }
+  return f;
+}
+
 /// The numeric arrays of a point or cell data, and the comment that names them.
 std::vector<vtkDataArray*> Attributes(
   vtkFieldData* fd, const char* key, std::string& comment, int& count)
@@ -179,16 +195,11 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
   const auto parrays = Attributes(input->GetPointData(), "point_arrays:", pcomment, npa);
   const auto carrays = Attributes(input->GetCellData(), "cell_arrays:", ccomment, nca);
 
-  File node(std::fopen((base + ".node").c_str(), "w"));
+  File node = OpenForWriting(base + ".node", pcomment, npa);
   if (!node)
   {
     vtkErrorMacro("Cannot open " << base << ".node for writing.");
     return false;
-  }
-  std::fprintf(node.get(), "# Written by vtkTetGenWriter\n");
-  if (npa > 0)
-  {
-    std::fprintf(node.get(), "%s\n", pcomment.c_str());
   }
   std::fprintf(node.get(), "%lld 3 %d 0\n", static_cast<long long>(np), npa);
   for (vtkIdType p = 0; p < np; ++p)
@@ -206,16 +217,11 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
     return false;
   }
 
-  File ele(std::fopen((base + ".ele").c_str(), "w"));
+  File ele = OpenForWriting(base + ".ele", ccomment, nca);
   if (!ele)
   {
     vtkErrorMacro("Cannot open " << base << ".ele for writing.");
     return false;
-  }
-  std::fprintf(ele.get(), "# Written by vtkTetGenWriter\n");
-  if (nca > 0)
-  {
-    std::fprintf(ele.get(), "%s\n", ccomment.c_str());
   }
   std::fprintf(ele.get(), "%lld 4 %d\n", static_cast<long long>(nt), nca);
   for (vtkIdType c = 0; c < nt; ++c)
