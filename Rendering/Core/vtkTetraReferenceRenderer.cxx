@@ -63,6 +63,31 @@ struct vtkTetraReferenceRenderer::Internals
   std::atomic<vtkIdType> Broken{ 0 };
 };
 
+namespace
+{
+/// Sets one of the renderer's inputs, marking the renderer modified when it changes.
+template <class T>
+void SetInput(vtkObject* self, vtkSmartPointer<T>& member, T* value)
+{
+  if (member != value)
+  {
+    member = value;
+    self->Modified();
+  }
+}
+
+/// The object `p` holds, created on first use.
+template <class T>
+T* Created(vtkSmartPointer<T>& p)
+{
+  if (!p)
+  {
+    p = vtkSmartPointer<T>::New();
+  }
+  return p;
+}
+}
+
 vtkTetraReferenceRenderer::vtkTetraReferenceRenderer()
   : Impl(new Internals)
 {
@@ -72,29 +97,17 @@ vtkTetraReferenceRenderer::~vtkTetraReferenceRenderer() = default;
 
 void vtkTetraReferenceRenderer::SetMesh(vtkTetraMesh* mesh)
 {
-  if (this->Mesh != mesh)
-  {
-    this->Mesh = mesh;
-    this->Modified();
-  }
+  SetInput(this, this->Mesh, mesh);
 }
 
 void vtkTetraReferenceRenderer::SetProperty(vtkVolumeProperty* p)
 {
-  if (this->Property != p)
-  {
-    this->Property = p;
-    this->Modified();
-  }
+  SetInput(this, this->Property, p);
 }
 
 void vtkTetraReferenceRenderer::SetCamera(vtkCamera* camera)
 {
-  if (this->Camera != camera)
-  {
-    this->Camera = camera;
-    this->Modified();
-  }
+  SetInput(this, this->Camera, camera);
 }
 
 void vtkTetraReferenceRenderer::SetSize(int width, int height)
@@ -109,11 +122,7 @@ void vtkTetraReferenceRenderer::SetSize(int width, int height)
 
 void vtkTetraReferenceRenderer::SetClippingPlanes(vtkPlaneCollection* planes)
 {
-  if (this->ClippingPlanes != planes)
-  {
-    this->ClippingPlanes = planes;
-    this->Modified();
-  }
+  SetInput(this, this->ClippingPlanes, planes);
 }
 
 vtkPlaneCollection* vtkTetraReferenceRenderer::GetClippingPlanes() const
@@ -123,11 +132,7 @@ vtkPlaneCollection* vtkTetraReferenceRenderer::GetClippingPlanes() const
 
 vtkImageData* vtkTetraReferenceRenderer::GetDepthOutput()
 {
-  if (!this->DepthOutput)
-  {
-    this->DepthOutput = vtkSmartPointer<vtkImageData>::New();
-  }
-  return this->DepthOutput;
+  return Created(this->DepthOutput);
 }
 
 vtkIdType vtkTetraReferenceRenderer::GetBrokenWalks() const
@@ -137,11 +142,7 @@ vtkIdType vtkTetraReferenceRenderer::GetBrokenWalks() const
 
 vtkImageData* vtkTetraReferenceRenderer::GetOutput()
 {
-  if (!this->Output)
-  {
-    this->Output = vtkSmartPointer<vtkImageData>::New();
-  }
-  return this->Output;
+  return Created(this->Output);
 }
 
 bool vtkTetraReferenceRenderer::Prepare() const

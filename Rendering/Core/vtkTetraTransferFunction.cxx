@@ -18,17 +18,16 @@ vtkTetraTransferFunction::~vtkTetraTransferFunction() = default;
 
 namespace
 {
-bool ColorIsPiecewiseLinear(vtkColorTransferFunction* ctf)
+/// True when every node of a VTK function (node values: x, the values, midpoint, sharpness)
+/// has midpoint 0.5 and sharpness 0, i.e. the function is linear between its nodes.
+template <int NodeValues, class Function>
+bool NodesAreLinear(Function* f)
 {
-  if (ctf->GetColorSpace() != VTK_CTF_RGB || ctf->GetIndexedLookup())
+  double v[NodeValues];
+  for (int i = 0; i < f->GetSize(); ++i)
   {
-    return false;
-  }
-  double v[6];
-  for (int i = 0; i < ctf->GetSize(); ++i)
-  {
-    ctf->GetNodeValue(i, v);
-    if (v[4] != 0.5 || v[5] != 0.0)
+    f->GetNodeValue(i, v);
+    if (v[NodeValues - 2] != 0.5 || v[NodeValues - 1] != 0.0)
     {
       return false;
     }
@@ -36,18 +35,18 @@ bool ColorIsPiecewiseLinear(vtkColorTransferFunction* ctf)
   return true;
 }
 
+bool ColorIsPiecewiseLinear(vtkColorTransferFunction* ctf)
+{
+  if (ctf->GetColorSpace() != VTK_CTF_RGB || ctf->GetIndexedLookup())
+  {
+    return false;
+  }
+  return NodesAreLinear<6>(ctf);
+}
+
 bool OpacityIsPiecewiseLinear(vtkPiecewiseFunction* pwf)
 {
-  double v[4];
-  for (int i = 0; i < pwf->GetSize(); ++i)
-  {
-    pwf->GetNodeValue(i, v);
-    if (v[2] != 0.5 || v[3] != 0.0)
-    {
-      return false;
-    }
-  }
-  return true;
+  return NodesAreLinear<4>(pwf);
 }
 }
 
