@@ -96,75 +96,20 @@ TEST(CPURayCaster, WalkIsWatertight)
 
 TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
 {
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
   std::mt19937 rng(29);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int c = 0; c < 8; ++c)
-  {
-    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-  }
-  for (int i = 0; i < 400; ++i)
-  {
-    pts->InsertNextPoint(U(rng), U(rng), U(rng));
-  }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(pts);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-  {
-    s->InsertNextValue(pts->GetPoint(i)[0]);
-  }
-  cloud->GetPointData()->SetScalars(s);
-  vtkNew<vtkDelaunay3D> del;
-  del->SetInputData(cloud);
-  del->Update();
   vtkNew<vtkTetraMesh> mesh;
-  ASSERT_TRUE(mesh->Build(del->GetOutput()));
+  ASSERT_TRUE(mesh->Build(DelaunayCube(rng)));
   tv::CPURayCaster rc;
   std::string err;
   ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
-  const vtkIdType np = mesh->GetNumberOfPoints();
-  std::uniform_int_distribution<vtkIdType> P(0, np - 1);
-  std::set<std::pair<int32_t, int32_t>> edges;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = 0; j < 4; ++j)
-      {
-        edges.insert({ mesh->GetTets()[4 * t + i], mesh->GetTets()[4 * t + j] });
-      }
-    }
-  }
+  IrregularRays rays(mesh, rng);
   int n = 0;
   for (int r = 0; r < 600; ++r)
   {
     double o[3], d[3];
-    if (r % 2 == 0)
+    if (!rays.Make(r, o, d))
     {
-      // Through two vertices (not along an edge, where the brute force is ambiguous).
-      const vtkIdType ia = P(rng), ib = P(rng);
-      if (edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
-      {
-        continue;
-      }
-      const double* a = mesh->GetPoints() + 3 * ia;
-      const double* b = mesh->GetPoints() + 3 * ib;
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = a[k];
-        d[k] = b[k] - a[k];
-      }
-    }
-    else
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = U(rng);
-        d[k] = U(rng) - o[k];
-      }
+      continue;
     }
     KSegments segs;
     double rgba[4];
@@ -178,15 +123,9 @@ TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
 TEST(CPURayCaster, ReentersNonConvexMeshes)
 {
   auto f = [](const double* x) { return x[0] + x[2]; };
-  std::vector<std::array<double, 6>> blocks = { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 },
-    { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
-  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> grids;
-  for (auto& b : blocks)
-  {
-    grids.push_back(Box(b.data(), 2, f));
-  }
+  const std::vector<std::array<double, 6>> blocks = UBlocks();
   vtkNew<vtkTetraMesh> mesh;
-  ASSERT_TRUE(mesh->Build(Merge(grids)));
+  ASSERT_TRUE(mesh->Build(MergedBoxes(blocks, 2, f)));
   tv::CPURayCaster rc;
   std::string err;
   ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;

@@ -35,12 +35,7 @@ TEST(ReferenceWalk, ReentersNonConvexMeshes)
 {
   auto s = [](const double* x) { return x[0] + x[2]; };
   const double b1[6] = { 0, 1, 0, 1, 0, 1 }, b2[6] = { 0, 1, 0, 1, 2, 2.5 };
-  // U in the xz-plane: three blocks at the bottom, two on top with a gap in the middle.
-  std::vector<std::array<double, 6>> ublocks = { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 },
-    { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
-  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> ugrids;
-  for (auto& b : ublocks)
-    ugrids.push_back(Box(b.data(), 2, s));
+  const std::vector<std::array<double, 6>> ublocks = UBlocks();
   struct Case
   {
     vtkSmartPointer<vtkUnstructuredGrid> Grid;
@@ -48,7 +43,7 @@ TEST(ReferenceWalk, ReentersNonConvexMeshes)
   };
   std::vector<Case> cases = { { Merge({ Box(b1, 3, s), Box(b2, 2, s) }),
                                 { { 0, 1, 0, 1, 0, 1 }, { 0, 1, 0, 1, 2, 2.5 } } },
-    { Merge(ugrids), ublocks } };
+    { MergedBoxes(ublocks, 2, s), ublocks } };
   for (auto& c : cases)
   {
     RefSetup st(c.Grid);
@@ -152,60 +147,16 @@ TEST(ReferenceWalk, DegenerateTetDoesNotBreakWalks)
 // through pairs of mesh vertices (exact zeros in the side tests) and random rays are watertight.
 TEST(ReferenceWalk, IrregularMeshRaysThroughVertices)
 {
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
   std::mt19937 rng(29);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int c = 0; c < 8; ++c)
-    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-  for (int i = 0; i < 400; ++i)
-    pts->InsertNextPoint(U(rng), U(rng), U(rng));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(pts);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-    s->InsertNextValue(pts->GetPoint(i)[0]);
-  cloud->GetPointData()->SetScalars(s);
-  vtkNew<vtkDelaunay3D> del;
-  del->SetInputData(cloud);
-  del->Update();
-  RefSetup st(del->GetOutput());
+  RefSetup st(DelaunayCube(rng));
   ASSERT_GT(st.Mesh->GetNumberOfTets(), 1000);
-  const vtkIdType np = st.Mesh->GetNumberOfPoints();
-  std::uniform_int_distribution<vtkIdType> P(0, np - 1);
-  // Pairs of vertices of one tet: the line along their edge lies on faces, where the
-  // brute-force clip below is ambiguous (it lies in the closure of several tets).
-  std::set<std::pair<int32_t, int32_t>> edges;
-  for (vtkIdType t = 0; t < st.Mesh->GetNumberOfTets(); ++t)
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
-        edges.insert({ st.Mesh->GetTets()[4 * t + i], st.Mesh->GetTets()[4 * t + j] });
+  IrregularRays rays(st.Mesh, rng);
   int n = 0;
   for (int r = 0; r < 600; ++r)
   {
     double o[3], d[3];
-    if (r % 2 == 0)
-    {
-      const vtkIdType ia = P(rng), ib = P(rng);
-      if (edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
-        continue;
-      const double* a = st.Mesh->GetPoints() + 3 * ia;
-      const double* b = st.Mesh->GetPoints() + 3 * ib;
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = a[k];
-        d[k] = b[k] - a[k];
-      }
-    }
-    else
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = U(rng);
-        d[k] = U(rng) - o[k];
-      }
-    }
+    if (!rays.Make(r, o, d))
+      continue;
     // The whole line: from far before to far after.
     Segments segs;
     double rgba[4];

@@ -14,6 +14,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDelaunay3D.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -21,6 +22,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
@@ -90,6 +92,23 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Merge(const std::vector<vtkSmartPoin
   out->SetPoints(pts);
   out->GetPointData()->SetScalars(s);
   return out;
+}
+
+/// A U in the xz-plane: three unit blocks at the bottom, two on top with a gap in the middle.
+inline std::vector<std::array<double, 6>> UBlocks()
+{
+  return { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 }, { 2, 3, 0, 1, 0, 1 },
+    { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
+}
+
+/// The boxes as one grid, each of n^3 cubes, coincident points merged.
+inline vtkSmartPointer<vtkUnstructuredGrid> MergedBoxes(
+  const std::vector<std::array<double, 6>>& boxes, int n, const Field& f)
+{
+  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> grids;
+  for (const auto& b : boxes)
+    grids.push_back(Box(b.data(), n, f));
+  return Merge(grids);
 }
 
 inline vtkSmartPointer<vtkVolumeProperty> ConstantProperty(double s, const double c[3], double opacity,
@@ -347,6 +366,80 @@ inline double BruteForceLength(const vtkTetraMesh* mesh, const double o[3], cons
   }
   return sum * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
+
+/// The Delaunay tets of the unit cube's corners and 400 points drawn from `rng` (point scalar
+/// "s" = x): irregular tets, slivers included.
+inline vtkSmartPointer<vtkUnstructuredGrid> DelaunayCube(std::mt19937& rng)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int c = 0; c < 8; ++c)
+    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  for (int i = 0; i < 400; ++i)
+    pts->InsertNextPoint(U(rng), U(rng), U(rng));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+    s->InsertNextValue(pts->GetPoint(i)[0]);
+  cloud->GetPointData()->SetScalars(s);
+  vtkNew<vtkDelaunay3D> del;
+  del->SetInputData(cloud);
+  del->Update();
+  return del->GetOutput();
+}
+
+/// Rays through an irregular mesh: through pairs of its vertices (exact zeros in the side
+/// tests) and random ones, drawn from `rng`.
+class IrregularRays
+{
+public:
+  IrregularRays(const vtkTetraMesh* mesh, std::mt19937& rng)
+    : Mesh(mesh)
+    , Rng(rng)
+    , P(0, mesh->GetNumberOfPoints() - 1)
+  {
+    // Pairs of vertices of one tet: the line along their edge lies on faces, where a
+    // brute-force clip is ambiguous (it lies in the closure of several tets).
+    for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          this->Edges.insert({ mesh->GetTets()[4 * t + i], mesh->GetTets()[4 * t + j] });
+  }
+  /// Ray `r` (even: through two vertices, odd: random); false for a pair on one edge (skip it).
+  bool Make(int r, double o[3], double d[3])
+  {
+    if (r % 2 == 0)
+    {
+      const vtkIdType ia = this->P(this->Rng), ib = this->P(this->Rng);
+      if (this->Edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
+        return false;
+      const double* a = this->Mesh->GetPoints() + 3 * ia;
+      const double* b = this->Mesh->GetPoints() + 3 * ib;
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = a[k];
+        d[k] = b[k] - a[k];
+      }
+      return true;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      o[k] = this->U(this->Rng);
+      d[k] = this->U(this->Rng) - o[k];
+    }
+    return true;
+  }
+
+private:
+  const vtkTetraMesh* Mesh;
+  std::mt19937& Rng;
+  std::uniform_int_distribution<vtkIdType> P;
+  std::uniform_real_distribution<double> U{ 0.0, 1.0 };
+  std::set<std::pair<int32_t, int32_t>> Edges;
+};
 
 // The ray of pixel (i, j) from the camera's geometry (not its matrices).
 inline void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], double d[3])
