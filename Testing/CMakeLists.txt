@@ -30,7 +30,9 @@ foreach (_t IN LISTS _tv_tests)
     VTK::IOImage VTK::IOParallelXML)
   target_compile_options(${_name} PRIVATE -Wall -Wextra)
   # A loaded machine runs VTK's ZSweep on bluntfin (a minute a frame when idle) several times slower.
-  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1500)
+  # NO_PRETTY_VALUES: a parameterized case is named by its suite's name generator (or index),
+  # not by a print of its value.
+  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 NO_PRETTY_VALUES PROPERTIES TIMEOUT 1500)
 endforeach ()
 
 # Headless (OSMesa) before the benchmark, which links TetraVolumeOSMesa for --backend osmesa.

@@ -331,7 +331,8 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
             << (au->GetLastFallbackReason().empty() ? "" : " (" + au->GetLastFallbackReason() + ")") << std::endl;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, DeformedScene, ::testing::Values("tangled", "crumpled", "layers100"));
+INSTANTIATE_TEST_SUITE_P(Scenes, DeformedScene, ::testing::Values("tangled", "crumpled", "layers100"),
+  [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 TEST(DeformedMeshes, LayerBoundGoesOnInFurtherPasses)
 {
