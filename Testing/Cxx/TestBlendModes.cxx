@@ -310,11 +310,7 @@ TEST(BlendRayCastMapper, MatchesTheReferencePerMode)
   {
     for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
     {
-      vtkNew<vtkOpenGLTetraRayCastMapper> m;
-      m->SetInputData(g);
-      m->SetBlendMode(mode);
-      m->SetBVHReentry(bvh == 1);
-      m->CaptureFloatImageOn();
+      vtkSmartPointer<vtkOpenGLTetraRayCastMapper> m = tvtest::BumpyRayCaster(g, mode, bvh == 1);
       tvtest::Viewer v(m, prop, w, h);
       vtkCamera* cam = v.Renderer->GetActiveCamera();
       AimAtTheBox(cam);

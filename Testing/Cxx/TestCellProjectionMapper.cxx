@@ -582,14 +582,9 @@ TEST(CellProjection, CategoricalCellData)
   s.CellScalars = true;
   s.Array = "material";
   s.Grid = g;
-  tv::CameraPose pose;
-  const double eye[3] = { 0.5, 0.5, 3.0 }, focal[3] = { 0.5, 0.5, 0.5 };
-  std::copy(eye, eye + 3, pose.Position);
-  std::copy(focal, focal + 3, pose.FocalPoint);
+  tv::CameraPose pose = tv::LookAt({ 0.5, 0.5, 3.0 }, { 0.5, 0.5, 0.5 }, 1.0, 5.0);
   pose.Parallel = true;
   pose.ParallelScale = 0.6;
-  pose.Near = 1.0;
-  pose.Far = 5.0;
   s.Poses = { pose };
 
   CellProjectionView cp(s);

@@ -451,6 +451,17 @@ TEST(ClipReference, MoreThanSixPlanesFailWithUnsupported)
 namespace
 {
 constexpr int W = 48, H = 40;
+
+/// Renders the viewer's frame with `m` clipped by the planes PlaceCamera sets up for its
+/// camera (outside or inside the box); the planes.
+vtkSmartPointer<vtkPlaneCollection> RenderClipped(
+  vtkTetraGPUVolumeMapper* m, tvtest::Viewer& v, bool inside)
+{
+  vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(v.Renderer->GetActiveCamera(), inside);
+  m->SetClippingPlanes(planes);
+  v.Window->Render();
+  return planes;
+}
 }
 
 // The CPU kernel: float geometry, 2e-3 per channel in composite (early termination at 0.998)
@@ -500,16 +511,10 @@ TEST(ClipRayCastMapper, MatchesTheReference)
     {
       for (int mode : modes)
       {
-        vtkNew<vtkOpenGLTetraRayCastMapper> m;
-        m->SetInputData(g);
-        m->SetBlendMode(mode);
-        m->SetBVHReentry(bvh == 1);
-        m->CaptureFloatImageOn();
+        vtkSmartPointer<vtkOpenGLTetraRayCastMapper> m = tvtest::BumpyRayCaster(g, mode, bvh == 1);
         tvtest::Viewer v(m, prop, W, H);
         vtkCamera* cam = v.Renderer->GetActiveCamera();
-        vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
-        m->SetClippingPlanes(planes);
-        v.Window->Render();
+        vtkSmartPointer<vtkPlaneCollection> planes = RenderClipped(m, v, inside != 0);
         ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
         const std::string what = std::string("ray cast ") + (inside ? "inside " : "outside ") +
           tv::blend::ModeName(mode) + (bvh ? " bvh" : " peel");
@@ -539,9 +544,7 @@ TEST(ClipCellProjection, MatchesTheReference)
       m->CaptureFloatImageOn();
       tvtest::Viewer v(m, prop, W, H);
       vtkCamera* cam = v.Renderer->GetActiveCamera();
-      vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
-      m->SetClippingPlanes(planes);
-      v.Window->Render();
+      vtkSmartPointer<vtkPlaneCollection> planes = RenderClipped(m, v, inside != 0);
       ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
       const std::string what = std::string("cell projection ") +
         (inside ? "inside" : "outside") + (iso ? " iso" : "");

@@ -308,14 +308,9 @@ TEST(IsoSurfaceCellProjection, VolumeMapperFallsBackToCellProjection)
   vtkNew<tv::ErrorCapture> warnings;
   warnings->Watch(m);
   tvtest::Viewer v(m, p);
-  tv::CameraPose pose;
   // Off the cube's diagonal planes: a pixel ray lying in a face plane of the Kuhn split
   // (x = y here) is a degenerate case of cell projection with or without isosurfaces.
-  const double pos[3] = { 0.6, 0.45, 3.2 }, fp[3] = { 0.6, 0.45, 0.5 };
-  std::copy(pos, pos + 3, pose.Position);
-  std::copy(fp, fp + 3, pose.FocalPoint);
-  pose.Near = 1.0;
-  pose.Far = 6.0;
+  const tv::CameraPose pose = tv::LookAt({ 0.6, 0.45, 3.2 }, { 0.6, 0.45, 0.5 }, 1.0, 6.0);
   v.Render(pose);
   EXPECT_NE(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::IsoSurfaces)
     << "mode off: the isovalue the property holds does not force cell projection";

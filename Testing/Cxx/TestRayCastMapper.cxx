@@ -263,13 +263,8 @@ TEST(RayCastMapper, CameraInsideMatchesReference)
 {
   tv::Scene s = LoadScene("grid16");
   ASSERT_FALSE(HasFailure());
-  tv::CameraPose pose;
-  const double eye[3] = { 0.42, 0.47, 0.38 }, at[3] = { 0.9, 0.7, 0.95 };
-  std::copy(eye, eye + 3, pose.Position);
-  std::copy(at, at + 3, pose.FocalPoint);
+  tv::CameraPose pose = tv::LookAt({ 0.42, 0.47, 0.38 }, { 0.9, 0.7, 0.95 }, 0.02, 3.0);
   pose.ViewAngle = 60.0;
-  pose.Near = 0.02;
-  pose.Far = 3.0;
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->CollectStatisticsOn();
   long long hits = -1;
@@ -295,14 +290,7 @@ TEST(RayCastMapper, WalkIsWatertight)
   SelectArray(m, s);
   Viewer v(m, s.Property);
   // A pose with rays through vertices and edges: axis-aligned, centred on a grid vertex.
-  tv::CameraPose pose;
-  pose.Position[0] = 0.5;
-  pose.Position[1] = 0.5;
-  pose.Position[2] = 3.0;
-  pose.FocalPoint[0] = pose.FocalPoint[1] = 0.5;
-  pose.FocalPoint[2] = 0.5;
-  pose.Near = 1.0;
-  pose.Far = 4.0;
+  const tv::CameraPose pose = tv::LookAt({ 0.5, 0.5, 3.0 }, { 0.5, 0.5, 0.5 }, 1.0, 4.0);
   for (int k = 0; k < 2; ++k)
   {
     const tv::CameraPose p = k == 0 ? pose : s.Pose(1);
@@ -475,15 +463,7 @@ TEST(RayCastMapper, OpaqueGeometryStopsRays)
   vtkNew<vtkActor> actor;
   actor->SetMapper(pm);
   v.Renderer->AddActor(actor);
-  tv::CameraPose pose;
-  pose.Position[0] = 0.47;
-  pose.Position[1] = 0.52;
-  pose.Position[2] = 3.0;
-  pose.FocalPoint[0] = 0.47;
-  pose.FocalPoint[1] = 0.52;
-  pose.FocalPoint[2] = 0.5;
-  pose.Near = 1.0;
-  pose.Far = 4.0;
+  const tv::CameraPose pose = tv::LookAt({ 0.47, 0.52, 3.0 }, { 0.47, 0.52, 0.5 }, 1.0, 4.0);
   v.Render(pose);
   std::vector<float> img = Capture(m);
   vtkNew<vtkCamera> cut;

@@ -2,6 +2,7 @@
 // vtkStructuredToTetrahedra: 6 tets per hex, conforming (every face seen once is on the block's
 // boundary), the seed's tet counts, every grid kind, multiblock merging, data kept.
 #include "tvErrorCapture.h"
+#include "tvMeshTestUtils.h"
 #include "tvScenes.h"
 #include "vtkStructuredToTetrahedra.h"
 #include "vtkTetraMesh.h"
@@ -94,14 +95,8 @@ void CheckConformingBlock(
     }
   }
   EXPECT_EQ(offBoundary, 0);
-  double total = 0.0;
   vtkIdType nonPositive = 0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    const double v = mesh->GetTetSignedVolume(t);
-    nonPositive += v > 0.0 ? 0 : 1;
-    total += v;
-  }
+  const double total = tvtest::SignedVolume(mesh, nonPositive);
   if (collapsedCells)
   {
     // The grid itself has coincident points (collapsed hexes): their tets have no volume and

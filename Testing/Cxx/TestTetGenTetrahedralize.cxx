@@ -2,6 +2,7 @@
 // vtkTetGenTetrahedralize: closed surfaces and point sets to tets; open and self-intersecting
 // surfaces are errors.
 #include "tvErrorCapture.h"
+#include "tvMeshTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetGenTetrahedralize.h"
 #include "vtkTetraMesh.h"
@@ -102,14 +103,7 @@ Result Tetrahedralize(vtkPointSet* input, double ratio, double maxVolume,
 /// Builds a vtkTetraMesh (with a dummy scalar) and checks orientation; returns the total volume.
 double CheckTets(vtkUnstructuredGrid* g)
 {
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("x");
-  s->SetNumberOfTuples(g->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
-  {
-    s->SetValue(p, g->GetPoint(p)[0]);
-  }
-  g->GetPointData()->SetScalars(s);
+  tv::SetPointField(g, "x", [](const double x[3]) { return x[0]; });
   vtkNew<vtkTetraMesh> mesh;
   EXPECT_TRUE(mesh->Build(g));
   const auto& rep = mesh->GetReport();
@@ -117,13 +111,7 @@ double CheckTets(vtkUnstructuredGrid* g)
   EXPECT_EQ(rep.DegenerateTets, 0);
   EXPECT_EQ(rep.NonManifoldFaces, 0);
   EXPECT_EQ(rep.NonTetraCells, 0);
-  double volume = 0.0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    const double v = mesh->GetTetSignedVolume(t);
-    EXPECT_GT(v, 0.0) << "tet " << t;
-    volume += v;
-  }
+  const double volume = tvtest::MeshVolume(mesh);
   g->GetPointData()->RemoveArray("x");
   return volume;
 }
@@ -347,14 +335,8 @@ TEST(TorusScene, IsANonConvexTetGenMeshOfAtLeast100kPositiveTets)
   EXPECT_EQ(rep.InvertedTets, 0);
   EXPECT_EQ(rep.DegenerateTets, 0);
   EXPECT_EQ(rep.NonManifoldFaces, 0);
-  double volume = 0.0;
   vtkIdType nonPositive = 0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    const double v = mesh->GetTetSignedVolume(t);
-    nonPositive += v > 0.0 ? 0 : 1;
-    volume += v;
-  }
+  const double volume = tvtest::SignedVolume(mesh, nonPositive);
   EXPECT_EQ(nonPositive, 0);
   // A torus of ring radius 1 and tube radius 0.4 (2 pi^2 R r^2), less the faceting of its surface.
   const double exact = 2.0 * M_PI * M_PI * 1.0 * 0.4 * 0.4;

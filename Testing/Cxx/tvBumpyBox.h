@@ -6,6 +6,7 @@
 #define tvBumpyBox_h
 
 #include "tvReferenceTestUtils.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -43,6 +44,19 @@ inline vtkSmartPointer<vtkUnstructuredGrid> BumpyBox(int n, double amplitude)
   return Box(Unit, n, [amplitude](const double* x) {
     return 0.5 + amplitude * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
   });
+}
+
+/// The GPU ray caster on the grid in one blend mode and peel path (BVH re-entry or the entry
+/// and peel passes), capturing its float image.
+inline vtkSmartPointer<vtkOpenGLTetraRayCastMapper> BumpyRayCaster(
+  vtkUnstructuredGrid* g, int mode, bool bvh)
+{
+  auto m = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
+  m->SetInputData(g);
+  m->SetBlendMode(mode);
+  m->SetBVHReentry(bvh);
+  m->CaptureFloatImageOn();
+  return m;
 }
 
 /// The view of the per-method tests: perspective, from outside the box.

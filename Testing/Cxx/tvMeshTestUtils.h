@@ -46,15 +46,26 @@ inline vtkSmartPointer<vtkUnstructuredGrid> CornerTets(bool second = false, bool
   return g;
 }
 
+/// The summed signed volume of a built mesh's tets; `nonPositive`: how many are <= 0.
+inline double SignedVolume(vtkTetraMesh* mesh, vtkIdType& nonPositive)
+{
+  double total = 0.0;
+  nonPositive = 0;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+  {
+    const double v = mesh->GetTetSignedVolume(t);
+    nonPositive += v > 0.0 ? 0 : 1;
+    total += v;
+  }
+  return total;
+}
+
 /// The summed volume of a built mesh's tets, each expected positive.
 inline double MeshVolume(vtkTetraMesh* mesh)
 {
-  double v = 0.0;
-  for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
-  {
-    EXPECT_GT(mesh->GetTetSignedVolume(t), 0.0) << "tet " << t;
-    v += mesh->GetTetSignedVolume(t);
-  }
+  vtkIdType nonPositive = 0;
+  const double v = SignedVolume(mesh, nonPositive);
+  EXPECT_EQ(nonPositive, 0) << "tets with a volume <= 0";
   return v;
 }
 } // namespace tvtest

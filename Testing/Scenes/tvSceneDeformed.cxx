@@ -76,6 +76,17 @@ vtkSmartPointer<vtkVolumeProperty> SoftProperty(vtkDataArray* f, double opacity,
   pwf->AddPoint(r[1], 0.6 * opacity);
   return RampProperty(pwf, r[0], r[1], unit);
 }
+
+/// A deformed scene's grid, its view (azimuth and elevation of pose 0, degrees) and its soft TF.
+bool Finish(Scene& s, vtkUnstructuredGrid* g, vtkDataArray* f, double azimuth, double elevation,
+  double opacity, double unit)
+{
+  s.Grid = g;
+  s.Azimuth0 = azimuth;
+  s.Elevation = elevation;
+  s.Property = SoftProperty(f, opacity, unit);
+  return true;
+}
 }
 
 bool BuildTangled(Scene& s, std::string&)
@@ -110,11 +121,7 @@ bool BuildTangled(Scene& s, std::string&)
       }
     },
     0.0);
-  s.Grid = g;
-  s.Azimuth0 = 25.0;
-  s.Elevation = 35.0;
-  s.Property = SoftProperty(f, 0.5, 0.4);
-  return true;
+  return Finish(s, g, f, 25.0, 35.0, 0.5, 0.4);
 }
 
 bool BuildCrumpled(Scene& s, std::string&)
@@ -163,11 +170,7 @@ bool BuildCrumpled(Scene& s, std::string&)
       x[2] = -0.10 + 0.25 * w;
     },
     0.3);
-  s.Grid = g;
-  s.Azimuth0 = 20.0;
-  s.Elevation = 30.0;
-  s.Property = SoftProperty(f, 0.6, 0.05);
-  return true;
+  return Finish(s, g, f, 20.0, 30.0, 0.6, 0.05);
 }
 
 bool BuildLayers100(Scene& s, std::string&)
@@ -196,17 +199,8 @@ bool BuildLayers100(Scene& s, std::string&)
   // Down z, a slight tilt so that rays cross the plates at different (x, y).
   for (int k = 0; k < 2; ++k)
   {
-    CameraPose pose;
-    pose.FocalPoint[0] = pose.FocalPoint[1] = pose.FocalPoint[2] = 0.0;
-    pose.Position[0] = 0.15 + 0.1 * k;
-    pose.Position[1] = 0.1;
-    pose.Position[2] = 3.0;
-    pose.ViewUp[0] = 0;
-    pose.ViewUp[1] = 1;
-    pose.ViewUp[2] = 0;
+    CameraPose pose = LookAt({ 0.15 + 0.1 * k, 0.1, 3.0 }, { 0.0, 0.0, 0.0 }, 2.0, 4.0);
     pose.ViewAngle = 22.0;
-    pose.Near = 2.0;
-    pose.Far = 4.0;
     s.Poses.push_back(pose);
   }
   return true;

@@ -386,6 +386,17 @@ void SetPointField(
   data->GetPointData()->SetScalars(a);
 }
 
+CameraPose LookAt(
+  const std::array<double, 3>& eye, const std::array<double, 3>& at, double near, double far)
+{
+  CameraPose p;
+  std::copy(eye.begin(), eye.end(), p.Position);
+  std::copy(at.begin(), at.end(), p.FocalPoint);
+  p.Near = near;
+  p.Far = far;
+  return p;
+}
+
 void SelectSceneArray(const Scene& scene, vtkAbstractVolumeMapper* mapper)
 {
   mapper->SetScalarMode(

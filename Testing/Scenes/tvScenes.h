@@ -110,6 +110,11 @@ void SelectSceneArray(const Scene& scene, vtkAbstractVolumeMapper* mapper);
 /// The scene's clipping planes as a collection for SetClippingPlanes (null when it has none).
 vtkSmartPointer<vtkPlaneCollection> MakeClipPlanes(const Scene& scene);
 
+/// A perspective pose from `eye` towards `at` with the clipping range [near, far] (the
+/// other fields at their defaults: view up +y, 30 degrees).
+CameraPose LookAt(
+  const std::array<double, 3>& eye, const std::array<double, 3>& at, double near, double far);
+
 /// Set a VTK camera to a pose (including its clipping range).
 void ApplyPose(const CameraPose& pose, vtkCamera* camera);
 
