@@ -42,7 +42,9 @@ foreach (_t IN LISTS _tv_tests)
     vtk_module_autoinit(TARGETS ${_name} MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
   endif ()
   # A loaded machine runs VTK's ZSweep on bluntfin (a minute a frame when idle) several times slower.
-  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 PROPERTIES TIMEOUT 1500)
+  # NO_PRETTY_VALUES: a parameterized case is named by its suite's name generator (or index),
+  # not by a print of its value.
+  gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 300 NO_PRETTY_VALUES PROPERTIES TIMEOUT 1500)
 endforeach ()
 
 # Headless (OSMesa) before the benchmark, which links TetraVolumeOSMesa for --backend osmesa.

@@ -16,39 +16,9 @@ using namespace tvtest;
 TEST(ReferenceWalk, WalkIsWatertight)
 {
   RefSetup st(tv::MakeGridMesh(8));
-  std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> rays;
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int r = 0; r < 300; ++r)
-  {
-    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
-    for (int k = 0; k < 3; ++k)
-    {
-      d[k] = b[k] - a[k];
-      o[k] = a[k] - 3.0 * d[k];
-    }
-    rays.push_back({ o, d });
-  }
-  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
-    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
-  for (int i = 1; i < 8; ++i)
-    for (int j = 1; j < 8; ++j)
-      for (const auto& d : dirs)
-      {
-        // Through the grid vertex (i, j, 4) / 8 (for axis rays: along grid edges), and in
-        // grid planes (k / 8 with an irrational offset in the other coordinate).
-        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
-        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
-        for (const auto& x : { v, w })
-        {
-          std::array<double, 3> o;
-          for (int k = 0; k < 3; ++k)
-            o[k] = x[k] - 2.0 * d[k];
-          rays.push_back({ o, d });
-        }
-      }
+  const std::vector<Ray> rays = WatertightRays();
   int n = 0;
-  for (auto& r : rays)
+  for (const Ray& r : rays)
   {
     Segments segs;
     double rgba[4];
@@ -65,12 +35,7 @@ TEST(ReferenceWalk, ReentersNonConvexMeshes)
 {
   auto s = [](const double* x) { return x[0] + x[2]; };
   const double b1[6] = { 0, 1, 0, 1, 0, 1 }, b2[6] = { 0, 1, 0, 1, 2, 2.5 };
-  // U in the xz-plane: three blocks at the bottom, two on top with a gap in the middle.
-  std::vector<std::array<double, 6>> ublocks = { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 },
-    { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
-  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> ugrids;
-  for (auto& b : ublocks)
-    ugrids.push_back(Box(b.data(), 2, s));
+  const std::vector<std::array<double, 6>> ublocks = UBlocks();
   struct Case
   {
     vtkSmartPointer<vtkUnstructuredGrid> Grid;
@@ -78,7 +43,7 @@ TEST(ReferenceWalk, ReentersNonConvexMeshes)
   };
   std::vector<Case> cases = { { Merge({ Box(b1, 3, s), Box(b2, 2, s) }),
                                 { { 0, 1, 0, 1, 0, 1 }, { 0, 1, 0, 1, 2, 2.5 } } },
-    { Merge(ugrids), ublocks } };
+    { MergedBoxes(ublocks, 2, s), ublocks } };
   for (auto& c : cases)
   {
     RefSetup st(c.Grid);
@@ -182,60 +147,16 @@ TEST(ReferenceWalk, DegenerateTetDoesNotBreakWalks)
 // through pairs of mesh vertices (exact zeros in the side tests) and random rays are watertight.
 TEST(ReferenceWalk, IrregularMeshRaysThroughVertices)
 {
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
   std::mt19937 rng(29);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  for (int c = 0; c < 8; ++c)
-    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
-  for (int i = 0; i < 400; ++i)
-    pts->InsertNextPoint(U(rng), U(rng), U(rng));
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(pts);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
-    s->InsertNextValue(pts->GetPoint(i)[0]);
-  cloud->GetPointData()->SetScalars(s);
-  vtkNew<vtkDelaunay3D> del;
-  del->SetInputData(cloud);
-  del->Update();
-  RefSetup st(del->GetOutput());
+  RefSetup st(DelaunayCube(rng));
   ASSERT_GT(st.Mesh->GetNumberOfTets(), 1000);
-  const vtkIdType np = st.Mesh->GetNumberOfPoints();
-  std::uniform_int_distribution<vtkIdType> P(0, np - 1);
-  // Pairs of vertices of one tet: the line along their edge lies on faces, where the
-  // brute-force clip below is ambiguous (it lies in the closure of several tets).
-  std::set<std::pair<int32_t, int32_t>> edges;
-  for (vtkIdType t = 0; t < st.Mesh->GetNumberOfTets(); ++t)
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j)
-        edges.insert({ st.Mesh->GetTets()[4 * t + i], st.Mesh->GetTets()[4 * t + j] });
+  IrregularRays rays(st.Mesh, rng);
   int n = 0;
   for (int r = 0; r < 600; ++r)
   {
     double o[3], d[3];
-    if (r % 2 == 0)
-    {
-      const vtkIdType ia = P(rng), ib = P(rng);
-      if (edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
-        continue;
-      const double* a = st.Mesh->GetPoints() + 3 * ia;
-      const double* b = st.Mesh->GetPoints() + 3 * ib;
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = a[k];
-        d[k] = b[k] - a[k];
-      }
-    }
-    else
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        o[k] = U(rng);
-        d[k] = U(rng) - o[k];
-      }
-    }
+    if (!rays.Make(r, o, d))
+      continue;
     // The whole line: from far before to far after.
     Segments segs;
     double rgba[4];

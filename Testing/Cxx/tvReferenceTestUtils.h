@@ -5,6 +5,7 @@
 #define tvReferenceTestUtils_h
 
 #include "tvScenes.h"
+#include "tvWalk.h"
 #include "vtkStructuredToTetrahedra.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -13,6 +14,7 @@
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDelaunay3D.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -20,6 +22,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
@@ -30,6 +33,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,20 +50,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Box(const double b[6], int n, const 
   img->SetDimensions(n + 1, n + 1, n + 1);
   img->SetOrigin(b[0], b[2], b[4]);
   img->SetSpacing((b[1] - b[0]) / n, (b[3] - b[2]) / n, (b[5] - b[4]) / n);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  for (vtkIdType p = 0; p < img->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    img->GetPoint(p, x);
-    s->InsertNextValue(f(x));
-  }
-  img->GetPointData()->SetScalars(s);
-  vtkNew<vtkStructuredToTetrahedra> split;
-  split->SetInputData(img);
-  split->Update();
-  vtkSmartPointer<vtkUnstructuredGrid> g = split->GetOutput();
-  return g;
+  tv::SetPointField(img, "s", f);
+  return tv::SplitToTetrahedra(img);
 }
 
 // Several grids in one, coincident points merged (so shared faces become interior).
@@ -102,6 +94,23 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Merge(const std::vector<vtkSmartPoin
   return out;
 }
 
+/// A U in the xz-plane: three unit blocks at the bottom, two on top with a gap in the middle.
+inline std::vector<std::array<double, 6>> UBlocks()
+{
+  return { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 }, { 2, 3, 0, 1, 0, 1 },
+    { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
+}
+
+/// The boxes as one grid, each of n^3 cubes, coincident points merged.
+inline vtkSmartPointer<vtkUnstructuredGrid> MergedBoxes(
+  const std::vector<std::array<double, 6>>& boxes, int n, const Field& f)
+{
+  std::vector<vtkSmartPointer<vtkUnstructuredGrid>> grids;
+  for (const auto& b : boxes)
+    grids.push_back(Box(b.data(), n, f));
+  return Merge(grids);
+}
+
 inline vtkSmartPointer<vtkVolumeProperty> ConstantProperty(double s, const double c[3], double opacity,
   double unit)
 {
@@ -140,7 +149,9 @@ inline double Chord(const double o[3], const double d[3], const double b[6])
   return t1 > t0 ? (t1 - t0) * len : 0.0;
 }
 
-inline double Length(const Segments& segs, const double d[3])
+/// The summed length of a walk's segments (any segment type with T0 and T1) along o + t d.
+template <class Segment>
+inline double Length(const std::vector<Segment>& segs, const double d[3])
 {
   const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   double sum = 0.0;
@@ -149,10 +160,21 @@ inline double Length(const Segments& segs, const double d[3])
   return sum;
 }
 
+/// What a walk may be off by: the gap between consecutive segments (in t), how far outside
+/// its tet a segment's midpoint may lie (barycentric), and the 6x volume of a flat tet. The
+/// defaults are the double reference's.
+struct WalkTolerance
+{
+  double Gap = 1e-12;
+  double Outside = 1e-9;
+  double Flat = 1e-14;
+};
+
 // The walk's invariants on one ray: contiguous (when `contiguous`), increasing, no tet twice,
 // each segment's midpoint inside its tet.
-inline void CheckWalk(const vtkTetraMesh* mesh, const Segments& segs, const double o[3],
-  const double d[3], bool contiguous, const std::string& what)
+template <class Segment>
+inline void CheckWalk(const vtkTetraMesh* mesh, const std::vector<Segment>& segs, const double o[3],
+  const double d[3], bool contiguous, const std::string& what, const WalkTolerance& tol = {})
 {
   std::set<vtkIdType> seen;
   for (size_t k = 0; k < segs.size(); ++k)
@@ -162,33 +184,66 @@ inline void CheckWalk(const vtkTetraMesh* mesh, const Segments& segs, const doub
     ASSERT_TRUE(seen.insert(s.Tet).second) << what << ": tet " << s.Tet << " twice";
     if (k > 0)
     {
-      ASSERT_GE(s.T0, segs[k - 1].T1 - 1e-12) << what;
+      ASSERT_GE(s.T0, segs[k - 1].T1 - tol.Gap) << what;
       if (contiguous)
       {
-        ASSERT_NEAR(s.T0, segs[k - 1].T1, 1e-12) << what;
+        ASSERT_NEAR(s.T0, segs[k - 1].T1, tol.Gap) << what;
       }
     }
-    // Midpoint in the tet (barycentric coordinates >= -1e-9).
+    // Midpoint in the tet (barycentric coordinates >= -tol.Outside).
     const double tm = 0.5 * (s.T0 + s.T1);
     const double x[3] = { o[0] + tm * d[0], o[1] + tm * d[1], o[2] + tm * d[2] };
     double p[4][3];
     for (int v = 0; v < 4; ++v)
       mesh->GetTetPoint(s.Tet, v, p[v]);
-    auto vol = [](const double* a, const double* b, const double* c, const double* e) {
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double w[3] = { e[0] - a[0], e[1] - a[1], e[2] - a[2] };
-      return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-        u[2] * (v[0] * w[1] - v[1] * w[0]);
-    };
-    const double V = vol(p[0], p[1], p[2], p[3]);
-    if (std::fabs(V) < 1e-14)
+    using tv::walk::Volume6;
+    const double V = Volume6(p[0], p[1], p[2], p[3]);
+    if (std::fabs(V) < tol.Flat)
       continue; // a flat tet: its segment has no interior to check
-    const double l[4] = { vol(x, p[1], p[2], p[3]) / V, vol(p[0], x, p[2], p[3]) / V,
-      vol(p[0], p[1], x, p[3]) / V, vol(p[0], p[1], p[2], x) / V };
+    const double l[4] = { Volume6(x, p[1], p[2], p[3]) / V, Volume6(p[0], x, p[2], p[3]) / V,
+      Volume6(p[0], p[1], x, p[3]) / V, Volume6(p[0], p[1], p[2], x) / V };
     for (double li : l)
-      ASSERT_GE(li, -1e-9) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
+      ASSERT_GE(li, -tol.Outside) << what << ": segment " << k << " midpoint outside tet " << s.Tet;
   }
+}
+
+using Ray = std::pair<std::array<double, 3>, std::array<double, 3>>;
+
+/// Rays (origin, direction) through the unit cube split as an 8^3 grid: 300 random ones, and
+/// rays through the grid vertices (i, j, 4) / 8 (for axis rays: along grid edges) and in grid
+/// planes (k / 8 with an irrational offset in the other coordinate).
+inline std::vector<Ray> WatertightRays()
+{
+  std::vector<Ray> rays;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int r = 0; r < 300; ++r)
+  {
+    std::array<double, 3> a{ U(rng), U(rng), U(rng) }, b{ U(rng), U(rng), U(rng) }, d, o;
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = b[k] - a[k];
+      o[k] = a[k] - 3.0 * d[k];
+    }
+    rays.push_back({ o, d });
+  }
+  const std::array<std::array<double, 3>, 7> dirs = { { { 0, 0, 1 }, { 1, 0, 0 }, { 0, -1, 0 },
+    { 1, 1, 1 }, { 1, 1, 0 }, { -1, 0, 1 }, { 1, 2, 3 } } };
+  for (int i = 1; i < 8; ++i)
+    for (int j = 1; j < 8; ++j)
+      for (const auto& d : dirs)
+      {
+        const std::array<double, 3> v{ i / 8.0, j / 8.0, 0.5 };
+        const std::array<double, 3> w{ i / 8.0, j / 8.0 + 0.0317 * M_SQRT2, 0.5 };
+        for (const auto& x : { v, w })
+        {
+          std::array<double, 3> o;
+          for (int k = 0; k < 3; ++k)
+            o[k] = x[k] - 2.0 * d[k];
+          rays.push_back({ o, d });
+        }
+      }
+  return rays;
 }
 
 // The full integral along a segment whose scalar goes linearly from sf to sb over L, with
@@ -311,6 +366,80 @@ inline double BruteForceLength(const vtkTetraMesh* mesh, const double o[3], cons
   }
   return sum * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
+
+/// The Delaunay tets of the unit cube's corners and 400 points drawn from `rng` (point scalar
+/// "s" = x): irregular tets, slivers included.
+inline vtkSmartPointer<vtkUnstructuredGrid> DelaunayCube(std::mt19937& rng)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int c = 0; c < 8; ++c)
+    pts->InsertNextPoint(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+  for (int i = 0; i < 400; ++i)
+    pts->InsertNextPoint(U(rng), U(rng), U(rng));
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+    s->InsertNextValue(pts->GetPoint(i)[0]);
+  cloud->GetPointData()->SetScalars(s);
+  vtkNew<vtkDelaunay3D> del;
+  del->SetInputData(cloud);
+  del->Update();
+  return del->GetOutput();
+}
+
+/// Rays through an irregular mesh: through pairs of its vertices (exact zeros in the side
+/// tests) and random ones, drawn from `rng`.
+class IrregularRays
+{
+public:
+  IrregularRays(const vtkTetraMesh* mesh, std::mt19937& rng)
+    : Mesh(mesh)
+    , Rng(rng)
+    , P(0, mesh->GetNumberOfPoints() - 1)
+  {
+    // Pairs of vertices of one tet: the line along their edge lies on faces, where a
+    // brute-force clip is ambiguous (it lies in the closure of several tets).
+    for (vtkIdType t = 0; t < mesh->GetNumberOfTets(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          this->Edges.insert({ mesh->GetTets()[4 * t + i], mesh->GetTets()[4 * t + j] });
+  }
+  /// Ray `r` (even: through two vertices, odd: random); false for a pair on one edge (skip it).
+  bool Make(int r, double o[3], double d[3])
+  {
+    if (r % 2 == 0)
+    {
+      const vtkIdType ia = this->P(this->Rng), ib = this->P(this->Rng);
+      if (this->Edges.count({ static_cast<int32_t>(ia), static_cast<int32_t>(ib) }))
+        return false;
+      const double* a = this->Mesh->GetPoints() + 3 * ia;
+      const double* b = this->Mesh->GetPoints() + 3 * ib;
+      for (int k = 0; k < 3; ++k)
+      {
+        o[k] = a[k];
+        d[k] = b[k] - a[k];
+      }
+      return true;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      o[k] = this->U(this->Rng);
+      d[k] = this->U(this->Rng) - o[k];
+    }
+    return true;
+  }
+
+private:
+  const vtkTetraMesh* Mesh;
+  std::mt19937& Rng;
+  std::uniform_int_distribution<vtkIdType> P;
+  std::uniform_real_distribution<double> U{ 0.0, 1.0 };
+  std::set<std::pair<int32_t, int32_t>> Edges;
+};
 
 // The ray of pixel (i, j) from the camera's geometry (not its matrices).
 inline void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], double d[3])

@@ -66,22 +66,26 @@ vtkSmartPointer<vtkUnstructuredGrid> NewGrid(vtkPoints* pts, vtkDoubleArray* f)
 
 // A smooth TF for the deformed scenes: they test geometry, so opacity varies gently
 // (no spike), and stays low enough that every overlapping layer shows.
-vtkSmartPointer<vtkVolumeProperty> SoftProperty(double lo, double hi, double opacity, double unit)
+vtkSmartPointer<vtkVolumeProperty> SoftProperty(vtkDataArray* f, double opacity, double unit)
 {
-  vtkNew<vtkColorTransferFunction> ctf;
-  ctf->AddRGBPoint(lo, 0.1, 0.3, 1.0);
-  ctf->AddRGBPoint(0.5 * (lo + hi), 1.0, 1.0, 0.3);
-  ctf->AddRGBPoint(hi, 1.0, 0.2, 0.1);
+  double r[2];
+  f->GetRange(r);
   vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->AddPoint(lo, 0.3 * opacity);
-  pwf->AddPoint(0.5 * (lo + hi), opacity);
-  pwf->AddPoint(hi, 0.6 * opacity);
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  p->SetColor(ctf);
-  p->SetScalarOpacity(pwf);
-  p->SetScalarOpacityUnitDistance(unit);
-  p->SetInterpolationTypeToLinear();
-  return p;
+  pwf->AddPoint(r[0], 0.3 * opacity);
+  pwf->AddPoint(0.5 * (r[0] + r[1]), opacity);
+  pwf->AddPoint(r[1], 0.6 * opacity);
+  return RampProperty(pwf, r[0], r[1], unit);
+}
+
+/// A deformed scene's grid, its view (azimuth and elevation of pose 0, degrees) and its soft TF.
+bool Finish(Scene& s, vtkUnstructuredGrid* g, vtkDataArray* f, double azimuth, double elevation,
+  double opacity, double unit)
+{
+  s.Grid = g;
+  s.Azimuth0 = azimuth;
+  s.Elevation = elevation;
+  s.Property = SoftProperty(f, opacity, unit);
+  return true;
 }
 }
 
@@ -117,13 +121,7 @@ bool BuildTangled(Scene& s, std::string&)
       }
     },
     0.0);
-  s.Grid = g;
-  s.Azimuth0 = 25.0;
-  s.Elevation = 35.0;
-  double r[2];
-  f->GetRange(r);
-  s.Property = SoftProperty(r[0], r[1], 0.5, 0.4);
-  return true;
+  return Finish(s, g, f, 25.0, 35.0, 0.5, 0.4);
 }
 
 bool BuildCrumpled(Scene& s, std::string&)
@@ -172,13 +170,7 @@ bool BuildCrumpled(Scene& s, std::string&)
       x[2] = -0.10 + 0.25 * w;
     },
     0.3);
-  s.Grid = g;
-  s.Azimuth0 = 20.0;
-  s.Elevation = 30.0;
-  double r[2];
-  f->GetRange(r);
-  s.Property = SoftProperty(r[0], r[1], 0.6, 0.05);
-  return true;
+  return Finish(s, g, f, 20.0, 30.0, 0.6, 0.05);
 }
 
 bool BuildLayers100(Scene& s, std::string&)
@@ -202,24 +194,13 @@ bool BuildLayers100(Scene& s, std::string&)
       0.01 * p);
   }
   s.Grid = g;
-  double r[2];
-  f->GetRange(r);
   // About 0.011 opacity per plate: ~0.65 after the stack, so no ray stops early.
-  s.Property = SoftProperty(r[0], r[1], 0.4, 0.13);
+  s.Property = SoftProperty(f, 0.4, 0.13);
   // Down z, a slight tilt so that rays cross the plates at different (x, y).
   for (int k = 0; k < 2; ++k)
   {
-    CameraPose pose;
-    pose.FocalPoint[0] = pose.FocalPoint[1] = pose.FocalPoint[2] = 0.0;
-    pose.Position[0] = 0.15 + 0.1 * k;
-    pose.Position[1] = 0.1;
-    pose.Position[2] = 3.0;
-    pose.ViewUp[0] = 0;
-    pose.ViewUp[1] = 1;
-    pose.ViewUp[2] = 0;
+    CameraPose pose = LookAt({ 0.15 + 0.1 * k, 0.1, 3.0 }, { 0.0, 0.0, 0.0 }, 2.0, 4.0);
     pose.ViewAngle = 22.0;
-    pose.Near = 2.0;
-    pose.Far = 4.0;
     s.Poses.push_back(pose);
   }
   return true;
