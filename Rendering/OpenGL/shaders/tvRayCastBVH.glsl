@@ -53,15 +53,118 @@ tvFace tvBVHFace(int item)
   return F;
 }
 
-// The boundary entry of the ray that the mode asks for:
-//  mode 0: the nearest crossing at t >= 0 of either orientation (the entry pass);
-//  mode 1: the nearest front face with t > tKey, or t >= tKey - eps when `advanced` (the peel);
-//  mode 2: the first front face strictly after (tKey, tetKey) in (t, tet) order (the peel in
-//          entry order, overlapping tets).
-// Only crossings with t < tMax. Ties: the smaller tet, then the smaller face. Nearest boxes
-// first (the reference's tv::BVH::Ray), so that a query ends near its answer.
-bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, out float tOut,
-  out int tetOut, out int faceOut, out bool backOut)
+// The query a traversal of the tree answers, kept in globals (GLSL has no callbacks):
+// tvQuery 0-2 are tvFindEntry's modes, tvQueryCollect is tvCollectEntries. tvQueryBound
+// shrinks as answers are found (the best t, or the 4th t of a full list): boxes entered and
+// faces crossed past it are skipped.
+const int tvQueryCollect = 3;
+int tvQuery;
+float tvQueryKey;
+int tvQueryTetKey;
+bool tvQueryAdvanced;
+float tvQueryMax;
+float tvQueryBound;
+float tvQueryEps;
+// tvFindEntry's answer so far (its t is tvQueryBound).
+int tvBestTet;
+int tvBestFace;
+bool tvBestBack;
+bool tvBestFound;
+
+// The next boundary entries of a ray, a few at a time: tvCollectEntries keeps the 4 first
+// front faces after a key (t, tet) in (t, tet, face) order, and tvNextEntry answers the next
+// layer's entry from them, querying the tree again only when they are used up. A ray with
+// many layers thus walks the tree about once per 4 layers.
+vec4 tvListT;      // their t, ascending (3e38 past the end)
+ivec4 tvListCode;  // their face codes tet * 4 + face
+int tvListSize;
+bool tvListComplete; // the tree holds no more than the list (fewer than 4 found)
+
+bool tvBefore(float ta, int ca, float tb, int cb)
+{
+  return ta < tb || (ta == tb && ca < cb);
+}
+
+void tvBeginQuery(int query, float tKey, int tetKey, float tMax)
+{
+  tvQuery = query;
+  tvQueryKey = tKey;
+  tvQueryTetKey = tetKey;
+  tvQueryMax = tMax;
+  tvQueryBound = tMax;
+  tvQueryEps = 1e-6 * max(1.0, abs(tKey));
+}
+
+// tvFindEntry's test of boundary face `item`, crossed at t (dn: its normal along the ray).
+void tvOfferEntry(int item, float t, float dn)
+{
+  bool back = dn > 0.0;
+  if (dn == 0.0 || (tvQuery != 0 && (back || t < tvQueryKey - tvQueryEps)))
+  {
+    return;
+  }
+  int fc = texelFetch(tvBVHItems, item).r;
+  int tet = fc / 4;
+  int f = fc - 4 * tet;
+  float tKey = tvQueryKey;
+  bool ok = tvQuery == 0 ||
+    (tvQuery == 1 && (t > tKey || (tvQueryAdvanced && t >= tKey - tvQueryEps))) ||
+    (tvQuery == 2 && (t > tKey || (t == tKey && tet > tvQueryTetKey)));
+  bool better = t < tvQueryBound ||
+    (tvBestFound && t == tvQueryBound && (tet < tvBestTet || (tet == tvBestTet && f < tvBestFace)));
+  if (!ok || !better)
+  {
+    return;
+  }
+  tvQueryBound = t;
+  tvBestTet = tet;
+  tvBestFace = f;
+  tvBestBack = back;
+  tvBestFound = true;
+}
+
+// tvCollectEntries' test of boundary face `item`, crossed at t: insert it in the list.
+void tvOfferListEntry(int item, float t, float dn)
+{
+  if (!(dn < 0.0) || !(t < tvQueryMax) || !(t >= tvQueryKey))
+  {
+    return;
+  }
+  int fc = texelFetch(tvBVHItems, item).r;
+  int tet = fc / 4;
+  if (!(t > tvQueryKey || tet > tvQueryTetKey) || !tvBefore(t, fc, tvListT.w, tvListCode.w))
+  {
+    return;
+  }
+  // Insert in order (constant indices only).
+  tvListT.w = t;
+  tvListCode.w = fc;
+  if (tvBefore(tvListT.w, tvListCode.w, tvListT.z, tvListCode.z))
+  {
+    tvListT.zw = tvListT.wz;
+    tvListCode.zw = tvListCode.wz;
+    if (tvBefore(tvListT.z, tvListCode.z, tvListT.y, tvListCode.y))
+    {
+      tvListT.yz = tvListT.zy;
+      tvListCode.yz = tvListCode.zy;
+      if (tvBefore(tvListT.y, tvListCode.y, tvListT.x, tvListCode.x))
+      {
+        tvListT.xy = tvListT.yx;
+        tvListCode.xy = tvListCode.yx;
+      }
+    }
+  }
+  tvListSize = min(tvListSize + 1, 4);
+  if (tvListSize == 4)
+  {
+    tvQueryBound = tvListT.w;
+  }
+}
+
+// Walk the tree from t >= tlo, nearest boxes first (the reference's tv::BVH::Ray), so that a
+// query ends near its answer, and offer the query every boundary face the ray crosses at t
+// in [0, tvQueryBound].
+void tvTraverseBVH(float tlo)
 {
   vec3 inv;
   for (int k = 0; k < 3; ++k)
@@ -69,25 +172,20 @@ bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, ou
     float d = tvRayDir[k];
     inv[k] = 1.0 / (abs(d) > 1e-30 ? d : (d < 0.0 ? -1e-30 : 1e-30));
   }
-  float eps = 1e-6 * max(1.0, abs(tKey));
-  float tlo = mode == 0 ? 0.0 : tKey - eps;
-  float bestT = tMax;
-  int bestTet = 0x7fffffff, bestFace = 4;
-  bool bestBack = false, found = false;
   int stackNode[tvBVHStack];
   float stackT[tvBVHStack];
-  float t0 = tvBoxEnter(0, inv, tlo, bestT);
-  if (t0 < 0.0)
+  float t0 = tvBoxEnter(0, inv, tlo, tvQueryBound);
+  int top = 0;
+  if (t0 >= 0.0)
   {
-    return false;
+    stackNode[0] = 0;
+    stackT[0] = t0;
+    top = 1;
   }
-  stackNode[0] = 0;
-  stackT[0] = t0;
-  int top = 1;
   while (top > 0)
   {
     --top;
-    if (stackT[top] > bestT)
+    if (stackT[top] > tvQueryBound)
     {
       continue;
     }
@@ -104,34 +202,24 @@ bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, ou
         tvFace F = tvBVHFace(item);
         float dn;
         float t = tvFaceCrossing(F, dn);
-        bool back = dn > 0.0;
-        if (dn == 0.0 || isinf(t) || isnan(t) || !(t >= 0.0) || !(t <= bestT) ||
-          (mode != 0 && (back || t < tKey - eps)) || !tvRayCrossesFace(F))
+        if (isinf(t) || isnan(t) || !(t >= 0.0) || !(t <= tvQueryBound) || !tvRayCrossesFace(F))
         {
           continue;
         }
-        int fc = texelFetch(tvBVHItems, item).r;
-        int tet = fc / 4;
-        int f = fc - 4 * tet;
-        bool ok = mode == 0 || (mode == 1 && (t > tKey || (advanced && t >= tKey - eps))) ||
-          (mode == 2 && (t > tKey || (t == tKey && tet > tetKey)));
-        bool better = t < bestT ||
-          (found && t == bestT && (tet < bestTet || (tet == bestTet && f < bestFace)));
-        if (!ok || !better)
+        if (tvQuery == tvQueryCollect)
         {
-          continue;
+          tvOfferListEntry(item, t, dn);
         }
-        bestT = t;
-        bestTet = tet;
-        bestFace = f;
-        bestBack = back;
-        found = true;
+        else
+        {
+          tvOfferEntry(item, t, dn);
+        }
       }
       continue;
     }
     int c = int(w0.w + 0.5);
-    float ta = tvBoxEnter(c, inv, tlo, bestT);
-    float tb = tvBoxEnter(c + 1, inv, tlo, bestT);
+    float ta = tvBoxEnter(c, inv, tlo, tvQueryBound);
+    float tb = tvBoxEnter(c + 1, inv, tlo, tvQueryBound);
     if (top + 2 > tvBVHStack)
     {
       continue; // trees of depth < 46: cannot happen for GPUBVHMaxFaces
@@ -151,128 +239,38 @@ bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, ou
       ++top;
     }
   }
-  tOut = bestT;
-  tetOut = bestTet;
-  faceOut = bestFace;
-  backOut = bestBack;
-  return found;
 }
 
-// The next boundary entries of a ray, a few at a time: tvCollectEntries keeps the 4 first
-// front faces after a key (t, tet) in (t, tet, face) order, and tvNextEntry answers the next
-// layer's entry from them, querying the tree again only when they are used up. A ray with
-// many layers thus walks the tree about once per 4 layers.
-vec4 tvListT;      // their t, ascending (3e38 past the end)
-ivec4 tvListCode;  // their face codes tet * 4 + face
-int tvListSize;
-bool tvListComplete; // the tree holds no more than the list (fewer than 4 found)
-
-bool tvBefore(float ta, int ca, float tb, int cb)
+// The boundary entry of the ray that the mode asks for:
+//  mode 0: the nearest crossing at t >= 0 of either orientation (the entry pass);
+//  mode 1: the nearest front face with t > tKey, or t >= tKey - eps when `advanced` (the peel);
+//  mode 2: the first front face strictly after (tKey, tetKey) in (t, tet) order (the peel in
+//          entry order, overlapping tets).
+// Only crossings with t < tMax. Ties: the smaller tet, then the smaller face.
+bool tvFindEntry(int mode, float tKey, int tetKey, bool advanced, float tMax, out float tOut,
+  out int tetOut, out int faceOut, out bool backOut)
 {
-  return ta < tb || (ta == tb && ca < cb);
+  tvBeginQuery(mode, tKey, tetKey, tMax);
+  tvQueryAdvanced = advanced;
+  tvBestTet = 0x7fffffff;
+  tvBestFace = 4;
+  tvBestBack = false;
+  tvBestFound = false;
+  tvTraverseBVH(mode == 0 ? 0.0 : tKey - tvQueryEps);
+  tOut = tvQueryBound;
+  tetOut = tvBestTet;
+  faceOut = tvBestFace;
+  backOut = tvBestBack;
+  return tvBestFound;
 }
 
 void tvCollectEntries(float tKey, int tetKey, float tMax)
 {
-  vec3 inv;
-  for (int k = 0; k < 3; ++k)
-  {
-    float d = tvRayDir[k];
-    inv[k] = 1.0 / (abs(d) > 1e-30 ? d : (d < 0.0 ? -1e-30 : 1e-30));
-  }
   tvListT = vec4(3.0e38);
   tvListCode = ivec4(0x7fffffff);
   tvListSize = 0;
-  float bound = tMax; // the 4th entry's t once the list is full
-  float tlo = tKey - 1e-6 * max(1.0, abs(tKey));
-  int stackNode[tvBVHStack];
-  float stackT[tvBVHStack];
-  float t0 = tvBoxEnter(0, inv, tlo, bound);
-  int top = 0;
-  if (t0 >= 0.0)
-  {
-    stackNode[0] = 0;
-    stackT[0] = t0;
-    top = 1;
-  }
-  while (top > 0)
-  {
-    --top;
-    if (stackT[top] > bound)
-    {
-      continue;
-    }
-    int n = stackNode[top];
-    vec4 w0 = texelFetch(tvBVHNodes, 2 * n);
-    if (w0.w < 0.0)
-    {
-      int code = int(texelFetch(tvBVHNodes, 2 * n + 1).w + 0.5);
-      int first = code / 4;
-      int count = code - 4 * first + 1;
-      for (int i = 0; i < count; ++i)
-      {
-        int item = first + i;
-        tvFace F = tvBVHFace(item);
-        float dn;
-        float t = tvFaceCrossing(F, dn);
-        if (!(dn < 0.0) || isinf(t) || isnan(t) || !(t >= 0.0) || !(t < tMax) ||
-          !(t >= tKey) || !(t <= bound) || !tvRayCrossesFace(F))
-        {
-          continue;
-        }
-        int fc = texelFetch(tvBVHItems, item).r;
-        int tet = fc / 4;
-        if (!(t > tKey || tet > tetKey) || !tvBefore(t, fc, tvListT.w, tvListCode.w))
-        {
-          continue;
-        }
-        // Insert in order (constant indices only).
-        tvListT.w = t;
-        tvListCode.w = fc;
-        if (tvBefore(tvListT.w, tvListCode.w, tvListT.z, tvListCode.z))
-        {
-          tvListT.zw = tvListT.wz;
-          tvListCode.zw = tvListCode.wz;
-          if (tvBefore(tvListT.z, tvListCode.z, tvListT.y, tvListCode.y))
-          {
-            tvListT.yz = tvListT.zy;
-            tvListCode.yz = tvListCode.zy;
-            if (tvBefore(tvListT.y, tvListCode.y, tvListT.x, tvListCode.x))
-            {
-              tvListT.xy = tvListT.yx;
-              tvListCode.xy = tvListCode.yx;
-            }
-          }
-        }
-        tvListSize = min(tvListSize + 1, 4);
-        if (tvListSize == 4)
-        {
-          bound = tvListT.w;
-        }
-      }
-      continue;
-    }
-    int c = int(w0.w + 0.5);
-    float ta = tvBoxEnter(c, inv, tlo, bound);
-    float tb = tvBoxEnter(c + 1, inv, tlo, bound);
-    if (top + 2 > tvBVHStack)
-    {
-      continue;
-    }
-    bool aFirst = ta >= 0.0 && (tb < 0.0 || ta <= tb);
-    if (ta >= 0.0 && tb >= 0.0)
-    {
-      stackNode[top] = aFirst ? c + 1 : c;
-      stackT[top] = aFirst ? tb : ta;
-      ++top;
-    }
-    if (ta >= 0.0 || tb >= 0.0)
-    {
-      stackNode[top] = aFirst ? c : c + 1;
-      stackT[top] = aFirst ? ta : tb;
-      ++top;
-    }
-  }
+  tvBeginQuery(tvQueryCollect, tKey, tetKey, tMax);
+  tvTraverseBVH(tKey - tvQueryEps);
   tvListComplete = tvListSize < 4;
 }
 

@@ -201,17 +201,12 @@ bool tvWalkBackwards(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec
   return found;
 }
 
-// 1. The face the ray leaves the tet by (-1: none, the walk is lost), its crossing t (best)
-// and the face itself (exitF).
-// On an edge or a vertex several faces tie (up to rounding); an interior face wins the
-// tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
-// than leaving it and skipping, at the peel, the tets it re-enters at the same t.
-// Faces of (almost) no area, like the sides of a sliver, have no direction in float:
-// they are never crossed.
-int tvExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float tCur, float tEnd,
+// The nearest face other than the entry face that the ray crosses outwards (dn > 0), an
+// interior face winning a tie; `inwards`: the nearest finite crossing the other way (dn < 0),
+// for a flat tet. -1 when there is none.
+int tvNearestExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float minN2, bool inwards,
   out float best, out tvFace exitF)
 {
-  float minN2 = tvMinFaceN2(p);
   best = 1e30;
   int bestFace = -1;
   bool bestInterior = false;
@@ -224,12 +219,13 @@ int tvExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float tCur, float 
     tvFace F = tvMakeFace(ids, p, f);
     float dn;
     float t = tvFaceCrossing(F, dn);
-    if (!(dn > 0.0) || !(dot(F.n, F.n) > minN2))
+    bool crosses = inwards ? dn < 0.0 && !isinf(t) && !isnan(t) : dn > 0.0;
+    if (!crosses || !(dot(F.n, F.n) > minN2))
     {
       continue;
     }
-    bool interior = nb[f] >= 0;
-    float tie = tvTieEpsilon * max(1.0, abs(best));
+    bool interior = !inwards && nb[f] >= 0;
+    float tie = inwards ? 0.0 : tvTieEpsilon * max(1.0, abs(best));
     bool better = bestFace < 0 || t < best - tie ||
       (t <= best + tie && ((interior && !bestInterior) || (interior == bestInterior && t < best)));
     if (better)
@@ -240,28 +236,27 @@ int tvExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float tCur, float 
       exitF = F;
     }
   }
+  return bestFace;
+}
+
+// 1. The face the ray leaves the tet by (-1: none, the walk is lost), its crossing t (best)
+// and the face itself (exitF).
+// On an edge or a vertex several faces tie (up to rounding); an interior face wins the
+// tie, so that a ray grazing a concave crease of the boundary stays in the mesh rather
+// than leaving it and skipping, at the peel, the tets it re-enters at the same t.
+// Faces of (almost) no area, like the sides of a sliver, have no direction in float:
+// they are never crossed.
+int tvExitFace(ivec4 ids, vec4 p[4], ivec4 nb, int entryFace, float tCur, float tEnd,
+  out float best, out tvFace exitF)
+{
+  float minN2 = tvMinFaceN2(p);
+  int bestFace = tvNearestExitFace(ids, p, nb, entryFace, minN2, false, best, exitF);
   if (bestFace < 0)
   {
     // A flat (zero-volume) tet: its orientation, hence the outward signs, mean nothing.
     // Leave through the nearest face the ray crosses the other way; with none, the walk
     // is lost (counted with the step-bound hits, so vtkTetraVolumeMapper falls back).
-    for (int f = 0; f < 4; ++f)
-    {
-      if (f == entryFace)
-      {
-        continue;
-      }
-      tvFace F = tvMakeFace(ids, p, f);
-      float dn;
-      float t = tvFaceCrossing(F, dn);
-      bool usable = dn < 0.0 && !isinf(t) && !isnan(t) && dot(F.n, F.n) > minN2;
-      if (usable && (bestFace < 0 || t < best))
-      {
-        best = t;
-        bestFace = f;
-        exitF = F;
-      }
-    }
+    bestFace = tvNearestExitFace(ids, p, nb, entryFace, minN2, true, best, exitF);
     if (bestFace < 0)
     {
       return -1; // lost: no face to leave through
