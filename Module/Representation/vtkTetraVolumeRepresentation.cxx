@@ -24,6 +24,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPartitionedDataSet.h"
 #include "tvPlaneSplit.h"
+#include "tvScalarRangeOverride.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
@@ -74,15 +75,7 @@ void vtkTetraVolumeRepresentation::UpdateMapperParameters()
   this->GetRenderedArray(name, association);
   const bool valid = this->GlobalScalarRangeValid && name == this->GlobalScalarRangeArray &&
     association == this->GlobalScalarRangeAssociation;
-  if (valid)
-  {
-    this->TetraMapper->SetScalarRangeOverride(
-      this->GlobalScalarRange[0], this->GlobalScalarRange[1]);
-  }
-  else
-  {
-    this->TetraMapper->ClearScalarRangeOverride();
-  }
+  tv::range::HandOn(valid, this->GlobalScalarRange, this->TetraMapper.Get());
 }
 
 void vtkTetraVolumeRepresentation::GetRenderedArray(std::string& name, int& association)

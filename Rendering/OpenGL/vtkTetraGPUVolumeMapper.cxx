@@ -4,6 +4,7 @@
 #include "tvBlendModes.h"
 #include "tvClipPlanes.h"
 #include "tvModes.h"
+#include "tvScalarRangeOverride.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
@@ -46,22 +47,17 @@ void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)
 
 void vtkTetraGPUVolumeMapper::SetScalarRangeOverride(double lo, double hi)
 {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+  std::string error;
+  if (!tv::range::CheckOverride(lo, hi, error))
   {
-    vtkErrorMacro("Scalar range override [" << lo << ", " << hi
-                                            << "] refused: it must be finite with lo <= hi.");
+    vtkErrorMacro(<< error);
     return;
   }
-  if (this->HasScalarRangeOverride && this->ScalarRangeOverride[0] == lo &&
-    this->ScalarRangeOverride[1] == hi)
+  if (tv::range::SetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi))
   {
-    return;
+    this->ScalarRangeOverrideTime.Modified();
+    this->Modified();
   }
-  this->HasScalarRangeOverride = true;
-  this->ScalarRangeOverride[0] = lo;
-  this->ScalarRangeOverride[1] = hi;
-  this->ScalarRangeOverrideTime.Modified();
-  this->Modified();
 }
 
 void vtkTetraGPUVolumeMapper::ClearScalarRangeOverride()
@@ -76,12 +72,7 @@ void vtkTetraGPUVolumeMapper::ClearScalarRangeOverride()
 
 bool vtkTetraGPUVolumeMapper::GetScalarRangeOverride(double range[2]) const
 {
-  if (this->HasScalarRangeOverride)
-  {
-    range[0] = this->ScalarRangeOverride[0];
-    range[1] = this->ScalarRangeOverride[1];
-  }
-  return this->HasScalarRangeOverride;
+  return tv::range::GetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, range);
 }
 
 const double* vtkTetraGPUVolumeMapper::GetTransferFunctionRange() const
@@ -243,14 +234,7 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationMode: " << GetIntegrationModeAsString(this->IntegrationMode) << "\n";
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "ScalarRangeOverride: ";
-  if (this->HasScalarRangeOverride)
-  {
-    os << this->ScalarRangeOverride[0] << " " << this->ScalarRangeOverride[1] << "\n";
-  }
-  else
-  {
-    os << "(none)\n";
-  }
+  tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
   os << indent << "LastEstimatedError: " << this->LastEstimatedError << "\n";
   os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
   os << indent << "CulledTets: " << this->CulledTets << "\n";

@@ -6,6 +6,7 @@
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "tvBlendModes.h"
 #include "tvModes.h"
+#include "tvScalarRangeOverride.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
@@ -159,31 +160,20 @@ void vtkTetraVolumeMapper::ForwardSettings(
     gpu->SetIntegrationMode(this->IntegrationMode);
     gpu->SetIntegrationTolerance(this->IntegrationTolerance);
     gpu->SetCaptureFloatImage(this->CaptureFloatImage);
-    if (this->HasScalarRangeOverride)
-    {
-      gpu->SetScalarRangeOverride(this->ScalarRangeOverride[0], this->ScalarRangeOverride[1]);
-    }
-    else
-    {
-      gpu->ClearScalarRangeOverride();
-    }
+    tv::range::HandOn(this->HasScalarRangeOverride, this->ScalarRangeOverride, gpu);
   }
 }
 
 void vtkTetraVolumeMapper::SetScalarRangeOverride(double lo, double hi)
 {
-  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+  std::string error;
+  if (!tv::range::CheckOverride(lo, hi, error))
   {
-    vtkErrorMacro("Scalar range override [" << lo << ", " << hi
-                                            << "] refused: it must be finite with lo <= hi.");
+    vtkErrorMacro(<< error);
     return;
   }
-  if (!this->HasScalarRangeOverride || this->ScalarRangeOverride[0] != lo ||
-    this->ScalarRangeOverride[1] != hi)
+  if (tv::range::SetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi))
   {
-    this->HasScalarRangeOverride = true;
-    this->ScalarRangeOverride[0] = lo;
-    this->ScalarRangeOverride[1] = hi;
     this->Modified();
   }
 }
@@ -199,12 +189,7 @@ void vtkTetraVolumeMapper::ClearScalarRangeOverride()
 
 bool vtkTetraVolumeMapper::GetScalarRangeOverride(double range[2]) const
 {
-  if (this->HasScalarRangeOverride)
-  {
-    range[0] = this->ScalarRangeOverride[0];
-    range[1] = this->ScalarRangeOverride[1];
-  }
-  return this->HasScalarRangeOverride;
+  return tv::range::GetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, range);
 }
 
 void vtkTetraVolumeMapper::Fallback(int code, const std::string& why)
@@ -657,14 +642,7 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "ScalarRangeOverride: ";
-  if (this->HasScalarRangeOverride)
-  {
-    os << this->ScalarRangeOverride[0] << " " << this->ScalarRangeOverride[1] << "\n";
-  }
-  else
-  {
-    os << "(none)\n";
-  }
+  tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
   os << indent << "LastMethod: " << this->LastMethod << "\n";
   os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
   os << indent << "AllowSoftwareGL: " << this->AllowSoftwareGL
