@@ -24,6 +24,7 @@
 #include "vtkPVLODVolume.h"
 #include "vtkPartitionedDataSet.h"
 #include "tvPlaneSplit.h"
+#include "tvPrintFields.h"
 #include "tvScalarRangeOverride.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
@@ -450,15 +451,14 @@ int vtkTetraVolumeRepresentation::ProcessViewRequest(
 void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->Method << "\n";
-  os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
-  os << indent << "BlendMode: " << this->BlendMode << "\n";
+  tv::PrintFields(os, indent, "Method", this->Method, "IntegrationMode", this->IntegrationMode,
+    "BlendMode", this->BlendMode);
   // What the mapper drew the last frame with (vtkTetraVolumeMapper::Methods) and why.
-  os << indent << "LastMethod: " << this->TetraMapper->GetLastMethod() << "\n";
-  os << indent << "LastFallbackReason: " << this->TetraMapper->GetLastFallbackReason() << "\n";
-  os << indent << "CellsBeforeRedistribution: " << this->CellsBeforeRedistribution << "\n";
-  os << indent << "CellsAfterSplit: " << this->CellsAfterSplit << "\n";
-  os << indent << "CellsAfterRedistribution: " << this->CellsAfterRedistribution << "\n";
+  tv::PrintFields(os, indent, "LastMethod", this->TetraMapper->GetLastMethod(),
+    "LastFallbackReason", this->TetraMapper->GetLastFallbackReason(),
+    "CellsBeforeRedistribution", this->CellsBeforeRedistribution,
+    "CellsAfterSplit", this->CellsAfterSplit,
+    "CellsAfterRedistribution", this->CellsAfterRedistribution);
   os << indent << "GlobalScalarRange: ";
   if (this->GlobalScalarRangeValid)
   {

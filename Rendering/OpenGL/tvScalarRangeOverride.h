@@ -6,38 +6,35 @@
  * vtkTetraGPUVolumeMapper and vtkTetraVolumeMapper both hold one (a flag and a range, their
  * protected members HasScalarRangeOverride and ScalarRangeOverride), and
  * vtkTetraVolumeMapper and the ParaView representation hand theirs on to another mapper.
- * These helpers are the one definition of what a valid override is, when setting one changes
- * it, how it is printed and how it is handed on.
+ * These helpers are the one definition of what a valid override is, when setting or clearing
+ * one changes it, how it is printed and how it is handed on.
  */
 #ifndef tvScalarRangeOverride_h
 #define tvScalarRangeOverride_h
 
+#include "vtkObject.h"
+#include "vtkSetGet.h"
+
 #include <cmath>
 #include <ostream>
-#include <sstream>
-#include <string>
 
 namespace tv
 {
 namespace range
 {
-/// Whether [lo, hi] can override a scalar range (finite, lo <= hi); else why not, in error.
-inline bool CheckOverride(double lo, double hi, std::string& error)
+/**
+ * Set obj's override (has, range) to [lo, hi], with obj->Modified(), and return true when
+ * that changed it. A range that is not finite with lo <= hi is refused with obj's error.
+ */
+inline bool SetOverride(vtkObject* obj, bool& has, double range[2], double lo, double hi)
 {
-  if (std::isfinite(lo) && std::isfinite(hi) && lo <= hi)
+  if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
   {
-    return true;
+    vtkErrorWithObjectMacro(obj,
+      "Scalar range override [" << lo << ", " << hi
+                                << "] refused: it must be finite with lo <= hi.");
+    return false;
   }
-  std::ostringstream msg;
-  msg << "Scalar range override [" << lo << ", " << hi
-      << "] refused: it must be finite with lo <= hi.";
-  error = msg.str();
-  return false;
-}
-
-/// Set the override (has, range) to [lo, hi] (checked); true when that changed it.
-inline bool SetOverride(bool& has, double range[2], double lo, double hi)
-{
   if (has && range[0] == lo && range[1] == hi)
   {
     return false;
@@ -45,6 +42,19 @@ inline bool SetOverride(bool& has, double range[2], double lo, double hi)
   has = true;
   range[0] = lo;
   range[1] = hi;
+  obj->Modified();
+  return true;
+}
+
+/// Unset obj's override, with obj->Modified(); true when there was one.
+inline bool ClearOverride(vtkObject* obj, bool& has)
+{
+  if (!has)
+  {
+    return false;
+  }
+  has = false;
+  obj->Modified();
   return true;
 }
 

@@ -3,6 +3,7 @@
 
 #include "tvCellProjectionResources.h"
 #include "tvIsoSurface.h"
+#include "tvPrintFields.h"
 #include "vtkPreIntegrationTable.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -299,11 +300,9 @@ void vtkOpenGLCellProjectionMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "VisibilitySort: " << (this->UserSort ? this->UserSort->GetClassName() : "auto")
-     << "\n";
-  os << indent << "LastSort: " << this->GetLastSortName() << "\n";
-  os << indent << "LongestEdge: " << this->LongestEdge << "\n";
-  os << indent << "LastDrawnTets: " << this->LastDrawnTets << "\n";
-  os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
-  os << indent << "LastIsoSurfaces: " << this->LastIsoSurfaces << "\n";
+  tv::PrintFields(os, indent,
+    "VisibilitySort", (this->UserSort ? this->UserSort->GetClassName() : "auto"),
+    "LastSort", this->GetLastSortName(), "LongestEdge", this->LongestEdge,
+    "LastDrawnTets", this->LastDrawnTets, "IsoSurfaceMode", this->IsoSurfaceMode,
+    "LastIsoSurfaces", this->LastIsoSurfaces);
 }

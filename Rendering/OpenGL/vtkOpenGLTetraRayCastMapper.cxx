@@ -4,6 +4,7 @@
 #include "tvBlendModes.h"
 #include "tvBoundaryBVH.h"
 #include "tvCameraFrame.h"
+#include "tvPrintFields.h"
 #include "tvRayCastPasses.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
@@ -360,13 +361,9 @@ void vtkOpenGLTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaxStepsPerRay: " << this->MaxStepsPerRay << "\n";
-  os << indent << "MaxLayers: " << this->MaxLayers << "\n";
-  os << indent << "BVHReentry: " << this->BVHReentry << "\n";
-  os << indent << "EarlyTerminationAlpha: " << this->EarlyTerminationAlpha << "\n";
-  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
-  os << indent << "StepBoundHits: " << this->StepBoundHits << "\n";
-  os << indent << "LastLayers: " << this->LastLayers << "\n";
-  os << indent << "LayerBoundHit: " << this->LayerBoundHit << "\n";
-  os << indent << "LayersTruncated: " << this->LayersTruncated << "\n";
+  tv::PrintFields(os, indent, "MaxStepsPerRay", this->MaxStepsPerRay, "MaxLayers", this->MaxLayers,
+    "BVHReentry", this->BVHReentry, "EarlyTerminationAlpha", this->EarlyTerminationAlpha,
+    "EmptySpaceSkipping", this->EmptySpaceSkipping, "StepBoundHits", this->StepBoundHits,
+    "LastLayers", this->LastLayers, "LayerBoundHit", this->LayerBoundHit,
+    "LayersTruncated", this->LayersTruncated);
 }

@@ -4,6 +4,7 @@
 #include "tvCPURayCaster.h"
 #include "tvCameraFrame.h"
 #include "tvOpenGLImageComposite.h"
+#include "tvPrintFields.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -210,16 +211,14 @@ bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
-  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
-  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
-  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
-  os << indent << "MinimumInteractiveSampleDistance: " << this->MinimumInteractiveSampleDistance
-     << "\n";
-  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
-  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
-  os << indent << "LastFrameInteractive: " << this->LastFrameInteractive << "\n";
-  os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
-  os << indent << "LastRayCastMilliseconds: " << this->LastRayCastMilliseconds << "\n";
+  tv::PrintFields(os, indent, "NumberOfThreads", this->NumberOfThreads,
+    "EarlyRayTermination", this->EarlyRayTermination,
+    "ImageSampleDistance", this->ImageSampleDistance,
+    "AutoAdjustSampleDistances", this->AutoAdjustSampleDistances,
+    "InteractiveUpdateRate", this->InteractiveUpdateRate,
+    "MinimumInteractiveSampleDistance", this->MinimumInteractiveSampleDistance,
+    "MaximumImageSampleDistance", this->MaximumImageSampleDistance,
+    "LastImageSampleDistance", this->LastImageSampleDistance,
+    "LastFrameInteractive", this->LastFrameInteractive, "BrokenWalks", this->BrokenWalks,
+    "LastRayCastMilliseconds", this->LastRayCastMilliseconds);
 }

@@ -4,6 +4,7 @@
 #include "tvBlendModes.h"
 #include "tvClipPlanes.h"
 #include "tvModes.h"
+#include "tvPrintFields.h"
 #include "tvScalarRangeOverride.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
@@ -47,26 +48,17 @@ void vtkTetraGPUVolumeMapper::ReportError(const std::string& message)
 
 void vtkTetraGPUVolumeMapper::SetScalarRangeOverride(double lo, double hi)
 {
-  std::string error;
-  if (!tv::range::CheckOverride(lo, hi, error))
-  {
-    vtkErrorMacro(<< error);
-    return;
-  }
-  if (tv::range::SetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi))
+  if (tv::range::SetOverride(this, this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi))
   {
     this->ScalarRangeOverrideTime.Modified();
-    this->Modified();
   }
 }
 
 void vtkTetraGPUVolumeMapper::ClearScalarRangeOverride()
 {
-  if (this->HasScalarRangeOverride)
+  if (tv::range::ClearOverride(this, this->HasScalarRangeOverride))
   {
-    this->HasScalarRangeOverride = false;
     this->ScalarRangeOverrideTime.Modified();
-    this->Modified();
   }
 }
 
@@ -235,10 +227,9 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "ScalarRangeOverride: ";
   tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
-  os << indent << "LastEstimatedError: " << this->LastEstimatedError << "\n";
-  os << indent << "CaptureFloatImage: " << this->CaptureFloatImage << "\n";
-  os << indent << "CulledTets: " << this->CulledTets << "\n";
-  os << indent << "LastError: " << this->LastError << "\n";
+  tv::PrintFields(os, indent, "LastEstimatedError", this->LastEstimatedError,
+    "CaptureFloatImage", this->CaptureFloatImage, "CulledTets", this->CulledTets,
+    "LastError", this->LastError);
 }
 
 bool vtkTetraGPUVolumeMapper::SupportsBlendMode(int mode) const

@@ -6,6 +6,7 @@
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "tvBlendModes.h"
 #include "tvModes.h"
+#include "tvPrintFields.h"
 #include "tvScalarRangeOverride.h"
 
 #include "vtkAlgorithm.h"
@@ -166,25 +167,12 @@ void vtkTetraVolumeMapper::ForwardSettings(
 
 void vtkTetraVolumeMapper::SetScalarRangeOverride(double lo, double hi)
 {
-  std::string error;
-  if (!tv::range::CheckOverride(lo, hi, error))
-  {
-    vtkErrorMacro(<< error);
-    return;
-  }
-  if (tv::range::SetOverride(this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi))
-  {
-    this->Modified();
-  }
+  tv::range::SetOverride(this, this->HasScalarRangeOverride, this->ScalarRangeOverride, lo, hi);
 }
 
 void vtkTetraVolumeMapper::ClearScalarRangeOverride()
 {
-  if (this->HasScalarRangeOverride)
-  {
-    this->HasScalarRangeOverride = false;
-    this->Modified();
-  }
+  tv::range::ClearOverride(this, this->HasScalarRangeOverride);
 }
 
 bool vtkTetraVolumeMapper::GetScalarRangeOverride(double range[2]) const
@@ -637,19 +625,16 @@ void vtkTetraVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Method: " << this->Method << "\n";
-  os << indent << "IntegrationMode: " << this->IntegrationMode << "\n";
-  os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
-  os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
+  tv::PrintFields(os, indent, "Method", this->Method, "IntegrationMode", this->IntegrationMode,
+    "IsoSurfaceMode", this->IsoSurfaceMode, "IntegrationTolerance", this->IntegrationTolerance);
   os << indent << "ScalarRangeOverride: ";
   tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
-  os << indent << "LastMethod: " << this->LastMethod << "\n";
-  os << indent << "LastFallbackReason: " << this->LastFallbackReason << "\n";
+  tv::PrintFields(os, indent, "LastMethod", this->LastMethod, "LastFallbackReason",
+    this->LastFallbackReason);
   os << indent << "AllowSoftwareGL: " << this->AllowSoftwareGL
      << " (allowed: " << this->GetSoftwareGLAllowed() << ")\n";
-  os << indent << "TimeFirstFrames: " << this->TimeFirstFrames << "\n";
-  os << indent << "LastGLRenderer: " << this->LastGLRenderer << "\n";
-  os << indent << "LastCPUDeclinedReason: " << this->LastCPUDeclinedReason << "\n";
+  tv::PrintFields(os, indent, "TimeFirstFrames", this->TimeFirstFrames, "LastGLRenderer",
+    this->LastGLRenderer, "LastCPUDeclinedReason", this->LastCPUDeclinedReason);
   os << indent << "MeasuredMilliseconds: GPU " << this->MeasuredGPUMs << ", CPU "
      << this->MeasuredCPUMs << "\n";
 }
