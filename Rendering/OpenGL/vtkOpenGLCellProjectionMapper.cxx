@@ -185,8 +185,7 @@ bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
     }
     return false;
   }
-  if (!colors.empty() && this->CategoricalMeshTime == this->Mesh->GetBuildTime() &&
-    this->CategoricalTFTime == this->TransferFunctionTime)
+  if (!colors.empty() && this->IsCurrent(this->Categorical))
   {
     return true;
   }
@@ -209,8 +208,7 @@ bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
     colors[4 * t + 3] = static_cast<float>(std::max(pwf->GetValue(s[t]), 0.0) / unit);
   }
   this->Resources->CellColorsModified();
-  this->CategoricalMeshTime = this->Mesh->GetBuildTime();
-  this->CategoricalTFTime = this->TransferFunctionTime;
+  this->MarkCurrent(this->Categorical);
   return true;
 }
 

@@ -173,8 +173,7 @@ protected:
   bool LastCategorical = false;
   int IsoSurfaceMode = IsoSurfacesOff;
   int LastIsoSurfaces = 0;
-  vtkMTimeType CategoricalMeshTime = 0;
-  vtkMTimeType CategoricalTFTime = 0;
+  BuiltFor Categorical; // the per-cell colours
 
 private:
   vtkOpenGLCellProjectionMapper(const vtkOpenGLCellProjectionMapper&) = delete;

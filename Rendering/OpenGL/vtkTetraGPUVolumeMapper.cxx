@@ -148,14 +148,11 @@ int vtkTetraGPUVolumeMapper::ResolveIntegrationMode()
     return Exact;
   }
   // The estimate costs a pass over a sample of the mesh: redo it only on a change.
-  if (this->SelectionTFTime != this->TransferFunctionTime ||
-    this->SelectionMeshTime != this->Mesh->GetBuildTime() ||
-    this->SelectionTolerance != this->IntegrationTolerance)
+  if (!this->IsCurrent(this->Selection) || this->SelectionTolerance != this->IntegrationTolerance)
   {
     this->Selector->SetTolerance(this->IntegrationTolerance);
     this->SelectedMode = this->Selector->Select(this->Mesh, this->TransferFunction);
-    this->SelectionTFTime = this->TransferFunctionTime;
-    this->SelectionMeshTime = this->Mesh->GetBuildTime();
+    this->MarkCurrent(this->Selection);
     this->SelectionTolerance = this->IntegrationTolerance;
   }
   this->LastEstimatedError = this->Selector->GetEstimatedError(this->SelectedMode);
@@ -165,9 +162,7 @@ int vtkTetraGPUVolumeMapper::ResolveIntegrationMode()
 bool vtkTetraGPUVolumeMapper::UpdateVisibility()
 {
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
-  if (this->VisibilityMeshTime == this->Mesh->GetBuildTime() &&
-    this->VisibilityTFTime == this->TransferFunctionTime &&
-    static_cast<vtkIdType>(this->Visible.size()) == nt)
+  if (this->IsCurrent(this->Visibility) && static_cast<vtkIdType>(this->Visible.size()) == nt)
   {
     return false;
   }
@@ -193,9 +188,19 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
     visible[t] = 0;
   }
   this->CulledTets = static_cast<vtkIdType>(std::count(this->Visible.begin(), this->Visible.end(), 0));
-  this->VisibilityMeshTime = this->Mesh->GetBuildTime();
-  this->VisibilityTFTime = this->TransferFunctionTime;
+  this->MarkCurrent(this->Visibility);
   return true;
+}
+
+bool vtkTetraGPUVolumeMapper::IsCurrent(const BuiltFor& b) const
+{
+  return b.Mesh == this->Mesh->GetBuildTime() && b.TF == this->TransferFunctionTime;
+}
+
+void vtkTetraGPUVolumeMapper::MarkCurrent(BuiltFor& b) const
+{
+  b.Mesh = this->Mesh->GetBuildTime();
+  b.TF = this->TransferFunctionTime;
 }
 
 bool vtkTetraGPUVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const

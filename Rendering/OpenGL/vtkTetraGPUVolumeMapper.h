@@ -171,6 +171,18 @@ protected:
   /// Report an error once per distinct message (a mapper renders every frame).
   void ReportError(const std::string& message);
 
+  /// The mesh build (vtkTetraMesh::GetBuildTime) and transfer function that something
+  /// derived from both (the culled set, Auto's estimate, per-cell colours) was made for.
+  struct BuiltFor
+  {
+    vtkMTimeType Mesh = 0;
+    vtkMTimeType TF = 0;
+  };
+  /// Whether b was made for this frame's mesh and transfer function.
+  bool IsCurrent(const BuiltFor& b) const;
+  /// Record that b is now made for this frame's mesh and transfer function.
+  void MarkCurrent(BuiltFor& b) const;
+
   vtkNew<vtkTetraMesh> Mesh;
   vtkNew<vtkTetraTransferFunction> TransferFunction;
   std::vector<unsigned char> Visible;
@@ -183,8 +195,7 @@ protected:
   double IntegrationTolerance = 0.0;
   double LastEstimatedError = -1.0;
   vtkNew<vtkTetraIntegrationModeSelector> Selector;
-  vtkMTimeType SelectionTFTime = 0;
-  vtkMTimeType SelectionMeshTime = 0;
+  BuiltFor Selection;
   double SelectionTolerance = -1.0;
   int SelectedMode = Exact;
   bool CaptureFloatImage = false;
@@ -193,8 +204,7 @@ protected:
   std::string LastError;
   std::string LastReportedError;
   vtkMTimeType TransferFunctionTime = 0;
-  vtkMTimeType VisibilityMeshTime = 0;
-  vtkMTimeType VisibilityTFTime = 0;
+  BuiltFor Visibility;
 
 private:
   vtkTetraGPUVolumeMapper(const vtkTetraGPUVolumeMapper&) = delete;
