@@ -48,6 +48,21 @@ bool OpacityIsPiecewiseLinear(vtkPiecewiseFunction* pwf)
 {
   return NodesAreLinear<4>(pwf);
 }
+
+/// Appends the x of every node of a VTK function that lies strictly inside (lo, hi).
+template <int NodeValues, class Function>
+void AppendNodes(Function* f, double lo, double hi, std::vector<double>& xs)
+{
+  double v[NodeValues];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, v);
+    if (v[0] > lo && v[0] < hi)
+    {
+      xs.push_back(v[0]);
+    }
+  }
+}
 }
 
 bool vtkTetraTransferFunction::Build(vtkVolumeProperty* property, const double scalarRange[2])
@@ -102,17 +117,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
   std::vector<double> xs;
   if (this->PiecewiseLinear)
   {
-    double v[6];
-    for (int i = 0; i < opacity->GetSize(); ++i)
-    {
-      opacity->GetNodeValue(i, v);
-      xs.push_back(v[0]);
-    }
-    for (int i = 0; color && i < color->GetSize(); ++i)
-    {
-      color->GetNodeValue(i, v);
-      xs.push_back(v[0]);
-    }
+    AppendNodes<4>(opacity, -HUGE_VAL, HUGE_VAL, xs);
+    AppendNodes<6>(color, -HUGE_VAL, HUGE_VAL, xs);
     // A function that does not clamp drops to zero just beyond its end nodes; where the
     // other function's nodes reach further, a node one ulp outside keeps that step.
     auto steps = [&xs](double lo, double hi) {
@@ -160,23 +166,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
     // opacity (ParaView's, beside a colour map in a non-RGB space such as its default
     // Diverging) is then kept exactly, and its value at a narrow peak does not depend on
     // where the uniform grid, and so the range the caller passes, happens to fall.
-    double v[6];
-    for (int i = 0; i < opacity->GetSize(); ++i)
-    {
-      opacity->GetNodeValue(i, v);
-      if (v[0] > lo && v[0] < hi)
-      {
-        xs.push_back(v[0]);
-      }
-    }
-    for (int i = 0; color && i < color->GetSize(); ++i)
-    {
-      color->GetNodeValue(i, v);
-      if (v[0] > lo && v[0] < hi)
-      {
-        xs.push_back(v[0]);
-      }
-    }
+    AppendNodes<4>(opacity, lo, hi, xs);
+    AppendNodes<6>(color, lo, hi, xs);
     std::sort(xs.begin(), xs.end());
     xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   }
