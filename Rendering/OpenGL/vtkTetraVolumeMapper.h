@@ -32,8 +32,7 @@
  *    the mode are logged once per mesh.
  *    The reason is logged once (vtkWarningMacro) and kept
  *    (GetLastFallbackReason). The fallback is vtkOpenGLCellProjectionMapper
- *    (GPU cell projection in visibility order) when the module has it, VTK's
- *    vtkProjectedTetrahedraMapper in vtkXMPVOVisibilitySort order otherwise.
+ *    (GPU cell projection in visibility order).
  * 3. CPU ray casting (vtkTetraCPURayCastMapper, the exact multithreaded caster). Auto takes
  *    it, with the reason logged once (vtkWarningMacro) and kept (GetLastFallbackReason,
  *    codes SoftwareGL and MeasuredFaster), in two cases:
@@ -58,7 +57,7 @@
  *    to the cheapest mode whose estimated image error is <= t
  *    (vtkTetraIntegrationModeSelector).
  *
- * 4. Blend modes (SetBlendMode, vtkVolumeMapper::BlendModes 0 to 4, the meaning of
+ * 5. Blend modes (SetBlendMode, vtkVolumeMapper::BlendModes 0 to 4, the meaning of
  *    vtkGPUVolumeRayCastMapper on image data): the ray caster draws them all; cell
  *    projection only composite. A frame in another mode that the ray caster cannot draw
  *    (any of the fallbacks above) goes to vtkTetraCPURayCastMapper, which draws them all,
