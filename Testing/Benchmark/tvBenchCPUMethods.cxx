@@ -28,11 +28,12 @@ namespace tv
 {
 namespace
 {
-class CPURayCastMethod : public BenchMethod
+class CPURayCastMethod : public MapperBenchMethod<vtkTetraCPURayCastMapper>
 {
 public:
   CPURayCastMethod(const char* name, int mode)
-    : MethodName(name)
+    : MapperBenchMethod("no float image from the CPU ray caster")
+    , MethodName(name)
     , Mode(mode)
   {
   }
@@ -50,39 +51,15 @@ public:
     return this->Mapper->SupportsBlendMode(mode);
   }
 
-  bool SupportsClipPlanes(std::string&) const override { return true; }
-
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
     this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
-    this->Mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
     this->Mapper->SetNumberOfThreads(BenchThreads());
     this->Mapper->CaptureFloatImageOn();
-    this->Mapper->SetInputData(ctx.Mesh->GetTetrahedralGrid());
-    SelectSceneArray(*ctx.Scene, this->Mapper);
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(ctx.Scene->Property);
-    ctx.Renderer->AddVolume(this->Volume);
+    AddSceneVolume(ctx, this->Mapper.Get(), ctx.Mesh->GetTetrahedralGrid(), this->Volume);
     return true;
-  }
-
-  bool RenderFrame(const CameraPose& pose, std::string& error) override
-  {
-    return RenderMapperFrame(this->Ctx, this->Mapper.Get(), pose, error);
-  }
-
-  bool ReadImage(std::vector<float>& rgba, std::string& error) override
-  {
-    return ReadMapperFloatImage(this->Ctx, this->Mapper.Get(), rgba, error, "no float image from the CPU ray caster");
-  }
-
-  bool ReadbackIsFloat() const override { return true; }
-
-  bool ChangeTransferFunction(int step, std::string&) override
-  {
-    return this->Nudge.Step(step, this->Ctx.Scene->Property);
   }
 
   // While the camera moves: the render window at vtkRenderWindowInteractor's default
@@ -136,23 +113,11 @@ public:
       { "interactive_sample_distance", this->InteractiveDistance } };
   }
 
-  void TearDown() override
-  {
-    if (this->Ctx.Renderer)
-    {
-      this->Ctx.Renderer->RemoveVolume(this->Volume);
-    }
-  }
-
 private:
   std::string MethodName;
   int Mode;
-  BenchContext Ctx;
-  OpacityNudge Nudge;
   double StillRate = 0.0001;
   double InteractiveDistance = 0.0;
-  vtkNew<vtkTetraCPURayCastMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
 };
 }
 

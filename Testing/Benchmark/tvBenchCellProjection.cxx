@@ -26,11 +26,12 @@ namespace tv
 {
 namespace
 {
-class CellProjectionMethod : public BenchMethod
+class CellProjectionMethod : public MapperBenchMethod<vtkOpenGLCellProjectionMapper>
 {
 public:
   explicit CellProjectionMethod(int mode)
-    : Mode(mode)
+    : MapperBenchMethod("the mapper captured no float image of the window's size")
+    , Mode(mode)
   {
   }
 
@@ -66,38 +67,14 @@ public:
     return mode == 0;
   }
 
-  bool SupportsClipPlanes(std::string&) const override { return true; }
-
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;
-    this->Mapper->SetInputData(ctx.Scene->Grid);
-    this->Mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
-    SelectSceneArray(*ctx.Scene, this->Mapper);
     this->Mapper->SetIntegrationMode(this->Mode);
     this->Mapper->CaptureFloatImageOn();
-    this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(ctx.Scene->Property);
-    ctx.Renderer->AddVolume(this->Volume);
+    AddSceneVolume(ctx, this->Mapper.Get(), ctx.Scene->Grid, this->Volume);
     error.clear();
     return true;
-  }
-
-  bool RenderFrame(const CameraPose& pose, std::string& error) override
-  {
-    return RenderMapperFrame(this->Ctx, this->Mapper.Get(), pose, error);
-  }
-
-  bool ReadImage(std::vector<float>& rgba, std::string& error) override
-  {
-    return ReadMapperFloatImage(this->Ctx, this->Mapper.Get(), rgba, error, "the mapper captured no float image of the window's size");
-  }
-
-  bool ReadbackIsFloat() const override { return true; }
-
-  bool ChangeTransferFunction(int step, std::string&) override
-  {
-    return this->Nudge.Step(step, this->Ctx.Scene->Property);
   }
 
   BytesFigure GpuBytesPerTet() const override
@@ -136,19 +113,12 @@ public:
 
   void TearDown() override
   {
-    if (this->Ctx.Renderer)
-    {
-      this->Ctx.Renderer->RemoveVolume(this->Volume);
-    }
+    MapperBenchMethod::TearDown();
     this->Mapper->ReleaseGraphicsResources(this->Ctx.Window);
   }
 
 private:
   int Mode;
-  BenchContext Ctx;
-  OpacityNudge Nudge;
-  vtkNew<vtkOpenGLCellProjectionMapper> Mapper;
-  vtkNew<vtkVolume> Volume;
 };
 }
 

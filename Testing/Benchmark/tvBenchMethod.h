@@ -27,6 +27,9 @@
 #include "vtkPlaneCollection.h" // the scenes' clipping planes (MakeClipPlanes)
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <functional>
 #include <memory>
@@ -238,6 +241,69 @@ private:
   vtkPiecewiseFunction* Function = nullptr;
   int Node = -1;
   double Saved[4] = { 0, 0, 0, 0 };
+};
+
+/// Setup's common part: `mapper` draws `input` with the scene's clip planes, array and
+/// property, as a volume added to the renderer.
+template <class Mapper>
+void AddSceneVolume(
+  const BenchContext& ctx, Mapper* mapper, vtkUnstructuredGrid* input, vtkVolume* volume)
+{
+  mapper->SetInputData(input);
+  mapper->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
+  SelectSceneArray(*ctx.Scene, mapper);
+  volume->SetMapper(mapper);
+  volume->SetProperty(ctx.Scene->Property);
+  ctx.Renderer->AddVolume(volume);
+}
+
+/// A method drawn by one mapper that captures its float image: a frame per pose
+/// (RenderMapperFrame), that image (ReadMapperFloatImage, `missing` as the error when there is
+/// none), the opacity nudge as the TF edit, clip planes drawn, the volume removed on TearDown.
+template <class MapperT>
+class MapperBenchMethod : public BenchMethod
+{
+public:
+  explicit MapperBenchMethod(const char* missing)
+    : Missing(missing)
+  {
+  }
+
+  bool SupportsClipPlanes(std::string&) const override { return true; }
+
+  bool RenderFrame(const CameraPose& pose, std::string& error) override
+  {
+    return RenderMapperFrame(this->Ctx, this->Mapper.Get(), pose, error);
+  }
+
+  bool ReadImage(std::vector<float>& rgba, std::string& error) override
+  {
+    return ReadMapperFloatImage(this->Ctx, this->Mapper.Get(), rgba, error, this->Missing);
+  }
+
+  bool ReadbackIsFloat() const override { return true; }
+
+  bool ChangeTransferFunction(int step, std::string&) override
+  {
+    return this->Nudge.Step(step, this->Ctx.Scene->Property);
+  }
+
+  void TearDown() override
+  {
+    if (this->Ctx.Renderer)
+    {
+      this->Ctx.Renderer->RemoveVolume(this->Volume);
+    }
+  }
+
+protected:
+  BenchContext Ctx;
+  OpacityNudge Nudge;
+  vtkNew<MapperT> Mapper;
+  vtkNew<vtkVolume> Volume;
+
+private:
+  const char* Missing;
 };
 
 } // namespace tv

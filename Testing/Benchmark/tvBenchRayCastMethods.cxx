@@ -87,13 +87,8 @@ public:
       this->RC->SetIntegrationMode(this->Mode);
       this->RC->SetEmptySpaceSkipping(this->Skipping);
     }
-    m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
     m->SetBlendMode(ctx.Scene->BlendMode);
-    m->SetClippingPlanes(MakeClipPlanes(*ctx.Scene));
-    SelectSceneArray(*ctx.Scene, m);
-    this->Volume->SetMapper(m);
-    this->Volume->SetProperty(ctx.Scene->Property);
-    ctx.Renderer->AddVolume(this->Volume);
+    AddSceneVolume(ctx, m, ctx.Mesh->GetTetrahedralGrid(), this->Volume);
     return true;
   }
 
