@@ -15,6 +15,7 @@
  * --png PREFIX writes PREFIX-<mapper>.png. Exit status: 0 pass, 1 fail, 2 usage.
  */
 #include "tvEGLWindow.h"
+#include "tvHeadlessTest.h"
 #include "tvScenes.h"
 #include "tvWritePNG.h"
 
@@ -161,16 +162,9 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " [--scene grid16] [--size 128] [--png PREFIX]\n";
     return 2;
   }
-  if (const char* display = std::getenv("DISPLAY"); display && *display)
-  {
-    std::cerr << "DISPLAY is set (" << display << "): this test must run without an X server\n";
-    return 1;
-  }
   tv::Scene scene;
-  std::string error;
-  if (!tv::MakeScene(opt.Scene, scene, error))
+  if (!tvNoDisplay() || !tvMakeTestScene(opt.Scene, scene))
   {
-    std::cerr << "scene " << opt.Scene << ": " << error << "\n";
     return 1;
   }
 

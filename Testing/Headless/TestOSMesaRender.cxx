@@ -15,6 +15,7 @@
  *    max_abs <= --max-abs, rmse <= --rmse.
  * Exit status: 0 pass, 1 fail, 2 usage.
  */
+#include "tvHeadlessTest.h"
 #include "tvScenes.h"
 #include "tvWritePNG.h"
 #ifdef TV_OSMESA
@@ -119,18 +120,14 @@ int main(int argc, char* argv[])
   }
 
   tv::Scene scene;
-  std::string error;
-  if (!tv::MakeScene(opt.Scene, scene, error))
+  if (!tvMakeTestScene(opt.Scene, scene))
   {
-    std::cerr << "scene " << opt.Scene << ": " << error << "\n";
     return 1;
   }
 
 #ifdef TV_OSMESA
-  const char* display = std::getenv("DISPLAY");
-  if (display && *display)
+  if (!tvNoDisplay())
   {
-    std::cerr << "DISPLAY is set (" << display << "): this test must run without an X server\n";
     return 1;
   }
   vtkSmartPointer<vtkRenderWindow> win = tvMakeOSMesaWindow(opt.Size, opt.Size);

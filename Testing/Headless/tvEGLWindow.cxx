@@ -2,8 +2,8 @@
 // EGL render window and its side of the GLX shim; see tvEGLWindow.h.
 #include "tvEGLWindow.h"
 #include "tvGLXShim.h"
+#include "tvHeadlessWindow.h"
 
-#include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkObjectFactory.h"
 
 #include <EGL/egl.h>
@@ -145,11 +145,11 @@ const tvEGLDisplay& SharedDisplay()
  * vtkGenericOpenGLRenderWindow on an EGL context with no window: VTK draws into its own
  * framebuffer objects, Frame blits nothing (NoBlit), pixels are read back from them.
  */
-class tvEGLRenderWindow : public vtkGenericOpenGLRenderWindow
+class tvEGLRenderWindow : public tvHeadlessRenderWindow
 {
 public:
   static tvEGLRenderWindow* New();
-  vtkTypeMacro(tvEGLRenderWindow, vtkGenericOpenGLRenderWindow);
+  vtkTypeMacro(tvEGLRenderWindow, tvHeadlessRenderWindow);
 
   bool CreateContext(int w, int h)
   {
@@ -242,13 +242,11 @@ public:
 
   const std::string& GetDescription() const { return this->Description; }
 
-  void MakeCurrent() override { this->Bind(); }
   bool IsCurrent() override
   {
     return this->Context != EGL_NO_CONTEXT && eglGetCurrentContext() == this->Context;
   }
   int SupportsOpenGL() override { return this->Context != EGL_NO_CONTEXT ? 1 : 0; }
-  vtkTypeBool IsDirect() override { return 1; }
   void* GetGenericContext() override { return this->Context; }
   void* GetGenericDisplayId() override { return this->Display; }
 
@@ -269,14 +267,9 @@ public:
 
 protected:
   tvEGLRenderWindow()
+    : tvHeadlessRenderWindow("TetraVolume EGL")
   {
-    this->SetMapped(1);
-    this->SetIsDirect(1);
-    this->SetSupportsOpenGL(1);
-    this->SetOwnContext(1);
-    this->SetReadyForRendering(true);
     this->SetFrameBlitModeToNoBlit();
-    this->SetWindowName("TetraVolume EGL");
   }
   ~tvEGLRenderWindow() override
   {
@@ -296,7 +289,7 @@ protected:
     // The display stays initialised: other windows of the process share it.
   }
 
-  bool Bind()
+  bool Bind() override
   {
     if (this->Context == EGL_NO_CONTEXT)
     {
@@ -315,32 +308,18 @@ protected:
   EGLint ConfigBits[4] = { 0, 0, 0, 0 };
   std::string Version, Description;
 
-private:
-  tvEGLRenderWindow(const tvEGLRenderWindow&) = delete;
-  void operator=(const tvEGLRenderWindow&) = delete;
 };
 vtkStandardNewMacro(tvEGLRenderWindow);
 } // namespace
 
 vtkSmartPointer<vtkRenderWindow> tvMakeEGLWindow(int w, int h)
 {
-  LastError.clear();
-  vtkNew<tvEGLRenderWindow> win;
-  if (!win->CreateContext(w, h))
-  {
-    return nullptr;
-  }
-  return vtkSmartPointer<vtkRenderWindow>(win.GetPointer());
+  return tvMakeHeadlessWindow<tvEGLRenderWindow>(w, h, LastError);
 }
 
 std::string tvEGLLastError()
 {
   return LastError;
-}
-
-bool tvIsEGLWindow(vtkRenderWindow* window)
-{
-  return tvEGLRenderWindow::SafeDownCast(window) != nullptr;
 }
 
 std::string tvEGLDescription(vtkRenderWindow* window)

@@ -50,9 +50,6 @@ vtkSmartPointer<vtkRenderWindow> tvMakeEGLWindow(int w, int h);
 /// Why the last tvMakeEGLWindow failed ("" after a success).
 std::string tvEGLLastError();
 
-/// True when `window` is one made by tvMakeEGLWindow.
-bool tvIsEGLWindow(vtkRenderWindow* window);
-
 /// How `window` (one of tvMakeEGLWindow's) got its context, e.g. "EGL 1.5 device 0
 /// (EGL_EXT_device_drm ...), OpenGL 4.5 core, surfaceless"; "" for any other window.
 std::string tvEGLDescription(vtkRenderWindow* window);

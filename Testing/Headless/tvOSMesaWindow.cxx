@@ -2,8 +2,8 @@
 // OSMesa render window and its side of the GLX shim; see tvOSMesaWindow.h.
 #include "tvOSMesaWindow.h"
 #include "tvGLXShim.h"
+#include "tvHeadlessWindow.h"
 
-#include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkObjectFactory.h"
 
 #include <GL/osmesa.h>
@@ -19,11 +19,11 @@ std::string LastError;
  * the bottom). VTK renders into its own framebuffer objects and blits into the default
  * framebuffer (the buffer) in Frame, as with any generic window.
  */
-class tvOSMesaRenderWindow : public vtkGenericOpenGLRenderWindow
+class tvOSMesaRenderWindow : public tvHeadlessRenderWindow
 {
 public:
   static tvOSMesaRenderWindow* New();
-  vtkTypeMacro(tvOSMesaRenderWindow, vtkGenericOpenGLRenderWindow);
+  vtkTypeMacro(tvOSMesaRenderWindow, tvHeadlessRenderWindow);
 
   bool CreateContext(int w, int h)
   {
@@ -61,10 +61,8 @@ public:
 
   OSMesaContext GetOSMesaContext() const { return this->Context; }
 
-  void MakeCurrent() override { this->Bind(); }
   bool IsCurrent() override { return this->Context && OSMesaGetCurrentContext() == this->Context; }
   int SupportsOpenGL() override { return this->Context ? 1 : 0; }
-  vtkTypeBool IsDirect() override { return 1; }
   void* GetGenericContext() override { return this->Context; }
 
   void SetSize(int w, int h) override
@@ -89,13 +87,8 @@ public:
 
 protected:
   tvOSMesaRenderWindow()
+    : tvHeadlessRenderWindow("TetraVolume OSMesa")
   {
-    this->SetMapped(1);
-    this->SetIsDirect(1);
-    this->SetSupportsOpenGL(1);
-    this->SetOwnContext(1);
-    this->SetReadyForRendering(true);
-    this->SetWindowName("TetraVolume OSMesa");
   }
   ~tvOSMesaRenderWindow() override
   {
@@ -116,7 +109,7 @@ protected:
     this->Buffer.assign(static_cast<size_t>(this->BufferSize[0]) * this->BufferSize[1] * 4, 0);
   }
 
-  bool Bind()
+  bool Bind() override
   {
     return this->Context &&
       OSMesaMakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE,
@@ -127,32 +120,18 @@ protected:
   std::vector<unsigned char> Buffer;
   int BufferSize[2] = { 0, 0 };
 
-private:
-  tvOSMesaRenderWindow(const tvOSMesaRenderWindow&) = delete;
-  void operator=(const tvOSMesaRenderWindow&) = delete;
 };
 vtkStandardNewMacro(tvOSMesaRenderWindow);
 } // namespace
 
 vtkSmartPointer<vtkRenderWindow> tvMakeOSMesaWindow(int w, int h)
 {
-  LastError.clear();
-  vtkNew<tvOSMesaRenderWindow> win;
-  if (!win->CreateContext(w, h))
-  {
-    return nullptr;
-  }
-  return vtkSmartPointer<vtkRenderWindow>(win.GetPointer());
+  return tvMakeHeadlessWindow<tvOSMesaRenderWindow>(w, h, LastError);
 }
 
 std::string tvOSMesaLastError()
 {
   return LastError;
-}
-
-bool tvIsOSMesaWindow(vtkRenderWindow* window)
-{
-  return tvOSMesaRenderWindow::SafeDownCast(window) != nullptr;
 }
 
 // ---- GLX shim (tvGLXShim.cxx) --------------------------------------------------------------

@@ -44,7 +44,4 @@ vtkSmartPointer<vtkRenderWindow> tvMakeOSMesaWindow(int w, int h);
 /// Why the last tvMakeOSMesaWindow failed ("" after a success).
 std::string tvOSMesaLastError();
 
-/// True when `window` is one made by tvMakeOSMesaWindow.
-bool tvIsOSMesaWindow(vtkRenderWindow* window);
-
 #endif
