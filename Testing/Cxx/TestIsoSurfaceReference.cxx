@@ -22,6 +22,16 @@ namespace
 constexpr int W = 48, H = 48;
 const double Color[3] = { 0.2, 0.5, 0.8 };
 
+// Shading on, with the lighting coefficients of these tests.
+void ShadeOn(vtkVolumeProperty* p)
+{
+  p->ShadeOn();
+  p->SetAmbient(0.2);
+  p->SetDiffuse(0.7);
+  p->SetSpecular(0.3);
+  p->SetSpecularPower(10.0);
+}
+
 // s = z + 0.5 x over the unit cube: a parallel view down -z enters at z = 1 and crosses
 // the isovalue v at z = v - 0.5 x; the gradient (0.5, 0, 1) against d = (0, 0, -1).
 double Field(const double* x)
@@ -129,11 +139,7 @@ TEST(IsoSurfaceReference, TranslucentShadedSurfaceInASlab)
 {
   // Opacity 0.4 everywhere: the volume has tau = 0.4 / 2, the surface opacity 0.4.
   auto p = tvtest::ConstantProperty(0.75, Color, 0.4, 2.0);
-  p->ShadeOn();
-  p->SetAmbient(0.2);
-  p->SetDiffuse(0.7);
-  p->SetSpecular(0.3);
-  p->SetSpecularPower(10.0);
+  ShadeOn(p);
   p->GetIsoSurfaceValues()->SetValue(0, 0.75);
   Slab slab(p);
   const auto img = slab.Render();
@@ -156,11 +162,7 @@ TEST(IsoSurfaceReference, OpaqueSurfaceHidesTheBackAndHasItsDepth)
 {
   // Opacity 1: an opaque surface; the volume's tau = 1 / 5.
   auto p = tvtest::ConstantProperty(0.75, Color, 1.0, 5.0);
-  p->ShadeOn();
-  p->SetAmbient(0.2);
-  p->SetDiffuse(0.7);
-  p->SetSpecular(0.3);
-  p->SetSpecularPower(10.0);
+  ShadeOn(p);
   p->GetIsoSurfaceValues()->SetValue(0, 0.6);
   Slab slab(p);
   const auto img = slab.Render();

@@ -146,6 +146,16 @@ struct BadInputCase
 class MixedCellsBadInput : public ::testing::TestWithParam<BadInputCase>
 {
 };
+// An array `name` of n tuples, each `value`.
+template <class Array>
+vtkSmartPointer<Array> Filled(const char* name, vtkIdType n, double value)
+{
+  vtkNew<Array> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  a->FillValue(static_cast<typename Array::ValueType>(value));
+  return a.Get();
+}
 } // namespace
 
 TEST(MixedCells, UGridExIsTetrahedralizedWithAReport)
@@ -259,11 +269,7 @@ TEST_P(MixedCellsBadInput, IsAnErrorNamingWhatIsWrong)
   const BadInputCase& c = GetParam();
   vtkSmartPointer<vtkUnstructuredGrid> g = OneTet();
   c.Corrupt(g);
-  vtkNew<vtkDoubleArray> s;
-  s->SetName("s");
-  s->SetNumberOfTuples(g->GetNumberOfPoints());
-  s->FillValue(1.0);
-  g->GetPointData()->SetScalars(s);
+  g->GetPointData()->SetScalars(Filled<vtkDoubleArray>("s", g->GetNumberOfPoints(), 1.0));
   vtkNew<vtkTetraMesh> mesh;
   vtkNew<tv::ErrorCapture> m;
   m->Watch(mesh);
@@ -288,16 +294,9 @@ INSTANTIATE_TEST_SUITE_P(Faults, MixedCellsBadInput,
 TEST(MixedCells, MissingScalarsErrorNamesTheArraysThatExist)
 {
   vtkSmartPointer<vtkUnstructuredGrid> g = OneTet();
-  vtkNew<vtkDoubleArray> temperature;
-  temperature->SetName("temperature");
-  temperature->SetNumberOfTuples(5);
-  temperature->FillValue(300.0);
-  g->GetPointData()->AddArray(temperature); // not the active scalars
-  vtkNew<vtkIntArray> material;
-  material->SetName("material");
-  material->SetNumberOfTuples(2);
-  material->FillValue(3);
-  g->GetCellData()->AddArray(material);
+  // not the active scalars
+  g->GetPointData()->AddArray(Filled<vtkDoubleArray>("temperature", 5, 300.0));
+  g->GetCellData()->AddArray(Filled<vtkIntArray>("material", 2, 3));
 
   vtkNew<vtkTetraMesh> mesh;
   vtkNew<tv::ErrorCapture> m;

@@ -50,11 +50,14 @@ using tvtest::Viewer;
 // target of 0.004, so that a walk that skips or repeats tets fails.
 constexpr double ExactBound = 2e-5;
 
-void SelectArray(vtkOpenGLTetraRayCastMapper* m, const tv::Scene& s)
+// `m` draws the scene's grid and array and captures its float image; returns the scene's
+// volume property (what a Viewer of the scene takes).
+vtkVolumeProperty* SelectArray(vtkOpenGLTetraRayCastMapper* m, const tv::Scene& s)
 {
   tv::SelectSceneArray(s, m);
   m->SetInputData(s.Grid);
   m->CaptureFloatImageOn();
+  return s.Property;
 }
 
 // With TV_DUMP_IMAGES set: the two images side by side (test | reference) as a PNG.
@@ -92,8 +95,7 @@ void Dump(const std::string& name, const std::vector<float>& a, const std::vecto
 vtkTetraImageMetrics::Result CompareWithReference(tv::Scene& s, const tv::CameraPose& pose,
   vtkOpenGLTetraRayCastMapper* mapper, long long* boundHits = nullptr)
 {
-  SelectArray(mapper, s);
-  Viewer v(mapper, s.Property);
+  Viewer v(mapper, SelectArray(mapper, s));
   v.Render(pose);
   std::vector<float> img = Capture(mapper);
   EXPECT_EQ(img.size(), size_t(4 * Size * Size));
@@ -233,8 +235,7 @@ TEST(RayCastMapper, FollowsTheVolumesMatrix)
   tv::Scene s;
   std::string error;
   ASSERT_TRUE(tv::MakeScene("grid16", s, error)) << error;
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   v.Volume->SetPosition(offset[0], offset[1], offset[2]);
   vtkCamera* cam = v.Renderer->GetActiveCamera();
   tv::ApplyPose(s.Pose(0), cam);
@@ -321,8 +322,7 @@ TEST(RayCastMapper, WalkIsWatertight)
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->CollectStatisticsOn();
   m->SetEarlyTerminationAlpha(1.0); // walk every ray to its exit
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   // A pose with rays through vertices and edges: axis-aligned, centred on a grid vertex.
   const tv::CameraPose pose = tv::LookAt({ 0.5, 0.5, 3.0 }, { 0.5, 0.5, 0.5 }, 1.0, 4.0);
   for (int k = 0; k < 2; ++k)
@@ -376,8 +376,7 @@ TEST(RayCastMapper, TransferFunctionEditRerenders)
   tv::Scene s = LoadScene("grid16");
   ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   v.Render(s.Pose(0));
   std::vector<float> before = Capture(m);
   // Move the spike and raise the opacity of the top of the range.
@@ -404,8 +403,7 @@ TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
   ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->CollectStatisticsOn();
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   v.Render(s.Pose(0));
   std::vector<float> skip = Capture(m);
   const auto with = m->GetLastStatistics();
@@ -457,8 +455,7 @@ TEST(RayCastMapper, InteractiveReductionHalvesTheRays)
   ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
   m->InteractiveReductionOn();
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   v.Window->SetDesiredUpdateRate(15.0);
   v.Render(s.Pose(0));
   EXPECT_TRUE(m->GetLastReduced());
@@ -486,8 +483,7 @@ TEST(RayCastMapper, OpaqueGeometryStopsRays)
   tv::Scene s = LoadScene("grid16");
   ASSERT_FALSE(HasFailure());
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
-  SelectArray(m, s);
-  Viewer v(m, s.Property);
+  Viewer v(m, SelectArray(m, s));
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-5, -5, 0.45);
   plane->SetPoint1(5, -5, 0.45);

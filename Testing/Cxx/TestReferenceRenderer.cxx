@@ -8,6 +8,20 @@
 
 using namespace tvtest;
 
+namespace
+{
+// The grid16 scene, or a failure that says why it could not be made.
+::testing::AssertionResult Grid16(tv::Scene& scene)
+{
+  std::string error;
+  if (tv::MakeScene("grid16", scene, error))
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "grid16: " << error;
+}
+} // namespace
+
 // (a) Constant TF over a slab: I = c (1 - exp(-tau h)) for point and cell scalars.
 TEST(ReferenceRenderer, ConstantSlabIsClosedForm)
 {
@@ -115,8 +129,7 @@ TEST(ReferenceRenderer, LinearRampIsClosedForm)
 TEST(ReferenceRenderer, IndependentQuadratureConverges)
 {
   tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
+  ASSERT_TRUE(Grid16(scene));
   RefSetup st(scene.Grid, scene.Property);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(0.05, 0.95);
@@ -152,8 +165,7 @@ TEST(ReferenceRenderer, IndependentQuadratureConverges)
 TEST(ReferenceRenderer, CameraInsideMesh)
 {
   tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
+  ASSERT_TRUE(Grid16(scene));
   RefSetup st(scene.Grid, scene.Property);
   vtkNew<vtkCamera> cam;
   cam->SetPosition(0.5, 0.45, 0.55);
@@ -254,8 +266,7 @@ TEST(ReferenceRenderer, BadInputAndRebuild)
 TEST(ReferenceRenderer, PerspectivePixelsAreCameraRays)
 {
   tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
+  ASSERT_TRUE(Grid16(scene));
   RefSetup st(scene.Grid, scene.Property);
   vtkNew<vtkCamera> cam;
   tv::ApplyPose(scene.Pose(0), cam);

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace
@@ -91,6 +92,23 @@ struct Functions
     return n;
   }
 };
+
+// Each segment { s_f, s_b, l } of `cases` integrated by `tf` against the numeric integral of
+// `f` along it (tvtest::Along, 2000 steps per piece between f's nodes): 1e-11 per channel.
+template <size_t N>
+void ExpectSegmentsMatchAlong(vtkTetraTransferFunction* tf, const Functions& f,
+  const double (&cases)[N][3], const std::string& label)
+{
+  auto eval = [&](double s, double* c, double& tau) { f.Eval(s, c, tau); };
+  for (auto& cs : cases)
+  {
+    double a[4], b[4];
+    tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
+    tvtest::Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(a[k], b[k], 1e-11) << label << cs[0] << " -> " << cs[1] << " channel " << k;
+  }
+}
 
 void MakeStructured(Functions& f)
 {
@@ -177,19 +195,11 @@ TEST(SegmentIntegration, SegmentAcrossNodesMatchesFullIntegral)
   const double range[2] = { 0.0, 1.0 };
   ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, range));
   EXPECT_TRUE(tf->GetPiecewiseLinear());
-  auto eval = [&](double s, double* c, double& tau) { f.Eval(s, c, tau); };
   // Upward and downward in s, across all nodes, within one interval, starting on a node.
   const double cases[][3] = { { 0.05, 0.95, 0.8 }, { 0.95, 0.05, 0.8 }, { 0.58, 0.64, 2.0 },
     { 0.64, 0.58, 2.0 }, { 0.3, 0.6, 0.4 }, { 0.6, 0.3, 0.4 }, { 0.4, 0.45, 0.1 },
     { 0.2, 0.8, 5.0 } };
-  for (auto& cs : cases)
-  {
-    double a[4], b[4];
-    tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
-    tvtest::Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
-    for (int k = 0; k < 4; ++k)
-      EXPECT_NEAR(a[k], b[k], 1e-11) << cs[0] << " -> " << cs[1] << " channel " << k;
-  }
+  ExpectSegmentsMatchAlong(tf, f, cases, "");
 }
 
 TEST(SegmentIntegration, ClampingBeyondTheNodes)
@@ -204,18 +214,10 @@ TEST(SegmentIntegration, ClampingBeyondTheNodes)
     vtkNew<vtkTetraTransferFunction> tf;
     const double range[2] = { -1.0, 2.0 };
     ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, range));
-    auto eval = [&](double s, double* c, double& tau) { f.Eval(s, c, tau); };
     // Segments that start or end outside the opacity nodes [0.1, 0.9].
     const double cases[][3] = { { -0.5, 0.5, 1.0 }, { 0.5, 1.5, 1.0 }, { 1.5, -0.5, 2.0 },
       { 1.2, 1.8, 1.0 }, { -0.8, 0.05, 1.0 } };
-    for (auto& cs : cases)
-    {
-      double a[4], b[4];
-      tf->IntegrateSegment(cs[0], cs[1], cs[2], a);
-      tvtest::Along(cs[0], cs[1], cs[2], eval, f.Nodes(), 2000, b);
-      for (int k = 0; k < 4; ++k)
-        EXPECT_NEAR(a[k], b[k], 1e-11) << "clamp " << clamp << " " << cs[0] << " -> " << cs[1];
-    }
+    ExpectSegmentsMatchAlong(tf, f, cases, "clamp " + std::to_string(clamp) + " ");
     double a[4];
     tf->IntegrateSegment(1.2, 1.8, 1.0, a);
     if (clamp)

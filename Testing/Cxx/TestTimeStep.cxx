@@ -64,6 +64,15 @@ std::vector<vtkIdType> Order(vtkMPVOVisibilitySort* sort)
   }
   return order;
 }
+// Point `id` of `g` moved by `by` along `axis`.
+void MovePoint(vtkUnstructuredGrid* g, vtkIdType id, int axis, double by)
+{
+  double x[3];
+  g->GetPoints()->GetPoint(id, x);
+  x[axis] += by;
+  g->GetPoints()->SetPoint(id, x);
+  g->GetPoints()->Modified();
+}
 } // namespace
 
 TEST(TimeStep, NewScalarsKeepTheTopology)
@@ -124,11 +133,7 @@ TEST(TimeStep, AMovedPointRebuildsTheTopology)
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(grid));
   const vtkMTimeType topology = mesh->GetTopologyTime();
-  double x[3];
-  grid->GetPoints()->GetPoint(5, x);
-  x[0] += 1e-3;
-  grid->GetPoints()->SetPoint(5, x);
-  grid->GetPoints()->Modified();
+  MovePoint(grid, 5, 0, 1e-3);
   ASSERT_TRUE(mesh->Build(grid));
   EXPECT_FALSE(mesh->GetLastBuildKeptTopology());
   EXPECT_GT(mesh->GetTopologyTime(), topology);
@@ -188,11 +193,7 @@ TEST(TimeStep, SortsOnTheModelSkipScalarChanges)
     EXPECT_EQ(given->GetNumberOfSorts(), givenSorts) << "same cells, same view: no new sort";
 
     // A moved point is a new topology: the given-model sort sorts again.
-    double x[3];
-    grid->GetPoints()->GetPoint(7, x);
-    x[1] += 1e-3;
-    grid->GetPoints()->SetPoint(7, x);
-    grid->GetPoints()->Modified();
+    MovePoint(grid, 7, 1, 1e-3);
     ASSERT_TRUE(mesh->Build(grid));
     given->InitTraversal();
     EXPECT_GT(given->GetNumberOfSorts(), givenSorts);

@@ -157,6 +157,21 @@ void SetCamera(vtkCamera* c, double ex, double ey, double ez, double fx, double 
   c->OrthogonalizeViewUp();
 }
 
+// `sort` orders `grid`'s cells for `camera`.
+void Watch(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
+{
+  sort->SetInput(grid);
+  sort->SetCamera(camera);
+}
+
+// `checker` checks orders of `grid` (in world space by `model`, when given) seen by `camera`.
+void Watch(tv::VisibilityOrderChecker& checker, vtkUnstructuredGrid* grid, vtkCamera* camera,
+  vtkMatrix4x4* model = nullptr)
+{
+  checker.SetGrid(grid, model);
+  checker.SetCamera(camera);
+}
+
 // The order a vtkVisibilitySort hands out, through its batches.
 std::vector<vtkIdType> Drain(vtkVisibilitySort* sort, int* largestBatch = nullptr)
 {
@@ -182,10 +197,8 @@ std::vector<vtkIdType> Drain(vtkVisibilitySort* sort, int* largestBatch = nullpt
 tv::OrderCheck CheckSort(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
 {
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid);
-  checker.SetCamera(camera);
-  sort->SetInput(grid);
-  sort->SetCamera(camera);
+  Watch(checker, grid, camera);
+  Watch(sort, grid, camera);
   sort->SetDirectionToBackToFront();
   tv::OrderCheck btf = checker.Check(Drain(sort), true);
   sort->SetDirectionToFrontToBack();
@@ -225,12 +238,10 @@ TEST(VisibilitySort, CheckerCountsEveryPairOfAReversedOrder)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   std::vector<vtkIdType> order = Drain(sort);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid);
-  checker.SetCamera(cam);
+  Watch(checker, grid, cam);
   tv::OrderCheck good = checker.Check(order, true);
   ASSERT_TRUE(good.Checked);
   EXPECT_GT(good.OverlappingPairs, 2 * grid->GetNumberOfCells());
@@ -451,8 +462,7 @@ TEST(VisibilitySort, CycleIsDetectedWarnedOnceAndBroken)
     // The sticks alone: the checker sees the three pairs of the cycle.
     auto sticks = CyclicSticks(false);
     tv::VisibilityOrderChecker alone;
-    alone.SetGrid(sticks);
-    alone.SetCamera(cam);
+    Watch(alone, sticks, cam);
     EXPECT_EQ(alone.Check({ 0, 1, 2 }, true).OverlappingPairs, 3);
     int64_t best = 10;
     const std::vector<vtkIdType> perms[] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
@@ -473,8 +483,7 @@ TEST(VisibilitySort, CachesTheOrderAndRebuildsOnChange)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetMaxCellsReturned(7);
   int largest = 0;
   std::vector<vtkIdType> a = Drain(sort, &largest);
@@ -518,18 +527,15 @@ TEST(VisibilitySort, ModelTransformIsHonoured)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 5.0, 3.0, 4.0, 2.0, 0.5, 0.5, false);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetModelTransform(m);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid, m);
-  checker.SetCamera(cam);
+  Watch(checker, grid, cam, m);
   tv::OrderCheck r = checker.Check(Drain(sort), true);
   EXPECT_GT(r.OverlappingPairs, 0);
   EXPECT_EQ(r.Violations, 0);
   tv::VisibilityOrderChecker untransformed;
-  untransformed.SetGrid(grid);
-  untransformed.SetCamera(cam);
+  Watch(untransformed, grid, cam);
   EXPECT_GT(untransformed.Check(sort->GetOrder(), true).Violations, 0)
     << "the transform changes the order";
 }
@@ -545,14 +551,12 @@ TEST(VisibilitySort, NonTetrahedraAreRefusedLowerDimensionalCellsSkipped)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 2.5, 1.7, 3.1, 1.0, 0.5, 0.5, false);
   vtkNew<vtkXMPVOVisibilitySort> sort;
-  sort->SetInput(mixed);
-  sort->SetCamera(cam);
+  Watch(sort, mixed, cam);
   std::vector<vtkIdType> order = Drain(sort);
   ASSERT_EQ(static_cast<vtkIdType>(order.size()), mixed->GetNumberOfCells() - 1);
   EXPECT_EQ(std::set<vtkIdType>(order.begin(), order.end()).count(48), 0u);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(mixed);
-  checker.SetCamera(cam);
+  Watch(checker, mixed, cam);
   EXPECT_EQ(checker.Check(order, true).Violations, 0);
   EXPECT_EQ(checker.Check(order, true).Missing, 0);
 
@@ -656,8 +660,7 @@ TEST(VisibilitySort, LeadBatchesAreBounded)
   SetCamera(cam, 0.5, 0.5, 3.0, 0.5, 0.5, 6.0, false); // looking away from the block
   cam->SetClippingRange(0.1, 10.0);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetMaxCellsReturned(50);
   sort->InitTraversal();
   std::vector<vtkIdType> sizes;
