@@ -76,9 +76,11 @@ struct FileCloser
 };
 using File = std::unique_ptr<FILE, FileCloser>;
 
-/// `path` opened for writing, with the writer's header line and, when the file carries
-/// attributes, the comment that names them; null when it cannot be opened.
-File OpenForWriting(const std::string& path, const std::string& comment, int attributes)
+/// `path` opened for writing, with the writer's comment line, when the file carries
+/// attributes the comment that names them, then the TetGen `header` line; null when it cannot
+/// be opened.
+File OpenForWriting(
+  const std::string& path, const std::string& comment, int attributes, const std::string& header)
 {
   File f(std::fopen(path.c_str(), "w"));
   if (f)
@@ -88,6 +90,7 @@ File OpenForWriting(const std::string& path, const std::string& comment, int att
     {
       std::fprintf(f.get(), "%s\n", comment.c_str());
     }
+    std::fprintf(f.get(), "%s\n", header.c_str());
   }
   return f;
 }
@@ -195,13 +198,33 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
   const auto parrays = Attributes(input->GetPointData(), "point_arrays:", pcomment, npa);
   const auto carrays = Attributes(input->GetCellData(), "cell_arrays:", ccomment, nca);
 
-  File node = OpenForWriting(base + ".node", pcomment, npa);
+  // The file base + ext with its comments and header, or nullptr with the error reported.
+  auto open = [&](const char* ext, const std::string& comment, int attributes,
+                const std::string& header) {
+    File f = OpenForWriting(base + ext, comment, attributes, header);
+    if (!f)
+    {
+      vtkErrorMacro("Cannot open " << base << ext << " for writing.");
+    }
+    return f;
+  };
+  // Whether all of base + ext was written; the error reported when not.
+  auto written = [&](const File& f, const char* ext) {
+    if (std::ferror(f.get()))
+    {
+      vtkErrorMacro("Error writing " << base << ext << ".");
+      return false;
+    }
+    return true;
+  };
+
+  // <#points> 3 <#attributes> 0 (no boundary markers)
+  File node = open(".node", pcomment, npa,
+    std::to_string(static_cast<long long>(np)) + " 3 " + std::to_string(npa) + " 0");
   if (!node)
   {
-    vtkErrorMacro("Cannot open " << base << ".node for writing.");
     return false;
   }
-  std::fprintf(node.get(), "%lld 3 %d 0\n", static_cast<long long>(np), npa);
   for (vtkIdType p = 0; p < np; ++p)
   {
     double x[3];
@@ -211,19 +234,18 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
     WriteValues(node.get(), parrays, p);
     std::fputc('\n', node.get());
   }
-  if (std::ferror(node.get()))
+  if (!written(node, ".node"))
   {
-    vtkErrorMacro("Error writing " << base << ".node.");
     return false;
   }
 
-  File ele = OpenForWriting(base + ".ele", ccomment, nca);
+  // <#tetrahedra> 4 <#attributes>
+  File ele = open(".ele", ccomment, nca,
+    std::to_string(static_cast<long long>(nt)) + " 4 " + std::to_string(nca));
   if (!ele)
   {
-    vtkErrorMacro("Cannot open " << base << ".ele for writing.");
     return false;
   }
-  std::fprintf(ele.get(), "%lld 4 %d\n", static_cast<long long>(nt), nca);
   for (vtkIdType c = 0; c < nt; ++c)
   {
     const vtkIdType* ids = nullptr;
@@ -237,12 +259,7 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
     WriteValues(ele.get(), carrays, c);
     std::fputc('\n', ele.get());
   }
-  if (std::ferror(ele.get()))
-  {
-    vtkErrorMacro("Error writing " << base << ".ele.");
-    return false;
-  }
-  return true;
+  return written(ele, ".ele");
 }
 
 void vtkTetGenWriter::PrintSelf(ostream& os, vtkIndent indent)

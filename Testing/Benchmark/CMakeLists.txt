@@ -36,39 +36,30 @@ target_link_libraries(tetra-bench PRIVATE TetraVolumeBench TetraVolumeSortBench)
 target_compile_options(tetra-bench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS TetraVolumeBenchMethods TetraVolumeBench tetra-bench MODULES ${_tv_bench_vtk})
 
-# tetra-bench-osmesa (tetra-bench --backend osmesa execs it): the same sources, rendering with
-# no X server (docs/design.md section 7). TetraVolumeOSMesa comes FIRST on its link line so that
-# libOSMesa resolves GL ahead of VTK's GL libraries; tetra-bench itself never links it.
-if (TARGET TetraVolumeOSMesa)
-  add_library(TetraVolumeBenchOSMesa STATIC ${_tv_bench_window_sources})
-  target_compile_definitions(TetraVolumeBenchOSMesa PRIVATE TV_OSMESA)
-  target_link_libraries(TetraVolumeBenchOSMesa PUBLIC TetraVolumeOSMesa TetraVolumeBenchMethods)
-  target_compile_options(TetraVolumeBenchOSMesa PRIVATE -Wall -Wextra)
-  add_executable(tetra-bench-osmesa tetra-bench.cxx)
-  target_compile_definitions(tetra-bench-osmesa PRIVATE TV_OSMESA)
-  target_link_libraries(tetra-bench-osmesa PRIVATE TetraVolumeOSMesa TetraVolumeBenchOSMesa
+# tetra-bench-<backend> (tetra-bench --backend <backend> execs it): the same sources, rendering
+# with no X server (docs/design.md section 7) in windows of <window_lib> (<define> set), which
+# comes FIRST on the link line so that its GL resolves ahead of VTK's GL libraries; tetra-bench
+# itself never links it, and finds the executable beside itself.
+function(tv_add_headless_bench backend suffix define window_lib)
+  if (NOT TARGET ${window_lib})
+    return ()
+  endif ()
+  set(_lib TetraVolumeBench${suffix})
+  add_library(${_lib} STATIC ${_tv_bench_window_sources})
+  target_compile_definitions(${_lib} PRIVATE ${define})
+  target_link_libraries(${_lib} PUBLIC ${window_lib} TetraVolumeBenchMethods)
+  target_compile_options(${_lib} PRIVATE -Wall -Wextra)
+  add_executable(tetra-bench-${backend} tetra-bench.cxx)
+  target_compile_definitions(tetra-bench-${backend} PRIVATE ${define})
+  target_link_libraries(tetra-bench-${backend} PRIVATE ${window_lib} ${_lib}
     TetraVolumeSortBench ${CMAKE_DL_LIBS})
-  target_compile_options(tetra-bench-osmesa PRIVATE -Wall -Wextra)
-  vtk_module_autoinit(TARGETS TetraVolumeBenchOSMesa tetra-bench-osmesa MODULES ${_tv_bench_vtk})
-  # tetra-bench finds it beside itself.
-  add_dependencies(tetra-bench tetra-bench-osmesa)
-endif ()
-# tetra-bench-egl (tetra-bench --backend egl execs it): the same sources with windows from
-# tvMakeEGLWindow (no X server: a GPU through EGL, else Mesa's surfaceless llvmpipe).
-# TetraVolumeEGL comes FIRST on its link line, as TetraVolumeOSMesa does above.
-if (TARGET TetraVolumeEGL)
-  add_library(TetraVolumeBenchEGL STATIC ${_tv_bench_window_sources})
-  target_compile_definitions(TetraVolumeBenchEGL PRIVATE TV_EGL)
-  target_link_libraries(TetraVolumeBenchEGL PUBLIC TetraVolumeEGL TetraVolumeBenchMethods)
-  target_compile_options(TetraVolumeBenchEGL PRIVATE -Wall -Wextra)
-  add_executable(tetra-bench-egl tetra-bench.cxx)
-  target_compile_definitions(tetra-bench-egl PRIVATE TV_EGL)
-  target_link_libraries(tetra-bench-egl PRIVATE TetraVolumeEGL TetraVolumeBenchEGL
-    TetraVolumeSortBench ${CMAKE_DL_LIBS})
-  target_compile_options(tetra-bench-egl PRIVATE -Wall -Wextra)
-  vtk_module_autoinit(TARGETS TetraVolumeBenchEGL tetra-bench-egl MODULES ${_tv_bench_vtk})
-  add_dependencies(tetra-bench tetra-bench-egl)
-endif ()
+  target_compile_options(tetra-bench-${backend} PRIVATE -Wall -Wextra)
+  vtk_module_autoinit(TARGETS ${_lib} tetra-bench-${backend} MODULES ${_tv_bench_vtk})
+  add_dependencies(tetra-bench tetra-bench-${backend})
+endfunction ()
+# OSMesa (libOSMesa); EGL (a GPU through EGL, else Mesa's surfaceless llvmpipe).
+tv_add_headless_bench(osmesa OSMesa TV_OSMESA TetraVolumeOSMesa)
+tv_add_headless_bench(egl EGL TV_EGL TetraVolumeEGL)
 # TestVisibilitySortInVTKMapper compares VTK's mapper with our sort to the reference (it inits
 # its modules itself).
 if (TARGET TestVisibilitySortInVTKMapper)

@@ -227,6 +227,24 @@ protected:
   }
 };
 
+// A VTK CPU ray-casting mapper (Bunyk's or ZSweep) of the scene's mesh that casts one ray
+// per pixel, always (no adjustment to a desired frame rate), with
+// vtkUnstructuredGridLinearRayIntegrator when `linear`, else the integrator it picks itself.
+template <class Mapper>
+vtkSmartPointer<Mapper> OneRayPerPixel(const BenchContext& ctx, bool linear)
+{
+  auto m = vtkSmartPointer<Mapper>::New();
+  m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
+  m->AutoAdjustSampleDistancesOff();
+  m->SetImageSampleDistance(1.0f);
+  if (linear)
+  {
+    vtkNew<vtkUnstructuredGridLinearRayIntegrator> integrator;
+    m->SetRayIntegrator(integrator);
+  }
+  return m;
+}
+
 class BunykMethod : public VTKVolumeMethod
 {
 public:
@@ -254,17 +272,7 @@ public:
 protected:
   vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string&) override
   {
-    auto m = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
-    m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
-    // One ray per pixel, always (no adjustment to a desired frame rate).
-    m->AutoAdjustSampleDistancesOff();
-    m->SetImageSampleDistance(1.0f);
-    if (this->Linear)
-    {
-      vtkNew<vtkUnstructuredGridLinearRayIntegrator> integrator;
-      m->SetRayIntegrator(integrator);
-    }
-    return m;
+    return OneRayPerPixel<vtkUnstructuredGridVolumeRayCastMapper>(ctx, this->Linear);
   }
   std::string GpuNote() const override
   {
@@ -288,13 +296,7 @@ public:
 protected:
   vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string&) override
   {
-    auto m = vtkSmartPointer<vtkUnstructuredGridVolumeZSweepMapper>::New();
-    m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
-    m->AutoAdjustSampleDistancesOff();
-    m->SetImageSampleDistance(1.0f);
-    vtkNew<vtkUnstructuredGridLinearRayIntegrator> integrator;
-    m->SetRayIntegrator(integrator);
-    return m;
+    return OneRayPerPixel<vtkUnstructuredGridVolumeZSweepMapper>(ctx, true);
   }
   std::string GpuNote() const override
   {

@@ -284,6 +284,16 @@ struct Built
     this->Ok = this->Mesh->Build(g);
   }
   std::string Warnings() const { return Text(this->Messages->Warnings); }
+  /// Whether a warning says `text` (a failure that shows the warnings when none does).
+  ::testing::AssertionResult Warned(const std::string& text) const
+  {
+    if (this->Warnings().find(text) != std::string::npos)
+    {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure()
+      << "no warning says '" << text << "' in: " << this->Warnings();
+  }
   std::string Errors() const { return Text(this->Messages->Errors); }
 };
 
@@ -411,10 +421,8 @@ TEST(RealFileCells, PolyhedraAreSplitFromTheirFaceStreams)
     EXPECT_EQ(rep.FirstNonTetraCell, 0);
     EXPECT_EQ(rep.BadPolyhedra, 0);
     EXPECT_EQ(rep.ConvertedCellKinds, "1 vtkPolyhedron");
-    EXPECT_NE(b.Warnings().find("1 non-tetrahedral 3D cells (first: cell 0) were split into "
-                                "tetrahedra: 1 vtkPolyhedron."),
-      std::string::npos)
-      << b.Warnings();
+    EXPECT_TRUE(b.Warned("1 non-tetrahedral 3D cells (first: cell 0) were split into "
+                         "tetrahedra: 1 vtkPolyhedron."));
     EXPECT_EQ(rep.InvertedTets, 0);
     EXPECT_EQ(rep.NonManifoldFaces, 0);
     const double expected = c.RefVolume * MapDet();
@@ -500,9 +508,7 @@ TEST(RealFileCells, QuadraticAndLagrangeCellsAreSplit)
     const auto& rep = b.Mesh->GetReport();
     EXPECT_EQ(rep.NonTetraCells, 1);
     EXPECT_EQ(rep.ConvertedCellKinds, std::string("1 ") + c.Kind);
-    EXPECT_NE(b.Warnings().find(std::string("were split into tetrahedra: 1 ") + c.Kind),
-      std::string::npos)
-      << b.Warnings();
+    EXPECT_TRUE(b.Warned(std::string("were split into tetrahedra: 1 ") + c.Kind));
     EXPECT_EQ(rep.InvertedTets, 0);
     EXPECT_EQ(rep.NonManifoldFaces, 0);
     // Straight-sided (mid-edge and face nodes at their linear places): the split tiles the
@@ -549,10 +555,8 @@ TEST(RealFileCells, TwoDimensionalCellsInASolidAreDroppedByName)
   EXPECT_EQ(rep.DroppedLowerDimCells, 6);
   EXPECT_EQ(rep.FirstDroppedCell, 0);
   EXPECT_EQ(rep.DroppedCellKinds, "1 vtkVertex, 1 vtkLine, 2 vtkTriangle, 2 vtkQuad");
-  EXPECT_NE(b.Warnings().find("6 cells of dimension < 3 were dropped (first: cell 0); they have "
-                              "no volume: 1 vtkVertex, 1 vtkLine, 2 vtkTriangle, 2 vtkQuad."),
-    std::string::npos)
-    << b.Warnings();
+  EXPECT_TRUE(b.Warned("6 cells of dimension < 3 were dropped (first: cell 0); they have "
+                       "no volume: 1 vtkVertex, 1 vtkLine, 2 vtkTriangle, 2 vtkQuad."));
   EXPECT_NEAR(MeshVolume(b.Mesh), 2.0 * MapDet(), 1e-12);
   auto linear = Linear(pts, VTK_HEXAHEDRON, { hex(0), hex(1) });
   ExpectRenderedLike(g, linear, "hexahedra with 2D cells");
@@ -591,10 +595,8 @@ TEST(RealFileCells, BadFaceStreamsAreDroppedNamingTheCell)
   EXPECT_EQ(rep.BadPolyhedra, 4);
   EXPECT_EQ(rep.FirstBadPolyhedron, 1);
   EXPECT_EQ(rep.NonTetraCells, 1); // the good cube
-  EXPECT_NE(b.Warnings().find("4 VTK_POLYHEDRON cells were dropped (first: cell 1: face 2 "
-                              "refers to point 99, outside [0, 24))"),
-    std::string::npos)
-    << b.Warnings();
+  EXPECT_TRUE(b.Warned("4 VTK_POLYHEDRON cells were dropped (first: cell 1: face 2 "
+                       "refers to point 99, outside [0, 24))"));
   EXPECT_NEAR(MeshVolume(b.Mesh), (1.0 + 1.0 / 6.0) * MapDet(), 1e-12);
 
   // Each reason on its own.
@@ -608,10 +610,8 @@ TEST(RealFileCells, BadFaceStreamsAreDroppedNamingTheCell)
     AddPolyhedron(h, o.first);
     Built bo(h);
     ASSERT_TRUE(bo.Ok) << bo.Errors();
-    EXPECT_NE(bo.Warnings().find("1 VTK_POLYHEDRON cells were dropped (first: cell 1: "),
-      std::string::npos)
-      << bo.Warnings();
-    EXPECT_NE(bo.Warnings().find(o.second), std::string::npos) << bo.Warnings();
+    EXPECT_TRUE(bo.Warned("1 VTK_POLYHEDRON cells were dropped (first: cell 1: "));
+    EXPECT_TRUE(bo.Warned(o.second));
   }
 
   // Nothing usable left: an error naming the cell, not a crash.

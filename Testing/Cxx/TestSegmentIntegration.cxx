@@ -93,6 +93,9 @@ struct Functions
   }
 };
 
+// The scalar range of most of these tests' transfer functions.
+const double UnitRange[2] = { 0.0, 1.0 };
+
 // Each segment { s_f, s_b, l } of `cases` integrated by `tf` against the numeric integral of
 // `f` along it (tvtest::Along, 2000 steps per piece between f's nodes): 1e-11 per channel.
 template <size_t N>
@@ -192,8 +195,7 @@ TEST(SegmentIntegration, SegmentAcrossNodesMatchesFullIntegral)
   Functions f;
   MakeStructured(f);
   vtkNew<vtkTetraTransferFunction> tf;
-  const double range[2] = { 0.0, 1.0 };
-  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, range));
+  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, UnitRange));
   EXPECT_TRUE(tf->GetPiecewiseLinear());
   // Upward and downward in s, across all nodes, within one interval, starting on a node.
   const double cases[][3] = { { 0.05, 0.95, 0.8 }, { 0.95, 0.05, 0.8 }, { 0.58, 0.64, 2.0 },
@@ -232,8 +234,7 @@ TEST(SegmentIntegration, NaNScalarIsTransparent)
   Functions f;
   MakeStructured(f);
   vtkNew<vtkTetraTransferFunction> tf;
-  const double range[2] = { 0.0, 1.0 };
-  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, range));
+  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, UnitRange));
   double a[4];
   tf->IntegrateSegment(std::nan(""), 0.5, 1.0, a);
   for (double v : a)
@@ -254,8 +255,7 @@ TEST(SegmentIntegration, NonLinearTransferFunctionIsSampled)
   f.Opacity->AddPoint(0.0, 0.0, 0.3, 0.0); // midpoint 0.3: not linear between the nodes
   f.Opacity->AddPoint(1.0, 0.8);
   vtkNew<vtkTetraTransferFunction> tf;
-  const double range[2] = { 0.0, 1.0 };
-  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, range));
+  ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, UnitRange));
   EXPECT_FALSE(tf->GetPiecewiseLinear());
   ASSERT_EQ(tf->GetNumberOfNodes(), vtkTetraTransferFunction::FineSamples);
   const auto& S = tf->GetNodeScalars();

@@ -22,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <initializer_list>
 
 namespace
 {
@@ -92,6 +93,23 @@ void MakeConstant(tv::Scene& scene)
   p->SetInterpolationTypeToLinear();
   scene.Property = p;
 }
+// Each case against the reference on the registry's scene `name`, edited by `edit` first
+// when one is given.
+void CheckScene(
+  const char* name, std::initializer_list<Case> cases, void (*edit)(tv::Scene&) = nullptr)
+{
+  tv::Scene scene;
+  std::string error;
+  ASSERT_TRUE(tv::MakeScene(name, scene, error)) << error;
+  if (edit)
+  {
+    edit(scene);
+  }
+  for (const auto& c : cases)
+  {
+    Check(scene, c);
+  }
+}
 } // namespace
 
 class VTKMappersVsReference : public ::testing::Test
@@ -104,45 +122,30 @@ class VTKMappersVsReference : public ::testing::Test
 // hence its wider margins.
 TEST_F(VTKMappersVsReference, Grid16)
 {
-  tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
-  const Case cases[] = {
-    { "grid16", "vtk-projected-tetra", 0.070 }, // measured 0.0475 (+50%)
-    { "grid16", "vtk-bunyk", 0.095 },           // measured 0.0758 (+25%)
-    { "grid16", "vtk-zsweep", 0.089 },          // measured 0.0683 (+30%)
-  };
-  for (const auto& c : cases)
-  {
-    Check(scene, c);
-  }
+  CheckScene("grid16",
+    {
+      { "grid16", "vtk-projected-tetra", 0.070 }, // measured 0.0475 (+50%)
+      { "grid16", "vtk-bunyk", 0.095 },           // measured 0.0758 (+25%)
+      { "grid16", "vtk-zsweep", 0.089 },          // measured 0.0683 (+30%)
+    });
 }
 
 TEST_F(VTKMappersVsReference, BluntFin)
 {
-  tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
-  const Case cases[] = {
-    { "bluntfin", "vtk-projected-tetra", 0.035 }, // measured 0.0153 (x2.3)
-    // Bunyk draws 1.6 times the reference's mean alpha on bluntfin (projected tetra: 0.94).
-    { "bluntfin", "vtk-bunyk", 0.100, 1.59 }, // measured 0.0752 (+33%), alpha ratio 1.59
-  };
-  for (const auto& c : cases)
-  {
-    Check(scene, c);
-  }
+  CheckScene("bluntfin",
+    {
+      { "bluntfin", "vtk-projected-tetra", 0.035 }, // measured 0.0153 (x2.3)
+      // Bunyk draws 1.6 times the reference's mean alpha on bluntfin (projected tetra: 0.94).
+      { "bluntfin", "vtk-bunyk", 0.100, 1.59 }, // measured 0.0752 (+33%), alpha ratio 1.59
+    });
 }
 
 // VTK's ZSweep takes about a minute per frame on bluntfin here (224,874 tets, whatever the
 // image size): its own test, so that its time shows in ctest's report.
 TEST_F(VTKMappersVsReference, ZSweepBluntFin)
 {
-  tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("bluntfin", scene, error)) << error;
   // ZSweep draws 2.1 times the reference's mean alpha on bluntfin.
-  Check(scene, { "bluntfin", "vtk-zsweep", 0.170, 2.08 }); // measured 0.1292 (+31%), ratio 2.08
+  CheckScene("bluntfin", { { "bluntfin", "vtk-zsweep", 0.170, 2.08 } }); // measured 0.1292 (+31%), ratio 2.08
 }
 
 // Constant colour (1, 0.5, 0.25) and opacity 0.4: no integration error, so what is left is the
@@ -151,17 +154,10 @@ TEST_F(VTKMappersVsReference, ZSweepBluntFin)
 // wrong pixels through the middle of the image (max_abs 0.68), ZSweep's a speckle of small ones.
 TEST_F(VTKMappersVsReference, ConstantTransferFunction)
 {
-  tv::Scene scene;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("grid16", scene, error)) << error;
-  MakeConstant(scene);
-  const Case cases[] = {
-    { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0012 .. 0.0059 (x2)
-    { "grid16-constant", "vtk-bunyk", 0.056 },           // measured 0.0419 (+33%)
-    { "grid16-constant", "vtk-zsweep", 0.032 },          // measured 0.0214 (+50%)
-  };
-  for (const auto& c : cases)
-  {
-    Check(scene, c);
-  }
+  CheckScene("grid16",
+    {
+      { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0012 .. 0.0059 (x2)
+      { "grid16-constant", "vtk-bunyk", 0.056 },           // measured 0.0419 (+33%)
+      { "grid16-constant", "vtk-zsweep", 0.032 },          // measured 0.0214 (+50%)
+    }, MakeConstant);
 }

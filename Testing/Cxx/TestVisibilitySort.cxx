@@ -59,19 +59,27 @@ struct EventCounter
 
 using Map = std::function<void(double x[3])>;
 
+// Give `g`, when it has no points yet, empty points, an empty point array "scalar" as its
+// scalars and room for `cells` cells.
+void StartGrid(vtkUnstructuredGrid* g, vtkIdType cells)
+{
+  if (g->GetPoints())
+  {
+    return;
+  }
+  vtkNew<vtkPoints> pts;
+  g->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("scalar");
+  g->GetPointData()->SetScalars(s);
+  g->Allocate(cells);
+}
+
 // Append the tets of b to a (no point merging), b's cells after a's.
 void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nullptr,
   const std::function<bool(const double c[3])>& keep = nullptr)
 {
-  if (!a->GetPoints())
-  {
-    vtkNew<vtkPoints> p;
-    a->SetPoints(p);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("scalar");
-    a->GetPointData()->SetScalars(s);
-    a->Allocate(1024);
-  }
+  StartGrid(a, 1024);
   auto* s = vtkDoubleArray::SafeDownCast(a->GetPointData()->GetScalars());
   const vtkIdType base = a->GetNumberOfPoints();
   for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p)
@@ -116,15 +124,7 @@ void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nul
 // One tet from 4 points, oriented positively.
 void AddTet(vtkUnstructuredGrid* g, const double (*p)[3])
 {
-  if (!g->GetPoints())
-  {
-    vtkNew<vtkPoints> pts;
-    g->SetPoints(pts);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("scalar");
-    g->GetPointData()->SetScalars(s);
-    g->Allocate(16);
-  }
+  StartGrid(g, 16);
   const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
   const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
   const double w[3] = { p[3][0] - p[0][0], p[3][1] - p[0][1], p[3][2] - p[0][2] };
@@ -155,6 +155,14 @@ void SetCamera(vtkCamera* c, double ex, double ey, double ez, double fx, double 
   }
   c->SetParallelProjection(parallel ? 1 : 0);
   c->OrthogonalizeViewUp();
+}
+
+// A perspective camera at (2.5, 1.7, 3.1) looking at the unit block's centre.
+vtkSmartPointer<vtkCamera> CornerCamera()
+{
+  vtkNew<vtkCamera> cam;
+  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  return cam.Get();
 }
 
 // `sort` orders `grid`'s cells for `camera`.
@@ -235,8 +243,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Block(
 TEST(VisibilitySort, CheckerCountsEveryPairOfAReversedOrder)
 {
   auto grid = Block(4, 0, 0, 0, 1);
-  vtkNew<vtkCamera> cam;
-  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  vtkSmartPointer<vtkCamera> cam = CornerCamera();
   vtkNew<vtkMPVOVisibilitySort> sort;
   Watch(sort, grid, cam);
   std::vector<vtkIdType> order = Drain(sort);
@@ -480,8 +487,7 @@ TEST(VisibilitySort, CycleIsDetectedWarnedOnceAndBroken)
 TEST(VisibilitySort, CachesTheOrderAndRebuildsOnChange)
 {
   auto grid = Block(4, 0, 0, 0, 1);
-  vtkNew<vtkCamera> cam;
-  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  vtkSmartPointer<vtkCamera> cam = CornerCamera();
   vtkNew<vtkMPVOVisibilitySort> sort;
   Watch(sort, grid, cam);
   sort->SetMaxCellsReturned(7);

@@ -89,6 +89,17 @@ void ExpectSame(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
     ASSERT_EQ(ma->GetTuple1(c), mb->GetTuple1(c)) << "cell " << c;
   }
 }
+// `w` writes `grid` to `file` in appended mode, raw binary after <AppendedData
+// encoding="raw">; what Write returns.
+template <class Writer>
+int WriteRawAppended(Writer* w, vtkUnstructuredGrid* grid, const std::string& file)
+{
+  w->SetFileName(file.c_str());
+  w->SetInputData(grid);
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  return w->Write();
+}
 } // namespace
 
 TEST(XMLRawAppended, VtuReadsWhateverTheExpat)
@@ -96,11 +107,7 @@ TEST(XMLRawAppended, VtuReadsWhateverTheExpat)
   auto grid = MakeGrid(12);
   const std::string file = TempName("grid.vtu");
   vtkNew<vtkXMLUnstructuredGridWriter> w;
-  w->SetFileName(file.c_str());
-  w->SetInputData(grid);
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff(); // raw binary after <AppendedData encoding="raw">
-  ASSERT_EQ(w->Write(), 1);
+  ASSERT_EQ(WriteRawAppended(w.Get(), grid, file), 1);
 
   vtkNew<vtkTetraXMLUnstructuredGridReader> r;
   r->SetFileName(file.c_str());
@@ -127,15 +134,11 @@ TEST(XMLRawAppended, PvtuPiecesReadWhateverTheExpat)
   auto grid = MakeGrid(10);
   const std::string file = TempName("grid.pvtu");
   vtkNew<vtkXMLPUnstructuredGridWriter> w;
-  w->SetFileName(file.c_str());
-  w->SetInputData(grid);
   // Data set as input (no upstream that splits it), each piece file holds the whole grid.
   w->SetNumberOfPieces(2);
   w->SetStartPiece(0);
   w->SetEndPiece(1);
-  w->SetDataModeToAppended();
-  w->EncodeAppendedDataOff();
-  ASSERT_EQ(w->Write(), 1);
+  ASSERT_EQ(WriteRawAppended(w.Get(), grid, file), 1);
 
   vtkNew<vtkTetraXMLPUnstructuredGridReader> r;
   r->SetFileName(file.c_str());
