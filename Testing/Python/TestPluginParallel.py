@@ -27,45 +27,30 @@ Exit status 0 pass, 1 fail (the script raises).
 import argparse
 import os
 import sys
-import time
 
 from paraview.simple import (ColorBy, CreateRenderView, Delete, GetOpacityTransferFunction,
                              GetColorTransferFunction, LoadPlugin, ProgrammableSource,
                              ResetCamera, SaveScreenshot, Show,
                              XMLPartitionedUnstructuredGridReader, XMLUnstructuredGridReader)
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader as vtkXMLUnstructuredGridReaderVTK
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tvinterleaved  # noqa: E402
+from tvplugintest import check, read_png, run_with_plugin, software_gl  # noqa: E402
 
 SIZE = [200, 200]
 METHODS = ("Ray Cast", "Cell Projection", "CPU Ray Cast", "Auto")
 PARALLEL_METHODS = ("Ray Cast", "Cell Projection")   # without --method
 CPU_RAY_CAST = 3                                      # vtkTetraVolumeMapper::CPURayCast
-SOFTWARE_GL = ("llvmpipe", "softpipe", "swr", "osmesa")
 RMSE_MAX = 0.005
 BAD_MAX = 0.005          # fraction of pixels off by > 2/255
 CPU_RMSE_MAX = 1.0 / 255.0   # the CPU ray caster's window against the exact reference
-T0 = time.time()
 
 
-def check(cond, msg):
-    if not cond:
-        raise AssertionError(msg)
-    print("ok [%5.1f s]: %s" % (time.time() - T0, msg), flush=True)
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    d = img.GetDimensions()
-    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[1], d[0], -1)
-    return a[:, :, :3].astype("float64") / 255.0
 
 
 def png_name(method):
@@ -134,14 +119,8 @@ def render(source, method, path, reference=False):
     Delete(view)
     del view
     if reference:
-        return read_png(path), text + "\nGL: " + caps, ref
-    return read_png(path), text + "\nGL: " + caps
-
-
-def software_gl(text):
-    """Whether the window's OpenGL renderer string names a software rasterizer."""
-    lines = [l for l in text.splitlines() if "OpenGL renderer string" in l]
-    return bool(lines) and any(n in lines[0].lower() for n in SOFTWARE_GL)
+        return read_png(path)[1], text + "\nGL: " + caps, ref
+    return read_png(path)[1], text + "\nGL: " + caps
 
 
 def last_method(text):
@@ -251,7 +230,7 @@ def parallel(args):
         for method in methods:
             out = os.path.join(args.out, "np%d_%s_%s.png" % (ranks, args.source, png_name(method)))
             img, text = render(src, method, out)
-            ref = read_png(os.path.join(d, "serial_%s.png" % png_name(method)))
+            ref = read_png(os.path.join(d, "serial_%s.png" % png_name(method)))[1]
             rmse, bad, diff = compare(img, ref)
             cells = [l.strip() for l in text.splitlines() if "Redistribution" in l or "AfterSplit" in l or "GlobalScalarRange" in l]
             print("np %d %s %s run %d: rmse %.5f, max %.4f, pixels off by > 2/255: %.4f%% (%s)"
@@ -280,12 +259,7 @@ def main():
     p.add_argument("--rmse-max", type=float, default=RMSE_MAX)
     p.add_argument("--bad-max", type=float, default=BAD_MAX)
     args = p.parse_args()
-    LoadPlugin(args.plugin, remote=False, ns=globals())
-    if args.write:
-        write(args)
-    else:
-        parallel(args)
-    print("PASS")
+    run_with_plugin(LoadPlugin, args.plugin, globals(), write if args.write else parallel, args)
 
 
 if __name__ == "__main__":

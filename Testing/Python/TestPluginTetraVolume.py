@@ -29,16 +29,17 @@ Exit status 0 pass, 1 fail (the script raises).
 
 import argparse
 import os
-import time
+import sys
 
 from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction,
                              GetOpacityTransferFunction, Hide, LegacyVTKReader, LoadPlugin,
                              MergeBlocks, PLOT3DReader, Render, ResetCamera, SaveScreenshot,
                              Show, Tetrahedralize, Wavelet)
 from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
-from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tvplugintest import check, read_png, run_with_plugin, software_gl  # noqa: E402
 
 SIZE = [300, 300]
 # Serial against 2 ranks. ParaView's ordered compositing of unstructured volumes
@@ -57,7 +58,6 @@ BASELINE_THRESHOLD = 0.05              # vtkImageDifference thresholded error
 AGREE_MAX = 3.0 / 255.0
 AGREE_BAD = 0.001
 BLEND_MODES = ("Maximum Intensity", "Minimum Intensity", "Average Intensity", "Additive")
-SOFTWARE_GL = ("llvmpipe", "softpipe", "swr", "osmesa")
 
 
 def parse():
@@ -71,23 +71,10 @@ def parse():
     return p.parse_args()
 
 
-T0 = time.time()
 
 
-def check(cond, msg):
-    if not cond:
-        raise AssertionError(msg)
-    print("ok [%5.1f s]: %s" % (time.time() - T0, msg))
 
 
-def read_png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    img = r.GetOutput()
-    d = img.GetDimensions()
-    a = vtk_to_numpy(img.GetPointData().GetScalars()).reshape(d[1], d[0], -1)
-    return r, a[:, :, :3].astype("float64") / 255.0
 
 
 def image_difference(test_png, valid_png):
@@ -161,17 +148,23 @@ def screenshot(view, path, warm=False):
     return read_png(path)[1]
 
 
-def serial(args):
+def show_bluntfin(args):
+    """Blunt Fin as 'Tetra Volume' in a new view with the test's camera, drawn by cell
+    projection with partial pre-integration: its psi table does not depend on the TF, so a
+    colour-map edit costs no table rebuild (the (s_f, s_b, l) table of "Pre-Integrated" would).
+    Returns the view, the source and the representation."""
     view = make_view()
     data = bluntfin(args.data)
     rep = show_tetra(data, view, 0.5)
     set_camera(view)
-
-    # Method / Integration: the proxy's enumerations and the VTK object's state.
-    # Partial pre-integration: its psi table does not depend on the TF, so the colour-map edit
-    # below costs no table rebuild (the (s_f, s_b, l) table of "Pre-Integrated" would).
     rep.Method = "Cell Projection"
     rep.Integration = "Partial Pre-Integrated"
+    return view, data, rep
+
+
+def serial(args):
+    # Method / Integration: the proxy's enumerations and the VTK object's state.
+    view, data, rep = show_bluntfin(args)
     check(rep.Method == "Cell Projection" and rep.Integration == "Partial Pre-Integrated",
           "Method / Integration set on the proxy")
     for prop, bad in (("Method", "Bogus"), ("Integration", "Quadratic")):
@@ -225,11 +218,11 @@ def serial(args):
     check(lit > 0.15, "a grid of voxels renders (%.3f of the image)" % lit)
 
 
-def software_gl(view):
+def view_software_gl(view):
     caps = view.GetRenderWindow().ReportCapabilities() or ""
     lines = [l for l in caps.splitlines() if "OpenGL renderer string" in l]
     print(lines[0] if lines else "no OpenGL renderer string")
-    return bool(lines) and any(n in lines[0].lower() for n in SOFTWARE_GL)
+    return software_gl(caps)
 
 
 def cpu_and_auto(view, rep, obj, args, projected):
@@ -260,7 +253,7 @@ def cpu_and_auto(view, rep, obj, args, projected):
     text = str(obj)
     reason = [l.strip() for l in text.splitlines() if "LastFallbackReason:" in l]
     print("Auto:", [l.strip() for l in text.splitlines() if "LastMethod:" in l], reason)
-    if software_gl(view):
+    if view_software_gl(view):
         check("LastMethod: 3" in text and "software rasterizer" in text,
               "Auto on a software GL draws with the CPU ray caster (%s)"
               % (reason[0] if reason else "no reason"))
@@ -305,12 +298,7 @@ def blend_modes(view, rep, obj, args, composite):
 def parallel(args):
     ranks = vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()
     check(ranks >= 2, "running on %d ranks" % ranks)
-    view = make_view()
-    data = bluntfin(args.data)
-    rep = show_tetra(data, view, 0.5)
-    set_camera(view)
-    rep.Method = "Cell Projection"
-    rep.Integration = "Partial Pre-Integrated"
+    view, _, rep = show_bluntfin(args)
     edit_colour_map(0.5)
     img = screenshot(view, args.out)
     _, ref = read_png(args.reference)
@@ -354,12 +342,7 @@ def main():
         autoload(args)
         print("PASS")
         return
-    LoadPlugin(args.plugin, remote=False, ns=globals())
-    if args.parallel:
-        parallel(args)
-    else:
-        serial(args)
-    print("PASS")
+    run_with_plugin(LoadPlugin, args.plugin, globals(), parallel if args.parallel else serial, args)
 
 
 if __name__ == "__main__":
