@@ -102,22 +102,13 @@ TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
   tv::CPURayCaster rc;
   std::string err;
   ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
-  IrregularRays rays(mesh, rng);
-  int n = 0;
-  for (int r = 0; r < 600; ++r)
-  {
-    double o[3], d[3];
-    if (!rays.Make(r, o, d))
-    {
-      continue;
-    }
+  IrregularRays(mesh, rng).ForEach(600, [&](double* o, double* d, const std::string& what) {
     KSegments segs;
     double rgba[4];
-    const std::string what = "ray " + std::to_string(n++);
     ASSERT_TRUE(rc.TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
     EXPECT_NEAR(Length(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
     CheckWalk(mesh, segs, o, d, false, what, FloatWalk);
-  }
+  });
 }
 
 TEST(CPURayCaster, ReentersNonConvexMeshes)

@@ -150,19 +150,12 @@ TEST(ReferenceWalk, IrregularMeshRaysThroughVertices)
   std::mt19937 rng(29);
   RefSetup st(DelaunayCube(rng));
   ASSERT_GT(st.Mesh->GetNumberOfTets(), 1000);
-  IrregularRays rays(st.Mesh, rng);
-  int n = 0;
-  for (int r = 0; r < 600; ++r)
-  {
-    double o[3], d[3];
-    if (!rays.Make(r, o, d))
-      continue;
+  IrregularRays(st.Mesh, rng).ForEach(600, [&](double* o, double* d, const std::string& what) {
     // The whole line: from far before to far after.
     Segments segs;
     double rgba[4];
-    const std::string what = "ray " + std::to_string(n++);
     ASSERT_TRUE(st.Ref->TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
     EXPECT_NEAR(Length(segs, d), BruteForceLength(st.Mesh, o, d), 1e-9) << what;
     CheckWalk(st.Mesh, segs, o, d, false, what);
-  }
+  });
 }

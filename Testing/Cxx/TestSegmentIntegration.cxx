@@ -126,6 +126,12 @@ void MakeStructured(Functions& f)
   f.Opacity->AddPoint(0.62, 0.1);
   f.Opacity->AddPoint(0.9, 0.6);
 }
+
+// Functions made by MakeStructured.
+struct StructuredFunctions : Functions
+{
+  StructuredFunctions() { MakeStructured(*this); }
+};
 } // namespace
 
 TEST(SegmentIntegration, PsiMatchesAdaptiveQuadrature)
@@ -192,8 +198,7 @@ TEST(SegmentIntegration, ConstantPieceIsClosedForm)
 
 TEST(SegmentIntegration, SegmentAcrossNodesMatchesFullIntegral)
 {
-  Functions f;
-  MakeStructured(f);
+  StructuredFunctions f;
   vtkNew<vtkTetraTransferFunction> tf;
   ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, UnitRange));
   EXPECT_TRUE(tf->GetPiecewiseLinear());
@@ -208,8 +213,7 @@ TEST(SegmentIntegration, ClampingBeyondTheNodes)
 {
   for (int clamp = 0; clamp < 2; ++clamp)
   {
-    Functions f;
-    MakeStructured(f);
+    StructuredFunctions f;
     f.Opacity->RemovePoint(0.1);
     f.Opacity->AddPoint(0.1, 0.2); // a step at both ends when not clamping
     f.Opacity->SetClamping(clamp);
@@ -231,8 +235,7 @@ TEST(SegmentIntegration, ClampingBeyondTheNodes)
 
 TEST(SegmentIntegration, NaNScalarIsTransparent)
 {
-  Functions f;
-  MakeStructured(f);
+  StructuredFunctions f;
   vtkNew<vtkTetraTransferFunction> tf;
   ASSERT_TRUE(tf->Build(f.Color, f.Opacity, f.Unit, UnitRange));
   double a[4];

@@ -433,6 +433,23 @@ public:
     return true;
   }
 
+  /// f(o, d, what) for each of rays 0 .. count - 1 that Make does not skip, `what` naming it
+  /// ("ray N", N counting the rays made); stops after a fatal failure.
+  template <class F>
+  void ForEach(int count, F f)
+  {
+    int n = 0;
+    for (int r = 0; r < count && !::testing::Test::HasFatalFailure(); ++r)
+    {
+      double o[3], d[3];
+      if (!this->Make(r, o, d))
+      {
+        continue;
+      }
+      f(o, d, "ray " + std::to_string(n++));
+    }
+  }
+
 private:
   const vtkTetraMesh* Mesh;
   std::mt19937& Rng;
