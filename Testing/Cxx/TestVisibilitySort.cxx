@@ -97,17 +97,8 @@ void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nul
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < b->GetNumberOfCells(); ++c)
   {
-    b->GetCellPoints(c, ids);
-    double cen[3] = { 0, 0, 0 };
-    for (vtkIdType k = 0; k < 4; ++k)
-    {
-      double x[3];
-      b->GetPoint(ids->GetId(k), x);
-      for (int i = 0; i < 3; ++i)
-      {
-        cen[i] += 0.25 * x[i];
-      }
-    }
+    double cen[3];
+    tv::TetCentroid(b, c, ids, cen);
     if (keep && !keep(cen))
     {
       continue;

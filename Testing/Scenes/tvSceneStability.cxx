@@ -167,15 +167,8 @@ bool BuildCavity(Scene& s, std::string&)
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < full->GetNumberOfCells(); ++c)
   {
-    full->GetCellPoints(c, ids);
-    double ctr[3] = { 0, 0, 0 };
-    for (int k = 0; k < 4; ++k)
-    {
-      double x[3];
-      full->GetPoint(ids->GetId(k), x);
-      for (int j = 0; j < 3; ++j)
-        ctr[j] += 0.25 * x[j];
-    }
+    double ctr[3];
+    TetCentroid(full, c, ids, ctr);
     const double dx = ctr[0] - 0.5, dy = ctr[1] - 0.5, dz = ctr[2] - 0.62;
     const bool hole = dx * dx + dy * dy + dz * dz < 0.2 * 0.2;
     const bool slot = ctr[0] > 0.42 && ctr[0] < 0.58 && ctr[1] < 0.75 && ctr[2] < 0.4;

@@ -13,6 +13,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
@@ -151,6 +152,21 @@ std::string CacheDir()
 std::string DataFile(const std::string& relative)
 {
   return DataDir() + "/" + relative;
+}
+
+void TetCentroid(vtkUnstructuredGrid* grid, vtkIdType cell, vtkIdList* ids, double c[3])
+{
+  grid->GetCellPoints(cell, ids);
+  c[0] = c[1] = c[2] = 0.0;
+  for (int k = 0; k < 4; ++k)
+  {
+    double x[3];
+    grid->GetPoint(ids->GetId(k), x);
+    for (int j = 0; j < 3; ++j)
+    {
+      c[j] += 0.25 * x[j];
+    }
+  }
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n)

@@ -26,6 +26,7 @@ class vtkDataSet;
 class vtkDataArray;
 class vtkPlaneCollection;
 class vtkTetraMesh;
+class vtkIdList;
 class vtkUnstructuredGrid;
 class vtkVolumeProperty;
 
@@ -133,6 +134,10 @@ std::string DataFile(const std::string& relative);
 
 /// Structured grids: (n+1)^3 points over [0,1]^3 with the analytic field, 6 tets per cube.
 vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n);
+
+/// The centroid c of tet `cell` of `grid` (the mean of its first 4 points); its point ids in
+/// `ids`.
+void TetCentroid(vtkUnstructuredGrid* grid, vtkIdType cell, vtkIdList* ids, double c[3]);
 
 /// A scene builder: fills the grid, array and property of a scene (see tvSceneBuilders.h).
 using SceneBuilder = bool (*)(Scene&, std::string&);
