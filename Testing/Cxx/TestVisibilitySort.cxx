@@ -59,19 +59,27 @@ struct EventCounter
 
 using Map = std::function<void(double x[3])>;
 
+// Give `g`, when it has no points yet, empty points, an empty point array "scalar" as its
+// scalars and room for `cells` cells.
+void StartGrid(vtkUnstructuredGrid* g, vtkIdType cells)
+{
+  if (g->GetPoints())
+  {
+    return;
+  }
+  vtkNew<vtkPoints> pts;
+  g->SetPoints(pts);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("scalar");
+  g->GetPointData()->SetScalars(s);
+  g->Allocate(cells);
+}
+
 // Append the tets of b to a (no point merging), b's cells after a's.
 void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nullptr,
   const std::function<bool(const double c[3])>& keep = nullptr)
 {
-  if (!a->GetPoints())
-  {
-    vtkNew<vtkPoints> p;
-    a->SetPoints(p);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("scalar");
-    a->GetPointData()->SetScalars(s);
-    a->Allocate(1024);
-  }
+  StartGrid(a, 1024);
   auto* s = vtkDoubleArray::SafeDownCast(a->GetPointData()->GetScalars());
   const vtkIdType base = a->GetNumberOfPoints();
   for (vtkIdType p = 0; p < b->GetNumberOfPoints(); ++p)
@@ -89,17 +97,8 @@ void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nul
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < b->GetNumberOfCells(); ++c)
   {
-    b->GetCellPoints(c, ids);
-    double cen[3] = { 0, 0, 0 };
-    for (vtkIdType k = 0; k < 4; ++k)
-    {
-      double x[3];
-      b->GetPoint(ids->GetId(k), x);
-      for (int i = 0; i < 3; ++i)
-      {
-        cen[i] += 0.25 * x[i];
-      }
-    }
+    double cen[3];
+    tv::TetCentroid(b, c, ids, cen);
     if (keep && !keep(cen))
     {
       continue;
@@ -116,15 +115,7 @@ void Append(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const Map& map = nul
 // One tet from 4 points, oriented positively.
 void AddTet(vtkUnstructuredGrid* g, const double (*p)[3])
 {
-  if (!g->GetPoints())
-  {
-    vtkNew<vtkPoints> pts;
-    g->SetPoints(pts);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("scalar");
-    g->GetPointData()->SetScalars(s);
-    g->Allocate(16);
-  }
+  StartGrid(g, 16);
   const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
   const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
   const double w[3] = { p[3][0] - p[0][0], p[3][1] - p[0][1], p[3][2] - p[0][2] };
@@ -157,6 +148,29 @@ void SetCamera(vtkCamera* c, double ex, double ey, double ez, double fx, double 
   c->OrthogonalizeViewUp();
 }
 
+// A perspective camera at (2.5, 1.7, 3.1) looking at the unit block's centre.
+vtkSmartPointer<vtkCamera> CornerCamera()
+{
+  vtkNew<vtkCamera> cam;
+  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  return cam.Get();
+}
+
+// `sort` orders `grid`'s cells for `camera`.
+void Watch(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
+{
+  sort->SetInput(grid);
+  sort->SetCamera(camera);
+}
+
+// `checker` checks orders of `grid` (in world space by `model`, when given) seen by `camera`.
+void Watch(tv::VisibilityOrderChecker& checker, vtkUnstructuredGrid* grid, vtkCamera* camera,
+  vtkMatrix4x4* model = nullptr)
+{
+  checker.SetGrid(grid, model);
+  checker.SetCamera(camera);
+}
+
 // The order a vtkVisibilitySort hands out, through its batches.
 std::vector<vtkIdType> Drain(vtkVisibilitySort* sort, int* largestBatch = nullptr)
 {
@@ -182,10 +196,8 @@ std::vector<vtkIdType> Drain(vtkVisibilitySort* sort, int* largestBatch = nullpt
 tv::OrderCheck CheckSort(vtkVisibilitySort* sort, vtkUnstructuredGrid* grid, vtkCamera* camera)
 {
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid);
-  checker.SetCamera(camera);
-  sort->SetInput(grid);
-  sort->SetCamera(camera);
+  Watch(checker, grid, camera);
+  Watch(sort, grid, camera);
   sort->SetDirectionToBackToFront();
   tv::OrderCheck btf = checker.Check(Drain(sort), true);
   sort->SetDirectionToFrontToBack();
@@ -222,15 +234,12 @@ vtkSmartPointer<vtkUnstructuredGrid> Block(
 TEST(VisibilitySort, CheckerCountsEveryPairOfAReversedOrder)
 {
   auto grid = Block(4, 0, 0, 0, 1);
-  vtkNew<vtkCamera> cam;
-  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  vtkSmartPointer<vtkCamera> cam = CornerCamera();
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   std::vector<vtkIdType> order = Drain(sort);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid);
-  checker.SetCamera(cam);
+  Watch(checker, grid, cam);
   tv::OrderCheck good = checker.Check(order, true);
   ASSERT_TRUE(good.Checked);
   EXPECT_GT(good.OverlappingPairs, 2 * grid->GetNumberOfCells());
@@ -451,8 +460,7 @@ TEST(VisibilitySort, CycleIsDetectedWarnedOnceAndBroken)
     // The sticks alone: the checker sees the three pairs of the cycle.
     auto sticks = CyclicSticks(false);
     tv::VisibilityOrderChecker alone;
-    alone.SetGrid(sticks);
-    alone.SetCamera(cam);
+    Watch(alone, sticks, cam);
     EXPECT_EQ(alone.Check({ 0, 1, 2 }, true).OverlappingPairs, 3);
     int64_t best = 10;
     const std::vector<vtkIdType> perms[] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
@@ -470,11 +478,9 @@ TEST(VisibilitySort, CycleIsDetectedWarnedOnceAndBroken)
 TEST(VisibilitySort, CachesTheOrderAndRebuildsOnChange)
 {
   auto grid = Block(4, 0, 0, 0, 1);
-  vtkNew<vtkCamera> cam;
-  SetCamera(cam, 2.5, 1.7, 3.1, 0.5, 0.5, 0.5, false);
+  vtkSmartPointer<vtkCamera> cam = CornerCamera();
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetMaxCellsReturned(7);
   int largest = 0;
   std::vector<vtkIdType> a = Drain(sort, &largest);
@@ -518,18 +524,15 @@ TEST(VisibilitySort, ModelTransformIsHonoured)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 5.0, 3.0, 4.0, 2.0, 0.5, 0.5, false);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetModelTransform(m);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(grid, m);
-  checker.SetCamera(cam);
+  Watch(checker, grid, cam, m);
   tv::OrderCheck r = checker.Check(Drain(sort), true);
   EXPECT_GT(r.OverlappingPairs, 0);
   EXPECT_EQ(r.Violations, 0);
   tv::VisibilityOrderChecker untransformed;
-  untransformed.SetGrid(grid);
-  untransformed.SetCamera(cam);
+  Watch(untransformed, grid, cam);
   EXPECT_GT(untransformed.Check(sort->GetOrder(), true).Violations, 0)
     << "the transform changes the order";
 }
@@ -545,14 +548,12 @@ TEST(VisibilitySort, NonTetrahedraAreRefusedLowerDimensionalCellsSkipped)
   vtkNew<vtkCamera> cam;
   SetCamera(cam, 2.5, 1.7, 3.1, 1.0, 0.5, 0.5, false);
   vtkNew<vtkXMPVOVisibilitySort> sort;
-  sort->SetInput(mixed);
-  sort->SetCamera(cam);
+  Watch(sort, mixed, cam);
   std::vector<vtkIdType> order = Drain(sort);
   ASSERT_EQ(static_cast<vtkIdType>(order.size()), mixed->GetNumberOfCells() - 1);
   EXPECT_EQ(std::set<vtkIdType>(order.begin(), order.end()).count(48), 0u);
   tv::VisibilityOrderChecker checker;
-  checker.SetGrid(mixed);
-  checker.SetCamera(cam);
+  Watch(checker, mixed, cam);
   EXPECT_EQ(checker.Check(order, true).Violations, 0);
   EXPECT_EQ(checker.Check(order, true).Missing, 0);
 
@@ -656,8 +657,7 @@ TEST(VisibilitySort, LeadBatchesAreBounded)
   SetCamera(cam, 0.5, 0.5, 3.0, 0.5, 0.5, 6.0, false); // looking away from the block
   cam->SetClippingRange(0.1, 10.0);
   vtkNew<vtkMPVOVisibilitySort> sort;
-  sort->SetInput(grid);
-  sort->SetCamera(cam);
+  Watch(sort, grid, cam);
   sort->SetMaxCellsReturned(50);
   sort->InitTraversal();
   std::vector<vtkIdType> sizes;
