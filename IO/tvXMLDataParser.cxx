@@ -11,7 +11,8 @@ vtkStandardNewMacro(XMLDataParser);
 
 XMLDataParser::SetReparseDeferral XMLDataParser::FindSetReparseDeferral()
 {
-  static const SetReparseDeferral set = []() -> SetReparseDeferral {
+  static const SetReparseDeferral set = []() -> SetReparseDeferral
+  {
     // The expat that VTK's XML parser module linked (loaded before any reader runs); the
     // global scope may not hold it when VTK was loaded by Python or a plugin.
     void* expat = dlopen("libexpat.so.1", RTLD_NOW | RTLD_NOLOAD);

@@ -90,10 +90,12 @@ bool SplitBlock(vtkDataSet* in, vtkUnstructuredGrid* out)
   vtkCellData* ocd = out->GetCellData();
   ocd->CopyAllocate(icd, 6 * hexes);
   // Kuhn's 6 tets: corner 0 = (0,0,0), corner 7 = (1,1,1), paths along axis orders.
-  static const int order[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
-    { 2, 0, 1 }, { 2, 1, 0 } };
-  auto pid = [&](int i, int j, int k) {
-    return static_cast<vtkIdType>(i) + dims[0] * (static_cast<vtkIdType>(j) + static_cast<vtkIdType>(dims[1]) * k);
+  static const int order[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+    { 2, 1, 0 } };
+  auto pid = [&](int i, int j, int k)
+  {
+    return static_cast<vtkIdType>(i) +
+      dims[0] * (static_cast<vtkIdType>(j) + static_cast<vtkIdType>(dims[1]) * k);
   };
   vtkIdType outCell = 0;
   for (int k = 0; k < cz; ++k)
@@ -169,8 +171,8 @@ int vtkStructuredToTetrahedra::RequestData(
     vtkNew<vtkUnstructuredGrid> piece;
     if (!SplitBlock(ds, piece))
     {
-      vtkErrorMacro("Block " << blocks << " is a " << ds->GetClassName()
-                             << ", not a structured grid.");
+      vtkErrorMacro(
+        "Block " << blocks << " is a " << ds->GetClassName() << ", not a structured grid.");
       return 0;
     }
     append->AddInputData(piece);

@@ -325,9 +325,8 @@ NodeRange ReadNodes(const std::string& path, vtkUnstructuredGrid* grid, vtkObjec
   }
   if (node.Next())
   {
-    vtkWarningWithObjectMacro(self, << node.Path << ": line " << node.Line
-                                    << ": values after the " << np
-                                    << " points announced in the header are ignored.");
+    vtkWarningWithObjectMacro(self, << node.Path << ": line " << node.Line << ": values after the "
+                                    << np << " points announced in the header are ignored.");
   }
   grid->SetPoints(pts);
   AddAttributes(
@@ -342,8 +341,8 @@ NodeRange ReadNodes(const std::string& path, vtkUnstructuredGrid* grid, vtkObjec
 }
 
 /// Read the open .ele file into the tets and cell data of `grid` (throws ParseError).
-void ReadElements(TetGenFile& ele, const NodeRange& nodes, vtkUnstructuredGrid* grid,
-  vtkObject* self)
+void ReadElements(
+  TetGenFile& ele, const NodeRange& nodes, vtkUnstructuredGrid* grid, vtkObject* self)
 {
   ele.Require("the header <#tetrahedra> <nodes per tetrahedron> <#region attributes>");
   if (ele.Tokens.size() > 3)
@@ -378,7 +377,7 @@ void ReadElements(TetGenFile& ele, const NodeRange& nodes, vtkUnstructuredGrid* 
         ele.FailHere("node index " + std::to_string(v) + " of tetrahedron " +
           std::to_string(t + tbase) + " is out of range: expected " + std::to_string(nodes.Base) +
           " to " + std::to_string(nodes.Base + nodes.Count - 1) + " (the points of " + nodes.Path +
-        ")");
+          ")");
       }
       if (k < 4)
       {
@@ -393,14 +392,13 @@ void ReadElements(TetGenFile& ele, const NodeRange& nodes, vtkUnstructuredGrid* 
   }
   if (ele.Next())
   {
-    vtkWarningWithObjectMacro(self, << ele.Path << ": line " << ele.Line
-                                    << ": values after the " << nt
-                                    << " tetrahedra announced in the header are ignored.");
+    vtkWarningWithObjectMacro(self, << ele.Path << ": line " << ele.Line << ": values after the "
+                                    << nt << " tetrahedra announced in the header are ignored.");
   }
   if (nc == 10)
   {
-    vtkWarningWithObjectMacro(self, << ele.Path
-      << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
+    vtkWarningWithObjectMacro(
+      self, << ele.Path << ": 10-node (second-order) tetrahedra: only the 4 corners are kept.");
   }
   grid->SetCells(VTK_TETRA, cells);
   AddAttributes(
@@ -437,9 +435,9 @@ void ReadFaceList(TetGenFile& face, const NodeRange& nodes, vtkUnstructuredGrid*
       const long long v = face.Int(static_cast<size_t>(1 + k), "(node index)");
       if (v < nodes.Base || v >= nodes.Base + nodes.Count)
       {
-        face.FailHere("node index " + std::to_string(v) + " of face " +
-          std::to_string(f + fbase) + " is out of range: expected " + std::to_string(nodes.Base) +
-          " to " + std::to_string(nodes.Base + nodes.Count - 1));
+        face.FailHere("node index " + std::to_string(v) + " of face " + std::to_string(f + fbase) +
+          " is out of range: expected " + std::to_string(nodes.Base) + " to " +
+          std::to_string(nodes.Base + nodes.Count - 1));
       }
       ids[k] = static_cast<vtkIdType>(v - nodes.Base);
     }

@@ -100,7 +100,8 @@ bool CheckPoints(vtkPointSet* input, std::string& error)
   {
     if (!(bounds[2 * a + 1] > bounds[2 * a]))
     {
-      msg << "The points have no extent along " << "xyz"[a] << ": they enclose no volume.";
+      msg << "The points have no extent along "
+          << "xyz"[a] << ": they enclose no volume.";
       error = msg.str();
       return false;
     }

@@ -199,8 +199,9 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
   const auto carrays = Attributes(input->GetCellData(), "cell_arrays:", ccomment, nca);
 
   // The file base + ext with its comments and header, or nullptr with the error reported.
-  auto open = [&](const char* ext, const std::string& comment, int attributes,
-                const std::string& header) {
+  auto open =
+    [&](const char* ext, const std::string& comment, int attributes, const std::string& header)
+  {
     File f = OpenForWriting(base + ext, comment, attributes, header);
     if (!f)
     {
@@ -209,7 +210,8 @@ bool vtkTetGenWriter::WriteData(vtkUnstructuredGrid* input)
     return f;
   };
   // Whether all of base + ext was written; the error reported when not.
-  auto written = [&](const File& f, const char* ext) {
+  auto written = [&](const File& f, const char* ext)
+  {
     if (std::ferror(f.get()))
     {
       vtkErrorMacro("Error writing " << base << ext << ".");

@@ -13,7 +13,8 @@
 #include "vtkTetraVolumeIOModule.h" // export macro
 #include "vtkXMLPUnstructuredGridReader.h"
 
-class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLPUnstructuredGridReader : public vtkXMLPUnstructuredGridReader
+class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLPUnstructuredGridReader
+  : public vtkXMLPUnstructuredGridReader
 {
 public:
   static vtkTetraXMLPUnstructuredGridReader* New();

@@ -24,7 +24,8 @@
 #include "vtkTetraVolumeIOModule.h" // export macro
 #include "vtkXMLUnstructuredGridReader.h"
 
-class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLUnstructuredGridReader : public vtkXMLUnstructuredGridReader
+class VTKTETRAVOLUMEIO_EXPORT vtkTetraXMLUnstructuredGridReader
+  : public vtkXMLUnstructuredGridReader
 {
 public:
   static vtkTetraXMLUnstructuredGridReader* New();

@@ -56,3 +56,12 @@ include(Downstream/DownstreamTest.cmake)
 # Layout rule: Rendering/Core and IO include nothing from GL, Rendering/OpenGL or Module.
 add_test(NAME Layout.CoreAndIOAreGLFree
   COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_SOURCE_DIR} -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckGLFree.cmake")
+
+# Formatting rule: every C++ file as clang-format leaves it with .clang-format (VTK's style).
+# Checked with clang-format 14 (Debian 12's): other versions format some constructs
+# differently, so without it the test reports itself skipped. `./run format` applies it.
+find_program(TETRAVOLUME_CLANG_FORMAT NAMES clang-format-14)
+add_test(NAME Layout.Formatted
+  COMMAND "${CMAKE_COMMAND}" -DROOT=${CMAKE_SOURCE_DIR}
+    "-DCLANG_FORMAT=${TETRAVOLUME_CLANG_FORMAT}" -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckFormat.cmake")
+set_tests_properties(Layout.Formatted PROPERTIES SKIP_REGULAR_EXPRESSION "CheckFormat: skipped")

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraVolumeRepresentation.h"
 
+#include "tvPlaneSplit.h"
+#include "tvPrintFields.h"
+#include "tvScalarRangeOverride.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkCommunicator.h"
@@ -14,18 +17,15 @@
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
+#include "vtkPartitionedDataSet.h"
 #include "vtkPointData.h"
 #include "vtkRedistributeDataSetFilter.h"
 #include "vtkStaticCleanUnstructuredGrid.h"
 #include "vtkTetraVolumeMapper.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkPVLODVolume.h"
-#include "vtkPartitionedDataSet.h"
-#include "tvPlaneSplit.h"
-#include "tvPrintFields.h"
-#include "tvScalarRangeOverride.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
@@ -37,14 +37,14 @@
 // The properties' values pass to vtkTetraVolumeMapper unchanged: Method 0 Auto, 1 Ray Cast,
 // 2 Cell Projection, 3 CPU Ray Cast (vtkTetraVolumeMapper::Methods); Integration 0..4
 // (vtkTetraGPUVolumeMapper::IntegrationModes); BlendMode 0..4 (vtkVolumeMapper::BlendModes).
-static_assert(int(vtkTetraVolumeRepresentation::METHOD_CPU_RAY_CAST) ==
-    int(vtkTetraVolumeMapper::CPURayCast),
+static_assert(
+  int(vtkTetraVolumeRepresentation::METHOD_CPU_RAY_CAST) == int(vtkTetraVolumeMapper::CPURayCast),
   "Method values are vtkTetraVolumeMapper::Methods");
-static_assert(int(vtkTetraVolumeRepresentation::INTEGRATION_EXACT) ==
-    int(vtkTetraGPUVolumeMapper::Exact),
+static_assert(
+  int(vtkTetraVolumeRepresentation::INTEGRATION_EXACT) == int(vtkTetraGPUVolumeMapper::Exact),
   "Integration values are vtkTetraGPUVolumeMapper::IntegrationModes");
-static_assert(int(vtkTetraVolumeRepresentation::BLEND_ADDITIVE) ==
-    int(vtkVolumeMapper::ADDITIVE_BLEND),
+static_assert(
+  int(vtkTetraVolumeRepresentation::BLEND_ADDITIVE) == int(vtkVolumeMapper::ADDITIVE_BLEND),
   "BlendMode values are vtkVolumeMapper::BlendModes");
 
 vtkStandardNewMacro(vtkTetraVolumeRepresentation);
@@ -195,7 +195,10 @@ public:
 
 protected:
 #if TV_CONFORMING_SPLIT
-  vtkTetraSplitRedistribute() { this->SetBoundaryMode(ASSIGN_TO_ONE_REGION); }
+  vtkTetraSplitRedistribute()
+  {
+    this->SetBoundaryMode(ASSIGN_TO_ONE_REGION);
+  }
 
   vtkSmartPointer<vtkPartitionedDataSet> SplitDataSet(
     vtkDataSet* dataset, const std::vector<vtkBoundingBox>& cuts) override
@@ -212,8 +215,7 @@ protected:
     {
       // Not expected (the input is tetrahedralized first); the cells then go whole, and
       // the seams are those of ASSIGN_TO_ONE_REGION. Local only: the exchange is unchanged.
-      vtkErrorMacro("the split at the kd-tree planes failed: " << why
-                                                               << "; cells assigned whole.");
+      vtkErrorMacro("the split at the kd-tree planes failed: " << why << "; cells assigned whole.");
       this->CellsAfterSplit = grid->GetNumberOfCells();
       return this->Superclass::SplitDataSet(dataset, cuts);
     }
@@ -221,7 +223,10 @@ protected:
     return this->Superclass::SplitDataSet(split, cuts);
   }
 #else
-  vtkTetraSplitRedistribute() { this->SetBoundaryMode(SPLIT_BOUNDARY_CELLS); }
+  vtkTetraSplitRedistribute()
+  {
+    this->SetBoundaryMode(SPLIT_BOUNDARY_CELLS);
+  }
 #endif
 
 private:
@@ -248,8 +253,8 @@ vtkSmartPointer<vtkUnstructuredGrid> Tetrahedra(vtkUnstructuredGrid* grid)
 }
 
 /// The global bounds of the pieces (collective; min and -max, as AllReduce MIN_OP gives).
-void ReduceBounds(vtkMultiProcessController* controller, vtkUnstructuredGrid* piece,
-  double global[6])
+void ReduceBounds(
+  vtkMultiProcessController* controller, vtkUnstructuredGrid* piece, double global[6])
 {
   double local[6] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX,
     VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
@@ -322,8 +327,8 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   const int ranks = controller->GetNumberOfProcesses();
   const int rank = controller->GetLocalProcessId();
 
-  auto clean = Tetrahedra(CleanGrid(
-    vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0))));
+  auto clean = Tetrahedra(
+    CleanGrid(vtkUnstructuredGrid::SafeDownCast(this->Preprocessor->GetOutputDataObject(0))));
   this->CellsBeforeRedistribution = clean->GetNumberOfCells();
   // The whole data's range of the rendered array: every rank samples the transfer function
   // over it, as a serial render of the whole data does (collective).
@@ -373,8 +378,8 @@ void vtkTetraVolumeRepresentation::RedistributeForOrderedCompositing()
   merge->RemoveUnusedPointsOn();
   // (Tetrahedra: what SPLIT_BOUNDARY_CELLS leaves where the conforming split is not hooked in;
   // the split's output is tetrahedra already.)
-  merge->SetInputData(Tetrahedra(
-    CleanGrid(vtkUnstructuredGrid::SafeDownCast(redistribute->GetOutputDataObject(0)))));
+  merge->SetInputData(
+    Tetrahedra(CleanGrid(vtkUnstructuredGrid::SafeDownCast(redistribute->GetOutputDataObject(0)))));
   merge->Update();
   this->DistributedPiece = CleanGrid(merge->GetOutput());
   this->CellsAfterRedistribution = this->DistributedPiece->GetNumberOfCells();
@@ -417,9 +422,8 @@ int vtkTetraVolumeRepresentation::ProcessViewRequest(
   {
     return 0;
   }
-  vtkDataObject* piece = this->DistributedPiece
-    ? this->DistributedPiece.Get()
-    : this->Preprocessor->GetOutputDataObject(0);
+  vtkDataObject* piece = this->DistributedPiece ? this->DistributedPiece.Get()
+                                                : this->Preprocessor->GetOutputDataObject(0);
   outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
   // Our piece, already in kd-tree order, and this rank's box as the bounds the view orders
   // the ranks by (ParaView 5.11 reads the geometry bounds for USE_BOUNDS_FOR_REDISTRIBUTION,
@@ -455,9 +459,8 @@ void vtkTetraVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
     "BlendMode", this->BlendMode);
   // What the mapper drew the last frame with (vtkTetraVolumeMapper::Methods) and why.
   tv::PrintFields(os, indent, "LastMethod", this->TetraMapper->GetLastMethod(),
-    "LastFallbackReason", this->TetraMapper->GetLastFallbackReason(),
-    "CellsBeforeRedistribution", this->CellsBeforeRedistribution,
-    "CellsAfterSplit", this->CellsAfterSplit,
+    "LastFallbackReason", this->TetraMapper->GetLastFallbackReason(), "CellsBeforeRedistribution",
+    this->CellsBeforeRedistribution, "CellsAfterSplit", this->CellsAfterSplit,
     "CellsAfterRedistribution", this->CellsAfterRedistribution);
   os << indent << "GlobalScalarRange: ";
   if (this->GlobalScalarRangeValid)

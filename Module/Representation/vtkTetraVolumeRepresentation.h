@@ -36,10 +36,10 @@
 #ifndef vtkTetraVolumeRepresentation_h
 #define vtkTetraVolumeRepresentation_h
 
+#include "vtkBoundingBox.h"                     // for RankBox
+#include "vtkSmartPointer.h"                    // for DistributedPiece
 #include "vtkTetraVolumeRepresentationModule.h" // for export macro
-#include "vtkBoundingBox.h" // for RankBox
-#include "vtkSmartPointer.h" // for DistributedPiece
-#include "vtkUnstructuredGrid.h" // for DistributedPiece
+#include "vtkUnstructuredGrid.h"                // for DistributedPiece
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
 #include <string> // for GlobalScalarRangeArray

@@ -237,11 +237,13 @@ private:
     }
     const int64_t half = count / 2;
     auto first = this->Items.begin() + start;
-    std::nth_element(first, first + half, first + count, [&B, axis](int64_t a, int64_t b) {
-      const double ca = B[6 * a + axis] + B[6 * a + axis + 3];
-      const double cb = B[6 * b + axis] + B[6 * b + axis + 3];
-      return ca < cb || (ca == cb && a < b);
-    });
+    std::nth_element(first, first + half, first + count,
+      [&B, axis](int64_t a, int64_t b)
+      {
+        const double ca = B[6 * a + axis] + B[6 * a + axis + 3];
+        const double cb = B[6 * b + axis] + B[6 * b + axis + 3];
+        return ca < cb || (ca == cb && a < b);
+      });
     nd.Child = static_cast<int32_t>(this->Nodes.size());
     this->Nodes[node] = nd;
     this->Nodes.push_back(Node{});

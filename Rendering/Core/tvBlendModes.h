@@ -60,7 +60,7 @@ inline const char* ModeName(int mode)
 struct Params
 {
   int Mode = Composite;
-  double UnitDistance = 1.0;           // the property's scalar opacity unit distance
+  double UnitDistance = 1.0;            // the property's scalar opacity unit distance
   double ScalarRange[2] = { 0.0, 1.0 }; // the data's scalar range (for n(s))
 };
 

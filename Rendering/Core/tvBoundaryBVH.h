@@ -100,7 +100,8 @@ inline bool FlattenBoundaryBVH(const BVH& tree, const vtkTetraMesh* mesh, const 
     int l[3] = { vtkTetraMesh::FaceVertex[f][0], vtkTetraMesh::FaceVertex[f][1],
       vtkTetraMesh::FaceVertex[f][2] };
     float sgn = 1.0f;
-    auto order = [&](int i, int j) {
+    auto order = [&](int i, int j)
+    {
       if (T[4 * t + l[i]] > T[4 * t + l[j]])
       {
         std::swap(l[i], l[j]);
@@ -150,46 +151,48 @@ inline bool FlattenBoundaryBVH(const BVH& tree, const vtkTetraMesh* mesh, const 
  * layers it crosses. `tree` is built on BoundaryFaceBoxes(mesh). Faces are wound
  * counter-clockwise seen from outside, so the ray enters through those whose normal faces it.
  */
-inline int CountEntries(const vtkTetraMesh* mesh, const BVH& tree, const double O[3],
-  const double D[3])
+inline int CountEntries(
+  const vtkTetraMesh* mesh, const BVH& tree, const double O[3], const double D[3])
 {
   const auto& bf = mesh->GetBoundaryFaces();
   const double* P = mesh->GetPoints();
   const int32_t* T = mesh->GetTets();
   int entries = 0;
   double thi = 1.0;
-  tree.Ray(O, D, 0.0, thi, [&](int64_t item, double&) {
-    const int64_t code = bf[static_cast<size_t>(item)];
-    const int64_t t = code >> 2;
-    const int f = static_cast<int>(code & 3);
-    const double* a = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][0]];
-    const double* b = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][1]];
-    const double* c = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][2]];
-    // Signed volumes of the ray against the edges (all of one sign: the ray meets the face).
-    auto side = [&](const double* p, const double* q) {
-      const double u[3] = { p[0] - O[0], p[1] - O[1], p[2] - O[2] };
-      const double v[3] = { q[0] - O[0], q[1] - O[1], q[2] - O[2] };
-      const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
-      return w[0] * D[0] + w[1] * D[1] + w[2] * D[2];
-    };
-    const double s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
-    if (!((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0)))
+  tree.Ray(O, D, 0.0, thi,
+    [&](int64_t item, double&)
     {
-      return;
-    }
-    const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    const double dn = n[0] * D[0] + n[1] * D[1] + n[2] * D[2];
-    const double tc =
-      (n[0] * (a[0] - O[0]) + n[1] * (a[1] - O[1]) + n[2] * (a[2] - O[2])) / dn;
-    if (dn < 0 && tc >= 0 && tc <= 1)
-    {
-      ++entries;
-    }
-  });
+      const int64_t code = bf[static_cast<size_t>(item)];
+      const int64_t t = code >> 2;
+      const int f = static_cast<int>(code & 3);
+      const double* a = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][0]];
+      const double* b = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][1]];
+      const double* c = P + 3 * T[4 * t + vtkTetraMesh::FaceVertex[f][2]];
+      // Signed volumes of the ray against the edges (all of one sign: the ray meets the face).
+      auto side = [&](const double* p, const double* q)
+      {
+        const double u[3] = { p[0] - O[0], p[1] - O[1], p[2] - O[2] };
+        const double v[3] = { q[0] - O[0], q[1] - O[1], q[2] - O[2] };
+        const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0] };
+        return w[0] * D[0] + w[1] * D[1] + w[2] * D[2];
+      };
+      const double s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
+      if (!((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0)))
+      {
+        return;
+      }
+      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+        e1[0] * e2[1] - e1[1] * e2[0] };
+      const double dn = n[0] * D[0] + n[1] * D[1] + n[2] * D[2];
+      const double tc = (n[0] * (a[0] - O[0]) + n[1] * (a[1] - O[1]) + n[2] * (a[2] - O[2])) / dn;
+      if (dn < 0 && tc >= 0 && tc <= 1)
+      {
+        ++entries;
+      }
+    });
   return entries;
 }
 } // namespace tv

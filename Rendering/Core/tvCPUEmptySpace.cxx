@@ -20,8 +20,8 @@
  */
 #include "tvCPUWalk.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 namespace tv
 {

@@ -79,8 +79,8 @@ void BuildRecords(CPURayCaster::Impl& I, vtkTetraMesh* mesh)
   }
 }
 
-void BuildTopology(CPURayCaster::Impl& I, vtkTetraMesh* mesh, const double center[3],
-  const double b[6])
+void BuildTopology(
+  CPURayCaster::Impl& I, vtkTetraMesh* mesh, const double center[3], const double b[6])
 {
   const vtkIdType np = mesh->GetNumberOfPoints();
   const double* P = mesh->GetPoints();
@@ -186,7 +186,7 @@ size_t CPURayCaster::GetHostBytes() const
   const Impl& I = *this->I;
   return I.Tets.capacity() * sizeof(TetRecord) + I.P.capacity() * sizeof(float) +
     I.S.capacity() * sizeof(float) + I.Boundary.capacity() * sizeof(int64_t) +
-    I.BoundaryTree.GetBytes() + I.Skipped.capacity() * sizeof(uint64_t) +
-    I.VisibleTree.GetBytes() + (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
+    I.BoundaryTree.GetBytes() + I.Skipped.capacity() * sizeof(uint64_t) + I.VisibleTree.GetBytes() +
+    (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
 }
 } // namespace tv

@@ -64,8 +64,8 @@ bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unprojec
 }
 
 // Pixel (i, j)'s ray through the frame; false when its walk broke.
-bool TracePixel(cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unprojector& unproject,
-  int i, int j)
+bool TracePixel(
+  cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unprojector& unproject, int i, int j)
 {
   const int w = fr.Width, h = fr.Height;
   const size_t pix = static_cast<size_t>(j) * w + i;
@@ -134,7 +134,8 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
   }
   const int tx = (w + Tile - 1) / Tile, ty = (h + Tile - 1) / Tile;
   std::atomic<vtkIdType> broken{ 0 };
-  auto tiles = [&](vtkIdType t0, vtkIdType t1) {
+  auto tiles = [&](vtkIdType t0, vtkIdType t1)
+  {
     cpu::RayWalker walker(I);
     vtkIdType localBroken = 0;
     for (vtkIdType t = t0; t < t1; ++t)
@@ -151,8 +152,8 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
     }
     broken += localBroken;
   };
-  RunThreaded(fr.Threads,
-    [&]() { vtkSMPTools::For(0, static_cast<vtkIdType>(tx) * ty, 1, tiles); });
+  RunThreaded(
+    fr.Threads, [&]() { vtkSMPTools::For(0, static_cast<vtkIdType>(tx) * ty, 1, tiles); });
   return broken;
 }
 } // namespace tv

@@ -112,7 +112,8 @@ struct TransferFunction
       return true; // beyond the nodes: zero (the clamped cases returned above)
     }
     const int last = OccupancyBins - 1;
-    const int b0 = std::max(static_cast<int>((std::max(lo, front) - front) * this->BinScale) - 1, 0);
+    const int b0 =
+      std::max(static_cast<int>((std::max(lo, front) - front) * this->BinScale) - 1, 0);
     const int b1 =
       std::min(static_cast<int>((std::min(hi, back) - front) * this->BinScale) + 1, last);
     return this->Prefix[b1 + 1] - this->Prefix[b0] == 0;
@@ -195,7 +196,8 @@ struct TransferFunction
     const float wx = x - i, wy = y - j;
     const float* r0 = this->PsiTable + static_cast<size_t>(j) * n;
     const float* r1 = r0 + n;
-    return (1 - wy) * ((1 - wx) * r0[i] + wx * r0[i + 1]) + wy * ((1 - wx) * r1[i] + wx * r1[i + 1]);
+    return (1 - wy) * ((1 - wx) * r0[i] + wx * r0[i + 1]) +
+      wy * ((1 - wx) * r1[i] + wx * r1[i + 1]);
   }
 };
 
@@ -264,8 +266,8 @@ TV_CPU_INLINE void IntegratePiece(const TransferFunction& tf, bool table, const 
   const float Db = std::max(taub, 0.0f) * length;
   const float x = 0.5f * (Df + Db);
   // 1 - zeta; below 1e-3 (most pieces of thin media) Taylor to x^4 (relative error < 1e-14).
-  const float alpha = x < 1e-3f ? x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24))))
-                                : OneMinusExp(x);
+  const float alpha =
+    x < 1e-3f ? x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24)))) : OneMinusExp(x);
   const float a = table ? 1.0f - tf.TablePsi(Df, Db) : OneMinusPsi(Df, Db);
   const float b = alpha - a; // psi - zeta
   for (int i = 0; i < 3; ++i)
@@ -289,8 +291,8 @@ inline void Composite(float acc[4], const float seg[4])
  * 3 PartialPreIntegrated, 4 Exact). False (out untouched) when it is transparent. hint: the
  * TF interval of sf if known (FindInterval's), updated to that of sb (-2: unknown).
  */
-TV_CPU_INLINE bool IntegrateSegment(const TransferFunction& tf, int mode, float sf, float sb,
-  float length, float out[4], int& hint)
+TV_CPU_INLINE bool IntegrateSegment(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float out[4], int& hint)
 {
   if (!(length > 0.0f) || tf.Transparent(std::min(sf, sb), std::max(sf, sb)))
   {
@@ -335,7 +337,8 @@ TV_CPU_INLINE bool IntegrateSegment(const TransferFunction& tf, int mode, float 
     // The piece's end: the interval's node in the walk's direction, or sb.
     const int node = dir > 0 ? i + 1 : i;
     const bool inside = node >= 0 && node < n;
-    const float edge = !inside ? sb : (dir > 0 ? std::min(tf.S[node], sb) : std::max(tf.S[node], sb));
+    const float edge =
+      !inside ? sb : (dir > 0 ? std::min(tf.S[node], sb) : std::max(tf.S[node], sb));
     const float pieceLength = std::fabs(edge - s0) * perScalar;
     if (pieceLength > 0.0f)
     {
@@ -371,8 +374,8 @@ inline bool IntegrateSegment(
  * The segment integrated as IntegrateSegment and composited behind acc (premultiplied,
  * front to back). False (acc untouched) when the segment is transparent.
  */
-TV_CPU_INLINE bool IntegrateAndComposite(const TransferFunction& tf, int mode, float sf,
-  float sb, float length, float acc[4], int& hint)
+TV_CPU_INLINE bool IntegrateAndComposite(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4], int& hint)
 {
   float piece[4];
   if (!IntegrateSegment(tf, mode, sf, sb, length, piece, hint))

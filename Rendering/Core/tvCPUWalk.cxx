@@ -81,7 +81,8 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   this->Acc = tv::blend::Accumulator();
   int hint = -2; // the TF interval of the last segment's end
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
-    [&](vtkIdType cur, double z0, double z1, float s0, float s1) {
+    [&](vtkIdType cur, double z0, double z1, float s0, float s1)
+    {
       if (z0 < zkeep && !tv::clip::CutSegment(zkeep, HUGE_VAL, z0, z1, s0, s1))
       {
         return false;

@@ -19,10 +19,10 @@
 #include "tvCPUSegmentIntegration.h"
 #include "tvWalk.h"
 
+#include "tvBlendModes.h"
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include "tvBlendModes.h"
 
 #include <mutex>
 #include <vector>
@@ -90,8 +90,10 @@ struct CPURayCaster::Impl
     {
       return -1;
     }
-    return tv::walk::Locate(this->TetTree, x, -1e-7, 1e-6,
-      [this](int64_t t, double p[4][3]) {
+    return tv::walk::Locate(
+      this->TetTree, x, -1e-7, 1e-6,
+      [this](int64_t t, double p[4][3])
+      {
         for (int i = 0; i < 4; ++i)
         {
           const float* q = this->Pt(this->Tets[t].V[i]);
@@ -228,27 +230,29 @@ struct RayWalker
     // The visible boundary's tree holds the faces themselves (tvCPUEmptySpace.cxx).
     const bool skip = this->Skip;
     const tv::BVH& tree = skip ? C.VisibleTree : C.BoundaryTree;
-    tree.Ray(this->Od, this->Dd, lo, hi, [&](int64_t item, double& h) {
-      const int64_t bf = skip ? item : C.Boundary[item];
-      const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
-      const int f = static_cast<int>(bf & 3);
-      const int32_t* v = C.Tets[t].V;
-      const int* fv = vtkTetraMesh::FaceVertex[f];
-      const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
-      float X[3][3];
-      for (int k = 0; k < 3; ++k)
+    tree.Ray(this->Od, this->Dd, lo, hi,
+      [&](int64_t item, double& h)
       {
-        this->ToFrame(ids[k], X[k]);
-      }
-      const double e[3] = { Side(X[0], X[1]), Side(X[1], X[2]), Side(X[2], X[0]) };
-      const double zv[3] = { X[0][2], X[1][2], X[2][2] };
-      leaf(t, f, ids, e, zv, h);
-    });
+        const int64_t bf = skip ? item : C.Boundary[item];
+        const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
+        const int f = static_cast<int>(bf & 3);
+        const int32_t* v = C.Tets[t].V;
+        const int* fv = vtkTetraMesh::FaceVertex[f];
+        const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
+        float X[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          this->ToFrame(ids[k], X[k]);
+        }
+        const double e[3] = { Side(X[0], X[1]), Side(X[1], X[2]), Side(X[2], X[0]) };
+        const double zv[3] = { X[0][2], X[1][2], X[2][2] };
+        leaf(t, f, ids, e, zv, h);
+      });
   }
 
   /// The frame of the ray origin + t dir; false for a degenerate one. [zmin, zmax]: [tmin, tmax].
-  bool SetRay(const double origin[3], const double dir[3], double tmin, double tmax,
-    double& zmin, double& zmax);
+  bool SetRay(const double origin[3], const double dir[3], double tmin, double tmax, double& zmin,
+    double& zmax);
 
   /**
    * Trace origin + t dir over [tmin, tmax]. rgba: premultiplied, front to back; stops once

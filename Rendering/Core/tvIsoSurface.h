@@ -61,7 +61,7 @@ namespace iso
 struct Model
 {
   int Count = 0;
-  double Values[MaxSurfaces] = {};   // increasing, no duplicates
+  double Values[MaxSurfaces] = {};    // increasing, no duplicates
   double Colors[MaxSurfaces][4] = {}; // colour at the value, opacity in [0, 1]
   bool Shade = false;
   double Ambient = 0.0, Diffuse = 1.0, Specular = 0.0, SpecularPower = 1.0;
@@ -95,12 +95,12 @@ inline bool FromProperty(vtkVolumeProperty* p, int mode, Model& m, std::string& 
   const int n = CountValues(p);
   if (n > MaxSurfaces)
   {
-    error = "the volume property has " + std::to_string(n) +
-      " isovalues; at most " + std::to_string(MaxSurfaces) + " isosurfaces can be drawn";
+    error = "the volume property has " + std::to_string(n) + " isovalues; at most " +
+      std::to_string(MaxSurfaces) + " isosurfaces can be drawn";
     return false;
   }
-  std::vector<double> v(p->GetIsoSurfaceValues()->GetValues(),
-    p->GetIsoSurfaceValues()->GetValues() + n);
+  std::vector<double> v(
+    p->GetIsoSurfaceValues()->GetValues(), p->GetIsoSurfaceValues()->GetValues() + n);
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -153,8 +153,8 @@ inline void ShadeSurface(const Model& m, int k, double cosine, double rgb[3])
   const double spec = cosine > 0.0 ? std::pow(cosine, m.SpecularPower) : 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    rgb[i] = std::min(
-      std::max(c[i] * (m.Ambient + m.Diffuse * cosine) + m.Specular * spec, 0.0), 1.0);
+    rgb[i] =
+      std::min(std::max(c[i] * (m.Ambient + m.Diffuse * cosine) + m.Specular * spec, 0.0), 1.0);
   }
 }
 

@@ -97,8 +97,8 @@ vtkIdType SplitMesh::EdgePoint(vtkIdType a, vtkIdType b, const AxisPlane& plane)
   }
   for (const auto& bw : this->Weights(b))
   {
-    auto same = std::find_if(
-      w.begin(), w.end(), [&bw](const std::pair<vtkIdType, double>& x) { return x.first == bw.first; });
+    auto same = std::find_if(w.begin(), w.end(),
+      [&bw](const std::pair<vtkIdType, double>& x) { return x.first == bw.first; });
     if (same != w.end())
     {
       same->second += t * bw.second;
@@ -143,8 +143,8 @@ void OrderOnPlane(const SplitMesh& m, int axis, std::vector<vtkIdType>& poly)
 
 /// Cone from `apex` over the faces not through it, each a fan from its smallest point;
 /// the tets take the orientation `sign` of the cell they come from.
-void ConePiece(const SplitMesh& m, const std::vector<std::vector<vtkIdType>>& faces,
-  vtkIdType apex, double sign, std::vector<Tet>& tets)
+void ConePiece(const SplitMesh& m, const std::vector<std::vector<vtkIdType>>& faces, vtkIdType apex,
+  double sign, std::vector<Tet>& tets)
 {
   for (const auto& f : faces)
   {
@@ -176,8 +176,8 @@ void ConePiece(const SplitMesh& m, const std::vector<std::vector<vtkIdType>>& fa
 }
 
 /// Appends the tets of cell `v` cut by `plane` (the cell itself where the plane misses it).
-void SplitTet(SplitMesh& m, const Tet& v, const AxisPlane& plane, double tolerance,
-  std::vector<Tet>& tets)
+void SplitTet(
+  SplitMesh& m, const Tet& v, const AxisPlane& plane, double tolerance, std::vector<Tet>& tets)
 {
   int s[4];
   bool below = false, above = false;

@@ -33,7 +33,8 @@ double Turn(const double a[3], const double b[3], const double c[3], const doubl
 {
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double v[3] = { c[0] - b[0], c[1] - b[1], c[2] - b[2] };
-  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
   return Dot(w, n);
 }
 
@@ -42,8 +43,8 @@ double Turn(const double a[3], const double b[3], const double c[3], const doubl
 /// face cut it the same way: the cycle is read from its smallest id in the direction of the
 /// smaller neighbour; a convex face is a fan from that id, another one is cut by ear clipping
 /// in the plane of its Newell normal. False when no ear is left (a self-overlapping face).
-bool TriangulateFace(const vtkIdType* f, vtkIdType n, vtkPoints* points,
-  std::vector<std::array<vtkIdType, 3>>& tris)
+bool TriangulateFace(
+  const vtkIdType* f, vtkIdType n, vtkPoints* points, std::vector<std::array<vtkIdType, 3>>& tris)
 {
   const vtkIdType first = std::min_element(f, f + n) - f;
   const bool reversed = f[(first + n - 1) % n] < f[(first + 1) % n];
@@ -87,7 +88,8 @@ bool TriangulateFace(const vtkIdType* f, vtkIdType n, vtkPoints* points,
     c /= area2;
   }
   const double eps = 1e-10 *
-    ((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    ((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+      (hi[2] - lo[2]) * (hi[2] - lo[2]));
   const size_t start = tris.size();
   bool convex = true;
   for (vtkIdType k = 0; k < n && convex; ++k)
@@ -134,7 +136,8 @@ bool TriangulateFace(const vtkIdType* f, vtkIdType n, vtkPoints* points,
         }
         if (empty)
         {
-          tris.push_back({ cycle[left[(i + m - 1) % m]], cycle[left[i]], cycle[left[(i + 1) % m]] });
+          tris.push_back(
+            { cycle[left[(i + m - 1) % m]], cycle[left[i]], cycle[left[(i + 1) % m]] });
           left.erase(left.begin() + i);
           clipped = true;
         }
@@ -162,8 +165,8 @@ using Triangles = std::vector<std::array<vtkIdType, 3>>;
  * surface consistently oriented. The faces' triangles (wound as the faces) into `tris`, the
  * sorted vertex ids into out.Vertices; false with `why` otherwise.
  */
-bool CheckFaces(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points,
-  PolyhedronSplit& out, Triangles& tris, std::string& why)
+bool CheckFaces(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points, PolyhedronSplit& out,
+  Triangles& tris, std::string& why)
 {
   std::ostringstream msg;
   const vtkIdType np = points ? points->GetNumberOfPoints() : 0;
@@ -215,9 +218,9 @@ bool CheckFaces(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points,
     if (uses == 1 || uses > 2 || e.second[0] != 1)
     {
       msg << "edge (" << e.first.first << ", " << e.first.second << ") is used by " << uses
-          << (uses == 1 ? " face: the polyhedron is open"
-                        : uses > 2 ? " faces: the polyhedron is not manifold"
-                                   : " faces wound the same way: the faces are not consistently oriented");
+          << (uses == 1     ? " face: the polyhedron is open"
+                 : uses > 2 ? " faces: the polyhedron is not manifold"
+                            : " faces wound the same way: the faces are not consistently oriented");
       why = msg.str();
       return false;
     }
@@ -286,7 +289,8 @@ void ApexWeights(vtkPoints* points, const PolyhedronSplit& out, const Triangles&
   const size_t nv = out.Vertices.size();
   meanWeights.assign(nv, 1.0 / nv);
   centroidWeights.assign(nv, 0.0);
-  auto index = [&](vtkIdType id) {
+  auto index = [&](vtkIdType id)
+  {
     return static_cast<size_t>(
       std::lower_bound(out.Vertices.begin(), out.Vertices.end(), id) - out.Vertices.begin());
   };
@@ -307,8 +311,8 @@ void ApexWeights(vtkPoints* points, const PolyhedronSplit& out, const Triangles&
 }
 
 /// The point with weights `w` on the points out.Vertices.
-void Combine(vtkPoints* points, const PolyhedronSplit& out, const std::vector<double>& w,
-  double x[3])
+void Combine(
+  vtkPoints* points, const PolyhedronSplit& out, const std::vector<double>& w, double x[3])
 {
   double a[3];
   x[0] = x[1] = x[2] = 0.0;
@@ -358,13 +362,13 @@ bool SplitPolyhedron(vtkIdType nfaces, const vtkIdType* faces, vtkPoints* points
   if (!faces || nfaces < 4)
   {
     std::ostringstream msg;
-    msg << "it has " << (faces ? nfaces : 0) << " faces in its face stream; a closed polyhedron has at least 4";
+    msg << "it has " << (faces ? nfaces : 0)
+        << " faces in its face stream; a closed polyhedron has at least 4";
     why = msg.str();
     return false;
   }
   Triangles tris; // the fans, wound as the faces
-  if (!CheckFaces(nfaces, faces, points, out, tris, why) ||
-    !OrientOutward(points, out, tris, why))
+  if (!CheckFaces(nfaces, faces, points, out, tris, why) || !OrientOutward(points, out, tris, why))
   {
     return false;
   }

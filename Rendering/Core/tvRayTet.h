@@ -154,9 +154,9 @@ inline double Side(const PluckerRay& r, int64_t ia, const double* a, int64_t ib,
 /// How the line meets a triangle given its three oriented edge sides.
 enum class Crossing
 {
-  None = 0,  // misses (mixed signs) or lies in its plane (all zero)
-  Leaving,   // all >= 0, one > 0: leaves the solid whose outward side the winding gives
-  Entering   // all <= 0, one < 0
+  None = 0, // misses (mixed signs) or lies in its plane (all zero)
+  Leaving,  // all >= 0, one > 0: leaves the solid whose outward side the winding gives
+  Entering  // all <= 0, one < 0
 };
 
 inline Crossing Classify(double e0, double e1, double e2)

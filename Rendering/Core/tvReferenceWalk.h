@@ -16,8 +16,8 @@
 #ifndef tvReferenceWalk_h
 #define tvReferenceWalk_h
 
-#include "tvBlendModes.h"
 #include "tvBVH.h"
+#include "tvBlendModes.h"
 #include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvRayTet.h"
@@ -54,10 +54,10 @@ struct Context
   const tv::BVH* BoundaryTree = nullptr;
   const tv::BVH* TetTree = nullptr;
   const vtkTetraTransferFunction* TF = nullptr; // null: walk only
-  const tv::iso::Model* Iso = nullptr;           // isosurfaces (null or inactive: none)
-  const tv::blend::Params* Blend = nullptr;      // blend mode (null or Composite: composite)
-  const tv::clip::Planes* Clip = nullptr;        // clipping planes (null or none: no clipping)
-  const vtkTetraMesh* Mesh = nullptr;            // for the tets' gradients (shading)
+  const tv::iso::Model* Iso = nullptr;          // isosurfaces (null or inactive: none)
+  const tv::blend::Params* Blend = nullptr;     // blend mode (null or Composite: composite)
+  const tv::clip::Planes* Clip = nullptr;       // clipping planes (null or none: no clipping)
+  const vtkTetraMesh* Mesh = nullptr;           // for the tets' gradients (shading)
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
   vtkIdType MaxSteps = 1000;
@@ -73,8 +73,10 @@ struct Context
     {
       return -1;
     }
-    return tv::walk::Locate(*this->TetTree, x, -1e-10, 1e-9,
-      [this](int64_t t, double p[4][3]) {
+    return tv::walk::Locate(
+      *this->TetTree, x, -1e-10, 1e-9,
+      [this](int64_t t, double p[4][3])
+      {
         for (int i = 0; i < 4; ++i)
         {
           std::copy(this->Pt(this->T[4 * t + i]), this->Pt(this->T[4 * t + i]) + 3, p[i]);
@@ -110,8 +112,8 @@ struct Walker
   vtkIdType MaxSteps = 0;
   double X0[3] = { 0, 0, 0 }; // the ray's near point
   tv::walk::Chain Chain;
-  double OpaqueHit = -1.0; // ray parameter of the first opaque isosurface of the last Trace
-  tv::blend::Accumulator Acc;          // the blend mode's per-ray state
+  double OpaqueHit = -1.0;    // ray parameter of the first opaque isosurface of the last Trace
+  tv::blend::Accumulator Acc; // the blend mode's per-ray state
   std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
   explicit Walker(const Context& c)
@@ -187,18 +189,20 @@ struct Walker
   void BoundaryFaces(double lo, double& hi, Leaf&& leaf) const
   {
     const auto& B = *C.Boundary;
-    C.BoundaryTree->Ray(R.O, R.D, lo, hi, [&](int64_t item, double& h) {
-      const int64_t bf = B[item];
-      const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
-      const int f = static_cast<int>(bf & 3);
-      const int* fv = vtkTetraMesh::FaceVertex[f];
-      const int32_t ids[3] = { C.T[4 * t + fv[0]], C.T[4 * t + fv[1]], C.T[4 * t + fv[2]] };
-      const double* p[3] = { C.Pt(ids[0]), C.Pt(ids[1]), C.Pt(ids[2]) };
-      const double e[3] = { tv::Side(R, ids[0], p[0], ids[1], p[1]),
-        tv::Side(R, ids[1], p[1], ids[2], p[2]), tv::Side(R, ids[2], p[2], ids[0], p[0]) };
-      const double z[3] = { this->U(p[0]), this->U(p[1]), this->U(p[2]) };
-      leaf(t, f, ids, e, z, h);
-    });
+    C.BoundaryTree->Ray(R.O, R.D, lo, hi,
+      [&](int64_t item, double& h)
+      {
+        const int64_t bf = B[item];
+        const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
+        const int f = static_cast<int>(bf & 3);
+        const int* fv = vtkTetraMesh::FaceVertex[f];
+        const int32_t ids[3] = { C.T[4 * t + fv[0]], C.T[4 * t + fv[1]], C.T[4 * t + fv[2]] };
+        const double* p[3] = { C.Pt(ids[0]), C.Pt(ids[1]), C.Pt(ids[2]) };
+        const double e[3] = { tv::Side(R, ids[0], p[0], ids[1], p[1]),
+          tv::Side(R, ids[1], p[1], ids[2], p[2]), tv::Side(R, ids[2], p[2], ids[0], p[0]) };
+        const double z[3] = { this->U(p[0]), this->U(p[1]), this->U(p[2]) };
+        leaf(t, f, ids, e, z, h);
+      });
   }
 
   // The segment of tet `cur` from u0 (scalar s0) to u1 (scalar s1): the volume, split at
@@ -218,7 +222,8 @@ struct Walker
       C.Mesh->GetTetGradient(cur, g, g0);
       cosine = tv::iso::HeadlightCosine(g, R.D);
     }
-    const double hit = tv::iso::IntegrateWithSurfaces(*C.Iso, s0, s1, L, cosine,
+    const double hit = tv::iso::IntegrateWithSurfaces(
+      *C.Iso, s0, s1, L, cosine,
       [this](double a, double b, double l, double out[4]) { C.TF->IntegrateSegment(a, b, l, out); },
       piece);
     if (hit >= 0.0 && this->OpaqueHit < 0.0)
@@ -276,7 +281,8 @@ struct Walker
     }
     const double uIn = keep - this->Tc;
     return tv::walk::Walk(*this, this->Chain, tmin - this->Tc, tmax - this->Tc,
-      [&](vtkIdType cur, double u0, double u1, double s0, double s1) {
+      [&](vtkIdType cur, double u0, double u1, double s0, double s1)
+      {
         if (clipping && !tv::clip::CutSegment(uIn, HUGE_VAL, u0, u1, s0, s1))
         {
           return false; // before t_in

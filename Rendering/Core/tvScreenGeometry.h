@@ -44,7 +44,8 @@ struct ViewFrame
     Cross(f, h, r);
     if (!(Normalize(r) > 1e-6))
     {
-      const double alt[3] = { std::fabs(f[0]) < 0.9 ? 1.0 : 0.0, std::fabs(f[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
+      const double alt[3] = { std::fabs(f[0]) < 0.9 ? 1.0 : 0.0, std::fabs(f[0]) < 0.9 ? 0.0 : 1.0,
+        0.0 };
       Cross(f, alt, r);
       Normalize(r);
     }
@@ -185,10 +186,11 @@ inline int ConvexHull2D(const double* in, int n, double* out)
   {
     idx[i] = i;
   }
-  std::sort(idx, idx + n, [in](int a, int b) {
-    return in[2 * a] < in[2 * b] || (in[2 * a] == in[2 * b] && in[2 * a + 1] < in[2 * b + 1]);
-  });
-  auto cross = [in](int o, int a, int b) {
+  std::sort(idx, idx + n,
+    [in](int a, int b)
+    { return in[2 * a] < in[2 * b] || (in[2 * a] == in[2 * b] && in[2 * a + 1] < in[2 * b + 1]); });
+  auto cross = [in](int o, int a, int b)
+  {
     return (in[2 * a] - in[2 * o]) * (in[2 * b + 1] - in[2 * o + 1]) -
       (in[2 * a + 1] - in[2 * o + 1]) * (in[2 * b] - in[2 * o]);
   };

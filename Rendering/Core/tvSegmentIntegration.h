@@ -85,8 +85,8 @@ inline double Psi(double Df, double Db)
 }
 
 /// Premultiplied colour and opacity of one linear piece (front values first).
-inline void IntegrateLinearPiece(const double cf[3], const double cb[3], double tauf,
-  double taub, double length, double out[4])
+inline void IntegrateLinearPiece(
+  const double cf[3], const double cb[3], double tauf, double taub, double length, double out[4])
 {
   if (!(length > 0.0))
   {
@@ -107,8 +107,8 @@ inline void IntegrateLinearPiece(const double cf[3], const double cb[3], double 
 }
 
 /// Constant colour and attenuation over the piece (the averages of its ends).
-inline void IntegrateConstantPiece(const double cf[3], const double cb[3], double tauf,
-  double taub, double length, double out[4])
+inline void IntegrateConstantPiece(
+  const double cf[3], const double cb[3], double tauf, double taub, double length, double out[4])
 {
   const double tau = 0.5 * (std::max(tauf, 0.0) + std::max(taub, 0.0));
   const double alpha = length > 0.0 ? -std::expm1(-tau * length) : 0.0;

@@ -180,15 +180,17 @@ bool BoundaryIsLocallyConvex(const vtkTetraMesh* mesh, const std::vector<int32_t
     for (int v = 0; v < 3; ++v)
     {
       const int64_t a = std::min(p[v], p[(v + 1) % 3]), b = std::max(p[v], p[(v + 1) % 3]);
-      edges.push_back({ a * static_cast<int64_t>(np) + b, static_cast<int32_t>(i), p[(v + 2) % 3] });
+      edges.push_back(
+        { a * static_cast<int64_t>(np) + b, static_cast<int32_t>(i), p[(v + 2) % 3] });
     }
   }
-  std::sort(edges.begin(), edges.end(),
-    [](const EdgeRef& x, const EdgeRef& y) { return x.Key < y.Key; });
+  std::sort(
+    edges.begin(), edges.end(), [](const EdgeRef& x, const EdgeRef& y) { return x.Key < y.Key; });
   double bounds[6];
   mesh->GetBounds(bounds);
   const double size = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double tol = 1e-9 * size;
   const double* pts = mesh->GetPoints();
   for (size_t i = 0; i < edges.size();)

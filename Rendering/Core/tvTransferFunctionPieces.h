@@ -22,9 +22,9 @@ namespace tv
 {
 struct LinearPiece
 {
-  double U0, U1;     // fractions of the segment's length
+  double U0, U1;       // fractions of the segment's length
   double CF[3], CB[3]; // colour at the piece's front and back
-  double TF, TB;     // attenuation at the piece's front and back
+  double TF, TB;       // attenuation at the piece's front and back
 };
 
 /// Pieces of the segment s_f -> s_b in travel order (one piece when s_f == s_b).

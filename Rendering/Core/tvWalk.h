@@ -95,8 +95,8 @@ inline bool Barycentric(const double p[4][3], const double x[3], double l[4])
   double e = 0.0;
   for (int i = 0; i < 3; ++i)
   {
-    e = std::max(e, std::fabs(p[1][i] - p[0][i]) + std::fabs(p[2][i] - p[0][i]) +
-        std::fabs(p[3][i] - p[0][i]));
+    e = std::max(e,
+      std::fabs(p[1][i] - p[0][i]) + std::fabs(p[2][i] - p[0][i]) + std::fabs(p[3][i] - p[0][i]));
   }
   if (!(std::fabs(vol) > 1e-12 * e * e * e))
   {
@@ -124,22 +124,24 @@ vtkIdType Locate(const tv::BVH& tree, const double x[3], double floor, double go
   }
   vtkIdType best = -1;
   double bestMin = floor;
-  tree.Point(x, [&](int64_t t) {
-    double p[4][3], l[4];
-    corners(t, p);
-    if (!Barycentric(p, x, l))
+  tree.Point(x,
+    [&](int64_t t)
     {
-      return false;
-    }
-    const double m = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
-    if (m > bestMin)
-    {
-      bestMin = m;
-      best = t;
-      std::copy(l, l + 4, lambda);
-    }
-    return m > good; // well inside: no better answer
-  });
+      double p[4][3], l[4];
+      corners(t, p);
+      if (!Barycentric(p, x, l))
+      {
+        return false;
+      }
+      const double m = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+      if (m > bestMin)
+      {
+        bestMin = m;
+        best = t;
+        std::copy(l, l + 4, lambda);
+      }
+      return m > good; // well inside: no better answer
+    });
   return best;
 }
 
@@ -269,8 +271,8 @@ bool NextEntry(const G& g, const Chain& chain, double zlo, double zhi, vtkIdType
   bool found = false;
   double thi = best;
   g.BoundaryFaces(zlo - g.Eps, thi,
-    [&](vtkIdType t, int f, const int32_t ids[3], const double e[3], const double zv[3],
-      double& hi) {
+    [&](vtkIdType t, int f, const int32_t ids[3], const double e[3], const double zv[3], double& hi)
+    {
       if (tv::Classify(e[0], e[1], e[2]) != tv::Crossing::Entering)
       {
         return;
@@ -317,8 +319,8 @@ struct State
  * Returns f, or -1 when lost (every way out leads back into the chain).
  */
 template <class G>
-TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::Real>& st, double zmax,
-  double& ze, typename G::Real& se, bool& last, int32_t nb[4])
+TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::Real>& st,
+  double zmax, double& ze, typename G::Real& se, bool& last, int32_t nb[4])
 {
   using Real = typename G::Real;
   double side[4][4], zv[4], w[3];

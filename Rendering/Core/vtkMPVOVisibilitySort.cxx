@@ -68,7 +68,8 @@ bool vtkMPVOVisibilitySort::UpdateMesh()
     this->InputId.clear();
     if (ext->GetNumberOfTets() == 0)
     {
-      vtkErrorMacro("The mesh given to SetMesh has no tetrahedra (call vtkTetraMesh::Build first).");
+      vtkErrorMacro(
+        "The mesh given to SetMesh has no tetrahedra (call vtkTetraMesh::Build first).");
       return false;
     }
     this->BuildFaceData();
@@ -142,7 +143,8 @@ bool vtkMPVOVisibilitySort::BuildOwnMesh()
   vtkSmartPointer<vtkDataSet> src = in;
   vtkPointData* pd = in->GetPointData();
   vtkCellData* cd = in->GetCellData();
-  auto firstArray = [](vtkFieldData* fd) {
+  auto firstArray = [](vtkFieldData* fd)
+  {
     for (int i = 0; i < fd->GetNumberOfArrays(); ++i)
     {
       if (fd->GetArray(i))
@@ -239,7 +241,8 @@ void vtkMPVOVisibilitySort::ComputeConvexity()
   {
     parent[t] = static_cast<int32_t>(t);
   }
-  auto find = [&parent](int32_t x) {
+  auto find = [&parent](int32_t x)
+  {
     while (parent[x] != x)
     {
       parent[x] = parent[parent[x]];
@@ -347,8 +350,7 @@ vtkIdTypeArray* vtkMPVOVisibilitySort::GetNextCells()
     ++this->Cursor;
     return this->Cells;
   }
-  const vtkIdType k =
-    std::min<vtkIdType>(std::max(this->MaxCellsReturned, 1), n - this->Cursor);
+  const vtkIdType k = std::min<vtkIdType>(std::max(this->MaxCellsReturned, 1), n - this->Cursor);
   this->Cells->SetNumberOfTuples(k);
   vtkIdType* out = this->Cells->GetPointer(0);
   if (ftb)
@@ -384,8 +386,9 @@ bool vtkMPVOVisibilitySort::SurelyDrawn(int32_t tet) const
   const double margin = 1e-6 * (range[1] - range[0]);
   // Central part of the view: half the half-angle's tangent (or of the parallel scale), so
   // that windows down to an aspect of 1:2 keep it inside.
-  const double half = parallel ? 0.5 * cam->GetParallelScale()
-                               : 0.5 * std::tan(0.5 * vtkMath::RadiansFromDegrees(cam->GetViewAngle()));
+  const double half = parallel
+    ? 0.5 * cam->GetParallelScale()
+    : 0.5 * std::tan(0.5 * vtkMath::RadiansFromDegrees(cam->GetViewAngle()));
   double s[8];
   bool central = false;
   for (int v = 0; v < 4; ++v)
@@ -476,38 +479,42 @@ void vtkMPVOVisibilitySort::Sort()
 
   // Pass 1: the side of each interior face's plane the viewpoint lies on.
   this->FaceSign.resize(nf);
-  tv::ParallelFor(this->UseThreads, nf, MinParallel, [this, par, k0, k1, k2](vtkIdType b, vtkIdType e) {
-    const double* p = this->FacePlane.data();
-    int8_t* sign = this->FaceSign.data();
-    for (vtkIdType f = b; f < e; ++f)
+  tv::ParallelFor(this->UseThreads, nf, MinParallel,
+    [this, par, k0, k1, k2](vtkIdType b, vtkIdType e)
     {
-      const double* q = p + 4 * f;
-      const double s = par ? -(q[0] * k0 + q[1] * k1 + q[2] * k2)
-                           : q[0] * k0 + q[1] * k1 + q[2] * k2 - q[3];
-      sign[f] = static_cast<int8_t>((s > 0.0) - (s < 0.0));
-    }
-  });
+      const double* p = this->FacePlane.data();
+      int8_t* sign = this->FaceSign.data();
+      for (vtkIdType f = b; f < e; ++f)
+      {
+        const double* q = p + 4 * f;
+        const double s =
+          par ? -(q[0] * k0 + q[1] * k1 + q[2] * k2) : q[0] * k0 + q[1] * k1 + q[2] * k2 - q[3];
+        sign[f] = static_cast<int8_t>((s > 0.0) - (s < 0.0));
+      }
+    });
 
   // Pass 2: in-degree (back to front: neighbours behind the tet).
   this->InDegree.resize(nt);
-  tv::ParallelFor(this->UseThreads, nt, MinParallel, [this](vtkIdType b, vtkIdType e) {
-    const int32_t* tf = this->TetFace.data();
-    const int8_t* sign = this->FaceSign.data();
-    for (vtkIdType t = b; t < e; ++t)
+  tv::ParallelFor(this->UseThreads, nt, MinParallel,
+    [this](vtkIdType b, vtkIdType e)
     {
-      int32_t c = 0;
-      for (int k = 0; k < 4; ++k)
+      const int32_t* tf = this->TetFace.data();
+      const int8_t* sign = this->FaceSign.data();
+      for (vtkIdType t = b; t < e; ++t)
       {
-        const int32_t x = tf[4 * t + k];
-        if (x >= 0)
+        int32_t c = 0;
+        for (int k = 0; k < 4; ++k)
         {
-          const int s = (x & 1) ? -sign[x >> 1] : sign[x >> 1];
-          c += s < 0 ? 1 : 0;
+          const int32_t x = tf[4 * t + k];
+          if (x >= 0)
+          {
+            const int s = (x & 1) ? -sign[x >> 1] : sign[x >> 1];
+            c += s < 0 ? 1 : 0;
+          }
         }
+        this->InDegree[t] = c;
       }
-      this->InDegree[t] = c;
-    }
-  });
+    });
 
   this->ExtraOffsets.clear();
   this->ExtraTargets.clear();
@@ -569,12 +576,14 @@ void vtkMPVOVisibilitySort::Sort()
     }
     this->Done[t] = 1;
     this->TetOrder[emitted++] = t;
-    this->ForEachSuccessor(t, [this, &stack](int32_t u) {
-      if (!this->Done[u] && --this->InDegree[u] == 0)
+    this->ForEachSuccessor(t,
+      [this, &stack](int32_t u)
       {
-        stack.push_back(u);
-      }
-    });
+        if (!this->Done[u] && --this->InDegree[u] == 0)
+        {
+          stack.push_back(u);
+        }
+      });
   }
   if (this->CyclesFound > 0 && !this->WarnedCycles)
   {
@@ -599,7 +608,8 @@ void vtkMPVOVisibilitySort::SeedSources(std::vector<int32_t>& seeds)
   const bool par = this->ViewParallel;
   std::vector<std::pair<double, int32_t>> keyed(seeds.size());
   tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(seeds.size()), MinParallel,
-    [&](vtkIdType b, vtkIdType e) {
+    [&](vtkIdType b, vtkIdType e)
+    {
       for (vtkIdType i = b; i < e; ++i)
       {
         const int32_t t = seeds[i];
@@ -612,8 +622,9 @@ void vtkMPVOVisibilitySort::SeedSources(std::vector<int32_t>& seeds)
           }
           double n[3], d;
           this->Mesh->GetFacePlane(t, f, n, d);
-          const double s = par ? -(n[0] * this->ViewKey[0] + n[1] * this->ViewKey[1] + n[2] * this->ViewKey[2])
-                               : n[0] * this->ViewKey[0] + n[1] * this->ViewKey[1] + n[2] * this->ViewKey[2] - d;
+          const double s = par
+            ? -(n[0] * this->ViewKey[0] + n[1] * this->ViewKey[1] + n[2] * this->ViewKey[2])
+            : n[0] * this->ViewKey[0] + n[1] * this->ViewKey[1] + n[2] * this->ViewKey[2] - d;
           if (s >= 0.0)
           {
             continue; // front-facing or edge-on
@@ -632,10 +643,9 @@ void vtkMPVOVisibilitySort::SeedSources(std::vector<int32_t>& seeds)
         keyed[i] = { best > -VTK_DOUBLE_MAX ? best : this->CentroidDepth(t), t };
       }
     });
-  std::sort(keyed.begin(), keyed.end(), [](const std::pair<double, int32_t>& a,
-                                           const std::pair<double, int32_t>& b) {
-    return a.first > b.first || (a.first == b.first && a.second < b.second);
-  });
+  std::sort(keyed.begin(), keyed.end(),
+    [](const std::pair<double, int32_t>& a, const std::pair<double, int32_t>& b)
+    { return a.first > b.first || (a.first == b.first && a.second < b.second); });
   for (size_t i = 0; i < seeds.size(); ++i)
   {
     seeds[i] = keyed[i].second;
@@ -656,9 +666,9 @@ int32_t vtkMPVOVisibilitySort::BreakCycle()
   // Strongly connected components of the cells left (Tarjan).
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
   tv::SortGraph g;
-  g.Build(nt, this->Done, [this](int32_t t, std::vector<int32_t>& out) {
-    this->ForEachSuccessor(t, [&out](int32_t u) { out.push_back(u); });
-  });
+  g.Build(nt, this->Done,
+    [this](int32_t t, std::vector<int32_t>& out)
+    { this->ForEachSuccessor(t, [&out](int32_t u) { out.push_back(u); }); });
   g.StronglyConnectedComponents();
   if (this->CycleBreaks == 0)
   {
@@ -679,10 +689,9 @@ int32_t vtkMPVOVisibilitySort::BreakCycle()
   {
     cand.emplace_back(this->CentroidDepth(t), t);
   }
-  std::sort(cand.begin(), cand.end(), [](const std::pair<double, int32_t>& a,
-                                         const std::pair<double, int32_t>& b) {
-    return a.first > b.first || (a.first == b.first && a.second < b.second);
-  });
+  std::sort(cand.begin(), cand.end(),
+    [](const std::pair<double, int32_t>& a, const std::pair<double, int32_t>& b)
+    { return a.first > b.first || (a.first == b.first && a.second < b.second); });
   this->CycleCandidates.clear();
   for (const auto& c : cand)
   {
@@ -708,7 +717,8 @@ void vtkMPVOVisibilitySort::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NonConvex: " << this->NonConvex << "\n";
   os << indent << "UseThreads: " << this->UseThreads << "\n";
-  os << indent << "Mesh: " << (this->ExternalMesh ? "given (SetMesh)" : "built from the input") << "\n";
+  os << indent << "Mesh: " << (this->ExternalMesh ? "given (SetMesh)" : "built from the input")
+     << "\n";
   os << indent << "MeshIsConvex: " << this->MeshConvex << "\n";
   os << indent << "CyclesFound: " << this->CyclesFound << "\n";
   os << indent << "CellsInCycles: " << this->CellsInCycles << "\n";

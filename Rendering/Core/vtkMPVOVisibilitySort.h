@@ -73,8 +73,8 @@
 
 #include "vtkIdTypeArray.h" // for vtkNew member
 #include "vtkNew.h"
-#include "vtkSmartPointer.h"       // for the external mesh
-#include "vtkTetraMesh.h"          // for vtkNew member
+#include "vtkSmartPointer.h"          // for the external mesh
+#include "vtkTetraMesh.h"             // for vtkNew member
 #include "vtkTetraVolumeCoreModule.h" // for export macro
 #include "vtkVisibilitySort.h"
 
@@ -188,21 +188,21 @@ protected:
   std::vector<vtkIdType> InputId; // tet -> input cell id (empty: identity)
 
   // Per mesh: interior faces (a = tet whose outward normal is stored, b = neighbour).
-  std::vector<double> FacePlane;   // 4 per interior face: n, d
-  std::vector<int32_t> TetFace;    // 4 per tet: (face << 1) | (tet is b), -1 boundary
+  std::vector<double> FacePlane; // 4 per interior face: n, d
+  std::vector<int32_t> TetFace;  // 4 per tet: (face << 1) | (tet is b), -1 boundary
 
   // Per view.
   bool ViewParallel = false;
   double ViewKey[3] = { 0, 0, 0 };
-  double ViewEye[3] = { 0, 0, 0 };     // object space
+  double ViewEye[3] = { 0, 0, 0 };      // object space
   double ViewForward[3] = { 0, 0, -1 }; // object space, unit
   int LastNonConvex = -2;
   bool HaveView = false;
   std::vector<int8_t> FaceSign;  // sign of n.e - d per interior face (eye side of a's plane)
   std::vector<int32_t> InDegree; // back to front
   std::vector<uint8_t> Done;
-  std::vector<int32_t> TetOrder; // back to front, tet ids
-  std::vector<vtkIdType> Order;  // back to front, input ids
+  std::vector<int32_t> TetOrder;     // back to front, tet ids
+  std::vector<vtkIdType> Order;      // back to front, input ids
   std::vector<int64_t> ExtraOffsets; // CSR of the subclass's constraints (empty: none)
   std::vector<int32_t> ExtraTargets;
   std::vector<int32_t> CycleCandidates;

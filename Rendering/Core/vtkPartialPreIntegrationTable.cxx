@@ -27,22 +27,23 @@ struct SharedPsi
     const int n = vtkPartialPreIntegrationTable::Resolution;
     this->Table.assign(static_cast<size_t>(n) * n, 0.0f);
     float* t = this->Table.data();
-    vtkSMPTools::For(0, n, [t, n](vtkIdType j0, vtkIdType j1) {
-      for (vtkIdType j = j0; j < j1; ++j)
+    vtkSMPTools::For(0, n,
+      [t, n](vtkIdType j0, vtkIdType j1)
       {
-        const double gb = static_cast<double>(j) / (n - 1);
-        for (int i = 0; i < n; ++i)
+        for (vtkIdType j = j0; j < j1; ++j)
         {
-          const double gf = static_cast<double>(i) / (n - 1);
-          // psi -> 0 as either depth -> infinity (gamma -> 1).
-          const double v =
-            (i == n - 1 || j == n - 1) ? 0.0 : tv::Psi(gf / (1.0 - gf), gb / (1.0 - gb));
-          t[static_cast<size_t>(j) * n + i] = static_cast<float>(v);
+          const double gb = static_cast<double>(j) / (n - 1);
+          for (int i = 0; i < n; ++i)
+          {
+            const double gf = static_cast<double>(i) / (n - 1);
+            // psi -> 0 as either depth -> infinity (gamma -> 1).
+            const double v =
+              (i == n - 1 || j == n - 1) ? 0.0 : tv::Psi(gf / (1.0 - gf), gb / (1.0 - gb));
+            t[static_cast<size_t>(j) * n + i] = static_cast<float>(v);
+          }
         }
-      }
-    });
-    this->Seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      });
+    this->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 };
 
@@ -88,8 +89,8 @@ double vtkPartialPreIntegrationTable::Psi(double Df, double Db)
     wy * ((1 - wx) * t[r1 + i] + wx * t[r1 + i + 1]);
 }
 
-void vtkPartialPreIntegrationTable::IntegratePiece(const double cf[3], const double cb[3],
-  double tauf, double taub, double length, double rgba[4])
+void vtkPartialPreIntegrationTable::IntegratePiece(
+  const double cf[3], const double cb[3], double tauf, double taub, double length, double rgba[4])
 {
   if (!(length > 0.0))
   {

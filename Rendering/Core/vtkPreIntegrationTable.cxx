@@ -63,8 +63,8 @@ void vtkPreIntegrationTable::ChooseResolution(const vtkTetraTransferFunction* tf
   nl = std::max(nl, 2);
 }
 
-bool vtkPreIntegrationTable::Update(vtkTetraTransferFunction* tf,
-  const double scalarRange[2], double maxLength, bool* rebuilt)
+bool vtkPreIntegrationTable::Update(
+  vtkTetraTransferFunction* tf, const double scalarRange[2], double maxLength, bool* rebuilt)
 {
   if (rebuilt)
   {
@@ -83,7 +83,8 @@ bool vtkPreIntegrationTable::Update(vtkTetraTransferFunction* tf,
   if (!(scalarRange[1] >= scalarRange[0]) || !std::isfinite(scalarRange[0]) ||
     !std::isfinite(scalarRange[1]))
   {
-    vtkErrorMacro("Scalar range [" << scalarRange[0] << ", " << scalarRange[1] << "] is not usable.");
+    vtkErrorMacro(
+      "Scalar range [" << scalarRange[0] << ", " << scalarRange[1] << "] is not usable.");
     return false;
   }
   int ns, nl;
@@ -123,36 +124,38 @@ void vtkPreIntegrationTable::Build(const vtkTetraTransferFunction* tf, int ns, i
   const double dl = this->Length / (nl - 1);
   const size_t sliceStride = static_cast<size_t>(ns) * ns * 4;
   // One work item per (s_f, s_b) pair: split once, reuse for every length.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(ns) * ns, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<tv::LinearPiece> pieces;
-    for (vtkIdType pair = begin; pair < end; ++pair)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ns) * ns,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const int i = static_cast<int>(pair % ns), j = static_cast<int>(pair / ns);
-      const double sf = r0 + dr * i, sb = r0 + dr * j;
-      tv::SplitAtNodes(*tf, sf, sb, pieces);
-      float* out = table + static_cast<size_t>(pair) * 4;
-      for (int k = 1; k < nl; ++k)
+      std::vector<tv::LinearPiece> pieces;
+      for (vtkIdType pair = begin; pair < end; ++pair)
       {
-        const double length = dl * k;
-        double acc[4] = { 0.0, 0.0, 0.0, 0.0 };
-        for (const tv::LinearPiece& p : pieces)
+        const int i = static_cast<int>(pair % ns), j = static_cast<int>(pair / ns);
+        const double sf = r0 + dr * i, sb = r0 + dr * j;
+        tv::SplitAtNodes(*tf, sf, sb, pieces);
+        float* out = table + static_cast<size_t>(pair) * 4;
+        for (int k = 1; k < nl; ++k)
         {
-          double piece[4];
-          tv::IntegrateLinearPiece(p.CF, p.CB, p.TF, p.TB, (p.U1 - p.U0) * length, piece);
-          tv::CompositeFrontToBack(acc, piece);
-          if (acc[3] > 1.0 - 1e-12)
+          const double length = dl * k;
+          double acc[4] = { 0.0, 0.0, 0.0, 0.0 };
+          for (const tv::LinearPiece& p : pieces)
           {
-            break; // what lies behind adds less than 1e-12
+            double piece[4];
+            tv::IntegrateLinearPiece(p.CF, p.CB, p.TF, p.TB, (p.U1 - p.U0) * length, piece);
+            tv::CompositeFrontToBack(acc, piece);
+            if (acc[3] > 1.0 - 1e-12)
+            {
+              break; // what lies behind adds less than 1e-12
+            }
+          }
+          float* e = out + sliceStride * k;
+          for (int c = 0; c < 4; ++c)
+          {
+            e[c] = static_cast<float>(acc[c]);
           }
         }
-        float* e = out + sliceStride * k;
-        for (int c = 0; c < 4; ++c)
-        {
-          e[c] = static_cast<float>(acc[c]);
-        }
       }
-    }
-  });
+    });
   this->LastBuildSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++this->NumberOfBuilds;
@@ -177,8 +180,7 @@ void vtkPreIntegrationTable::LookupOne(double sf, double sb, double length, doub
   for (int corner = 0; corner < 8; ++corner)
   {
     const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
-    const double weight =
-      (di ? w[0] : 1 - w[0]) * (dj ? w[1] : 1 - w[1]) * (dk ? w[2] : 1 - w[2]);
+    const double weight = (di ? w[0] : 1 - w[0]) * (dj ? w[1] : 1 - w[1]) * (dk ? w[2] : 1 - w[2]);
     const size_t idx =
       ((static_cast<size_t>(i0[2] + dk) * this->NS + (i0[1] + dj)) * this->NS + (i0[0] + di)) * 4;
     for (int c = 0; c < 4; ++c)
@@ -205,8 +207,8 @@ void vtkPreIntegrationTable::Lookup(double sf, double sb, double length, double 
   for (int p = 0; p < parts; ++p)
   {
     double piece[4];
-    this->LookupOne(sf + (sb - sf) * p / parts, sf + (sb - sf) * (p + 1) / parts,
-      length / parts, piece);
+    this->LookupOne(
+      sf + (sb - sf) * p / parts, sf + (sb - sf) * (p + 1) / parts, length / parts, piece);
     tv::CompositeFrontToBack(rgba, piece);
   }
 }

@@ -81,7 +81,8 @@ public:
     double maxLength, int& ns, int& nl) const;
 
   ///@{
-  /// The table: RGBA floats, index ((k * ns + j) * ns + i) for s_f sample i, s_b sample j, l sample k.
+  /// The table: RGBA floats, index ((k * ns + j) * ns + i) for s_f sample i, s_b sample j, l sample
+  /// k.
   const std::vector<float>& GetTable() const { return this->Table; }
   int GetNumberOfScalarSamples() const { return this->NS; }
   int GetNumberOfLengthSamples() const { return this->NL; }

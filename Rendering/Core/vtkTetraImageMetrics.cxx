@@ -49,7 +49,8 @@ vtkTetraImageMetrics::Result vtkTetraImageMetrics::Compare(
   return r;
 }
 
-vtkTetraImageMetrics::Result vtkTetraImageMetrics::Compare(vtkImageData* test, vtkImageData* reference)
+vtkTetraImageMetrics::Result vtkTetraImageMetrics::Compare(
+  vtkImageData* test, vtkImageData* reference)
 {
   Result r;
   if (!test || !reference)

@@ -170,14 +170,16 @@ std::vector<Segment> SampleSegments(vtkTetraMesh* mesh, vtkTetraTransferFunction
   vtkSMPThreadLocal<std::vector<Segment>> localSegments;
   vtkSMPThreadLocal<long long> localPieces;
   const auto start = std::chrono::steady_clock::now();
-  vtkSMPTools::For(0, ns, [&](vtkIdType begin, vtkIdType end) {
-    std::vector<Segment>& segs = localSegments.Local();
-    long long& count = localPieces.Local();
-    for (vtkIdType k = begin; k < end; ++k)
+  vtkSMPTools::For(0, ns,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      SampleTet(mesh, tf, k * stride, segs, count);
-    }
-  });
+      std::vector<Segment>& segs = localSegments.Local();
+      long long& count = localPieces.Local();
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        SampleTet(mesh, tf, k * stride, segs, count);
+      }
+    });
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::vector<Segment> segments;
   for (auto& v : localSegments)
@@ -197,16 +199,18 @@ template <typename Integrate>
 Accum ModeErrors(const std::vector<Segment>& segments, const Integrate& integrate)
 {
   vtkSMPThreadLocal<Accum> local;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(segments.size()), [&](vtkIdType b, vtkIdType e) {
-    Accum& acc = local.Local();
-    for (vtkIdType i = b; i < e; ++i)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(segments.size()),
+    [&](vtkIdType b, vtkIdType e)
     {
-      const Segment& s = segments[i];
-      double rgba[4];
-      integrate(s, rgba);
-      acc.Add(SegmentError(s.Exact, rgba), s.Exact[3]);
-    }
-  });
+      Accum& acc = local.Local();
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        const Segment& s = segments[i];
+        double rgba[4];
+        integrate(s, rgba);
+        acc.Add(SegmentError(s.Exact, rgba), s.Exact[3]);
+      }
+    });
   Accum total;
   for (const Accum& a : local)
   {
@@ -282,7 +286,8 @@ bool vtkTetraIntegrationModeSelector::PrepareTable(
     this->SkipReasons[PreIntegrated] = "table rebuild of " +
       std::to_string(static_cast<long long>(this->TableBuildWork)) + " piece integrations (" +
       std::to_string(tns) + "^2 x " + std::to_string(tnl) + ", about " +
-      std::to_string(this->PredictedTableBuildSeconds) + " s) > MaxTableBuildWork, paid on every TF edit";
+      std::to_string(this->PredictedTableBuildSeconds) +
+      " s) > MaxTableBuildWork, paid on every TF edit";
     return false;
   }
   if (!this->Table->Update(tf, range, maxLength))
@@ -298,7 +303,8 @@ int vtkTetraIntegrationModeSelector::Select(
 {
   const auto start = std::chrono::steady_clock::now();
   this->ResetEstimates();
-  auto finish = [this, start](int mode) {
+  auto finish = [this, start](int mode)
+  {
     this->SelectedMode = mode;
     this->LastEstimateSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -329,8 +335,9 @@ int vtkTetraIntegrationModeSelector::Select(
   this->NumberOfSegments = static_cast<long long>(segments.size());
   if (segments.empty())
   {
-    vtkErrorMacro("No usable tet in the sample of " << ns << " (NaN scalars or degenerate tets): "
-                                                    "Exact is used.");
+    vtkErrorMacro("No usable tet in the sample of " << ns
+                                                    << " (NaN scalars or degenerate tets): "
+                                                       "Exact is used.");
     return finish(Exact);
   }
 
@@ -341,16 +348,17 @@ int vtkTetraIntegrationModeSelector::Select(
   const double n = this->SegmentsPerRay;
 
   // 2. One mode's errors over the sample, and 3. its ray bound.
-  auto estimate = [&](int mode, const auto& integrate) {
+  auto estimate = [&](int mode, const auto& integrate)
+  {
     const Accum total = ModeErrors(segments, integrate);
     this->SegmentErrors[mode] = total.EMax;
     this->Estimates[mode] = total.RayBound(n);
     return this->Estimates[mode];
   };
 
-  if (estimate(Constant, [tf](const Segment& s, double rgba[4]) {
-        tf->IntegrateSegmentConstant(s.SF, s.SB, s.L, rgba);
-      }) <= this->Tolerance &&
+  if (estimate(Constant,
+        [tf](const Segment& s, double rgba[4])
+        { tf->IntegrateSegmentConstant(s.SF, s.SB, s.L, rgba); }) <= this->Tolerance &&
     !all)
   {
     return finish(Constant);
@@ -362,14 +370,15 @@ int vtkTetraIntegrationModeSelector::Select(
   if (this->PrepareTable(tf, range, maxLength, pieces > 0 ? exactSeconds / pieces : 0.0))
   {
     vtkPreIntegrationTable* table = this->Table;
-    preIntOk = estimate(PreIntegrated, [table](const Segment& s, double rgba[4]) {
-      table->Lookup(s.SF, s.SB, s.L, rgba);
-    }) <= this->Tolerance;
+    preIntOk = estimate(PreIntegrated,
+                 [table](const Segment& s, double rgba[4])
+                 { table->Lookup(s.SF, s.SB, s.L, rgba); }) <= this->Tolerance;
   }
   const bool partialOk =
-    estimate(PartialPreIntegrated, [tf](const Segment& s, double rgba[4]) {
-      vtkPartialPreIntegrationTable::IntegrateSegment(*tf, s.SF, s.SB, s.L, rgba);
-    }) <= this->Tolerance;
+    estimate(PartialPreIntegrated,
+      [tf](const Segment& s, double rgba[4]) {
+        vtkPartialPreIntegrationTable::IntegrateSegment(*tf, s.SF, s.SB, s.L, rgba);
+      }) <= this->Tolerance;
   if (this->Estimates[Constant] <= this->Tolerance)
   {
     return finish(Constant);

@@ -36,7 +36,8 @@ std::string CellKinds(const std::map<int, vtkIdType>& kinds)
   std::ostringstream s;
   for (const auto& k : kinds)
   {
-    s << (s.tellp() > 0 ? ", " : "") << k.second << " " << vtkCellTypes::GetClassNameFromTypeId(k.first);
+    s << (s.tellp() > 0 ? ", " : "") << k.second << " "
+      << vtkCellTypes::GetClassNameFromTypeId(k.first);
   }
   return s.str();
 }
@@ -164,20 +165,19 @@ bool vtkTetraMesh::Build(vtkDataSet* input)
   if (this->Info.NonTetraCells > 0)
   {
     vtkWarningMacro(<< this->Info.NonTetraCells << " non-tetrahedral 3D cells (first: cell "
-                    << this->Info.FirstNonTetraCell << ") were split into tetrahedra: "
-                    << this->Info.ConvertedCellKinds << ".");
+                    << this->Info.FirstNonTetraCell
+                    << ") were split into tetrahedra: " << this->Info.ConvertedCellKinds << ".");
   }
   if (this->Info.DroppedLowerDimCells > 0)
   {
     vtkWarningMacro(<< this->Info.DroppedLowerDimCells
                     << " cells of dimension < 3 were dropped (first: cell "
-                    << this->Info.FirstDroppedCell << "); they have no volume: "
-                    << this->Info.DroppedCellKinds << ".");
+                    << this->Info.FirstDroppedCell
+                    << "); they have no volume: " << this->Info.DroppedCellKinds << ".");
   }
   if (this->Info.BadPolyhedra > 0)
   {
-    vtkWarningMacro(<< this->Info.BadPolyhedra
-                    << " VTK_POLYHEDRON cells were dropped (first: cell "
+    vtkWarningMacro(<< this->Info.BadPolyhedra << " VTK_POLYHEDRON cells were dropped (first: cell "
                     << this->Info.FirstBadPolyhedron << ": " << this->Info.BadPolyhedronReason
                     << ").");
   }
@@ -471,9 +471,10 @@ bool vtkTetraMesh::ExtractTets(vtkDataSet* input)
   {
     if (this->Info.BadPolyhedra > 0)
     {
-      vtkErrorMacro("Input has no usable 3D cells (" << nc << " cells; " << this->Info.BadPolyhedra
-                      << " VTK_POLYHEDRON cells dropped, first: cell "
-                      << this->Info.FirstBadPolyhedron << ": " << this->Info.BadPolyhedronReason << ").");
+      vtkErrorMacro("Input has no usable 3D cells ("
+        << nc << " cells; " << this->Info.BadPolyhedra
+        << " VTK_POLYHEDRON cells dropped, first: cell " << this->Info.FirstBadPolyhedron << ": "
+        << this->Info.BadPolyhedronReason << ").");
     }
     else
     {
@@ -526,18 +527,22 @@ bool vtkTetraMesh::ExtractScalars(vtkDataSet*)
 {
   vtkUnstructuredGrid* grid = this->TetGrid;
   int cellFlag = 0;
-  vtkDataArray* a = vtkAbstractMapper::GetScalars(grid, this->ScalarMode, this->ArrayAccessMode,
-    this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* a = vtkAbstractMapper::GetScalars(
+    grid, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!a)
   {
     std::ostringstream have;
     for (int i = 0; i < grid->GetPointData()->GetNumberOfArrays(); ++i)
     {
-      have << " point:'" << (grid->GetPointData()->GetArrayName(i) ? grid->GetPointData()->GetArrayName(i) : "") << "'";
+      have << " point:'"
+           << (grid->GetPointData()->GetArrayName(i) ? grid->GetPointData()->GetArrayName(i) : "")
+           << "'";
     }
     for (int i = 0; i < grid->GetCellData()->GetNumberOfArrays(); ++i)
     {
-      have << " cell:'" << (grid->GetCellData()->GetArrayName(i) ? grid->GetCellData()->GetArrayName(i) : "") << "'";
+      have << " cell:'"
+           << (grid->GetCellData()->GetArrayName(i) ? grid->GetCellData()->GetArrayName(i) : "")
+           << "'";
     }
     if (this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName)
     {
@@ -546,20 +551,22 @@ bool vtkTetraMesh::ExtractScalars(vtkDataSet*)
     }
     else
     {
-      vtkErrorMacro("No scalars to render (scalar mode " << this->ScalarMode << ", array id "
-                                                        << this->ArrayId << "); the input has:"
-                                                        << (have.str().empty() ? " no arrays" : have.str()));
+      vtkErrorMacro("No scalars to render (scalar mode "
+        << this->ScalarMode << ", array id " << this->ArrayId
+        << "); the input has:" << (have.str().empty() ? " no arrays" : have.str()));
     }
     return false;
   }
   if (cellFlag == 2)
   {
-    vtkErrorMacro("Array '" << (a->GetName() ? a->GetName() : "") << "' is field data; volume rendering needs point or cell data.");
+    vtkErrorMacro("Array '" << (a->GetName() ? a->GetName() : "")
+                            << "' is field data; volume rendering needs point or cell data.");
     return false;
   }
   this->Info.ScalarArray = a->GetName() ? a->GetName() : "";
   this->Info.PointScalars = cellFlag == 0;
-  this->Info.IntegerCellScalars = cellFlag == 1 && (a->GetDataType() != VTK_FLOAT && a->GetDataType() != VTK_DOUBLE);
+  this->Info.IntegerCellScalars =
+    cellFlag == 1 && (a->GetDataType() != VTK_FLOAT && a->GetDataType() != VTK_DOUBLE);
   const int nc = a->GetNumberOfComponents();
   const bool magnitude = nc > 1 && this->VectorMode != vtkScalarsToColors::COMPONENT;
   if (nc > 1 && !magnitude && (this->VectorComponent < 0 || this->VectorComponent >= nc))
@@ -721,7 +728,8 @@ void vtkTetraMesh::BuildNeighbors()
   const int32_t* T = this->Tets.data();
   this->Neighbors.assign(4 * nt, -1);
   // Sorted ids of each face; bucket the faces by their smallest id (counting sort).
-  auto key = [T](vtkIdType f) {
+  auto key = [T](vtkIdType f)
+  {
     const vtkIdType t = f >> 2;
     const int k = static_cast<int>(f & 3);
     std::array<int32_t, 3> v = { T[4 * t + FaceVertex[k][0]], T[4 * t + FaceVertex[k][1]],
@@ -757,7 +765,8 @@ void vtkTetraMesh::BuildNeighbors()
     for (int64_t i = start[p]; i < start[p + 1]; ++i)
     {
       const auto k = key(faces[i]);
-      bucket.emplace_back((static_cast<uint64_t>(k[1]) << 32) | static_cast<uint32_t>(k[2]), faces[i]);
+      bucket.emplace_back(
+        (static_cast<uint64_t>(k[1]) << 32) | static_cast<uint32_t>(k[2]), faces[i]);
     }
     std::sort(bucket.begin(), bucket.end());
     for (size_t i = 0; i < bucket.size();)
@@ -833,7 +842,8 @@ int vtkTetraMesh::FaceSides(int64_t fa, int64_t fb) const
   const double* C = &this->Points[3 * static_cast<size_t>(T[4 * ta + FaceVertex[ka][2]])];
   const double* Da = &this->Points[3 * static_cast<size_t>(T[4 * ta + ka])];
   const double* Db = &this->Points[3 * static_cast<size_t>(T[4 * tb + kb])];
-  auto orient = [&](const double* d) {
+  auto orient = [&](const double* d)
+  {
     const double u[3] = { B[0] - A[0], B[1] - A[1], B[2] - A[2] };
     const double v[3] = { C[0] - A[0], C[1] - A[1], C[2] - A[2] };
     const double w[3] = { d[0] - A[0], d[1] - A[1], d[2] - A[2] };
@@ -872,7 +882,8 @@ void vtkTetraMesh::GetTetGradient(vtkIdType tet, double g[3], double& g0) const
     }
     d[r] = s[r + 1] - s[0];
   }
-  auto det3 = [](const double m[3][3]) {
+  auto det3 = [](const double m[3][3])
+  {
     return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
@@ -990,8 +1001,7 @@ double vtkTetraMesh::GetHostBytesPerTet() const
   const double bytes = this->Points.capacity() * sizeof(double) +
     this->Tets.capacity() * sizeof(int32_t) + this->Neighbors.capacity() * sizeof(int32_t) +
     this->Gradients.capacity() * sizeof(float) + this->Scalars.capacity() * sizeof(double) +
-    this->Boundary.capacity() * sizeof(int64_t) +
-    this->FlatTetIds.capacity() * sizeof(vtkIdType);
+    this->Boundary.capacity() * sizeof(int64_t) + this->FlatTetIds.capacity() * sizeof(vtkIdType);
   return bytes / static_cast<double>(nt);
 }
 
@@ -1013,11 +1023,11 @@ std::string vtkTetraMesh::Report::Summary() const
     s << ", bad polyhedra dropped " << BadPolyhedra << " (first: cell " << FirstBadPolyhedron
       << ": " << BadPolyhedronReason << ")";
   }
-  s << ", degenerate " << DegenerateTets << ", inverted " << InvertedTets
-    << ", non-manifold faces " << NonManifoldFaces << ", folded faces " << FoldedFaces
-    << ", overlapping " << OverlappingTets << ", unused points " << UnusedPoints
-    << ", NaN scalars " << NaNScalars << ", boundary faces " << BoundaryFaces << ", scalars '"
-    << ScalarArray << "' (" << (PointScalars ? "point" : "cell") << ")";
+  s << ", degenerate " << DegenerateTets << ", inverted " << InvertedTets << ", non-manifold faces "
+    << NonManifoldFaces << ", folded faces " << FoldedFaces << ", overlapping " << OverlappingTets
+    << ", unused points " << UnusedPoints << ", NaN scalars " << NaNScalars << ", boundary faces "
+    << BoundaryFaces << ", scalars '" << ScalarArray << "' (" << (PointScalars ? "point" : "cell")
+    << ")";
   return s.str();
 }
 
@@ -1028,7 +1038,9 @@ void vtkTetraMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Points: " << this->GetNumberOfPoints() << "\n";
   os << indent << "ScalarRange: " << this->ScalarRange[0] << " " << this->ScalarRange[1] << "\n";
   os << indent << "Report: " << this->Info.Summary() << "\n";
-  os << indent << "AssumeOverlaps: " << this->AssumeOverlaps << " (overlaps: " << this->HasOverlaps() << ")\n";
-  os << indent << "FlatTolerance: " << this->FlatTolerance << " (flat tets: " << this->FlatTetIds.size() << ")\n";
+  os << indent << "AssumeOverlaps: " << this->AssumeOverlaps
+     << " (overlaps: " << this->HasOverlaps() << ")\n";
+  os << indent << "FlatTolerance: " << this->FlatTolerance
+     << " (flat tets: " << this->FlatTetIds.size() << ")\n";
   os << indent << "HostBytesPerTet: " << this->GetHostBytesPerTet() << "\n";
 }

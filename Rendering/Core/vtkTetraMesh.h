@@ -44,9 +44,9 @@
 #define vtkTetraMesh_h
 
 #include "vtkObject.h"
-#include "vtkTimeStamp.h" // for BuildStamp
-#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
 #include "vtkTetraVolumeCoreModule.h" // for export macro
+#include "vtkTimeStamp.h"             // for BuildStamp
+#include "vtkWrappingHints.h"         // for VTK_WRAPEXCLUDE
 
 #include <cstdint>
 #include <string>
@@ -147,7 +147,7 @@ public:
   struct Report
   {
     vtkIdType InputCells = 0;
-    vtkIdType NonTetraCells = 0;      // 3D cells that were tetrahedralized
+    vtkIdType NonTetraCells = 0; // 3D cells that were tetrahedralized
     vtkIdType FirstNonTetraCell = -1;
     vtkIdType DroppedLowerDimCells = 0; // 0D/1D/2D cells dropped
     vtkIdType FirstDroppedCell = -1;
@@ -170,8 +170,8 @@ public:
     vtkIdType NaNScalars = 0;
     vtkIdType FirstNaNScalar = -1;
     vtkIdType BoundaryFaces = 0;
-    std::string ScalarArray;      // name of the array used
-    bool PointScalars = true;     // false: cell scalars
+    std::string ScalarArray;         // name of the array used
+    bool PointScalars = true;        // false: cell scalars
     bool IntegerCellScalars = false; // categorical candidates (material ids)
     std::string Summary() const;
   };

@@ -370,8 +370,8 @@ bool vtkTetraReferenceRenderer::Render()
   const bool iso = this->Impl->Iso.Active();
   const int w = this->Width, h = this->Height;
   vtkNew<vtkMatrix4x4> fwd, inv;
-  fwd->DeepCopy(this->Camera->GetCompositeProjectionTransformMatrix(
-    static_cast<double>(w) / h, -1.0, 1.0));
+  fwd->DeepCopy(
+    this->Camera->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
   vtkMatrix4x4::Invert(fwd, inv);
   double m[16], mf[16];
   for (int r = 0; r < 4; ++r)
@@ -403,7 +403,8 @@ bool vtkTetraReferenceRenderer::Render()
   float* img = rgbaArray->GetPointer(0);
   const Context& ctx = this->Impl->Ctx;
   std::atomic<vtkIdType> broken{ 0 };
-  auto rows = [&](vtkIdType j0, vtkIdType j1) {
+  auto rows = [&](vtkIdType j0, vtkIdType j1)
+  {
     Walker walker(ctx);
     vtkIdType localBroken = 0;
     for (vtkIdType j = j0; j < j1; ++j)
@@ -437,7 +438,7 @@ bool vtkTetraReferenceRenderer::Render()
     broken += localBroken;
   };
   auto run = [&]() { vtkSMPTools::For(0, h, rows); };
-#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD &&                          \
+#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD &&                               \
   VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
   // A build whose default backend is Sequential (Debian's ParaView) would render on one
   // core; use its thread backend unless the user chose one (VTK_SMP_BACKEND_IN_USE).
@@ -456,8 +457,8 @@ bool vtkTetraReferenceRenderer::Render()
   depthOut->GetPointData()->SetScalars(depthArray);
   if (this->BrokenWalks > 0)
   {
-    vtkWarningMacro(<< this->BrokenWalks << " rays had a broken walk (step bound "
-                    << ctx.MaxSteps << " or lost at an edge); their pixels may be wrong.");
+    vtkWarningMacro(<< this->BrokenWalks << " rays had a broken walk (step bound " << ctx.MaxSteps
+                    << " or lost at an edge); their pixels may be wrong.");
   }
   return true;
 }

@@ -34,20 +34,16 @@
  *    front to back. NaN scalars are transparent.
  * 6. Isosurfaces (SetIsoSurfaceMode WithVolume or Only; default Off): the
  *    isovalues of the property (vtkVolumeProperty::GetIsoSurfaceValues, at
- *    most tv::iso::MaxSurfaces = 8) are drawn with the volume or alone: each tet segment is split where
- *    it crosses an isovalue, the volume before the crossing integrated, the
- *    surface (colour and opacity of the transfer functions at the isovalue,
- *    headlight-shaded with the tet's gradient when the property's Shade is on)
- *    composited there, exactly (the model is in tvIsoSurface.h, shared with the
- *    GPU cell projection). GetDepthOutput gives the window depth of the first
- *    opaque surface per pixel. Without isovalues nothing of this runs and the
- *    image is the plain volume's.
- * 6b. Blend modes (SetBlendMode): maximum, minimum, average and additive
- *    accumulate per segment, exactly (the extremes at the segment's ends, the
- *    integrals in closed form per TF piece), and map at the ray's end
- *    (tvBlendModes.h).
- * 6c. Clipping planes (SetClippingPlanes, at most 6, VTK's convention: a plane keeps the
- *    side its normal points to): the ray's kept parameter interval [t_in, t_out] is
+ *    most tv::iso::MaxSurfaces = 8) are drawn with the volume or alone: each tet segment is split
+ * where it crosses an isovalue, the volume before the crossing integrated, the surface (colour and
+ * opacity of the transfer functions at the isovalue, headlight-shaded with the tet's gradient when
+ * the property's Shade is on) composited there, exactly (the model is in tvIsoSurface.h, shared
+ * with the GPU cell projection). GetDepthOutput gives the window depth of the first opaque surface
+ * per pixel. Without isovalues nothing of this runs and the image is the plain volume's. 6b. Blend
+ * modes (SetBlendMode): maximum, minimum, average and additive accumulate per segment, exactly (the
+ * extremes at the segment's ends, the integrals in closed form per TF piece), and map at the ray's
+ * end (tvBlendModes.h). 6c. Clipping planes (SetClippingPlanes, at most 6, VTK's convention: a
+ * plane keeps the side its normal points to): the ray's kept parameter interval [t_in, t_out] is
  *    computed once (tvClipPlanes.h); the walk ends at t_out and every segment is cut to
  *    the interval, its scalar interpolated linearly, so the clipped image is exact in every
  *    mode and with isosurfaces. A ray with an empty interval is not walked.
@@ -80,7 +76,7 @@
 #define vtkTetraReferenceRenderer_h
 
 #include "vtkObject.h"
-#include "vtkSmartPointer.h"       // for members
+#include "vtkSmartPointer.h"          // for members
 #include "vtkTetraVolumeCoreModule.h" // for export macro
 
 #include <memory> // for std::unique_ptr
@@ -107,7 +103,6 @@ public:
   /// Perspective or parallel; its clipping range bounds the rays.
   void SetCamera(vtkCamera* camera);
   void SetSize(int width, int height);
-
 
   ///@{
   /// Bound on the steps of one ray's walk; <= 0 (default): 4 * tets + 1000.

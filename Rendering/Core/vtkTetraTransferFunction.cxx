@@ -72,8 +72,8 @@ bool vtkTetraTransferFunction::Build(vtkVolumeProperty* property, const double s
     vtkErrorMacro("No volume property.");
     return false;
   }
-  const bool ok = this->Build(property->GetRGBTransferFunction(0),
-    property->GetScalarOpacity(0), property->GetScalarOpacityUnitDistance(0), scalarRange);
+  const bool ok = this->Build(property->GetRGBTransferFunction(0), property->GetScalarOpacity(0),
+    property->GetScalarOpacityUnitDistance(0), scalarRange);
   this->SourceMTime = std::max(this->SourceMTime, property->GetMTime());
   return ok;
 }
@@ -101,7 +101,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
   this->SourceMTime = std::max(opacity->GetMTime(), color ? color->GetMTime() : 0);
   this->ClampLow = this->ClampHigh = opacity->GetClamping() != 0;
 
-  auto colorAt = [color](double s, double rgb[3]) {
+  auto colorAt = [color](double s, double rgb[3])
+  {
     if (color)
     {
       color->GetColor(s, rgb);
@@ -121,7 +122,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
     AppendNodes<6>(color, -HUGE_VAL, HUGE_VAL, xs);
     // A function that does not clamp drops to zero just beyond its end nodes; where the
     // other function's nodes reach further, a node one ulp outside keeps that step.
-    auto steps = [&xs](double lo, double hi) {
+    auto steps = [&xs](double lo, double hi)
+    {
       const double ulo = std::nextafter(lo, -HUGE_VAL), uhi = std::nextafter(hi, HUGE_VAL);
       const auto [mn, mx] = std::minmax_element(xs.begin(), xs.end());
       const double first = *mn, last = *mx;
@@ -173,7 +175,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
   }
   // At a function's own node take the node's value: VTK's evaluation at exactly the first
   // node of a function that does not clamp returns 0, not the node's value.
-  auto opacityAt = [opacity](double x) {
+  auto opacityAt = [opacity](double x)
+  {
     double v[4];
     for (int i = 0; i < opacity->GetSize(); ++i)
     {
@@ -185,7 +188,8 @@ bool vtkTetraTransferFunction::Build(vtkColorTransferFunction* color, vtkPiecewi
     }
     return opacity->GetValue(x);
   };
-  auto colorOrNode = [&](double x, double rgb[3]) {
+  auto colorOrNode = [&](double x, double rgb[3])
+  {
     double v[6];
     for (int i = 0; color && i < color->GetSize(); ++i)
     {
@@ -301,9 +305,8 @@ bool vtkTetraTransferFunction::IsConstantOver(double smin, double smax) const
   this->Evaluate(smin, c0, t0);
   const int i0 = std::max(this->FindInterval(smin), 0);
   const int i1 = std::min(this->FindInterval(smax), this->GetNumberOfNodes() - 1);
-  auto same = [&](const double* c, double t) {
-    return c[0] == c0[0] && c[1] == c0[1] && c[2] == c0[2] && t == t0;
-  };
+  auto same = [&](const double* c, double t)
+  { return c[0] == c0[0] && c[1] == c0[1] && c[2] == c0[2] && t == t0; };
   for (int i = i0; i <= i1; ++i)
   {
     if (this->S[i] >= smin && this->S[i] <= smax && !same(&this->RGB[3 * i], this->Tau[i]))

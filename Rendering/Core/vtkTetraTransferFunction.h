@@ -50,8 +50,8 @@ public:
    * error, when the property has no usable functions or unit distance <= 0.
    */
   bool Build(vtkVolumeProperty* property, const double scalarRange[2]);
-  bool Build(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity,
-    double unitDistance, const double scalarRange[2]);
+  bool Build(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity, double unitDistance,
+    const double scalarRange[2]);
 
   /// True when the last Build copied the functions' nodes (no resampling).
   vtkGetMacro(PiecewiseLinear, bool);

@@ -44,7 +44,8 @@ int SideOf(const ProjectedFace& p, const double* x, double tol)
   for (int v = 0; v < 3; ++v)
   {
     const double* y = x + 3 * v;
-    const double h = p.Side * (p.Plane[0] * y[0] + p.Plane[1] * y[1] + p.Plane[2] * y[2] - p.Plane[3]);
+    const double h =
+      p.Side * (p.Plane[0] * y[0] + p.Plane[1] * y[1] + p.Plane[2] * y[2] - p.Plane[3]);
     nearSide = nearSide || h > tol;
     farSide = farSide || h < -tol;
   }
@@ -57,8 +58,8 @@ int SideOf(const ProjectedFace& p, const double* x, double tol)
  * thin, nearly edge-on faces of boundary layers), by the ray through the centroid
  * of the overlap otherwise. Coplanar faces (a crack) count as F behind B.
  */
-bool FaceIsBehind(const ProjectedFace& B, const ProjectedFace& F, double eps,
-  const tv::ViewFrame& frame)
+bool FaceIsBehind(
+  const ProjectedFace& B, const ProjectedFace& F, double eps, const tv::ViewFrame& frame)
 {
   const int fb = SideOf(B, F.X, eps);
   if (fb <= 0)
@@ -106,53 +107,55 @@ void ProjectBoundaryFaces(vtkTetraMesh* mesh, const tv::ViewFrame& frame, const 
   const vtkIdType nb = static_cast<vtkIdType>(boundary.size());
   faces.assign(nb, ProjectedFace());
   kind.assign(nb, SkippedFace);
-  tv::ParallelFor(threads, nb, MinParallelFaces, [&](vtkIdType b0, vtkIdType b1) {
-    for (vtkIdType i = b0; i < b1; ++i)
+  tv::ParallelFor(threads, nb, MinParallelFaces,
+    [&](vtkIdType b0, vtkIdType b1)
     {
-      const int32_t t = static_cast<int32_t>(boundary[i] / 4);
-      const int f = static_cast<int>(boundary[i] % 4);
-      ProjectedFace& pf = faces[i];
-      pf.Tet = t;
-      double n[3], d;
-      mesh->GetFacePlane(t, f, n, d);
-      pf.Plane[0] = n[0];
-      pf.Plane[1] = n[1];
-      pf.Plane[2] = n[2];
-      pf.Plane[3] = d;
-      const double* k = key;
-      const double s = par ? -(n[0] * k[0] + n[1] * k[1] + n[2] * k[2])
-                           : n[0] * k[0] + n[1] * k[1] + n[2] * k[2] - d;
-      if (s == 0.0)
+      for (vtkIdType i = b0; i < b1; ++i)
       {
-        continue;
+        const int32_t t = static_cast<int32_t>(boundary[i] / 4);
+        const int f = static_cast<int>(boundary[i] % 4);
+        ProjectedFace& pf = faces[i];
+        pf.Tet = t;
+        double n[3], d;
+        mesh->GetFacePlane(t, f, n, d);
+        pf.Plane[0] = n[0];
+        pf.Plane[1] = n[1];
+        pf.Plane[2] = n[2];
+        pf.Plane[3] = d;
+        const double* k = key;
+        const double s = par ? -(n[0] * k[0] + n[1] * k[1] + n[2] * k[2])
+                             : n[0] * k[0] + n[1] * k[1] + n[2] * k[2] - d;
+        if (s == 0.0)
+        {
+          continue;
+        }
+        bool ok = true;
+        for (int v = 0; v < 3 && ok; ++v)
+        {
+          double x[3];
+          mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
+          std::copy(x, x + 3, pf.X + 3 * v);
+          ok = frame.Project(x, pf.Tri + 2 * v, 1e-9 * scale);
+        }
+        if (!ok)
+        {
+          kind[i] = UnprojectedFace;
+          continue;
+        }
+        tv::MakeCounterClockwise(pf.Tri, 3);
+        pf.Area2 = tv::PolygonArea2(pf.Tri, 3);
+        if (!(pf.Area2 > 0.0))
+        {
+          continue;
+        }
+        pf.Box[0] = std::min({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
+        pf.Box[1] = std::max({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
+        pf.Box[2] = std::min({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
+        pf.Box[3] = std::max({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
+        kind[i] = s > 0.0 ? EntryFace : ExitFace;
+        pf.Side = s > 0.0 ? 1.0 : -1.0;
       }
-      bool ok = true;
-      for (int v = 0; v < 3 && ok; ++v)
-      {
-        double x[3];
-        mesh->GetTetPoint(t, vtkTetraMesh::FaceVertex[f][v], x);
-        std::copy(x, x + 3, pf.X + 3 * v);
-        ok = frame.Project(x, pf.Tri + 2 * v, 1e-9 * scale);
-      }
-      if (!ok)
-      {
-        kind[i] = UnprojectedFace;
-        continue;
-      }
-      tv::MakeCounterClockwise(pf.Tri, 3);
-      pf.Area2 = tv::PolygonArea2(pf.Tri, 3);
-      if (!(pf.Area2 > 0.0))
-      {
-        continue;
-      }
-      pf.Box[0] = std::min({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
-      pf.Box[1] = std::max({ pf.Tri[0], pf.Tri[2], pf.Tri[4] });
-      pf.Box[2] = std::min({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
-      pf.Box[3] = std::max({ pf.Tri[1], pf.Tri[3], pf.Tri[5] });
-      kind[i] = s > 0.0 ? EntryFace : ExitFace;
-      pf.Side = s > 0.0 ? 1.0 : -1.0;
-    }
-  });
+    });
 }
 
 // A screen grid of the entry faces' boxes (CSR: the faces of bin b are Items[Start[b] ..
@@ -189,8 +192,8 @@ struct EntryGrid
 
   void Build(const std::vector<ProjectedFace>& faces, const std::vector<int32_t>& entry)
   {
-    this->G = std::max(
-      1, std::min(1024, static_cast<int>(std::sqrt(static_cast<double>(entry.size())))));
+    this->G =
+      std::max(1, std::min(1024, static_cast<int>(std::sqrt(static_cast<double>(entry.size())))));
     this->WX = std::max((this->Box[1] - this->Box[0]) / this->G, 1e-300);
     this->WY = std::max((this->Box[3] - this->Box[2]) / this->G, 1e-300);
     this->Start.assign(static_cast<size_t>(this->G) * this->G + 1, 0);
@@ -224,31 +227,33 @@ void ConstrainExitFace(const std::vector<ProjectedFace>& faces, const EntryGrid&
     return;
   }
   double clip[2 * 16];
-  grid.ForBins(B.Box, [&](int x, int y, size_t bin) {
-    for (int64_t k = grid.Start[bin]; k < grid.Start[bin + 1]; ++k)
+  grid.ForBins(B.Box,
+    [&](int x, int y, size_t bin)
     {
-      const ProjectedFace& F = faces[grid.Items[k]];
-      if (F.Tet == B.Tet)
+      for (int64_t k = grid.Start[bin]; k < grid.Start[bin + 1]; ++k)
       {
-        continue;
+        const ProjectedFace& F = faces[grid.Items[k]];
+        if (F.Tet == B.Tet)
+        {
+          continue;
+        }
+        const double lx = std::max(B.Box[0], F.Box[0]), ly = std::max(B.Box[2], F.Box[2]);
+        if (lx > std::min(B.Box[1], F.Box[1]) || ly > std::min(B.Box[3], F.Box[3]) ||
+          grid.CellX(lx) != x || grid.CellY(ly) != y)
+        {
+          continue;
+        }
+        const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
+        if (m < 3 || !(tv::PolygonArea2(clip, m) > 1e-9 * std::min(B.Area2, F.Area2)))
+        {
+          continue;
+        }
+        if (FaceIsBehind(B, F, eps, frame))
+        {
+          edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
+        }
       }
-      const double lx = std::max(B.Box[0], F.Box[0]), ly = std::max(B.Box[2], F.Box[2]);
-      if (lx > std::min(B.Box[1], F.Box[1]) || ly > std::min(B.Box[3], F.Box[3]) ||
-        grid.CellX(lx) != x || grid.CellY(ly) != y)
-      {
-        continue;
-      }
-      const int m = tv::ClipConvex(B.Tri, 3, F.Tri, 3, clip);
-      if (m < 3 || !(tv::PolygonArea2(clip, m) > 1e-9 * std::min(B.Area2, F.Area2)))
-      {
-        continue;
-      }
-      if (FaceIsBehind(B, F, eps, frame))
-      {
-        edges.emplace_back(F.Tet, B.Tet); // F's tet is behind B's
-      }
-    }
-  });
+    });
 }
 } // namespace
 
@@ -273,8 +278,8 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
 
   std::vector<ProjectedFace> faces;
   std::vector<uint8_t> kind;
-  ProjectBoundaryFaces(this->Mesh, frame, this->ViewKey, this->ViewParallel, scale,
-    this->UseThreads, faces, kind);
+  ProjectBoundaryFaces(
+    this->Mesh, frame, this->ViewKey, this->ViewParallel, scale, this->UseThreads, faces, kind);
   std::vector<int32_t> entry, exits;
   EntryGrid grid;
   double* box = grid.Box;
@@ -307,7 +312,8 @@ void vtkXMPVOVisibilitySort::AddViewConstraints()
   const double eps = 1e-9 * scale;
   vtkSMPThreadLocal<EdgeList> local;
   tv::ParallelFor(this->UseThreads, static_cast<vtkIdType>(exits.size()), MinParallelFaces,
-    [&](vtkIdType i0, vtkIdType i1) {
+    [&](vtkIdType i0, vtkIdType i1)
+    {
       EdgeList& edges = local.Local();
       for (vtkIdType i = i0; i < i1; ++i)
       {

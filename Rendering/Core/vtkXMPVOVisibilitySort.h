@@ -47,11 +47,11 @@
  * Limits: flat (zero-volume) tets give no usable face directions, so the order
  * through them is not guaranteed: on bluntfin (115 flat tets) the brute-force
  * checker finds 25 wrong pairs of 35.7 million at pose 1, every one between
- * two tets meeting at a vertex where flat tets meet. Perspective boundary faces that reach the plane of the eye (a vertex
- * at or behind it) are left out of step 3 (GetNumberOfSkippedBoundaryFaces);
- * their cells are not visible in the image anyway unless the camera is inside
- * the mesh. Slivers of overlap below the area threshold give no edge. The order
- * is recomputed only when the eye (object space) moves.
+ * two tets meeting at a vertex where flat tets meet. Perspective boundary faces that reach the
+ * plane of the eye (a vertex at or behind it) are left out of step 3
+ * (GetNumberOfSkippedBoundaryFaces); their cells are not visible in the image anyway unless the
+ * camera is inside the mesh. Slivers of overlap below the area threshold give no edge. The order is
+ * recomputed only when the eye (object space) moves.
  */
 #ifndef vtkXMPVOVisibilitySort_h
 #define vtkXMPVOVisibilitySort_h

@@ -10,13 +10,13 @@
 #include "tvIsoSurfaceFS.h"
 #include "tvShaderDefines.h"
 
+#include "tvScopedVolumeGLState.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
-#include "tvScopedVolumeGLState.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -185,7 +185,8 @@ bool tvCellProjectionResources::Project(
   program->SetUniformMatrix4x4("tvMCVC", mcvc);
   program->SetUniformMatrix4x4("tvVCDC", vcdc);
   program->SetUniformMatrix4x4("tvInvVCDC", dcvc);
-  const float viewport[2] = { static_cast<float>(frame.Size[0]), static_cast<float>(frame.Size[1]) };
+  const float viewport[2] = { static_cast<float>(frame.Size[0]),
+    static_cast<float>(frame.Size[1]) };
   program->SetUniform2f("tvViewportSize", viewport);
   program->SetUniformi("tvParallel", cam.Parallel ? 1 : 0);
   program->SetUniform3f("tvRayDir", rayDir);

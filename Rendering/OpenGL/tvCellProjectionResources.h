@@ -63,11 +63,11 @@ public:
   /// One frame: the camera, the viewport and what is drawn.
   struct Frame
   {
-    tvCameraFrame Camera; // in the mesh's shifted frame (Mesh.GetShift())
-    int Origin[2];     // renderer's lower-left pixel in the window
-    int Size[2];       // renderer's size in pixels
-    int Mode;          // integration mode
-    tv::iso::Model Iso; // isosurfaces (inactive: none)
+    tvCameraFrame Camera;  // in the mesh's shifted frame (Mesh.GetShift())
+    int Origin[2];         // renderer's lower-left pixel in the window
+    int Size[2];           // renderer's size in pixels
+    int Mode;              // integration mode
+    tv::iso::Model Iso;    // isosurfaces (inactive: none)
     tv::clip::Planes Clip; // clipping planes in eye space (none: no clipping)
   };
 

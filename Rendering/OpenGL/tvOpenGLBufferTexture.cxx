@@ -39,8 +39,8 @@ void Formats(int vtkType, int components, unsigned int& internal, unsigned int& 
 }
 }
 
-bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const float* data,
-  size_t texels, int components, const char* what, std::string& error)
+bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const float* data, size_t texels,
+  int components, const char* what, std::string& error)
 {
   return this->Finish(window, data, texels, components, VTK_FLOAT, sizeof(float), what, error);
 }
@@ -57,9 +57,8 @@ bool tvOpenGLBufferTexture::Upload(vtkOpenGLRenderWindow* window, const unsigned
   return this->Finish(window, data, texels, 1, VTK_UNSIGNED_CHAR, 1, what, error);
 }
 
-bool tvOpenGLBufferTexture::Finish(vtkOpenGLRenderWindow* window, const void* data,
-  size_t texels, int components, int vtkType, size_t valueBytes, const char* what,
-  std::string& error)
+bool tvOpenGLBufferTexture::Finish(vtkOpenGLRenderWindow* window, const void* data, size_t texels,
+  int components, int vtkType, size_t valueBytes, const char* what, std::string& error)
 {
   const size_t bytes = texels * components * valueBytes;
   bool ok = this->Buffer->Upload(
@@ -74,8 +73,8 @@ bool tvOpenGLBufferTexture::Finish(vtkOpenGLRenderWindow* window, const void* da
     this->Texture->SetInternalFormat(internal);
     this->Texture->SetFormat(format);
     this->Texture->SetDataType(vtkType == VTK_INT ? GL_INT
-        : vtkType == VTK_UNSIGNED_CHAR           ? GL_UNSIGNED_BYTE
-                                                 : GL_FLOAT);
+        : vtkType == VTK_UNSIGNED_CHAR            ? GL_UNSIGNED_BYTE
+                                                  : GL_FLOAT);
     ok = this->Texture->CreateTextureBuffer(
       static_cast<unsigned int>(texels), components, vtkType, this->Buffer);
   }

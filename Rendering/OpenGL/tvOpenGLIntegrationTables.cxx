@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvOpenGLIntegrationTables.h"
 
-#include "vtkPartialPreIntegrationTable.h"
-#include "vtkPreIntegrationTable.h"
 #include "tvModes.h"
 #include "tvShaderDefines.h"
+#include "vtkPartialPreIntegrationTable.h"
+#include "vtkPreIntegrationTable.h"
 #include "vtkTetraTransferFunction.h"
 
 #include "tvIntegration.h"
@@ -43,8 +43,8 @@ bool tvOpenGLIntegrationTables::Update(vtkOpenGLRenderWindow* window, int mode,
     LinearClamp(this->PsiTexture);
     this->PsiTexture->SetInternalFormat(GL_R32F);
     this->PsiTexture->SetFormat(GL_RED);
-    if (!this->PsiTexture->Create2DFromRaw(n, n, 1, VTK_FLOAT,
-          const_cast<float*>(vtkPartialPreIntegrationTable::GetSharedTable())))
+    if (!this->PsiTexture->Create2DFromRaw(
+          n, n, 1, VTK_FLOAT, const_cast<float*>(vtkPartialPreIntegrationTable::GetSharedTable())))
     {
       error = "uploading the psi table failed";
       return false;
@@ -76,8 +76,8 @@ bool tvOpenGLIntegrationTables::Update(vtkOpenGLRenderWindow* window, int mode,
       LinearClamp(this->PreIntTexture);
       this->PreIntTexture->SetInternalFormat(GL_RGBA32F);
       this->PreIntTexture->SetFormat(GL_RGBA);
-      if (!this->PreIntTexture->Create3DFromRaw(ns, ns, nl, 4, VTK_FLOAT,
-            const_cast<float*>(this->PreInt->GetTable().data())))
+      if (!this->PreIntTexture->Create3DFromRaw(
+            ns, ns, nl, 4, VTK_FLOAT, const_cast<float*>(this->PreInt->GetTable().data())))
       {
         error = "uploading the pre-integration table failed";
         return false;
@@ -113,9 +113,10 @@ void tvOpenGLIntegrationTables::Bind(vtkShaderProgram* program)
   program->SetUniformi("tvPreIntTable", this->PreIntTexture->GetTextureUnit());
   program->SetUniformi("tvPsiTable", this->PsiTexture->GetTextureUnit());
   const double* r = this->PreInt->GetScalarRange();
-  const float range[3] = { static_cast<float>(r[0]),
-    static_cast<float>(r[1] > r[0] ? 1.0 / (r[1] - r[0]) : 1.0),
-    static_cast<float>(this->PreInt->GetMaxLength() > 0 ? 1.0 / this->PreInt->GetMaxLength() : 1.0) };
+  const float range[3] = {
+    static_cast<float>(r[0]), static_cast<float>(r[1] > r[0] ? 1.0 / (r[1] - r[0]) : 1.0),
+    static_cast<float>(this->PreInt->GetMaxLength() > 0 ? 1.0 / this->PreInt->GetMaxLength() : 1.0)
+  };
   program->SetUniform3f("tvPreIntRange", range);
 }
 

@@ -22,8 +22,8 @@ long long tvOpenGLMeshBuffers::GetMaxTextureBufferSize()
   return static_cast<long long>(size);
 }
 
-bool tvOpenGLMeshBuffers::Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh,
-  bool withNeighbors, std::string& error)
+bool tvOpenGLMeshBuffers::Update(
+  vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors, std::string& error)
 {
   if (!mesh || mesh->GetNumberOfTets() == 0)
   {
@@ -176,8 +176,8 @@ void tvOpenGLMeshBuffers::Unbind()
 
 void tvOpenGLMeshBuffers::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (auto* b : { &this->Points, &this->Tets, &this->Neighbors, &this->CellScalarTexels,
-         &this->BoundaryFaces })
+  for (auto* b :
+    { &this->Points, &this->Tets, &this->Neighbors, &this->CellScalarTexels, &this->BoundaryFaces })
   {
     b->ReleaseGraphicsResources(window);
   }

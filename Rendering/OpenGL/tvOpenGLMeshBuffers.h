@@ -44,8 +44,8 @@ public:
    * withNeighbors. Returns false and sets `error` when the mesh exceeds the GL's
    * buffer-texture limit or an upload failed.
    */
-  bool Update(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors,
-    std::string& error);
+  bool Update(
+    vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors, std::string& error);
 
   /// Activate the textures and set tvPoints, tvTets, tvNeighbors, tvCellScalars,
   /// tvUseCellScalars on the bound program, and tvBoundaryFaces where the program uses it.
@@ -70,8 +70,8 @@ private:
   tvOpenGLMeshBuffers(const tvOpenGLMeshBuffers&) = delete;
   void operator=(const tvOpenGLMeshBuffers&) = delete;
 
-  bool UploadTopology(vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors,
-    std::string& error);
+  bool UploadTopology(
+    vtkOpenGLRenderWindow* window, vtkTetraMesh* mesh, bool withNeighbors, std::string& error);
 
   tvOpenGLBufferTexture Points;
   tvOpenGLBufferTexture Tets;

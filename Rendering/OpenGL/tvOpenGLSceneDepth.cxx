@@ -66,9 +66,8 @@ bool tvOpenGLSceneDepth::Allocate(
   this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
   this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
   this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  const bool ok = format == DepthStencil
-    ? this->Texture->AllocateDepthStencil(size[0], size[1])
-    : this->Texture->AllocateDepth(size[0], size[1], format);
+  const bool ok = format == DepthStencil ? this->Texture->AllocateDepthStencil(size[0], size[1])
+                                         : this->Texture->AllocateDepth(size[0], size[1], format);
   if (!ok)
   {
     this->Format = -1;

@@ -41,8 +41,8 @@ public:
    * pixels (the renderer's viewport), into GetTexture() (size[0] x size[1]). False with
    * `error` when the texture cannot be allocated.
    */
-  bool Copy(vtkOpenGLRenderWindow* window, const int origin[2], const int size[2],
-    std::string& error);
+  bool Copy(
+    vtkOpenGLRenderWindow* window, const int origin[2], const int size[2], std::string& error);
 
   vtkTextureObject* GetTexture() { return this->Texture; }
 

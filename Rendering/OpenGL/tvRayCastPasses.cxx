@@ -29,8 +29,8 @@ bool tvRayCastPasses::UploadBVH(
   tv::BoundaryFaceBoxes(mesh, boxes);
   double b[6];
   mesh->GetBounds(b);
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-    (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double diag = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   tv::BVH tree;
   tree.Build(boxes, 0.0);
   std::vector<tv::GPUBVHNode> nodes;
@@ -96,8 +96,8 @@ void SetBlendUniforms(vtkShaderProgram* prog, const tv::blend::Params& b)
 }
 
 // Activate `n` textures and point the program's samplers `names` at them.
-void BindTextures(vtkShaderProgram* prog, vtkTextureObject* const* textures,
-  const char* const* names, int n)
+void BindTextures(
+  vtkShaderProgram* prog, vtkTextureObject* const* textures, const char* const* names, int n)
 {
   for (int k = 0; k < n; ++k)
   {
@@ -229,8 +229,8 @@ void tvRayCastPasses::WalkLayer(const tvRayCastFrame& frame, int in, int out)
   vtkTextureObject* const inputs[9] = { T.Entry, T.Color[in], T.State[in], T.Stats[in],
     this->SceneDepth.GetTexture(), this->Visible.GetTexture(), this->BVHNodes.GetTexture(),
     this->BVHItems.GetTexture(), this->BVHCorners.GetTexture() };
-  const char* const names[9] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn",
-    "tvOpaqueDepth", "tvVisible", "tvBVHNodes", "tvBVHItems", "tvBVHCorners" };
+  const char* const names[9] = { "tvEntry", "tvColorIn", "tvStateIn", "tvStatsIn", "tvOpaqueDepth",
+    "tvVisible", "tvBVHNodes", "tvBVHItems", "tvBVHCorners" };
   BindTextures(prog, inputs, names, 9);
   prog->SetUniformi("tvInShaderEntry", frame.InShader ? 1 : 0);
   prog->SetUniformi("tvLayerLimit", static_cast<int>(frame.LayerLimit));
@@ -350,16 +350,15 @@ void tvRayCastPasses::MeasureLayers(const tvRayCastFrame& frame, int in, Result&
   result.LayerBoundHit = result.Layers > frame.MaxLayers;
 }
 
-bool tvRayCastPasses::Read(
-  vtkOpenGLRenderWindow* window, Target target, std::vector<float>& values)
+bool tvRayCastPasses::Read(vtkOpenGLRenderWindow* window, Target target, std::vector<float>& values)
 {
   if (this->LastColor < 0 || this->Targets.Width <= 0)
   {
     return false;
   }
   tvRayCastTargets& T = this->Targets;
-  tvOpenGLImageComposite::Read(window, T.FBO,
-    target == Color ? T.Color[this->LastColor] : T.Stats[this->LastColor], values);
+  tvOpenGLImageComposite::Read(
+    window, T.FBO, target == Color ? T.Color[this->LastColor] : T.Stats[this->LastColor], values);
   return true;
 }
 

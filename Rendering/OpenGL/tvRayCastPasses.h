@@ -58,10 +58,10 @@ struct tvRayCastFrame
   bool EmptySpaceSkipping = true;
   double Termination = 1.0; // early ray termination (composite only)
   int MaxSteps = 0;
-  int MaxLayers = 1;        // the layers past which LayerBoundHit is set
-  long long LayerLimit = 1; // the layers past which the image is cut
-  int Width = 0, Height = 0;    // the targets (half the viewport when reduced)
-  int Origin[2] = { 0, 0 };     // the renderer's viewport in the window
+  int MaxLayers = 1;         // the layers past which LayerBoundHit is set
+  long long LayerLimit = 1;  // the layers past which the image is cut
+  int Width = 0, Height = 0; // the targets (half the viewport when reduced)
+  int Origin[2] = { 0, 0 };  // the renderer's viewport in the window
   int Viewport[2] = { 0, 0 };
   bool Blending() const { return this->Blend.Mode != tv::blend::Composite; }
 };

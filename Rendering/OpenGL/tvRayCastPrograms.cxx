@@ -9,12 +9,11 @@
 
 #include "tvBlendModeFunctions.h"
 #include "tvBlendModes.h"
-#include "tvOpenGLClipPlanes.h"
 #include "tvIntegration.h"
+#include "tvMesh.h"
+#include "tvOpenGLClipPlanes.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLQuad.h"
-#include "tvShaderDefines.h"
-#include "tvMesh.h"
 #include "tvRayCastBVH.h"
 #include "tvRayCastCommon.h"
 #include "tvRayCastCountFS.h"
@@ -22,6 +21,7 @@
 #include "tvRayCastEntryVS.h"
 #include "tvRayCastResolveFS.h"
 #include "tvRayCastWalkFS.h"
+#include "tvShaderDefines.h"
 
 tvRayCastPrograms::tvRayCastPrograms() = default;
 tvRayCastPrograms::~tvRayCastPrograms() = default;

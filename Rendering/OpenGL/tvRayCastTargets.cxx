@@ -51,12 +51,12 @@ bool AllocateDepth(vtkOpenGLRenderWindow* window, vtkTextureObject* t, int w, in
 bool tvRayCastTargets::Resize(vtkOpenGLRenderWindow* window, int w, int h)
 {
   bool ok = AllocateFloat(window, this->Entry, w, h, 4) &&
-    AllocateDepth(window, this->EntryDepth, w, h) &&
-    AllocateFloat(window, this->Scratch, w, h, 1);
+    AllocateDepth(window, this->EntryDepth, w, h) && AllocateFloat(window, this->Scratch, w, h, 1);
   for (int i = 0; i < 2 && ok; ++i)
   {
     ok = AllocateFloat(window, this->Color[i], w, h, 4) &&
-      AllocateFloat(window, this->State[i], w, h, 4) && AllocateFloat(window, this->Stats[i], w, h, 4);
+      AllocateFloat(window, this->State[i], w, h, 4) &&
+      AllocateFloat(window, this->Stats[i], w, h, 4);
   }
   this->FBO->SetContext(window);
   this->Width = w;

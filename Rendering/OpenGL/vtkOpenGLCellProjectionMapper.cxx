@@ -10,15 +10,15 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkVolumeProperty.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include "vtkMPVOVisibilitySort.h"
 #include "vtkXMPVOVisibilitySort.h"
@@ -112,7 +112,8 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
     }
     sort = this->AutoSort;
   }
-  auto run = [&](vtkVisibilitySort* s) {
+  auto run = [&](vtkVisibilitySort* s)
+  {
     if (s == this->AutoSort)
     {
       // Our own sorts order the mapper's model: no second face matching, and a new scalar
@@ -298,9 +299,8 @@ void vtkOpenGLCellProjectionMapper::ReleaseGraphicsResources(vtkWindow* window)
 void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  tv::PrintFields(os, indent,
-    "VisibilitySort", (this->UserSort ? this->UserSort->GetClassName() : "auto"),
-    "LastSort", this->GetLastSortName(), "LongestEdge", this->LongestEdge,
-    "LastDrawnTets", this->LastDrawnTets, "IsoSurfaceMode", this->IsoSurfaceMode,
-    "LastIsoSurfaces", this->LastIsoSurfaces);
+  tv::PrintFields(os, indent, "VisibilitySort",
+    (this->UserSort ? this->UserSort->GetClassName() : "auto"), "LastSort", this->GetLastSortName(),
+    "LongestEdge", this->LongestEdge, "LastDrawnTets", this->LastDrawnTets, "IsoSurfaceMode",
+    this->IsoSurfaceMode, "LastIsoSurfaces", this->LastIsoSurfaces);
 }

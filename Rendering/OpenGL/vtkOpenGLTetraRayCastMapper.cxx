@@ -90,8 +90,7 @@ bool vtkOpenGLTetraRayCastMapper::CheckLimits(vtkRenderer* ren, vtkVolume* vol, 
   {
     std::ostringstream s;
     s << "mesh of " << nt << " tets, " << np << " points and " << nb
-      << " boundary faces exceeds the buffer limit of " << std::min(limit, floatExact)
-      << " texels";
+      << " boundary faces exceeds the buffer limit of " << std::min(limit, floatExact) << " texels";
     why = s.str();
     return false;
   }
@@ -106,9 +105,8 @@ bool vtkOpenGLTetraRayCastMapper::SupportsBlendMode(int mode) const
 double vtkOpenGLTetraRayCastMapper::GetGPUBytesPerTet() const
 {
   const vtkIdType nt = this->Mesh->GetNumberOfTets();
-  return nt == 0
-    ? 0.0
-    : static_cast<double>(this->Impl->Passes.GetGPUBytes()) / static_cast<double>(nt);
+  return nt == 0 ? 0.0
+                 : static_cast<double>(this->Impl->Passes.GetGPUBytes()) / static_cast<double>(nt);
 }
 
 int vtkOpenGLTetraRayCastMapper::EstimateLayers(vtkRenderer* ren, vtkVolume* vol, int samples)
@@ -189,8 +187,8 @@ bool vtkOpenGLTetraRayCastMapper::SetUpFrame(
   }
   // While the camera moves (the interactor raises the desired update rate), optionally cast
   // half the rays in each direction; the still frame that follows is full size.
-  this->LastReduced = this->InteractiveReduction &&
-    f.Window->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
+  this->LastReduced =
+    this->InteractiveReduction && f.Window->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
   f.Width = this->LastReduced ? (f.Viewport[0] + 1) / 2 : f.Viewport[0];
   f.Height = this->LastReduced ? (f.Viewport[1] + 1) / 2 : f.Viewport[1];
   this->GetBlendParams(vol, f.Blend.Mode, f.Blend.UnitDistance, f.Blend.ScalarRange);
@@ -364,6 +362,6 @@ void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   tv::PrintFields(os, indent, "MaxStepsPerRay", this->MaxStepsPerRay, "MaxLayers", this->MaxLayers,
     "BVHReentry", this->BVHReentry, "EarlyTerminationAlpha", this->EarlyTerminationAlpha,
     "EmptySpaceSkipping", this->EmptySpaceSkipping, "StepBoundHits", this->StepBoundHits,
-    "LastLayers", this->LastLayers, "LayerBoundHit", this->LayerBoundHit,
-    "LayersTruncated", this->LayersTruncated);
+    "LastLayers", this->LastLayers, "LayerBoundHit", this->LayerBoundHit, "LayersTruncated",
+    this->LayersTruncated);
 }

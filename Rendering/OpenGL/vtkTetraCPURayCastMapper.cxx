@@ -78,7 +78,6 @@ double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
             : 0.0;
 }
 
-
 double vtkTetraCPURayCastMapper::ChooseSampleDistance(vtkRenderer* ren)
 {
   const double rate = ren->GetRenderWindow()->GetDesiredUpdateRate();
@@ -211,14 +210,12 @@ bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  tv::PrintFields(os, indent, "NumberOfThreads", this->NumberOfThreads,
-    "EarlyRayTermination", this->EarlyRayTermination,
-    "ImageSampleDistance", this->ImageSampleDistance,
-    "AutoAdjustSampleDistances", this->AutoAdjustSampleDistances,
-    "InteractiveUpdateRate", this->InteractiveUpdateRate,
-    "MinimumInteractiveSampleDistance", this->MinimumInteractiveSampleDistance,
-    "MaximumImageSampleDistance", this->MaximumImageSampleDistance,
-    "LastImageSampleDistance", this->LastImageSampleDistance,
+  tv::PrintFields(os, indent, "NumberOfThreads", this->NumberOfThreads, "EarlyRayTermination",
+    this->EarlyRayTermination, "ImageSampleDistance", this->ImageSampleDistance,
+    "AutoAdjustSampleDistances", this->AutoAdjustSampleDistances, "InteractiveUpdateRate",
+    this->InteractiveUpdateRate, "MinimumInteractiveSampleDistance",
+    this->MinimumInteractiveSampleDistance, "MaximumImageSampleDistance",
+    this->MaximumImageSampleDistance, "LastImageSampleDistance", this->LastImageSampleDistance,
     "LastFrameInteractive", this->LastFrameInteractive, "BrokenWalks", this->BrokenWalks,
     "LastRayCastMilliseconds", this->LastRayCastMilliseconds);
 }

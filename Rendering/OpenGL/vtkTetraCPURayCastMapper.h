@@ -83,9 +83,9 @@ public:
    * [MinimumInteractiveSampleDistance, MaximumImageSampleDistance] (defaults 2.5 and 8: a
    * moving frame is always reduced, as ParaView's, to at most 1 / 2.5^2 = 0.16 of the rays,
    * so that with the per-frame costs that do not shrink with it (the window's depth read
-   * back, the image drawn) it stays under a quarter of the full frame). When still, every frame is cast at
-   * ImageSampleDistance: the full image comes back with the interactor's still render.
-   * On by default.
+   * back, the image drawn) it stays under a quarter of the full frame). When still, every frame is
+   * cast at ImageSampleDistance: the full image comes back with the interactor's still render. On
+   * by default.
    */
   vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
   vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);

@@ -172,14 +172,16 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
   vtkTetraMesh* mesh = this->Mesh;
   vtkTetraTransferFunction* tf = this->TransferFunction;
   unsigned char* visible = this->Visible.data();
-  vtkSMPTools::For(0, nt, [mesh, tf, visible](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
+  vtkSMPTools::For(0, nt,
+    [mesh, tf, visible](vtkIdType begin, vtkIdType end)
     {
-      double r[2];
-      mesh->GetTetScalarRange(t, r);
-      visible[t] = tf->MaxAttenuation(r[0], r[1]) > 0.0 ? 1 : 0;
-    }
-  });
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        double r[2];
+        mesh->GetTetScalarRange(t, r);
+        visible[t] = tf->MaxAttenuation(r[0], r[1]) > 0.0 ? 1 : 0;
+      }
+    });
   // Flat tets (vtkTetraMesh::GetFlatTets): degenerate ones hold no segment of positive
   // length, the others are thinner than float resolves; skipping them keeps their float
   // planes (rounding noise) out of the fragment stages.
@@ -187,7 +189,8 @@ bool vtkTetraGPUVolumeMapper::UpdateVisibility()
   {
     visible[t] = 0;
   }
-  this->CulledTets = static_cast<vtkIdType>(std::count(this->Visible.begin(), this->Visible.end(), 0));
+  this->CulledTets =
+    static_cast<vtkIdType>(std::count(this->Visible.begin(), this->Visible.end(), 0));
   this->MarkCurrent(this->Visibility);
   return true;
 }
@@ -211,8 +214,8 @@ bool vtkTetraGPUVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]
   }
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(this->CapturedImage.size() / 4));
-  std::memcpy(rgba->GetPointer(0), this->CapturedImage.data(),
-    this->CapturedImage.size() * sizeof(float));
+  std::memcpy(
+    rgba->GetPointer(0), this->CapturedImage.data(), this->CapturedImage.size() * sizeof(float));
   size[0] = this->CapturedSize[0];
   size[1] = this->CapturedSize[1];
   return true;
@@ -232,9 +235,8 @@ void vtkTetraGPUVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IntegrationTolerance: " << this->IntegrationTolerance << "\n";
   os << indent << "ScalarRangeOverride: ";
   tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
-  tv::PrintFields(os, indent, "LastEstimatedError", this->LastEstimatedError,
-    "CaptureFloatImage", this->CaptureFloatImage, "CulledTets", this->CulledTets,
-    "LastError", this->LastError);
+  tv::PrintFields(os, indent, "LastEstimatedError", this->LastEstimatedError, "CaptureFloatImage",
+    this->CaptureFloatImage, "CulledTets", this->CulledTets, "LastError", this->LastError);
 }
 
 bool vtkTetraGPUVolumeMapper::SupportsBlendMode(int mode) const

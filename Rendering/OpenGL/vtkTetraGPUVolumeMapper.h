@@ -45,7 +45,8 @@ public:
   vtkTypeMacro(vtkTetraGPUVolumeMapper, vtkUnstructuredGridVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How a ray segment (s_front, s_back, length) is integrated (the values of tvModes.h, which the shaders share).
+  /// How a ray segment (s_front, s_back, length) is integrated (the values of tvModes.h, which the
+  /// shaders share).
   enum IntegrationModes
   {
     Auto = 0,                 ///< the cheapest mode meeting IntegrationTolerance (see below)

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkTetraVolumeMapper.h"
 
-#include "vtkOpenGLTetraRayCastMapper.h"
-#include "vtkTetraMesh.h"
-#include "vtkOpenGLCellProjectionMapper.h"
 #include "tvBlendModes.h"
 #include "tvModes.h"
 #include "tvPrintFields.h"
 #include "tvScalarRangeOverride.h"
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
+#include "vtkTetraMesh.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendFilter.h"
@@ -36,8 +36,8 @@
 vtkStandardNewMacro(vtkTetraVolumeMapper);
 
 // The clamps of SetIntegrationMode and SetIsoSurfaceMode span the modes of tvModes.h.
-static_assert(tv::integration::First == 0 && tv::integration::Last == 4 &&
-    tv::iso::Off == 0 && tv::iso::Only == 2,
+static_assert(tv::integration::First == 0 && tv::integration::Last == 4 && tv::iso::Off == 0 &&
+    tv::iso::Only == 2,
   "vtkTetraVolumeMapper's mode clamps mirror tvModes.h");
 
 namespace
@@ -272,12 +272,13 @@ bool vtkTetraVolumeMapper::ChooseCPU(
   const std::string cannot = this->CPUCannotRender(grid);
   if (!this->TreatGLAsHardwareForTesting && IsSoftwareGLRenderer(this->LastGLRenderer))
   {
-    const std::string gl = "the GL is a software rasterizer (GL_RENDERER \"" +
-      this->LastGLRenderer + "\")";
+    const std::string gl =
+      "the GL is a software rasterizer (GL_RENDERER \"" + this->LastGLRenderer + "\")";
     if (this->GetSoftwareGLAllowed())
     {
-      this->DeclineCPU(gl + ", and the GPU methods were asked for there (SetAllowSoftwareGL, "
-                            "TETRAVOLUME_ALLOW_SOFTWARE_GL)",
+      this->DeclineCPU(gl +
+          ", and the GPU methods were asked for there (SetAllowSoftwareGL, "
+          "TETRAVOLUME_ALLOW_SOFTWARE_GL)",
         false); // kept, not warned: the user asked for it
       return false;
     }
@@ -461,8 +462,7 @@ void vtkTetraVolumeMapper::RenderGPU(
     {
       std::ostringstream note;
       note << "the mesh has " << rep.InvertedTets << " inverted tets (reoriented) and "
-           << rep.OverlappingTets << " overlapping tets (" << rep.FoldedFaces
-           << " folded faces)";
+           << rep.OverlappingTets << " overlapping tets (" << rep.FoldedFaces << " folded faces)";
       if (mesh->HasOverlaps())
       {
         note << ": ray casting peels its boundary layers in entry order (the union of the tets "
@@ -505,9 +505,8 @@ void vtkTetraVolumeMapper::RenderGPU(
   {
     rayCast = false;
     this->Fallback(LayerBound,
-      !this->LayerBoundReason.empty()
-        ? this->LayerBoundReason
-        : "rays crossed " + std::to_string(this->LayersSeen) +
+      !this->LayerBoundReason.empty() ? this->LayerBoundReason
+                                      : "rays crossed " + std::to_string(this->LayersSeen) +
           " boundary layers on an earlier frame of this mesh, more than the ray caster's "
           "MaxLayers (" +
           std::to_string(this->RayCaster->GetMaxLayers()) +
@@ -517,8 +516,8 @@ void vtkTetraVolumeMapper::RenderGPU(
   {
     rayCast = false;
     this->Fallback(StepBound,
-      "the ray-casting walk hit its step bound (" +
-        std::to_string(this->StepBoundHitsSeen) + " rays) on an earlier frame of this mesh");
+      "the ray-casting walk hit its step bound (" + std::to_string(this->StepBoundHitsSeen) +
+        " rays) on an earlier frame of this mesh");
   }
   if (rayCast)
   {
@@ -587,8 +586,7 @@ void vtkTetraVolumeMapper::RenderBlendModeFallback(
   if (this->Method != CPURayCast && this->LastFallbackReason != this->LastWarnedReason)
   {
     vtkWarningMacro(<< "The " << mode << " blend mode, which cell projection does not draw: "
-                    << "the CPU ray caster draws this frame (" << this->LastFallbackReason
-                    << ").");
+                    << "the CPU ray caster draws this frame (" << this->LastFallbackReason << ").");
     this->LastWarnedReason = this->LastFallbackReason;
   }
   this->ForwardSettings(this->CPUCaster, grid);
@@ -629,8 +627,8 @@ void vtkTetraVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
     "IsoSurfaceMode", this->IsoSurfaceMode, "IntegrationTolerance", this->IntegrationTolerance);
   os << indent << "ScalarRangeOverride: ";
   tv::range::PrintOverride(os, this->HasScalarRangeOverride, this->ScalarRangeOverride);
-  tv::PrintFields(os, indent, "LastMethod", this->LastMethod, "LastFallbackReason",
-    this->LastFallbackReason);
+  tv::PrintFields(
+    os, indent, "LastMethod", this->LastMethod, "LastFallbackReason", this->LastFallbackReason);
   os << indent << "AllowSoftwareGL: " << this->AllowSoftwareGL
      << " (allowed: " << this->GetSoftwareGLAllowed() << ")\n";
   tv::PrintFields(os, indent, "TimeFirstFrames", this->TimeFirstFrames, "LastGLRenderer",

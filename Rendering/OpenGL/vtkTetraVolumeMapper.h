@@ -49,8 +49,8 @@
  *    The CPU caster draws no isosurfaces and has no (s_f, s_b, l) pre-integration table, so
  *    with SetIsoSurfaceMode != 0 or SetIntegrationMode(PreIntegrated) Auto keeps the GPU
  *    methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
- *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take the caster on a
- *    software GL is logged once and kept (GetLastCPUDeclinedReason).
+ *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take
+ * the caster on a software GL is logged once and kept (GetLastCPUDeclinedReason).
  * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto
  *    (default) resolves to Constant when the transfer function is constant
  *    over the data range and Exact otherwise; with SetIntegrationTolerance(t > 0),
@@ -71,10 +71,10 @@
 #define vtkTetraVolumeMapper_h
 
 #include "vtkOpenGLTetraRayCastMapper.h" // for vtkSmartPointer member
-#include "vtkTetraCPURayCastMapper.h"    // for vtkSmartPointer member
 #include "vtkSmartPointer.h"
+#include "vtkTetraCPURayCastMapper.h"   // for vtkSmartPointer member
 #include "vtkTetraVolumeOpenGLModule.h" // for export macro
-#include "vtkUnstructuredGrid.h"  // for vtkSmartPointer member
+#include "vtkUnstructuredGrid.h"        // for vtkSmartPointer member
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 #include <string>
@@ -272,7 +272,7 @@ protected:
   std::string LastWarnedReason;
   bool LayerBoundSeen = false; // set with StepBoundGrid / StepBoundGridTime
   int LayersSeen = 0;
-  int LayerEstimate = -1; // boundary layers estimated before the first frame of a mesh
+  int LayerEstimate = -1;       // boundary layers estimated before the first frame of a mesh
   std::string LayerBoundReason; // why LayerBoundSeen, when the estimate set it
   vtkUnstructuredGridBase* EstimateGrid = nullptr;
   vtkMTimeType EstimateGridTime = 0;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// tetra-bench-compare: the same tetra-bench run on two backends must agree (docs/design.md section 7).
+// tetra-bench-compare: the same tetra-bench run on two backends must agree (docs/design.md section
+// 7).
 //
 //   tetra-bench-compare A.json A_DUMP B.json B_DUMP [--max-abs X] [--rmse Y] [--figure-tol Z]
 //                       [--backends x,osmesa]
@@ -57,11 +58,19 @@ int main(int argc, char* argv[])
   for (int i = 5; i + 1 < argc; i += 2)
   {
     const std::string o = argv[i];
-    if (o == "--max-abs") maxAbs = std::atof(argv[i + 1]);
-    else if (o == "--rmse") rmse = std::atof(argv[i + 1]);
-    else if (o == "--figure-tol") figTol = std::atof(argv[i + 1]);
-    else if (o == "--backends") backends = argv[i + 1];
-    else { std::cerr << "unknown option " << o << "\n"; return 2; }
+    if (o == "--max-abs")
+      maxAbs = std::atof(argv[i + 1]);
+    else if (o == "--rmse")
+      rmse = std::atof(argv[i + 1]);
+    else if (o == "--figure-tol")
+      figTol = std::atof(argv[i + 1]);
+    else if (o == "--backends")
+      backends = argv[i + 1];
+    else
+    {
+      std::cerr << "unknown option " << o << "\n";
+      return 2;
+    }
   }
   json a, b;
   try
@@ -79,7 +88,8 @@ int main(int argc, char* argv[])
   if (!backends.empty())
   {
     const std::string want = backends;
-    const std::string got = a["machine"].value("backend", "?") + "," + b["machine"].value("backend", "?");
+    const std::string got =
+      a["machine"].value("backend", "?") + "," + b["machine"].value("backend", "?");
     std::cout << "backends: " << got << "\n";
     if (got != want)
     {
@@ -137,7 +147,8 @@ int main(int argc, char* argv[])
       }
       if (ra["nan_pixels"] != (*rb)["nan_pixels"] || ra["nan_pixels"] != 0)
       {
-        std::cout << "FAIL: " << m << " nan_pixels " << ra["nan_pixels"] << " / " << (*rb)["nan_pixels"] << "\n";
+        std::cout << "FAIL: " << m << " nan_pixels " << ra["nan_pixels"] << " / "
+                  << (*rb)["nan_pixels"] << "\n";
         ++bad;
       }
       if (m == "reference")
@@ -153,13 +164,15 @@ int main(int argc, char* argv[])
         ++bad;
         continue;
       }
-      const auto c = vtkTetraImageMetrics::Compare(ia.data(), ib.data(), static_cast<long long>(ia.size() / 4));
+      const auto c =
+        vtkTetraImageMetrics::Compare(ia.data(), ib.data(), static_cast<long long>(ia.size() / 4));
       std::cout << m << " image A vs B: max_abs " << c.MaxAbs << " rmse " << c.RMSE << " nan "
                 << c.NaNPixels << "\n";
       ++compared;
       if (!(c.MaxAbs <= maxAbs && c.RMSE <= rmse && c.NaNPixels == 0))
       {
-        std::cout << "FAIL: " << m << " images differ beyond max_abs " << maxAbs << " / rmse " << rmse << "\n";
+        std::cout << "FAIL: " << m << " images differ beyond max_abs " << maxAbs << " / rmse "
+                  << rmse << "\n";
         ++bad;
       }
     }
@@ -169,6 +182,7 @@ int main(int argc, char* argv[])
     std::cout << "FAIL: no image compared\n";
     ++bad;
   }
-  std::cout << (bad ? "FAIL" : "PASS") << ": " << compared << " images compared, " << bad << " problem(s)\n";
+  std::cout << (bad ? "FAIL" : "PASS") << ": " << compared << " images compared, " << bad
+            << " problem(s)\n";
   return bad ? 1 : 0;
 }

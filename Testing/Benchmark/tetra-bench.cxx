@@ -17,22 +17,22 @@
 // compiled with TV_OSMESA and linked with libOSMesa first) with DISPLAY unset; --backend egl
 // likewise execs tetra-bench-egl (TV_EGL, TetraVolumeEGL first: a GPU with no X server).
 // --gl-info prints the GL the backend gets (vendor, renderer, version) and runs nothing.
-#include "tvBlendModes.h"
 #include "tvBenchChild.h"
 #include "tvBenchMethod.h"
 #include "tvBenchReference.h"
 #include "tvBenchRun.h"
 #include "tvBenchRunTable.h"
 #include "tvBenchSuite.h"
-#include "tvSortBench.h"
+#include "tvBlendModes.h"
 #include "tvScenes.h"
+#include "tvSortBench.h"
 
 #include "vtkNew.h"
 #include "vtkTetraMesh.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <CLI/CLI.hpp>
 #include "tvJson.h"
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -43,8 +43,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <thread>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 using nlohmann::json;
@@ -143,7 +143,8 @@ int RunSortWorker(const Args& a)
   }
   else
   {
-    out["sorts"] = tvSortBenchScene(scene, mesh->GetTetrahedralGrid(), a.Frames, a.CheckLimit, false);
+    out["sorts"] =
+      tvSortBenchScene(scene, mesh->GetTetrahedralGrid(), a.Frames, a.CheckLimit, false);
   }
   std::ofstream f(a.WorkerOut);
   f << out.dump() << "\n";
@@ -234,9 +235,9 @@ json RunSortsChildren(const std::string& exe, const Args& a)
     }
     for (const auto& sort : tvSortBenchSortNames())
     {
-      rows.push_back({ { "scene", name }, { "sort", sort }, { "status", status },
-        { "reason", reason }, { "violations", nullptr }, { "cycles_found", nullptr },
-        { "ms_per_sort", nullptr } });
+      rows.push_back(
+        { { "scene", name }, { "sort", sort }, { "status", status }, { "reason", reason },
+          { "violations", nullptr }, { "cycles_found", nullptr }, { "ms_per_sort", nullptr } });
     }
   }
   return rows;
@@ -362,7 +363,8 @@ void AddOptions(CLI::App& app, Args& a, Cli& c)
   c.MethodHelp = "methods, comma-separated, or 'all':";
   for (const auto& e : tv::BenchMethods())
   {
-    c.MethodHelp += std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
+    c.MethodHelp +=
+      std::string("\n  ") + e.Name + (e.InAll ? "" : " (not in all)") + ": " + e.Summary;
   }
   std::string sceneHelp = "scenes, comma-separated:";
   for (const auto& s : tv::AllSceneNames())
@@ -377,31 +379,44 @@ void AddOptions(CLI::App& app, Args& a, Cli& c)
   app.add_option("--scene", c.Scenes, sceneHelp)->delimiter(',');
   app.add_option("--method", c.Methods, c.MethodHelp)->delimiter(',');
   c.SizeOpt = app.add_option("--size", a.Size, "image width and height (suite: 128)")
-    ->check(CLI::Range(8, 8192));
-  c.FramesOpt = app.add_option("--frames", a.Frames,
-    "timed frames over the camera path, after one warm-up (suite: 2)")->check(CLI::Range(1, 100000));
+                ->check(CLI::Range(8, 8192));
+  c.FramesOpt = app
+                  .add_option("--frames", a.Frames,
+                    "timed frames over the camera path, after one warm-up (suite: 2)")
+                  ->check(CLI::Range(1, 100000));
   app.add_option("--json", a.Json, "output JSON file");
   app.add_option("--chart", a.Chart, "speed/accuracy chart (PNG)");
-  auto* meshOpt = app.add_option("--mesh", a.Mesh, "render a mesh file (.vtu, .pvtu, .vtk, .vtm, .vts, .node, ...)");
-  app.add_option("--array", a.Array, "point or cell array of --mesh (default: the first point array, else the first cell array)")->needs(meshOpt);
-  app.add_option("--backend", a.Backend,
-    "x (GLX offscreen; Xvfb here), osmesa (no X server) or egl (no X server: the GPU "
-    "through EGL, else Mesa's surfaceless llvmpipe)")->check(CLI::IsMember({ "x", "osmesa", "egl" }));
+  auto* meshOpt = app.add_option(
+    "--mesh", a.Mesh, "render a mesh file (.vtu, .pvtu, .vtk, .vtm, .vts, .node, ...)");
+  app
+    .add_option("--array", a.Array,
+      "point or cell array of --mesh (default: the first point array, else the first cell array)")
+    ->needs(meshOpt);
+  app
+    .add_option("--backend", a.Backend,
+      "x (GLX offscreen; Xvfb here), osmesa (no X server) or egl (no X server: the GPU "
+      "through EGL, else Mesa's surfaceless llvmpipe)")
+    ->check(CLI::IsMember({ "x", "osmesa", "egl" }));
   app.add_flag("--sort", a.Sort, "time the visibility sorts alone");
-  app.add_option("--threads", a.Threads,
-    "threads of the CPU methods (cpu-*; default: all cores)")->check(CLI::NonNegativeNumber);
-  app.add_option("--suite", a.Suite,
-    "stability: every method (or --method) on every adversarial scene (or --scene), "
-    "plus the sorts' order on each; see --markdown")->check(CLI::IsMember({ "stability" }));
+  app.add_option("--threads", a.Threads, "threads of the CPU methods (cpu-*; default: all cores)")
+    ->check(CLI::NonNegativeNumber);
+  app
+    .add_option("--suite", a.Suite,
+      "stability: every method (or --method) on every adversarial scene (or --scene), "
+      "plus the sorts' order on each; see --markdown")
+    ->check(CLI::IsMember({ "stability" }));
   app.add_option("--markdown", a.Markdown,
     "the figures as Markdown: the failure table of a --suite run, else one row per scene and "
     "method (with --replot: from an existing JSON)");
-  app.add_option("--check-limit", a.CheckLimit,
-    "suite: check the sorts' order on meshes of at most this many tets")->check(CLI::NonNegativeNumber);
+  app
+    .add_option("--check-limit", a.CheckLimit,
+      "suite: check the sorts' order on meshes of at most this many tets")
+    ->check(CLI::NonNegativeNumber);
   app.add_option("--images", a.Images, "save view 0 of each method as DIR/<scene>-<method>.png");
-  c.TimeoutOpt = app.add_option("--timeout-s", a.TimeoutS,
-    "wall-clock bound per scene and method (seconds; default 600, suite 120)")
-    ->check(CLI::PositiveNumber);
+  c.TimeoutOpt = app
+                   .add_option("--timeout-s", a.TimeoutS,
+                     "wall-clock bound per scene and method (seconds; default 600, suite 120)")
+                   ->check(CLI::PositiveNumber);
   app.add_flag("--gl-info", c.GLInfo,
     "print the backend's GL vendor, renderer and version as JSON on stdout (no run); "
     "exit 1 when no context can be made");
@@ -512,7 +527,8 @@ int Replot(const std::string& replot, const Args& a)
     std::cerr << "tetra-bench: cannot read " << replot << ": " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "tetra-bench: wrote " << a.Chart << (a.Chart.empty() ? "" : " ") << a.Markdown << "\n";
+  std::cerr << "tetra-bench: wrote " << a.Chart << (a.Chart.empty() ? "" : " ") << a.Markdown
+            << "\n";
   return 0;
 }
 
@@ -564,7 +580,8 @@ bool MethodList(const Args& a, const std::string& methodHelp, std::vector<std::s
       return false;
     }
   }
-  std::stable_partition(list.begin(), list.end(), [](const std::string& m) { return m == "reference"; });
+  std::stable_partition(
+    list.begin(), list.end(), [](const std::string& m) { return m == "reference"; });
   list.erase(std::unique(list.begin(), list.end()), list.end());
   return true;
 }

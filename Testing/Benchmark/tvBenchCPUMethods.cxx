@@ -101,13 +101,14 @@ public:
   std::vector<std::pair<std::string, std::string>> Notes() const override
   {
     return { { "integration",
-      vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(this->Mapper->GetLastIntegrationMode()) } };
+      vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(
+        this->Mapper->GetLastIntegrationMode()) } };
   }
 
   std::vector<std::pair<std::string, double>> NumericNotes() const override
   {
-    const int n = BenchThreads() > 0 ? BenchThreads()
-                                     : static_cast<int>(std::thread::hardware_concurrency());
+    const int n =
+      BenchThreads() > 0 ? BenchThreads() : static_cast<int>(std::thread::hardware_concurrency());
     return { { "threads", static_cast<double>(n) },
       { "ray_cast_ms", this->Mapper->GetLastRayCastMilliseconds() },
       { "interactive_sample_distance", this->InteractiveDistance } };

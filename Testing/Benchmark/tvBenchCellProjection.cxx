@@ -87,8 +87,7 @@ public:
   BytesFigure HostBytesPerTet() const override
   {
     return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
-      this->Mapper->GetHostBytesPerTet(),
-      "vtkTetraMesh model + visibility flags" };
+      this->Mapper->GetHostBytesPerTet(), "vtkTetraMesh model + visibility flags" };
   }
 
   std::vector<std::pair<std::string, std::string>> Notes() const override

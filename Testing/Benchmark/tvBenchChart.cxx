@@ -38,7 +38,6 @@
 namespace tv
 {
 
-
 namespace
 {
 struct Mark
@@ -89,7 +88,8 @@ bool ReadMarks(const nlohmann::json& doc, std::vector<Mark>& marks, std::set<std
     {
       for (const auto& r : s.at("results"))
       {
-        if (r.value("status", "") != "ok" || !r["ms_per_frame"].is_number() || !r["rmse"].is_number())
+        if (r.value("status", "") != "ok" || !r["ms_per_frame"].is_number() ||
+          !r["rmse"].is_number())
         {
           continue;
         }
@@ -188,9 +188,9 @@ void ScenePanel(vtkChartXY* chart, const std::string& scene, const std::vector<M
   }
   // This scene's Pareto front: sorted by time, keep a mark when its error is below all
   // faster marks' errors.
-  std::sort(here.begin(), here.end(), [](const Mark* a, const Mark* b) {
-    return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse);
-  });
+  std::sort(here.begin(), here.end(),
+    [](const Mark* a, const Mark* b)
+    { return a->Ms < b->Ms || (a->Ms == b->Ms && a->Rmse < b->Rmse); });
   std::vector<const Mark*> front;
   double best = 1e300;
   for (const Mark* m : here)
@@ -339,8 +339,8 @@ bool WriteChart(const nlohmann::json& doc, const std::string& file, std::string&
   for (size_t k = 0; k < scenes.size(); ++k)
   {
     const int col = static_cast<int>(k) % cols, row = rows - 1 - static_cast<int>(k) / cols;
-    ScenePanel(vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))), scenes[k],
-      marks, methods, axes);
+    ScenePanel(vtkChartXY::SafeDownCast(matrix->GetChart(vtkVector2i(col, row))), scenes[k], marks,
+      methods, axes);
   }
   const int k = cells - 1;
   const int col = k % cols, row = rows - 1 - k / cols;

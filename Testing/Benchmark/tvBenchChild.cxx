@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <thread>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace tv
@@ -46,8 +46,8 @@ std::string SelfExe(const char* argv0)
   return argv0 ? argv0 : "";
 }
 
-WorkerOutcome RunWorkerProcess(const std::string& exe, const std::vector<std::string>& workerArgs,
-  double timeoutS)
+WorkerOutcome RunWorkerProcess(
+  const std::string& exe, const std::vector<std::string>& workerArgs, double timeoutS)
 {
   WorkerOutcome o;
   char tmpl[] = "/tmp/tetra-bench-XXXXXX";
@@ -118,7 +118,8 @@ WorkerOutcome RunWorkerProcess(const std::string& exe, const std::vector<std::st
   {
     const int sig = WTERMSIG(status);
     o.Status = "crashed";
-    o.Reason = std::string("worker died of signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
+    o.Reason =
+      std::string("worker died of signal ") + std::to_string(sig) + " (" + strsignal(sig) + ")";
   }
   else
   {

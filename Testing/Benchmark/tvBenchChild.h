@@ -24,16 +24,16 @@ namespace tv
 
 struct WorkerOutcome
 {
-  std::string Status; // ok, timeout, crashed, error
-  std::string Reason; // why, when not ok
+  std::string Status;      // ok, timeout, crashed, error
+  std::string Reason;      // why, when not ok
   nlohmann::json Document; // the worker's JSON (ok only)
   int ExitCode = -1;       // when it exited
   double WallS = 0.0;
 };
 
 /// Run `exe args... --worker-out TMP` and wait at most timeoutS seconds.
-WorkerOutcome RunWorkerProcess(const std::string& exe, const std::vector<std::string>& args,
-  double timeoutS);
+WorkerOutcome RunWorkerProcess(
+  const std::string& exe, const std::vector<std::string>& args, double timeoutS);
 
 /// Kill the running worker's process group on SIGINT and SIGTERM (then die of the signal).
 void KillWorkersOnSignal();

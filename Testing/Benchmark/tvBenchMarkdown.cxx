@@ -32,7 +32,8 @@ std::string Verdict(const json& r, double limit, std::string& why)
   why.clear();
   if (st == "ok")
   {
-    const long long nan = r.value("nan_pixels", json(0)).is_number() ? r["nan_pixels"].get<long long>() : 0;
+    const long long nan =
+      r.value("nan_pixels", json(0)).is_number() ? r["nan_pixels"].get<long long>() : 0;
     if (nan > 0)
     {
       why = std::to_string(nan) + " NaN/Inf pixels in views 0 and 1 (rmse " + Num(r["rmse"]) + ")";

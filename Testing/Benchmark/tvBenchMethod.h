@@ -132,7 +132,8 @@ public:
   /// Extra numeric facts for the JSON (e.g. "threads"), stored as numbers.
   virtual std::vector<std::pair<std::string, double>> NumericNotes() const { return {}; }
 
-  /// True for the exact reference (its images are the ground truth, cached; see tvBenchReference.h).
+  /// True for the exact reference (its images are the ground truth, cached; see
+  /// tvBenchReference.h).
   virtual bool IsReference() const { return false; }
 
   /// Remove what Setup added to the renderer.
@@ -173,7 +174,8 @@ bool ReadMapperFloatImage(const BenchContext& ctx, Mapper* mapper, std::vector<f
     error = missing;
     return false;
   }
-  rgba.assign(data->GetPointer(0), data->GetPointer(0) + 4 * static_cast<size_t>(size[0]) * size[1]);
+  rgba.assign(
+    data->GetPointer(0), data->GetPointer(0) + 4 * static_cast<size_t>(size[0]) * size[1]);
   return true;
 }
 
@@ -201,7 +203,8 @@ std::unique_ptr<BenchMethod> MakeVTKProjectedTetraMPVOMethod();
 std::unique_ptr<BenchMethod> MakeVTKBunykMethod(bool linearIntegrator);
 std::unique_ptr<BenchMethod> MakeVTKZSweepMethod();
 std::unique_ptr<BenchMethod> MakeVTKResampleMethod();
-/// vtkOpenGLCellProjectionMapper in integration mode `mode` (vtkTetraGPUVolumeMapper::IntegrationModes).
+/// vtkOpenGLCellProjectionMapper in integration mode `mode`
+/// (vtkTetraGPUVolumeMapper::IntegrationModes).
 std::unique_ptr<BenchMethod> MakeCellProjectionMethod(int mode);
 /// vtkOpenGLTetraRayCastMapper in one integration mode (tvBenchRayCastMethods.cxx).
 std::unique_ptr<BenchMethod> MakeRayCastMethod(int integrationMode, bool emptySpaceSkipping);

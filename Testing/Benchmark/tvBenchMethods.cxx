@@ -62,7 +62,9 @@ const std::vector<BenchMethodEntry>& BenchMethods()
       "vtkTetraCPURayCastMapper, PartialPreIntegrated (psi table)" },
     { "cpu-exact", [] { return MakeCPURayCastMethod(4); }, true,
       "vtkTetraCPURayCastMapper, Exact (split at TF nodes, closed form)" },
-    { "auto", MakeAutoMethod, true, "vtkTetraVolumeMapper (CPU ray casting on software GL, else GPU ray casting, else cell projection)" },
+    { "auto", MakeAutoMethod, true,
+      "vtkTetraVolumeMapper (CPU ray casting on software GL, else GPU ray casting, else cell "
+      "projection)" },
     { "auto-tol", [] { return MakeAutoToleranceMethod(1.0 / 255.0); }, false,
       "vtkTetraVolumeMapper with an integration tolerance of 1/255 (the cheapest mode "
       "estimated to meet it; see \"integration\", \"estimated_error\")" },

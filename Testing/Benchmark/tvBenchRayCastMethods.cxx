@@ -108,8 +108,8 @@ public:
 
   bool ReadImage(std::vector<float>& rgba, std::string& error) override
   {
-    bool ok = this->Automatic ? this->Auto->ReadBackLastFloatImage()
-                              : this->RC->ReadBackLastFloatImage();
+    bool ok =
+      this->Automatic ? this->Auto->ReadBackLastFloatImage() : this->RC->ReadBackLastFloatImage();
     if (!ok && this->Automatic && this->Auto->GetLastMethod() != vtkTetraVolumeMapper::RayCast)
     {
       // Auto drew this view with cell projection or the CPU caster, which capture only within
@@ -144,7 +144,8 @@ public:
   BytesFigure GpuBytesPerTet() const override
   {
     BytesFigure f;
-    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    vtkOpenGLTetraRayCastMapper* rc =
+      this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
     if (this->RanOnCPU())
     {
       f.Known = true;
@@ -167,7 +168,8 @@ public:
   BytesFigure HostBytesPerTet() const override
   {
     BytesFigure f;
-    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    vtkOpenGLTetraRayCastMapper* rc =
+      this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
     f.Known = true;
     if (this->RanOnCPU())
     {
@@ -182,13 +184,14 @@ public:
 
   std::vector<std::pair<std::string, std::string>> Notes() const override
   {
-    vtkOpenGLTetraRayCastMapper* rc = this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
+    vtkOpenGLTetraRayCastMapper* rc =
+      this->Automatic ? this->Auto->GetRayCastMapper() : this->RC.Get();
     vtkTetraGPUVolumeMapper* drew = this->RanOnCPU()
       ? static_cast<vtkTetraGPUVolumeMapper*>(this->Auto->GetCPURayCastMapper())
       : static_cast<vtkTetraGPUVolumeMapper*>(rc);
     std::vector<std::pair<std::string, std::string>> n = {
-      { "integration", vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(
-                         drew->GetLastIntegrationMode()) },
+      { "integration",
+        vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(drew->GetLastIntegrationMode()) },
       { "step_bound_hits", std::to_string(rc->GetStepBoundHits()) },
       { "layers", std::to_string(rc->GetLastLayers()) },
       { "culled_tets", std::to_string(rc->GetCulledTets()) },
@@ -223,8 +226,8 @@ public:
     {
       return {};
     }
-    const int n = BenchThreads() > 0 ? BenchThreads()
-                                     : static_cast<int>(std::thread::hardware_concurrency());
+    const int n =
+      BenchThreads() > 0 ? BenchThreads() : static_cast<int>(std::thread::hardware_concurrency());
     return { { "threads", static_cast<double>(n) },
       { "ray_cast_ms", this->Auto->GetCPURayCastMapper()->GetLastRayCastMilliseconds() } };
   }

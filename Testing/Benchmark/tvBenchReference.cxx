@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The reference method of tetra-bench and the cache of the reference's images.
+#include "tvBenchReference.h"
 #include "tvBenchMethod.h"
 #include "tvBlendModes.h"
-#include "tvBenchReference.h"
 
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -190,15 +190,16 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
   for (const auto& p : scene.ClipPlanes)
   {
     char b[200];
-    std::snprintf(b, sizeof(b), "|clip%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[0], p[1], p[2], p[3],
-      p[4], p[5]);
+    std::snprintf(
+      b, sizeof(b), "|clip%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", p[0], p[1], p[2], p[3], p[4], p[5]);
     hs.Text(b);
   }
   hs.Text("|" + PoseText(scene.Pose(0)) + "|" + PoseText(scene.Pose(1)) + "|");
   hs.Text(TFText(scene.Property));
   hs.Bytes(mesh->GetPoints(), sizeof(double) * 3 * mesh->GetNumberOfPoints());
   hs.Bytes(mesh->GetTets(), sizeof(int32_t) * 4 * mesh->GetNumberOfTets());
-  const vtkIdType ns = mesh->HasPointScalars() ? mesh->GetNumberOfPoints() : mesh->GetNumberOfTets();
+  const vtkIdType ns =
+    mesh->HasPointScalars() ? mesh->GetNumberOfPoints() : mesh->GetNumberOfTets();
   hs.Bytes(mesh->GetScalars(), sizeof(double) * ns);
   char b[40];
   std::snprintf(b, sizeof(b), "%s-%016" PRIx64, scene.Name.c_str(), hs.H);
@@ -215,11 +216,13 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
 
 namespace
 {
-bool CopyOutput(vtkTetraReferenceRenderer* r, int w, int h, std::vector<float>& img, std::string& error)
+bool CopyOutput(
+  vtkTetraReferenceRenderer* r, int w, int h, std::vector<float>& img, std::string& error)
 {
   vtkImageData* out = r->GetOutput();
   vtkDataArray* a = out ? out->GetPointData()->GetScalars() : nullptr;
-  if (!a || a->GetNumberOfComponents() != 4 || a->GetNumberOfTuples() != static_cast<vtkIdType>(w) * h)
+  if (!a || a->GetNumberOfComponents() != 4 ||
+    a->GetNumberOfTuples() != static_cast<vtkIdType>(w) * h)
   {
     error = "the reference's output is not a " + std::to_string(w) + "x" + std::to_string(h) +
       " RGBA image";
@@ -237,8 +240,8 @@ bool CopyOutput(vtkTetraReferenceRenderer* r, int w, int h, std::vector<float>& 
 }
 } // namespace
 
-bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
-  ReferenceImages& out, std::string& error, bool progress)
+bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h, ReferenceImages& out,
+  std::string& error, bool progress)
 {
   out = ReferenceImages();
   out.Key = ReferenceCacheKey(scene, mesh, w, h);
@@ -263,8 +266,8 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
   {
     if (progress)
     {
-      std::cerr << "tetra-bench: " << scene.Name << " reference: view " << k + 1 << " of 2 ("
-                << w << "x" << h << ")\n";
+      std::cerr << "tetra-bench: " << scene.Name << " reference: view " << k + 1 << " of 2 (" << w
+                << "x" << h << ")\n";
     }
     ApplyPose(scene.Pose(k), cam);
     const double t0 = vtkTimerLog::GetUniversalTime();

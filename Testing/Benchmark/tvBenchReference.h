@@ -27,7 +27,7 @@ namespace tv
 
 struct ReferenceImages
 {
-  std::vector<float> Image[2]; // poses 0 and 1: w*h*4 premultiplied floats, row 0 bottom
+  std::vector<float> Image[2];   // poses 0 and 1: w*h*4 premultiplied floats, row 0 bottom
   double RenderMs[2] = { 0, 0 }; // wall time of each render (pose 0 first: includes setup)
   double TFChangeMs = -1;        // a pose-1 render right after a TF edit (-1: not measured)
   double HostBytesPerTet = -1;   // resident-set growth over the first render / tets
@@ -41,8 +41,8 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
 
 /// Reference images of poses 0 and 1, from the cache or rendered (and then cached).
 /// `progress` prints a line on stderr per rendered pose.
-bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h,
-  ReferenceImages& out, std::string& error, bool progress = true);
+bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h, ReferenceImages& out,
+  std::string& error, bool progress = true);
 
 /// Resident set size of this process in bytes (Linux /proc/self/statm; 0 if unknown).
 double ResidentBytes();

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvBenchRun.h"
 #include "tvBenchMethod.h"
-#include "tvBlendModes.h"
 #include "tvBenchReference.h"
+#include "tvBlendModes.h"
 #include "tvMedian.h"
 #if defined(TV_OSMESA)
 #include "tvOSMesaWindow.h"
@@ -149,8 +149,8 @@ public:
         this->Restore();
         return false;
       }
-      if (std::any_of(this->Saved.begin(), this->Saved.end(),
-            [a](const Entry& e) { return e.first == a; }))
+      if (std::any_of(
+            this->Saved.begin(), this->Saved.end(), [a](const Entry& e) { return e.first == a; }))
       {
         continue; // the same grid or array twice
       }
@@ -295,9 +295,9 @@ bool GLInfo(json& info, std::string& error)
 
 const std::vector<std::string>& ResultFields()
 {
-  static const std::vector<std::string> f = { "method", "status", "ms_per_frame",
-    "first_frame_ms", "tf_change_ms", "tets_per_s", "rmse", "max_abs", "bad_pixels",
-    "nan_pixels", "bytes_per_tet", "host_bytes_per_tet" };
+  static const std::vector<std::string> f = { "method", "status", "ms_per_frame", "first_frame_ms",
+    "tf_change_ms", "tets_per_s", "rmse", "max_abs", "bad_pixels", "nan_pixels", "bytes_per_tet",
+    "host_bytes_per_tet" };
   return f;
 }
 
@@ -319,8 +319,8 @@ json EmptyResult(const std::string& method, const std::string& status, const std
 
 bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh, std::string& error)
 {
-  mesh->SetScalarMode(scene.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-                                        : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetScalarMode(
+    scene.CellScalars ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName(scene.Array.c_str());
   if (!mesh->Build(scene.Grid))
@@ -391,8 +391,8 @@ bool TimeCameraPath(BenchMethod& method, const Scene& scene, vtkTetraMesh* mesh,
 
 // A TF change (edit, frame, undo, frame) and a time step (new scalar values on the same
 // cells, frame, the old values back, frame). False with `what` when a frame fails.
-bool TimeEdits(BenchMethod& method, const Scene& scene, vtkTetraMesh* mesh,
-  const BenchOptions& o, json& res, std::string& error, std::string& what)
+bool TimeEdits(BenchMethod& method, const Scene& scene, vtkTetraMesh* mesh, const BenchOptions& o,
+  json& res, std::string& error, std::string& what)
 {
   double t0 = 0.0;
   std::vector<double> tf;
@@ -466,7 +466,8 @@ void MemoryAndNotes(BenchMethod& method, double tets, double rss0, double rss1, 
   {
     res["host_bytes_per_tet"] = tets > 0 ? (rss1 - rss0) / tets : 0.0;
     res["host_bytes_per_tet_note"] = "resident-set growth over setup + first frame / tets "
-                                     "(includes the GL driver's memory; " + host.Note + ")";
+                                     "(includes the GL driver's memory; " +
+      host.Note + ")";
   }
   for (const auto& kv : method.Notes())
   {
@@ -501,7 +502,8 @@ void AccuracyOf(const std::string& name, const std::vector<float> (&img)[2], boo
     if (haveRef)
     {
       std::ofstream(std::string(dump) + "/ref.raw", std::ios::binary)
-        .write(reinterpret_cast<const char*>(ref.Image[0].data()), ref.Image[0].size() * sizeof(float));
+        .write(
+          reinterpret_cast<const char*>(ref.Image[0].data()), ref.Image[0].size() * sizeof(float));
     }
   }
   if (haveRef)
@@ -514,7 +516,8 @@ void AccuracyOf(const std::string& name, const std::vector<float> (&img)[2], boo
     long long nan = 0;
     for (auto& i : img)
     {
-      nan += vtkTetraImageMetrics::Compare(i.data(), i.data(), static_cast<long long>(w) * h).NaNPixels;
+      nan +=
+        vtkTetraImageMetrics::Compare(i.data(), i.data(), static_cast<long long>(w) * h).NaNPixels;
     }
     res["nan_pixels"] = nan;
     res["accuracy"] = "no reference images: " + refError;
@@ -582,7 +585,8 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
 
   json res = EmptyResult(name, "ok");
   std::string error;
-  auto fail = [&](const std::string& what) {
+  auto fail = [&](const std::string& what)
+  {
     method->TearDown();
     return EmptyResult(name, "error", what + (error.empty() ? "" : ": " + error));
   };

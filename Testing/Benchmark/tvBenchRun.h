@@ -51,8 +51,8 @@ struct BenchOptions
 bool BuildSceneMesh(const Scene& scene, vtkTetraMesh* mesh, std::string& error);
 
 /// A result with every field of the design present (figures null) and `status`.
-nlohmann::json EmptyResult(const std::string& method, const std::string& status,
-  const std::string& reason = std::string());
+nlohmann::json EmptyResult(
+  const std::string& method, const std::string& status, const std::string& reason = std::string());
 
 /// The list of the design's result fields (for checks).
 const std::vector<std::string>& ResultFields();
@@ -72,7 +72,8 @@ const char* BenchBackend();
 
 /**
  * A w x h render window of the backend: an offscreen vtkRenderWindow (GLX), under
- * TV_OSMESA tvMakeOSMesaWindow's, under TV_EGL tvMakeEGLWindow's; nullptr with `error` when none can be made.
+ * TV_OSMESA tvMakeOSMesaWindow's, under TV_EGL tvMakeEGLWindow's; nullptr with `error` when none
+ * can be made.
  */
 vtkSmartPointer<vtkRenderWindow> MakeBenchWindow(int w, int h, std::string& error);
 

@@ -71,13 +71,13 @@ std::string RunMarkdown(const json& doc)
     {
       const std::string method = text::Text(r, "method");
       const std::string status = text::Text(r, "status");
-      md << "| " << name << " | " << (s.contains("tets") ? s["tets"].dump() : "") << " | "
-         << method << " | " << status << " | ";
+      md << "| " << name << " | " << (s.contains("tets") ? s["tets"].dump() : "") << " | " << method
+         << " | " << status << " | ";
       if (status == "ok")
       {
-        md << Fmt(r["ms_per_frame"], "%.0f") << " | " << Fmt(r["first_frame_ms"], "%.0f")
-           << " | " << Fmt(r["tf_change_ms"], "%.0f") << " | " << Fmt(r["tets_per_s"], "%.3g")
-           << " | " << Fmt(r["rmse"], "%.2e") << " | " << Fmt(r["max_abs"], "%.3f") << " | "
+        md << Fmt(r["ms_per_frame"], "%.0f") << " | " << Fmt(r["first_frame_ms"], "%.0f") << " | "
+           << Fmt(r["tf_change_ms"], "%.0f") << " | " << Fmt(r["tets_per_s"], "%.3g") << " | "
+           << Fmt(r["rmse"], "%.2e") << " | " << Fmt(r["max_abs"], "%.3f") << " | "
            << (r["nan_pixels"].is_number() ? r["nan_pixels"].dump() : "") << " | "
            << Fmt(r["bytes_per_tet"], "%.1f") << " | " << Ratio(r, pt, "ms_per_frame") << " | "
            << Ratio(r, pt, "rmse") << " |\n";
@@ -85,7 +85,8 @@ std::string RunMarkdown(const json& doc)
       else
       {
         md << " |  |  |  |  |  |  |  |  |  |\n";
-        notes.push_back("- " + name + ", " + method + ": " + status + ": " + text::Text(r, "reason"));
+        notes.push_back(
+          "- " + name + ", " + method + ": " + status + ": " + text::Text(r, "reason"));
       }
     }
   }

@@ -42,7 +42,6 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkXMPVOVisibilitySort.h"
 #include "vtkProjectedTetrahedraMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -55,6 +54,7 @@
 #include "vtkUnstructuredGridVolumeZSweepMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkXMPVOVisibilitySort.h"
 
 #include <algorithm>
 
@@ -137,10 +137,7 @@ public:
     return this->Nudge.Step(step, this->Ctx.Scene->Property);
   }
 
-  BytesFigure GpuBytesPerTet() const override
-  {
-    return BytesFigure{ false, 0.0, this->GpuNote() };
-  }
+  BytesFigure GpuBytesPerTet() const override { return BytesFigure{ false, 0.0, this->GpuNote() }; }
 
   BytesFigure HostBytesPerTet() const override
   {
@@ -158,10 +155,7 @@ public:
 protected:
   virtual vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(
     const BenchContext& ctx, std::string& error) = 0;
-  virtual std::string GpuNote() const
-  {
-    return "VTK's mapper does not report its GPU allocations";
-  }
+  virtual std::string GpuNote() const { return "VTK's mapper does not report its GPU allocations"; }
 
   BenchContext Ctx;
   OpacityNudge Nudge;
@@ -208,7 +202,8 @@ public:
   }
 
 protected:
-  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string&) override
+  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(
+    const BenchContext& ctx, std::string&) override
   {
     auto m = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
     m->SetInputData(ctx.Mesh->GetTetrahedralGrid());
@@ -262,15 +257,17 @@ public:
       auto* m = vtkUnstructuredGridVolumeRayCastMapper::SafeDownCast(this->Mapper);
       // The mapper picks its integrator on the first render (RealRayIntegrator, not public);
       // for linear interpolation VTK 9.2 picks vtkUnstructuredGridPreIntegration.
-      integrator = m && m->GetRayIntegrator() ? m->GetRayIntegrator()->GetClassName()
-                                              : "mapper's default (vtkUnstructuredGridPreIntegration "
-                                                "for linear interpolation in VTK 9.2)";
+      integrator = m && m->GetRayIntegrator()
+        ? m->GetRayIntegrator()->GetClassName()
+        : "mapper's default (vtkUnstructuredGridPreIntegration "
+          "for linear interpolation in VTK 9.2)";
     }
     return { { "integrator", integrator }, { "image_sample_distance", "1" } };
   }
 
 protected:
-  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string&) override
+  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(
+    const BenchContext& ctx, std::string&) override
   {
     return OneRayPerPixel<vtkUnstructuredGridVolumeRayCastMapper>(ctx, this->Linear);
   }
@@ -294,7 +291,8 @@ public:
   }
 
 protected:
-  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string&) override
+  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(
+    const BenchContext& ctx, std::string&) override
   {
     return OneRayPerPixel<vtkUnstructuredGridVolumeZSweepMapper>(ctx, true);
   }
@@ -343,7 +341,8 @@ public:
   }
 
 protected:
-  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(const BenchContext& ctx, std::string& error) override
+  vtkSmartPointer<vtkAbstractVolumeMapper> MakeMapper(
+    const BenchContext& ctx, std::string& error) override
   {
     this->Resample->SetInputDataObject(ctx.Mesh->GetTetrahedralGrid());
     this->Resample->SetSamplingDimensions(Samples, Samples, Samples);

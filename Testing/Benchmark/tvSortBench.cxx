@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvSortBench.h"
 
-#include "tvScenes.h"
 #include "tvMedian.h"
+#include "tvScenes.h"
 #include "tvVisibilityOrderChecker.h"
 #include "vtkMPVOVisibilitySort.h"
 #include "vtkXMPVOVisibilitySort.h"
@@ -167,8 +167,8 @@ std::vector<std::string> tvSortBenchSortNames()
   return { "mpvo", "mpvonc", "xmpvo", "vtk-cell-center" };
 }
 
-int tvRunSortBench(const std::vector<std::string>& scenes, int frames, const std::string& jsonPath,
-  long checkLimit)
+int tvRunSortBench(
+  const std::vector<std::string>& scenes, int frames, const std::string& jsonPath, long checkLimit)
 {
   frames = std::max(frames, 1);
   if (!getenv("VTK_SMP_BACKEND_IN_USE") && std::string(vtkSMPTools::GetBackend()) == "Sequential")
@@ -187,7 +187,8 @@ int tvRunSortBench(const std::vector<std::string>& scenes, int frames, const std
     if (!tv::MakeScene(name, scene, error))
     {
       std::cerr << "tetra-sort-bench: scene " << name << ": " << error << "\n";
-      out["sorts"].push_back({ { "scene", name }, { "status", "unsupported" }, { "reason", error } });
+      out["sorts"].push_back(
+        { { "scene", name }, { "status", "unsupported" }, { "reason", error } });
       status = 1;
       continue;
     }

@@ -9,7 +9,6 @@
 
 #include "vtkAbstractMapper.h"
 #include "vtkCellData.h"
-#include "vtkScalarsToColors.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDoubleArray.h"
@@ -19,6 +18,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkScalarsToColors.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
@@ -138,7 +138,8 @@ TEST(BadInput, PointIndexOutOfRangeNamesTheCell)
 
 TEST(BadInput, NonFiniteCoordinateNamesThePoint)
 {
-  for (double bad : { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
+  for (double bad :
+    { std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity() })
   {
     auto g = TwoTets();
     g->GetPoints()->SetPoint(4, 1.0, bad, 1.0);

@@ -10,12 +10,12 @@
 #include "tvReferenceTestUtils.h"
 
 #include "vtkCamera.h"
-#include "vtkOpenGLCellProjectionMapper.h"
-#include "vtkOpenGLTetraRayCastMapper.h"
-#include "vtkTetraVolumeMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkTetraVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
 #include <gtest/gtest.h>
@@ -96,7 +96,8 @@ TEST(BlendKernel, LinearProductIntegralIsExact)
   // Against midpoint quadrature for arbitrary ends.
   const double f0 = 0.3, f1 = -0.7, g0 = 1.9, g1 = 0.4, L = 1.7;
   const double q = Midpoint(
-    [&](double t) {
+    [&](double t)
+    {
       const double u = t / L;
       return (f0 + (f1 - f0) * u) * (g0 + (g1 - g0) * u);
     },
@@ -118,7 +119,8 @@ TEST(BlendKernel, SegmentIntegralMatchesQuadratureAcrossNodes)
   {
     const double sf = c[0], sb = c[1], L = c[2];
     const double q = Midpoint(
-      [&](double t) {
+      [&](double t)
+      {
         const double s = sf + (sb - sf) * t / L;
         double rgb[3], tau;
         tf->Evaluate(s, rgb, tau);
@@ -244,7 +246,7 @@ TEST(BlendReference, AverageAndAdditiveIgnoreTheColourAndTheScalarOffset)
     EXPECT_NEAR(px[1][m][0], px[1][m][2], 1e-15) << "grey";
     EXPECT_NEAR(px[0][m][0], px[1][m][0], 1e-12);
   }
-  const double (&ref)[2][4] = px[0];
+  const double(&ref)[2][4] = px[0];
   // int_0^1 (0.3 - 0.2 z) z dz = 0.15 - 0.2 / 3.
   EXPECT_NEAR(ref[0][0], 0.15 - 0.2 / 3.0, 1e-12);
 }
@@ -361,7 +363,8 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
     bool GPURules = true; // SetAllowSoftwareGL: the GPU methods' rules on this software GL
   };
   const Case cases[] = {
-    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0, vtkTetraVolumeMapper::RayCast },
+    { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0,
+      vtkTetraVolumeMapper::RayCast },
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::MissingGLFeatures, 0,
       vtkTetraVolumeMapper::CPURayCast },
     { vtkTetraVolumeMapper::CPURayCast, vtkTetraVolumeMapper::NoFallback, 0,

@@ -13,8 +13,8 @@
 #include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraCPURayCastMapper.h"
-#include "vtkTetraReferenceRenderer.h"
 #include "vtkTetraMesh.h"
+#include "vtkTetraReferenceRenderer.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -34,8 +34,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <iostream>
+#include <string>
 #include <vector>
 
 namespace
@@ -206,7 +206,8 @@ void CompareWithVTK(vtkTetraGPUVolumeMapper* ours, int mode)
     inside += in[p];
     for (int c = 0; c < 3; ++c)
     {
-      maxAbs = std::max(maxAbs, static_cast<double>(std::fabs(mine[3 * p + c] - theirs[3 * p + c])));
+      maxAbs =
+        std::max(maxAbs, static_cast<double>(std::fabs(mine[3 * p + c] - theirs[3 * p + c])));
       lit = std::max(lit, static_cast<double>(theirs[3 * p + c]));
     }
   }
@@ -236,5 +237,7 @@ TEST_P(BlendVsVTK, GPURayCasterMatchesVTKOnImageData)
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, BlendVsVTK,
-  ::testing::Values(tv::blend::Maximum, tv::blend::Minimum, tv::blend::Average, tv::blend::Additive),
-  [](const ::testing::TestParamInfo<int>& info) { return std::string(tv::blend::ModeName(info.param)); });
+  ::testing::Values(
+    tv::blend::Maximum, tv::blend::Minimum, tv::blend::Average, tv::blend::Additive),
+  [](const ::testing::TestParamInfo<int>& info)
+  { return std::string(tv::blend::ModeName(info.param)); });

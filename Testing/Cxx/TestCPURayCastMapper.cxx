@@ -55,16 +55,18 @@ TEST(CPURayCastMapper, MatchesTheReference)
       ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
       EXPECT_EQ(m->GetBrokenWalks(), 0);
       const std::vector<float> img = tvtest::Capture(m);
-      const std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property,
-        v.Renderer->GetActiveCamera());
+      const std::vector<float> ref = tvtest::Reference(
+        s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
       ASSERT_EQ(img.size(), ref.size());
-      const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), tvtest::Size * tvtest::Size);
+      const auto r =
+        vtkTetraImageMetrics::Compare(img.data(), ref.data(), tvtest::Size * tvtest::Size);
       tvtest::Print((std::string(name) + " float").c_str(), r);
       EXPECT_LE(r.RMSE, 1.0 / 255.0);
       EXPECT_EQ(r.NaNPixels, 0);
       // The window: 8-bit colour over black (alpha taken from the reference).
       const std::vector<float> win = v.WindowImage(ref);
-      const auto rw = vtkTetraImageMetrics::Compare(win.data(), ref.data(), tvtest::Size * tvtest::Size);
+      const auto rw =
+        vtkTetraImageMetrics::Compare(win.data(), ref.data(), tvtest::Size * tvtest::Size);
       tvtest::Print((std::string(name) + " window").c_str(), rw);
       EXPECT_LE(rw.RMSE, 1.0 / 255.0);
       // vtkRayCastImageDisplayHelper samples its texture with linear filtering: measured
@@ -132,7 +134,8 @@ TEST(CPURayCastMapper, OpaqueSphereInsideTheVolume)
   vtkNew<vtkMatrix4x4> fwd, inv;
   fwd->DeepCopy(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
   vtkMatrix4x4::Invert(fwd, inv);
-  auto unproject = [&](double x, double y, double z, double p[3]) {
+  auto unproject = [&](double x, double y, double z, double p[3])
+  {
     const double in[4] = { x, y, z, 1.0 };
     double q[4];
     inv->MultiplyPoint(in, q);

@@ -13,9 +13,9 @@
 #include "vtkAbstractMapper.h"
 #include "vtkCellData.h"
 #include "vtkDelaunay3D.h"
+#include "vtkPartialPreIntegrationTable.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyData.h"
-#include "vtkPartialPreIntegrationTable.h"
 
 #include <random>
 
@@ -30,7 +30,8 @@ const WalkTolerance FloatWalk{ 1e-6, 1e-4, 1e-12 };
 
 bool BuildWith(vtkDataSet* g, const std::string& array, bool cells, vtkTetraMesh* m)
 {
-  m->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  m->SetScalarMode(
+    cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   m->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   m->SetArrayName(array.c_str());
   return m->Build(g);
@@ -51,8 +52,8 @@ struct SceneSetup
   void Pose(int k) { tv::ApplyPose(this->Scene.Pose(k), this->Camera); }
 };
 
-void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
-  int h, const std::string& what, double rmseBound = 1.0 / 255.0, int mode = tv::CPURayCaster::Exact)
+void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w, int h,
+  const std::string& what, double rmseBound = 1.0 / 255.0, int mode = tv::CPURayCaster::Exact)
 {
   tv::CPURayCaster rc;
   std::vector<float> img, ref;
@@ -61,7 +62,8 @@ void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera
   ASSERT_TRUE(RenderKernel(rc, mesh, prop, cam, w, h, img, opt)) << what;
   ASSERT_TRUE(RenderReference(mesh, prop, cam, w, h, ref)) << what;
   EXPECT_EQ(CountNaN(img), 0) << what;
-  const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), static_cast<long long>(w) * h);
+  const auto r =
+    vtkTetraImageMetrics::Compare(img.data(), ref.data(), static_cast<long long>(w) * h);
   EXPECT_LE(r.RMSE, rmseBound) << what << " max_abs " << r.MaxAbs;
   EXPECT_GT(Coverage(ref), 0.05) << what << ": the view should show the volume";
   std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad " << r.BadPixels
@@ -102,13 +104,15 @@ TEST(CPURayCaster, IrregularMeshRaysThroughVertices)
   tv::CPURayCaster rc;
   std::string err;
   ASSERT_TRUE(rc.SetMesh(mesh, err)) << err;
-  IrregularRays(mesh, rng).ForEach(600, [&](double* o, double* d, const std::string& what) {
-    KSegments segs;
-    double rgba[4];
-    ASSERT_TRUE(rc.TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
-    EXPECT_NEAR(Length(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
-    CheckWalk(mesh, segs, o, d, false, what, FloatWalk);
-  });
+  IrregularRays(mesh, rng).ForEach(600,
+    [&](double* o, double* d, const std::string& what)
+    {
+      KSegments segs;
+      double rgba[4];
+      ASSERT_TRUE(rc.TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
+      EXPECT_NEAR(Length(segs, d), BruteForceLength(mesh, o, d), 1e-5) << what;
+      CheckWalk(mesh, segs, o, d, false, what, FloatWalk);
+    });
 }
 
 TEST(CPURayCaster, ReentersNonConvexMeshes)
@@ -179,7 +183,8 @@ TEST(CPURayCaster, IntegrationModesMatchTheirDefinitions)
   for (int r = 0; r < 20000; ++r)
   {
     const float sf = static_cast<float>(S(rng)), sb = static_cast<float>(r % 5 == 0 ? sf : S(rng));
-    const float L = static_cast<float>(std::pow(10.0, E(rng)) * st.Scene.Property->GetScalarOpacityUnitDistance());
+    const float L = static_cast<float>(
+      std::pow(10.0, E(rng)) * st.Scene.Property->GetScalarOpacityUnitDistance());
     const int modes[3] = { 4, 3, 1 };
     for (int m = 0; m < 3; ++m)
     {
@@ -202,7 +207,8 @@ TEST(CPURayCaster, IntegrationModesMatchTheirDefinitions)
         ++skipped;
         for (int k = 0; k < 4; ++k)
         {
-          ASSERT_EQ(want[k], 0.0) << "a skipped segment must be transparent (mode " << modes[m] << ")";
+          ASSERT_EQ(want[k], 0.0) << "a skipped segment must be transparent (mode " << modes[m]
+                                  << ")";
         }
         continue;
       }
@@ -215,8 +221,8 @@ TEST(CPURayCaster, IntegrationModesMatchTheirDefinitions)
   EXPECT_LT(worst[0], 2e-5) << "Exact";
   EXPECT_LT(worst[1], 2e-5) << "PartialPreIntegrated";
   EXPECT_LT(worst[2], 2e-5) << "Constant";
-  std::cout << "max |float - double|: exact " << worst[0] << " partial " << worst[1]
-            << " constant " << worst[2] << "; transparent skips " << skipped << "\n";
+  std::cout << "max |float - double|: exact " << worst[0] << " partial " << worst[1] << " constant "
+            << worst[2] << "; transparent skips " << skipped << "\n";
 }
 
 TEST(CPURayCaster, ImagesMatchTheReference)
@@ -387,8 +393,9 @@ TEST(CPURayCaster, EmptySpaceSkippingKeepsTheImage)
   p2c->Update();
   vtkNew<vtkTetraMesh> cellMesh;
   ASSERT_TRUE(BuildWith(p2c->GetOutput(), st.Scene.Array, true, cellMesh));
-  auto check = [&](vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam,
-                 const std::string& what) {
+  auto check =
+    [&](vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, const std::string& what)
+  {
     tv::CPURayCaster rc;
     std::vector<float> skip, walk;
     KernelOptions opt;

@@ -9,13 +9,12 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
-#include "vtkCellData.h"
-#include "vtkVariant.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
@@ -26,11 +25,11 @@
 #include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <gtest/gtest.h>
-
 
 #include <algorithm>
 #include <chrono>
@@ -139,7 +138,10 @@ struct Viewer
     this->Volume->SetProperty(s.Property);
     this->Renderer->AddVolume(this->Volume);
   }
-  void Pose(const tv::Scene& s, int k) { tv::ApplyPose(s.Pose(k), this->Renderer->GetActiveCamera()); }
+  void Pose(const tv::Scene& s, int k)
+  {
+    tv::ApplyPose(s.Pose(k), this->Renderer->GetActiveCamera());
+  }
 };
 
 Image Capture(vtkOpenGLCellProjectionMapper* m)
@@ -177,7 +179,8 @@ vtkTetraImageMetrics::Result Compare(const Image& test, const Image& ref)
   {
     return {};
   }
-  return vtkTetraImageMetrics::Compare(test.data(), ref.data(), static_cast<long long>(test.size() / 4));
+  return vtkTetraImageMetrics::Compare(
+    test.data(), ref.data(), static_cast<long long>(test.size() / 4));
 }
 
 double Coverage(const Image& img)
@@ -489,8 +492,8 @@ void CheckOpaqueClipping(int samples)
       afull += without[k] / 4;
     }
   }
-  std::cout << samples << " samples, centre alpha: with sphere " << a << ", reference clipped " << aref
-            << ", without sphere " << afull << "\n";
+  std::cout << samples << " samples, centre alpha: with sphere " << a << ", reference clipped "
+            << aref << ", without sphere " << afull << "\n";
   EXPECT_NEAR(a, aref, 2e-3);
   EXPECT_LT(a, afull - 0.01);
   // Away from the sphere nothing changes.

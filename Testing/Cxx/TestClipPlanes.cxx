@@ -33,7 +33,8 @@ using tvtest::AimAtTheBox;
 using tvtest::BumpyBox;
 using tvtest::BumpyProperty;
 
-vtkSmartPointer<vtkPlane> MakePlane(double ox, double oy, double oz, double nx, double ny, double nz)
+vtkSmartPointer<vtkPlane> MakePlane(
+  double ox, double oy, double oz, double nx, double ny, double nz)
 {
   auto p = vtkSmartPointer<vtkPlane>::New();
   p->SetOrigin(ox, oy, oz);
@@ -125,7 +126,8 @@ void ExpectClose(const std::vector<float>& img, const std::vector<float>& ref, d
   const std::string& what)
 {
   ASSERT_EQ(img.size(), ref.size()) << what;
-  const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), static_cast<long long>(ref.size() / 4));
+  const auto r =
+    vtkTetraImageMetrics::Compare(img.data(), ref.data(), static_cast<long long>(ref.size() / 4));
   tvtest::Print(what.c_str(), r);
   EXPECT_LE(r.RMSE, 1.0 / 255.0) << what;
   EXPECT_LE(r.MaxAbs, maxAbs) << what;
@@ -263,7 +265,8 @@ TEST(ClipKernel, TransformKeepsTheSameSide)
   c->AddItem(MakePlane(-0.1, 0.6, 0.0, -0.2, 0.3, 0.9));
   const tv::clip::Planes world = ToPlanes(c);
   // An affine frame -> world map: rotation, scale and shift.
-  const double m[16] = { 0.8, -0.6, 0.0, 1.5, 0.3, 0.4, 0.5, -2.0, 0.0, 0.2, 1.7, 0.25, 0, 0, 0, 1 };
+  const double m[16] = { 0.8, -0.6, 0.0, 1.5, 0.3, 0.4, 0.5, -2.0, 0.0, 0.2, 1.7, 0.25, 0, 0, 0,
+    1 };
   const tv::clip::Planes frame = tv::clip::Transform(world, m);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
@@ -289,7 +292,8 @@ TEST(ClipKernel, MoreThanSixPlanesOrADegeneratePlaneAreRefused)
   tv::clip::Planes p;
   std::string error;
   EXPECT_FALSE(tv::clip::FromCollection(c, p, error));
-  EXPECT_NE(error.find("7 clipping planes are unsupported (at most 6)"), std::string::npos) << error;
+  EXPECT_NE(error.find("7 clipping planes are unsupported (at most 6)"), std::string::npos)
+    << error;
   vtkNew<vtkPlaneCollection> z;
   z->AddItem(MakePlane(0, 0, 0, 0, 0, 0));
   EXPECT_FALSE(tv::clip::FromCollection(z, p, error));
@@ -478,8 +482,8 @@ TEST(ClipCPURayCaster, MatchesTheReference)
     vtkSmartPointer<vtkPlaneCollection> planes = PlaceCamera(cam, inside != 0);
     for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
     {
-      const std::string what = std::string("cpu ") + (inside ? "inside " : "outside ") +
-        tv::blend::ModeName(mode);
+      const std::string what =
+        std::string("cpu ") + (inside ? "inside " : "outside ") + tv::blend::ModeName(mode);
       const std::vector<float> ref = Reference(mesh, prop, cam, W, H, planes, mode);
       tv::CPURayCaster rc;
       rc.SetClipPlanes(ToPlanes(planes));
@@ -546,8 +550,8 @@ TEST(ClipCellProjection, MatchesTheReference)
       vtkCamera* cam = v.Renderer->GetActiveCamera();
       vtkSmartPointer<vtkPlaneCollection> planes = RenderClipped(m, v, inside != 0);
       ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
-      const std::string what = std::string("cell projection ") +
-        (inside ? "inside" : "outside") + (iso ? " iso" : "");
+      const std::string what =
+        std::string("cell projection ") + (inside ? "inside" : "outside") + (iso ? " iso" : "");
       const std::vector<float> ref = Reference(mesh, prop, cam, W, H, planes, 0, iso);
       ExpectClose(tvtest::Capture(m), ref, 2e-3, what);
       if (iso)

@@ -63,7 +63,8 @@ void PixelRay(vtkCamera* cam, int i, int j, int n, double o[3], double d[3])
   vtkMatrix4x4* mat = cam->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
   vtkNew<vtkMatrix4x4> inv;
   vtkMatrix4x4::Invert(mat, inv);
-  double a[4] = { (i + 0.5) / n * 2 - 1, (j + 0.5) / n * 2 - 1, -1, 1 }, b[4] = { a[0], a[1], 1, 1 };
+  double a[4] = { (i + 0.5) / n * 2 - 1, (j + 0.5) / n * 2 - 1, -1, 1 },
+         b[4] = { a[0], a[1], 1, 1 };
   double pa[4], pb[4];
   inv->MultiplyPoint(a, pa);
   inv->MultiplyPoint(b, pb);
@@ -182,7 +183,8 @@ TEST(DeformedMeshes, FoldedFaceIsNoConnectionAndOverlapsAdd)
     EXPECT_TRUE(ref->TraceRay(o, d, 0.0, 1.0, &segs, rgba));
     // Height of each tet above (0.25, 0.25): its base is z = 0, its top the lowest of the
     // three side planes (through two base corners and the apex) over that point.
-    auto height = [](const double apex[3]) {
+    auto height = [](const double apex[3])
+    {
       const double base[3][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
       double h = 1e300;
       for (int e = 0; e < 3; ++e)
@@ -191,7 +193,8 @@ TEST(DeformedMeshes, FoldedFaceIsNoConnectionAndOverlapsAdd)
         const double* b = base[(e + 1) % 3];
         const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
         const double v[3] = { apex[0] - a[0], apex[1] - a[1], apex[2] - a[2] };
-        const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+        const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0] };
         const double z = -(n[0] * (0.25 - a[0]) + n[1] * (0.25 - a[1])) / n[2];
         if (z > 0)
           h = std::min(h, z);
@@ -306,7 +309,8 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
   {
     vc.Render(s.Pose(k));
     va.Render(s.Pose(k));
-    auto ref = tvtest::Reference(s.Grid, s.Array, false, s.Property, vc.Renderer->GetActiveCamera());
+    auto ref =
+      tvtest::Reference(s.Grid, s.Array, false, s.Property, vc.Renderer->GetActiveCamera());
     for (int which = 0; which < 2; ++which)
     {
       auto img = which == 0 ? Capture(cp) : Capture(au);
@@ -327,11 +331,14 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
   std::cout << GetParam() << " auto: "
             << (last == vtkTetraVolumeMapper::RayCast
                    ? "ray casting"
-                   : (last == vtkTetraVolumeMapper::CPURayCast ? "CPU ray casting" : "cell projection"))
-            << (au->GetLastFallbackReason().empty() ? "" : " (" + au->GetLastFallbackReason() + ")") << std::endl;
+                   : (last == vtkTetraVolumeMapper::CPURayCast ? "CPU ray casting"
+                                                               : "cell projection"))
+            << (au->GetLastFallbackReason().empty() ? "" : " (" + au->GetLastFallbackReason() + ")")
+            << std::endl;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, DeformedScene, ::testing::Values("tangled", "crumpled", "layers100"),
+INSTANTIATE_TEST_SUITE_P(Scenes, DeformedScene,
+  ::testing::Values("tangled", "crumpled", "layers100"),
   [](const ::testing::TestParamInfo<const char*>& i) { return std::string(i.param); });
 
 TEST(DeformedMeshes, LayerBoundGoesOnInFurtherPasses)
@@ -380,8 +387,8 @@ TEST_P(DeformedScene, OnePassWalkMatchesThePeel)
     ASSERT_EQ(a.size(), b.size());
     auto r = vtkTetraImageMetrics::Compare(a.data(), b.data(), Size * Size);
     Print((std::string(GetParam()) + " one pass vs peel, view " + std::to_string(k)).c_str(), r);
-    std::cout << "  layers: one pass " << bvh->GetLastLayers() << ", peel "
-              << peel->GetLastLayers() << std::endl;
+    std::cout << "  layers: one pass " << bvh->GetLastLayers() << ", peel " << peel->GetLastLayers()
+              << std::endl;
     // The crossing tests differ only on pixels through an edge of the boundary (the BVH's
     // is watertight on the face's own edges, the rasterizer's on the screen's).
     EXPECT_LE(r.RMSE, 0.5 * Bound);
@@ -407,7 +414,8 @@ TEST(DeformedMeshes, AutoDecidesOnLayersBeforeTheFirstFrame)
   EXPECT_EQ(au->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
   EXPECT_EQ(au->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::LayerBound);
   std::cout << "layers100 auto, first frame: " << au->GetLastFallbackReason() << std::endl;
-  EXPECT_NE(au->GetLastFallbackReason().find("estimated before the first frame"), std::string::npos);
+  EXPECT_NE(
+    au->GetLastFallbackReason().find("estimated before the first frame"), std::string::npos);
   EXPECT_EQ(au->GetRayCastMapper()->GetLastLayers(), 0); // the ray caster never ran
   const int estimate = au->GetRayCastMapper()->EstimateLayers(v.Renderer, v.Volume);
   EXPECT_GT(estimate, au->GetRayCastMapper()->GetMaxLayers());

@@ -11,12 +11,12 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPixelBufferObject.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -93,7 +93,8 @@ struct GPUIntegrator
     this->Samples->SetFormat(GL_RGBA);
     this->Samples->SetMinificationFilter(vtkTextureObject::Nearest);
     this->Samples->SetMagnificationFilter(vtkTextureObject::Nearest);
-    EXPECT_TRUE(this->Samples->Create2DFromRaw(N, N, 4, VTK_FLOAT, const_cast<float*>(samples.data())));
+    EXPECT_TRUE(
+      this->Samples->Create2DFromRaw(N, N, 4, VTK_FLOAT, const_cast<float*>(samples.data())));
     this->Result->SetContext(this->GL);
     this->Result->SetInternalFormat(GL_RGBA32F);
     this->Result->SetFormat(GL_RGBA);
@@ -152,7 +153,8 @@ std::vector<float> MakeSamples(double maxLength, unsigned seed)
   std::vector<float> s(4 * N * N, 0.0f);
   for (int k = 0; k < N * N; ++k)
   {
-    float sf = static_cast<float>(1.1 * u(rng) - 0.05), sb = static_cast<float>(1.1 * u(rng) - 0.05);
+    float sf = static_cast<float>(1.1 * u(rng) - 0.05),
+          sb = static_cast<float>(1.1 * u(rng) - 0.05);
     float L = static_cast<float>(maxLength * u(rng));
     if (k % 17 == 0)
     {
@@ -219,29 +221,29 @@ TEST(GLIntegration, ModesMatchTheCPU)
     const std::vector<float> samples = MakeSamples(maxLength, 5);
     std::cout << "unit distance " << unit << " (optical depth up to " << 0.9 / unit * maxLength
               << ")\n";
-    auto exact = [&](double sf, double sb, double L, double out[4]) {
-      tf->IntegrateSegment(sf, sb, L, out);
-    };
+    auto exact = [&](double sf, double sb, double L, double out[4])
+    { tf->IntegrateSegment(sf, sb, L, out); };
 
-    const auto ex = Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Exact, samples, range, maxLength),
-      samples, exact);
+    const auto ex = Measure(
+      gpu.Run(tf, vtkTetraGPUVolumeMapper::Exact, samples, range, maxLength), samples, exact);
     Report("  Exact vs IntegrateSegment", ex);
     EXPECT_TRUE(ex.Finite);
     // float arithmetic (exp, psi by 4-point Gauss-Legendre on the GPU): measured 6e-7
     // (unit 0.5) and 7.2e-7 (unit 0.05). Bound 1e-5.
     EXPECT_LT(ex.Max, 1e-5);
 
-    const auto co = Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Constant, samples, range, maxLength),
-      samples, [&](double sf, double sb, double L, double out[4]) {
-        tf->IntegrateSegmentConstant(sf, sb, L, out);
-      });
+    const auto co =
+      Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Constant, samples, range, maxLength), samples,
+        [&](double sf, double sb, double L, double out[4])
+        { tf->IntegrateSegmentConstant(sf, sb, L, out); });
     Report("  Constant vs IntegrateSegmentConstant", co);
     EXPECT_LT(co.Max, 5e-6); // the same formula in float: measured 3.1e-7 and 2.2e-6
 
-    const auto pp = gpu.Run(tf, vtkTetraGPUVolumeMapper::PartialPreIntegrated, samples, range, maxLength);
-    const auto ppCPU = Measure(pp, samples, [&](double sf, double sb, double L, double out[4]) {
-      vtkPartialPreIntegrationTable::IntegrateSegment(*tf, sf, sb, L, out);
-    });
+    const auto pp =
+      gpu.Run(tf, vtkTetraGPUVolumeMapper::PartialPreIntegrated, samples, range, maxLength);
+    const auto ppCPU = Measure(pp, samples,
+      [&](double sf, double sb, double L, double out[4])
+      { vtkPartialPreIntegrationTable::IntegrateSegment(*tf, sf, sb, L, out); });
     const auto ppExact = Measure(pp, samples, exact);
     Report("  PartialPreIntegrated vs the CPU table", ppCPU);
     Report("  PartialPreIntegrated vs IntegrateSegment", ppExact);
@@ -254,9 +256,8 @@ TEST(GLIntegration, ModesMatchTheCPU)
 
     const auto pi = gpu.Run(tf, vtkTetraGPUVolumeMapper::PreIntegrated, samples, range, maxLength);
     vtkPreIntegrationTable* table = gpu.Tables.GetPreIntegrationTable();
-    const auto piCPU = Measure(pi, samples, [&](double sf, double sb, double L, double out[4]) {
-      table->Lookup(sf, sb, L, out);
-    });
+    const auto piCPU = Measure(pi, samples,
+      [&](double sf, double sb, double L, double out[4]) { table->Lookup(sf, sb, L, out); });
     const auto piExact = Measure(pi, samples, exact);
     std::cout << "  table " << table->GetNumberOfScalarSamples() << "^2 x "
               << table->GetNumberOfLengthSamples() << "\n";
@@ -305,10 +306,9 @@ TEST(GLIntegration, ExactCrossesEveryNodeOfAResampledTF)
   }
   const double maxLength = 0.3;
   const std::vector<float> samples = MakeSamples(maxLength, 11);
-  const auto ex = Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Exact, samples, range, maxLength),
-    samples, [&](double sf, double sb, double L, double out[4]) {
-      tf->IntegrateSegment(sf, sb, L, out);
-    });
+  const auto ex =
+    Measure(gpu.Run(tf, vtkTetraGPUVolumeMapper::Exact, samples, range, maxLength), samples,
+      [&](double sf, double sb, double L, double out[4]) { tf->IntegrateSegment(sf, sb, L, out); });
   Report("Exact over a resampled TF vs IntegrateSegment", ex);
   EXPECT_TRUE(ex.Finite);
   EXPECT_LT(ex.Max, 1e-4);

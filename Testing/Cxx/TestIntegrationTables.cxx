@@ -125,8 +125,8 @@ TEST(PartialPreIntegration, SegmentsMatchExactIntegration)
       vtkPartialPreIntegrationTable::IntegrateSegment(*tf, sf, sb, L, partial);
       worst = std::max(worst, MaxDiff(exact, partial));
     }
-    std::cout << "partial pre-integration, unit distance " << unit
-              << ": max abs RGBA error " << worst << "\n";
+    std::cout << "partial pre-integration, unit distance " << unit << ": max abs RGBA error "
+              << worst << "\n";
     // Alpha is exact (zeta in closed form); colour carries psi's table error per piece.
     // Depths here stay below 0.9 / 0.05 * 0.4 = 7.2: measured 8.2e-7 (unit 0.05) and
     // 3.5e-7 (unit 0.5). Bound 3e-6.
@@ -256,7 +256,8 @@ TEST(PreIntegration, BuildTime128CubedFor32SegmentTF)
   EXPECT_EQ(table->GetTable().size(), 128u * 128u * 128u * 4u);
   std::cout << "128^3 table, 32-segment TF: built in " << table->GetLastBuildSeconds() << " s with "
             << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads\n";
-  ::testing::Test::RecordProperty("build_seconds_128", std::to_string(table->GetLastBuildSeconds()));
+  ::testing::Test::RecordProperty(
+    "build_seconds_128", std::to_string(table->GetLastBuildSeconds()));
   double exact[4], tab[4];
   tf->IntegrateSegment(0.25, 0.75, 0.1, exact);
   table->Lookup(0.25, 0.75, 0.1, tab);

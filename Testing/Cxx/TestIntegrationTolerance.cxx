@@ -79,10 +79,9 @@ void CheckSegmentBounds(Model& m)
   const double eQ = sel->GetSegmentError(Selector::PartialPreIntegrated);
   std::cout << m.Scene.Name << ": segments " << sel->GetNumberOfSegments() << ", N "
             << sel->GetSegmentsPerRay() << ", " << sel->GetLastEstimateSeconds() * 1e3
-            << " ms; segment error Constant " << eC << " PreIntegrated " << eP
-            << " Partial " << eQ << "; image estimate Constant "
-            << sel->GetEstimatedError(Selector::Constant) << " PreIntegrated "
-            << sel->GetEstimatedError(Selector::PreIntegrated) << " Partial "
+            << " ms; segment error Constant " << eC << " PreIntegrated " << eP << " Partial " << eQ
+            << "; image estimate Constant " << sel->GetEstimatedError(Selector::Constant)
+            << " PreIntegrated " << sel->GetEstimatedError(Selector::PreIntegrated) << " Partial "
             << sel->GetEstimatedError(Selector::PartialPreIntegrated) << " ("
             << sel->GetSkipReason(Selector::PreIntegrated) << ")" << std::endl;
   ASSERT_GE(eC, 0.0);
@@ -228,8 +227,9 @@ TEST(IntegrationTolerance, NarrowSpikeRejectsConstantAtATightTolerance)
   Load("grid16", m);
   const double* r = m.Mesh->GetScalarRange();
   const double mid = 0.5 * (r[0] + r[1]), w = 0.01 * (r[1] - r[0]);
-  auto p = Property({ { r[0], 0.0 }, { mid - w, 0.0 }, { mid, 0.9 }, { mid + w, 0.0 }, { r[1], 0.0 } },
-    r[0], r[1], 0.5);
+  auto p =
+    Property({ { r[0], 0.0 }, { mid - w, 0.0 }, { mid, 0.9 }, { mid + w, 0.0 }, { r[1], 0.0 } },
+      r[0], r[1], 0.5);
   ASSERT_TRUE(m.TF->Build(p, r));
   vtkNew<Selector> sel;
   sel->SetTolerance(1e-3);
@@ -280,9 +280,8 @@ TEST(IntegrationTolerance, MapperToleranceZeroKeepsTodaysChoiceAndCaches)
   EXPECT_EQ(m->GetIntegrationModeSelector()->GetNumberOfEstimates(), 2);
 
   // A TF edit re-estimates.
-  s.Property->GetScalarOpacity()->AddPoint(0.5 * (m->GetMesh()->GetScalarRange()[0] +
-                                             m->GetMesh()->GetScalarRange()[1]),
-    0.5);
+  s.Property->GetScalarOpacity()->AddPoint(
+    0.5 * (m->GetMesh()->GetScalarRange()[0] + m->GetMesh()->GetScalarRange()[1]), 0.5);
   ASSERT_TRUE(m->Prepare(v));
   EXPECT_EQ(m->GetIntegrationModeSelector()->GetNumberOfEstimates(), 3);
 
@@ -319,8 +318,8 @@ Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, dou
   out.Mode = rc->GetLastIntegrationMode();
   out.Estimate = rc->GetLastEstimatedError();
   std::vector<float> img = tvtest::Capture(m);
-  std::vector<float> ref = tvtest::Reference(
-    s.Grid, s.Array, s.CellScalars, property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref =
+    tvtest::Reference(s.Grid, s.Array, s.CellScalars, property, v.Renderer->GetActiveCamera());
   EXPECT_EQ(img.size(), ref.size());
   if (img.size() != ref.size() || img.empty())
   {
@@ -332,10 +331,9 @@ Outcome RenderWithTolerance(const tv::Scene& s, vtkVolumeProperty* property, dou
             << out.Estimate << " (Constant "
             << rc->GetIntegrationModeSelector()->GetEstimatedError(Selector::Constant)
             << ", PreIntegrated "
-            << rc->GetIntegrationModeSelector()->GetEstimatedError(Selector::PreIntegrated)
-            << " " << rc->GetIntegrationModeSelector()->GetSkipReason(Selector::PreIntegrated)
-            << ", " << rc->GetIntegrationModeSelector()->GetLastEstimateSeconds() * 1e3
-            << " ms); ";
+            << rc->GetIntegrationModeSelector()->GetEstimatedError(Selector::PreIntegrated) << " "
+            << rc->GetIntegrationModeSelector()->GetSkipReason(Selector::PreIntegrated) << ", "
+            << rc->GetIntegrationModeSelector()->GetLastEstimateSeconds() * 1e3 << " ms); ";
   tvtest::Print("image vs reference", out.Metrics);
   EXPECT_GE(out.Estimate, 0.0);
   EXPECT_LE(out.Estimate, tolerance);

@@ -195,7 +195,8 @@ TEST(IsoSurfaceCellProjection, OpaqueSurfaceDepthInTheWindow)
     vtkTetraReferenceRenderer::IsoSurfacesWithVolume, &zr);
   // Classify each pixel: surface hit (reference) and quad present; check only pixels whose
   // 3x3 neighbourhood is of one class (the silhouettes are rasterized, not ray cast).
-  auto cls = [&](int i, int j) { return (zr[j * Size + i] < 1.0f ? 1 : 0) + (z0[j * Size + i] < 1.0f ? 2 : 0); };
+  auto cls = [&](int i, int j)
+  { return (zr[j * Size + i] < 1.0f ? 1 : 0) + (z0[j * Size + i] < 1.0f ? 2 : 0); };
   int surface = 0, untouched = 0, hidden = 0;
   double maxErr = 0.0;
   for (int j = 1; j + 1 < Size; ++j)
@@ -253,7 +254,8 @@ TEST(IsoSurfaceCellProjection, OnlyTheSurfacesAndOffIsThePlainVolume)
   Shade(p);
   s.V->Volume->SetProperty(p);
   vtkCamera* cam = s.V->Renderer->GetActiveCamera();
-  auto run = [&](int mode) {
+  auto run = [&](int mode)
+  {
     s.Mapper->SetIsoSurfaceMode(mode);
     s.Z();
     EXPECT_TRUE(s.Mapper->GetLastError().empty()) << s.Mapper->GetLastError();
@@ -267,7 +269,8 @@ TEST(IsoSurfaceCellProjection, OnlyTheSurfacesAndOffIsThePlainVolume)
   // Off: the plain volume even though the property holds isovalues; with the list cleared
   // the isosurface shader adds nothing either.
   const Image off = run(vtkOpenGLCellProjectionMapper::IsoSurfacesOff);
-  const Image plainRef = ReferenceImage(s.Grid, "s", p, cam, vtkTetraReferenceRenderer::IsoSurfacesOff);
+  const Image plainRef =
+    ReferenceImage(s.Grid, "s", p, cam, vtkTetraReferenceRenderer::IsoSurfacesOff);
   auto ro = vtkTetraImageMetrics::Compare(off.data(), plainRef.data(), Size * Size);
   tvtest::Print("isosurfaces off", ro);
   EXPECT_LE(ro.RMSE, 2e-5); // measured 5.0e-6 (max_abs 1.2e-4)
@@ -324,8 +327,8 @@ TEST(IsoSurfaceCellProjection, VolumeMapperFallsBackToCellProjection)
   EXPECT_EQ(warnings->Warnings.size(), warned) << "the reason is logged once";
   const Image img = tvtest::Capture(m);
   ASSERT_EQ(img.size(), static_cast<size_t>(4 * Size * Size));
-  const Image ref = ReferenceImage(grid, "s", p, v.Renderer->GetActiveCamera(),
-    vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
+  const Image ref = ReferenceImage(
+    grid, "s", p, v.Renderer->GetActiveCamera(), vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   tvtest::Print("vtkTetraVolumeMapper with an isosurface", r);
   EXPECT_LE(r.RMSE, 2e-5); // measured 3.1e-6 (max_abs 1.2e-4)

@@ -4,9 +4,9 @@
 // volume), an opaque surface hiding the back, the surfaces alone, the depth of the opaque
 // surface, the bound on the count, and no isovalues = the plain image, bit for bit.
 #include "tvErrorCapture.h"
-#include "vtkTetraTransferFunction.h"
 #include "tvIsoSurface.h"
 #include "tvReferenceTestUtils.h"
+#include "vtkTetraTransferFunction.h"
 
 #include "vtkAbstractMapper.h"
 #include "vtkContourValues.h"
@@ -107,8 +107,8 @@ void Expected(double x, double v, double tau, double a, bool shade, bool volume,
 }
 
 // Compare every pixel whose ray is well inside the slab with the closed form.
-int CheckSlab(Slab& slab, const std::vector<float>& img, double v, double tau, double a,
-  bool shade, bool volume, double& maxErr)
+int CheckSlab(Slab& slab, const std::vector<float>& img, double v, double tau, double a, bool shade,
+  bool volume, double& maxErr)
 {
   int checked = 0;
   maxErr = 0.0;
@@ -224,7 +224,8 @@ TEST(IsoSurfaceReference, NoIsovaluesIsThePlainImageBitForBit)
   ref->SetProperty(p);
   ref->SetCamera(cam);
   ref->SetSize(40, 40);
-  auto render = [&]() {
+  auto render = [&]()
+  {
     EXPECT_TRUE(ref->Render());
     auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
     return std::vector<float>(a->GetPointer(0), a->GetPointer(0) + 4 * 40 * 40);

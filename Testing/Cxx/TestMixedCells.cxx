@@ -279,13 +279,13 @@ TEST_P(MixedCellsBadInput, IsAnErrorNamingWhatIsWrong)
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, MixedCellsBadInput,
-  ::testing::Values(
-    BadInputCase{ "OutOfRangePointIdNamesTheCell",
-      [](vtkUnstructuredGrid* g) {
-        vtkIdType bad[4] = { 0, 1, 2, 99 };
-        g->InsertNextCell(VTK_TETRA, 4, bad);
-      },
-      "Cell 2 refers to point 99, outside [0, 5)" },
+  ::testing::Values(BadInputCase{ "OutOfRangePointIdNamesTheCell",
+                      [](vtkUnstructuredGrid* g)
+                      {
+                        vtkIdType bad[4] = { 0, 1, 2, 99 };
+                        g->InsertNextCell(VTK_TETRA, 4, bad);
+                      },
+                      "Cell 2 refers to point 99, outside [0, 5)" },
     BadInputCase{ "NaNCoordinateNamesThePoint",
       [](vtkUnstructuredGrid* g) { g->GetPoints()->SetPoint(3, 0.0, std::nan(""), 1.0); },
       "Point 3 has a non-finite coordinate" }),

@@ -208,8 +208,9 @@ void CheckConforming(const FaceMap& faces, size_t& shared, double& area)
     }
     else if (f.second.size() == 1 && OnCubeSurface(f.first))
     {
-      area += 0.5 * std::sqrt(Dot(Cross(Sub(f.first[1], f.first[0]), Sub(f.first[2], f.first[0])),
-                                Cross(Sub(f.first[1], f.first[0]), Sub(f.first[2], f.first[0]))));
+      area += 0.5 *
+        std::sqrt(Dot(Cross(Sub(f.first[1], f.first[0]), Sub(f.first[2], f.first[0])),
+          Cross(Sub(f.first[1], f.first[0]), Sub(f.first[2], f.first[0]))));
     }
     else
     {

@@ -10,10 +10,8 @@
 #include "vtkTetraReferenceRenderer.h"
 
 #include "vtkActor.h"
-#include "vtkCamera.h"
-#include "vtkPlaneSource.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkAppendFilter.h"
+#include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkExtractCells.h"
 #include "vtkFloatArray.h"
@@ -23,11 +21,13 @@
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkUnsignedCharArray.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -90,7 +90,6 @@ void Dump(const std::string& name, const std::vector<float>& a, const std::vecto
   w->SetInputData(img);
   w->Write();
 }
-
 
 vtkTetraImageMetrics::Result CompareWithReference(tv::Scene& s, const tv::CameraPose& pose,
   vtkOpenGLTetraRayCastMapper* mapper, long long* boundHits = nullptr)
@@ -341,7 +340,8 @@ TEST(RayCastMapper, WalkIsWatertight)
     {
       for (int i = 0; i < Size; ++i)
       {
-        double a[4] = { (i + 0.5) / Size * 2 - 1, (j + 0.5) / Size * 2 - 1, -1, 1 }, b[4] = { a[0], a[1], 1, 1 };
+        double a[4] = { (i + 0.5) / Size * 2 - 1, (j + 0.5) / Size * 2 - 1, -1, 1 },
+               b[4] = { a[0], a[1], 1, 1 };
         double pa[4], pb[4];
         inv->MultiplyPoint(a, pa);
         inv->MultiplyPoint(b, pb);
@@ -358,7 +358,8 @@ TEST(RayCastMapper, WalkIsWatertight)
           t0 = std::max(t0, std::min(ta, tb));
           t1 = std::min(t1, std::max(ta, tb));
         }
-        const double chord = t1 > t0 ? (t1 - t0) * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) : 0.0;
+        const double chord =
+          t1 > t0 ? (t1 - t0) * std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) : 0.0;
         inside += chord > 0 ? 1 : 0;
         worst = std::max(worst, std::abs(chord - len[j * Size + i]));
       }
@@ -386,7 +387,8 @@ TEST(RayCastMapper, TransferFunctionEditRerenders)
   pwf->AddPoint(r[0] + 0.3 * (r[1] - r[0]), 0.8);
   v.Render(s.Pose(0));
   std::vector<float> after = Capture(m);
-  std::vector<float> ref = Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref =
+    Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
   auto changed = vtkTetraImageMetrics::Compare(after.data(), before.data(), Size * Size);
   auto now = vtkTetraImageMetrics::Compare(after.data(), ref.data(), Size * Size);
   Print("after TF edit", now);
@@ -421,8 +423,6 @@ TEST(RayCastMapper, EmptySpaceSkippingChangesNothing)
   EXPECT_LT(with.IntegratedSteps, without.IntegratedSteps);
   EXPECT_LT(r.MaxAbs, 1e-6);
 }
-
-
 
 // Two blocks that do not share their points: the interface is a crack of coincident boundary
 // faces, which the peeling must cross at the same t (re-entry at the exit point).
@@ -549,7 +549,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, RayCastTableModes,
     TableCase{ "grid16", vtkTetraGPUVolumeMapper::PartialPreIntegrated, 2e-5 },
     TableCase{ "torus", vtkTetraGPUVolumeMapper::PreIntegrated, 4.5e-4 },
     TableCase{ "torus", vtkTetraGPUVolumeMapper::PartialPreIntegrated, 2e-5 }),
-  [](const ::testing::TestParamInfo<TableCase>& i) {
+  [](const ::testing::TestParamInfo<TableCase>& i)
+  {
     return std::string(i.param.Scene) + "_" +
       vtkTetraGPUVolumeMapper::GetIntegrationModeAsString(i.param.Mode);
   });

@@ -117,7 +117,8 @@ vtkIdType AddPolyhedron(vtkUnstructuredGrid* g, const Faces& faces)
     for (vtkIdType id : f)
     {
       stream.push_back(id);
-      if (id >= 0 && id < g->GetNumberOfPoints() && std::find(ids.begin(), ids.end(), id) == ids.end())
+      if (id >= 0 && id < g->GetNumberOfPoints() &&
+        std::find(ids.begin(), ids.end(), id) == ids.end())
       {
         ids.push_back(id);
       }
@@ -248,8 +249,9 @@ void Frame(vtkUnstructuredGrid* g, vtkCamera* cam)
   double b[6];
   g->GetBounds(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r =
-    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   cam->SetFocalPoint(c);
   cam->SetPosition(c[0] + 2.1 * r, c[1] + 1.4 * r, c[2] + 2.6 * r);
   cam->SetViewUp(0, 0, 1);
@@ -298,7 +300,8 @@ struct Built
 };
 
 /// The reference image of `g` (whatever cells it has) from Frame(frameOf).
-std::vector<float> ReferenceImage(vtkUnstructuredGrid* g, vtkUnstructuredGrid* frameOf, vtkVolumeProperty* p)
+std::vector<float> ReferenceImage(
+  vtkUnstructuredGrid* g, vtkUnstructuredGrid* frameOf, vtkVolumeProperty* p)
 {
   vtkNew<vtkCamera> cam;
   Frame(frameOf, cam);
@@ -323,7 +326,8 @@ void MapperImage(vtkUnstructuredGrid* g, vtkVolumeProperty* p, std::vector<float
 }
 
 /// The whole check of one converted grid against the same geometry as linear cells.
-void ExpectRenderedLike(vtkUnstructuredGrid* converted, vtkUnstructuredGrid* linear, const char* what)
+void ExpectRenderedLike(
+  vtkUnstructuredGrid* converted, vtkUnstructuredGrid* linear, const char* what)
 {
   double range[2];
   converted->GetPointData()->GetScalars()->GetRange(range);
@@ -380,7 +384,8 @@ TEST(RealFileCells, PolyhedraAreSplitFromTheirFaceStreams)
     Case c{ "pentagonal prism", {}, {}, 0.0, -1, {} };
     for (int z = 0; z < 2; ++z)
       for (int k = 0; k < 5; ++k)
-        c.Points.push_back({ 0.5 + 0.5 * std::cos(2 * M_PI * k / 5), 0.5 + 0.5 * std::sin(2 * M_PI * k / 5), double(z) });
+        c.Points.push_back({ 0.5 + 0.5 * std::cos(2 * M_PI * k / 5),
+          0.5 + 0.5 * std::sin(2 * M_PI * k / 5), double(z) });
     c.F = { { 4, 3, 2, 1, 0 }, { 5, 6, 7, 8, 9 } };
     for (int k = 0; k < 5; ++k)
       c.F.push_back({ k, (k + 1) % 5, (k + 1) % 5 + 5, k + 5 });
@@ -394,11 +399,12 @@ TEST(RealFileCells, PolyhedraAreSplitFromTheirFaceStreams)
   // points, 3.5) gets wrong. Its L faces are cut by ear clipping; the mean of its points is on
   // the reflex edge, so the apex is its centroid (a new point). Twice, numbered from two
   // corners, so the faces are cut differently.
-  const std::vector<std::array<double, 2>> L = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
+  const std::vector<std::array<double, 2>> L = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 },
+    { 0, 2 } };
   for (int start : { 0, 1 })
   {
-    Case c{ start == 0 ? "L prism" : "L prism numbered from (2, 0)", {}, {}, 3.0,
-      VTK_HEXAHEDRON, {} };
+    Case c{ start == 0 ? "L prism" : "L prism numbered from (2, 0)", {}, {}, 3.0, VTK_HEXAHEDRON,
+      {} };
     for (int z = 0; z < 2; ++z)
       for (int k = 0; k < 6; ++k)
         c.Points.push_back({ L[(k + start) % 6][0], L[(k + start) % 6][1], double(z) });
@@ -429,7 +435,8 @@ TEST(RealFileCells, PolyhedraAreSplitFromTheirFaceStreams)
     EXPECT_NEAR(MeshVolume(b.Mesh), expected, 1e-12 * expected);
     std::cout << c.Name << ": " << b.Mesh->GetNumberOfTets() << " tets, volume "
               << MeshVolume(b.Mesh) << " (expected " << expected << "), "
-              << b.Mesh->GetNumberOfPoints() - g->GetNumberOfPoints() << " point added" << std::endl;
+              << b.Mesh->GetNumberOfPoints() - g->GetNumberOfPoints() << " point added"
+              << std::endl;
     // A convex cell is a fan from its first point; the L needs its centroid.
     EXPECT_EQ(b.Mesh->GetNumberOfPoints(), g->GetNumberOfPoints() + (c.RefVolume == 3.0 ? 1 : 0));
 
@@ -518,8 +525,8 @@ TEST(RealFileCells, QuadraticAndLagrangeCellsAreSplit)
     std::cout << c.Kind << ": " << b.Mesh->GetNumberOfTets() << " tets, volume "
               << MeshVolume(b.Mesh) << " (expected " << expected << ")" << std::endl;
     const size_t corners = c.LinearType == VTK_TETRA ? 4 : c.LinearType == VTK_WEDGE ? 6 : 8;
-    auto linear = Linear(std::vector<P3>(pts.begin(), pts.begin() + corners), c.LinearType,
-      { Iota(corners) });
+    auto linear =
+      Linear(std::vector<P3>(pts.begin(), pts.begin() + corners), c.LinearType, { Iota(corners) });
     ExpectRenderedLike(g, linear, c.Kind);
   }
 }
@@ -534,7 +541,8 @@ TEST(RealFileCells, TwoDimensionalCellsInASolidAreDroppedByName)
       for (int x = 0; x < 3; ++x)
         pts.push_back({ double(x), double(y), double(z) });
   auto id = [](int x, int y, int z) { return vtkIdType(x + 3 * y + 6 * z); };
-  auto hex = [&](int x) {
+  auto hex = [&](int x)
+  {
     return std::vector<vtkIdType>{ id(x, 0, 0), id(x + 1, 0, 0), id(x + 1, 1, 0), id(x, 1, 0),
       id(x, 0, 1), id(x + 1, 0, 1), id(x + 1, 1, 1), id(x, 1, 1) };
   };
@@ -601,8 +609,8 @@ TEST(RealFileCells, BadFaceStreamsAreDroppedNamingTheCell)
 
   // Each reason on its own.
   const std::pair<Faces, std::string> one[] = { { open, "the polyhedron is open" },
-    { flipped, "the faces are not consistently oriented" },
-    { u, "it is not star-shaped" }, { Faces(CubeFaces.begin(), CubeFaces.begin() + 3), "at least 4" } };
+    { flipped, "the faces are not consistently oriented" }, { u, "it is not star-shaped" },
+    { Faces(CubeFaces.begin(), CubeFaces.begin() + 3), "at least 4" } };
   for (const auto& o : one)
   {
     auto h = Grid(pts);

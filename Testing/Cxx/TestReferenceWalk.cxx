@@ -55,11 +55,21 @@ TEST(ReferenceWalk, ReentersNonConvexMeshes)
       double o[3], d[3];
       if (r % 3 == 0)
       {
-        o[0] = V(rng); o[1] = V(rng); o[2] = -1; d[0] = 0; d[1] = 0; d[2] = 1;
+        o[0] = V(rng);
+        o[1] = V(rng);
+        o[2] = -1;
+        d[0] = 0;
+        d[1] = 0;
+        d[2] = 1;
       }
       else if (r % 3 == 1)
       {
-        o[0] = -1; o[1] = V(rng); o[2] = 1.0 + V(rng); d[0] = 1; d[1] = 0; d[2] = 0;
+        o[0] = -1;
+        o[1] = V(rng);
+        o[2] = 1.0 + V(rng);
+        d[0] = 1;
+        d[1] = 0;
+        d[2] = 0;
       }
       else
       {
@@ -150,12 +160,15 @@ TEST(ReferenceWalk, IrregularMeshRaysThroughVertices)
   std::mt19937 rng(29);
   RefSetup st(DelaunayCube(rng));
   ASSERT_GT(st.Mesh->GetNumberOfTets(), 1000);
-  IrregularRays(st.Mesh, rng).ForEach(600, [&](double* o, double* d, const std::string& what) {
-    // The whole line: from far before to far after.
-    Segments segs;
-    double rgba[4];
-    ASSERT_TRUE(st.Ref->TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
-    EXPECT_NEAR(Length(segs, d), BruteForceLength(st.Mesh, o, d), 1e-9) << what;
-    CheckWalk(st.Mesh, segs, o, d, false, what);
-  });
+  IrregularRays(st.Mesh, rng)
+    .ForEach(600,
+      [&](double* o, double* d, const std::string& what)
+      {
+        // The whole line: from far before to far after.
+        Segments segs;
+        double rgba[4];
+        ASSERT_TRUE(st.Ref->TraceRay(o, d, -1e3, 1e3, &segs, rgba)) << what;
+        EXPECT_NEAR(Length(segs, d), BruteForceLength(st.Mesh, o, d), 1e-9) << what;
+        CheckWalk(st.Mesh, segs, o, d, false, what);
+      });
 }

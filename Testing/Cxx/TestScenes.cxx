@@ -28,7 +28,8 @@ TEST(Scenes, LargeScenesOnlyWhenNamed)
 {
   const std::vector<std::string> large = tv::LargeSceneNames();
   EXPECT_EQ(large, std::vector<std::string>{ "big10m" });
-  for (const auto& list : { tv::StandardSceneNames(), tv::StabilitySceneNames(), tv::AllSceneNames() })
+  for (const auto& list :
+    { tv::StandardSceneNames(), tv::StabilitySceneNames(), tv::AllSceneNames() })
   {
     EXPECT_EQ(std::count(list.begin(), list.end(), "big10m"), 0);
   }
@@ -87,7 +88,8 @@ TEST(Scenes, StabilityScenesHaveTheirDefects)
 {
   std::string e;
   tv::Scene s;
-  auto meshOf = [](const tv::Scene& sc) {
+  auto meshOf = [](const tv::Scene& sc)
+  {
     vtkSmartPointer<vtkTetraMesh> m = vtkSmartPointer<vtkTetraMesh>::New();
     m->SetScalarMode(VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
     m->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);

@@ -44,13 +44,14 @@ double Adaptive(const Fn& f, double a, double b, double eps)
 
 // The emission-absorption integral of one piece with linear colour and attenuation, by
 // composite Simpson on n panels with the exact optical depth.
-void DirectPiece(const double cf[3], const double cb[3], double tf, double tb, double L, int n,
-  double out[4])
+void DirectPiece(
+  const double cf[3], const double cb[3], double tf, double tb, double L, int n, double out[4])
 {
   auto depth = [&](double t) { return tf * t + (tb - tf) * t * t / (2 * L); };
   for (int k = 0; k < 3; ++k)
   {
-    auto g = [&](double t) {
+    auto g = [&](double t)
+    {
       const double w = t / L;
       return (cf[k] + (cb[k] - cf[k]) * w) * (tf + (tb - tf) * w) * std::exp(-depth(t));
     };
@@ -265,7 +266,8 @@ TEST(SegmentIntegration, NonLinearTransferFunctionIsSampled)
   EXPECT_DOUBLE_EQ(S.front(), 0.0);
   EXPECT_DOUBLE_EQ(S.back(), 1.0);
   // Exactly the piecewise-linear function through the samples...
-  auto pl = [&](double s, double* c, double& tau) {
+  auto pl = [&](double s, double* c, double& tau)
+  {
     const int n = vtkTetraTransferFunction::FineSamples;
     const double x = std::min(std::max(s, 0.0), 1.0) * (n - 1);
     const int i = std::min(static_cast<int>(x), n - 2);
@@ -279,7 +281,8 @@ TEST(SegmentIntegration, NonLinearTransferFunctionIsSampled)
   };
   // ...which is close to the true function.
   auto exact = [&](double s, double* c, double& tau) { f.Eval(s, c, tau); };
-  for (auto& cs : { std::array<double, 3>{ 0.1, 0.9, 1.0 }, std::array<double, 3>{ 0.7, 0.2, 0.5 } })
+  for (auto& cs :
+    { std::array<double, 3>{ 0.1, 0.9, 1.0 }, std::array<double, 3>{ 0.7, 0.2, 0.5 } })
   {
     double a[4], b[4], e[4];
     tf->IntegrateSegment(cs[0], cs[1], cs[2], a);

@@ -3,10 +3,10 @@
 // tets, at 128x128) through tetra-bench's method table and classes (the same rendering code as
 // the benchmark), on a cyclic schedule: a seeded pool of P random poses (every third one inside
 // the mesh, the others outside looking at it) and of P/4 transfer-function states (the scene's
-// own, then random edits of it: every opacity node rescaled, one colour node recoloured); frame k renders pose k mod P with TF
-// state (k mod P) / 4, i.e. a TF edit every 4 frames. Asserted for every frame: the frame
-// renders, the GL reports no error (glGetError on the window's context) and the image (read
-// back every frame) has no NaN or Inf. Asserted over the run: the live resident set
+// own, then random edits of it: every opacity node rescaled, one colour node recoloured); frame k
+// renders pose k mod P with TF state (k mod P) / 4, i.e. a TF edit every 4 frames. Asserted for
+// every frame: the frame renders, the GL reports no error (glGetError on the window's context) and
+// the image (read back every frame) has no NaN or Inf. Asserted over the run: the live resident set
 // (/proc/self/statm after malloc_trim) after the last frame of each cycle exceeds its value
 // after the last frame of the first cycle by at most TV_SOAK_RSS_MIB (default 2) MiB. The first
 // cycle has rendered every pose and TF state, so every high-water mark of the schedule (the
@@ -66,7 +66,7 @@ namespace
 {
 constexpr int Size = 128;
 constexpr int DefaultPool = 8; // poses per cycle
-constexpr int TFEvery = 4;      // frames per TF state (a TF edit every 4 frames)
+constexpr int TFEvery = 4;     // frames per TF state (a TF edit every 4 frames)
 
 /// llvmpipe's rasterizer threads keep a varying number of ~13.7 MiB allocations alive after a
 /// frame (see the header): the soak runs llvmpipe without them, unless LP_NUM_THREADS is set.
@@ -97,7 +97,8 @@ void Normalize(double v[3])
 
 /// A random camera: inside the mesh's bounding box (shrunk by 10% on each side; grid32 fills
 /// its box, so the eye is inside the mesh) looking anywhere, or outside looking at the mesh.
-tv::CameraPose RandomPose(const tv::Scene& s, const double bounds[6], bool inside, std::mt19937& rng)
+tv::CameraPose RandomPose(
+  const tv::Scene& s, const double bounds[6], bool inside, std::mt19937& rng)
 {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   tv::CameraPose p;
@@ -253,8 +254,8 @@ long long CountNonFinite(const std::vector<float>& img)
 }
 
 // One trace line: the frame, its pose and TF state, the eye's distance, the memory.
-void PrintTrace(const std::string& name, const tv::Scene& scene, const tv::CameraPose& pose,
-  int k, int i, bool inside, bool edit, double live)
+void PrintTrace(const std::string& name, const tv::Scene& scene, const tv::CameraPose& pose, int k,
+  int i, bool inside, bool edit, double live)
 {
   const double dx = pose.Position[0] - scene.Center[0], dy = pose.Position[1] - scene.Center[1],
                dz = pose.Position[2] - scene.Center[2];
@@ -291,12 +292,14 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   const tv::BenchMethodEntry* entry = tv::FindBenchMethod(name);
   if (!entry)
   {
-    GTEST_SKIP() << name << " is not in tetra-bench's method table: its mapper is not in this build";
+    GTEST_SKIP() << name
+                 << " is not in tetra-bench's method table: its mapper is not in this build";
   }
   // The schedule repeats with period `pool`: frame k renders pose k mod pool with TF state
   // (k mod pool) / TFEvery, so every cycle is the same sequence of frames.
   const int pool = std::max(1, static_cast<int>(EnvNumber("TV_SOAK_POOL", DefaultPool)));
-  const int frames = std::max(2 * pool, static_cast<int>(EnvNumber("TV_SOAK_FRAMES", 4 * DefaultPool)));
+  const int frames =
+    std::max(2 * pool, static_cast<int>(EnvNumber("TV_SOAK_FRAMES", 4 * DefaultPool)));
   const int cycles = frames / pool;
   const double boundMiB = EnvNumber("TV_SOAK_RSS_MIB", 2.0);
   // The resident set is printed every TV_SOAK_TRACE frames (default: at the end of each cycle).
@@ -379,8 +382,9 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
                          << ": GL errors";
     ASSERT_TRUE(method->ReadImage(img, error)) << name << " frame " << k << ": " << error;
     ASSERT_EQ(img.size(), 4u * Size * Size);
-    ASSERT_EQ(CountNonFinite(img), 0) << name << " frame " << k << (inside ? " (inside)" : " (outside)")
-                      << ": NaN/Inf values in the image";
+    ASSERT_EQ(CountNonFinite(img), 0)
+      << name << " frame " << k << (inside ? " (inside)" : " (outside)")
+      << ": NaN/Inf values in the image";
     if (leakBytes > 0)
     {
       leaked.emplace_back(leakBytes, static_cast<char>(k | 1));
@@ -419,8 +423,8 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
   // AddressSanitizer holds freed memory in its quarantine (up to 256 MiB) to catch uses after
   // free, so the resident set grows by design; LeakSanitizer checks leaks in this build, at
   // exit. The frames' GL and NaN checks above still ran, under the sanitizer.
-  std::printf("soak %s: resident-set check not applied under AddressSanitizer (quarantine)\n",
-    name.c_str());
+  std::printf(
+    "soak %s: resident-set check not applied under AddressSanitizer (quarantine)\n", name.c_str());
 #else
   EXPECT_LE(growthMiB, boundMiB) << name << ": the live resident set at the end of a cycle grew by "
                                  << growthMiB << " MiB over its value at the end of the first ("
@@ -432,7 +436,8 @@ TEST_P(Soak, RandomCamerasAndTFEdits)
 // (so the soak itself is exercised in every build).
 INSTANTIATE_TEST_SUITE_P(Methods, Soak,
   testing::Values("cp-exact", "rc-exact", "auto", "vtk-projected-tetra"),
-  [](const testing::TestParamInfo<std::string>& info) {
+  [](const testing::TestParamInfo<std::string>& info)
+  {
     std::string n = info.param;
     for (auto& c : n)
     {

@@ -24,7 +24,8 @@ namespace
 vtkSmartPointer<vtkUnstructuredGrid> SingleTet(bool inverted)
 {
   vtkSmartPointer<vtkUnstructuredGrid> g = tvtest::CornerTets(false, inverted);
-  tv::SetPointField(g, "s", [](const double* x) { return 1.0 + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; });
+  tv::SetPointField(
+    g, "s", [](const double* x) { return 1.0 + 2.0 * x[0] - 3.0 * x[1] + 0.5 * x[2]; });
   return g;
 }
 }

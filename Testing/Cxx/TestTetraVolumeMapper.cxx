@@ -50,8 +50,6 @@ constexpr double ExactBound = 2e-5;
 // per channel; the bound is TestCPURayCastMapper's.
 constexpr double CPUBound = 1.0 / 255.0;
 
-
-
 tv::Scene Grid16()
 {
   tv::Scene s;
@@ -82,7 +80,8 @@ void ExpectFallbackDraws(Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s,
   EXPECT_EQ(m->GetLastFallbackReasonCode(), reason);
   EXPECT_FALSE(m->GetLastFallbackReason().empty());
   std::cout << "fallback reason " << reason << ": " << m->GetLastFallbackReason() << std::endl;
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref =
+    tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   std::vector<float> img = v.WindowImage(ref);
   auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   Print("fallback frame (8-bit window) vs reference", r);
@@ -100,7 +99,8 @@ vtkTetraImageMetrics::Result CompareWithReference(
   Viewer& v, vtkTetraVolumeMapper* m, const tv::Scene& s, const char* what)
 {
   std::vector<float> img = Capture(m);
-  std::vector<float> ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
+  std::vector<float> ref =
+    tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
   EXPECT_EQ(img.size(), ref.size()) << what;
   if (img.size() != ref.size())
   {
@@ -200,9 +200,8 @@ TEST_P(TetraVolumeMapperFallback, DrawsTheFrame)
 INSTANTIATE_TEST_SUITE_P(Reasons, TetraVolumeMapperFallback,
   ::testing::Values(
     FallbackCase{ "MissingGLFeatures",
-      [](vtkTetraVolumeMapper* m) {
-        m->SetForceFallbackReasonForTesting(vtkTetraVolumeMapper::MissingGLFeatures);
-      },
+      [](vtkTetraVolumeMapper* m)
+      { m->SetForceFallbackReasonForTesting(vtkTetraVolumeMapper::MissingGLFeatures); },
       vtkTetraVolumeMapper::MissingGLFeatures, nullptr },
     // grid16 has 24,576 tets
     FallbackCase{ "BufferLimits",
@@ -243,8 +242,8 @@ TEST(TetraVolumeMapper, MultiBlockInputIsMerged)
 
 TEST(TetraVolumeMapper, SoftwareGLRendererNames)
 {
-  for (const char* sw : { "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe", "SWR (LLVM 6.0.0, 256 bits)",
-         "Mesa OSMesa", "LLVMPIPE" })
+  for (const char* sw : { "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe",
+         "SWR (LLVM 6.0.0, 256 bits)", "Mesa OSMesa", "LLVMPIPE" })
   {
     EXPECT_TRUE(vtkTetraVolumeMapper::IsSoftwareGLRenderer(sw)) << sw;
   }
@@ -337,7 +336,8 @@ TEST(TetraVolumeMapper, WhatTheCPUCasterCannotDrawStaysOnTheGPU)
   m->SetIntegrationMode(vtkTetraGPUVolumeMapper::PreIntegrated);
   v.Render(s.Pose(0));
   EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
-  EXPECT_EQ(m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::PreIntegrated);
+  EXPECT_EQ(
+    m->GetRayCastMapper()->GetLastIntegrationMode(), vtkTetraGPUVolumeMapper::PreIntegrated);
   EXPECT_NE(m->GetLastCPUDeclinedReason().find("pre-integration"), std::string::npos)
     << m->GetLastCPUDeclinedReason();
   // Back to what the caster does: the CPU again.

@@ -227,8 +227,8 @@ TEST(TimeStep, GPUMappersRenderTheNewScalars)
     {
       view.Render(scene.Pose(0));
       const std::vector<float> img = tvtest::Capture(m);
-      const std::vector<float> ref = tvtest::Reference(grid, scene.Array, false, scene.Property,
-        view.Renderer->GetActiveCamera());
+      const std::vector<float> ref = tvtest::Reference(
+        grid, scene.Array, false, scene.Property, view.Renderer->GetActiveCamera());
       ASSERT_EQ(img.size(), ref.size());
       const auto r = vtkTetraImageMetrics::Compare(
         img.data(), ref.data(), static_cast<long long>(tvtest::Size) * tvtest::Size);

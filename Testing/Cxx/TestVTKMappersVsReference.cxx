@@ -12,11 +12,11 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
-#include "vtkPointData.h"
-#include "vtkUnstructuredGrid.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkTetraMesh.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
 #include <gtest/gtest.h>
@@ -56,9 +56,8 @@ void Check(tv::Scene& scene, const Case& c)
   ASSERT_EQ(r.value("status", ""), "ok") << c.Scene << " " << c.Method << ": " << r.dump();
   ASSERT_TRUE(r["rmse"].is_number()) << r.dump();
   const double rmse = r["rmse"].get<double>();
-  std::printf("%s %s: rmse %.5f max_abs %.4f bad_pixels %.4f nan %lld\n", c.Scene, c.Method,
-    rmse, r["max_abs"].get<double>(), r["bad_pixels"].get<double>(),
-    r["nan_pixels"].get<long long>());
+  std::printf("%s %s: rmse %.5f max_abs %.4f bad_pixels %.4f nan %lld\n", c.Scene, c.Method, rmse,
+    r["max_abs"].get<double>(), r["bad_pixels"].get<double>(), r["nan_pixels"].get<long long>());
   EXPECT_EQ(r["nan_pixels"].get<long long>(), 0) << c.Scene << " " << c.Method;
   EXPECT_LE(rmse, c.MaxRmse) << c.Scene << " " << c.Method;
   // How much the mapper drew against the reference (an empty image could pass an rmse bound
@@ -145,7 +144,8 @@ TEST_F(VTKMappersVsReference, BluntFin)
 TEST_F(VTKMappersVsReference, ZSweepBluntFin)
 {
   // ZSweep draws 2.1 times the reference's mean alpha on bluntfin.
-  CheckScene("bluntfin", { { "bluntfin", "vtk-zsweep", 0.170, 2.08 } }); // measured 0.1292 (+31%), ratio 2.08
+  CheckScene("bluntfin",
+    { { "bluntfin", "vtk-zsweep", 0.170, 2.08 } }); // measured 0.1292 (+31%), ratio 2.08
 }
 
 // Constant colour (1, 0.5, 0.25) and opacity 0.4: no integration error, so what is left is the
@@ -159,5 +159,6 @@ TEST_F(VTKMappersVsReference, ConstantTransferFunction)
       { "grid16-constant", "vtk-projected-tetra", 0.012 }, // measured 0.0012 .. 0.0059 (x2)
       { "grid16-constant", "vtk-bunyk", 0.056 },           // measured 0.0419 (+33%)
       { "grid16-constant", "vtk-zsweep", 0.032 },          // measured 0.0214 (+50%)
-    }, MakeConstant);
+    },
+    MakeConstant);
 }

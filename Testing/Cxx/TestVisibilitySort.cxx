@@ -13,6 +13,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -25,7 +26,6 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkImageData.h"
 
 #include "vtkAutoInit.h"
 VTK_MODULE_INIT(vtkRenderingOpenGL2);
@@ -48,10 +48,12 @@ struct EventCounter
   void Watch(vtkObject* o)
   {
     this->Command->SetClientData(this);
-    this->Command->SetCallback([](vtkObject*, unsigned long event, void* cd, void*) {
-      auto* self = static_cast<EventCounter*>(cd);
-      (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
-    });
+    this->Command->SetCallback(
+      [](vtkObject*, unsigned long event, void* cd, void*)
+      {
+        auto* self = static_cast<EventCounter*>(cd);
+        (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)++;
+      });
     o->AddObserver(vtkCommand::ErrorEvent, this->Command);
     o->AddObserver(vtkCommand::WarningEvent, this->Command);
   }
@@ -134,8 +136,8 @@ void AddTet(vtkUnstructuredGrid* g, const double (*p)[3])
   g->InsertNextCell(VTK_TETRA, 4, ids);
 }
 
-void SetCamera(vtkCamera* c, double ex, double ey, double ez, double fx, double fy, double fz,
-  bool parallel)
+void SetCamera(
+  vtkCamera* c, double ex, double ey, double ez, double fx, double fy, double fz, bool parallel)
 {
   c->SetPosition(ex, ey, ez);
   c->SetFocalPoint(fx, fy, fz);
@@ -222,11 +224,13 @@ vtkSmartPointer<vtkUnstructuredGrid> Block(
   int n, double x0, double y0, double z0, double size, double depth = 0.0)
 {
   auto g = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  Append(g, tv::MakeGridMesh(n), [=](double x[3]) {
-    x[0] = x0 + size * x[0];
-    x[1] = y0 + size * x[1];
-    x[2] = z0 + (depth > 0.0 ? depth : size) * x[2];
-  });
+  Append(g, tv::MakeGridMesh(n),
+    [=](double x[3])
+    {
+      x[0] = x0 + size * x[0];
+      x[1] = y0 + size * x[1];
+      x[2] = z0 + (depth > 0.0 ? depth : size) * x[2];
+    });
   return g;
 }
 } // namespace
@@ -344,16 +348,20 @@ TEST(VisibilitySort, NonConvexShapesXMPVOIsExact)
   Append(u, tv::MakeGridMesh(6), nullptr,
     [](const double c[3]) { return !(c[0] > 1.0 / 3 && c[0] < 2.0 / 3 && c[1] > 1.0 / 3); });
   auto ring = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  Append(ring, tv::MakeGridMesh(6), nullptr, [](const double c[3]) {
-    return !(c[0] > 1.0 / 3 && c[0] < 2.0 / 3 && c[1] > 1.0 / 3 && c[1] < 2.0 / 3);
-  });
+  Append(ring, tv::MakeGridMesh(6), nullptr,
+    [](const double c[3])
+    { return !(c[0] > 1.0 / 3 && c[0] < 2.0 / 3 && c[1] > 1.0 / 3 && c[1] < 2.0 / 3); });
   auto bent = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  Append(bent, Block(10, 0, 0, 0, 1), [](double x[3]) {
-    const double a = x[0] * 300.0 * M_PI / 180.0, r = 1.0 + 0.5 * x[2];
-    x[0] = r * std::cos(a) - 0.5;
-    x[2] = r * std::sin(a);
-    x[1] = 0.4 * x[1];
-  }, [](const double c[3]) { return c[1] < 0.3; });
+  Append(
+    bent, Block(10, 0, 0, 0, 1),
+    [](double x[3])
+    {
+      const double a = x[0] * 300.0 * M_PI / 180.0, r = 1.0 + 0.5 * x[2];
+      x[0] = r * std::cos(a) - 0.5;
+      x[2] = r * std::sin(a);
+      x[1] = 0.4 * x[1];
+    },
+    [](const double c[3]) { return c[1] < 0.3; });
   struct Case
   {
     const char* Name;
@@ -585,13 +593,13 @@ TEST(VisibilitySort, TorusSceneXMPVOIsExact)
   do
   {
     part = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    Append(part, scene.Grid, nullptr, [&](const double c[3]) {
-      return c[0] - cx > reach * (1.0 - t) && c[1] > cy - reach;
-    });
+    Append(part, scene.Grid, nullptr,
+      [&](const double c[3]) { return c[0] - cx > reach * (1.0 - t) && c[1] > cy - reach; });
     t *= 0.7;
   } while (part->GetNumberOfCells() > 40000 && t > 0.01);
   ASSERT_GT(part->GetNumberOfCells(), 100);
-  std::cout << "torus sector: " << part->GetNumberOfCells() << " of " << scene.Grid->GetNumberOfCells() << " tets\n";
+  std::cout << "torus sector: " << part->GetNumberOfCells() << " of "
+            << scene.Grid->GetNumberOfCells() << " tets\n";
   vtkNew<vtkXMPVOVisibilitySort> x;
   for (int k = 0; k < 2; ++k)
   {

@@ -122,7 +122,8 @@ void RenderTwoFrames(tv::Scene& scene, vtkVisibilitySort* sort, int size, Mapper
   win->SetSize(size, size);
   win->AddRenderer(ren);
   tv::ApplyPose(scene.Pose(0), ren->GetActiveCamera());
-  auto read = [&](std::vector<unsigned char>& px) {
+  auto read = [&](std::vector<unsigned char>& px)
+  {
     vtkNew<vtkFloatArray> data;
     win->GetRGBAPixelData(0, 0, size - 1, size - 1, 0, data);
     px.resize(data->GetNumberOfValues());
@@ -139,7 +140,8 @@ void RenderTwoFrames(tv::Scene& scene, vtkVisibilitySort* sort, int size, Mapper
 }
 
 // Pixels where two RGBA images differ by more than 2/255 in some channel.
-std::vector<int> DifferingPixels(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+std::vector<int> DifferingPixels(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
   std::vector<int> px;
   for (size_t i = 0; i + 3 < a.size() && i + 3 < b.size(); i += 4)

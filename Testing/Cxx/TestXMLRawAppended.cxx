@@ -33,7 +33,8 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(int n)
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> f;
   f->SetName("temperature");
-  auto id = [n](int i, int j, int k) { return static_cast<vtkIdType>((k * (n + 1) + j) * (n + 1) + i); };
+  auto id = [n](int i, int j, int k)
+  { return static_cast<vtkIdType>((k * (n + 1) + j) * (n + 1) + i); };
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i)
@@ -50,9 +51,8 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGrid(int n)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
       {
-        const vtkIdType c[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k),
-          id(i, j + 1, k), id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1),
-          id(i, j + 1, k + 1) };
+        const vtkIdType c[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
         for (const auto& t : tets)
         {
           const vtkIdType ids[4] = { c[t[0]], c[t[1]], c[t[2]], c[t[3]] };

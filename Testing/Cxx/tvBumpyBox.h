@@ -41,9 +41,9 @@ inline vtkSmartPointer<vtkVolumeProperty> BumpyProperty()
 /// The unit box of n^3 cubes (6 tets each) with a smooth scalar of several TF crossings.
 inline vtkSmartPointer<vtkUnstructuredGrid> BumpyBox(int n, double amplitude)
 {
-  return Box(Unit, n, [amplitude](const double* x) {
-    return 0.5 + amplitude * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]);
-  });
+  return Box(Unit, n,
+    [amplitude](const double* x)
+    { return 0.5 + amplitude * std::sin(3.0 * x[0]) * std::cos(2.0 * x[1] + x[2]); });
 }
 
 /// The GPU ray caster on the grid in one blend mode and peel path (BVH re-entry or the entry

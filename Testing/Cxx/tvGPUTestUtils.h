@@ -61,7 +61,8 @@ struct Viewer
   std::vector<float> WindowImage(const std::vector<float>& ref)
   {
     vtkNew<vtkFloatArray> px;
-    this->Window->GetRGBAPixelData(0, 0, this->Window->GetSize()[0] - 1, this->Window->GetSize()[1] - 1, 0, px);
+    this->Window->GetRGBAPixelData(
+      0, 0, this->Window->GetSize()[0] - 1, this->Window->GetSize()[1] - 1, 0, px);
     const int n = this->Window->GetSize()[0] * this->Window->GetSize()[1];
     std::vector<float> out(4 * n);
     for (int i = 0; i < n; ++i)
@@ -75,8 +76,6 @@ struct Viewer
     return out;
   }
 };
-
-
 
 /// The mapper's last float capture (any mapper with GetLastFloatImage: the GPU mappers and
 /// vtkTetraVolumeMapper; a pointer, vtkNew or vtkSmartPointer).
@@ -100,7 +99,8 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
   int isoSurfaceMode = 0, std::vector<float>* depth = nullptr)
 {
   vtkNew<vtkTetraMesh> mesh;
-  mesh->SetScalarMode(cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+  mesh->SetScalarMode(
+    cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   mesh->SetArrayAccessMode(VTK_GET_ARRAY_BY_NAME);
   mesh->SetArrayName(array.c_str());
   EXPECT_TRUE(mesh->Build(grid));

@@ -55,7 +55,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Box(const double b[6], int n, const 
 }
 
 // Several grids in one, coincident points merged (so shared faces become interior).
-inline vtkSmartPointer<vtkUnstructuredGrid> Merge(const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& gs)
+inline vtkSmartPointer<vtkUnstructuredGrid> Merge(
+  const std::vector<vtkSmartPointer<vtkUnstructuredGrid>>& gs)
 {
   auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> pts;
@@ -97,8 +98,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Merge(const std::vector<vtkSmartPoin
 /// A U in the xz-plane: three unit blocks at the bottom, two on top with a gap in the middle.
 inline std::vector<std::array<double, 6>> UBlocks()
 {
-  return { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 }, { 2, 3, 0, 1, 0, 1 },
-    { 0, 1, 0, 1, 1, 2 }, { 2, 3, 0, 1, 1, 2 } };
+  return { { 0, 1, 0, 1, 0, 1 }, { 1, 2, 0, 1, 0, 1 }, { 2, 3, 0, 1, 0, 1 }, { 0, 1, 0, 1, 1, 2 },
+    { 2, 3, 0, 1, 1, 2 } };
 }
 
 /// The boxes as one grid, each of n^3 cubes, coincident points merged.
@@ -111,8 +112,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> MergedBoxes(
   return Merge(grids);
 }
 
-inline vtkSmartPointer<vtkVolumeProperty> ConstantProperty(double s, const double c[3], double opacity,
-  double unit)
+inline vtkSmartPointer<vtkVolumeProperty> ConstantProperty(
+  double s, const double c[3], double opacity, double unit)
 {
   vtkNew<vtkColorTransferFunction> ctf;
   ctf->AddRGBPoint(s - 1.0, c[0], c[1], c[2]);
@@ -248,8 +249,9 @@ inline std::vector<Ray> WatertightRays()
 
 // The full integral along a segment whose scalar goes linearly from sf to sb over L, with
 // c(s) and tau(s) given as functions, by RK4 on (T, C) split at the breakpoints (in s).
-inline void Along(double sf, double sb, double L, const std::function<void(double, double*, double&)>& tf,
-  std::vector<double> nodes, int steps, double out[4])
+inline void Along(double sf, double sb, double L,
+  const std::function<void(double, double*, double&)>& tf, std::vector<double> nodes, int steps,
+  double out[4])
 {
   std::vector<double> cuts = { 0.0, 1.0 };
   for (double x : nodes)
@@ -260,7 +262,8 @@ inline void Along(double sf, double sb, double L, const std::function<void(doubl
         cuts.push_back(w);
     }
   std::sort(cuts.begin(), cuts.end());
-  auto rhs = [&](double z, const double* y, double* dy) {
+  auto rhs = [&](double z, const double* y, double* dy)
+  {
     double c[3], tau;
     tf(sf + (sb - sf) * z / L, c, tau);
     dy[0] = -tau * y[0];
@@ -297,7 +300,8 @@ inline void Along(double sf, double sb, double L, const std::function<void(doubl
 
 // Independent emission-absorption along a ray: RK4 on (T, C) with the scalar linear from
 // s0 to s1 over length L, split where s crosses a node of the VTK functions.
-inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, int steps, double out[4])
+inline void Quadrature(
+  double s0, double s1, double L, vtkVolumeProperty* prop, int steps, double out[4])
 {
   auto* ctf = prop->GetRGBTransferFunction(0);
   auto* pwf = prop->GetScalarOpacity(0);
@@ -314,7 +318,8 @@ inline void Quadrature(double s0, double s1, double L, vtkVolumeProperty* prop, 
     pwf->GetNodeValue(i, v);
     nodes.push_back(v[0]);
   }
-  auto tf = [&](double s, double* c, double& tau) {
+  auto tf = [&](double s, double* c, double& tau)
+  {
     ctf->GetColor(s, c);
     tau = pwf->GetValue(s) / u;
   };
@@ -467,7 +472,8 @@ inline void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], do
   cam->GetViewUp(up);
   for (int k = 0; k < 3; ++k)
     f[k] = F[k] - P[k];
-  auto norm = [](double* v) {
+  auto norm = [](double* v)
+  {
     const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     for (int k = 0; k < 3; ++k)
       v[k] /= n;
@@ -507,8 +513,8 @@ inline void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], do
 }
 
 // Render and compare every pixel with TraceRay along the geometric pixel ray.
-inline void CheckImageAgainstRays(vtkTetraReferenceRenderer* ref, vtkCamera* cam, int w, int h,
-  bool expectInside)
+inline void CheckImageAgainstRays(
+  vtkTetraReferenceRenderer* ref, vtkCamera* cam, int w, int h, bool expectInside)
 {
   ref->SetCamera(cam);
   ref->SetSize(w, h);

@@ -65,10 +65,14 @@ bool Parse(int argc, char* argv[], Options& o)
   for (int i = 1; i + 1 < argc; i += 2)
   {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--scene") o.Scene = v;
-    else if (a == "--size") o.Size = std::atoi(v.c_str());
-    else if (a == "--png") o.Png = v;
-    else return false;
+    if (a == "--scene")
+      o.Scene = v;
+    else if (a == "--size")
+      o.Size = std::atoi(v.c_str());
+    else if (a == "--png")
+      o.Png = v;
+    else
+      return false;
   }
   return argc % 2 == 1 && o.Size >= 8;
 }
@@ -215,11 +219,11 @@ int main(int argc, char* argv[])
   auto_->CaptureFloatImageOn();
   volume->SetMapper(auto_);
   win->Render();
-  std::cout << "vtkTetraVolumeMapper: "
-            << (auto_->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting"
-                                                                         : "cell projection")
-            << (auto_->GetLastFallbackReason().empty() ? "" : " (" + auto_->GetLastFallbackReason() + ")")
-            << "\n";
+  std::cout
+    << "vtkTetraVolumeMapper: "
+    << (auto_->GetLastMethod() == vtkTetraVolumeMapper::RayCast ? "ray casting" : "cell projection")
+    << (auto_->GetLastFallbackReason().empty() ? "" : " (" + auto_->GetLastFallbackReason() + ")")
+    << "\n";
   if (auto_->GetLastMethod() != vtkTetraVolumeMapper::RayCast)
   {
     std::cerr << "vtkTetraVolumeMapper fell back to cell projection on this GL\n";

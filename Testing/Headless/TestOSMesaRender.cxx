@@ -71,14 +71,22 @@ bool Parse(int argc, char* argv[], Options& o)
       return false;
     }
     const std::string v = argv[++i];
-    if (a == "--scene") o.Scene = v;
-    else if (a == "--size") o.Size = std::atoi(v.c_str());
-    else if (a == "--out") o.Out = v;
-    else if (a == "--reference") o.Reference = v;
-    else if (a == "--png") o.Png = v;
-    else if (a == "--max-abs") o.MaxAbs = std::atof(v.c_str());
-    else if (a == "--rmse") o.Rmse = std::atof(v.c_str());
-    else return false;
+    if (a == "--scene")
+      o.Scene = v;
+    else if (a == "--size")
+      o.Size = std::atoi(v.c_str());
+    else if (a == "--out")
+      o.Out = v;
+    else if (a == "--reference")
+      o.Reference = v;
+    else if (a == "--png")
+      o.Png = v;
+    else if (a == "--max-abs")
+      o.MaxAbs = std::atof(v.c_str());
+    else if (a == "--rmse")
+      o.Rmse = std::atof(v.c_str());
+    else
+      return false;
   }
   return o.Size > 0;
 }
@@ -103,7 +111,8 @@ bool ReadRaw(const std::string& file, int& w, int& h, std::vector<float>& rgba)
   w = dims[0];
   h = dims[1];
   rgba.resize(static_cast<size_t>(w) * h * 4);
-  return static_cast<bool>(f.read(reinterpret_cast<char*>(rgba.data()), rgba.size() * sizeof(float)));
+  return static_cast<bool>(
+    f.read(reinterpret_cast<char*>(rgba.data()), rgba.size() * sizeof(float)));
 }
 
 } // namespace
@@ -171,15 +180,16 @@ int main(int argc, char* argv[])
   win->Render();
 
   auto* gl = vtkOpenGLRenderWindow::SafeDownCast(win);
-  std::cout << "window " << win->GetClassName() << ", GL "
-            << (gl ? gl->ReportCapabilities() : "?") << "\n";
+  std::cout << "window " << win->GetClassName() << ", GL " << (gl ? gl->ReportCapabilities() : "?")
+            << "\n";
 
   vtkNew<vtkFloatArray> pixels;
   win->GetRGBAPixelData(0, 0, opt.Size - 1, opt.Size - 1, 0, pixels);
   const long long n = static_cast<long long>(opt.Size) * opt.Size;
   if (pixels->GetNumberOfValues() != 4 * n)
   {
-    std::cerr << "read back " << pixels->GetNumberOfValues() << " values, expected " << 4 * n << "\n";
+    std::cerr << "read back " << pixels->GetNumberOfValues() << " values, expected " << 4 * n
+              << "\n";
     return 1;
   }
   std::vector<float> rgba(pixels->GetPointer(0), pixels->GetPointer(0) + 4 * n);

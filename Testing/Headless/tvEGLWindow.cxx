@@ -82,8 +82,8 @@ tvEGLDisplay ChooseDisplay()
     eglGetProcAddress("eglGetPlatformDisplayEXT"));
   auto queryDevices =
     reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
-    eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto queryDeviceString =
+    reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
 
   if (getPlatformDisplay && queryDevices && HasExtension(client, "EGL_EXT_platform_device"))
   {
@@ -181,8 +181,8 @@ public:
     EGLint n = 0;
     if (!eglChooseConfig(this->Display, configAttribs, &config, 1, &n) || n < 1)
     {
-      LastError = "eglChooseConfig found no RGBA8/depth-24 desktop OpenGL config on the " +
-        d.Description;
+      LastError =
+        "eglChooseConfig found no RGBA8/depth-24 desktop OpenGL config on the " + d.Description;
       return false;
     }
     const EGLint sizeNames[4] = { EGL_RED_SIZE, EGL_GREEN_SIZE, EGL_BLUE_SIZE, EGL_ALPHA_SIZE };
@@ -194,9 +194,8 @@ public:
       { 3, 3 } };
     for (const auto& v : versions)
     {
-      const EGLint contextAttribs[] = { EGL_CONTEXT_MAJOR_VERSION, v[0],
-        EGL_CONTEXT_MINOR_VERSION, v[1], EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
+      const EGLint contextAttribs[] = { EGL_CONTEXT_MAJOR_VERSION, v[0], EGL_CONTEXT_MINOR_VERSION,
+        v[1], EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE };
       this->Context = eglCreateContext(this->Display, config, EGL_NO_CONTEXT, contextAttribs);
       if (this->Context != EGL_NO_CONTEXT)
       {
@@ -307,7 +306,6 @@ protected:
   EGLSurface Surface = EGL_NO_SURFACE;
   EGLint ConfigBits[4] = { 0, 0, 0, 0 };
   std::string Version, Description;
-
 };
 vtkStandardNewMacro(tvEGLRenderWindow);
 } // namespace

@@ -27,9 +27,9 @@ public:
 
   bool CreateContext(int w, int h)
   {
-    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-      OSMESA_STENCIL_BITS, 8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-      OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
+    const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS,
+      8, OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
+      OSMESA_CONTEXT_MINOR_VERSION, 2, 0 };
     if (!tvGLXShimIsExported())
     {
       LastError = "glXGetProcAddressARB is not the GLX shim in this process: link "
@@ -112,14 +112,13 @@ protected:
   bool Bind() override
   {
     return this->Context &&
-      OSMesaMakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE,
-        this->BufferSize[0], this->BufferSize[1]) == GL_TRUE;
+      OSMesaMakeCurrent(this->Context, this->Buffer.data(), GL_UNSIGNED_BYTE, this->BufferSize[0],
+        this->BufferSize[1]) == GL_TRUE;
   }
 
   OSMesaContext Context = nullptr;
   std::vector<unsigned char> Buffer;
   int BufferSize[2] = { 0, 0 };
-
 };
 vtkStandardNewMacro(tvOSMesaRenderWindow);
 } // namespace

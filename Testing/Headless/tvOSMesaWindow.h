@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file  tvOSMesaWindow.h
- * @brief A VTK render window on an OSMesa context: rendering with no X server (docs/design.md section 7).
+ * @brief A VTK render window on an OSMesa context: rendering with no X server (docs/design.md
+ * section 7).
  *
  * Debian's VTK/ParaView are GLX builds. This library renders without any display:
  *

@@ -7,11 +7,11 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
 #include "vtkNew.h"
-#include "vtkUnstructuredGrid.h"
-#include "vtkXMLGenericDataObjectReader.h"
 #include "vtkTetGenReader.h"
 #include "vtkTetraXMLPUnstructuredGridReader.h"
 #include "vtkTetraXMLUnstructuredGridReader.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLGenericDataObjectReader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -66,7 +66,8 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMeshFile(const std::string& file, std::
   }
   const size_t dot = file.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : file.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   if (ext == ".vtk")
   {
@@ -90,8 +91,8 @@ vtkSmartPointer<vtkUnstructuredGrid> ReadMeshFile(const std::string& file, std::
     r->Update();
     grid = r->GetOutput();
   }
-  else if (ext == ".vts" || ext == ".vtr" || ext == ".vti" ||
-    ext == ".vtm" || ext == ".pvts" || ext == ".pvtr" || ext == ".pvti")
+  else if (ext == ".vts" || ext == ".vtr" || ext == ".vti" || ext == ".vtm" || ext == ".pvts" ||
+    ext == ".pvtr" || ext == ".pvti")
   {
     vtkNew<vtkXMLGenericDataObjectReader> r;
     r->SetFileName(file.c_str());

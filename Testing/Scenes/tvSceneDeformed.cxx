@@ -29,12 +29,12 @@ namespace
 // each node placed by `place` (parameter u, v, w in [0, 1] -> position). Points appended to
 // `pts`, cells to `g`; the point scalar "scalar" is a smooth field of the parameters (a
 // nodal result: it moves with the nodes).
-void AddHexBlock(vtkUnstructuredGrid* g, vtkPoints* pts, vtkDoubleArray* f, int nx, int ny,
-  int nz, const std::function<void(double, double, double, double[3])>& place,
-  double fieldOffset)
+void AddHexBlock(vtkUnstructuredGrid* g, vtkPoints* pts, vtkDoubleArray* f, int nx, int ny, int nz,
+  const std::function<void(double, double, double, double[3])>& place, double fieldOffset)
 {
   const vtkIdType base = pts->GetNumberOfPoints();
-  auto pid = [&](int i, int j, int k) { return base + i + (nx + 1) * (j + (ny + 1) * static_cast<vtkIdType>(k)); };
+  auto pid = [&](int i, int j, int k)
+  { return base + i + (nx + 1) * (j + (ny + 1) * static_cast<vtkIdType>(k)); };
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i)
@@ -101,8 +101,10 @@ bool BuildTangled(Scene& s, std::string&)
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> f;
   auto g = NewGrid(pts, f);
-  AddHexBlock(g, pts, f, nx, ny, nz,
-    [&](double u, double v, double w, double x[3]) {
+  AddHexBlock(
+    g, pts, f, nx, ny, nz,
+    [&](double u, double v, double w, double x[3])
+    {
       x[0] = u;
       x[1] = v;
       x[2] = 0.4 * w;
@@ -135,7 +137,8 @@ bool BuildCrumpled(Scene& s, std::string&)
   vtkNew<vtkPoints> pts;
   vtkNew<vtkDoubleArray> f;
   auto g = NewGrid(pts, f);
-  auto mid = [](double u, double v, double m[3], double n[3]) {
+  auto mid = [](double u, double v, double m[3], double n[3])
+  {
     // Crumple: x = u + a sin(k u) with a k > 1 folds the sheet back on itself.
     const double k = 6.0 * M_PI, a = 0.07;
     const double x = -0.5 + u + a * std::sin(k * u);
@@ -152,8 +155,10 @@ bool BuildCrumpled(Scene& s, std::string&)
     n[1] = 0.0;
     n[2] = dx / l;
   };
-  AddHexBlock(g, pts, f, nu, nv, 1,
-    [&](double u, double v, double w, double x[3]) {
+  AddHexBlock(
+    g, pts, f, nu, nv, 1,
+    [&](double u, double v, double w, double x[3])
+    {
       double m[3], n[3];
       mid(u, v, m, n);
       const double o = (w - 0.5) * thick;
@@ -163,8 +168,10 @@ bool BuildCrumpled(Scene& s, std::string&)
     0.0);
   // The second part: below the shell's middle, its top 0.01 above the shell's lowest point
   // there, so the two interpenetrate without sharing points.
-  AddHexBlock(g, pts, f, 6, 6, 2,
-    [&](double u, double v, double w, double x[3]) {
+  AddHexBlock(
+    g, pts, f, 6, 6, 2,
+    [&](double u, double v, double w, double x[3])
+    {
       x[0] = -0.2 + 0.4 * u;
       x[1] = -0.25 + 0.5 * v;
       x[2] = -0.10 + 0.25 * w;
@@ -185,8 +192,10 @@ bool BuildLayers100(Scene& s, std::string&)
   {
     const double z0 = -0.5 + 0.01 * p;
     const double shift = 0.02 * std::sin(0.7 * p); // not exactly aligned edges
-    AddHexBlock(g, pts, f, 3, 3, 1,
-      [&](double u, double v, double w, double x[3]) {
+    AddHexBlock(
+      g, pts, f, 3, 3, 1,
+      [&](double u, double v, double w, double x[3])
+      {
         x[0] = -0.4 + 0.8 * u + shift;
         x[1] = -0.4 + 0.8 * v - shift;
         x[2] = z0 + 0.004 * w;

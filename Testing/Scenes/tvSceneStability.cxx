@@ -37,17 +37,20 @@ double Field(const double x[3])
 // scaled by 1 / `size`, so the field is the same whatever the placement).
 void AddField(vtkUnstructuredGrid* g, const double origin[3] = nullptr, double size = 1.0)
 {
-  SetPointField(g, "scalar", [&](const double p[3]) {
-    double x[3] = { p[0], p[1], p[2] };
-    for (int k = 0; k < 3 && origin; ++k)
+  SetPointField(g, "scalar",
+    [&](const double p[3])
     {
-      x[k] = (x[k] - origin[k]) / size;
-    }
-    return Field(x);
-  });
+      double x[3] = { p[0], p[1], p[2] };
+      for (int k = 0; k < 3 && origin; ++k)
+      {
+        x[k] = (x[k] - origin[k]) / size;
+      }
+      return Field(x);
+    });
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> Box(int nx, int ny, int nz, const double lo[3], const double hi[3])
+vtkSmartPointer<vtkUnstructuredGrid> Box(
+  int nx, int ny, int nz, const double lo[3], const double hi[3])
 {
   vtkNew<vtkImageData> img;
   img->SetDimensions(nx + 1, ny + 1, nz + 1);
@@ -101,7 +104,8 @@ bool BuildCyclic(Scene& s, std::string&)
   // other (seen from +z): a visibility cycle no order can satisfy. Behind them a slab.
   const double a[3][2][2] = { { { -1.0, -0.3 }, { 1.0, -0.3 } }, { { 0.8, -0.8 }, { -0.2, 1.0 } },
     { { 0.2, 1.0 }, { -0.8, -0.8 } } };
-  auto cross = [&](int i, int j, double& ti) {
+  auto cross = [&](int i, int j, double& ti)
+  {
     // Intersection parameter along rod i of rods i and j (2D lines).
     const double* p = a[i][0];
     const double dx = a[i][1][0] - p[0], dy = a[i][1][1] - p[1];
@@ -375,7 +379,8 @@ bool BuildMixed(Scene& s, std::string&)
   // pyramids (six per hex around an added centre point), and boundary triangles and quads.
   const int n = 4, layers = 3;
   vtkNew<vtkPoints> pts;
-  auto pid = [&](int i, int j, int k) { return static_cast<vtkIdType>(i + (n + 1) * (j + (n + 1) * k)); };
+  auto pid = [&](int i, int j, int k)
+  { return static_cast<vtkIdType>(i + (n + 1) * (j + (n + 1) * k)); };
   for (int k = 0; k <= layers; ++k)
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i)

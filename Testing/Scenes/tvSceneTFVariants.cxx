@@ -37,9 +37,9 @@ bool WithSegments(Scene& s, int segments, std::string& error)
   }
   double b[6];
   s.Grid->GetBounds(b);
-  const double radius =
-    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-            (b[5] - b[4]) * (b[5] - b[4]));
+  const double radius = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   vtkNew<vtkColorTransferFunction> ctf;
   vtkNew<vtkPiecewiseFunction> pwf;
   for (int i = 0; i <= segments; ++i)

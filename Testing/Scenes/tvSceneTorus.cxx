@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The 'torus' scene (docs/design.md section 3): a non-convex solid meshed by TetGen, irregular tets.
+// The 'torus' scene (docs/design.md section 3): a non-convex solid meshed by TetGen, irregular
+// tets.
 #include "tvSceneBuilders.h"
 
 #include "vtkTetGenTetrahedralize.h"
@@ -12,9 +13,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkTetraXMLUnstructuredGridReader.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkTetraXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <cmath>
@@ -51,8 +52,8 @@ double TorusField(const double x[3])
 std::string CacheFile()
 {
   std::ostringstream name;
-  name << CacheDir() << "/torus_R" << RingRadius << "_r" << TubeRadius << "_" << SurfaceU
-       << "x" << SurfaceV << "_q" << Quality << "_a" << MaxVolume << "_v" << Version << ".vtu";
+  name << CacheDir() << "/torus_R" << RingRadius << "_r" << TubeRadius << "_" << SurfaceU << "x"
+       << SurfaceV << "_q" << Quality << "_a" << MaxVolume << "_v" << Version << ".vtu";
   return name.str();
 }
 

@@ -68,7 +68,8 @@ const Entry Table[] = {
   { "loxpost-tf255", BuildLoxPostTF255, Extra, "loxpost with a 255-segment TF" },
   { "bluntfin-mip", BuildBluntFinMIP, Extra, "bluntfin in maximum intensity (blend mode 1)" },
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
-  { "torus-clip", BuildTorusClip, Extra, "torus cut by two clipping planes (rays start inside the tube)" },
+  { "torus-clip", BuildTorusClip, Extra,
+    "torus cut by two clipping planes (rays start inside the tube)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -81,10 +82,14 @@ const Entry Table[] = {
   { "thin", BuildThin, Stability, "rays through > 1000 nearly transparent tets" },
   { "mixed", BuildMixed, Stability, "hexahedra, wedges, pyramids and 2D cells" },
   { "nanscalars", BuildNaNScalars, Stability, "2% of the point scalars NaN" },
-  { "tangled", BuildTangled, Stability, "hexahedra whose displaced nodes fold elements: inverted, overlapping tets" },
-  { "crumpled", BuildCrumpled, Stability, "a crumpled one-element-thick shell penetrating a second part" },
-  { "layers100", BuildLayers100, Stability, "100 separate thin plates: more boundary layers than MaxLayers" },
-  { "big10m", BuildBig10M, Large, "a 119^3-cube grid, 6 tets per cube (10.1M tets), analytic field (generated)" },
+  { "tangled", BuildTangled, Stability,
+    "hexahedra whose displaced nodes fold elements: inverted, overlapping tets" },
+  { "crumpled", BuildCrumpled, Stability,
+    "a crumpled one-element-thick shell penetrating a second part" },
+  { "layers100", BuildLayers100, Stability,
+    "100 separate thin plates: more boundary layers than MaxLayers" },
+  { "big10m", BuildBig10M, Large,
+    "a 119^3-cube grid, 6 tets per cube (10.1M tets), analytic field (generated)" },
 };
 
 double Field(double x, double y, double z)
@@ -109,7 +114,8 @@ bool ReadPlot3D(Scene& s, const std::string& dir, const std::string& xyz, const 
   reader->SetScalarFunctionNumber(function);
   reader->Update();
   auto* mb = reader->GetOutput();
-  auto* sg = mb && mb->GetNumberOfBlocks() > 0 ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(0)) : nullptr;
+  auto* sg =
+    mb && mb->GetNumberOfBlocks() > 0 ? vtkStructuredGrid::SafeDownCast(mb->GetBlock(0)) : nullptr;
   if (!sg || sg->GetNumberOfPoints() == 0)
   {
     error = "cannot read PLOT3D files " + xyz + " / " + q + " in " + DataFile(dir);
@@ -179,11 +185,26 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeGridMesh(int n)
   return SplitToTetrahedra(img);
 }
 
-bool BuildGrid16(Scene& s, std::string&) { return BuildGrid(s, 16); }
-bool BuildGrid32(Scene& s, std::string&) { return BuildGrid(s, 32); }
-bool BuildGrid64(Scene& s, std::string&) { return BuildGrid(s, 64); }
-bool BuildBig(Scene& s, std::string&) { return BuildGrid(s, 64); }
-bool BuildBig10M(Scene& s, std::string&) { return BuildGrid(s, 119); }
+bool BuildGrid16(Scene& s, std::string&)
+{
+  return BuildGrid(s, 16);
+}
+bool BuildGrid32(Scene& s, std::string&)
+{
+  return BuildGrid(s, 32);
+}
+bool BuildGrid64(Scene& s, std::string&)
+{
+  return BuildGrid(s, 64);
+}
+bool BuildBig(Scene& s, std::string&)
+{
+  return BuildGrid(s, 64);
+}
+bool BuildBig10M(Scene& s, std::string&)
+{
+  return BuildGrid(s, 119);
+}
 
 bool BuildBluntFin(Scene& s, std::string& e)
 {
@@ -310,8 +331,10 @@ void RecipeRange(vtkDataArray* a, double r[2])
   {
     return;
   }
-  auto at = [&v](double q) {
-    const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+  auto at = [&v](double q)
+  {
+    const size_t k =
+      std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
     std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
     return v[k];
   };

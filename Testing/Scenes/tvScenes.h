@@ -6,8 +6,8 @@
  *
  * A scene is a mesh, the scalar array to render, a volume property (colour
  * TF, opacity TF with real structure, unit distance), a camera path and an
- * image size. The TF recipe depends only on the array's values (its 5th to 95th percentile), so any mesh
- * file gets the same kind of TF (MakeMeshScene).
+ * image size. The TF recipe depends only on the array's values (its 5th to 95th percentile), so any
+ * mesh file gets the same kind of TF (MakeMeshScene).
  */
 #ifndef tvScenes_h
 #define tvScenes_h
@@ -49,20 +49,20 @@ struct Scene
   std::string Name;
   std::string Description;
   vtkSmartPointer<vtkUnstructuredGrid> Grid;
-  std::string Array;        // scalar array (point data unless CellScalars)
+  std::string Array; // scalar array (point data unless CellScalars)
   bool CellScalars = false;
   vtkSmartPointer<vtkVolumeProperty> Property;
   int Width = 512, Height = 512;
   // Camera path: an orbit about Center at Distance, starting at Azimuth0 (degrees).
   double Center[3] = { 0, 0, 0 };
-  double Radius = 1.0;        // bounding-sphere radius of the mesh
-  double Distance = 3.0;      // eye distance from Center
-  double Elevation = 20.0;    // degrees
-  double Azimuth0 = 30.0;     // degrees
-  double AzimuthStep = 15.0;  // degrees per frame
+  double Radius = 1.0;       // bounding-sphere radius of the mesh
+  double Distance = 3.0;     // eye distance from Center
+  double Elevation = 20.0;   // degrees
+  double Azimuth0 = 30.0;    // degrees
+  double AzimuthStep = 15.0; // degrees per frame
   bool Parallel = false;
-  bool Inside = false;        // the eye stays inside the mesh (near plane small)
-  int BlendMode = 0;          // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
+  bool Inside = false;           // the eye stays inside the mesh (near plane small)
+  int BlendMode = 0;             // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
   std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
   // Clipping planes (world): origin and normal each; the normal points to the kept side.
   std::vector<std::array<double, 6>> ClipPlanes;
@@ -84,14 +84,15 @@ std::vector<std::string> LargeSceneNames();
 bool MakeScene(const std::string& name, Scene& scene, std::string& error);
 
 /// A scene from a mesh file (.vtu, .vtk, .node) with the TF recipe on `array`.
-bool MakeMeshScene(const std::string& file, const std::string& array, Scene& scene,
-  std::string& error);
+bool MakeMeshScene(
+  const std::string& file, const std::string& array, Scene& scene, std::string& error);
 
 /// The range the TF recipe spans for an array: from its 5th to its 95th percentile (of the
 /// magnitude for a vector array; NaN and infinities left out), else its range.
 void RecipeRange(vtkDataArray* a, double r[2]);
 
-/// The TF recipe (several nodes and a narrow spike) over [lo, hi]; unit distance from the mesh size.
+/// The TF recipe (several nodes and a narrow spike) over [lo, hi]; unit distance from the mesh
+/// size.
 vtkSmartPointer<vtkVolumeProperty> MakeRecipeProperty(double lo, double hi, double unitDistance);
 
 /// Build `mesh` (vtkTetraMesh) from the scene's grid with the scene's array (point or cell

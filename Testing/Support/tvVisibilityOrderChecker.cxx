@@ -230,8 +230,10 @@ void VisibilityOrderChecker::FindPairs()
   // Screen grid of the bounding boxes.
   const int g = std::max(1, std::min(512, static_cast<int>(std::sqrt(static_cast<double>(n)))));
   const double wx = (box[1] - box[0]) / g + 1e-300, wy = (box[3] - box[2]) / g + 1e-300;
-  auto cellX = [&](double x) { return std::min(g - 1, std::max(0, static_cast<int>((x - box[0]) / wx))); };
-  auto cellY = [&](double y) { return std::min(g - 1, std::max(0, static_cast<int>((y - box[2]) / wy))); };
+  auto cellX = [&](double x)
+  { return std::min(g - 1, std::max(0, static_cast<int>((x - box[0]) / wx))); };
+  auto cellY = [&](double y)
+  { return std::min(g - 1, std::max(0, static_cast<int>((y - box[2]) / wy))); };
   std::vector<int64_t> start(static_cast<size_t>(g) * g + 1, 0);
   for (int pass = 0; pass < 2; ++pass)
   {
@@ -280,56 +282,59 @@ void VisibilityOrderChecker::FindPairs()
   const int64_t nb = static_cast<int64_t>(g) * g;
   std::vector<std::vector<std::pair<int32_t, int32_t>>> found(nb);
   std::vector<int64_t> unresolved(nb, 0);
-  vtkSMPTools::For(0, nb, [&](int64_t b0, int64_t b1) {
-    double clip[2 * 16];
-    for (int64_t b = b0; b < b1; ++b)
+  vtkSMPTools::For(0, nb,
+    [&](int64_t b0, int64_t b1)
     {
-      const int bx = static_cast<int>(b % g), by = static_cast<int>(b / g);
-      for (int64_t i = start[b]; i < start[b + 1]; ++i)
+      double clip[2 * 16];
+      for (int64_t b = b0; b < b1; ++b)
       {
-        const Tet& A = this->Tets[this->BinItems[i]];
-        for (int64_t j = i + 1; j < start[b + 1]; ++j)
+        const int bx = static_cast<int>(b % g), by = static_cast<int>(b / g);
+        for (int64_t i = start[b]; i < start[b + 1]; ++i)
         {
-          const Tet& B = this->Tets[this->BinItems[j]];
-          const double lx = std::max(A.Box[0], B.Box[0]), ly = std::max(A.Box[2], B.Box[2]);
-          if (lx > std::min(A.Box[1], B.Box[1]) || ly > std::min(A.Box[3], B.Box[3]) ||
-            cellX(lx) != bx || cellY(ly) != by)
+          const Tet& A = this->Tets[this->BinItems[i]];
+          for (int64_t j = i + 1; j < start[b + 1]; ++j)
           {
-            continue;
-          }
-          const int m = ClipConvex(A.Hull, A.HullSize, B.Hull, B.HullSize, clip);
-          if (m < 3)
-          {
-            continue;
-          }
-          const double a2 = PolygonArea2(clip, m);
-          if (!(a2 > 1e-6 * std::min(A.Area2, B.Area2)))
-          {
-            continue;
-          }
-          double c[2], o[3], d[3];
-          PolygonCentroid(clip, m, c);
-          this->Frame.Ray(c, o, d);
-          double a0, a1, b0r, b1r;
-          const bool persp = !this->Frame.Parallel;
-          if (!RayInterval(A.Plane, o, d, persp, a0, a1) || !RayInterval(B.Plane, o, d, persp, b0r, b1r))
-          {
-            ++unresolved[b];
-            continue;
-          }
-          const int32_t ia = this->BinItems[i], ib = this->BinItems[j];
-          if (a0 + a1 < b0r + b1r)
-          {
-            found[b].emplace_back(ia, ib);
-          }
-          else
-          {
-            found[b].emplace_back(ib, ia);
+            const Tet& B = this->Tets[this->BinItems[j]];
+            const double lx = std::max(A.Box[0], B.Box[0]), ly = std::max(A.Box[2], B.Box[2]);
+            if (lx > std::min(A.Box[1], B.Box[1]) || ly > std::min(A.Box[3], B.Box[3]) ||
+              cellX(lx) != bx || cellY(ly) != by)
+            {
+              continue;
+            }
+            const int m = ClipConvex(A.Hull, A.HullSize, B.Hull, B.HullSize, clip);
+            if (m < 3)
+            {
+              continue;
+            }
+            const double a2 = PolygonArea2(clip, m);
+            if (!(a2 > 1e-6 * std::min(A.Area2, B.Area2)))
+            {
+              continue;
+            }
+            double c[2], o[3], d[3];
+            PolygonCentroid(clip, m, c);
+            this->Frame.Ray(c, o, d);
+            double a0, a1, b0r, b1r;
+            const bool persp = !this->Frame.Parallel;
+            if (!RayInterval(A.Plane, o, d, persp, a0, a1) ||
+              !RayInterval(B.Plane, o, d, persp, b0r, b1r))
+            {
+              ++unresolved[b];
+              continue;
+            }
+            const int32_t ia = this->BinItems[i], ib = this->BinItems[j];
+            if (a0 + a1 < b0r + b1r)
+            {
+              found[b].emplace_back(ia, ib);
+            }
+            else
+            {
+              found[b].emplace_back(ib, ia);
+            }
           }
         }
       }
-    }
-  });
+    });
   for (int64_t b = 0; b < nb; ++b)
   {
     this->FrontBack.insert(this->FrontBack.end(), found[b].begin(), found[b].end());
@@ -341,7 +346,8 @@ void VisibilityOrderChecker::FindPairs()
 std::vector<std::pair<vtkIdType, vtkIdType>> VisibilityOrderChecker::GetFrontBackPairs()
 {
   std::vector<std::pair<vtkIdType, vtkIdType>> out;
-  if (!this->HaveCamera || this->Tets.empty() || static_cast<int64_t>(this->Tets.size()) > this->MaxCells)
+  if (!this->HaveCamera || this->Tets.empty() ||
+    static_cast<int64_t>(this->Tets.size()) > this->MaxCells)
   {
     return out;
   }
@@ -359,7 +365,8 @@ std::vector<std::pair<vtkIdType, vtkIdType>> VisibilityOrderChecker::GetFrontBac
 OrderCheck VisibilityOrderChecker::Check(const std::vector<vtkIdType>& order, bool backToFront)
 {
   OrderCheck r;
-  if (!this->HaveCamera || this->Tets.empty() || static_cast<int64_t>(this->Tets.size()) > this->MaxCells)
+  if (!this->HaveCamera || this->Tets.empty() ||
+    static_cast<int64_t>(this->Tets.size()) > this->MaxCells)
   {
     return r;
   }

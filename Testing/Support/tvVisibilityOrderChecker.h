@@ -5,14 +5,13 @@
  *
  * For the current view, every pair of tets whose screen projections overlap
  * (the convex hulls of their projected vertices intersect with an area above
- * 1e-6 of the smaller hull; slivers along shared edges are not) is ordered by shooting the ray through the
- * centroid of the overlap region and comparing where the ray is inside each
- * tet (midpoints of the two parameter intervals; the intervals of two tets
- * with disjoint interiors do not overlap). A violation is a pair whose front
- * tet comes before its back tet in a back-to-front order. Candidate pairs come
- * from a screen grid of the projected bounding boxes, so the cost is the
- * number of overlapping pairs, about n times the depth complexity; meant for
- * meshes of up to some tens of thousands of tets (MaxCells).
+ * 1e-6 of the smaller hull; slivers along shared edges are not) is ordered by shooting the ray
+ * through the centroid of the overlap region and comparing where the ray is inside each tet
+ * (midpoints of the two parameter intervals; the intervals of two tets with disjoint interiors do
+ * not overlap). A violation is a pair whose front tet comes before its back tet in a back-to-front
+ * order. Candidate pairs come from a screen grid of the projected bounding boxes, so the cost is
+ * the number of overlapping pairs, about n times the depth complexity; meant for meshes of up to
+ * some tens of thousands of tets (MaxCells).
  *
  * Tets with a vertex at or behind the eye plane (perspective) are skipped and
  * counted, and so are flat tets (no volume, nothing to order: the degenerate
@@ -41,15 +40,15 @@ ViewFrame ViewFrameFromCamera(vtkCamera* camera);
 
 struct OrderCheck
 {
-  bool Checked = false;          // false: too big, or no grid / camera
-  int64_t Cells = 0;             // tetrahedra checked
-  int64_t OverlappingPairs = 0;  // pairs ordered by a ray
-  int64_t Violations = 0;        // pairs in the wrong order
-  int64_t Missing = 0;           // tets not in the order
-  int64_t Duplicates = 0;        // ids given more than once (or out of range)
-  int64_t Unresolved = 0;        // overlapping pairs the ray did not resolve
-  int64_t SkippedCells = 0;      // tets crossing the eye plane
-  int64_t DegenerateCells = 0;   // flat tets (no volume to order), left out
+  bool Checked = false;         // false: too big, or no grid / camera
+  int64_t Cells = 0;            // tetrahedra checked
+  int64_t OverlappingPairs = 0; // pairs ordered by a ray
+  int64_t Violations = 0;       // pairs in the wrong order
+  int64_t Missing = 0;          // tets not in the order
+  int64_t Duplicates = 0;       // ids given more than once (or out of range)
+  int64_t Unresolved = 0;       // overlapping pairs the ray did not resolve
+  int64_t SkippedCells = 0;     // tets crossing the eye plane
+  int64_t DegenerateCells = 0;  // flat tets (no volume to order), left out
   std::vector<std::pair<vtkIdType, vtkIdType>> Examples; // (front, back) of some violations
 };
 
