@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvCellProjectionResources.h"
 
+#include "tvOpenGLBlendModes.h"
 #include "tvOpenGLClipPlanes.h"
 #include "tvOpenGLQuad.h"
 
+#include "tvCellProjectionBlendFS.h"
 #include "tvCellProjectionDepthFS.h"
 #include "tvCellProjectionFS.h"
 #include "tvCellProjectionVS.h"
@@ -20,6 +22,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
+
+#include <limits>
 
 tvCellProjectionResources::tvCellProjectionResources() = default;
 tvCellProjectionResources::~tvCellProjectionResources() = default;
@@ -133,6 +137,83 @@ bool tvCellProjectionResources::EnsureTargets(
   return true;
 }
 
+bool tvCellProjectionResources::EnsureAccumulator(
+  vtkOpenGLRenderWindow* window, const int size[2], std::string& error)
+{
+  if (size[0] == this->AccumulatorSize[0] && size[1] == this->AccumulatorSize[1] &&
+    this->Accumulator->GetHandle() != 0 && this->Accumulator->GetContext() == window)
+  {
+    return true;
+  }
+  if (!AllocateTarget(window, this->Accumulator, size, 4))
+  {
+    error = "allocating the blend mode's RGBA32F accumulator failed";
+    return false;
+  }
+  this->BlendFramebuffer->SetContext(window);
+  window->GetState()->PushFramebufferBindings();
+  this->BlendFramebuffer->Bind();
+  this->BlendFramebuffer->AddColorAttachment(0, this->Accumulator);
+  this->BlendFramebuffer->ActivateDrawBuffers(1);
+  const bool complete = this->BlendFramebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER) != 0;
+  window->GetState()->PopFramebufferBindings();
+  if (!complete)
+  {
+    error = "the blend mode's RGBA32F accumulator framebuffer is incomplete";
+    return false;
+  }
+  this->AccumulatorSize[0] = size[0];
+  this->AccumulatorSize[1] = size[1];
+  return true;
+}
+
+const std::string& tvCellProjectionResources::FragmentSource(const Frame& frame)
+{
+  if (this->VS.empty())
+  {
+    this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
+    this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
+    tvOpenGLClipPlanes::Compose(this->FS);
+    this->FSIso = this->FS;
+    vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
+    vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
+  }
+  const int mode = frame.Blend.Mode;
+  if (mode == tv::blend::Composite)
+  {
+    return frame.Iso.Active() ? this->FSIso : this->FS;
+  }
+  std::string& fs = this->FSBlend[mode];
+  if (fs.empty())
+  {
+    fs = tv::WithBlendMode(this->FS, mode);
+  }
+  return fs;
+}
+
+void tvCellProjectionResources::SetProjectionBlending(vtkOpenGLState* state, const Frame& frame)
+{
+  state->vtkglEnable(GL_BLEND);
+  switch (frame.Blend.Mode)
+  {
+    case tv::blend::Composite:
+      // Back to front, premultiplied "over".
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      break;
+    case tv::blend::Maximum:
+    case tv::blend::Minimum:
+      // The extremes (s_max, -s_min, met): the largest of each, in any order.
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      state->vtkglBlendEquation(GL_MAX);
+      break;
+    default:
+      // The integrals (int tau n dt, L): their sums, in any order.
+      state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+      break;
+  }
+}
+
 bool tvCellProjectionResources::Project(
   vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
 {
@@ -141,6 +222,14 @@ bool tvCellProjectionResources::Project(
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  const bool blending = frame.Blend.Mode != tv::blend::Composite;
+  if (frame.Blend.Mode == tv::blend::Maximum || frame.Blend.Mode == tv::blend::Minimum)
+  {
+    // Below every scalar: a pixel no fragment reaches keeps "met" (z) at 0.
+    const float lowest = std::numeric_limits<float>::lowest();
+    const float init[4] = { lowest, lowest, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 0, init);
+  }
   const bool iso = frame.Iso.Active();
   if (iso)
   {
@@ -151,17 +240,9 @@ bool tvCellProjectionResources::Project(
   {
     return true;
   }
-  if (this->VS.empty())
-  {
-    this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
-    this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
-    tvOpenGLClipPlanes::Compose(this->FS);
-    this->FSIso = this->FS;
-    vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
-    vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
-  }
-  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
-    this->VS.c_str(), (iso ? this->FSIso : this->FS).c_str(), "");
+  const std::string& fs = this->FragmentSource(frame);
+  vtkShaderProgram* program =
+    window->GetShaderCache()->ReadyShaderProgram(this->VS.c_str(), fs.c_str(), "");
   if (!program)
   {
     error = "the cell projection shaders did not compile or link";
@@ -198,11 +279,14 @@ bool tvCellProjectionResources::Project(
   {
     SetIsoSurfaceUniforms(program, frame.Iso);
   }
+  if (blending)
+  {
+    tv::SetBlendUniforms(program, frame.Blend);
+  }
 
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  this->SetProjectionBlending(state, frame);
   if (iso)
   {
     // The surface depth target keeps the nearest value (order independent).
@@ -217,6 +301,7 @@ bool tvCellProjectionResources::Project(
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(12 * this->Order.size()));
   this->VAO->Release();
   glDisable(GL_DEPTH_CLAMP);
+  state->vtkglBlendEquation(GL_FUNC_ADD);
   if (iso)
   {
     // Back to the state vtkOpenGLState records for every draw buffer.
@@ -258,11 +343,46 @@ bool tvCellProjectionResources::WriteIsoDepth(
   return true;
 }
 
+bool tvCellProjectionResources::ResolveBlend(
+  vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error)
+{
+  // The accumulator to colours, into the float target bound for drawing.
+  const int mode = frame.Blend.Mode;
+  if (this->BlendQuad && this->BlendQuadMode != mode)
+  {
+    this->BlendQuad->ReleaseGraphicsResources(window);
+    this->BlendQuad.reset();
+  }
+  if (!tv::ReadyQuad(window, this->BlendQuad,
+        tv::WithBlendMode(tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionBlendFS), mode),
+        "blend mode resolve", error))
+  {
+    return false;
+  }
+  this->BlendQuadMode = mode;
+  vtkOpenGLState* state = window->GetState();
+  state->vtkglViewport(0, 0, frame.Size[0], frame.Size[1]);
+  state->vtkglDisable(GL_BLEND);
+  vtkShaderProgram* program = this->BlendQuad->Program;
+  this->TF.Bind(program, frame.Mode);
+  this->Tables.Bind(program);
+  tv::SetBlendUniforms(program, frame.Blend);
+  this->Accumulator->Activate();
+  program->SetUniformi("tvAccumulator", this->Accumulator->GetTextureUnit());
+  this->BlendQuad->Render();
+  this->Accumulator->Deactivate();
+  this->Tables.Unbind();
+  this->TF.Unbind();
+  return true;
+}
+
 bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Frame& frame,
   std::vector<float>* capture, std::string& error)
 {
+  const bool blending = frame.Blend.Mode != tv::blend::Composite;
   if (!this->UploadOrder(window, error) || !this->UploadCellColors(window, error) ||
-    !this->EnsureTargets(window, frame.Size, frame.Iso.Active(), error))
+    !this->EnsureTargets(window, frame.Size, frame.Iso.Active(), error) ||
+    (blending && !this->EnsureAccumulator(window, frame.Size, error)))
   {
     return false;
   }
@@ -275,9 +395,16 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   }
 
   state->PushFramebufferBindings();
-  this->Framebuffer->Bind();
-  this->Framebuffer->ActivateDrawBuffers(frame.Iso.Active() ? 2 : 1);
-  const bool ok = this->Project(window, frame, error);
+  vtkOpenGLFramebufferObject* target = blending ? this->BlendFramebuffer : this->Framebuffer;
+  target->Bind();
+  target->ActivateDrawBuffers(frame.Iso.Active() ? 2 : 1);
+  bool ok = this->Project(window, frame, error);
+  if (ok && blending)
+  {
+    this->Framebuffer->Bind();
+    this->Framebuffer->ActivateDrawBuffers(1);
+    ok = this->ResolveBlend(window, frame, error);
+  }
   state->PopFramebufferBindings();
   if (!ok)
   {
@@ -306,6 +433,14 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->TargetSize[0] = this->TargetSize[1] = 0;
   this->IsoDepth->ReleaseGraphicsResources(window);
   this->IsoDepthAttached = false;
+  this->Accumulator->ReleaseGraphicsResources(window);
+  this->BlendFramebuffer->ReleaseGraphicsResources(window);
+  this->AccumulatorSize[0] = this->AccumulatorSize[1] = 0;
+  if (this->BlendQuad)
+  {
+    this->BlendQuad->ReleaseGraphicsResources(window);
+    this->BlendQuad.reset();
+  }
   if (this->DepthQuad)
   {
     this->DepthQuad->ReleaseGraphicsResources(window);

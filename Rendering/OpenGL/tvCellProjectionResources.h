@@ -16,10 +16,16 @@
  *   opaque surface's window depth (MIN blending), and a depth-only quad
  *   (tvCellProjectionDepthFS) that writes it into the window's depth buffer.
  *   Without isovalues none of these is allocated or drawn.
+ * - with a blend mode other than composite only (Frame::Blend): an RGBA32F accumulator
+ *   target that the projection pass (the fragment shader variant of that mode, the tets in
+ *   any order) blends into with GL_MAX (maximum, minimum) or GL_FUNC_ADD (average,
+ *   additive), and a full-screen pass (tvCellProjectionBlendFS) that maps it to colour into
+ *   the float target, which is then read back and blended onto the window as in composite.
  */
 #ifndef tvCellProjectionResources_h
 #define tvCellProjectionResources_h
 
+#include "tvBlendModes.h"
 #include "tvCameraFrame.h"
 #include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
@@ -40,6 +46,7 @@
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLState;
 class vtkOpenGLVertexArrayObject;
 class vtkTextureObject;
 class vtkWindow;
@@ -63,12 +70,13 @@ public:
   /// One frame: the camera, the viewport and what is drawn.
   struct Frame
   {
-    tvCameraFrame Camera;  // in the mesh's shifted frame (Mesh.GetShift())
-    int Origin[2];         // renderer's lower-left pixel in the window
-    int Size[2];           // renderer's size in pixels
-    int Mode;              // integration mode
-    tv::iso::Model Iso;    // isosurfaces (inactive: none)
-    tv::clip::Planes Clip; // clipping planes in eye space (none: no clipping)
+    tvCameraFrame Camera;    // in the mesh's shifted frame (Mesh.GetShift())
+    int Origin[2];           // renderer's lower-left pixel in the window
+    int Size[2];             // renderer's size in pixels
+    int Mode;                // integration mode
+    tv::iso::Model Iso;      // isosurfaces (inactive: none)
+    tv::clip::Planes Clip;   // clipping planes in eye space (none: no clipping)
+    tv::blend::Params Blend; // blend mode (composite: back-to-front Order)
   };
 
   /**
@@ -95,6 +103,10 @@ private:
     vtkOpenGLRenderWindow* window, const int size[2], bool isoDepth, std::string& error);
   bool Project(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
   bool WriteIsoDepth(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
+  bool EnsureAccumulator(vtkOpenGLRenderWindow* window, const int size[2], std::string& error);
+  void SetProjectionBlending(vtkOpenGLState* state, const Frame& frame);
+  bool ResolveBlend(vtkOpenGLRenderWindow* window, const Frame& frame, std::string& error);
+  const std::string& FragmentSource(const Frame& frame);
 
   tvOpenGLBufferTexture OrderTexels;
   tvOpenGLBufferTexture CellColorTexels;
@@ -111,7 +123,13 @@ private:
   std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
   std::string VS;
   std::string FS;
-  std::string FSIso; // the variant with isosurfaces
+  std::string FSIso;                             // the variant with isosurfaces
+  std::string FSBlend[tv::blend::NumberOfModes]; // the variants of the other blend modes
+  vtkNew<vtkOpenGLFramebufferObject> BlendFramebuffer;
+  vtkNew<vtkTextureObject> Accumulator; // RGBA32F, blend modes other than composite only
+  int AccumulatorSize[2] = { 0, 0 };
+  std::unique_ptr<vtkOpenGLQuadHelper> BlendQuad; // tvCellProjectionBlendFS for BlendQuadMode
+  int BlendQuadMode = tv::blend::Composite;
 };
 
 #endif

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOpenGLCellProjectionMapper.h"
 
+#include "tvBlendModes.h"
 #include "tvCellProjectionResources.h"
 #include "tvIsoSurface.h"
 #include "tvPrintFields.h"
@@ -166,6 +167,37 @@ bool vtkOpenGLCellProjectionMapper::UpdateOrder(vtkRenderer* ren, vtkVolume* vol
   return true;
 }
 
+void vtkOpenGLCellProjectionMapper::UpdateUnsortedOrder()
+{
+  // The blend modes other than composite combine segments in any order, so no sort; and
+  // no culling either: a tet the TF makes transparent still holds the ray's extremes and
+  // length (maximum, minimum, average) and makes the pixel opaque (additive). Only flat
+  // tets, which hold no segment float resolves, are left out (UpdateVisibility).
+  const vtkIdType nt = this->Mesh->GetNumberOfTets();
+  std::vector<unsigned char> keep(static_cast<size_t>(nt), 1);
+  for (vtkIdType t : this->Mesh->GetFlatTets())
+  {
+    keep[t] = 0;
+  }
+  std::vector<int32_t>& order = this->Resources->Order;
+  order.clear();
+  order.reserve(static_cast<size_t>(nt));
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (keep[t])
+    {
+      order.push_back(static_cast<int32_t>(t));
+    }
+  }
+  this->LastSort = nullptr;
+  this->LastSortSeconds = 0.0;
+}
+
+bool vtkOpenGLCellProjectionMapper::SupportsBlendMode(int mode) const
+{
+  return tv::blend::IsSupported(mode);
+}
+
 bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
 {
   // Categorical: integer cell scalars through an indexed-lookup colour function. Each tet
@@ -238,6 +270,17 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->UpdateMeshDerived();
   tvCellProjectionResources& res = *this->Resources;
   this->LastCategorical = this->UpdateCategorical(vol);
+  this->GetBlendParams(vol, frame.Blend.Mode, frame.Blend.UnitDistance, frame.Blend.ScalarRange);
+  const bool blending = frame.Blend.Mode != tv::blend::Composite;
+  if (blending && (frame.Iso.Active() || this->LastCategorical))
+  {
+    // As in vtkTetraReferenceRenderer: the other blend modes have no isosurfaces; and
+    // categorical colours (indexed lookup) are per cell, not a TF of the scalar.
+    this->ReportError(std::string(frame.Iso.Active() ? "Isosurfaces" : "Categorical cell data") +
+      " with the " + tv::blend::ModeName(frame.Blend.Mode) +
+      " blend mode are unsupported (composite only); nothing is drawn.");
+    return;
+  }
   if (this->LastCategorical)
   {
     this->LastIntegrationMode = Constant;
@@ -252,7 +295,11 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->LastTableRebuilt = res.Tables.GetLastUpdateRebuilt();
-  if (!this->UpdateOrder(ren, vol))
+  if (blending)
+  {
+    this->UpdateUnsortedOrder();
+  }
+  else if (!this->UpdateOrder(ren, vol))
   {
     return;
   }

@@ -46,7 +46,17 @@
  * 5. The float image is blended onto the render window (premultiplied over)
  *    with a full-screen quad, and optionally kept (CaptureFloatImage).
  *
- * 6. Isosurfaces (the seed's isosurfaces through cell projection): with
+ * 6. Blend modes (SetBlendMode): maximum, minimum, average and additive as
+ *    vtkGPUVolumeRayCastMapper defines them on image data (tvBlendModes.h),
+ *    exact per segment (tvBlendModeFunctions.glsl). They combine segments in
+ *    any order: no sort (LastSortName "none", LastSortSeconds 0) and no TF
+ *    culling; the tets are drawn into an RGBA32F accumulator blended with
+ *    GL_MAX (s_max, -s_min, met) or GL_FUNC_ADD (int tau n dt, L), and a
+ *    full-screen pass maps it to the premultiplied colour of step 5.
+ *    Clipping planes, the near plane and the opaque scene cut the segments
+ *    as in composite.
+ *
+ * 7. Isosurfaces (the seed's isosurfaces through cell projection): with
  *    SetIsoSurfaceMode(IsoSurfacesWithVolume) or (IsoSurfacesOnly) the
  *    isovalues of the vtkVolumeProperty (GetIsoSurfaceValues(), a
  *    vtkContourValues; at most 8, more is an error naming the limit and the
@@ -120,6 +130,15 @@ public:
 
   double GetGPUBytesPerTet() const override;
 
+  /**
+   * Every blend mode (vtkVolumeMapper::BlendModes 0 to 4, tvBlendModes.h). Maximum, minimum,
+   * average and additive need no visibility order: the tets are drawn unsorted and unculled
+   * into an RGBA32F accumulator with GL_MAX (s_max, -s_min) or additive blending (the exact
+   * per-segment integral of tau n and the length), then mapped to colour by a full-screen
+   * pass. Not with isosurfaces or categorical cell data (an error; nothing is drawn).
+   */
+  bool SupportsBlendMode(int mode) const override;
+
   ///@{
   /// Last frame: tets drawn, seconds spent sorting, and whether the pre-integration
   /// table was rebuilt (with its build time).
@@ -157,6 +176,7 @@ protected:
   ~vtkOpenGLCellProjectionMapper() override;
 
   bool UpdateOrder(vtkRenderer* ren, vtkVolume* vol);
+  void UpdateUnsortedOrder();
   bool UpdateCategorical(vtkVolume* vol);
   void UpdateMeshDerived();
 

@@ -543,9 +543,9 @@ void vtkTetraVolumeMapper::RenderGPU(
     }
     return;
   }
-  if (this->BlendMode != tv::blend::Composite)
+  if (!this->CellProjectionDrawsBlendMode())
   {
-    this->RenderBlendModeFallback(ren, vol, grid);
+    this->LastMethod = Auto;
     return;
   }
   this->ForwardSettings(this->Projector, grid);
@@ -553,45 +553,30 @@ void vtkTetraVolumeMapper::RenderGPU(
   this->LastMethod = CellProjection;
 }
 
-void vtkTetraVolumeMapper::RenderBlendModeFallback(
-  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid)
+bool vtkTetraVolumeMapper::CellProjectionDrawsBlendMode()
 {
-  const char* mode = tv::blend::ModeName(this->BlendMode);
+  // Cell projection draws every blend mode (unsorted for all but composite), but the
+  // others without isosurfaces, as the reference.
   std::string why;
   if (!tv::blend::IsSupported(this->BlendMode))
   {
     why = "blend mode " + std::to_string(this->BlendMode) + " is unsupported (0 to 4 are)";
   }
-  else if (this->Method == CellProjection)
+  else if (this->BlendMode != tv::blend::Composite && this->IsoSurfaceMode != tv::iso::Off)
   {
-    why = std::string("the ") + mode +
-      " blend mode is unsupported by cell projection (SetMethod(CellProjection)); the ray "
-      "casters draw it";
+    why = std::string("isosurfaces with the ") + tv::blend::ModeName(this->BlendMode) +
+      " blend mode are unsupported (composite only, as in vtkTetraReferenceRenderer)";
   }
-  else if (this->IsoSurfaceMode != tv::iso::Off)
+  if (why.empty())
   {
-    why = std::string("isosurfaces with the ") + mode +
-      " blend mode are unsupported (only cell projection draws isosurfaces, in composite)";
+    return true;
   }
-  this->LastMethod = Auto;
-  if (!why.empty())
+  if (why != this->LastWarnedReason)
   {
-    if (why != this->LastWarnedReason)
-    {
-      vtkErrorMacro(<< why << "; nothing is drawn.");
-      this->LastWarnedReason = why;
-    }
-    return;
+    vtkErrorMacro(<< why << "; nothing is drawn.");
+    this->LastWarnedReason = why;
   }
-  if (this->Method != CPURayCast && this->LastFallbackReason != this->LastWarnedReason)
-  {
-    vtkWarningMacro(<< "The " << mode << " blend mode, which cell projection does not draw: "
-                    << "the CPU ray caster draws this frame (" << this->LastFallbackReason << ").");
-    this->LastWarnedReason = this->LastFallbackReason;
-  }
-  this->ForwardSettings(this->CPUCaster, grid);
-  this->CPUCaster->Render(ren, vol);
-  this->LastMethod = CPURayCast;
+  return false;
 }
 
 bool vtkTetraVolumeMapper::GetLastFloatImage(vtkFloatArray* rgba, int size[2]) const

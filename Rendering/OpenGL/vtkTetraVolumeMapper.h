@@ -58,11 +58,11 @@
  *    (vtkTetraIntegrationModeSelector).
  *
  * 5. Blend modes (SetBlendMode, vtkVolumeMapper::BlendModes 0 to 4, the meaning of
- *    vtkGPUVolumeRayCastMapper on image data): the ray caster draws them all; cell
- *    projection only composite. A frame in another mode that the ray caster cannot draw
- *    (any of the fallbacks above) goes to vtkTetraCPURayCastMapper, which draws them all,
- *    exactly; with SetMethod(CellProjection) or isosurfaces such a frame draws nothing and
- *    reports the mode as unsupported.
+ *    vtkGPUVolumeRayCastMapper on image data): every method draws them all, exactly. A
+ *    frame in another mode than composite that the ray caster cannot draw (any of the
+ *    fallbacks above) goes to cell projection, which draws it without a visibility sort;
+ *    with isosurfaces such a frame draws nothing and reports the mode as unsupported (the
+ *    reference has no isosurfaces in those modes either).
  *
  * A transfer-function edit re-renders without any table rebuild (Exact mode
  * integrates the nodes directly).
@@ -247,8 +247,9 @@ protected:
   vtkUnstructuredGridBase* PrepareGrid();
   void ForwardSettings(vtkUnstructuredGridVolumeMapper* m, vtkUnstructuredGridBase* grid);
   void Fallback(int code, const std::string& why);
-  /// A frame the ray caster does not draw, in a blend mode cell projection lacks (see above).
-  void RenderBlendModeFallback(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
+  /// Whether cell projection draws this frame's blend mode (with the isosurface mode); if
+  /// not, an error saying why ("unsupported").
+  bool CellProjectionDrawsBlendMode();
   /// The CPU ray caster's turn: true when it drew this frame.
   bool RenderCPUIfChosen(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
   /// Whether Auto takes the CPU caster on this frame, and why (code and reason).

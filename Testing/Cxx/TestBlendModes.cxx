@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Blend modes (tvBlendModes.h): the per-segment kernels against closed forms and quadrature,
 // the reference renderer on a slab with s = z against the modes' closed forms, the CPU and GPU
-// ray casters against the reference per mode, and "unsupported" from cell projection.
+// ray casters and cell projection against the reference per mode (cell projection also on the
+// slab's closed forms), and "unsupported" where a method does not draw a mode.
 #include "tvBlendModes.h"
 #include "tvBumpyBox.h"
 #include "tvCPUTestUtils.h"
@@ -21,6 +22,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <vector>
 
 namespace
@@ -329,27 +331,146 @@ TEST(BlendRayCastMapper, MatchesTheReferencePerMode)
   }
 }
 
-// A method without the mode draws nothing and says "unsupported".
-TEST(BlendCellProjection, ReportsUnsupportedModes)
+// Cell projection against the reference per mode, the same scene as the ray casters'.
+// Tolerance per channel: 2e-3 in composite (its own), 2e-4 for maximum and minimum, 1e-3 for
+// average and additive (float eye-space lengths summed over the ray's tets).
+TEST(BlendCellProjection, MatchesTheReferencePerMode)
 {
-  auto g = tvtest::Box(tvtest::Unit, 2, [](const double* x) { return x[2]; });
-  auto prop = RampProperty(0.0, 1.0, 0.1, 0.5);
+  auto g = BumpyBox(6, 0.45);
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(g));
+  auto prop = BumpyProperty();
+  const int w = 48, h = 40;
+  for (int mode = tv::blend::Composite; mode <= tv::blend::Additive; ++mode)
+  {
+    vtkNew<vtkOpenGLCellProjectionMapper> m;
+    m->SetInputData(g);
+    m->SetBlendMode(mode);
+    m->CaptureFloatImageOn();
+    tvtest::Viewer v(m, prop, w, h);
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    AimAtTheBox(cam);
+    v.Window->Render();
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+    const std::vector<float> img = tvtest::Capture(m);
+    std::vector<float> ref;
+    ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
+    ASSERT_EQ(img.size(), ref.size());
+    EXPECT_GT(tvtest::Coverage(img), 0.2) << tv::blend::ModeName(mode);
+    const bool integral = mode == tv::blend::Average || mode == tv::blend::Additive;
+    const double tol = mode == tv::blend::Composite ? 2e-3 : (integral ? 1e-3 : 2e-4);
+    const double err = tvtest::MaxAbs(ref, img);
+    std::cout << "cell projection " << tv::blend::ModeName(mode) << ": max_abs " << err << "\n";
+    EXPECT_LT(err, tol) << tv::blend::ModeName(mode);
+    // No visibility order outside composite.
+    EXPECT_STREQ(
+      m->GetLastSortName(), mode == tv::blend::Composite ? "vtkMPVOVisibilitySort" : "none");
+  }
+}
+
+// The slab's closed forms (BlendReference.SlabClosedForms) through cell projection: a
+// parallel view along z through the unit cube with s = z in [0.2, 0.4]; the pixel at the
+// centre. Tolerance: float, 1e-5.
+TEST(BlendCellProjection, SlabClosedForms)
+{
+  const double lo = 0.2, hi = 0.4;
+  auto g = tvtest::Box(tvtest::Unit, 3, [&](const double* x) { return lo + (hi - lo) * x[2]; });
+  auto prop = RampProperty(lo, hi, 0.1, 0.5, 0.5);
+  const double I = 0.05 + 0.4 / 3.0; // int_0^1 (0.1 + 0.4 z) z dz
+  // Expected premultiplied RGBA per mode (maximum, minimum, average, additive).
+  const double expected[4][4] = { { 0.5 * 1.0, 0.0, 0.0, 0.5 }, { 0.0, 0.0, 0.1, 0.1 },
+    { I, I, I, 1.0 }, { I / 0.5, I / 0.5, I / 0.5, 1.0 } };
+  const int w = 33, h = 33;
   for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
   {
     vtkNew<vtkOpenGLCellProjectionMapper> m;
     m->SetInputData(g);
     m->SetBlendMode(mode);
+    m->CaptureFloatImageOn();
+    tvtest::Viewer v(m, prop, w, h);
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    cam->SetParallelScale(1.0);
+    cam->SetPosition(0.41, 0.53, 3.0);
+    cam->SetFocalPoint(0.41, 0.53, 0.5);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetClippingRange(0.5, 10.0);
+    v.Window->Render();
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+    const std::vector<float> img = tvtest::Capture(m);
+    ASSERT_EQ(img.size(), static_cast<size_t>(4 * w * h));
+    const float* centre = &img[4 * (h / 2 * w + w / 2)];
+    const float* corner = &img[0]; // outside the cube (parallel scale 1: the view is 2 wide)
+    for (int c = 0; c < 4; ++c)
+    {
+      EXPECT_NEAR(centre[c], expected[mode - 1][c], 1e-5) << tv::blend::ModeName(mode) << c;
+      EXPECT_EQ(corner[c], 0.0f) << tv::blend::ModeName(mode) << " no volume: transparent";
+    }
+  }
+}
+
+// The tets the TF makes transparent are still drawn outside composite: a ray's largest
+// scalar may have opacity 0 (maximum: transparent), and its length counts (average).
+TEST(BlendCellProjection, DrawsTheTetsTheTFCulls)
+{
+  auto g = BumpyBox(5, 0.45);
+  vtkNew<vtkTetraMesh> mesh;
+  ASSERT_TRUE(mesh->Build(g));
+  auto prop = RampProperty(0.0, 0.6, 0.2, 0.7);
+  prop->GetScalarOpacity(0)->AddPoint(0.6001, 0.0);
+  prop->GetScalarOpacity(0)->AddPoint(1.0, 0.0);
+  const int w = 40, h = 32;
+  for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+  {
+    vtkNew<vtkOpenGLCellProjectionMapper> m;
+    m->SetInputData(g);
+    m->SetBlendMode(mode);
+    m->CaptureFloatImageOn();
+    tvtest::Viewer v(m, prop, w, h);
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    AimAtTheBox(cam);
+    v.Window->Render();
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+    EXPECT_GT(m->GetCulledTets(), 0) << "composite would cull some";
+    EXPECT_EQ(m->GetLastDrawnTets(), mesh->GetNumberOfTets()) << tv::blend::ModeName(mode);
+    std::vector<float> ref;
+    ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
+    const bool integral = mode == tv::blend::Average || mode == tv::blend::Additive;
+    EXPECT_LT(tvtest::MaxAbs(ref, tvtest::Capture(m)), integral ? 1e-3 : 2e-4)
+      << tv::blend::ModeName(mode);
+  }
+}
+
+// What cell projection does not draw says "unsupported" and draws nothing: a mode VTK has
+// but tvBlendModes.h not, and isosurfaces outside composite (as the reference).
+TEST(BlendCellProjection, ReportsUnsupportedModes)
+{
+  auto g = tvtest::Box(tvtest::Unit, 2, [](const double* x) { return x[2]; });
+  auto prop = RampProperty(0.0, 1.0, 0.1, 0.5);
+  for (int c = 0; c < 2; ++c)
+  {
+    vtkNew<vtkOpenGLCellProjectionMapper> m;
+    m->SetInputData(g);
+    m->SetBlendMode(c == 0 ? 5 : tv::blend::Maximum);
+    m->SetIsoSurfaceMode(c == 0 ? vtkOpenGLCellProjectionMapper::IsoSurfacesOff
+                                : vtkOpenGLCellProjectionMapper::IsoSurfacesWithVolume);
+    m->CaptureFloatImageOn();
     vtkNew<tv::ErrorCapture> errors; // an observer: the expected error stays off the output
     errors->Watch(m);
     tvtest::Viewer v(m, prop, 16, 16);
     v.Window->Render();
-    EXPECT_TRUE(errors->ErrorContains("unsupported")) << errors->AllErrors();
+    EXPECT_TRUE(errors->ErrorContains(c == 0 ? "unsupported by this method"
+                                             : "Isosurfaces with the maximum blend mode are "
+                                               "unsupported"))
+      << errors->AllErrors();
     EXPECT_NE(m->GetLastError().find("unsupported"), std::string::npos) << m->GetLastError();
+    EXPECT_TRUE(tvtest::Capture(m).empty());
   }
 }
 
-// vtkTetraVolumeMapper picks a method that draws the mode: the ray caster, or the CPU ray caster
-// where ray casting falls back; cell projection requested, or isosurfaces, say "unsupported".
+// vtkTetraVolumeMapper picks a method that draws the mode: the ray caster, or cell projection
+// where ray casting falls back or is not wanted, or the CPU ray caster (asked for, or Auto's
+// choice on a software GL); isosurfaces say "unsupported".
 TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
 {
   auto g = BumpyBox(4, 0.4);
@@ -366,11 +487,11 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0,
       vtkTetraVolumeMapper::RayCast },
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::MissingGLFeatures, 0,
-      vtkTetraVolumeMapper::CPURayCast },
+      vtkTetraVolumeMapper::CellProjection },
     { vtkTetraVolumeMapper::CPURayCast, vtkTetraVolumeMapper::NoFallback, 0,
       vtkTetraVolumeMapper::CPURayCast },
     { vtkTetraVolumeMapper::CellProjection, vtkTetraVolumeMapper::NoFallback, 0,
-      vtkTetraVolumeMapper::Auto },
+      vtkTetraVolumeMapper::CellProjection },
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 1, vtkTetraVolumeMapper::Auto },
     // Auto's own choice on a software GL: the CPU ray caster, which draws every mode.
     { vtkTetraVolumeMapper::Auto, vtkTetraVolumeMapper::NoFallback, 0,
@@ -407,7 +528,9 @@ TEST(BlendTetraVolumeMapper, AutoPicksAMethodThatDrawsTheMode)
       std::vector<float> ref;
       ASSERT_TRUE(tvtest::RenderReference(mesh, prop, cam, w, h, ref, mode));
       ASSERT_EQ(img.size(), ref.size()) << what;
-      EXPECT_LT(tvtest::MaxAbs(ref, img), 2e-4) << what;
+      const bool cpIntegral = c.Expect == vtkTetraVolumeMapper::CellProjection &&
+        (mode == tv::blend::Average || mode == tv::blend::Additive);
+      EXPECT_LT(tvtest::MaxAbs(ref, img), cpIntegral ? 1e-3 : 2e-4) << what;
     }
   }
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Blend modes against VTK itself: a regular grid rendered as vtkImageData by
 // vtkGPUVolumeRayCastMapper (linear interpolation, a fine fixed sample distance) and as its
-// tets (vtkStructuredToTetrahedra) by our methods (their float images in 8 bits), with the same
+// tets (vtkStructuredToTetrahedra) by our methods (the CPU and GPU ray casters and cell
+// projection, their float images in 8 bits), with the same
 // transfer functions and camera,
 // for a field linear in x, y and z (so linear in every tet and VTK's trilinear interpolation is
 // the same field). The windows' 8-bit colours agree within 2/255 per channel, except on pixels
@@ -11,6 +12,7 @@
 // -ln(1 - opacity) / unit distance; docs/design.md, "Blend modes").
 #include "tvBlendModes.h"
 #include "tvScenes.h"
+#include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraCPURayCastMapper.h"
 #include "vtkTetraMesh.h"
@@ -233,6 +235,12 @@ TEST_P(BlendVsVTK, CPURayCasterMatchesVTKOnImageData)
 TEST_P(BlendVsVTK, GPURayCasterMatchesVTKOnImageData)
 {
   vtkNew<vtkOpenGLTetraRayCastMapper> m;
+  CompareWithVTK(m, GetParam());
+}
+
+TEST_P(BlendVsVTK, CellProjectionMatchesVTKOnImageData)
+{
+  vtkNew<vtkOpenGLCellProjectionMapper> m;
   CompareWithVTK(m, GetParam());
 }
 

@@ -529,8 +529,11 @@ TEST(ClipRayCastMapper, MatchesTheReference)
   }
 }
 
-// Cell projection (composite; with isosurfaces too): each fragment's segment is cut in the
-// fragment shader. Float eye-space geometry: 2e-3 per channel.
+// Cell projection (composite, with isosurfaces too, and the other blend modes): each
+// fragment's segment is cut in the fragment shader. Float eye-space geometry: 2e-3 per
+// channel in composite; 2e-4 for maximum and minimum (the scalars at the segment's ends),
+// 1e-3 for average and additive (sums of segment lengths and integrals over every tet of the
+// ray; measured up to 4.8e-4 on llvmpipe).
 TEST(ClipCellProjection, MatchesTheReference)
 {
   auto g = BumpyBox(6, 0.45);
@@ -561,6 +564,26 @@ TEST(ClipCellProjection, MatchesTheReference)
       }
     }
   }
+  // The other blend modes (no isosurfaces there): the same planes cut the unsorted segments.
+  for (int inside = 0; inside < 2; ++inside)
+  {
+    for (int mode = tv::blend::Maximum; mode <= tv::blend::Additive; ++mode)
+    {
+      vtkNew<vtkOpenGLCellProjectionMapper> m;
+      m->SetInputData(g);
+      m->SetBlendMode(mode);
+      m->CaptureFloatImageOn();
+      tvtest::Viewer v(m, prop, W, H);
+      vtkCamera* cam = v.Renderer->GetActiveCamera();
+      vtkSmartPointer<vtkPlaneCollection> planes = RenderClipped(m, v, inside != 0);
+      ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+      const std::string what = std::string("cell projection ") + (inside ? "inside " : "outside ") +
+        tv::blend::ModeName(mode);
+      const bool integral = mode == tv::blend::Average || mode == tv::blend::Additive;
+      ExpectClose(tvtest::Capture(m), Reference(mesh, prop, cam, W, H, planes, mode),
+        integral ? 1e-3 : 2e-4, what);
+    }
+  }
 }
 
 // The CPU ray cast mapper and vtkTetraVolumeMapper pass the planes on (MIP and composite);
@@ -577,10 +600,6 @@ TEST(ClipTetraVolumeMapper, PassesThePlanesToItsMethod)
   {
     for (int mode : { tv::blend::Composite, tv::blend::Maximum })
     {
-      if (method == vtkTetraVolumeMapper::CellProjection && mode != tv::blend::Composite)
-      {
-        continue; // cell projection draws composite only
-      }
       vtkNew<vtkTetraVolumeMapper> m;
       m->SetInputData(g);
       m->SetMethod(method);

@@ -12,8 +12,12 @@
 // With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl) the segment is split at the surfaces
 // it crosses, and output 1 gets the window depth of the first opaque surface (1: none),
 // blended with MIN so that the float target keeps the nearest per pixel.
+// With a blend mode other than composite (TV_BLEND_MODE, tvBlendModeFunctions.glsl) the
+// fragment outputs its segment's share of the pixel's accumulator instead (tvBlendFragment),
+// combined in any order by the blend equation.
 //TV::Mesh
 //TV::Integration
+//TV::BlendModes
 //TV::IsoSurface
 //TV::ClipPlanes
 uniform mat4 tvInvVCDC;    // clip -> eye
@@ -34,6 +38,25 @@ flat in vec4 vCellColor;
 in vec3 vEye;
 uniform int tvCategorical;
 //VTK::Output::Dec
+
+#ifdef TV_BLEND_MODE
+// One segment's share of the pixel's accumulator, combined in any order by the blend
+// equation: MAX of (s_max, -s_min, 1 = volume met) for the extremes, ADD of
+// (int tau n dt, L) for the integrals. tvCellProjectionBlendFS maps the result to colour
+// (tvBlendResolve). A NaN scalar adds nothing (tvBlendAccumulate).
+vec4 tvBlendFragment(float sf, float sb, float L)
+{
+  if (isnan(sf) || isnan(sb))
+  {
+    discard;
+  }
+#if TV_BLEND_MODE == TV_BLEND_MAXIMUM || TV_BLEND_MODE == TV_BLEND_MINIMUM
+  return vec4(max(sf, sb), -min(sf, sb), 1.0, 0.0);
+#else
+  return vec4(tvBlendIntegral(sf, sb, L), L, 0.0, 0.0);
+#endif
+}
+#endif
 
 // Eye-space depth (z) of window depth `depth` at this pixel: two rows of clip -> eye.
 float tvEyeZ(vec2 ndc, float depth)
@@ -107,6 +130,7 @@ void main()
   {
     discard;
   }
+#ifndef TV_BLEND_MODE
   if (tvCategorical != 0)
   {
     // Categorical cell data: the cell's own colour and attenuation, constant over the
@@ -118,11 +142,14 @@ void main()
 #endif
     return;
   }
+#endif
   vec4 lIn = A + B * tIn;
   vec4 lOut = A + B * tOut;
   float sf = dot(lIn, vScalars) / max(dot(lIn, vec4(1.0)), 1e-30);
   float sb = dot(lOut, vScalars) / max(dot(lOut, vec4(1.0)), 1e-30);
-#ifdef TV_ISOSURFACES
+#if defined(TV_BLEND_MODE)
+  gl_FragData[0] = tvBlendFragment(sf, sb, tOut - tIn);
+#elif defined(TV_ISOSURFACES)
   // The headlight's cosine |g . d| / |g|, g = the linear field's gradient in eye space.
   vec3 g = vScalars.x * vPlane0.xyz + vScalars.y * vPlane1.xyz + vScalars.z * vPlane2.xyz +
     vScalars.w * vPlane3.xyz;
