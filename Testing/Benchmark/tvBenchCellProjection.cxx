@@ -5,6 +5,8 @@
 //   cp-preint    PreIntegrated        Roettger et al. 2000 (s_f, s_b, l) table
 //   cp-partial   PartialPreIntegrated Moreland & Angel 2004 psi table, split at TF nodes
 //   cp-exact     Exact                split at TF nodes, closed form per piece on the GPU
+// Every blend mode: the -mip scene variants draw unsorted (the sort note says "none"), with
+// exact per-segment kernels whatever the integration mode.
 // The image is the mapper's own float capture (its RGBA32F target: the volume alone,
 // premultiplied, row 0 at the bottom), so no 8-bit quantisation enters its error.
 #include "tvBenchMethod.h"
@@ -62,15 +64,15 @@ public:
 
   bool SupportsBlendMode(int mode, std::string& reason) const override
   {
-    reason = "cell projection draws composite only (the other modes would need GL_MAX / GL_MIN "
-             "and additive blending of float targets and a mapping pass, not built)";
-    return mode == 0;
+    reason = "not a blend mode it draws";
+    return this->Mapper->SupportsBlendMode(mode);
   }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
     this->Mapper->CaptureFloatImageOn();
     AddSceneVolume(ctx, this->Mapper.Get(), ctx.Scene->Grid, this->Volume);
     error.clear();
