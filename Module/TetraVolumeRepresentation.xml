@@ -66,9 +66,9 @@
           Maximum / Minimum Intensity (the transfer functions at the largest / smallest
           scalar on the ray), Average Intensity (colour times opacity averaged over the
           ray's length in the mesh), Additive (the integral of opacity), exact per cell.
-          Ray Cast and CPU Ray Cast draw every mode; Cell Projection draws Composite only
-          and reports the others as an error; Auto draws them with the CPU ray caster
-          (the reason is logged).
+          Ray Cast, Cell Projection and CPU Ray Cast draw every mode (Cell Projection
+          without a visibility sort outside Composite); Auto ray casts them, or projects
+          the cells where ray casting falls back (the reason is logged).
         </Documentation>
       </IntVectorProperty>
     </RepresentationProxy>

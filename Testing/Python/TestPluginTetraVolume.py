@@ -14,9 +14,9 @@ Serial (the default):
     matches the same baseline and the Cell Projection one (AGREE_MAX, AGREE_BAD); Method 'Auto' on a software GL (GL_RENDERER llvmpipe,
     softpipe, SWR, OSMesa) draws with the CPU ray caster, with the reason;
  6. BlendMode: each of Maximum / Minimum / Average Intensity and Additive reaches the
-    mapper, changes the image, and Ray Cast and CPU Ray Cast (two implementations of the
-    same exact per-cell model) draw it alike (AGREE_MAX, AGREE_BAD); a value outside the enumeration
-    is refused;
+    mapper, changes the image, and Ray Cast, Cell Projection and CPU Ray Cast (three
+    implementations of the same exact per-cell model) draw it alike (AGREE_MAX, AGREE_BAD);
+    a value outside the enumeration is refused;
  7. a grid of voxels (non-tetrahedral cells) renders through the representation's
     tetrahedralization, as ParaView's 'Volume' does.
 Parallel (--parallel --reference SERIAL.png): the same scene as steps 1-3 with the data
@@ -261,9 +261,9 @@ def cpu_and_auto(view, rep, obj, args, projected):
 
 
 def blend_modes(view, rep, obj, args, composite):
-    """BlendMode through the representation: Ray Cast and CPU Ray Cast agree on each mode,
-    and each mode changes the image (composite: the Cell Projection screenshot). Both
-    integrate exactly per segment (Integration 'Exact')."""
+    """BlendMode through the representation: Ray Cast, Cell Projection and CPU Ray Cast agree
+    on each mode, and each mode changes the image (composite: the Cell Projection
+    screenshot). All three integrate exactly per segment (Integration 'Exact')."""
     try:
         rep.BlendMode = "Isosurface"
         refused = False
@@ -274,7 +274,7 @@ def blend_modes(view, rep, obj, args, composite):
     for value, mode in enumerate(BLEND_MODES, start=1):
         rep.BlendMode = mode
         images = {}
-        for method, code in (("Ray Cast", 1), ("CPU Ray Cast", 3)):
+        for method, code in (("Ray Cast", 1), ("CPU Ray Cast", 3), ("Cell Projection", 2)):
             rep.Method = method
             tag = "%s.%s" % (mode, method)
             images[method] = screenshot(view, args.out + "." + tag.replace(" ", "-") + ".png")
@@ -289,6 +289,13 @@ def blend_modes(view, rep, obj, args, composite):
         check(d.max() <= AGREE_MAX and bad <= AGREE_BAD,
               "%s: Ray Cast and CPU Ray Cast agree (max <= %d/255, <= %.1f%% off by > 2/255)"
               % (mode, round(AGREE_MAX * 255), AGREE_BAD * 100))
+        dp = abs(images["Cell Projection"] - images["CPU Ray Cast"])
+        bad_cp = (dp.max(axis=2) > 2.0 / 255.0).mean()
+        print("%s: cell projection vs CPU ray casting max %d/255, %.4f of pixels off by > 2/255"
+              % (mode, round(dp.max() * 255), bad_cp))
+        check(dp.max() <= AGREE_MAX and bad_cp <= AGREE_BAD,
+              "%s: Cell Projection and CPU Ray Cast agree (max <= %d/255, <= %.1f%% off by > "
+              "2/255)" % (mode, round(AGREE_MAX * 255), AGREE_BAD * 100))
         check(change > 2.0 / 255.0, "%s changes the image (mean %.4f)" % (mode, change))
     rep.BlendMode = "Composite"
     rep.Method = "Cell Projection"
