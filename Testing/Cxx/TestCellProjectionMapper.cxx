@@ -18,6 +18,7 @@
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProjectedTetrahedraMapper.h"
@@ -167,6 +168,8 @@ Image Reference(const tv::Scene& s, int pose, int w = W, int h = H)
   ref->SetProperty(s.Property);
   ref->SetCamera(cam);
   ref->SetSize(w, h);
+  ref->SetBlendMode(s.BlendMode);
+  ref->SetClippingPlanes(tv::MakeClipPlanes(s));
   EXPECT_TRUE(ref->Render());
   auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
   return Image(a->GetPointer(0), a->GetPointer(0) + 4 * w * h);
@@ -210,6 +213,8 @@ struct CellProjectionView
   {
     this->Mapper->SetInputData(s.Grid);
     SelectArray(this->Mapper, s);
+    this->Mapper->SetBlendMode(s.BlendMode);
+    this->Mapper->SetClippingPlanes(tv::MakeClipPlanes(s));
     this->Mapper->CaptureFloatImageOn();
   }
   /// Renders pose `k` of the scene and returns the mapper's float image.
@@ -265,7 +270,7 @@ TEST_P(CellProjectionModes, AgainstReference)
   const ModeCase& c = GetParam();
   std::string error;
   const tv::Scene* scene = CaseScene(c, error);
-  if (!scene && std::string(c.Name) == "torus")
+  if (!scene && std::string(c.Name).compare(0, 5, "torus") == 0)
   {
     GTEST_SKIP() << "no torus scene in this build: " << error;
   }
@@ -318,10 +323,24 @@ INSTANTIATE_TEST_SUITE_P(Scenes, CellProjectionModes,
     // of the tets sharing the face (before, such pixels lost or doubled their segment: Exact at
     // rmse 2.8e-3). measured 6.2e-3, 1.15e-3, 1.5e-5, 1.5e-5 (MPVO order)
     ModeCase{ "grazing", { 1.25e-2, 2.3e-3, 3e-5, 3e-5 } },
+    // The scene variants in another blend mode or with clipping planes (the scene's own):
+    // maximum intensity draws unsorted with the exact extremes whatever the integration mode
+    // (all four alike); torus-clip is composite with two planes.
+    // measured 2.24e-6 in every mode (no sort)
+    ModeCase{ "bluntfin-mip", { 1e-5, 1e-5, 1e-5, 1e-5 } },
+    // measured 2.32e-4 in every mode (no sort; max_abs 1.1e-2 on 0.09% of the pixels)
+    ModeCase{ "loxpost-mip", { 4.6e-4, 4.6e-4, 4.6e-4, 4.6e-4 } },
+    // measured 3.87e-3, 1.65e-4, 1.05e-5, 1.05e-5 (XMPVO order)
+    ModeCase{ "torus-clip", { 7.8e-3, 3.3e-4, 2.1e-5, 2.1e-5 } },
     // A non-convex mesh (rays leave and re-enter) in the meantime.
     // measured 1.69e-2, 1.31e-3, 7.7e-6, 7.7e-6
     ModeCase{ "notched", { 3.4e-2, 2.6e-3, 1.6e-5, 1.6e-5 } }),
-  [](const ::testing::TestParamInfo<ModeCase>& i) { return std::string(i.param.Name); });
+  [](const ::testing::TestParamInfo<ModeCase>& i)
+  {
+    std::string name = i.param.Name; // gtest names: letters, digits and '_'
+    std::replace(name.begin(), name.end(), '-', '_');
+    return name;
+  });
 
 // The camera inside the mesh: tets cut by the near plane are clipped, not dropped.
 TEST(CellProjection, CameraInsideLosesNoCells)
