@@ -285,7 +285,9 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     this->LastIntegrationMode = Constant;
   }
-  const int mode = this->LastIntegrationMode;
+  // The other blend modes integrate exactly per segment whatever the integration mode: they
+  // need none of its tables.
+  const int mode = blending ? static_cast<int>(Exact) : this->LastIntegrationMode;
   if (!res.Mesh.Update(window, this->Mesh, false, error) ||
     !res.TF.Update(window, *this->TransferFunction, error) ||
     !res.Tables.Update(window, mode, this->TransferFunction, this->GetTransferFunctionRange(),
