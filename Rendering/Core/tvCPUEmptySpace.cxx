@@ -9,12 +9,13 @@
  * attenuation is zero over the range of its scalars (its vertices' range widened by a
  * relative 1e-5 for the rounding of interpolated scalars, or its cell scalar; a NaN makes it
  * transparent, as every segment through it has a NaN end), so every segment of it integrates
- * to nothing. The connected runs of transparent tets (through shared faces) of at least
- * MinSkippedRun tets are skipped: their faces count as boundary faces for the walk, which
- * leaves the walked tets there and re-enters them through the next face of VisibleTree
- * (the walked tets' faces on the mesh boundary or on a skipped tet), exactly as it re-enters a
- * non-convex mesh. The segments skipped are those that integrate to zero, so the image is the
- * walk's without skipping (the tie rules at an edge may pick another of the tets that meet
+ * to nothing; with isosurfaces, that range must also hold no isovalue of a visible surface
+ * (with the surfaces alone, only that counts). The connected runs of transparent tets (through
+ * shared faces) of at least MinSkippedRun tets are skipped: their faces count as boundary faces for
+ * the walk, which leaves the walked tets there and re-enters them through the next face of
+ * VisibleTree (the walked tets' faces on the mesh boundary or on a skipped tet), exactly as it
+ * re-enters a non-convex mesh. The segments skipped are those that integrate to zero, so the image
+ * is the walk's without skipping (the tie rules at an edge may pick another of the tets that meet
  * there). Smaller runs are walked (a step and no integration: cheaper than a BVH query), and
  * so is everything when the runs skipped hold fewer than MinSkippedPerFace tets per face.
  */
@@ -33,12 +34,20 @@ constexpr vtkIdType MinSkippedRun = 64; // transparent tets in a run worth a BVH
 // behind 26,138 faces, on bluntfin 97,046 behind 12,262).
 constexpr vtkIdType MinSkippedPerFace = 2;
 
+// Is the scalar range [lo, hi] of a tet empty under the TF and the isosurfaces (no volume
+// to draw, or none drawn, and no visible isovalue in it)?
+bool TransparentRange(const CPURayCaster::Impl& I, float lo, float hi)
+{
+  return (I.Iso.SurfacesOnly || I.TF.Transparent(lo, hi)) && !I.IsoVisibleIn(lo, hi);
+}
+
 // Is tet t transparent under the TF (every segment through it integrates to zero)?
 bool TransparentTet(const CPURayCaster::Impl& I, vtkIdType t)
 {
   if (!I.PointScalars)
   {
-    return I.TF.Transparent(I.S[t], I.S[t]);
+    // Cell scalars cross no isovalue inside a tet.
+    return I.Iso.SurfacesOnly || I.TF.Transparent(I.S[t], I.S[t]);
   }
   float lo = HUGE_VALF, hi = -HUGE_VALF;
   for (int k = 0; k < 4; ++k)
@@ -52,7 +61,7 @@ bool TransparentTet(const CPURayCaster::Impl& I, vtkIdType t)
     hi = std::max(hi, s);
   }
   const float pad = 1e-5f * (std::fabs(lo) + std::fabs(hi)) + 1e-30f;
-  return I.TF.Transparent(lo - pad, hi + pad);
+  return TransparentRange(I, lo - pad, hi + pad);
 }
 
 // Union-find root with path halving.

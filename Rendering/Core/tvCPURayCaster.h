@@ -55,6 +55,11 @@ class vtkTetraTransferFunction;
 
 namespace tv
 {
+namespace iso
+{
+struct Model;
+}
+
 class CPURayCaster
 {
 public:
@@ -80,6 +85,9 @@ public:
     int Width = 0, Height = 0;
     const float* WindowDepth = nullptr; // Width * Height depths in [0, 1] ending each ray, or null
     float* RGBA = nullptr;              // out: Width * Height * 4 premultiplied, row 0 at bottom
+    // Out, optional: per pixel the parameter t of the first opaque isosurface on the pixel's
+    // ray from its near (t = 0) to its far (t = 1) point, -1 where there is none.
+    float* SurfaceT = nullptr;
     int Mode = Exact;
     double Termination = 0.998;
     int Threads = 0; // <= 0: all cores
@@ -122,6 +130,16 @@ public:
    * ends at t_out; a ray whose kept interval is empty is not walked.
    */
   void SetClipPlanes(const tv::clip::Planes& planes);
+
+  /**
+   * The isosurfaces (tvIsoSurface.h's model, tv::iso::FromProperty; default none), drawn
+   * exactly as vtkTetraReferenceRenderer draws them: each segment is split where it crosses
+   * an isovalue, the surface composited there and an opaque surface ends the ray. Drawn in
+   * the composite blend only (the mapper refuses the others with isosurfaces, as the
+   * reference does); cell scalars cross none. Shading reads the tets' gradients of the mesh
+   * given to SetMesh, which must outlive the renders.
+   */
+  void SetIsoSurfaces(const tv::iso::Model& model);
 
   /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
   vtkIdType Render(const Frame& frame);

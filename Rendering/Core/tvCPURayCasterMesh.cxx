@@ -147,6 +147,7 @@ bool CPURayCaster::SetMesh(vtkTetraMesh* mesh, std::string& error)
     ++this->TopologyBuilds;
     BuildTopology(I, mesh, center, b);
   }
+  I.Mesh = mesh; // the tets' gradients (shaded isosurfaces)
   I.Overlaps = mesh->HasOverlaps();
   I.MaxSteps = 4 * nt + 1000;
   I.PointScalars = mesh->HasPointScalars();

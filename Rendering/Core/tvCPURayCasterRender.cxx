@@ -83,11 +83,14 @@ bool TracePixel(
     const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     tmax = ((q[0] - p0[0]) * d[0] + (q[1] - p0[1]) * d[1] + (q[2] - p0[2]) * d[2]) / dd;
   }
-  if (fr.EmptySpaceSkipping)
+  const bool ok = fr.EmptySpaceSkipping
+    ? walker.TraceSkipping(p0, d, 0.0, tmax, fr.Mode, fr.Termination, fr.RGBA + 4 * pix)
+    : walker.Trace(p0, d, 0.0, tmax, fr.Mode, fr.Termination, nullptr, fr.RGBA + 4 * pix);
+  if (fr.SurfaceT)
   {
-    return walker.TraceSkipping(p0, d, 0.0, tmax, fr.Mode, fr.Termination, fr.RGBA + 4 * pix);
+    fr.SurfaceT[pix] = static_cast<float>(walker.OpaqueHit);
   }
-  return walker.Trace(p0, d, 0.0, tmax, fr.Mode, fr.Termination, nullptr, fr.RGBA + 4 * pix);
+  return ok;
 }
 
 // Run work on `threads` threads (<= 0: all cores) of vtkSMPTools' threaded backend.

@@ -65,6 +65,7 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   int mode, double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
+  this->OpaqueHit = -1.0;
   double tkeep = tmin; // clipping planes: segments before tkeep are cut (tvClipPlanes.h)
   if (C.Clip.Active() && !tv::clip::WalkRange(C.Clip, origin, dir, C.Overlaps, tmin, tmax, tkeep))
   {
@@ -78,6 +79,7 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   const double zkeep = (tkeep - this->Tc) * this->Len;
   const float stop = static_cast<float>(std::min(termination, 2.0));
   const bool blending = C.Blending();
+  const bool iso = !blending && C.Iso.Active(); // isosurfaces: composite only
   this->Acc = tv::blend::Accumulator();
   int hint = -2; // the TF interval of the last segment's end
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
@@ -96,6 +98,15 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
         // Another blend mode: every segment counts, no early termination.
         tv::blend::AccumulateSegment(*C.BlendTF, C.Blend, s0, s1, z1 - z0, this->Acc, this->Pieces);
         return false;
+      }
+      if (iso && tv::iso::CrossesAny(C.Iso, s0, s1))
+      {
+        const bool opaque = this->IntegrateWithSurfaces(cur, mode, s0, s1, z0, z1, rgba, hint);
+        return (opaque && !segs) || rgba[3] >= stop;
+      }
+      if (iso && C.Iso.SurfacesOnly)
+      {
+        return false; // no surface here, and no volume to draw
       }
       // The segment's integration and its compositing: the one call per segment.
       return cpu::IntegrateAndComposite(

@@ -17,6 +17,7 @@
 
 #include "tvCPURayCaster.h"
 #include "tvCPUSegmentIntegration.h"
+#include "tvIsoSurface.h"
 #include "tvWalk.h"
 
 #include "tvBlendModes.h"
@@ -65,6 +66,13 @@ struct CPURayCaster::Impl
   bool Blending() const { return this->BlendTF && this->Blend.Mode != tv::blend::Composite; }
   // Clipping planes (tvClipPlanes.h), in the rays' frame.
   tv::clip::Planes Clip;
+  // Isosurfaces (tvIsoSurface.h, composite only; tvCPUIsoSurface.cxx); shading reads the
+  // tets' gradients of Mesh (SetMesh's).
+  tv::iso::Model Iso;
+  const vtkTetraMesh* Mesh = nullptr;
+
+  /// Whether [lo, hi] holds an isovalue whose surface is visible (opacity > 0).
+  bool IsoVisibleIn(float lo, float hi) const;
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
 
@@ -128,6 +136,7 @@ struct RayWalker
   vtkIdType MaxSteps = 0;
   double Tc = 0.0, Len = 1.0; // ray parameter t = Tc + z / Len
   tv::walk::Chain Chain;
+  double OpaqueHit = -1.0;             // ray parameter of the first opaque isosurface, or -1
   tv::blend::Accumulator Acc;          // the blend mode's per-ray state
   std::vector<tv::LinearPiece> Pieces; // scratch of the blend integrals
 
@@ -249,6 +258,14 @@ struct RayWalker
         leaf(t, f, ids, e, zv, h);
       });
   }
+
+  /**
+   * The segment of tet `cur` from z0 (scalar s0) to z1 (s1) split at the isosurfaces it
+   * crosses (tv::iso::IntegrateWithSurfaces, tvCPUIsoSurface.cxx) and composited behind
+   * rgba. True when an opaque surface ends the ray there (OpaqueHit set).
+   */
+  bool IntegrateWithSurfaces(
+    vtkIdType cur, int mode, float s0, float s1, double z0, double z1, float rgba[4], int& hint);
 
   /// The frame of the ray origin + t dir; false for a degenerate one. [zmin, zmax]: [tmin, tmax].
   bool SetRay(const double origin[3], const double dir[3], double tmin, double tmax, double& zmin,

@@ -164,6 +164,19 @@ inline bool Crosses(double sf, double sb, double v)
   return (sf < v && sb >= v) || (sf > v && sb <= v);
 }
 
+/// Whether a segment from s_f to s_b crosses any isovalue of the model.
+inline bool CrossesAny(const Model& m, double sf, double sb)
+{
+  for (int k = 0; k < m.Count; ++k)
+  {
+    if (Crosses(sf, sb, m.Values[k]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /**
  * Integrate the segment (s_f, s_b, L) with the surfaces it crosses, front to
  * back, into the premultiplied `rgba`. `volume(s0, s1, l, piece)` integrates a

@@ -3,6 +3,7 @@
 
 #include "tvCPURayCaster.h"
 #include "tvCameraFrame.h"
+#include "tvIsoSurface.h"
 #include "tvOpenGLImageComposite.h"
 #include "tvPrintFields.h"
 #include "vtkTetraMesh.h"
@@ -20,6 +21,9 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkTetraCPURayCastMapper);
+
+static_assert(tv::iso::Mirrors<vtkTetraCPURayCastMapper>(),
+  "vtkTetraCPURayCastMapper::IsoSurfaceModes mirrors tv::iso::Modes (tvModes.h)");
 
 vtkTetraCPURayCastMapper::vtkTetraCPURayCastMapper()
   : Kernel(new tv::CPURayCaster)
@@ -78,6 +82,27 @@ double vtkTetraCPURayCastMapper::GetHostBytesPerTet() const
             : 0.0;
 }
 
+bool vtkTetraCPURayCastMapper::PrepareIsoSurfaces(vtkVolume* vol, int blendMode)
+{
+  this->LastIsoSurfaces = 0;
+  tv::iso::Model iso;
+  std::string error;
+  if (!tv::iso::FromProperty(vol->GetProperty(), this->IsoSurfaceMode, iso, error))
+  {
+    this->ReportError("Cannot draw the isosurfaces: " + error + ".");
+    return false;
+  }
+  if (iso.Active() && blendMode != tv::blend::Composite)
+  {
+    this->ReportError(std::string("Isosurfaces with the ") + tv::blend::ModeName(blendMode) +
+      " blend mode are unsupported (composite only, as in the reference).");
+    return false;
+  }
+  this->Kernel->SetIsoSurfaces(iso);
+  this->LastIsoSurfaces = iso.Count;
+  return true;
+}
+
 double vtkTetraCPURayCastMapper::ChooseSampleDistance(vtkRenderer* ren)
 {
   const double rate = ren->GetRenderWindow()->GetDesiredUpdateRate();
@@ -99,6 +124,7 @@ double vtkTetraCPURayCastMapper::ChooseSampleDistance(vtkRenderer* ren)
 void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->BrokenWalks = 0;
+  this->CapturedImage.clear(); // a frame that draws nothing leaves no image
   if (!ren || !vol || !ren->GetRenderWindow() || !this->PrepareInput(vol))
   {
     return;
@@ -123,6 +149,10 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   tv::blend::Params blend;
   this->GetBlendParams(vol, blend.Mode, blend.UnitDistance, blend.ScalarRange);
   this->Kernel->SetBlend(blend);
+  if (!this->PrepareIsoSurfaces(vol, blend.Mode))
+  {
+    return;
+  }
   int vw = 0, vh = 0, x0 = 0, y0 = 0;
   ren->GetTiledSizeAndOrigin(&vw, &vh, &x0, &y0);
   if (vw <= 0 || vh <= 0)
@@ -210,7 +240,8 @@ bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const
 void vtkTetraCPURayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  tv::PrintFields(os, indent, "NumberOfThreads", this->NumberOfThreads, "EarlyRayTermination",
+  tv::PrintFields(os, indent, "NumberOfThreads", this->NumberOfThreads, "IsoSurfaceMode",
+    this->IsoSurfaceMode, "LastIsoSurfaces", this->LastIsoSurfaces, "EarlyRayTermination",
     this->EarlyRayTermination, "ImageSampleDistance", this->ImageSampleDistance,
     "AutoAdjustSampleDistances", this->AutoAdjustSampleDistances, "InteractiveUpdateRate",
     this->InteractiveUpdateRate, "MinimumInteractiveSampleDistance",

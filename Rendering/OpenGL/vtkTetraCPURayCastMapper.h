@@ -19,6 +19,15 @@
  * vtkUnstructuredGridVolumeRayCastMapper uses, stretches an N-pixel image by N / (N - 1)
  * through a linear filter, and draws 8-bit colours).
  *
+ * Isosurfaces (SetIsoSurfaceMode WithVolume or Only; default Off, which ignores the property's
+ * isovalues, as VTK's mappers do outside their ISOSURFACE blend): the isovalues of the
+ * vtkVolumeProperty (GetIsoSurfaceValues, at most 8) are drawn as vtkTetraReferenceRenderer and
+ * vtkOpenGLCellProjectionMapper draw them (the one model of tvIsoSurface.h: every segment split
+ * at the isovalues it crosses, the surface's colour and opacity those of the transfer functions
+ * there, headlight-shaded with the tet's gradient when the property's Shade is on; an opaque
+ * surface ends the ray). With a blend mode other than composite they are unsupported, as in the
+ * reference: the frame draws nothing and says so.
+ *
  * Input validation, the mesh model, the transfer function and the integration mode are those
  * of vtkTetraGPUVolumeMapper (the same errors, reported once). PreIntegrated (a table of the
  * GPU mappers) is rendered as PartialPreIntegrated. GetGPUBytesPerTet() is 0.
@@ -98,6 +107,23 @@ public:
   vtkGetMacro(MaximumImageSampleDistance, double);
   ///@}
 
+  /// What to do with the property's isovalues (the values of tv::iso::Modes, tvModes.h).
+  enum IsoSurfaceModes
+  {
+    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
+    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
+    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
+  };
+
+  ///@{
+  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
+  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
+  vtkGetMacro(IsoSurfaceMode, int);
+  ///@}
+
+  /// Isosurfaces the last frame drew.
+  vtkGetMacro(LastIsoSurfaces, int);
+
   /// The image sample distance of the last frame, and whether it was an interactive one.
   vtkGetMacro(LastImageSampleDistance, double);
   vtkGetMacro(LastFrameInteractive, bool);
@@ -122,6 +148,8 @@ protected:
   ~vtkTetraCPURayCastMapper() override;
 
   int NumberOfThreads = 0;
+  int IsoSurfaceMode = IsoSurfacesOff;
+  int LastIsoSurfaces = 0;
   double EarlyRayTermination = 0.998;
   double ImageSampleDistance = 1.0;
   vtkTypeBool AutoAdjustSampleDistances = 1;
@@ -132,6 +160,8 @@ protected:
   bool LastFrameInteractive = false;
   double LastFullRayCastSeconds = 0.0; // the last still frame's ray casting (0: none yet)
 
+  // The isosurfaces of this frame into the kernel; false (error reported) when unsupported.
+  bool PrepareIsoSurfaces(vtkVolume* vol, int blendMode);
   // The image sample distance of this frame (interaction: see AutoAdjustSampleDistances).
   double ChooseSampleDistance(vtkRenderer* ren);
   vtkIdType BrokenWalks = 0;

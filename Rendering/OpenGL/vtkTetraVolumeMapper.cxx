@@ -156,6 +156,10 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
   }
+  if (auto* cpu = vtkTetraCPURayCastMapper::SafeDownCast(m))
+  {
+    cpu->SetIsoSurfaceMode(this->IsoSurfaceMode);
+  }
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
@@ -233,11 +237,6 @@ void vtkTetraVolumeMapper::DeclineCPU(const std::string& why, bool warn)
 
 std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid) const
 {
-  if (this->IsoSurfaceMode != tv::iso::Off)
-  {
-    return "isosurfaces were asked for (SetIsoSurfaceMode), which the CPU ray caster does not "
-           "draw";
-  }
   if (this->IntegrationMode == tv::integration::PreIntegrated)
   {
     return "pre-integration (the (s_f, s_b, l) table of Roettger et al. 2000) was asked for, "
@@ -571,7 +570,7 @@ void vtkTetraVolumeMapper::RenderBlendModeFallback(
   else if (this->IsoSurfaceMode != tv::iso::Off)
   {
     why = std::string("isosurfaces with the ") + mode +
-      " blend mode are unsupported (only cell projection draws isosurfaces, in composite)";
+      " blend mode are unsupported (isosurfaces are drawn in composite only)";
   }
   this->LastMethod = Auto;
   if (!why.empty())

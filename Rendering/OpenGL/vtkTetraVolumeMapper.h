@@ -46,9 +46,9 @@
  *      each candidate's second frame timed (wall clock, render and glFinish, after its
  *      one-time setup: mesh upload and shaders, or the caster's per-mesh data); the
  *      faster is kept for the next frames of that mesh (GetMeasuredMilliseconds).
- *    The CPU caster draws no isosurfaces and has no (s_f, s_b, l) pre-integration table, so
- *    with SetIsoSurfaceMode != 0 or SetIntegrationMode(PreIntegrated) Auto keeps the GPU
- *    methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
+ *    The CPU caster draws the isosurfaces (SetIsoSurfaceMode, forwarded to it) and has no
+ *    (s_f, s_b, l) pre-integration table, so with SetIntegrationMode(PreIntegrated) Auto
+ *    keeps the GPU methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
  *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take
  * the caster on a software GL is logged once and kept (GetLastCPUDeclinedReason).
  * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto

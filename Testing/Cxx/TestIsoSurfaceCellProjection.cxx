@@ -7,6 +7,7 @@
 #include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
 #include "tvIsoSurface.h"
+#include "tvIsoTestUtils.h"
 #include "tvReferenceTestUtils.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkTetraVolumeMapper.h"
@@ -35,34 +36,8 @@ Image ReferenceImage(vtkUnstructuredGrid* grid, const std::string& array, vtkVol
   return tvtest::Reference(grid, array, false, p, cam, Size, Size, mode, depth);
 }
 
-void Shade(vtkVolumeProperty* p)
-{
-  p->ShadeOn();
-  p->SetAmbient(0.3);
-  p->SetDiffuse(0.6);
-  p->SetSpecular(0.2);
-  p->SetSpecularPower(20.0);
-}
-
-// The scene's property with a translucent (opacity 0.35) and an opaque (opacity 1) surface
-// at 35% and 65% of the scalar range; the opacity nodes there shape the volume too.
-vtkSmartPointer<vtkVolumeProperty> IsoProperty(const tv::Scene& s, const double range[2])
-{
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  p->DeepCopy(s.Property);
-  vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->DeepCopy(s.Property->GetScalarOpacity(0));
-  const double v1 = range[0] + 0.35 * (range[1] - range[0]);
-  const double v2 = range[0] + 0.65 * (range[1] - range[0]);
-  pwf->AddPoint(v1, 0.35);
-  pwf->AddPoint(v2, 1.0);
-  p->SetScalarOpacity(pwf);
-  p->GetIsoSurfaceValues()->SetNumberOfContours(0);
-  p->GetIsoSurfaceValues()->SetValue(0, v1);
-  p->GetIsoSurfaceValues()->SetValue(1, v2);
-  Shade(p);
-  return p;
-}
+using tvtest::IsoProperty;
+using tvtest::IsoShade;
 
 struct Bound
 {
@@ -155,7 +130,7 @@ struct DepthScene
     const double c[3] = { 0.9, 0.6, 0.3 };
     this->Property = tvtest::ConstantProperty(0.75, c, 1.0, 5.0);
     this->Property->GetIsoSurfaceValues()->SetValue(0, 0.6);
-    Shade(this->Property);
+    IsoShade(this->Property);
     this->Mapper->SetInputData(this->Grid);
     this->Mapper->SetIsoSurfaceMode(vtkOpenGLCellProjectionMapper::IsoSurfacesWithVolume);
     this->Mapper->CaptureFloatImageOn();
@@ -251,7 +226,7 @@ TEST(IsoSurfaceCellProjection, OnlyTheSurfacesAndOffIsThePlainVolume)
   auto p = tvtest::ConstantProperty(0.75, c, 0.5, 1.0);
   p->GetIsoSurfaceValues()->SetValue(0, 0.6);
   p->GetIsoSurfaceValues()->SetValue(1, 0.9);
-  Shade(p);
+  IsoShade(p);
   s.V->Volume->SetProperty(p);
   vtkCamera* cam = s.V->Renderer->GetActiveCamera();
   auto run = [&](int mode)
@@ -308,6 +283,7 @@ TEST(IsoSurfaceCellProjection, VolumeMapperFallsBackToCellProjection)
   vtkNew<vtkTetraVolumeMapper> m;
   m->SetInputData(grid);
   m->CaptureFloatImageOn();
+  m->SetAllowSoftwareGL(true); // the GPU methods' rules (a software GL takes the CPU caster)
   vtkNew<tv::ErrorCapture> warnings;
   warnings->Watch(m);
   tvtest::Viewer v(m, p);

@@ -324,13 +324,13 @@ TEST(TetraVolumeMapper, WhatTheCPUCasterCannotDrawStaysOnTheGPU)
     GTEST_SKIP() << "not a software GL: " << m->GetLastGLRenderer();
   }
   ASSERT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CPURayCast);
-  // Isosurfaces: cell projection draws them.
+  // Isosurfaces: the CPU caster draws them too, so it stays.
   m->SetIsoSurfaceMode(1);
   v.Render(s.Pose(0));
-  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
-  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::IsoSurfaces);
-  EXPECT_NE(m->GetLastCPUDeclinedReason().find("isosurfaces"), std::string::npos)
-    << m->GetLastCPUDeclinedReason();
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CPURayCast);
+  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::SoftwareGL);
+  EXPECT_EQ(m->GetCPURayCastMapper()->GetLastIsoSurfaces(), 1);
+  EXPECT_TRUE(m->GetLastCPUDeclinedReason().empty()) << m->GetLastCPUDeclinedReason();
   // Pre-integration ((s_f, s_b, l) table): the GPU ray caster has it.
   m->SetIsoSurfaceMode(0);
   m->SetIntegrationMode(vtkTetraGPUVolumeMapper::PreIntegrated);

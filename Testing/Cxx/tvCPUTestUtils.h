@@ -5,6 +5,7 @@
 #define tvCPUTestUtils_h
 
 #include "tvCPURayCaster.h"
+#include "tvIsoSurface.h"
 #include "tvScenes.h"
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
@@ -35,6 +36,8 @@ struct KernelOptions
   const float* Depth = nullptr;
   int BlendMode = 0; // tv::blend::Mode
   bool EmptySpaceSkipping = true;
+  int IsoMode = tv::iso::Off; // the property's isovalues (tv::iso::Modes)
+  float* SurfaceT = nullptr;  // out: the first opaque isosurface per pixel (Frame::SurfaceT)
 };
 
 // Render with the kernel; false on a setup failure.
@@ -59,6 +62,13 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
   blend.ScalarRange[0] = mesh->GetScalarRange()[0];
   blend.ScalarRange[1] = mesh->GetScalarRange()[1];
   rc.SetBlend(blend);
+  tv::iso::Model iso;
+  if (!tv::iso::FromProperty(prop, opt.IsoMode, iso, err))
+  {
+    ADD_FAILURE() << err;
+    return false;
+  }
+  rc.SetIsoSurfaces(iso);
   vtkNew<vtkMatrix4x4> fwd, inv;
   fwd->DeepCopy(cam->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
   vtkMatrix4x4::Invert(fwd, inv);
@@ -81,15 +91,17 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
   f.Threads = opt.Threads;
   f.WindowDepth = opt.Depth;
   f.EmptySpaceSkipping = opt.EmptySpaceSkipping;
+  f.SurfaceT = opt.SurfaceT;
   EXPECT_EQ(rc.Render(f), 0) << "broken walks";
   return true;
 }
 
 inline bool RenderReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
-  int h, std::vector<float>& out, int blendMode = 0)
+  int h, std::vector<float>& out, int blendMode = 0, int isoMode = tv::iso::Off)
 {
   vtkNew<vtkTetraReferenceRenderer> ref;
   ref->SetBlendMode(blendMode);
+  ref->SetIsoSurfaceMode(isoMode);
   ref->SetMesh(mesh);
   ref->SetProperty(prop);
   ref->SetCamera(cam);
