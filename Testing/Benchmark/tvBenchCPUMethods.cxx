@@ -51,10 +51,13 @@ public:
     return this->Mapper->SupportsBlendMode(mode);
   }
 
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
     this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
     this->Mapper->SetNumberOfThreads(BenchThreads());
     this->Mapper->CaptureFloatImageOn();

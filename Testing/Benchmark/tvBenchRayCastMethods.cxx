@@ -70,6 +70,13 @@ public:
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
 
+  bool SupportsIsoSurfaces(std::string& reason) const override
+  {
+    // vtkTetraVolumeMapper draws them with the CPU ray caster or cell projection.
+    reason = "the GPU ray caster draws no isosurfaces";
+    return this->Automatic;
+  }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
@@ -79,6 +86,7 @@ public:
       m = this->Auto;
       this->Auto->SetIntegrationMode(this->Mode);
       this->Auto->SetIntegrationTolerance(this->Tolerance);
+      this->Auto->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
       this->Auto->GetCPURayCastMapper()->SetNumberOfThreads(BenchThreads());
     }
     else

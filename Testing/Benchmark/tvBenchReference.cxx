@@ -9,6 +9,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -91,6 +92,19 @@ std::string TFText(vtkVolumeProperty* prop)
     {
       s += Num(x) + ",";
     }
+  }
+  return s;
+}
+
+// The isovalues and the shading coefficients of the scene's property (reference cache key).
+static std::string IsoText(const Scene& scene)
+{
+  vtkVolumeProperty* p = scene.Property;
+  std::string s = ";shade" + std::to_string(p->GetShade()) + "," + Num(p->GetAmbient()) + "," +
+    Num(p->GetDiffuse()) + "," + Num(p->GetSpecular()) + "," + Num(p->GetSpecularPower()) + ";";
+  for (int k = 0; k < p->GetIsoSurfaceValues()->GetNumberOfContours(); ++k)
+  {
+    s += Num(p->GetIsoSurfaceValues()->GetValue(k)) + ",";
   }
   return s;
 }
@@ -186,7 +200,9 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
   Hasher hs;
   hs.Text(std::string(CacheVersion) + "|" + scene.Name + "|" + scene.Array + "|" +
     (scene.CellScalars ? "cell" : "point") + "|" + std::to_string(w) + "x" + std::to_string(h) +
-    (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()));
+    (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()) +
+    (scene.IsoSurfaceMode != 0 ? "|iso" + std::to_string(scene.IsoSurfaceMode) + IsoText(scene)
+                               : std::string()));
   for (const auto& p : scene.ClipPlanes)
   {
     char b[200];
@@ -260,6 +276,7 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h, Re
   r->SetCamera(cam);
   r->SetSize(w, h);
   r->SetBlendMode(scene.BlendMode);
+  r->SetIsoSurfaceMode(scene.IsoSurfaceMode);
   r->SetClippingPlanes(MakeClipPlanes(scene));
   const double rss0 = ResidentBytes();
   for (int k = 0; k < 2; ++k)
@@ -315,6 +332,7 @@ public:
     return tv::blend::IsSupported(mode);
   }
   bool SupportsClipPlanes(std::string&) const override { return true; }
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
   {

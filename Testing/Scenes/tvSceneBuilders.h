@@ -29,6 +29,10 @@ bool BuildLoxPostTF255(Scene&, std::string&);
 bool BuildBluntFinMIP(Scene&, std::string&);
 bool BuildLoxPostMIP(Scene&, std::string&);
 bool BuildTorusClip(Scene&, std::string&);
+bool BuildBluntFinIso(Scene&, std::string&);
+/// Frame the built scene (FrameScene) and give it the TF recipe's property when it has none.
+bool EnsureRecipeProperty(Scene& s, std::string& error);
+bool BuildTorusIso(Scene&, std::string&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

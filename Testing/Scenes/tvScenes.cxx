@@ -70,6 +70,10 @@ const Entry Table[] = {
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
   { "torus-clip", BuildTorusClip, Extra,
     "torus cut by two clipping planes (rays start inside the tube)" },
+  { "bluntfin-iso", BuildBluntFinIso, Extra,
+    "bluntfin with a translucent and an opaque shaded isosurface in the volume" },
+  { "torus-iso", BuildTorusIso, Extra,
+    "torus with a translucent and an opaque shaded isosurface in the volume" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -350,6 +354,26 @@ void RecipeRange(vtkDataArray* a, double r[2])
   }
 }
 
+bool EnsureRecipeProperty(Scene& s, std::string& error)
+{
+  FrameScene(s);
+  if (s.Property)
+  {
+    return true;
+  }
+  vtkDataArray* a = s.CellScalars ? s.Grid->GetCellData()->GetArray(s.Array.c_str())
+                                  : s.Grid->GetPointData()->GetArray(s.Array.c_str());
+  if (!a)
+  {
+    error = "scene " + s.Name + " has no array " + s.Array;
+    return false;
+  }
+  double r[2];
+  RecipeRange(a, r);
+  s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
+  return true;
+}
+
 void FrameScene(Scene& s)
 {
   double b[6];
@@ -494,21 +518,7 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
       {
         s.Array = "scalar";
       }
-      FrameScene(s);
-      if (!s.Property)
-      {
-        double r[2];
-        vtkDataArray* a = s.CellScalars ? s.Grid->GetCellData()->GetArray(s.Array.c_str())
-                                        : s.Grid->GetPointData()->GetArray(s.Array.c_str());
-        if (!a)
-        {
-          error = "scene " + name + " has no array " + s.Array;
-          return false;
-        }
-        RecipeRange(a, r);
-        s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
-      }
-      return true;
+      return EnsureRecipeProperty(s, error);
     }
   }
   error = "unknown scene '" + name + "'";
