@@ -4,7 +4,11 @@
  * @brief  A small bounding-volume hierarchy over axis-aligned boxes (GL-free).
  *
  * Binary tree built top-down by median split of the box centres along the
- * longest axis of their bounds (leaves of at most 4 items), stored as a flat
+ * longest axis of their bounds (leaves of at most 4 items), or, with `sah`, at the
+ * cheapest of 16 bins per axis by the surface area heuristic (MacDonald & Booth, "Heuristics
+ * for ray tracing using space subdivision", The Visual Computer 6(3), 1990; binned as in
+ * Wald, "On fast construction of SAH-based bounding volume hierarchies", IEEE RT 2007),
+ * whose ray queries visit fewer nodes and items. Stored as a flat
  * array with the two children of a node next to each other. Two queries: a
  * ray query that visits the leaves whose (padded) box overlaps the current
  * parameter interval, nearest boxes first, and a point query. The item test
@@ -31,9 +35,13 @@ public:
     int32_t Start, Count;
   };
 
-  /// boxes: 6 doubles per item (xmin, ymin, zmin, xmax, ymax, zmax); pad grows each box.
-  void Build(const std::vector<double>& boxes, double pad)
+  /**
+   * boxes: 6 doubles per item (xmin, ymin, zmin, xmax, ymax, zmax); pad grows each box;
+   * sah: split by the surface area heuristic (else at the median).
+   */
+  void Build(const std::vector<double>& boxes, double pad, bool sah = false)
   {
+    this->SAH = sah;
     const int64_t n = static_cast<int64_t>(boxes.size() / 6);
     this->Nodes.clear();
     this->Items.resize(n);
@@ -235,15 +243,19 @@ private:
         axis = k;
       }
     }
-    const int64_t half = count / 2;
+    int64_t half = this->SAH ? this->SAHSplit(start, count, cmin, cmax) : 0;
     auto first = this->Items.begin() + start;
-    std::nth_element(first, first + half, first + count,
-      [&B, axis](int64_t a, int64_t b)
-      {
-        const double ca = B[6 * a + axis] + B[6 * a + axis + 3];
-        const double cb = B[6 * b + axis] + B[6 * b + axis + 3];
-        return ca < cb || (ca == cb && a < b);
-      });
+    if (half <= 0 || half >= count)
+    {
+      half = count / 2;
+      std::nth_element(first, first + half, first + count,
+        [&B, axis](int64_t a, int64_t b)
+        {
+          const double ca = B[6 * a + axis] + B[6 * a + axis + 3];
+          const double cb = B[6 * b + axis] + B[6 * b + axis + 3];
+          return ca < cb || (ca == cb && a < b);
+        });
+    }
     nd.Child = static_cast<int32_t>(this->Nodes.size());
     this->Nodes[node] = nd;
     this->Nodes.push_back(Node{});
@@ -252,8 +264,111 @@ private:
     this->Split(nd.Child + 1, start + half, count - half);
   }
 
+  // Half the surface area of a box (lo, hi).
+  static double Area(const double lo[3], const double hi[3])
+  {
+    const double d[3] = { hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] };
+    return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
+  }
+
+  /**
+   * Partition Items[start, start + count) at the cheapest SAH plane of 16 centre bins per
+   * axis (cmin, cmax: the centres' bounds); returns the size of the first part, 0 when no
+   * plane splits them.
+   */
+  int64_t SAHSplit(int64_t start, int64_t count, const double cmin[3], const double cmax[3])
+  {
+    constexpr int Bins = 16;
+    const std::vector<double>& B = *this->Boxes;
+    double bestCost = 1e300;
+    int bestAxis = -1, bestPlane = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double extent = cmax[k] - cmin[k];
+      if (!(extent > 0.0))
+      {
+        continue;
+      }
+      const double scale = Bins / extent;
+      int64_t n[Bins] = {};
+      double lo[Bins][3], hi[Bins][3];
+      for (int b = 0; b < Bins; ++b)
+      {
+        std::fill(lo[b], lo[b] + 3, 1e300);
+        std::fill(hi[b], hi[b] + 3, -1e300);
+      }
+      for (int64_t i = start; i < start + count; ++i)
+      {
+        const double* bx = &B[6 * this->Items[i]];
+        const int b = Bin(0.5 * (bx[k] + bx[k + 3]), cmin[k], scale, Bins);
+        ++n[b];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[b][a] = std::min(lo[b][a], bx[a]);
+          hi[b][a] = std::max(hi[b][a], bx[a + 3]);
+        }
+      }
+      // Cost of the plane after bin p: n_left * area_left + n_right * area_right.
+      double rightCost[Bins] = {};
+      double rlo[3] = { 1e300, 1e300, 1e300 }, rhi[3] = { -1e300, -1e300, -1e300 };
+      int64_t rn = 0;
+      for (int b = Bins - 1; b > 0; --b)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          rlo[a] = std::min(rlo[a], lo[b][a]);
+          rhi[a] = std::max(rhi[a], hi[b][a]);
+        }
+        rn += n[b];
+        rightCost[b] = rn > 0 ? rn * Area(rlo, rhi) : 0.0;
+      }
+      double llo[3] = { 1e300, 1e300, 1e300 }, lhi[3] = { -1e300, -1e300, -1e300 };
+      int64_t ln = 0;
+      for (int b = 0; b + 1 < Bins; ++b)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          llo[a] = std::min(llo[a], lo[b][a]);
+          lhi[a] = std::max(lhi[a], hi[b][a]);
+        }
+        ln += n[b];
+        if (ln == 0 || ln == count)
+        {
+          continue;
+        }
+        const double cost = ln * Area(llo, lhi) + rightCost[b + 1];
+        if (cost < bestCost)
+        {
+          bestCost = cost;
+          bestAxis = k;
+          bestPlane = b;
+        }
+      }
+    }
+    if (bestAxis < 0)
+    {
+      return 0;
+    }
+    const double scale = Bins / (cmax[bestAxis] - cmin[bestAxis]);
+    auto first = this->Items.begin() + start;
+    auto mid = std::stable_partition(first, first + count,
+      [&](int64_t item)
+      {
+        const double* bx = &B[6 * item];
+        return Bin(0.5 * (bx[bestAxis] + bx[bestAxis + 3]), cmin[bestAxis], scale, Bins) <=
+          bestPlane;
+      });
+    return static_cast<int64_t>(mid - first);
+  }
+
+  static int Bin(double c, double lo, double scale, int bins)
+  {
+    return std::min(std::max(static_cast<int>((c - lo) * scale), 0), bins - 1);
+  }
+
   const std::vector<double>* Boxes = nullptr;
   double Pad = 0.0;
+  bool SAH = false;
 
 public:
   std::vector<Node> Nodes;

@@ -116,8 +116,8 @@ void CPURayCaster::Impl::BuildFaceTree(const std::vector<int64_t>& faces, tv::BV
     VertexBox(*this, faces[i] >> 2, vtkTetraMesh::FaceVertex[f], 3, &boxes[6 * i]);
   }
   tree = tv::BVH();
-  tree.Build(boxes, 1e-6 * this->Diag);
-  tree.Nodes.shrink_to_fit(); // Build reserves a node per item; about 2/3 are used
+  tree.Build(boxes, 1e-6 * this->Diag, true); // SAH: the entry and re-entry queries
+  tree.Nodes.shrink_to_fit();                 // Build reserves a node per item; about 2/3 are used
 }
 
 bool CPURayCaster::SetMesh(vtkTetraMesh* mesh, std::string& error)
