@@ -29,7 +29,12 @@
  *   is walked through and not integrated (a conservative 256-bin occupancy of the TF); runs
  *   of at least 64 transparent tets are jumped where they hold at least two tets per face
  *   around them, the walk re-entering the visible tets through a BVH of those faces
- *   (tvCPUEmptySpace.cxx).
+ *   (tvCPUEmptySpace.cxx). The boundary-face BVHs are split by the surface area heuristic.
+ * - Isosurfaces (SetIsoSurfaces, tvIsoSurface.h's model, tvCPUIsoSurface.cxx): a segment that
+ *   crosses an isovalue is split there by tv::iso::IntegrateWithSurfaces, the volume pieces
+ *   integrated in float as above; an opaque surface ends the ray (Frame::SurfaceT). Segments
+ *   that cross none take the plain path; empty-space skipping keeps every tet whose range holds
+ *   a visible isovalue.
  * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
  *   1 - Termination = 0.002 < 1/255 per channel).
  * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
