@@ -237,6 +237,11 @@ void vtkTetraVolumeMapper::DeclineCPU(const std::string& why, bool warn)
 
 std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid) const
 {
+  if (this->IsoSurfaceMode != tv::iso::Off && this->BlendMode != tv::blend::Composite)
+  {
+    return std::string("isosurfaces with the ") + tv::blend::ModeName(this->BlendMode) +
+      " blend mode were asked for, which no method draws (composite only)";
+  }
   if (this->IntegrationMode == tv::integration::PreIntegrated)
   {
     return "pre-integration (the (s_f, s_b, l) table of Roettger et al. 2000) was asked for, "

@@ -5,6 +5,7 @@
 // keeps the GPU methods there), what the caster cannot draw kept on the GPU methods, and the
 // first-frame timing of the GPU method against the CPU caster.
 // The GPU-method tests set AllowSoftwareGL, so that they test the GPU rules on llvmpipe too.
+#include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
@@ -29,6 +30,7 @@
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
 #include <gtest/gtest.h>
@@ -331,6 +333,21 @@ TEST(TetraVolumeMapper, WhatTheCPUCasterCannotDrawStaysOnTheGPU)
   EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::SoftwareGL);
   EXPECT_EQ(m->GetCPURayCastMapper()->GetLastIsoSurfaces(), 1);
   EXPECT_TRUE(m->GetLastCPUDeclinedReason().empty()) << m->GetLastCPUDeclinedReason();
+  // With another blend mode no method draws them: declined, nothing drawn, and the caster is
+  // taken again once the blend is composite.
+  m->SetBlendMode(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  {
+    vtkNew<tv::ErrorCapture> errors;
+    errors->Watch(m);
+    v.Render(s.Pose(0));
+    EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::Auto) << "nothing drawn";
+    EXPECT_TRUE(errors->ErrorContains("unsupported")) << errors->AllErrors();
+  }
+  EXPECT_NE(m->GetLastCPUDeclinedReason().find("isosurfaces with the maximum"), std::string::npos)
+    << m->GetLastCPUDeclinedReason();
+  m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  v.Render(s.Pose(0));
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CPURayCast);
   // Pre-integration ((s_f, s_b, l) table): the GPU ray caster has it.
   m->SetIsoSurfaceMode(0);
   m->SetIntegrationMode(vtkTetraGPUVolumeMapper::PreIntegrated);
