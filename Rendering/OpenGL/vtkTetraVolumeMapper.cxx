@@ -156,6 +156,10 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
   }
+  if (auto* cpu = vtkTetraCPURayCastMapper::SafeDownCast(m))
+  {
+    cpu->SetIsoSurfaceMode(this->IsoSurfaceMode);
+  }
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
@@ -233,10 +237,10 @@ void vtkTetraVolumeMapper::DeclineCPU(const std::string& why, bool warn)
 
 std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid) const
 {
-  if (this->IsoSurfaceMode != tv::iso::Off)
+  if (this->IsoSurfaceMode != tv::iso::Off && this->BlendMode != tv::blend::Composite)
   {
-    return "isosurfaces were asked for (SetIsoSurfaceMode), which the CPU ray caster does not "
-           "draw";
+    return std::string("isosurfaces with the ") + tv::blend::ModeName(this->BlendMode) +
+      " blend mode were asked for, which no method draws (composite only)";
   }
   if (this->IntegrationMode == tv::integration::PreIntegrated)
   {

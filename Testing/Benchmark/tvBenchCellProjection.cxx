@@ -68,11 +68,14 @@ public:
     return this->Mapper->SupportsBlendMode(mode);
   }
 
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
     this->Mapper->SetBlendMode(ctx.Scene->BlendMode);
+    this->Mapper->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
     this->Mapper->CaptureFloatImageOn();
     AddSceneVolume(ctx, this->Mapper.Get(), ctx.Scene->Grid, this->Volume);
     error.clear();
