@@ -2,6 +2,7 @@
 #include "tvCellProjectionResources.h"
 
 #include "tvOpenGLClipPlanes.h"
+#include "tvOpenGLIsoSurface.h"
 #include "tvOpenGLQuad.h"
 
 #include "tvCellProjectionDepthFS.h"
@@ -60,29 +61,6 @@ bool AllocateTarget(
   t->SetMinificationFilter(vtkTextureObject::Nearest);
   t->SetMagnificationFilter(vtkTextureObject::Nearest);
   return t->Allocate2D(size[0], size[1], components, VTK_FLOAT);
-}
-
-// The isosurfaces' uniforms (tvIsoSurfaceFS.glsl).
-void SetIsoSurfaceUniforms(vtkShaderProgram* program, const tv::iso::Model& m)
-{
-  float values[tv::iso::MaxSurfaces] = {};
-  float colors[tv::iso::MaxSurfaces][4] = {};
-  for (int k = 0; k < m.Count; ++k)
-  {
-    values[k] = static_cast<float>(m.Values[k]);
-    for (int c = 0; c < 4; ++c)
-    {
-      colors[k][c] = static_cast<float>(m.Colors[k][c]);
-    }
-  }
-  const float light[4] = { static_cast<float>(m.Ambient), static_cast<float>(m.Diffuse),
-    static_cast<float>(m.Specular), static_cast<float>(m.SpecularPower) };
-  program->SetUniformi("tvNumIso", m.Count);
-  program->SetUniform1fv("tvIsoValues", tv::iso::MaxSurfaces, values);
-  program->SetUniform4fv("tvIsoColors", tv::iso::MaxSurfaces, colors);
-  program->SetUniformi("tvIsoOnly", m.SurfacesOnly ? 1 : 0);
-  program->SetUniformi("tvIsoShade", m.Shade ? 1 : 0);
-  program->SetUniform4f("tvIsoLight", light);
 }
 }
 
@@ -196,7 +174,7 @@ bool tvCellProjectionResources::Project(
   tvOpenGLClipPlanes::SetUniforms(program, frame.Clip);
   if (iso)
   {
-    SetIsoSurfaceUniforms(program, frame.Iso);
+    tv::SetIsoSurfaceUniforms(program, frame.Iso);
   }
 
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -245,16 +223,8 @@ bool tvCellProjectionResources::WriteIsoDepth(
   vtkOpenGLState* state = window->GetState();
   vtkOpenGLState::ScopedglColorMask savedColorMask(state);
   vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(state);
-  state->vtkglViewport(frame.Origin[0], frame.Origin[1], frame.Size[0], frame.Size[1]);
-  state->vtkglDisable(GL_BLEND);
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthFunc(GL_LESS);
-  state->vtkglDepthMask(GL_TRUE);
-  state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-  this->IsoDepth->Activate();
-  this->DepthQuad->Program->SetUniformi("tvIsoDepth", this->IsoDepth->GetTextureUnit());
-  this->DepthQuad->Render();
-  this->IsoDepth->Deactivate();
+  tv::DrawDepthQuad(
+    window, this->DepthQuad.get(), this->IsoDepth, "tvIsoDepth", frame.Origin, frame.Size);
   return true;
 }
 
