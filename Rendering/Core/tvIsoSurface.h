@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file   tvIsoSurface.h
- * @brief  The isosurface model shared by vtkTetraReferenceRenderer and the cell projection
- *         (GL-free, private).
+ * @brief  The isosurface model shared by vtkTetraReferenceRenderer, the cell projection and
+ *         the GPU ray caster (GL-free, private).
  *
  * Isovalues are the VTK user's: vtkVolumeProperty::GetIsoSurfaceValues() (a
  * vtkContourValues), at most MaxSurfaces of them. As in VTK's own volume
  * mappers they are used only when the renderer is asked to (a new
  * vtkVolumeProperty already holds one isovalue, 0, which a plain volume must
- * ignore): the IsoSurfaceMode of vtkOpenGLCellProjectionMapper and
- * vtkTetraReferenceRenderer, WithVolume (the surfaces and the volume) or Only
+ * ignore): the IsoSurfaceMode of vtkOpenGLCellProjectionMapper,
+ * vtkOpenGLTetraRayCastMapper and vtkTetraReferenceRenderer, WithVolume (the surfaces and the volume) or Only
  * (the surfaces alone, like vtkVolumeMapper's ISOSURFACE blend mode, which
  * vtkUnstructuredGridVolumeMapper lacks). Each isovalue v is a surface:
  *

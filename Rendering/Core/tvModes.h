@@ -106,7 +106,9 @@ enum Status : int
   Done = 0,      ///< finished: opaque, at the far plane or an opaque surface, or out of layers
   LeftMesh = 1,  ///< left the mesh through the boundary: the peel looks for a re-entry
   StepBound = 2, ///< hit the step bound (counted by the mapper, which falls back)
-  Lost = 3       ///< found no face to leave a (flat) tet through (counted with StepBound)
+  Lost = 3,      ///< found no face to leave a (flat) tet through (counted with StepBound)
+  Surface = 4    ///< finished at an opaque isosurface (t_exit is the surface's, and the state
+                 ///< keeps its window depth for the depth pass)
 };
 } // namespace walk
 
@@ -139,6 +141,7 @@ inline std::string GLSLDefines()
     { "TV_WALK_LEFT_MESH", walk::LeftMesh },
     { "TV_WALK_STEP_BOUND", walk::StepBound },
     { "TV_WALK_LOST", walk::Lost },
+    { "TV_WALK_SURFACE", walk::Surface },
   };
   std::string s;
   for (const Define& d : defines)

@@ -3,6 +3,8 @@
 
 #include "tvBoundaryBVH.h"
 #include "tvOpenGLClipPlanes.h"
+#include "tvOpenGLIsoSurface.h"
+#include "tvOpenGLQuad.h"
 #include "tvScopedVolumeGLState.h"
 #include "vtkTetraMesh.h"
 
@@ -74,7 +76,7 @@ bool tvRayCastPasses::Prepare(const tvRayCastFrame& frame, std::string& error)
       std::to_string(frame.Height) + ")";
     return false;
   }
-  return this->Programs.Ready(frame.Window, error, frame.Blend.Mode);
+  return this->Programs.Ready(frame.Window, error, frame.Blend.Mode, frame.Surfaces());
 }
 
 namespace
@@ -173,8 +175,18 @@ bool tvRayCastPasses::Render(const tvRayCastFrame& frame, Result& result, std::s
   this->LastColor = in;
   glDisable(GL_DEPTH_CLAMP);
   state->PopFramebufferBindings();
-  return this->Composite.Blend(
-    window, this->Targets.Color[in], frame.Origin, frame.Viewport, error);
+  if (!this->Composite.Blend(window, this->Targets.Color[in], frame.Origin, frame.Viewport, error))
+  {
+    return false;
+  }
+  if (frame.Surfaces())
+  {
+    // The opaque surfaces' depth (the walk's state, tvRayCastDepthFS) into the window.
+    window->GetShaderCache()->ReadyShaderProgram(this->Programs.Depth->Program);
+    tv::DrawDepthQuad(window, this->Programs.Depth.get(), this->Targets.State[in], "tvStateIn",
+      frame.Origin, frame.Viewport);
+  }
+  return true;
 }
 
 bool tvRayCastPasses::DrawBoundaryFaces(const tvRayCastFrame& frame, bool peel, int stateIn)
@@ -248,6 +260,10 @@ void tvRayCastPasses::WalkLayer(const tvRayCastFrame& frame, int in, int out)
   prog->SetUniform2f("tvDepthScale", depthScale);
   this->SetRayUniforms(prog, frame);
   tvOpenGLClipPlanes::SetUniforms(prog, frame.Clip);
+  if (frame.Surfaces())
+  {
+    tv::SetIsoSurfaceUniforms(prog, frame.Iso);
+  }
   this->Programs.Walk->Render();
   UnbindTextures(inputs, 9);
   this->Tables.Unbind();

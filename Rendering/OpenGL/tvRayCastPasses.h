@@ -14,7 +14,8 @@
  *   a walk and a peel pass (or one walk pass that re-enters from the BVH), the blend modes'
  *   resolve, the count of the rays past the step bound (and, for the one-pass walk, the most
  *   layers of a ray, by bisection on occlusion-query counts), then the float image blended
- *   over the window (tvOpenGLImageComposite);
+ *   over the window (tvOpenGLImageComposite) and, with isosurfaces, the depth of the opaque
+ *   ones written into the window's depth buffer;
  * - Read: the last frame's colour or statistics target back on the host.
  * The float targets are tvRayCastTargets, the programs tvRayCastPrograms.
  */
@@ -24,6 +25,7 @@
 #include "tvBlendModes.h"
 #include "tvCameraFrame.h"
 #include "tvClipPlanes.h"
+#include "tvIsoSurface.h"
 #include "tvOpenGLBufferTexture.h"
 #include "tvOpenGLImageComposite.h"
 #include "tvOpenGLIntegrationTables.h"
@@ -51,6 +53,7 @@ struct tvRayCastFrame
   tvCameraFrame Camera; // in the mesh's shifted frame (Mesh.GetShift())
   tv::blend::Params Blend;
   tv::clip::Planes Clip; // in the same frame
+  tv::iso::Model Iso;    // isosurfaces (inactive: none; composite only)
   int IntegrationMode = 0;
   bool PointScalars = true;
   bool Overlaps = false;
@@ -64,6 +67,7 @@ struct tvRayCastFrame
   int Origin[2] = { 0, 0 };  // the renderer's viewport in the window
   int Viewport[2] = { 0, 0 };
   bool Blending() const { return this->Blend.Mode != tv::blend::Composite; }
+  bool Surfaces() const { return this->Iso.Active() && !this->Blending(); }
 };
 
 class tvRayCastPasses

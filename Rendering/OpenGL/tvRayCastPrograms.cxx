@@ -10,6 +10,7 @@
 #include "tvBlendModeFunctions.h"
 #include "tvBlendModes.h"
 #include "tvIntegration.h"
+#include "tvIsoSurfaceFS.h"
 #include "tvMesh.h"
 #include "tvOpenGLClipPlanes.h"
 #include "tvOpenGLIntegrationTables.h"
@@ -17,6 +18,7 @@
 #include "tvRayCastBVH.h"
 #include "tvRayCastCommon.h"
 #include "tvRayCastCountFS.h"
+#include "tvRayCastDepthFS.h"
 #include "tvRayCastEntryFS.h"
 #include "tvRayCastEntryVS.h"
 #include "tvRayCastResolveFS.h"
@@ -34,7 +36,7 @@ std::string BlendModeGLSL(int blendMode)
   return "#define TV_BLEND_MODE " + std::to_string(blendMode) + "\n" + tvBlendModeFunctions;
 }
 
-std::string Compose(const char* main, int blendMode = 0)
+std::string Compose(const char* main, int blendMode = 0, bool iso = false)
 {
   // The defines of tvModes.h and the shared mesh and integration GLSL, with the tables of the
   // PreIntegrated and PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the
@@ -44,14 +46,15 @@ std::string Compose(const char* main, int blendMode = 0)
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
   vtkShaderProgram::Substitute(s, "//TV::BVH", tvRayCastBVH);
   vtkShaderProgram::Substitute(s, "//TV::BlendModes", BlendModeGLSL(blendMode));
+  vtkShaderProgram::Substitute(s, "//TV::IsoSurface", iso ? tvIsoSurfaceFS : "");
   tvOpenGLClipPlanes::Compose(s);
   return s;
 }
 }
 
-std::string tvRayCastPrograms::WalkSource(int blendMode)
+std::string tvRayCastPrograms::WalkSource(int blendMode, bool iso)
 {
-  return Compose(tvRayCastWalkFS, blendMode);
+  return Compose(tvRayCastWalkFS, blendMode, iso);
 }
 
 std::string tvRayCastPrograms::ResolveSource(int blendMode)
@@ -59,9 +62,10 @@ std::string tvRayCastPrograms::ResolveSource(int blendMode)
   return Compose(tvRayCastResolveFS, blendMode);
 }
 
-bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string& error, int blendMode)
+bool tvRayCastPrograms::Ready(
+  vtkOpenGLRenderWindow* window, std::string& error, int blendMode, bool iso)
 {
-  if (blendMode != this->BlendMode)
+  if (blendMode != this->BlendMode || iso != this->Iso)
   {
     for (auto* q : { &this->Walk, &this->Resolve })
     {
@@ -72,6 +76,7 @@ bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string& error,
       }
     }
     this->BlendMode = blendMode;
+    this->Iso = iso;
   }
   if (this->SpareUnitBase < 0)
   {
@@ -95,7 +100,13 @@ bool tvRayCastPrograms::Ready(vtkOpenGLRenderWindow* window, std::string& error,
   {
     return false;
   }
-  return tv::ReadyQuad(window, this->Walk, WalkSource(blendMode), "walk", error) &&
+  if (iso &&
+    !tv::ReadyQuad(
+      window, this->Depth, tv::WithShaderDefines(tvRayCastDepthFS), "isosurface depth", error))
+  {
+    return false;
+  }
+  return tv::ReadyQuad(window, this->Walk, WalkSource(blendMode, iso), "walk", error) &&
     tv::ReadyQuad(window, this->Count, tv::WithShaderDefines(tvRayCastCountFS), "count", error);
 }
 
@@ -122,7 +133,7 @@ void tvRayCastPrograms::ReleaseGraphicsResources(vtkWindow* window)
     this->Entry->ReleaseGraphicsResources(window);
     this->Entry = nullptr;
   }
-  for (auto* q : { &this->Walk, &this->Count, &this->Resolve })
+  for (auto* q : { &this->Walk, &this->Count, &this->Resolve, &this->Depth })
   {
     if (*q)
     {

@@ -8,8 +8,10 @@
  * Count:  full-screen tvRayCastCountFS (pixels that hit the step bound)
  * Resolve: full-screen tvRayCastResolveFS (blend modes other than composite: the walk's
  *         accumulators to colours, tvBlendModeFunctions)
+ * Depth:  full-screen tvRayCastDepthFS (isosurfaces: the depth of the opaque ones)
  * The walk and resolve programs are composed for one blend mode (TV_BLEND_MODE, from
- * tv::blend::Mode) and rebuilt when it changes.
+ * tv::blend::Mode), the walk with or without the isosurfaces (tvIsoSurfaceFS, composite
+ * only), and rebuilt when either changes.
  * The pieces are joined by substitution at the //TV:: markers; the programs are kept by
  * VTK's shader cache and rebuilt only after ReleaseGraphicsResources.
  */
@@ -30,8 +32,12 @@ public:
   tvRayCastPrograms();
   ~tvRayCastPrograms();
 
-  /// Compile what is missing for `blendMode`; false with `error` when a program does not build.
-  bool Ready(vtkOpenGLRenderWindow* window, std::string& error, int blendMode = 0);
+  /**
+   * Compile what is missing for `blendMode` and, with `iso`, the isosurfaces; false with
+   * `error` when a program does not build.
+   */
+  bool Ready(
+    vtkOpenGLRenderWindow* window, std::string& error, int blendMode = 0, bool iso = false);
 
   /**
    * Give the samplers a pass does not use their own texture units (GL forbids two sampler
@@ -42,7 +48,7 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /// The walk's fragment shader source (for the tests of its composition).
-  static std::string WalkSource(int blendMode = 0);
+  static std::string WalkSource(int blendMode = 0, bool iso = false);
 
   /// The resolve pass's fragment shader source for `blendMode`.
   static std::string ResolveSource(int blendMode);
@@ -51,12 +57,14 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> Walk;
   std::unique_ptr<vtkOpenGLQuadHelper> Count;
   std::unique_ptr<vtkOpenGLQuadHelper> Resolve; // only for a blend mode other than composite
+  std::unique_ptr<vtkOpenGLQuadHelper> Depth;   // only with isosurfaces
 
 private:
   tvRayCastPrograms(const tvRayCastPrograms&) = delete;
   void operator=(const tvRayCastPrograms&) = delete;
   int SpareUnitBase = -1;
   int BlendMode = 0; // the mode Walk and Resolve were composed for
+  bool Iso = false;  // whether Walk was composed with the isosurfaces
 };
 
 #endif

@@ -4,6 +4,7 @@
 #include "tvBlendModes.h"
 #include "tvBoundaryBVH.h"
 #include "tvCameraFrame.h"
+#include "tvIsoSurface.h"
 #include "tvPrintFields.h"
 #include "tvRayCastPasses.h"
 #include "vtkTetraMesh.h"
@@ -29,6 +30,9 @@ struct vtkOpenGLTetraRayCastMapper::Internals
 };
 
 vtkStandardNewMacro(vtkOpenGLTetraRayCastMapper);
+
+static_assert(tv::iso::Mirrors<vtkOpenGLTetraRayCastMapper>(),
+  "vtkOpenGLTetraRayCastMapper::IsoSurfaceModes mirrors tv::iso::Modes (tvModes.h)");
 
 vtkOpenGLTetraRayCastMapper::vtkOpenGLTetraRayCastMapper()
   : Impl(new Internals)
@@ -192,6 +196,17 @@ bool vtkOpenGLTetraRayCastMapper::SetUpFrame(
   f.Width = this->LastReduced ? (f.Viewport[0] + 1) / 2 : f.Viewport[0];
   f.Height = this->LastReduced ? (f.Viewport[1] + 1) / 2 : f.Viewport[1];
   this->GetBlendParams(vol, f.Blend.Mode, f.Blend.UnitDistance, f.Blend.ScalarRange);
+  if (!tv::iso::FromProperty(vol->GetProperty(), this->IsoSurfaceMode, f.Iso, error))
+  {
+    error = "cannot draw the isosurfaces: " + error;
+    return false;
+  }
+  if (f.Iso.Active() && f.Blending())
+  {
+    error = std::string("isosurfaces with the ") + tv::blend::ModeName(f.Blend.Mode) +
+      " blend mode are unsupported (composite only)";
+    return false;
+  }
   f.Camera.Compute(ren, vol->GetMatrix(), I.Passes.Mesh.GetShift());
   if (!this->GetClipPlanes(f.Camera.MeshToWorld, f.Clip))
   {
@@ -231,6 +246,8 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError("The GPU ray caster needs an OpenGL render window.");
     return;
   }
+  this->LastIsoSurfaces = 0;
+  this->CapturedImage.clear(); // a frame that draws nothing leaves no image
   std::string error;
   if (!this->CheckLimits(ren, vol, error))
   {
@@ -261,6 +278,7 @@ void vtkOpenGLTetraRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportError("Cannot ray cast the mesh: " + error + ".");
     return;
   }
+  this->LastIsoSurfaces = f.Iso.Count;
   this->WarnAboutLayers(f);
   if (this->StepBoundHits > 0)
   {
@@ -363,5 +381,6 @@ void vtkOpenGLTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
     "BVHReentry", this->BVHReentry, "EarlyTerminationAlpha", this->EarlyTerminationAlpha,
     "EmptySpaceSkipping", this->EmptySpaceSkipping, "StepBoundHits", this->StepBoundHits,
     "LastLayers", this->LastLayers, "LayerBoundHit", this->LayerBoundHit, "LayersTruncated",
-    this->LayersTruncated);
+    this->LayersTruncated, "IsoSurfaceMode", this->IsoSurfaceMode, "LastIsoSurfaces",
+    this->LastIsoSurfaces);
 }

@@ -63,6 +63,23 @@
  *    warns past MaxLayers as above, and cuts a ray at HardLayerLimit layers.
  * 4. The float image (premultiplied RGBA) is blended over the window.
  *
+ * Isosurfaces: SetIsoSurfaceMode(IsoSurfacesWithVolume) or (IsoSurfacesOnly)
+ * draws the volume property's isovalues (at most 8; more is an error naming
+ * the limit and the count, and nothing is drawn) with the model of
+ * vtkOpenGLCellProjectionMapper and vtkTetraReferenceRenderer (tvIsoSurface.h,
+ * the walk composed with the same shaders/tvIsoSurfaceFS.glsl): each walk step
+ * splits its segment at the isovalues it crosses, integrates the volume
+ * between them with the integration mode and composites the surfaces (the
+ * colour and opacity TFs at the isovalue, the property's Shade as a two-sided
+ * headlight with the tet's gradient as normal); tets the transfer function
+ * makes transparent are still tested for crossings. An opaque surface ends the
+ * ray, in every walk (re-entry in the BVH or by peeling, camera inside,
+ * clipping planes, which cut the surfaces as the volume), and its window depth
+ * is written into the window's depth buffer after the colour (GL_LESS), so that
+ * geometry drawn later is hidden behind it. Composite only (as the reference):
+ * another blend mode with isosurfaces is an error saying "unsupported". Cell
+ * scalars are constant in a tet and cross no isovalue: they draw no surfaces.
+ *
  * Robustness. Face planes and the barycentric scalar on a face are computed
  * from the face's vertices in increasing id order, so both tets of a face get
  * the same crossing bit for bit; ties on edges and vertices go to a face the
@@ -222,6 +239,24 @@ public:
 
   double GetGPUBytesPerTet() const override;
 
+  /// What to do with the volume property's isovalues (the values of tv::iso::Modes, tvModes.h,
+  /// as vtkOpenGLCellProjectionMapper's).
+  enum IsoSurfaceModes
+  {
+    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
+    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
+    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
+  };
+
+  ///@{
+  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
+  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
+  vtkGetMacro(IsoSurfaceMode, int);
+  ///@}
+
+  /// Isosurfaces the last frame drew.
+  vtkGetMacro(LastIsoSurfaces, int);
+
   /**
    * Every blend mode: composite, maximum, minimum, average and additive. The walk
    * accumulates per segment (the extremes, the integral split at the TF's nodes) in the
@@ -257,6 +292,8 @@ protected:
   double EarlyTerminationAlpha = 0.998;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
+  int IsoSurfaceMode = IsoSurfacesOff;
+  int LastIsoSurfaces = 0;
   bool InteractiveReduction = false;
   double InteractiveUpdateRate = 1.0;
   bool LastReduced = false;

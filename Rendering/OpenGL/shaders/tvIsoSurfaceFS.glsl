@@ -1,5 +1,6 @@
-// TetraVolume isosurfaces inside one cell-projection segment (compiled into the cell
-// projection's fragment shader only when the volume property has isovalues).
+// TetraVolume isosurfaces inside one ray segment (compiled, only when the isosurfaces are
+// on, into the cell projection's fragment shader, per fragment, and into the ray caster's
+// walk, per step).
 // GLSL mirror of Rendering/Core/tvIsoSurface.h (tv::iso::ShadeSurface,
 // tv::iso::IntegrateWithSurfaces), which the exact reference uses: the two must match.
 // Needs tvIntegrate and tvCompositeFrontToBack (tvIntegration.glsl); TV_MAX_ISOSURFACES is

@@ -1,8 +1,8 @@
 //VTK::System::Dec
 // TetraVolume ray casting: keeps the pixels whose walk hit the step bound or got lost
-// (state status >= TV_WALK_STEP_BOUND: TV_WALK_STEP_BOUND or TV_WALK_LOST), or, with tvLayersAbove >= 0 (walks that found their layers in the
-// BVH), the pixels whose ray walked more than tvLayersAbove layers; the mapper counts them
-// with an occlusion query.
+// (state status TV_WALK_STEP_BOUND or TV_WALK_LOST), or, with tvLayersAbove >= 0 (walks that
+// found their layers in the BVH), the pixels whose ray walked more than tvLayersAbove layers;
+// the mapper counts them with an occlusion query.
 uniform sampler2D tvStateIn;
 uniform int tvLayersAbove;
 in vec2 texCoord;
@@ -11,7 +11,8 @@ in vec2 texCoord;
 void main()
 {
   vec4 st = texelFetch(tvStateIn, ivec2(texCoord * vec2(textureSize(tvStateIn, 0))), 0);
-  if (tvLayersAbove >= 0 ? !(st.z > float(tvLayersAbove)) : st.y < float(TV_WALK_STEP_BOUND))
+  bool broken = st.y == float(TV_WALK_STEP_BOUND) || st.y == float(TV_WALK_LOST);
+  if (tvLayersAbove >= 0 ? !(st.z > float(tvLayersAbove)) : !broken)
   {
     discard;
   }

@@ -21,11 +21,16 @@
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
 // Clipping planes (tvClipPlanesFS.glsl) end the ray at t_out, as the far plane does, and cut
 // the segments before t_in (the walk goes through them).
+// With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl, composite only) each segment is split
+// at the surfaces it crosses, in tets the transfer function makes transparent too; an opaque
+// surface ends the ray (status TV_WALK_SURFACE, t_exit at the surface, the state's last
+// channel its window depth, which the depth pass writes into the window).
 // Inputs: tvEntry (t, tet, face [+4 back]), tvColorIn, tvStateIn, tvStatsIn (previous layer),
 // tvOpaqueDepth (the scene's depth). Outputs: colour, state (t_exit, status, entry tet, t_entry),
 // statistics (steps, integrated steps, summed segment length, backward steps).
 //TV::Mesh
 //TV::Integration
+//TV::IsoSurface
 //TV::RayCommon
 //TV::BVH
 //TV::BlendModes
@@ -101,6 +106,39 @@ bool tvIsFlat(vec4 p[4])
   float e = max(dot(a, a), max(dot(b, b), dot(c, c)));
   float v = dot(a, cross(b, c));
   return v * v <= 1e-12 * e * e * e;
+}
+
+#ifdef TV_ISOSURFACES
+// The headlight's cosine |g . d| / (|g| |d|) of the tet's linear field (g its gradient, up to
+// the factor 1 / 6V, which cancels), 1 for a constant field (tvIsoSurface.h).
+float tvIsoCosine(vec4 p[4])
+{
+  vec3 e1 = p[1].xyz - p[0].xyz, e2 = p[2].xyz - p[0].xyz, e3 = p[3].xyz - p[0].xyz;
+  vec3 g = (p[1].w - p[0].w) * cross(e2, e3) + (p[2].w - p[0].w) * cross(e3, e1) +
+    (p[3].w - p[0].w) * cross(e1, e2);
+  float gd = length(g) * length(tvRayDir);
+  return gd > 0.0 ? min(abs(dot(g, tvRayDir)) / gd, 1.0) : 1.0;
+}
+
+// Whether the segment crosses any isovalue (tvIsoCrosses).
+bool tvIsoCrossesAny(float sf, float sb)
+{
+  for (int j = 0; j < TV_MAX_ISOSURFACES; ++j)
+  {
+    if (j < tvNumIso && tvIsoCrosses(sf, sb, tvIsoValues[j]))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+#endif
+
+// Window depth of the point at ray parameter t.
+float tvWindowDepth(float t)
+{
+  vec4 c = tvWorldToClip * vec4(tvRayOrigin + t * tvRayDir, 1.0);
+  return clamp(0.5 * c.z / c.w + 0.5, 0.0, 1.0);
 }
 
 // Whether X (in or near the face's plane) projects into the face's triangle.
@@ -373,11 +411,30 @@ float tvWalkLayer(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec4 n
     acc = tvBlendAccumulate(acc, sFront, sBack, L);
     ++integrated;
 #else
-    if (tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0)
+    bool visible = tvUseVisible == 0 || texelFetch(tvVisible, tet).r > 0.0;
+#ifdef TV_ISOSURFACES
+    // A transparent tet may hold a surface; an opaque one ends the ray at the surface.
+    if (visible || tvIsoCrossesAny(sFront, sBack))
+    {
+      float tHit;
+      layer = tvCompositeFrontToBack(
+        layer, tvIntegrateWithSurfaces(sFront, sBack, L, tvIsoCosine(p), tHit));
+      ++integrated;
+      if (tHit >= 0.0)
+      {
+        status = float(TV_WALK_SURFACE);
+        tCur = tFront + tHit / rayLength;
+        ++steps;
+        break;
+      }
+    }
+#else
+    if (visible)
     {
       layer = tvCompositeFrontToBack(layer, tvIntegrate(sFront, sBack, L));
       ++integrated;
     }
+#endif
 #endif
     if (clipped || 1.0 - (1.0 - alphaIn) * (1.0 - layer.a) >= tvTermination)
     {
@@ -424,10 +481,12 @@ void main()
   vec4 state = texelFetch(tvStateIn, px, 0);
   vec4 stats = texelFetch(tvStatsIn, px, 0);
   vec4 entry = texelFetch(tvEntry, px, 0);
-  // No entry in this layer: the pixel is finished (keeping a step-bound or lost flag).
-  float prevStatus = state.y >= float(TV_WALK_STEP_BOUND) ? state.y : float(TV_WALK_DONE);
+  // No entry in this layer: the pixel is finished (keeping a step-bound, lost or surface flag,
+  // and a surface's depth).
+  float prevStatus = state.y == float(TV_WALK_LEFT_MESH) ? float(TV_WALK_DONE) : state.y;
   gl_FragData[0] = acc;
-  gl_FragData[1] = vec4(state.x, prevStatus, state.z, 0.0);
+  gl_FragData[1] =
+    vec4(state.x, prevStatus, state.z, prevStatus == float(TV_WALK_SURFACE) ? state.w : 0.0);
   gl_FragData[2] = stats;
   tvSetupRay(gl_FragCoord.xy);
   bool inShader = tvInShaderEntry != 0;
@@ -535,5 +594,9 @@ void main()
   gl_FragData[0] = acc;
   gl_FragData[1] = inShader ? vec4(tCur, status, float(layers), 0.0)
                             : vec4(tCur, status, float(firstTet), tStart);
+  if (status == float(TV_WALK_SURFACE))
+  {
+    gl_FragData[1].w = tvWindowDepth(tCur);
+  }
   gl_FragData[2] = stats + vec4(float(steps), float(integrated), lengthSum, float(backSteps));
 }
