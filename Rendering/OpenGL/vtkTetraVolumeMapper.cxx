@@ -156,6 +156,10 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
   }
+  if (auto* rc = vtkOpenGLTetraRayCastMapper::SafeDownCast(m))
+  {
+    rc->SetIsoSurfaceMode(this->IsoSurfaceMode);
+  }
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
@@ -435,12 +439,9 @@ void vtkTetraVolumeMapper::RenderGPU(
     rayCast = false;
     this->Fallback(MissingGLFeatures, why);
   }
-  if (rayCast && this->IsoSurfaceMode != tv::iso::Off)
+  if (rayCast && this->IsoSurfaceMode != tv::iso::Off && this->BlendMode != tv::blend::Composite)
   {
-    rayCast = false;
-    this->Fallback(IsoSurfaces,
-      "isosurfaces of the volume property's isovalues (vtkVolumeProperty::GetIsoSurfaceValues) "
-      "were asked for (SetIsoSurfaceMode), which the ray casters (GPU and CPU) do not draw");
+    rayCast = false; // no method draws isosurfaces in another blend mode: see below
   }
   if (rayCast)
   {
@@ -571,7 +572,7 @@ void vtkTetraVolumeMapper::RenderBlendModeFallback(
   else if (this->IsoSurfaceMode != tv::iso::Off)
   {
     why = std::string("isosurfaces with the ") + mode +
-      " blend mode are unsupported (only cell projection draws isosurfaces, in composite)";
+      " blend mode are unsupported (isosurfaces are drawn in composite only)";
   }
   this->LastMethod = Auto;
   if (!why.empty())

@@ -16,9 +16,7 @@
  *    (Weiler et al. 2003) where it can run, and falls back to cell projection
  *    where it cannot: a GL without the features it needs, a mesh over the GL's
  *    buffer limits, a walk that hit its step bound on the previous frame, or
- *    isosurfaces asked for (SetIsoSurfaceMode, the property's
- *    vtkVolumeProperty::GetIsoSurfaceValues: the ray caster draws no
- *    isosurfaces, the cell projection does), or a previous frame whose rays
+ *    a previous frame whose rays
  *    crossed more than the ray caster's MaxLayers boundary layers, or, before
  *    the first frame of a mesh without overlapping tets, more than MaxLayers
  *    layers estimated along the view (vtkOpenGLTetraRayCastMapper::
@@ -63,6 +61,9 @@
  *    (any of the fallbacks above) goes to vtkTetraCPURayCastMapper, which draws them all,
  *    exactly; with SetMethod(CellProjection) or isosurfaces such a frame draws nothing and
  *    reports the mode as unsupported.
+ * 6. Isosurfaces (SetIsoSurfaceMode, the property's vtkVolumeProperty::GetIsoSurfaceValues):
+ *    passed to the ray caster and to cell projection, which both draw them (composite only),
+ *    so they change no choice of 2.
  *
  * A transfer-function edit re-renders without any table rebuild (Exact mode
  * integrates the nodes directly).
@@ -109,7 +110,7 @@ public:
     BufferLimits = 2,      ///< the mesh exceeds the GL's buffer-texture limits
     StepBound = 3,         ///< the ray caster's walk hit its step bound on the previous frame
     Requested = 4,         ///< SetMethod(CellProjection) or SetMethod(CPURayCast)
-    IsoSurfaces = 5,       ///< isosurfaces were asked for, which only cell projection draws
+    IsoSurfaces = 5,       ///< no longer given: both GPU methods draw isosurfaces
     LayerBound = 6,        ///< rays crossed more than the ray caster's MaxLayers boundary layers
     SoftwareGL = 7,        ///< the GL is a software rasterizer: the CPU ray caster drew
     MeasuredFaster = 8,    ///< the CPU ray caster was measured faster on the first frames
@@ -133,7 +134,7 @@ public:
   /**
    * Isosurfaces of the property's isovalues (vtkOpenGLCellProjectionMapper::
    * IsoSurfaceModes, the values of tvModes.h: 0 off (default), 1 with the volume,
-   * 2 alone); anything but off renders by cell projection.
+   * 2 alone), drawn by the GPU ray caster and cell projection alike.
    */
   vtkSetClampMacro(IsoSurfaceMode, int, 0, 2);
   vtkGetMacro(IsoSurfaceMode, int);

@@ -324,11 +324,11 @@ TEST(TetraVolumeMapper, WhatTheCPUCasterCannotDrawStaysOnTheGPU)
     GTEST_SKIP() << "not a software GL: " << m->GetLastGLRenderer();
   }
   ASSERT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CPURayCast);
-  // Isosurfaces: cell projection draws them.
+  // Isosurfaces: the GPU ray caster draws them (no fallback to cell projection).
   m->SetIsoSurfaceMode(1);
   v.Render(s.Pose(0));
-  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CellProjection);
-  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::IsoSurfaces);
+  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::RayCast);
+  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::NoFallback);
   EXPECT_NE(m->GetLastCPUDeclinedReason().find("isosurfaces"), std::string::npos)
     << m->GetLastCPUDeclinedReason();
   // Pre-integration ((s_f, s_b, l) table): the GPU ray caster has it.
