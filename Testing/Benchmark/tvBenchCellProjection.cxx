@@ -67,10 +67,13 @@ public:
     return mode == 0;
   }
 
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string& error) override
   {
     this->Ctx = ctx;
     this->Mapper->SetIntegrationMode(this->Mode);
+    this->Mapper->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
     this->Mapper->CaptureFloatImageOn();
     AddSceneVolume(ctx, this->Mapper.Get(), ctx.Scene->Grid, this->Volume);
     error.clear();

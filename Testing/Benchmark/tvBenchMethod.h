@@ -95,6 +95,17 @@ public:
     return false;
   }
 
+  /**
+   * Whether the method draws the scene's isosurfaces (Scene::IsoSurfaceMode, the property's
+   * isovalues); false with `reason` when it does not (the harness reports "unsupported").
+   * Default: it does not.
+   */
+  virtual bool SupportsIsoSurfaces(std::string& reason) const
+  {
+    reason = "draws no isosurfaces";
+    return false;
+  }
+
   /// Build the pipeline (mapper, volume) in ctx.Renderer; no rendering yet.
   virtual bool Setup(const BenchContext& ctx, std::string& error) = 0;
 

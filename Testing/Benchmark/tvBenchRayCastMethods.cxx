@@ -70,6 +70,9 @@ public:
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
 
+  // The ray caster draws them (and vtkTetraVolumeMapper passes them to it).
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
+
   bool Setup(const BenchContext& ctx, std::string&) override
   {
     this->Ctx = ctx;
@@ -88,6 +91,8 @@ public:
       this->RC->SetEmptySpaceSkipping(this->Skipping);
     }
     m->SetBlendMode(ctx.Scene->BlendMode);
+    this->RC->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
+    this->Auto->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
     AddSceneVolume(ctx, m, ctx.Mesh->GetTetrahedralGrid(), this->Volume);
     return true;
   }

@@ -186,7 +186,8 @@ std::string ReferenceCacheKey(const Scene& scene, vtkTetraMesh* mesh, int w, int
   Hasher hs;
   hs.Text(std::string(CacheVersion) + "|" + scene.Name + "|" + scene.Array + "|" +
     (scene.CellScalars ? "cell" : "point") + "|" + std::to_string(w) + "x" + std::to_string(h) +
-    (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()));
+    (scene.BlendMode != 0 ? "|blend" + std::to_string(scene.BlendMode) : std::string()) +
+    (scene.IsoSurfaceMode != 0 ? "|iso" + std::to_string(scene.IsoSurfaceMode) : std::string()));
   for (const auto& p : scene.ClipPlanes)
   {
     char b[200];
@@ -260,6 +261,7 @@ bool GetReferenceImages(const Scene& scene, vtkTetraMesh* mesh, int w, int h, Re
   r->SetCamera(cam);
   r->SetSize(w, h);
   r->SetBlendMode(scene.BlendMode);
+  r->SetIsoSurfaceMode(scene.IsoSurfaceMode);
   r->SetClippingPlanes(MakeClipPlanes(scene));
   const double rss0 = ResidentBytes();
   for (int k = 0; k < 2; ++k)
@@ -315,6 +317,7 @@ public:
     return tv::blend::IsSupported(mode);
   }
   bool SupportsClipPlanes(std::string&) const override { return true; }
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
   {

@@ -573,6 +573,10 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   {
     return EmptyResult(name, "unsupported", "clipping planes: " + reason);
   }
+  if (scene.IsoSurfaceMode != 0 && !method->SupportsIsoSurfaces(reason))
+  {
+    return EmptyResult(name, "unsupported", "isosurfaces: " + reason);
+  }
   if (method->IsReference())
   {
     return RunReference(scene, mesh, o);

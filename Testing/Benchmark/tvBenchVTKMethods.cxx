@@ -87,6 +87,13 @@ public:
     return false;
   }
 
+  bool SupportsIsoSurfaces(std::string& reason) const override
+  {
+    reason = "VTK's unstructured-grid mappers draw no isosurfaces (vtkUnstructuredGridVolumeMapper "
+             "has no ISOSURFACE blend mode)";
+    return false;
+  }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     return HasTetMesh(ctx, reason);

@@ -29,6 +29,12 @@ bool BuildLoxPostTF255(Scene&, std::string&);
 bool BuildBluntFinMIP(Scene&, std::string&);
 bool BuildLoxPostMIP(Scene&, std::string&);
 bool BuildTorusClip(Scene&, std::string&);
+// tvSceneIsoVariants.cxx: the base scenes with isosurfaces (Scene::IsoSurfaceMode), whose
+// isovalues AddIsoSurfaces puts in the scene's property once MakeScene has made it.
+bool AddIsoSurfaces(Scene&, std::string&);
+bool BuildGrid16Iso(Scene&, std::string&);
+bool BuildBluntFinIso(Scene&, std::string&);
+bool BuildTorusIso(Scene&, std::string&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

@@ -70,6 +70,11 @@ const Entry Table[] = {
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
   { "torus-clip", BuildTorusClip, Extra,
     "torus cut by two clipping planes (rays start inside the tube)" },
+  { "grid16-iso", BuildGrid16Iso, Extra, "grid16 with a translucent and an opaque isosurface" },
+  { "bluntfin-iso", BuildBluntFinIso, Extra,
+    "bluntfin with a translucent and an opaque isosurface" },
+  { "torus-iso", BuildTorusIso, Extra,
+    "torus with a translucent and an opaque isosurface (re-entry behind them)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -508,7 +513,7 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
         RecipeRange(a, r);
         s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
       }
-      return true;
+      return s.IsoSurfaceMode == 0 || AddIsoSurfaces(s, error);
     }
   }
   error = "unknown scene '" + name + "'";

@@ -63,6 +63,7 @@ struct Scene
   bool Parallel = false;
   bool Inside = false;           // the eye stays inside the mesh (near plane small)
   int BlendMode = 0;             // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
+  int IsoSurfaceMode = 0;        // tv::iso::Modes: the property's isovalues drawn (0: off)
   std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
   // Clipping planes (world): origin and normal each; the normal points to the kept side.
   std::vector<std::array<double, 6>> ClipPlanes;
