@@ -22,6 +22,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -500,30 +501,40 @@ TEST(ClipCPURayCaster, MatchesTheReference)
   }
 }
 
-// The GPU ray caster, both peel paths, composite, MIP and average; camera outside and inside.
-// Tolerances as without planes: 2e-3 in composite, 2e-4 in the other modes.
+// The GPU ray caster, both peel paths, composite, MIP and average, and composite with an
+// isosurface (cut by the planes like the volume); camera outside and inside. Tolerances as
+// without planes: 2e-3 in composite, 2e-4 in the other modes.
 TEST(ClipRayCastMapper, MatchesTheReference)
 {
   auto g = BumpyBox(6, 0.45);
   vtkNew<vtkTetraMesh> mesh;
   ASSERT_TRUE(mesh->Build(g));
   auto prop = BumpyProperty();
-  const int modes[] = { tv::blend::Composite, tv::blend::Maximum, tv::blend::Average };
+  prop->GetIsoSurfaceValues()->SetValue(0, 0.62);
+  const int modes[] = { tv::blend::Composite, tv::blend::Maximum, tv::blend::Average, -1 };
   for (int inside = 0; inside < 2; ++inside)
   {
     for (int bvh = 0; bvh < 2; ++bvh)
     {
       for (int mode : modes)
       {
+        const int iso = mode < 0 ? vtkOpenGLTetraRayCastMapper::IsoSurfacesWithVolume : 0;
+        mode = std::max(mode, 0);
         vtkSmartPointer<vtkOpenGLTetraRayCastMapper> m = tvtest::BumpyRayCaster(g, mode, bvh == 1);
+        m->SetIsoSurfaceMode(iso);
         tvtest::Viewer v(m, prop, W, H);
         vtkCamera* cam = v.Renderer->GetActiveCamera();
         vtkSmartPointer<vtkPlaneCollection> planes = RenderClipped(m, v, inside != 0);
         ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
         const std::string what = std::string("ray cast ") + (inside ? "inside " : "outside ") +
-          tv::blend::ModeName(mode) + (bvh ? " bvh" : " peel");
-        ExpectClose(tvtest::Capture(m), Reference(mesh, prop, cam, W, H, planes, mode),
-          mode == tv::blend::Composite ? 2e-3 : 2e-4, what);
+          tv::blend::ModeName(mode) + (bvh ? " bvh" : " peel") + (iso ? " iso" : "");
+        const std::vector<float> ref = Reference(mesh, prop, cam, W, H, planes, mode, iso);
+        ExpectClose(tvtest::Capture(m), ref, mode == tv::blend::Composite ? 2e-3 : 2e-4, what);
+        if (iso)
+        {
+          // The surface shows where the planes keep it.
+          EXPECT_GT(tvtest::MaxAbs(ref, Reference(mesh, prop, cam, W, H, planes)), 0.05) << what;
+        }
       }
     }
   }

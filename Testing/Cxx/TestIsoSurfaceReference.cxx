@@ -4,6 +4,7 @@
 // volume), an opaque surface hiding the back, the surfaces alone, the depth of the opaque
 // surface, the bound on the count, and no isovalues = the plain image, bit for bit.
 #include "tvErrorCapture.h"
+#include "tvIsoSlab.h"
 #include "tvIsoSurface.h"
 #include "tvReferenceTestUtils.h"
 #include "vtkTetraTransferFunction.h"
@@ -19,25 +20,10 @@
 
 namespace
 {
-constexpr int W = 48, H = 48;
-const double Color[3] = { 0.2, 0.5, 0.8 };
-
-// Shading on, with the lighting coefficients of these tests.
-void ShadeOn(vtkVolumeProperty* p)
-{
-  p->ShadeOn();
-  p->SetAmbient(0.2);
-  p->SetDiffuse(0.7);
-  p->SetSpecular(0.3);
-  p->SetSpecularPower(10.0);
-}
-
-// s = z + 0.5 x over the unit cube: a parallel view down -z enters at z = 1 and crosses
-// the isovalue v at z = v - 0.5 x; the gradient (0.5, 0, 1) against d = (0, 0, -1).
-double Field(const double* x)
-{
-  return x[2] + 0.5 * x[0];
-}
+using tvtest::slab::Color;
+using tvtest::slab::H;
+using tvtest::slab::ShadeOn;
+using tvtest::slab::W;
 
 struct Slab
 {
@@ -46,15 +32,8 @@ struct Slab
   vtkNew<vtkTetraReferenceRenderer> Ref;
   Slab(vtkVolumeProperty* p)
   {
-    const double b[6] = { 0, 1, 0, 1, 0, 1 };
-    auto grid = tvtest::Box(b, 3, Field);
-    EXPECT_TRUE(this->Mesh->Build(grid));
-    this->Camera->ParallelProjectionOn();
-    this->Camera->SetPosition(0.5, 0.5, 4.0);
-    this->Camera->SetFocalPoint(0.5, 0.5, 0.5);
-    this->Camera->SetViewUp(0, 1, 0);
-    this->Camera->SetParallelScale(0.7);
-    this->Camera->SetClippingRange(1.0, 6.0);
+    EXPECT_TRUE(this->Mesh->Build(tvtest::slab::Grid()));
+    tvtest::slab::SetUpCamera(this->Camera);
     this->Ref->SetMesh(this->Mesh);
     this->Ref->SetProperty(p);
     this->Ref->SetCamera(this->Camera);
@@ -69,69 +48,10 @@ struct Slab
   }
 };
 
-void Over(double acc[4], const double seg[4])
-{
-  for (int c = 0; c < 4; ++c)
-  {
-    acc[c] += (1.0 - acc[3]) * seg[c];
-  }
-}
-
-// Expected pixel at (x, y): front volume of length lf, surface, back volume of length lb.
-void Expected(double x, double v, double tau, double a, bool shade, bool volume, double out[4])
-{
-  const double zc = v - 0.5 * x;
-  const double lf = 1.0 - zc, lb = zc;
-  out[0] = out[1] = out[2] = out[3] = 0.0;
-  if (volume)
-  {
-    const double af = 1.0 - std::exp(-tau * lf);
-    const double f[4] = { Color[0] * af, Color[1] * af, Color[2] * af, af };
-    Over(out, f);
-  }
-  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25).
-  const double k = 1.0 / std::sqrt(1.25);
-  double rgb[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    rgb[c] = shade ? std::min(Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0), 1.0) : Color[c];
-  }
-  const double s[4] = { rgb[0] * a, rgb[1] * a, rgb[2] * a, a };
-  Over(out, s);
-  if (volume)
-  {
-    const double ab = 1.0 - std::exp(-tau * lb);
-    const double bk[4] = { Color[0] * ab, Color[1] * ab, Color[2] * ab, ab };
-    Over(out, bk);
-  }
-}
-
-// Compare every pixel whose ray is well inside the slab with the closed form.
 int CheckSlab(Slab& slab, const std::vector<float>& img, double v, double tau, double a, bool shade,
   bool volume, double& maxErr)
 {
-  int checked = 0;
-  maxErr = 0.0;
-  for (int j = 0; j < H; ++j)
-  {
-    for (int i = 0; i < W; ++i)
-    {
-      double o[3], d[3];
-      tvtest::PixelRay(slab.Camera, W, H, i, j, o, d);
-      if (o[0] < 0.02 || o[0] > 0.98 || o[1] < 0.02 || o[1] > 0.98)
-      {
-        continue;
-      }
-      double e[4];
-      Expected(o[0], v, tau, a, shade, volume, e);
-      for (int c = 0; c < 4; ++c)
-      {
-        maxErr = std::max(maxErr, std::fabs(img[4 * (j * W + i) + c] - e[c]));
-      }
-      ++checked;
-    }
-  }
-  return checked;
+  return tvtest::slab::Check(slab.Camera, img, v, tau, a, shade, volume, maxErr);
 }
 }
 
