@@ -9,8 +9,8 @@
  * mappers they are used only when the renderer is asked to (a new
  * vtkVolumeProperty already holds one isovalue, 0, which a plain volume must
  * ignore): the IsoSurfaceMode of vtkOpenGLCellProjectionMapper,
- * vtkOpenGLTetraRayCastMapper and vtkTetraReferenceRenderer, WithVolume (the surfaces and the volume) or Only
- * (the surfaces alone, like vtkVolumeMapper's ISOSURFACE blend mode, which
+ * vtkOpenGLTetraRayCastMapper and vtkTetraReferenceRenderer, WithVolume (the surfaces and the
+ * volume) or Only (the surfaces alone, like vtkVolumeMapper's ISOSURFACE blend mode, which
  * vtkUnstructuredGridVolumeMapper lacks). Each isovalue v is a surface:
  *
  * - colour c = the colour transfer function at v, opacity a = the scalar-opacity
