@@ -160,6 +160,10 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     cpu->SetIsoSurfaceMode(this->IsoSurfaceMode);
   }
+  if (auto* rc = vtkOpenGLTetraRayCastMapper::SafeDownCast(m))
+  {
+    rc->SetIsoSurfaceMode(this->IsoSurfaceMode);
+  }
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
     gpu->SetIntegrationMode(this->IntegrationMode);
@@ -439,12 +443,9 @@ void vtkTetraVolumeMapper::RenderGPU(
     rayCast = false;
     this->Fallback(MissingGLFeatures, why);
   }
-  if (rayCast && this->IsoSurfaceMode != tv::iso::Off)
+  if (rayCast && this->IsoSurfaceMode != tv::iso::Off && this->BlendMode != tv::blend::Composite)
   {
-    rayCast = false;
-    this->Fallback(IsoSurfaces,
-      "isosurfaces of the volume property's isovalues (vtkVolumeProperty::GetIsoSurfaceValues) "
-      "were asked for (SetIsoSurfaceMode), which the ray casters (GPU and CPU) do not draw");
+    rayCast = false; // no method draws isosurfaces in another blend mode: see below
   }
   if (rayCast)
   {

@@ -70,12 +70,8 @@ public:
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
 
-  bool SupportsIsoSurfaces(std::string& reason) const override
-  {
-    // vtkTetraVolumeMapper draws them with the CPU ray caster or cell projection.
-    reason = "the GPU ray caster draws no isosurfaces";
-    return this->Automatic;
-  }
+  // The ray caster draws them (and vtkTetraVolumeMapper passes them to it).
+  bool SupportsIsoSurfaces(std::string&) const override { return true; }
 
   bool Setup(const BenchContext& ctx, std::string&) override
   {
@@ -96,6 +92,8 @@ public:
       this->RC->SetEmptySpaceSkipping(this->Skipping);
     }
     m->SetBlendMode(ctx.Scene->BlendMode);
+    this->RC->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
+    this->Auto->SetIsoSurfaceMode(ctx.Scene->IsoSurfaceMode);
     AddSceneVolume(ctx, m, ctx.Mesh->GetTetrahedralGrid(), this->Volume);
     return true;
   }

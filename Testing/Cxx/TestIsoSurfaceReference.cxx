@@ -4,6 +4,7 @@
 // volume), an opaque surface hiding the back, the surfaces alone, the depth of the opaque
 // surface, the bound on the count, and no isovalues = the plain image, bit for bit.
 #include "tvErrorCapture.h"
+#include "tvIsoSlab.h"
 #include "tvIsoSurface.h"
 #include "tvIsoTestUtils.h"
 #include "tvReferenceTestUtils.h"
@@ -20,11 +21,10 @@
 
 namespace
 {
-constexpr int W = 48, H = 48;
 using tvtest::slab::Color;
-using tvtest::slab::Expected;
-using tvtest::slab::Field;
+using tvtest::slab::H;
 using tvtest::slab::ShadeOn;
+using tvtest::slab::W;
 
 struct Slab
 {
@@ -33,15 +33,8 @@ struct Slab
   vtkNew<vtkTetraReferenceRenderer> Ref;
   Slab(vtkVolumeProperty* p)
   {
-    const double b[6] = { 0, 1, 0, 1, 0, 1 };
-    auto grid = tvtest::Box(b, 3, Field);
-    EXPECT_TRUE(this->Mesh->Build(grid));
-    this->Camera->ParallelProjectionOn();
-    this->Camera->SetPosition(0.5, 0.5, 4.0);
-    this->Camera->SetFocalPoint(0.5, 0.5, 0.5);
-    this->Camera->SetViewUp(0, 1, 0);
-    this->Camera->SetParallelScale(0.7);
-    this->Camera->SetClippingRange(1.0, 6.0);
+    EXPECT_TRUE(this->Mesh->Build(tvtest::slab::Grid()));
+    tvtest::slab::SetUpCamera(this->Camera);
     this->Ref->SetMesh(this->Mesh);
     this->Ref->SetProperty(p);
     this->Ref->SetCamera(this->Camera);
@@ -56,32 +49,10 @@ struct Slab
   }
 };
 
-// Compare every pixel whose ray is well inside the slab with the closed form.
 int CheckSlab(Slab& slab, const std::vector<float>& img, double v, double tau, double a, bool shade,
   bool volume, double& maxErr)
 {
-  int checked = 0;
-  maxErr = 0.0;
-  for (int j = 0; j < H; ++j)
-  {
-    for (int i = 0; i < W; ++i)
-    {
-      double o[3], d[3];
-      tvtest::PixelRay(slab.Camera, W, H, i, j, o, d);
-      if (o[0] < 0.02 || o[0] > 0.98 || o[1] < 0.02 || o[1] > 0.98)
-      {
-        continue;
-      }
-      double e[4];
-      Expected(o[0], v, tau, a, shade, volume, e);
-      for (int c = 0; c < 4; ++c)
-      {
-        maxErr = std::max(maxErr, std::fabs(img[4 * (j * W + i) + c] - e[c]));
-      }
-      ++checked;
-    }
-  }
-  return checked;
+  return tvtest::slab::Check(slab.Camera, img, v, tau, a, shade, volume, maxErr);
 }
 }
 

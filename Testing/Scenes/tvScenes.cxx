@@ -70,10 +70,11 @@ const Entry Table[] = {
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
   { "torus-clip", BuildTorusClip, Extra,
     "torus cut by two clipping planes (rays start inside the tube)" },
+  { "grid16-iso", BuildGrid16Iso, Extra, "grid16 with a translucent and an opaque isosurface" },
   { "bluntfin-iso", BuildBluntFinIso, Extra,
-    "bluntfin with a translucent and an opaque shaded isosurface in the volume" },
+    "bluntfin with a translucent and an opaque isosurface" },
   { "torus-iso", BuildTorusIso, Extra,
-    "torus with a translucent and an opaque shaded isosurface in the volume" },
+    "torus with a translucent and an opaque isosurface (re-entry behind them)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -518,7 +519,11 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
       {
         s.Array = "scalar";
       }
-      return EnsureRecipeProperty(s, error);
+      if (!EnsureRecipeProperty(s, error))
+      {
+        return false;
+      }
+      return s.IsoSurfaceMode == 0 || AddIsoSurfaces(s, error);
     }
   }
   error = "unknown scene '" + name + "'";
