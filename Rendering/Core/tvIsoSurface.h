@@ -23,7 +23,8 @@
  *   k = |n . d| / (|n| |d|):
  *     rgb = clamp(c (Ka + Kd k) + Ks k^p, 0, 1)
  *   with Ka, Kd, Ks, p the property's Ambient, Diffuse, Specular, SpecularPower
- *   (white light, white specular). Shading off: rgb = c.
+ *   (white light, white specular; the lighting of tvShading.h with its default headlight,
+ *   clamped). Shading off: rgb = c.
  * - along a ray segment (s_f, s_b, L) inside one tet (s linear), isovalue v is
  *   crossed at t = (v - s_f) / (s_b - s_f) L when s_f != v and s_b is on the
  *   other side of v or on it (so a crossing exactly on a shared face counts in
@@ -41,6 +42,7 @@
 
 #include "tvModes.h"
 #include "tvSegmentIntegration.h"
+#include "tvShading.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -130,16 +132,7 @@ inline bool FromProperty(vtkVolumeProperty* p, int mode, Model& m, std::string& 
 }
 
 /// |n . d| / (|n| |d|): the headlight's cosine (1 for a zero gradient or direction).
-inline double HeadlightCosine(const double n[3], const double d[3])
-{
-  const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  const double dd = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-  if (!(nn > 0.0) || !(dd > 0.0))
-  {
-    return 1.0;
-  }
-  return std::min(std::fabs(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / (nn * dd), 1.0);
-}
+using tv::shade::HeadlightCosine;
 
 /// The surface colour of isovalue k seen at cosine k (see the file's description).
 inline void ShadeSurface(const Model& m, int k, double cosine, double rgb[3])
@@ -150,7 +143,7 @@ inline void ShadeSurface(const Model& m, int k, double cosine, double rgb[3])
     std::copy(c, c + 3, rgb);
     return;
   }
-  const double spec = cosine > 0.0 ? std::pow(cosine, m.SpecularPower) : 0.0;
+  const double spec = tv::shade::SpecularFactor(cosine, m.SpecularPower);
   for (int i = 0; i < 3; ++i)
   {
     rgb[i] =

@@ -22,6 +22,7 @@
 #include "tvIsoSurface.h"
 #include "tvRayTet.h"
 #include "tvSegmentIntegration.h"
+#include "tvShading.h"
 #include "tvWalk.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraReferenceRenderer.h"
@@ -58,6 +59,8 @@ struct Context
   const tv::blend::Params* Blend = nullptr;     // blend mode (null or Composite: composite)
   const tv::clip::Planes* Clip = nullptr;       // clipping planes (null or none: no clipping)
   const vtkTetraMesh* Mesh = nullptr;           // for the tets' gradients (shading)
+  const tv::shade::Model* Shade = nullptr;      // volume shading (null or inactive: none)
+  const std::vector<double>* VertexGradients = nullptr; // smooth shading's normals
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Diag = 1.0;
   vtkIdType MaxSteps = 1000;
@@ -205,6 +208,53 @@ struct Walker
       });
   }
 
+  // The normals of tet `cur` at ray parameters u0 and u1 (tvShading.h): its gradient when
+  // flat, the interpolated vertex gradients when smooth.
+  void Normals(vtkIdType cur, double u0, double u1, double n0[3], double n1[3]) const
+  {
+    if (!C.Shade->Smooth || !C.VertexGradients)
+    {
+      double g0;
+      C.Mesh->GetTetGradient(cur, n0, g0);
+      std::copy(n0, n0 + 3, n1);
+      return;
+    }
+    double p[4][3];
+    const double* g[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      const int32_t v = C.T[4 * cur + i];
+      std::copy(C.Pt(v), C.Pt(v) + 3, p[i]);
+      g[i] = C.VertexGradients->data() + 3 * static_cast<size_t>(v);
+    }
+    const double x0[3] = { R.O[0] + u0 * R.D[0], R.O[1] + u0 * R.D[1], R.O[2] + u0 * R.D[2] };
+    const double x1[3] = { R.O[0] + u1 * R.D[0], R.O[1] + u1 * R.D[1], R.O[2] + u1 * R.D[2] };
+    tv::shade::SmoothNormal(p, g, x0, n0);
+    tv::shade::SmoothNormal(p, g, x1, n1);
+  }
+
+  // The volume of the segment (s0, s1) of tet `cur`, from scalar a to b over length l: the
+  // exact integral, shaded when the property's Shade is on (composite only).
+  void Volume(vtkIdType cur, double s0, double s1, double u0, double u1, double a, double b,
+    double l, double out[4]) const
+  {
+    if (!C.Shade || !C.Shade->Active || !C.Mesh)
+    {
+      C.TF->IntegrateSegment(a, b, l, out);
+      return;
+    }
+    // The piece's ends as fractions of the segment (isosurfaces split it where s crosses).
+    const double ds = s1 - s0;
+    const double fa = ds != 0.0 ? (a - s0) / ds : 0.0, fb = ds != 0.0 ? (b - s0) / ds : 1.0;
+    const double ua = u0 + fa * (u1 - u0), ub = u0 + fb * (u1 - u0);
+    double n0[3], n1[3];
+    this->Normals(cur, ua, ub, n0, n1);
+    tv::shade::ShadeSegment(
+      *C.Shade, n0, n1, R.D, a, b, l,
+      [this](double x, double y, double len, double o[4]) { C.TF->IntegrateSegment(x, y, len, o); },
+      out);
+  }
+
   // The segment of tet `cur` from u0 (scalar s0) to u1 (scalar s1): the volume, split at
   // the isosurfaces it crosses (tvIsoSurface.h) when there are any.
   void Integrate(vtkIdType cur, double s0, double s1, double u0, double u1, double piece[4])
@@ -212,7 +262,7 @@ struct Walker
     const double L = (u1 - u0) * this->Len;
     if (!C.Iso || !C.Iso->Active())
     {
-      C.TF->IntegrateSegment(s0, s1, L, piece);
+      this->Volume(cur, s0, s1, u0, u1, s0, s1, L, piece);
       return;
     }
     double cosine = 1.0;
@@ -224,7 +274,8 @@ struct Walker
     }
     const double hit = tv::iso::IntegrateWithSurfaces(
       *C.Iso, s0, s1, L, cosine,
-      [this](double a, double b, double l, double out[4]) { C.TF->IntegrateSegment(a, b, l, out); },
+      [&](double a, double b, double l, double out[4])
+      { this->Volume(cur, s0, s1, u0, u1, a, b, l, out); },
       piece);
     if (hit >= 0.0 && this->OpaqueHit < 0.0)
     {

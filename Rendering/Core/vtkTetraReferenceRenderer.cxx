@@ -6,6 +6,7 @@
 #include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvReferenceWalk.h"
+#include "tvShading.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -13,6 +14,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -60,6 +62,10 @@ struct vtkTetraReferenceRenderer::Internals
   tv::blend::Params Blend;
   tv::clip::Planes Clip;
   std::string ClipError;
+  tv::shade::Model Shade;
+  std::string ShadeError;
+  std::vector<double> VertexGradients; // smooth shading, per mesh
+  bool HaveVertexGradients = false;
   std::atomic<vtkIdType> Broken{ 0 };
 };
 
@@ -128,6 +134,16 @@ void vtkTetraReferenceRenderer::SetClippingPlanes(vtkPlaneCollection* planes)
 vtkPlaneCollection* vtkTetraReferenceRenderer::GetClippingPlanes() const
 {
   return this->ClippingPlanes;
+}
+
+void vtkTetraReferenceRenderer::SetLights(vtkLightCollection* lights)
+{
+  SetInput(this, this->Lights, lights);
+}
+
+vtkLightCollection* vtkTetraReferenceRenderer::GetLights() const
+{
+  return this->Lights;
 }
 
 vtkImageData* vtkTetraReferenceRenderer::GetDepthOutput()
@@ -200,6 +216,7 @@ bool vtkTetraReferenceRenderer::Prepare() const
     I.MeshTime = mesh->GetMTime();
     I.MeshTets = nt;
     I.HaveTF = false; // the scalar range may have changed
+    I.HaveVertexGradients = false;
   }
   vtkVolumeProperty* prop = this->Property;
   vtkMTimeType ptime = 0;
@@ -243,6 +260,21 @@ bool vtkTetraReferenceRenderer::Prepare() const
   // The clipping planes: read every call (at most 6), as a plane may have moved.
   tv::clip::FromCollection(this->ClippingPlanes, I.Clip, I.ClipError);
   I.Ctx.Clip = &I.Clip;
+  // Shading: the property's and the lights', read every call.
+  I.ShadeError.clear();
+  tv::shade::FromProperty(prop, I.Shade);
+  I.Shade.Active = I.Shade.Active && this->ShadeVolume;
+  if (I.Shade.Active && !tv::shade::FromLights(this->Lights, this->Camera, I.Shade, I.ShadeError))
+  {
+    I.Shade.Active = false;
+  }
+  if (I.Shade.Active && I.Shade.Smooth && !I.HaveVertexGradients)
+  {
+    tv::shade::VertexGradients(*mesh, I.VertexGradients);
+    I.HaveVertexGradients = true;
+  }
+  I.Ctx.Shade = &I.Shade;
+  I.Ctx.VertexGradients = I.HaveVertexGradients ? &I.VertexGradients : nullptr;
   I.Ctx.Mesh = mesh;
   I.Ctx.Overlaps = mesh->HasOverlaps();
   I.Ctx.MaxSteps = this->MaxStepsPerRay > 0 ? this->MaxStepsPerRay : 4 * nt + 1000;
@@ -342,6 +374,11 @@ bool vtkTetraReferenceRenderer::CheckInputs()
   if (!this->Impl->ClipError.empty())
   {
     vtkErrorMacro(<< "Cannot clip: " << this->Impl->ClipError << ".");
+    return false;
+  }
+  if (!this->Impl->ShadeError.empty())
+  {
+    vtkErrorMacro(<< "Cannot shade: " << this->Impl->ShadeError << ".");
     return false;
   }
   if (!tv::blend::IsSupported(this->BlendMode))
@@ -471,6 +508,8 @@ void vtkTetraReferenceRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "IsoSurfaceMode: " << this->IsoSurfaceMode << "\n";
   os << indent << "BlendMode: " << tv::blend::ModeName(this->BlendMode) << "\n";
   os << indent << "ClippingPlanes: " << this->ClippingPlanes.Get() << "\n";
+  os << indent << "Lights: " << this->Lights.Get() << "\n";
+  os << indent << "ShadeVolume: " << this->ShadeVolume << "\n";
   os << indent << "BrokenWalks: " << this->BrokenWalks << "\n";
   os << indent << "Mesh: " << this->Mesh.Get() << "\n";
   os << indent << "Property: " << this->Property.Get() << "\n";

@@ -47,6 +47,11 @@
  *    computed once (tvClipPlanes.h); the walk ends at t_out and every segment is cut to
  *    the interval, its scalar interpolated linearly, so the clipped image is exact in every
  *    mode and with isosurfaces. A ray with an empty interval is not walked.
+ * 6d. Shading (the property's Shade, composite blend only, as VTK's ray casters): the
+ *    emission is lit by the lights (SetLights) with the scalar gradient as the normal, flat
+ *    per tet (InterpolationType nearest) or smooth from the vertices (linear); a flat
+ *    segment is shaded exactly as an affine map of its integral, a smooth one split into
+ *    8 pieces (midpoint rule, error O(h^2)); the model is tvShading.h's.
  *
  * 7. Overlapping and inverted tets (deformed meshes: nodes moved across their
  *    neighbours, parts pressed into each other). The answer is defined per
@@ -84,6 +89,7 @@
 
 class vtkCamera;
 class vtkImageData;
+class vtkLightCollection;
 class vtkPlaneCollection;
 class vtkTetraMesh;
 class vtkTetraTransferFunction;
@@ -145,6 +151,28 @@ public:
   vtkPlaneCollection* GetClippingPlanes() const;
   ///@}
 
+  ///@{
+  /**
+   * The lights of the shading (vtkVolumeProperty::ShadeOn), as a vtkRenderer holds them
+   * (null, default, or none switched on: one white headlight of intensity 1, as a renderer
+   * creates). Headlights and directional scene and camera lights (at most 8); a positional
+   * light makes Render fail. The model is in tvShading.h.
+   */
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights() const;
+  ///@}
+
+  ///@{
+  /**
+   * Whether the property's Shade lights the volume (default on) or only the isosurfaces, as
+   * the methods that shade their isosurfaces and not the volume draw (for comparisons with
+   * them).
+   */
+  vtkSetMacro(ShadeVolume, bool);
+  vtkGetMacro(ShadeVolume, bool);
+  vtkBooleanMacro(ShadeVolume, bool);
+  ///@}
+
   /// Render the image; false with an error on bad input (no mesh, TF error, too many isovalues).
   bool Render();
 
@@ -194,8 +222,10 @@ protected:
   vtkSmartPointer<vtkImageData> Output;
   vtkSmartPointer<vtkImageData> DepthOutput;
   vtkSmartPointer<vtkPlaneCollection> ClippingPlanes;
+  vtkSmartPointer<vtkLightCollection> Lights;
   int IsoSurfaceMode = IsoSurfacesOff;
   int BlendMode = 0;
+  bool ShadeVolume = true;
   int Width = 256;
   int Height = 256;
   vtkIdType MaxStepsPerRay = 0;

@@ -83,25 +83,31 @@ void Expected(double x, double v, double tau, double a, bool shade, bool volume,
   const double zc = v - 0.5 * x;
   const double lf = 1.0 - zc, lb = zc;
   out[0] = out[1] = out[2] = out[3] = 0.0;
+  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25). Shade also lights the
+  // volume (tvShading.h): its emission c becomes c (Ka + Kd k) + Ks k^p, unclamped.
+  const double k = 1.0 / std::sqrt(1.25);
+  double lit[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    lit[c] = shade ? Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0) : Color[c];
+  }
   if (volume)
   {
     const double af = 1.0 - std::exp(-tau * lf);
-    const double f[4] = { Color[0] * af, Color[1] * af, Color[2] * af, af };
+    const double f[4] = { lit[0] * af, lit[1] * af, lit[2] * af, af };
     Over(out, f);
   }
-  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25).
-  const double k = 1.0 / std::sqrt(1.25);
   double rgb[3];
   for (int c = 0; c < 3; ++c)
   {
-    rgb[c] = shade ? std::min(Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0), 1.0) : Color[c];
+    rgb[c] = std::min(lit[c], 1.0);
   }
   const double s[4] = { rgb[0] * a, rgb[1] * a, rgb[2] * a, a };
   Over(out, s);
   if (volume)
   {
     const double ab = 1.0 - std::exp(-tau * lb);
-    const double bk[4] = { Color[0] * ab, Color[1] * ab, Color[2] * ab, ab };
+    const double bk[4] = { lit[0] * ab, lit[1] * ab, lit[2] * ab, ab };
     Over(out, bk);
   }
 }

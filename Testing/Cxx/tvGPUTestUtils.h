@@ -110,6 +110,8 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
   ref->SetCamera(camera);
   ref->SetSize(w, h);
   ref->SetIsoSurfaceMode(isoSurfaceMode);
+  // The GPU mappers shade the isosurfaces and not the volume yet (they warn): compare with that.
+  ref->ShadeVolumeOff();
   EXPECT_TRUE(ref->Render());
   EXPECT_EQ(ref->GetBrokenWalks(), 0);
   auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());
