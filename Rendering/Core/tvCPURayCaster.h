@@ -30,6 +30,9 @@
  *   of at least 64 transparent tets are jumped where they hold at least two tets per face
  *   around them, the walk re-entering the visible tets through a BVH of those faces
  *   (tvCPUEmptySpace.cxx).
+ * - Shading (SetShading): each segment's integral through the affine map of tvShading.h with
+ *   its tet's gradient (flat), or split into pieces shaded at their midpoints' interpolated
+ *   vertex gradients (smooth), as the reference does (tvCPUShading.cxx).
  * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
  *   1 - Termination = 0.002 < 1/255 per channel).
  * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
@@ -42,6 +45,7 @@
 #include "tvBlendModes.h"
 #include "tvClipPlanes.h"
 #include "tvModes.h"
+#include "tvShading.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -122,6 +126,14 @@ public:
    * ends at t_out; a ray whose kept interval is empty is not walked.
    */
   void SetClipPlanes(const tv::clip::Planes& planes);
+
+  /**
+   * Shading of the volume (tvShading.h; default off), its lights in the rays' frame (the
+   * mesh's coordinates). The normals of `mesh` (the mesh given to SetMesh: per tet when flat,
+   * per point when smooth) are built when the mesh's build or the kind of normals changes.
+   * Composite only: the other blend modes ignore it, as VTK's ray casters do.
+   */
+  void SetShading(const tv::shade::Model& model, const vtkTetraMesh* mesh);
 
   /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
   vtkIdType Render(const Frame& frame);

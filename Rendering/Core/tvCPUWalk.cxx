@@ -97,6 +97,10 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
         tv::blend::AccumulateSegment(*C.BlendTF, C.Blend, s0, s1, z1 - z0, this->Acc, this->Pieces);
         return false;
       }
+      if (C.Shading())
+      {
+        return this->ShadeAndComposite(cur, z0, z1, s0, s1, mode, rgba, hint) && rgba[3] >= stop;
+      }
       // The segment's integration and its compositing: the one call per segment.
       return cpu::IntegrateAndComposite(
                C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&

@@ -65,6 +65,14 @@ struct CPURayCaster::Impl
   bool Blending() const { return this->BlendTF && this->Blend.Mode != tv::blend::Composite; }
   // Clipping planes (tvClipPlanes.h), in the rays' frame.
   tv::clip::Planes Clip;
+  // Shading (tvShading.h, tvCPUShading.cxx): the model in the rays' frame and the normals,
+  // 3 floats per tet (flat) or per point (smooth), built for NormalsMesh at NormalsTime.
+  tv::shade::Model Shade;
+  std::vector<float> Normals;
+  const vtkTetraMesh* NormalsMesh = nullptr;
+  vtkMTimeType NormalsTime = 0;
+  bool NormalsSmooth = false;
+  bool Shading() const { return this->Shade.Active && !this->Normals.empty(); }
 
   const float* Pt(int32_t id) const { return this->P.data() + 3 * static_cast<size_t>(id); }
 
@@ -260,6 +268,13 @@ struct RayWalker
    */
   bool Trace(const double origin[3], const double dir[3], double tmin, double tmax, int mode,
     double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4]);
+
+  /**
+   * The segment of tet `cur` from z0 (scalar s0) to z1 (s1) integrated, shaded
+   * (tvShading.h) and composited into rgba; false when nothing was integrated.
+   */
+  bool ShadeAndComposite(
+    vtkIdType cur, double z0, double z1, float s0, float s1, int mode, float rgba[4], int& hint);
 
   /// Trace with empty-space skipping where the mesh has it and the blend mode allows it.
   bool TraceSkipping(const double origin[3], const double dir[3], double tmin, double tmax,

@@ -5,6 +5,7 @@
 #include "tvCameraFrame.h"
 #include "tvOpenGLImageComposite.h"
 #include "tvPrintFields.h"
+#include "tvShading.h"
 #include "vtkTetraMesh.h"
 #include "vtkTetraTransferFunction.h"
 
@@ -15,6 +16,7 @@
 #include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -146,6 +148,10 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->Kernel->SetClipPlanes(clip);
+  if (!this->SetShading(ren, vol, camera.MeshToWorld))
+  {
+    return;
+  }
   // The depth of what is already drawn: every ray ends there.
   // (The buffers keep their size between frames: no allocation or clearing per frame; the
   // kernel writes every pixel of the image.)
@@ -200,6 +206,24 @@ void vtkTetraCPURayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->CapturedSize[1] = h;
   }
   this->DrawImage(ren, w, h);
+}
+
+bool vtkTetraCPURayCastMapper::SetShading(
+  vtkRenderer* ren, vtkVolume* vol, const double meshToWorld[16])
+{
+  tv::shade::Model model;
+  tv::shade::FromProperty(vol->GetProperty(), model);
+  model.Active = model.Active && this->BlendMode == tv::blend::Composite;
+  std::string error;
+  if (model.Active &&
+    (!tv::shade::FromLights(ren->GetLights(), ren->GetActiveCamera(), model, error) ||
+      !tv::shade::ToMeshFrame(meshToWorld, model, error)))
+  {
+    this->ReportError("The CPU ray caster cannot shade: " + error + "; nothing is drawn.");
+    return false;
+  }
+  this->Kernel->SetShading(model, this->Mesh);
+  return true;
 }
 
 bool vtkTetraCPURayCastMapper::SupportsBlendMode(int mode) const

@@ -115,11 +115,21 @@ public:
 
   /// Every blend mode: composite, maximum, minimum, average and additive (exact per segment).
   bool SupportsBlendMode(int mode) const override;
+
+  /// The CPU ray caster shades the volume (ShadeOn; tvShading.h, as the reference).
+  bool SupportsShading() const override { return true; }
   double GetHostBytesPerTet() const override;
 
 protected:
   vtkTetraCPURayCastMapper();
   ~vtkTetraCPURayCastMapper() override;
+
+  /**
+   * The kernel's shading for this frame: the property's, the renderer's lights moved into
+   * the mesh's frame (placed in the world by the row-major meshToWorld). False, with the error
+   * reported, for lights or a volume matrix the model does not support.
+   */
+  bool SetShading(vtkRenderer* ren, vtkVolume* vol, const double meshToWorld[16]);
 
   int NumberOfThreads = 0;
   double EarlyRayTermination = 0.998;

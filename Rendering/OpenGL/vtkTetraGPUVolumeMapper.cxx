@@ -93,6 +93,14 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
       tv::blend::ModeName(this->BlendMode) + ") is unsupported by this method; nothing is drawn.");
     return false;
   }
+  if (property->GetShade(0) && this->BlendMode == tv::blend::Composite &&
+    !this->SupportsShading() && !this->WarnedShading)
+  {
+    vtkWarningMacro("Shading the volume (vtkVolumeProperty::ShadeOn) is unsupported by "
+      << this->GetClassName()
+      << "; the volume is drawn unshaded (vtkTetraCPURayCastMapper shades it).");
+    this->WarnedShading = true;
+  }
   this->Mesh->SetScalarMode(this->ScalarMode);
   this->Mesh->SetArrayAccessMode(this->ArrayAccessMode);
   this->Mesh->SetArrayId(this->ArrayId);

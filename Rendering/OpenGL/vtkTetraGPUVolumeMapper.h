@@ -135,6 +135,13 @@ public:
    */
   virtual bool SupportsBlendMode(int mode) const;
 
+  /**
+   * Whether this method shades the volume (vtkVolumeProperty::ShadeOn with the composite
+   * blend; the model is tvShading.h's). One that does not draws the volume unshaded and
+   * warns once (vtkTetraCPURayCastMapper shades it). Default: false.
+   */
+  virtual bool SupportsShading() const { return false; }
+
   /// GPU bytes this mapper allocated for the mesh, per tet (last frame).
   virtual double GetGPUBytesPerTet() const = 0;
   /// Host bytes of the mesh model and this mapper's own per-tet data, per tet.
@@ -204,6 +211,7 @@ protected:
   int CapturedSize[2] = { 0, 0 };
   std::string LastError;
   std::string LastReportedError;
+  bool WarnedShading = false; // the unsupported-shading warning was given
   vtkMTimeType TransferFunctionTime = 0;
   BuiltFor Visibility;
 

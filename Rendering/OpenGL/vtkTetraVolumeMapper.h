@@ -51,6 +51,10 @@
  *    methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
  *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take
  * the caster on a software GL is logged once and kept (GetLastCPUDeclinedReason).
+ *    With the property's Shade on (composite blend), Auto takes the CPU caster, the one
+ *    method that shades the volume (code Shading, logged once), unless the caster cannot
+ *    render the input (isosurfaces, pre-integration, a refused mesh): then the GPU method
+ *    draws the volume unshaded and warns.
  * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto
  *    (default) resolves to Constant when the transfer function is constant
  *    over the data range and Exact otherwise; with SetIntegrationTolerance(t > 0),
@@ -113,7 +117,8 @@ public:
     LayerBound = 6,        ///< rays crossed more than the ray caster's MaxLayers boundary layers
     SoftwareGL = 7,        ///< the GL is a software rasterizer: the CPU ray caster drew
     MeasuredFaster = 8,    ///< the CPU ray caster was measured faster on the first frames
-    Timing = 9             ///< a first frame of a mesh timing the CPU ray caster
+    Timing = 9,            ///< a first frame of a mesh timing the CPU ray caster
+    Shading = 10           ///< shading was asked for, which only the CPU ray caster draws
   };
 
   ///@{
@@ -252,7 +257,8 @@ protected:
   /// The CPU ray caster's turn: true when it drew this frame.
   bool RenderCPUIfChosen(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
   /// Whether Auto takes the CPU caster on this frame, and why (code and reason).
-  bool ChooseCPU(vtkRenderer* ren, vtkUnstructuredGridBase* grid, int& code, std::string& why);
+  bool ChooseCPU(
+    vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid, int& code, std::string& why);
   /// Render with the GPU method the rules pick (GPU ray casting, else cell projection).
   void RenderGPU(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
   /// Keep why Auto did not take the CPU caster on a software GL (and warn once, if `warn`).

@@ -95,6 +95,16 @@ public:
     return false;
   }
 
+  /**
+   * Whether the method shades the volume (the property's ShadeOn, composite; tvShading.h);
+   * false with `reason` when it does not (the harness reports "unsupported"). Default: no.
+   */
+  virtual bool SupportsShading(std::string& reason) const
+  {
+    reason = "does not shade the volume";
+    return false;
+  }
+
   /// Build the pipeline (mapper, volume) in ctx.Renderer; no rendering yet.
   virtual bool Setup(const BenchContext& ctx, std::string& error) = 0;
 
@@ -273,6 +283,12 @@ public:
   }
 
   bool SupportsClipPlanes(std::string&) const override { return true; }
+
+  bool SupportsShading(std::string& reason) const override
+  {
+    reason = "does not shade the volume yet (it would draw it unshaded)";
+    return this->Mapper->SupportsShading();
+  }
 
   bool RenderFrame(const CameraPose& pose, std::string& error) override
   {

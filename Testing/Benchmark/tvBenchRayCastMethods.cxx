@@ -60,6 +60,13 @@ public:
     return true;
   }
 
+  bool SupportsShading(std::string& reason) const override
+  {
+    // vtkTetraVolumeMapper shades by the CPU ray caster (it takes it for ShadeOn).
+    reason = "the GPU ray caster does not shade the volume yet (it would draw it unshaded)";
+    return this->Automatic;
+  }
+
   bool SupportsBlendMode(int mode, std::string& reason) const override
   {
     // vtkTetraVolumeMapper draws every mode the ray caster does (by the CPU ray caster where

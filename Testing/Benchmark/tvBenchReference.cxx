@@ -315,6 +315,7 @@ public:
     return tv::blend::IsSupported(mode);
   }
   bool SupportsClipPlanes(std::string&) const override { return true; }
+  bool SupportsShading(std::string&) const override { return true; }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
   {

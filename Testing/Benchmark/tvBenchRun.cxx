@@ -26,6 +26,7 @@
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -572,6 +573,11 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   if (!scene.ClipPlanes.empty() && !method->SupportsClipPlanes(reason))
   {
     return EmptyResult(name, "unsupported", "clipping planes: " + reason);
+  }
+  if (scene.Property && scene.Property->GetShade(0) && scene.BlendMode == 0 &&
+    !method->SupportsShading(reason))
+  {
+    return EmptyResult(name, "unsupported", "shading: " + reason);
   }
   if (method->IsReference())
   {

@@ -29,6 +29,10 @@ bool BuildLoxPostTF255(Scene&, std::string&);
 bool BuildBluntFinMIP(Scene&, std::string&);
 bool BuildLoxPostMIP(Scene&, std::string&);
 bool BuildTorusClip(Scene&, std::string&);
+bool BuildLoxPostShade(Scene&, std::string&);
+bool BuildTorusShade(Scene&, std::string&);
+/// The scene's Shading on its property (Ambient 0.3, Diffuse 0.7, Specular 0.4, power 16).
+void ApplySceneShading(Scene&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

@@ -70,6 +70,9 @@ const Entry Table[] = {
   { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
   { "torus-clip", BuildTorusClip, Extra,
     "torus cut by two clipping planes (rays start inside the tube)" },
+  { "loxpost-shade", BuildLoxPostShade, Extra,
+    "loxpost shaded (ShadeOn, smooth normals, the headlight)" },
+  { "torus-shade", BuildTorusShade, Extra, "torus shaded (ShadeOn, flat normals, the headlight)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -508,6 +511,7 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
         RecipeRange(a, r);
         s.Property = MakeRecipeProperty(r[0], r[1], RecipeUnitDistance * s.Radius);
       }
+      ApplySceneShading(s);
       return true;
     }
   }

@@ -61,8 +61,9 @@ struct Scene
   double Azimuth0 = 30.0;    // degrees
   double AzimuthStep = 15.0; // degrees per frame
   bool Parallel = false;
-  bool Inside = false;           // the eye stays inside the mesh (near plane small)
-  int BlendMode = 0;             // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
+  bool Inside = false; // the eye stays inside the mesh (near plane small)
+  int BlendMode = 0;   // vtkVolumeMapper::BlendModes (tv::blend::Mode); 0: composite
+  int Shading = 0;     // the property's ShadeOn (tvShading.h): 0 off, 1 flat normals, 2 smooth
   std::vector<CameraPose> Poses; // explicit poses (used instead of the orbit when set)
   // Clipping planes (world): origin and normal each; the normal points to the kept side.
   std::vector<std::array<double, 6>> ClipPlanes;
