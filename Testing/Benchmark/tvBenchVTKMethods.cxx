@@ -318,6 +318,14 @@ public:
   /// vtkGPUVolumeRayCastMapper on the resampled image honours clipping planes (VTK's own).
   bool SupportsClipPlanes(std::string&) const override { return true; }
 
+  /// It shades, but its own model: not comparable with the exact one (tvShading.h).
+  bool SupportsShading(std::string& reason) const override
+  {
+    reason = "vtkGPUVolumeRayCastMapper shades the resampled image with its own central-difference "
+             "gradients and lighting, not the mesh's gradients";
+    return false;
+  }
+
   bool Supported(const BenchContext& ctx, std::string& reason) override
   {
     if (!VTKVolumeMethod::Supported(ctx, reason))
