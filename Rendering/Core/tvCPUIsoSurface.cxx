@@ -60,8 +60,20 @@ bool RayWalker::IntegrateWithSurfaces(
     cosine = tv::iso::HeadlightCosine(g, this->Dd);
   }
   const TransferFunction& tf = C.TF;
+  const double ds = static_cast<double>(s1) - s0;
   auto volume = [&](double a, double b, double l, double out[4])
   {
+    if (C.Shading())
+    {
+      // The piece's ends on the segment (the surfaces split it where s crosses them).
+      const double fa = ds != 0.0 ? (a - s0) / ds : 0.0, fb = ds != 0.0 ? (b - s0) / ds : 1.0;
+      if (!this->ShadedPiece(
+            cur, z0 + fa * (z1 - z0), z0 + fb * (z1 - z0), a, b, mode, out, hint))
+      {
+        out[0] = out[1] = out[2] = out[3] = 0.0;
+      }
+      return;
+    }
     float piece[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; // stays 0 where the piece is transparent
     cpu::IntegrateSegment(
       tf, mode, static_cast<float>(a), static_cast<float>(b), static_cast<float>(l), piece, hint);

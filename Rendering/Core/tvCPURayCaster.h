@@ -35,6 +35,9 @@
  *   integrated in float as above; an opaque surface ends the ray (Frame::SurfaceT). Segments
  *   that cross none take the plain path; empty-space skipping keeps every tet whose range holds
  *   a visible isovalue.
+ * - Shading (SetShading): each segment's integral through the affine map of tvShading.h with
+ *   its tet's gradient (flat), or split into pieces shaded at their midpoints' interpolated
+ *   vertex gradients (smooth), as the reference does (tvCPUShading.cxx).
  * - Early ray termination once alpha >= Termination (default 0.998: a pixel loses at most
  *   1 - Termination = 0.002 < 1/255 per channel).
  * - Tiles of 16 x 16 pixels under vtkSMPTools::For; every pixel is independent, so the image
@@ -47,6 +50,7 @@
 #include "tvBlendModes.h"
 #include "tvClipPlanes.h"
 #include "tvModes.h"
+#include "tvShading.h"
 #include "vtkType.h"
 
 #include <cstdint>
@@ -145,6 +149,14 @@ public:
    * given to SetMesh, which must outlive the renders.
    */
   void SetIsoSurfaces(const tv::iso::Model& model);
+
+  /**
+   * Shading of the volume (tvShading.h; default off), its lights in the rays' frame (the
+   * mesh's coordinates). The normals of `mesh` (the mesh given to SetMesh: per tet when flat,
+   * per point when smooth) are built when the mesh's build or the kind of normals changes.
+   * Composite only: the other blend modes ignore it, as VTK's ray casters do.
+   */
+  void SetShading(const tv::shade::Model& model, const vtkTetraMesh* mesh);
 
   /// Render a frame; returns the number of rays whose walk broke (step bound, lost).
   vtkIdType Render(const Frame& frame);

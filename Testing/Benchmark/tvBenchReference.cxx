@@ -333,6 +333,7 @@ public:
   }
   bool SupportsClipPlanes(std::string&) const override { return true; }
   bool SupportsIsoSurfaces(std::string&) const override { return true; }
+  bool SupportsShading(std::string&) const override { return true; }
 
   bool Setup(const BenchContext& ctx, std::string& error) override
   {

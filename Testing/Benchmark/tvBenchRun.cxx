@@ -26,6 +26,7 @@
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolumeProperty.h"
 
 #include <algorithm>
 #include <cmath>
@@ -576,6 +577,11 @@ json RunMethodOnScene(const Scene& scene, vtkTetraMesh* mesh, const std::string&
   if (scene.IsoSurfaceMode != 0 && !method->SupportsIsoSurfaces(reason))
   {
     return EmptyResult(name, "unsupported", "isosurfaces: " + reason);
+  }
+  if (scene.Property && scene.Property->GetShade(0) && scene.BlendMode == 0 &&
+    !method->SupportsShading(reason))
+  {
+    return EmptyResult(name, "unsupported", "shading: " + reason);
   }
   if (method->IsReference())
   {

@@ -37,6 +37,11 @@ bool AddIsoSurfaces(Scene&, std::string&);
 bool BuildGrid16Iso(Scene&, std::string&);
 bool BuildBluntFinIso(Scene&, std::string&);
 bool BuildTorusIso(Scene&, std::string&);
+// tvSceneShadeVariants.cxx: the base scenes shaded (Scene::Shading).
+bool BuildLoxPostShade(Scene&, std::string&);
+bool BuildTorusShade(Scene&, std::string&);
+/// The scene's Shading on its property (Ambient 0.3, Diffuse 0.7, Specular 0.4, power 16).
+void ApplySceneShading(Scene&);
 // tvSceneStability.cxx: the adversarial scenes of the stability suite.
 bool BuildCyclic(Scene&, std::string&);
 bool BuildDisjoint(Scene&, std::string&);

@@ -2,8 +2,9 @@
 // Scene variants with isosurfaces (Scene::IsoSurfaceMode, the model of tvIsoSurface.h): the
 // base scene's mesh, array and camera path, with a translucent (opacity 0.35) and an opaque
 // (opacity 1) surface at 35% and 65% of the scalar range, the opacity nodes there shaping the
-// volume too, and the property's Shade on (a headlight: Ambient 0.3, Diffuse 0.6, Specular
-// 0.2, SpecularPower 20), drawn with the volume.
+// volume too, drawn with the volume. Shade stays off: with Shade on the volume is lit too
+// (tvShading.h), which the GPU methods do not draw yet; the shaded surfaces are in ctest
+// (TestIsoSurface*).
 #include "tvSceneBuilders.h"
 
 #include "tvModes.h"
@@ -38,11 +39,6 @@ bool AddIsoSurfaces(Scene& s, std::string& e)
   s.Property->GetIsoSurfaceValues()->SetNumberOfContours(0);
   s.Property->GetIsoSurfaceValues()->SetValue(0, v1);
   s.Property->GetIsoSurfaceValues()->SetValue(1, v2);
-  s.Property->ShadeOn();
-  s.Property->SetAmbient(0.3);
-  s.Property->SetDiffuse(0.6);
-  s.Property->SetSpecular(0.2);
-  s.Property->SetSpecularPower(20.0);
   return true;
 }
 

@@ -75,6 +75,9 @@ const Entry Table[] = {
     "bluntfin with a translucent and an opaque isosurface" },
   { "torus-iso", BuildTorusIso, Extra,
     "torus with a translucent and an opaque isosurface (re-entry behind them)" },
+  { "loxpost-shade", BuildLoxPostShade, Extra,
+    "loxpost shaded (ShadeOn, smooth normals, the headlight)" },
+  { "torus-shade", BuildTorusShade, Extra, "torus shaded (ShadeOn, flat normals, the headlight)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -523,6 +526,7 @@ bool MakeScene(const std::string& name, Scene& s, std::string& error)
       {
         return false;
       }
+      ApplySceneShading(s);
       return s.IsoSurfaceMode == 0 || AddIsoSurfaces(s, error);
     }
   }
