@@ -67,8 +67,7 @@ bool RayWalker::IntegrateWithSurfaces(
     {
       // The piece's ends on the segment (the surfaces split it where s crosses them).
       const double fa = ds != 0.0 ? (a - s0) / ds : 0.0, fb = ds != 0.0 ? (b - s0) / ds : 1.0;
-      if (!this->ShadedPiece(
-            cur, z0 + fa * (z1 - z0), z0 + fb * (z1 - z0), a, b, mode, out, hint))
+      if (!this->ShadedPiece(cur, z0 + fa * (z1 - z0), z0 + fb * (z1 - z0), a, b, mode, out, hint))
       {
         out[0] = out[1] = out[2] = out[3] = 0.0;
       }

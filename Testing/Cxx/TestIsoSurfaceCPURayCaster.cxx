@@ -197,8 +197,8 @@ void CheckScene(const SceneBound& b)
     ASSERT_TRUE(RenderKernel(rc, mesh, p, cam, n, n, img, opt));
     opt.EmptySpaceSkipping = false;
     ASSERT_TRUE(RenderKernel(rc, mesh, p, cam, n, n, walked, opt));
-    ASSERT_TRUE(RenderReference(mesh, p, cam, n, n, ref, 0, iso));
-    ASSERT_TRUE(RenderReference(mesh, p, cam, n, n, plain, 0, tv::iso::Off));
+    ASSERT_TRUE(RenderReference(mesh, p, cam, n, n, ref, 0, iso, false));
+    ASSERT_TRUE(RenderReference(mesh, p, cam, n, n, plain, 0, tv::iso::Off, false));
     const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), n * n);
     tvtest::Print(what.c_str(), r);
     EXPECT_EQ(r.NaNPixels, 0) << what;
@@ -275,7 +275,7 @@ TEST(IsoSurfaceCPURayCaster, CellScalarsDrawNone)
   EXPECT_EQ(Coverage(only), 0.0) << "the surfaces alone: nothing";
   // The reference agrees.
   Image ref;
-  ASSERT_TRUE(RenderReference(mesh, p, cam, W, H, ref, 0, tv::iso::WithVolume));
+  ASSERT_TRUE(RenderReference(mesh, p, cam, W, H, ref, 0, tv::iso::WithVolume, false));
   EXPECT_LT(tvtest::MaxAbs(with, ref), 1e-5);
 }
 
@@ -329,7 +329,7 @@ TEST(IsoSurfaceCPURayCastMapper, MatchesTheReferenceAndRefusesOtherBlendModes)
   EXPECT_EQ(m->GetLastIsoSurfaces(), 2);
   const Image img = tvtest::Capture(m);
   const Image ref = tvtest::Reference(s.Grid, s.Array, false, p, v.Renderer->GetActiveCamera(),
-    Size, Size, vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
+    Size, Size, vtkTetraReferenceRenderer::IsoSurfacesWithVolume, nullptr, true);
   ASSERT_EQ(img.size(), ref.size());
   const auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
   tvtest::Print("mapper, bluntfin with isosurfaces", r);

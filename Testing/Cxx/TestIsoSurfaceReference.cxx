@@ -49,54 +49,13 @@ struct Slab
   }
 };
 
-void Over(double acc[4], const double seg[4])
-{
-  for (int c = 0; c < 4; ++c)
-  {
-    acc[c] += (1.0 - acc[3]) * seg[c];
-  }
-}
-
-// Expected pixel at (x, y): front volume of length lf, surface, back volume of length lb.
-void Expected(double x, double v, double tau, double a, bool shade, bool volume, double out[4])
-{
-  const double zc = v - 0.5 * x;
-  const double lf = 1.0 - zc, lb = zc;
-  out[0] = out[1] = out[2] = out[3] = 0.0;
-  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25). Shade also lights the
-  // volume (tvShading.h): its emission c becomes c (Ka + Kd k) + Ks k^p, unclamped.
-  const double k = 1.0 / std::sqrt(1.25);
-  double lit[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    lit[c] = shade ? Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0) : Color[c];
-  }
-  if (volume)
-  {
-    const double af = 1.0 - std::exp(-tau * lf);
-    const double f[4] = { lit[0] * af, lit[1] * af, lit[2] * af, af };
-    Over(out, f);
-  }
-  double rgb[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    rgb[c] = std::min(lit[c], 1.0);
-  }
-  const double s[4] = { rgb[0] * a, rgb[1] * a, rgb[2] * a, a };
-  Over(out, s);
-  if (volume)
-  {
-    const double ab = 1.0 - std::exp(-tau * lb);
-    const double bk[4] = { lit[0] * ab, lit[1] * ab, lit[2] * ab, ab };
-    Over(out, bk);
-  }
-}
-
 // Compare every pixel whose ray is well inside the slab with the closed form.
 int CheckSlab(Slab& slab, const std::vector<float>& img, double v, double tau, double a, bool shade,
   bool volume, double& maxErr)
 {
-  return tvtest::slab::Check(slab.Camera, img, v, tau, a, shade, volume, maxErr);
+  // The reference lights the volume too where Shade is on (its ShadeVolume, default on).
+  return tvtest::slab::Check(
+    slab.Camera, img, v, tau, a, shade, volume, maxErr, slab.Ref->GetShadeVolume());
 }
 }
 

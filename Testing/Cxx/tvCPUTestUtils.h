@@ -97,10 +97,12 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
 }
 
 inline bool RenderReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w,
-  int h, std::vector<float>& out, int blendMode = 0, int isoMode = tv::iso::Off)
+  int h, std::vector<float>& out, int blendMode = 0, int isoMode = tv::iso::Off,
+  bool shadeVolume = true)
 {
   vtkNew<vtkTetraReferenceRenderer> ref;
   ref->SetBlendMode(blendMode);
+  ref->SetShadeVolume(shadeVolume);
   ref->SetIsoSurfaceMode(isoMode);
   ref->SetMesh(mesh);
   ref->SetProperty(prop);

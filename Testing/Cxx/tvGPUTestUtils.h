@@ -96,7 +96,7 @@ std::vector<float> Capture(const MapperPointer& m)
 /// opaque surface per pixel (1 where none).
 inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
   vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size,
-  int isoSurfaceMode = 0, std::vector<float>* depth = nullptr)
+  int isoSurfaceMode = 0, std::vector<float>* depth = nullptr, bool shadeVolume = false)
 {
   vtkNew<vtkTetraMesh> mesh;
   mesh->SetScalarMode(
@@ -110,8 +110,9 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
   ref->SetCamera(camera);
   ref->SetSize(w, h);
   ref->SetIsoSurfaceMode(isoSurfaceMode);
-  // The GPU mappers shade the isosurfaces and not the volume yet (they warn): compare with that.
-  ref->ShadeVolumeOff();
+  // The GPU mappers shade the isosurfaces and not the volume yet (they warn): compare with that
+  // by default.
+  ref->SetShadeVolume(shadeVolume);
   EXPECT_TRUE(ref->Render());
   EXPECT_EQ(ref->GetBrokenWalks(), 0);
   auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());

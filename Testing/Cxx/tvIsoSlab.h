@@ -62,32 +62,36 @@ inline void Over(double acc[4], const double seg[4])
   }
 }
 
-// Expected pixel at (x, y): front volume of length lf, surface, back volume of length lb.
-inline void Expected(
-  double x, double v, double tau, double a, bool shade, bool volume, double out[4])
+// Expected pixel at (x, y): front volume of length lf, surface, back volume of length lb. With
+// `litVolume` and `shade` the volume is lit too (tvShading.h, the reference's ShadeVolume): its
+// emission c becomes c (Ka + Kd k) + Ks k^p, unclamped; the surface's colour is that, clamped.
+inline void Expected(double x, double v, double tau, double a, bool shade, bool volume,
+  double out[4], bool litVolume = false)
 {
   const double zc = v - 0.5 * x;
   const double lf = 1.0 - zc, lb = zc;
   out[0] = out[1] = out[2] = out[3] = 0.0;
+  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25).
+  const double k = 1.0 / std::sqrt(1.25);
+  double lit[3], vol[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    lit[c] = shade ? Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0) : Color[c];
+    vol[c] = litVolume ? lit[c] : Color[c];
+  }
   if (volume)
   {
     const double af = 1.0 - std::exp(-tau * lf);
-    const double f[4] = { Color[0] * af, Color[1] * af, Color[2] * af, af };
+    const double f[4] = { vol[0] * af, vol[1] * af, vol[2] * af, af };
     Over(out, f);
   }
-  // Ka 0.2, Kd 0.7, Ks 0.3, p 10; k = |g . d| / |g| = 1 / sqrt(1.25).
-  const double k = 1.0 / std::sqrt(1.25);
-  double rgb[3];
-  for (int c = 0; c < 3; ++c)
-  {
-    rgb[c] = shade ? std::min(Color[c] * (0.2 + 0.7 * k) + 0.3 * std::pow(k, 10.0), 1.0) : Color[c];
-  }
-  const double s[4] = { rgb[0] * a, rgb[1] * a, rgb[2] * a, a };
+  const double s[4] = { std::min(lit[0], 1.0) * a, std::min(lit[1], 1.0) * a,
+    std::min(lit[2], 1.0) * a, a };
   Over(out, s);
   if (volume)
   {
     const double ab = 1.0 - std::exp(-tau * lb);
-    const double bk[4] = { Color[0] * ab, Color[1] * ab, Color[2] * ab, ab };
+    const double bk[4] = { vol[0] * ab, vol[1] * ab, vol[2] * ab, ab };
     Over(out, bk);
   }
 }
@@ -95,7 +99,7 @@ inline void Expected(
 // Compare every pixel whose ray is well inside the slab with the closed form; the number of
 // pixels compared, and the largest deviation in maxErr.
 inline int Check(vtkCamera* camera, const std::vector<float>& img, double v, double tau, double a,
-  bool shade, bool volume, double& maxErr)
+  bool shade, bool volume, double& maxErr, bool litVolume = false)
 {
   int checked = 0;
   maxErr = 0.0;
@@ -115,7 +119,7 @@ inline int Check(vtkCamera* camera, const std::vector<float>& img, double v, dou
         continue;
       }
       double e[4];
-      Expected(o[0], v, tau, a, shade, volume, e);
+      Expected(o[0], v, tau, a, shade, volume, e, litVolume);
       for (int c = 0; c < 4; ++c)
       {
         maxErr = std::max(maxErr, std::fabs(img[4 * (j * W + i) + c] - e[c]));
