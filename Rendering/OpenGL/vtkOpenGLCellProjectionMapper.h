@@ -151,22 +151,7 @@ public:
   /// Longest edge of the current mesh (the longest segment inside a tet).
   vtkGetMacro(LongestEdge, double);
 
-  /// What to do with the volume property's isovalues (the values of tv::iso::Modes, tvModes.h).
-  enum IsoSurfaceModes
-  {
-    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
-    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
-    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
-  };
-
-  ///@{
-  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
-  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
-  vtkGetMacro(IsoSurfaceMode, int);
-  ///@}
-
-  /// Isosurfaces the last frame drew.
-  vtkGetMacro(LastIsoSurfaces, int);
+  // Isosurfaces: SetIsoSurfaceMode and GetLastIsoSurfaces (vtkTetraGPUVolumeMapper).
 
   /// Whether the last frame drew categorical cell data (per-cell colours, Constant mode).
   vtkGetMacro(LastCategorical, bool);
@@ -191,8 +176,6 @@ protected:
   double LastSortSeconds = 0.0;
   bool LastTableRebuilt = false;
   bool LastCategorical = false;
-  int IsoSurfaceMode = IsoSurfacesOff;
-  int LastIsoSurfaces = 0;
   BuiltFor Categorical; // the per-cell colours
 
 private:

@@ -239,23 +239,7 @@ public:
 
   double GetGPUBytesPerTet() const override;
 
-  /// What to do with the volume property's isovalues (the values of tv::iso::Modes, tvModes.h,
-  /// as vtkOpenGLCellProjectionMapper's).
-  enum IsoSurfaceModes
-  {
-    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
-    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
-    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
-  };
-
-  ///@{
-  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
-  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
-  vtkGetMacro(IsoSurfaceMode, int);
-  ///@}
-
-  /// Isosurfaces the last frame drew.
-  vtkGetMacro(LastIsoSurfaces, int);
+  // Isosurfaces: SetIsoSurfaceMode and GetLastIsoSurfaces (vtkTetraGPUVolumeMapper).
 
   /**
    * Every blend mode: composite, maximum, minimum, average and additive. The walk
@@ -292,8 +276,6 @@ protected:
   double EarlyTerminationAlpha = 0.998;
   bool EmptySpaceSkipping = true;
   bool CollectStatistics = false;
-  int IsoSurfaceMode = IsoSurfacesOff;
-  int LastIsoSurfaces = 0;
   bool InteractiveReduction = false;
   double InteractiveUpdateRate = 1.0;
   bool LastReduced = false;

@@ -107,22 +107,7 @@ public:
   vtkGetMacro(MaximumImageSampleDistance, double);
   ///@}
 
-  /// What to do with the property's isovalues (the values of tv::iso::Modes, tvModes.h).
-  enum IsoSurfaceModes
-  {
-    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
-    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
-    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
-  };
-
-  ///@{
-  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
-  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
-  vtkGetMacro(IsoSurfaceMode, int);
-  ///@}
-
-  /// Isosurfaces the last frame drew.
-  vtkGetMacro(LastIsoSurfaces, int);
+  // Isosurfaces: SetIsoSurfaceMode and GetLastIsoSurfaces (vtkTetraGPUVolumeMapper).
 
   /// The image sample distance of the last frame, and whether it was an interactive one.
   vtkGetMacro(LastImageSampleDistance, double);
@@ -158,8 +143,6 @@ protected:
   bool SetShading(vtkRenderer* ren, vtkVolume* vol, const double meshToWorld[16]);
 
   int NumberOfThreads = 0;
-  int IsoSurfaceMode = IsoSurfacesOff;
-  int LastIsoSurfaces = 0;
   double EarlyRayTermination = 0.998;
   double ImageSampleDistance = 1.0;
   vtkTypeBool AutoAdjustSampleDistances = 1;

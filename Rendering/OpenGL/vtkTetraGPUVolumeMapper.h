@@ -142,6 +142,24 @@ public:
    */
   virtual bool SupportsShading() const { return false; }
 
+  /// What to do with the property's isovalues (the values of tv::iso::Modes, tvModes.h; each
+  /// mapper checks the mirror with tv::iso::Mirrors).
+  enum IsoSurfaceModes
+  {
+    IsoSurfacesOff = 0,        ///< ignore them: the volume alone (default)
+    IsoSurfacesWithVolume = 1, ///< the surfaces inside the volume
+    IsoSurfacesOnly = 2        ///< the surfaces alone (vtkVolumeMapper::ISOSURFACE_BLEND)
+  };
+
+  ///@{
+  /// Isosurface mode (IsoSurfaceModes, default IsoSurfacesOff).
+  vtkSetClampMacro(IsoSurfaceMode, int, IsoSurfacesOff, IsoSurfacesOnly);
+  vtkGetMacro(IsoSurfaceMode, int);
+  ///@}
+
+  /// Isosurfaces the last frame drew.
+  vtkGetMacro(LastIsoSurfaces, int);
+
   /// GPU bytes this mapper allocated for the mesh, per tet (last frame).
   virtual double GetGPUBytesPerTet() const = 0;
   /// Host bytes of the mesh model and this mapper's own per-tet data, per tet.
@@ -212,6 +230,8 @@ protected:
   std::string LastError;
   std::string LastReportedError;
   bool WarnedShading = false; // the unsupported-shading warning was given
+  int IsoSurfaceMode = IsoSurfacesOff;
+  int LastIsoSurfaces = 0;
   vtkMTimeType TransferFunctionTime = 0;
   BuiltFor Visibility;
 

@@ -153,20 +153,9 @@ void vtkTetraVolumeMapper::ForwardSettings(
   {
     m->SelectScalarArray(this->ArrayId);
   }
-  if (auto* cp = vtkOpenGLCellProjectionMapper::SafeDownCast(m))
-  {
-    cp->SetIsoSurfaceMode(this->IsoSurfaceMode);
-  }
-  if (auto* cpu = vtkTetraCPURayCastMapper::SafeDownCast(m))
-  {
-    cpu->SetIsoSurfaceMode(this->IsoSurfaceMode);
-  }
-  if (auto* rc = vtkOpenGLTetraRayCastMapper::SafeDownCast(m))
-  {
-    rc->SetIsoSurfaceMode(this->IsoSurfaceMode);
-  }
   if (auto* gpu = vtkTetraGPUVolumeMapper::SafeDownCast(m))
   {
+    gpu->SetIsoSurfaceMode(this->IsoSurfaceMode);
     gpu->SetIntegrationMode(this->IntegrationMode);
     gpu->SetIntegrationTolerance(this->IntegrationTolerance);
     gpu->SetCaptureFloatImage(this->CaptureFloatImage);
