@@ -71,6 +71,34 @@
           the cells where ray casting falls back (the reason is logged).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Shade"
+                         command="SetShade"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Light the volume (vtkVolumeProperty::ShadeOn): the scalar gradient is the normal,
+          flat per cell with Interpolation Nearest, smooth with Linear; the view's lights and
+          the Ambient, Diffuse, Specular and Specular Power of the Lighting group. Auto and
+          CPU Ray Cast shade; Ray Cast and Cell Projection draw the volume unshaded and warn.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Diffuse" command="SetDiffuse" number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1"
+                            default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower"
+                            number_of_elements="1" default_values="100.0">
+        <DoubleRangeDomain name="range" min="0" max="100" />
+      </DoubleVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UnstructuredGridRepresentation">
@@ -94,6 +122,7 @@
             <Property name="Method" />
             <Property name="Integration" />
             <Property name="BlendMode" />
+            <Property name="Shade" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

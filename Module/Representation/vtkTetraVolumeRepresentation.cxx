@@ -28,6 +28,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVersionMacros.h"
 #include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <algorithm>
@@ -61,6 +62,40 @@ vtkTetraVolumeRepresentation::~vtkTetraVolumeRepresentation() = default;
 void vtkTetraVolumeRepresentation::SetActiveVolumeMapper(const char*)
 {
   this->Superclass::SetActiveVolumeMapper(TetraMapperName());
+}
+
+void vtkTetraVolumeRepresentation::SetShade(int shade)
+{
+  if (this->Property->GetShade() != shade)
+  {
+    this->Property->SetShade(shade);
+    this->Modified();
+  }
+}
+
+int vtkTetraVolumeRepresentation::GetShade()
+{
+  return this->Property->GetShade();
+}
+
+void vtkTetraVolumeRepresentation::SetAmbient(double v)
+{
+  this->Property->SetAmbient(v);
+}
+
+void vtkTetraVolumeRepresentation::SetDiffuse(double v)
+{
+  this->Property->SetDiffuse(v);
+}
+
+void vtkTetraVolumeRepresentation::SetSpecular(double v)
+{
+  this->Property->SetSpecular(v);
+}
+
+void vtkTetraVolumeRepresentation::SetSpecularPower(double v)
+{
+  this->Property->SetSpecularPower(v);
 }
 
 void vtkTetraVolumeRepresentation::UpdateMapperParameters()

@@ -91,6 +91,18 @@ public:
   vtkGetMacro(BlendMode, int);
   ///@}
 
+  ///@{
+  /// Shading of the volume (vtkVolumeProperty::SetShade and its lighting coefficients, as
+  /// ParaView's Volume representation of image data has them): forwarded to the volume's
+  /// property. vtkTetraVolumeMapper draws a shaded volume with the CPU ray caster.
+  void SetShade(int shade);
+  int GetShade();
+  void SetAmbient(double v);
+  void SetDiffuse(double v);
+  void SetSpecular(double v);
+  void SetSpecularPower(double v);
+  ///@}
+
   /// Keeps the TetraVolume mapper active whatever name is asked for: ParaView's
   /// SelectMapper (inherited from the base proxy, not exposed) would choose one of its own.
   void SetActiveVolumeMapper(const char* name) override;

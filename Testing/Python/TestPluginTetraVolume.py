@@ -17,7 +17,9 @@ Serial (the default):
     mapper, changes the image, and Ray Cast, Cell Projection and CPU Ray Cast (three
     implementations of the same exact per-cell model) draw it alike (AGREE_MAX, AGREE_BAD);
     a value outside the enumeration is refused;
- 7. a grid of voxels (non-tetrahedral cells) renders through the representation's
+ 7. Shade: the volume's property is lit, Auto draws it with the CPU ray caster, Specular
+    (shared with the surface's Lighting group) brightens it, and Shade off restores it;
+ 8. a grid of voxels (non-tetrahedral cells) renders through the representation's
     tetrahedralization, as ParaView's 'Volume' does.
 Parallel (--parallel --reference SERIAL.png): the same scene as steps 1-3 with the data
 distributed over the ranks and ordered compositing; compared with the serial screenshot
@@ -202,6 +204,7 @@ def serial(args):
 
     cpu_and_auto(view, rep, obj, args, after)
     blend_modes(view, rep, obj, args, after)
+    shading(view, rep, obj, args)
 
     # Voxels (a wavelet merged into an unstructured grid, not tetrahedralized): the
     # representation's preprocessor splits them into tets, as for ParaView's 'Volume'.
@@ -216,6 +219,30 @@ def serial(args):
     vox_img = screenshot(view, args.out + ".voxels.png")
     lit = (vox_img.max(axis=2) > 4.0 / 255.0).mean()
     check(lit > 0.15, "a grid of voxels renders (%.3f of the image)" % lit)
+
+
+def shading(view, rep, obj, args):
+    """Shade through the representation: the volume's property is lit, Auto draws it with the
+    CPU ray caster, and the lighting coefficients (shared with the surface's) change it."""
+    rep.Method = "Auto"
+    plain = screenshot(view, args.out + ".unshaded.png")
+    rep.Shade = 1
+    rep.Ambient, rep.Diffuse, rep.Specular = 0.2, 0.8, 0.0
+    lit = screenshot(view, args.out + ".shaded.png")
+    text = str(obj)
+    check("LastMethod: 3" in text, "Shade: Auto draws the shaded volume with the CPU ray caster")
+    change = abs(lit - plain).mean()
+    check(change > 2.0 / 255.0, "Shade changes the image (mean %.4f)" % change)
+    rep.Specular, rep.SpecularPower = 0.6, 10.0
+    spec = screenshot(view, args.out + ".specular.png")
+    d = abs(spec - lit)
+    check(d.max() > 8.0 / 255.0 and spec.sum() > lit.sum(),
+          "Specular brightens the volume (max %d/255, mean %.4f)" % (round(d.max() * 255), d.mean()))
+    rep.Specular, rep.SpecularPower = 0.0, 100.0
+    rep.Shade = 0
+    back = screenshot(view, args.out + ".unshaded-again.png")
+    check(abs(back - plain).max() <= 1.0 / 255.0, "Shade off gives the unshaded image back")
+    rep.Method = "Cell Projection"
 
 
 def view_software_gl(view):
