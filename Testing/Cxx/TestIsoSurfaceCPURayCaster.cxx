@@ -29,10 +29,11 @@ using namespace tvtest;
 
 namespace
 {
-constexpr int W = 48, H = 48;
+using tvtest::slab::H;
+using tvtest::slab::W;
 using Image = std::vector<float>;
 
-// The slab of tvIsoTestUtils.h under a parallel view down -z (near plane z = 3, far z = -2).
+// The slab of tvIsoSlab.h under its parallel view down -z (near plane z = 3, far z = -2).
 struct Slab
 {
   vtkNew<vtkTetraMesh> Mesh;
@@ -41,14 +42,8 @@ struct Slab
   explicit Slab(vtkVolumeProperty* p)
     : Property(p)
   {
-    const double b[6] = { 0, 1, 0, 1, 0, 1 };
-    EXPECT_TRUE(this->Mesh->Build(tvtest::Box(b, 3, slab::Field)));
-    this->Camera->ParallelProjectionOn();
-    this->Camera->SetPosition(0.5, 0.5, 4.0);
-    this->Camera->SetFocalPoint(0.5, 0.5, 0.5);
-    this->Camera->SetViewUp(0, 1, 0);
-    this->Camera->SetParallelScale(0.7);
-    this->Camera->SetClippingRange(1.0, 6.0);
+    EXPECT_TRUE(this->Mesh->Build(slab::Grid()));
+    slab::SetUpCamera(this->Camera);
   }
   Image Render(int isoMode, float* surfaceT = nullptr)
   {
@@ -65,26 +60,7 @@ struct Slab
     const Image& img, double v, double tau, double a, bool shade, bool volume, int& checked) const
   {
     double err = 0.0;
-    checked = 0;
-    for (int j = 0; j < H; ++j)
-    {
-      for (int i = 0; i < W; ++i)
-      {
-        double o[3], d[3];
-        tvtest::PixelRay(this->Camera, W, H, i, j, o, d);
-        if (o[0] < 0.02 || o[0] > 0.98 || o[1] < 0.02 || o[1] > 0.98)
-        {
-          continue;
-        }
-        double e[4];
-        slab::Expected(o[0], v, tau, a, shade, volume, e);
-        for (int c = 0; c < 4; ++c)
-        {
-          err = std::max(err, std::fabs(img[4 * (j * W + i) + c] - e[c]));
-        }
-        ++checked;
-      }
-    }
+    checked = slab::Check(this->Camera, img, v, tau, a, shade, volume, err);
     std::cout << "slab: max deviation from the closed form " << err << " over " << checked
               << " pixels\n";
     return err;

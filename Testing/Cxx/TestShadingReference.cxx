@@ -6,6 +6,7 @@
 // flat on a linear field, the smooth split's error against a fine quadrature (O(h^2)), and
 // the unsupported inputs (positional light).
 #include "tvErrorCapture.h"
+#include "tvIsoSlab.h"
 #include "tvReferenceTestUtils.h"
 #include "tvShading.h"
 #include "vtkTetraTransferFunction.h"
@@ -64,12 +65,7 @@ struct Slab
   {
     auto grid = tvtest::Box(tvtest::Unit, n, f);
     EXPECT_TRUE(this->Mesh->Build(grid));
-    this->Camera->ParallelProjectionOn();
-    this->Camera->SetPosition(0.5, 0.5, 4.0);
-    this->Camera->SetFocalPoint(0.5, 0.5, 0.5);
-    this->Camera->SetViewUp(0, 1, 0);
-    this->Camera->SetParallelScale(0.7);
-    this->Camera->SetClippingRange(1.0, 6.0);
+    tvtest::slab::SetUpCamera(this->Camera);
     this->Ref->SetMesh(this->Mesh);
     this->Ref->SetProperty(this->Prop);
     this->Ref->SetCamera(this->Camera);

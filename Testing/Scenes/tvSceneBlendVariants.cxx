@@ -1,16 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Scene variants with a fixed blend mode (vtkVolumeMapper::BlendModes), plane set or isosurfaces:
-// the base scene's mesh, array, transfer function and camera path, drawn in maximum intensity
-// (MIP), clipped, or with two isosurfaces in the volume.
+// Scene variants with a fixed blend mode (vtkVolumeMapper::BlendModes) or plane set: the base
+// scene's mesh, array, transfer function and camera path, drawn in maximum intensity (MIP) or
+// clipped (the isosurface variants are in tvSceneIsoVariants.cxx).
 #include "tvSceneBuilders.h"
 
 #include "tvBlendModes.h"
-#include "tvModes.h"
-
-#include "vtkColorTransferFunction.h"
-#include "vtkContourValues.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkVolumeProperty.h"
 
 namespace tv
 {
