@@ -82,6 +82,15 @@ add_test(NAME tetra-bench.json
     -P "${CMAKE_CURRENT_SOURCE_DIR}/check_bench_json.cmake")
 set_tests_properties(tetra-bench.json PROPERTIES TIMEOUT 300)
 
+# --suite features on one variant: its suite block, verdicts and failure table
+# (check_features_suite.cmake).
+add_test(NAME tetra-bench.features-suite
+  COMMAND "${CMAKE_COMMAND}" "-DBENCH=$<TARGET_FILE:tetra-bench>"
+    "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-features.json"
+    "-DMD=${CMAKE_CURRENT_BINARY_DIR}/tetra-bench-features.md"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/check_features_suite.cmake")
+set_tests_properties(tetra-bench.features-suite PROPERTIES TIMEOUT 300)
+
 # --backend egl with no X server: the JSON names the GL it ran on, rc-exact matches the
 # reference (check_egl_bench.cmake).
 if (TARGET tetra-bench-egl)

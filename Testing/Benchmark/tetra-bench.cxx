@@ -10,7 +10,10 @@
 // --suite stability: every method on every adversarial scene (tv::StabilitySceneNames()) at a
 // moderate size (default 128, 2 frames, 120 s per cell), plus the visibility sorts' order
 // checked on each scene (a "sorts" section; tvBenchSuite.h); --markdown F.md writes the
-// failure table (tvBenchMarkdown.cxx); outside a suite --markdown writes one row per scene and
+// failure table (tvBenchMarkdown.cxx). --suite features: every method on the feature variants
+// (tv::FeatureSceneNames(): blend modes, clipping planes, isosurfaces, shading) at 512x512,
+// 2 frames, 600 s per cell, inaccurate above rmse 1/255, no sorts; the same failure table.
+// Outside a suite --markdown writes one row per scene and
 // method (tvBenchRunTable.h), the table `./run bench` puts in the README.
 //
 // --backend osmesa: tetra-bench execs tetra-bench-osmesa (beside it, the same sources
@@ -403,8 +406,9 @@ void AddOptions(CLI::App& app, Args& a, Cli& c)
   app
     .add_option("--suite", a.Suite,
       "stability: every method (or --method) on every adversarial scene (or --scene), "
-      "plus the sorts' order on each; see --markdown")
-    ->check(CLI::IsMember({ "stability" }));
+      "plus the sorts' order on each; features: every method on the feature variants (blend "
+      "modes, clipping planes, isosurfaces, shading; 512x512); see --markdown")
+    ->check(CLI::IsMember({ "stability", "features" }));
   app.add_option("--markdown", a.Markdown,
     "the figures as Markdown: the failure table of a --suite run, else one row per scene and "
     "method (with --replot: from an existing JSON)");
@@ -532,15 +536,17 @@ int Replot(const std::string& replot, const Args& a)
   return 0;
 }
 
-// The suite's defaults: a moderate size and few frames, so it runs in minutes on llvmpipe.
+// The suite's defaults: few frames, and for the stability suite a moderate size, so that it
+// runs in minutes on llvmpipe; the features suite at the design's 512x512.
 bool ApplySuiteDefaults(Args& a, const Cli& c)
 {
-  a.Size = c.SizeOpt->count() ? a.Size : 128;
+  const bool stability = a.Suite == "stability";
+  a.Size = c.SizeOpt->count() ? a.Size : (stability ? 128 : 512);
   a.Frames = c.FramesOpt->count() ? a.Frames : 2;
-  a.TimeoutS = c.TimeoutOpt->count() ? a.TimeoutS : 120;
+  a.TimeoutS = c.TimeoutOpt->count() ? a.TimeoutS : (stability ? 120 : 600);
   if (a.Scenes.empty())
   {
-    a.Scenes = tv::StabilitySceneNames();
+    a.Scenes = stability ? tv::StabilitySceneNames() : tv::FeatureSceneNames();
   }
   if (a.Methods.empty())
   {
@@ -548,7 +554,7 @@ bool ApplySuiteDefaults(Args& a, const Cli& c)
   }
   if (!a.Mesh.empty())
   {
-    std::cerr << "tetra-bench: --suite runs the registry's adversarial scenes, not --mesh\n";
+    std::cerr << "tetra-bench: --suite runs the registry's scenes, not --mesh\n";
     return false;
   }
   return true;
@@ -675,11 +681,15 @@ int main(int argc, char* argv[])
   doc["frames"] = a.Frames;
   if (suite)
   {
-    doc["sorts"] = RunSortsChildren(exe, a);
-    tv::AnnotateSortFigures(doc);
+    if (a.Suite == "stability")
+    {
+      doc["sorts"] = RunSortsChildren(exe, a);
+      tv::AnnotateSortFigures(doc);
+    }
     doc["suite"] = { { "name", a.Suite }, { "size", a.Size }, { "frames", a.Frames },
       { "timeout_s", a.TimeoutS }, { "check_limit", a.CheckLimit },
-      { "rmse_limit", tv::SuiteRmseLimit() }, { "methods", list }, { "command", a.Command } };
+      { "rmse_limit", tv::SuiteRmseLimit(a.Suite) }, { "methods", list },
+      { "command", a.Command } };
   }
   if (!WriteJson(doc, a.Json))
   {

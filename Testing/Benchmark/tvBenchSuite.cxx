@@ -8,9 +8,11 @@ namespace tv
 {
 using nlohmann::json;
 
-double SuiteRmseLimit()
+double SuiteRmseLimit(const std::string& suite)
 {
-  return 0.01;
+  // The stability suite asks where a method breaks; the features suite asks that an exact
+  // method be exact (1/255 on an 8-bit display).
+  return suite == "features" ? 1.0 / 255.0 : 0.01;
 }
 
 namespace

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file  tvBenchSuite.h
- * @brief The stability suite of tetra-bench (`--suite stability`, issue 8): where each
- *        method fails, as data (the suite JSON) and as a table (Markdown).
+ * @brief The suites of tetra-bench (`--suite stability`: where each method fails;
+ *        `--suite features`: every method on the feature variants), as data (the suite JSON)
+ *        and as a table (Markdown).
  *
  * The suite JSON is a tetra-bench document (docs/design.md section 6: "machine", "scenes" with one
  * result per method, so ../shared/tools/check_bench.py reads it) with two more sections:
@@ -26,8 +27,9 @@
 namespace tv
 {
 
-/// A result with rmse above this is "inaccurate" in the failure table.
-double SuiteRmseLimit();
+/// A result with rmse above this is "inaccurate" in the failure table of `suite`
+/// (stability: 0.01; features: 1/255).
+double SuiteRmseLimit(const std::string& suite = "stability");
 
 /// Copy the "sorts" figures into the results of the sort-based methods (see above).
 void AnnotateSortFigures(nlohmann::json& doc);

@@ -41,6 +41,7 @@ enum Kind
   Standard,  // the design's benchmark scenes
   Extra,     // larger scenes for scaling curves
   Stability, // adversarial scenes of the stability suite
+  Feature,   // the variants of the features suite: blend modes, clipping, isosurfaces, shading
   Large      // generated scenes of millions of tets: built only when named
 };
 
@@ -66,18 +67,18 @@ const Entry Table[] = {
   { "bluntfin-tf255", BuildBluntFinTF255, Extra, "bluntfin with a 255-segment TF" },
   { "loxpost-tf10", BuildLoxPostTF10, Extra, "loxpost with a 10-segment TF" },
   { "loxpost-tf255", BuildLoxPostTF255, Extra, "loxpost with a 255-segment TF" },
-  { "bluntfin-mip", BuildBluntFinMIP, Extra, "bluntfin in maximum intensity (blend mode 1)" },
-  { "loxpost-mip", BuildLoxPostMIP, Extra, "loxpost in maximum intensity (blend mode 1)" },
-  { "torus-clip", BuildTorusClip, Extra,
+  { "bluntfin-mip", BuildBluntFinMIP, Feature, "bluntfin in maximum intensity (blend mode 1)" },
+  { "loxpost-mip", BuildLoxPostMIP, Feature, "loxpost in maximum intensity (blend mode 1)" },
+  { "torus-clip", BuildTorusClip, Feature,
     "torus cut by two clipping planes (rays start inside the tube)" },
-  { "grid16-iso", BuildGrid16Iso, Extra, "grid16 with a translucent and an opaque isosurface" },
-  { "bluntfin-iso", BuildBluntFinIso, Extra,
+  { "grid16-iso", BuildGrid16Iso, Feature, "grid16 with a translucent and an opaque isosurface" },
+  { "bluntfin-iso", BuildBluntFinIso, Feature,
     "bluntfin with a translucent and an opaque isosurface" },
-  { "torus-iso", BuildTorusIso, Extra,
+  { "torus-iso", BuildTorusIso, Feature,
     "torus with a translucent and an opaque isosurface (re-entry behind them)" },
-  { "loxpost-shade", BuildLoxPostShade, Extra,
+  { "loxpost-shade", BuildLoxPostShade, Feature,
     "loxpost shaded (ShadeOn, smooth normals, the headlight)" },
-  { "torus-shade", BuildTorusShade, Extra, "torus shaded (ShadeOn, flat normals, the headlight)" },
+  { "torus-shade", BuildTorusShade, Feature, "torus shaded (ShadeOn, flat normals, the headlight)" },
   { "cyclic", BuildCyclic, Stability, "three interlocking tets (a visibility cycle) over a slab" },
   { "disjoint", BuildDisjoint, Stability, "three disconnected blocks overlapping on screen" },
   { "cavity", BuildCavity, Stability, "a block with an internal hole and a deep slot" },
@@ -253,6 +254,11 @@ std::vector<std::string> StandardSceneNames()
 std::vector<std::string> StabilitySceneNames()
 {
   return NamesOf([](Kind k) { return k == Stability; });
+}
+
+std::vector<std::string> FeatureSceneNames()
+{
+  return NamesOf([](Kind k) { return k == Feature; });
 }
 
 std::vector<std::string> AllSceneNames()

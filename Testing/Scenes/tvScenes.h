@@ -77,7 +77,10 @@ struct Scene
 std::vector<std::string> StandardSceneNames();
 /// The adversarial scenes of the stability suite.
 std::vector<std::string> StabilitySceneNames();
-/// Every scene the registry knows (standard, extra and stability), less the large ones.
+/// The feature variants of the features suite (blend modes, clipping planes, isosurfaces,
+/// shading: `<scene>-mip`, `-clip`, `-iso`, `-shade`).
+std::vector<std::string> FeatureSceneNames();
+/// Every scene the registry knows (standard, extra, stability and feature), less the large ones.
 std::vector<std::string> AllSceneNames();
 /// The large generated scenes (big10m: 10M tets), built only when named: in no list above.
 std::vector<std::string> LargeSceneNames();
