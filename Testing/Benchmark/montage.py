@@ -2,6 +2,7 @@
 """Every method of a tetra-bench run side by side, each over its error image.
 
 usage: montage.py BENCH.json IMAGES_DIR [--gain 10] [--columns 6]
+       montage.py BENCH.json IMAGES_DIR --strip METHOD --out STRIP.png
 
 For each scene of BENCH.json whose view 0 images are in IMAGES_DIR (tetra-bench --images),
 writes IMAGES_DIR/<scene>-montage.png: one tile per method that ran (status ok), in the run's
@@ -9,6 +10,11 @@ order, the reference first. A tile is the method's image, its label (method, ms 
 rmse against the reference) and below it gain * |image - reference| (8-bit RGB, clamped), so
 that what each method does and where it is wrong read at a glance. A method that did not run
 gets a tile with its status and reason instead of images. Prints one line per montage.
+
+With --strip METHOD: one row, one tile per scene (in the run's order) of METHOD's image under
+a label naming the feature the scene shows (its name's -mip, -clip, -iso or -shade), the
+scene and METHOD's rmse: the README's image per feature from a `tetra-bench --suite
+features --images DIR` run. A scene where METHOD did not run is left out and said.
 """
 import argparse
 import json
@@ -143,15 +149,61 @@ def montage(scene, images, gain, columns):
     return out
 
 
+FEATURES = {"mip": "maximum intensity", "clip": "clipping planes", "iso": "isosurfaces",
+            "shade": "shading"}
+
+
+def feature_of(scene):
+    suffix = scene.rsplit("-", 1)[-1] if "-" in scene else ""
+    return FEATURES.get(suffix, scene)
+
+
+def strip(bench, images, method, out):
+    """One row of METHOD's image per scene, each under its feature's label."""
+    tiles = []
+    for scene in bench.get("scenes", []):
+        name = scene["name"]
+        res = next((r for r in scene.get("results", []) if r.get("method") == method), None)
+        path = image_path(images, name, method)
+        if res is None or res.get("status") != "ok" or not os.path.exists(path):
+            print("montage: strip: %s left out (%s %s)" % (
+                name, method, res.get("status") if res else "did not run"))
+            continue
+        img = read_png(path)
+        h, w, _ = img.shape
+        rmse = res.get("rmse")
+        second = "%s, %s" % (name, method)
+        if isinstance(rmse, (int, float)) and method != "reference":
+            second += " %.0e" % rmse
+        tiles.append(np.concatenate([text_block([feature_of(name), second], w, LABEL_H), img]))
+    if not tiles:
+        raise SystemExit("montage.py: no scene of the run has a %s image" % method)
+    if len({t.shape for t in tiles}) != 1:
+        raise SystemExit("montage.py: the strip's images differ in size")
+    gap = np.full((tiles[0].shape[0], GAP, 3), 96.0)
+    parts = []
+    for t in tiles:
+        parts += [t, gap]
+    write_png(out, np.concatenate(parts[:-1], axis=1))
+    return out
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("json")
     p.add_argument("images")
     p.add_argument("--gain", type=float, default=10.0)
     p.add_argument("--columns", type=int, default=6)
+    p.add_argument("--strip", metavar="METHOD", help="one row: METHOD's image per scene")
+    p.add_argument("--out", help="the strip's PNG (with --strip)")
     args = p.parse_args()
     with open(args.json) as f:
         bench = json.load(f)
+    if args.strip:
+        if not args.out:
+            raise SystemExit("montage.py: --strip needs --out STRIP.png")
+        print("montage: strip %s" % strip(bench, args.images, args.strip, args.out))
+        return
     made = 0
     for scene in bench.get("scenes", []):
         out = montage(scene, args.images, args.gain, max(1, args.columns))

@@ -54,4 +54,16 @@ check(np.array_equal(got, err), "its error tile is 10 |cp-constant - reference|"
 check(err.max() > 0, "cp-constant differs from the reference somewhere (the error tile shows "
       "something: max %g)" % err.max())
 check(m[0:montage.LABEL_H, 0:size].max() > 0, "the reference tile has a label")
+
+# --strip: one tile per scene (one here), the method's image under its label.
+strip_png = os.path.join(work, "strip.png")
+subprocess.run([sys.executable, script, out_json, work, "--strip", "cp-constant", "--out",
+                strip_png], check=True)
+s = montage.read_png(strip_png)
+check(s.shape[:2] == (montage.LABEL_H + size, size), "the strip is one tile: %s" % (s.shape[:2],))
+check(np.array_equal(s[montage.LABEL_H:, :], cpc), "the strip's tile holds cp-constant's image")
+check(s[0:montage.LABEL_H].max() > 0, "the strip's tile has a label")
+check(montage.feature_of("bluntfin-mip") == "maximum intensity" and
+      montage.feature_of("torus-shade") == "shading" and montage.feature_of("grid16") == "grid16",
+      "a scene's feature comes from its name's suffix")
 sys.exit(0 if ok else 1)
