@@ -155,8 +155,16 @@ const std::string& tvCellProjectionResources::FragmentSource(const Frame& frame)
     this->FSIso = this->FS;
     vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
     vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
+    this->FSList = tvCellProjectionLayers::ListSource(this->FS);
+    this->FSIsoList = tvCellProjectionLayers::ListSource(this->FSIso);
+    vtkShaderProgram::Substitute(this->FS, "//TV::FragmentList", "", false);
+    vtkShaderProgram::Substitute(this->FSIso, "//TV::FragmentList", "", false);
   }
   const int mode = frame.Blend.Mode;
+  if (mode == tv::blend::Composite && frame.Layers)
+  {
+    return frame.Iso.Active() ? this->FSIsoList : this->FSList;
+  }
   if (mode == tv::blend::Composite)
   {
     return frame.Iso.Active() ? this->FSIso : this->FS;
@@ -197,7 +205,10 @@ bool tvCellProjectionResources::Project(
 {
   vtkOpenGLState* state = window->GetState();
   state->vtkglViewport(0, 0, frame.Size[0], frame.Size[1]);
-  state->vtkglDisable(GL_SCISSOR_TEST);
+  if (!frame.Layers)
+  {
+    state->vtkglDisable(GL_SCISSOR_TEST); // with layers: the band of rows being drawn
+  }
   state->vtkglClearColor(0.0f, 0.0f, 0.0f, 0.0f);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   const bool blending = frame.Blend.Mode != tv::blend::Composite;
@@ -260,6 +271,10 @@ bool tvCellProjectionResources::Project(
   if (blending)
   {
     tv::SetBlendUniforms(program, frame.Blend);
+  }
+  if (frame.Layers)
+  {
+    this->Layers.SetListUniforms(program);
   }
 
   state->vtkglDisable(GL_DEPTH_TEST);
@@ -368,7 +383,10 @@ bool tvCellProjectionResources::Render(vtkOpenGLRenderWindow* window, const Fram
   vtkOpenGLFramebufferObject* target = blending ? this->BlendFramebuffer : this->Framebuffer;
   target->Bind();
   target->ActivateDrawBuffers(frame.Iso.Active() ? 2 : 1);
-  bool ok = this->Project(window, frame, error);
+  bool ok = frame.Layers
+    ? this->Layers.Draw(
+        window, frame.Size, [&]() { return this->Project(window, frame, error); }, error)
+    : this->Project(window, frame, error);
   if (ok && blending)
   {
     this->Framebuffer->Bind();
@@ -416,5 +434,6 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
     this->DepthQuad->ReleaseGraphicsResources(window);
     this->DepthQuad.reset();
   }
+  this->Layers.ReleaseGraphicsResources(window);
   this->VAO->ReleaseGraphicsResources();
 }

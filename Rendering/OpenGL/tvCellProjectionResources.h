@@ -21,12 +21,17 @@
  *   any order) blends into with GL_MAX (maximum, minimum) or GL_FUNC_ADD (average,
  *   additive), and a full-screen pass (tvCellProjectionBlendFS) that maps it to colour into
  *   the float target, which is then read back and blended onto the window as in composite.
+ * - with per-pixel layers only (Frame::Layers, meshes whose tets overlap): the projection
+ *   pass draws the tets in any order into per-pixel fragment lists, and a resolve pass
+ *   composites each pixel's layers in entry order into the float target
+ *   (tvCellProjectionLayers); the rest is as in composite.
  */
 #ifndef tvCellProjectionResources_h
 #define tvCellProjectionResources_h
 
 #include "tvBlendModes.h"
 #include "tvCameraFrame.h"
+#include "tvCellProjectionLayers.h"
 #include "tvClipPlanes.h"
 #include "tvIsoSurface.h"
 #include "tvOpenGLBufferTexture.h"
@@ -77,6 +82,7 @@ public:
     tv::iso::Model Iso;      // isosurfaces (inactive: none)
     tv::clip::Planes Clip;   // clipping planes in eye space (none: no clipping)
     tv::blend::Params Blend; // blend mode (composite: back-to-front Order)
+    bool Layers = false;     // composite through per-pixel layers (Order in any order)
   };
 
   /**
@@ -92,6 +98,9 @@ public:
   size_t GetOrderBytes() const { return this->OrderTexels.GetBytes(); }
   /// GPU bytes of the categorical colours (16 per tet when in use).
   size_t GetCellColorBytes() const { return this->CellColorBytes; }
+
+  /// The per-pixel layers of overlapping meshes (Frame::Layers).
+  tvCellProjectionLayers Layers;
 
 private:
   tvCellProjectionResources(const tvCellProjectionResources&) = delete;
@@ -123,7 +132,9 @@ private:
   std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
   std::string VS;
   std::string FS;
-  std::string FSIso;                             // the variant with isosurfaces
+  std::string FSIso;  // the variant with isosurfaces
+  std::string FSList; // the per-pixel list variants (Layers)
+  std::string FSIsoList;
   std::string FSBlend[tv::blend::NumberOfModes]; // the variants of the other blend modes
   vtkNew<vtkOpenGLFramebufferObject> BlendFramebuffer;
   vtkNew<vtkTextureObject> Accumulator; // RGBA32F, blend modes other than composite only

@@ -69,7 +69,8 @@ double vtkOpenGLCellProjectionMapper::GetGPUBytesPerTet() const
   }
   // The mesh (points, tets, cell scalars), the per-frame order and categorical colours.
   return static_cast<double>(this->Resources->Mesh.GetGPUBytes() +
-           this->Resources->GetOrderBytes() + this->Resources->GetCellColorBytes()) /
+           this->Resources->GetOrderBytes() + this->Resources->GetCellColorBytes() +
+           this->Resources->Layers.GetBytes()) /
     static_cast<double>(nt);
 }
 
@@ -245,6 +246,42 @@ bool vtkOpenGLCellProjectionMapper::UpdateCategorical(vtkVolume* vol)
   return true;
 }
 
+bool vtkOpenGLCellProjectionMapper::UseLayers(vtkOpenGLRenderWindow* window, bool blending)
+{
+  // The other blend modes combine segments in any order: no layers needed.
+  if (blending || !this->OverlapLayers || !this->Mesh->HasOverlaps())
+  {
+    return false;
+  }
+  std::string why;
+  if (tvCellProjectionLayers::IsSupported(window, why))
+  {
+    this->LayersUnsupported.clear();
+    return true;
+  }
+  if (this->LayersUnsupported != why)
+  {
+    vtkWarningMacro(<< "The mesh has overlapping tets (" << this->Mesh->GetReport().OverlappingTets
+                    << "), which cell projection composites per pixel in the reference's layer "
+                    << "order; that is unsupported here: " << why
+                    << ". Drawing one visibility order of the tets instead, which differs from "
+                    << "the reference where tets interpenetrate.");
+  }
+  this->LayersUnsupported = why;
+  return false;
+}
+
+void vtkOpenGLCellProjectionMapper::KeepLayerStats()
+{
+  const tvCellProjectionLayers::Stats& st = this->Resources->Layers.GetLastStats();
+  this->LastFragments = static_cast<vtkIdType>(st.Fragments);
+  this->LastFragmentPoolCapacity = static_cast<vtkIdType>(st.Capacity);
+  this->LastFragmentPoolGrown = st.Grown;
+  this->LastFragmentBands = st.Bands;
+  this->LastMaxFragmentsPerPixel = static_cast<int>(st.MaxDepth);
+  this->LastOrphanFragments = static_cast<vtkIdType>(st.Orphans);
+}
+
 void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren ? ren->GetRenderWindow() : nullptr);
@@ -288,7 +325,9 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // The other blend modes integrate exactly per segment whatever the integration mode: they
   // need none of its tables.
   const int mode = blending ? static_cast<int>(Exact) : this->LastIntegrationMode;
-  if (!res.Mesh.Update(window, this->Mesh, false, error) ||
+  frame.Layers = this->UseLayers(window, blending);
+  this->LastLayers = false;
+  if (!res.Mesh.Update(window, this->Mesh, frame.Layers, error) ||
     !res.TF.Update(window, *this->TransferFunction, error) ||
     !res.Tables.Update(window, mode, this->TransferFunction, this->GetTransferFunctionRange(),
       this->LongestEdge > 0 ? this->LongestEdge : 1.0, error))
@@ -297,8 +336,10 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->LastTableRebuilt = res.Tables.GetLastUpdateRebuilt();
-  if (blending)
+  if (blending || frame.Layers)
   {
+    // Layers: every tet that holds a segment, in any order; the resolve pass orders them per
+    // pixel, and a tet the TF makes transparent still links its layer.
     this->UpdateUnsortedOrder();
   }
   else if (!this->UpdateOrder(ren, vol))
@@ -325,7 +366,21 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
 
-  if (!res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error))
+  if (frame.Layers)
+  {
+    res.Layers.SetInitialCapacity(
+      static_cast<size_t>(std::max<vtkIdType>(0, this->FragmentPoolInitialCapacity)));
+    res.Layers.SetMaxBytes(static_cast<size_t>(std::max<vtkIdType>(
+      static_cast<vtkIdType>(tvCellProjectionLayers::FragmentBytes), this->FragmentPoolMaxBytes)));
+  }
+  const bool drawn =
+    res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error);
+  if (frame.Layers)
+  {
+    this->LastLayers = drawn;
+    this->KeepLayerStats();
+  }
+  if (!drawn)
   {
     this->CapturedImage.clear();
     this->ReportError("Cannot draw: " + error + ".");
@@ -352,4 +407,12 @@ void vtkOpenGLCellProjectionMapper::PrintSelf(ostream& os, vtkIndent indent)
     (this->UserSort ? this->UserSort->GetClassName() : "auto"), "LastSort", this->GetLastSortName(),
     "LongestEdge", this->LongestEdge, "LastDrawnTets", this->LastDrawnTets, "IsoSurfaceMode",
     this->IsoSurfaceMode, "LastIsoSurfaces", this->LastIsoSurfaces);
+  tv::PrintFields(os, indent, "OverlapLayers", this->OverlapLayers, "FragmentPoolInitialCapacity",
+    this->FragmentPoolInitialCapacity, "FragmentPoolMaxBytes", this->FragmentPoolMaxBytes,
+    "LastLayers", this->LastLayers, "LastFragments", this->LastFragments,
+    "LastFragmentPoolCapacity", this->LastFragmentPoolCapacity, "LastFragmentPoolGrown",
+    this->LastFragmentPoolGrown, "LastFragmentBands", this->LastFragmentBands,
+    "LastMaxFragmentsPerPixel", this->LastMaxFragmentsPerPixel, "LastOrphanFragments",
+    this->LastOrphanFragments, "LayersUnsupportedReason",
+    (this->LayersUnsupported.empty() ? "none" : this->LayersUnsupported.c_str()));
 }

@@ -90,6 +90,23 @@
  * Categorical cell data (integer cell scalars with an indexed-lookup
  * vtkColorTransferFunction) is drawn per cell with the colour and attenuation
  * of its own value, in Constant mode (exact for a constant field).
+ *
+ * 8. Meshes whose tets overlap (vtkTetraMesh::HasOverlaps: folded faces of a deformed
+ *    mesh, or AssumeOverlaps), composite blend: the reference composites each ray's
+ *    layers (runs of tets through face adjacency from a boundary entry, folded faces
+ *    counting as boundary) in the order the ray enters them, and across an
+ *    interpenetration that order changes from ray to ray, so no visibility order of tets
+ *    matches it. With OverlapLayers on (the default) such a mesh is drawn unsorted and
+ *    unculled into per-pixel fragment lists (A-buffer, Carpenter 1984; GPU linked lists,
+ *    Yang et al. 2010), and a resolve pass rebuilds and composites each pixel's layers as
+ *    the reference does (tvCellProjectionLayers.h): clipping planes, the scene's depth and
+ *    a camera inside (the first layer starts in the tet that holds the near point) as in
+ *    the sorted path. The fragment pool grows to what a frame needs and draws again, up to
+ *    SetFragmentPoolMaxBytes, beyond which the image is drawn in bands of rows; a frame
+ *    that cannot fit is an error, never a cut image. It needs OpenGL 4.3 (shader storage
+ *    buffers): without it the mapper warns once, says why (GetLayersUnsupportedReason),
+ *    and draws the one-order image, which differs from the reference where tets
+ *    interpenetrate. Isosurfaces and categorical data go through the same lists.
  */
 #ifndef vtkOpenGLCellProjectionMapper_h
 #define vtkOpenGLCellProjectionMapper_h
@@ -100,7 +117,9 @@
 #include "vtkVisibilitySort.h" // for vtkSmartPointer members
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
 
+class vtkOpenGLRenderWindow;
 class vtkRenderer;
 class vtkVisibilitySort;
 class vtkWindow;
@@ -156,6 +175,48 @@ public:
   /// Whether the last frame drew categorical cell data (per-cell colours, Constant mode).
   vtkGetMacro(LastCategorical, bool);
 
+  ///@{
+  /**
+   * Composite meshes whose tets overlap through per-pixel layers (item 8 above; default
+   * on). Off: one visibility order of tets, as for any mesh.
+   */
+  vtkSetMacro(OverlapLayers, bool);
+  vtkGetMacro(OverlapLayers, bool);
+  vtkBooleanMacro(OverlapLayers, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The fragment pool of the per-pixel layers: its first capacity in fragments (0, the
+   * default: 8 per pixel of the viewport; it grows to what a frame needs) and its bound in
+   * bytes (default 512 MiB, also bounded by the GL's shader storage block size), above
+   * which the image is drawn in bands of rows. 48 bytes a fragment.
+   */
+  vtkSetMacro(FragmentPoolInitialCapacity, vtkIdType);
+  vtkGetMacro(FragmentPoolInitialCapacity, vtkIdType);
+  vtkSetMacro(FragmentPoolMaxBytes, vtkIdType);
+  vtkGetMacro(FragmentPoolMaxBytes, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Last frame's per-pixel layers: whether it used them, the fragments drawn, the pool's
+   * capacity, the draws repeated with a larger pool, the bands of rows (1: whole image),
+   * the longest list of a pixel, and the fragments found in no layer (linked by distance:
+   * a ray through an edge, a vertex or a flat tet).
+   */
+  vtkGetMacro(LastLayers, bool);
+  vtkGetMacro(LastFragments, vtkIdType);
+  vtkGetMacro(LastFragmentPoolCapacity, vtkIdType);
+  vtkGetMacro(LastFragmentPoolGrown, int);
+  vtkGetMacro(LastFragmentBands, int);
+  vtkGetMacro(LastMaxFragmentsPerPixel, int);
+  vtkGetMacro(LastOrphanFragments, vtkIdType);
+  ///@}
+
+  /// Why the per-pixel layers are unsupported by this context (empty: supported or not tried).
+  const std::string& GetLayersUnsupportedReason() const { return this->LayersUnsupported; }
+
 protected:
   vtkOpenGLCellProjectionMapper();
   ~vtkOpenGLCellProjectionMapper() override;
@@ -164,6 +225,8 @@ protected:
   void UpdateUnsortedOrder();
   bool UpdateCategorical(vtkVolume* vol);
   void UpdateMeshDerived();
+  bool UseLayers(vtkOpenGLRenderWindow* window, bool blending);
+  void KeepLayerStats();
 
   std::unique_ptr<tvCellProjectionResources> Resources;
   vtkSmartPointer<vtkVisibilitySort> UserSort;
@@ -177,6 +240,17 @@ protected:
   bool LastTableRebuilt = false;
   bool LastCategorical = false;
   BuiltFor Categorical; // the per-cell colours
+  bool OverlapLayers = true;
+  vtkIdType FragmentPoolInitialCapacity = 0;
+  vtkIdType FragmentPoolMaxBytes = vtkIdType(512) << 20;
+  bool LastLayers = false;
+  vtkIdType LastFragments = 0;
+  vtkIdType LastFragmentPoolCapacity = 0;
+  int LastFragmentPoolGrown = 0;
+  int LastFragmentBands = 0;
+  int LastMaxFragmentsPerPixel = 0;
+  vtkIdType LastOrphanFragments = 0;
+  std::string LayersUnsupported;
 
 private:
   vtkOpenGLCellProjectionMapper(const vtkOpenGLCellProjectionMapper&) = delete;

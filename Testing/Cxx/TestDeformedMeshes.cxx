@@ -320,10 +320,7 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
               std::to_string(k))
               .c_str(),
         r);
-      // Known miss: cell projection's visibility order of the crumpled shell's overlapping
-      // tets is not the reference's (measured rmse 0.0087 at 256x256); bounded at 0.015.
-      const bool knownMiss = which == 0 && std::string(GetParam()) == "crumpled";
-      EXPECT_LE(r.RMSE, knownMiss ? 0.015 : Bound);
+      EXPECT_LE(r.RMSE, Bound);
       EXPECT_EQ(r.NaNPixels, 0);
     }
   }
@@ -335,6 +332,34 @@ TEST_P(DeformedScene, CellProjectionAndAutoMatchReference)
                                                                : "cell projection"))
             << (au->GetLastFallbackReason().empty() ? "" : " (" + au->GetLastFallbackReason() + ")")
             << std::endl;
+}
+
+TEST_P(DeformedScene, CellProjectionLayersMatchReference)
+{
+  // Overlapping meshes through per-pixel layers: within rmse 1/255 of the reference at
+  // 128x128 on both views, no NaN, every fragment in a layer it was linked into.
+  auto s = Make(GetParam());
+  vtkNew<vtkOpenGLCellProjectionMapper> cp;
+  Select(cp, s);
+  cp->CaptureFloatImageOn();
+  Viewer v(cp, s.Property);
+  for (int k = 0; k < 2; ++k)
+  {
+    v.Render(s.Pose(k));
+    auto img = Capture(cp);
+    auto ref = tvtest::Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+    ASSERT_EQ(img.size(), ref.size());
+    auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+    Print((std::string(GetParam()) + " cp-exact layers, view " + std::to_string(k)).c_str(), r);
+    std::cout << "  layers " << cp->GetLastLayers() << ", fragments " << cp->GetLastFragments()
+              << ", pool " << cp->GetLastFragmentPoolCapacity() << ", grown "
+              << cp->GetLastFragmentPoolGrown() << ", bands " << cp->GetLastFragmentBands()
+              << ", longest list " << cp->GetLastMaxFragmentsPerPixel() << ", orphans "
+              << cp->GetLastOrphanFragments() << std::endl;
+    EXPECT_EQ(cp->GetLastLayers(), std::string(GetParam()) != "layers100");
+    EXPECT_LE(r.RMSE, Bound);
+    EXPECT_EQ(r.NaNPixels, 0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DeformedScene,

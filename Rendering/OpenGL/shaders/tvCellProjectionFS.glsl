@@ -15,11 +15,16 @@
 // With a blend mode other than composite (TV_BLEND_MODE, tvBlendModeFunctions.glsl) the
 // fragment outputs its segment's share of the pixel's accumulator instead (tvBlendFragment),
 // combined in any order by the blend equation.
+// With TV_FRAGMENT_LIST (meshes whose tets overlap, tvFragmentListFS.glsl) the fragment is
+// appended to its pixel's list with its entry, its exit face's neighbour and its colour,
+// instead of being blended; a clipped-away segment is kept there with no colour, so that
+// the layer it belongs to stays linked.
 //TV::Mesh
 //TV::Integration
 //TV::BlendModes
 //TV::IsoSurface
 //TV::ClipPlanes
+//TV::FragmentList
 uniform mat4 tvInvVCDC;    // clip -> eye
 #ifdef TV_ISOSURFACES
 uniform mat4 tvVCDC;       // eye -> clip (depth of an opaque surface)
@@ -35,9 +40,15 @@ flat in vec4 vPlane2;
 flat in vec4 vPlane3;
 flat in vec4 vScalars;
 flat in vec4 vCellColor;
+flat in int vTet;
 in vec3 vEye;
 uniform int tvCategorical;
 //VTK::Output::Dec
+#ifdef TV_FRAGMENT_LIST
+// This fragment into its pixel's list: the tet, the faces it enters and leaves by, the
+// unclipped segment, its least barycentric coordinate at the near point, its colour.
+#define TV_APPEND(c) tvAppendFragment(vTet, entryFace, exitFace, tEntry, tExit, A, c)
+#endif
 
 #ifdef TV_BLEND_MODE
 // One segment's share of the pixel's accumulator, combined in any order by the blend
@@ -92,16 +103,27 @@ void main()
   vec4 P[4] = vec4[4](vPlane0, vPlane1, vPlane2, vPlane3);
   float tIn = 0.0;
   int inPlane = 0;
+  int entryFace = -1; // the face the ray enters by (-1: before the near plane)
+  int exitFace = -1;  // the face it leaves by (-1: cut by the far plane or the scene)
   for (int i = 0; i < 4; ++i)
   {
     float tol = 1e-5 * length(P[i].xyz);
+    float root = -A[i] / B[i];
     if (B[i] > tol)
     {
-      tIn = max(tIn, -A[i] / B[i]);
+      if (root > tIn)
+      {
+        tIn = root;
+        entryFace = i;
+      }
     }
     else if (B[i] < -tol)
     {
-      tOut = min(tOut, -A[i] / B[i]);
+      if (root < tOut)
+      {
+        tOut = root;
+        exitFace = i;
+      }
     }
     else
     {
@@ -126,17 +148,35 @@ void main()
   }
   // Clipping planes (tvClipPlanesFS.glsl, in eye space): the segment is cut to the ray's kept
   // interval; the barycentric coordinates, hence the scalars, are linear along it.
+#ifdef TV_FRAGMENT_LIST
+  float tEntry = tIn, tExit = tOut; // the layer's links use the unclipped segment
+  if (!tvClipRay(o, d, tIn, tOut))
+  {
+    TV_APPEND(vec4(0.0));
+    gl_FragData[0] = vec4(0.0);
+#ifdef TV_ISOSURFACES
+    gl_FragData[1] = vec4(1.0);
+#endif
+    return;
+  }
+#else
   if (!tvClipRay(o, d, tIn, tOut))
   {
     discard;
   }
+#endif
 #ifndef TV_BLEND_MODE
   if (tvCategorical != 0)
   {
     // Categorical cell data: the cell's own colour and attenuation, constant over the
     // segment, integrated in closed form.
     float alpha = 1.0 - exp(-max(vCellColor.a, 0.0) * (tOut - tIn));
-    gl_FragData[0] = vec4(vCellColor.rgb * alpha, alpha);
+    vec4 color = vec4(vCellColor.rgb * alpha, alpha);
+#ifdef TV_FRAGMENT_LIST
+    TV_APPEND(color);
+    color = vec4(0.0);
+#endif
+    gl_FragData[0] = color;
 #ifdef TV_ISOSURFACES
     gl_FragData[1] = vec4(1.0);
 #endif
@@ -156,7 +196,7 @@ void main()
   float gn = length(g);
   float k = gn > 0.0 ? min(abs(dot(g, d)) / gn, 1.0) : 1.0;
   float tHit;
-  gl_FragData[0] = tvIntegrateWithSurfaces(sf, sb, tOut - tIn, k, tHit);
+  vec4 color = tvIntegrateWithSurfaces(sf, sb, tOut - tIn, k, tHit);
   float hitDepth = 1.0;
   if (tHit >= 0.0)
   {
@@ -165,6 +205,13 @@ void main()
   }
   gl_FragData[1] = vec4(hitDepth);
 #else
-  gl_FragData[0] = tvIntegrate(sf, sb, tOut - tIn);
+  vec4 color = tvIntegrate(sf, sb, tOut - tIn);
+#endif
+#ifndef TV_BLEND_MODE
+#ifdef TV_FRAGMENT_LIST
+  TV_APPEND(color);
+  color = vec4(0.0); // the resolve pass composites the lists
+#endif
+  gl_FragData[0] = color;
 #endif
 }
