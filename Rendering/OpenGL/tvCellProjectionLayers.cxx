@@ -229,9 +229,9 @@ bool tvCellProjectionLayers::DrawBand(vtkOpenGLRenderWindow* window, const int s
     }
     std::ostringstream s;
     s << "one row of the image has " << count << " fragments, more than the pool's "
-      << this->Capacity << " (" << (this->Capacity * FragmentBytes >> 20)
-      << " MiB, the bound SetMaxBytes or the GL's "
-      << "shader storage block size sets); unsupported";
+      << this->Capacity << " (" << this->Capacity * FragmentBytes
+      << " bytes: the mapper's FragmentPoolMaxBytes, or the GL's shader storage block size); "
+      << "unsupported";
     error = s.str();
     return false;
   }
