@@ -9,10 +9,13 @@
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
+#include "vtkTetraReferenceRenderer.h"
 
 #include "vtkCamera.h"
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
@@ -256,4 +259,38 @@ TEST(CellProjectionOverlaps, PoolOverflowGivesTheSameImage)
   EXPECT_FALSE(tiny->GetLastLayers());
   EXPECT_NE(tiny->GetLastError().find("more than the pool"), std::string::npos)
     << tiny->GetLastError();
+}
+
+TEST(CellProjectionOverlaps, IsoSurfacesGoThroughTheLayers)
+{
+  // crumpled with an isosurface inside its range (with the volume): the list variant of the
+  // isosurface shader draws, and the image stays within 1/255 of the reference's.
+  tv::Scene s;
+  std::string e;
+  ASSERT_TRUE(tv::MakeScene("crumpled", s, e)) << e;
+  vtkNew<vtkVolumeProperty> p;
+  p->DeepCopy(s.Property);
+  double range[2];
+  s.Grid->GetPointData()->GetArray(s.Array.c_str())->GetRange(range);
+  p->GetIsoSurfaceValues()->SetValue(0, 0.5 * (range[0] + range[1]));
+  vtkNew<vtkOpenGLCellProjectionMapper> cp;
+  Select(cp, s.Grid, s.Array.c_str());
+  cp->SetIsoSurfaceMode(vtkOpenGLCellProjectionMapper::IsoSurfacesWithVolume);
+  Viewer v(cp, p);
+  v.Render(s.Pose(0));
+  ASSERT_TRUE(cp->GetLastLayers()) << cp->GetLastError();
+  EXPECT_EQ(cp->GetLastIsoSurfaces(), 1);
+  auto img = Capture(cp);
+  auto ref = tvtest::Reference(s.Grid, s.Array, false, p, v.Renderer->GetActiveCamera(), Size, Size,
+    vtkTetraReferenceRenderer::IsoSurfacesWithVolume);
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("crumpled with an isosurface, layers vs reference", r);
+  EXPECT_LE(r.RMSE, 1.0 / 255.0);
+  EXPECT_EQ(r.NaNPixels, 0);
+  // The surface shows: the image without it is farther from this reference than the bound.
+  auto plain = tvtest::Reference(s.Grid, s.Array, false, p, v.Renderer->GetActiveCamera());
+  auto q = vtkTetraImageMetrics::Compare(plain.data(), ref.data(), Size * Size);
+  Print("  reference without the isosurface vs with it", q);
+  EXPECT_GT(q.RMSE, 1.0 / 255.0);
 }
