@@ -294,3 +294,38 @@ TEST(CellProjectionOverlaps, IsoSurfacesGoThroughTheLayers)
   Print("  reference without the isosurface vs with it", q);
   EXPECT_GT(q.RMSE, 1.0 / 255.0);
 }
+
+TEST(CellProjectionOverlaps, CameraInsideStartsWhereTheReferenceStarts)
+{
+  // tangled seen from its centre (inside the folded hex block): the first layer starts in the
+  // tet that holds the near point, the tets entered before the near plane are left out, as
+  // the reference does.
+  tv::Scene s;
+  std::string e;
+  ASSERT_TRUE(tv::MakeScene("tangled", s, e)) << e;
+  vtkNew<vtkOpenGLCellProjectionMapper> cp;
+  Select(cp, s.Grid, s.Array.c_str());
+  tv::CameraPose pose = s.Pose(0);
+  for (int i = 0; i < 3; ++i)
+  {
+    pose.Position[i] = s.Center[i];
+    pose.FocalPoint[i] = s.Center[i] + (i == 2 ? 0.1 * s.Radius : 0.0);
+  }
+  pose.Near = 1e-3 * s.Radius;
+  pose.Far = 4.0 * s.Radius;
+  Viewer v(cp, s.Property);
+  v.Render(pose);
+  ASSERT_TRUE(cp->GetLastLayers()) << cp->GetLastError();
+  auto img = Capture(cp);
+  auto ref = tvtest::Reference(s.Grid, s.Array, false, s.Property, v.Renderer->GetActiveCamera());
+  ASSERT_EQ(img.size(), ref.size());
+  auto r = vtkTetraImageMetrics::Compare(img.data(), ref.data(), Size * Size);
+  Print("tangled from inside, layers vs reference", r);
+  double alpha = 0.0;
+  for (size_t k = 3; k < ref.size(); k += 4)
+    alpha += ref[k];
+  std::cout << "  reference mean alpha " << alpha / (Size * Size) << std::endl;
+  EXPECT_GT(alpha / (Size * Size), 0.01); // the view shows volume
+  EXPECT_LE(r.RMSE, 1.0 / 255.0);
+  EXPECT_EQ(r.NaNPixels, 0);
+}
