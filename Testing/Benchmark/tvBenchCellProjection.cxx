@@ -86,7 +86,8 @@ public:
   {
     return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
       this->Mapper->GetGPUBytesPerTet(),
-      "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated" };
+      "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated; for "
+      "a mesh with overlapping tets also the neighbours and the per-pixel fragment pool" };
   }
 
   BytesFigure HostBytesPerTet() const override
