@@ -150,16 +150,21 @@ const std::string& tvCellProjectionResources::FragmentSource(const Frame& frame)
   if (this->VS.empty())
   {
     this->VS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionVS);
-    this->FS = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
-    tvOpenGLClipPlanes::Compose(this->FS);
-    this->FSIso = this->FS;
-    vtkShaderProgram::Substitute(this->FS, "//TV::IsoSurface", "", false);
-    vtkShaderProgram::Substitute(this->FSIso, "//TV::IsoSurface", tvIsoSurfaceFS, false);
+    std::string fs = tvOpenGLIntegrationTables::ComposeShader(tvCellProjectionFS);
+    tvOpenGLClipPlanes::Compose(fs);
+    for (int v = 0; v < 4; ++v)
+    {
+      std::string& s = this->FSComposite[v];
+      s = fs;
+      tvOpenGLShading::Compose(s, (v & 2) != 0);
+      vtkShaderProgram::Substitute(s, "//TV::IsoSurface", (v & 1) ? tvIsoSurfaceFS : "", false);
+    }
+    this->FS = this->FSComposite[0];
   }
   const int mode = frame.Blend.Mode;
   if (mode == tv::blend::Composite)
   {
-    return frame.Iso.Active() ? this->FSIso : this->FS;
+    return this->FSComposite[(frame.Iso.Active() ? 1 : 0) + (frame.Shade.Active ? 2 : 0)];
   }
   std::string& fs = this->FSBlend[mode];
   if (fs.empty())
@@ -261,6 +266,10 @@ bool tvCellProjectionResources::Project(
   {
     tv::SetBlendUniforms(program, frame.Blend);
   }
+  if (frame.Shade.Active && !blending)
+  {
+    this->Shading.Bind(program, frame.Shade, frame.EyeToMesh);
+  }
 
   state->vtkglDisable(GL_DEPTH_TEST);
   state->vtkglDepthMask(GL_FALSE);
@@ -288,6 +297,7 @@ bool tvCellProjectionResources::Project(
   }
   state->vtkglCullFace(GL_BACK);
   state->vtkglDisable(GL_CULL_FACE);
+  this->Shading.Unbind();
   this->CellColorTexels.Unbind();
   depth->Deactivate();
   this->OrderTexels.Unbind();
@@ -393,6 +403,7 @@ void tvCellProjectionResources::ReleaseGraphicsResources(vtkWindow* window)
   this->Mesh.ReleaseGraphicsResources(window);
   this->TF.ReleaseGraphicsResources(window);
   this->Tables.ReleaseGraphicsResources(window);
+  this->Shading.ReleaseGraphicsResources(window);
   this->OrderTexels.ReleaseGraphicsResources(window);
   this->CellColorTexels.ReleaseGraphicsResources(window);
   this->CellColorsDirty = true;

@@ -16,6 +16,8 @@
  *   opaque surface's window depth (MIN blending), and a depth-only quad
  *   (tvCellProjectionDepthFS) that writes it into the window's depth buffer.
  *   Without isovalues none of these is allocated or drawn.
+ * - with the volume shaded only (Frame::Shade.Active, composite): the fragment shader
+ *   variant with tvShadingFS.glsl and the normals buffer (tvOpenGLShading).
  * - with a blend mode other than composite only (Frame::Blend): an RGBA32F accumulator
  *   target that the projection pass (the fragment shader variant of that mode, the tets in
  *   any order) blends into with GL_MAX (maximum, minimum) or GL_FUNC_ADD (average,
@@ -34,6 +36,7 @@
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLSceneDepth.h"
+#include "tvOpenGLShading.h"
 #include "tvOpenGLTransferFunction.h"
 
 #include "vtkNew.h"
@@ -60,6 +63,7 @@ public:
   tvOpenGLMeshBuffers Mesh;
   tvOpenGLTransferFunction TF;
   tvOpenGLIntegrationTables Tables;
+  tvOpenGLShading Shading;    // the normals, only while the volume is shaded
   std::vector<int32_t> Order; // back to front, tet ids
 
   /// Per-tet colour and attenuation for categorical cell data (empty: not categorical).
@@ -77,6 +81,8 @@ public:
     tv::iso::Model Iso;      // isosurfaces (inactive: none)
     tv::clip::Planes Clip;   // clipping planes in eye space (none: no clipping)
     tv::blend::Params Blend; // blend mode (composite: back-to-front Order)
+    tv::shade::Model Shade;  // volume shading, lights in the mesh's frame (inactive: none)
+    double EyeToMesh[9];     // row-major: an eye-space direction into the mesh's frame
   };
 
   /**
@@ -122,8 +128,8 @@ private:
   vtkNew<vtkOpenGLVertexArrayObject> VAO;
   std::unique_ptr<vtkOpenGLQuadHelper> DepthQuad;
   std::string VS;
-  std::string FS;
-  std::string FSIso;                             // the variant with isosurfaces
+  std::string FS;             // plain composite; the base of the blend modes'
+  std::string FSComposite[4]; // composite: + 1 with isosurfaces, + 2 with shading
   std::string FSBlend[tv::blend::NumberOfModes]; // the variants of the other blend modes
   vtkNew<vtkOpenGLFramebufferObject> BlendFramebuffer;
   vtkNew<vtkTextureObject> Accumulator; // RGBA32F, blend modes other than composite only

@@ -30,6 +30,15 @@ struct GPUNeighbors
   int32_t N[4];
 };
 static_assert(sizeof(GPUNeighbors) == 16, "tvNeighbors texel is RGBA32I");
+
+/// One texel of tvNormals (RGBA32F, only with Shade on, tvOpenGLShading): the scalar
+/// gradient of a tet (flat normals) or of a point (smooth: the volume-weighted average of
+/// its tets', tv::shade::VertexGradients), in the mesh's frame; W unused.
+struct GPUNormal
+{
+  float X, Y, Z, W;
+};
+static_assert(sizeof(GPUNormal) == 16, "tvNormals texel is RGBA32F");
 }
 
 #endif

@@ -65,7 +65,7 @@ bool tvRayCastPasses::UploadVisibility(
 size_t tvRayCastPasses::GetGPUBytes() const
 {
   return this->Mesh.GetGPUBytes() + this->BVHNodes.GetBytes() + this->BVHItems.GetBytes() +
-    this->BVHCorners.GetBytes() + this->Visible.GetBytes();
+    this->BVHCorners.GetBytes() + this->Visible.GetBytes() + this->Shading.GetBytes();
 }
 
 bool tvRayCastPasses::Prepare(const tvRayCastFrame& frame, std::string& error)
@@ -76,7 +76,8 @@ bool tvRayCastPasses::Prepare(const tvRayCastFrame& frame, std::string& error)
       std::to_string(frame.Height) + ")";
     return false;
   }
-  return this->Programs.Ready(frame.Window, error, frame.Blend.Mode, frame.Surfaces());
+  return this->Programs.Ready(
+    frame.Window, error, frame.Blend.Mode, frame.Surfaces(), frame.Shaded());
 }
 
 namespace
@@ -264,7 +265,13 @@ void tvRayCastPasses::WalkLayer(const tvRayCastFrame& frame, int in, int out)
   {
     tv::SetIsoSurfaceUniforms(prog, frame.Iso);
   }
+  if (frame.Shaded())
+  {
+    const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // the rays are in the mesh's frame
+    this->Shading.Bind(prog, frame.Shade, identity);
+  }
   this->Programs.Walk->Render();
+  this->Shading.Unbind();
   UnbindTextures(inputs, 9);
   this->Tables.Unbind();
   this->TF.Unbind();
@@ -384,6 +391,7 @@ void tvRayCastPasses::ReleaseGraphicsResources(vtkWindow* window)
   this->Mesh.ReleaseGraphicsResources(window);
   this->TF.ReleaseGraphicsResources(window);
   this->Tables.ReleaseGraphicsResources(window);
+  this->Shading.ReleaseGraphicsResources(window);
   this->Targets.ReleaseGraphicsResources(window);
   this->Programs.ReleaseGraphicsResources(window);
   this->SceneDepth.ReleaseGraphicsResources(window);

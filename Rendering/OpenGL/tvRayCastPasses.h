@@ -31,6 +31,7 @@
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLMeshBuffers.h"
 #include "tvOpenGLSceneDepth.h"
+#include "tvOpenGLShading.h"
 #include "tvOpenGLTransferFunction.h"
 #include "tvRayCastPrograms.h"
 #include "tvRayCastTargets.h"
@@ -52,8 +53,9 @@ struct tvRayCastFrame
   vtkOpenGLRenderWindow* Window = nullptr;
   tvCameraFrame Camera; // in the mesh's shifted frame (Mesh.GetShift())
   tv::blend::Params Blend;
-  tv::clip::Planes Clip; // in the same frame
-  tv::iso::Model Iso;    // isosurfaces (inactive: none; composite only)
+  tv::clip::Planes Clip;  // in the same frame
+  tv::iso::Model Iso;     // isosurfaces (inactive: none; composite only)
+  tv::shade::Model Shade; // volume shading, lights in the same frame (inactive: none)
   int IntegrationMode = 0;
   bool PointScalars = true;
   bool Overlaps = false;
@@ -68,6 +70,7 @@ struct tvRayCastFrame
   int Viewport[2] = { 0, 0 };
   bool Blending() const { return this->Blend.Mode != tv::blend::Composite; }
   bool Surfaces() const { return this->Iso.Active() && !this->Blending(); }
+  bool Shaded() const { return this->Shade.Active && !this->Blending(); }
 };
 
 class tvRayCastPasses
@@ -79,6 +82,7 @@ public:
   tvOpenGLMeshBuffers Mesh; // uploaded with the neighbours and the boundary faces
   tvOpenGLTransferFunction TF;
   tvOpenGLIntegrationTables Tables;
+  tvOpenGLShading Shading; // the normals, only while the volume is shaded
 
   /**
    * Upload the BVH of `mesh`'s boundary faces (after Mesh); HasBVH() is false, and a
@@ -91,7 +95,7 @@ public:
   bool UploadVisibility(
     vtkOpenGLRenderWindow* window, const std::vector<unsigned char>& visible, std::string& error);
 
-  /// GPU bytes of the mesh, the BVH and the visibility flags.
+  /// GPU bytes of the mesh, the BVH, the visibility flags and the normals (shading).
   size_t GetGPUBytes() const;
 
   /// What the passes found.

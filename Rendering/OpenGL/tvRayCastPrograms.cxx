@@ -15,6 +15,7 @@
 #include "tvOpenGLClipPlanes.h"
 #include "tvOpenGLIntegrationTables.h"
 #include "tvOpenGLQuad.h"
+#include "tvOpenGLShading.h"
 #include "tvRayCastBVH.h"
 #include "tvRayCastCommon.h"
 #include "tvRayCastCountFS.h"
@@ -36,7 +37,7 @@ std::string BlendModeGLSL(int blendMode)
   return "#define TV_BLEND_MODE " + std::to_string(blendMode) + "\n" + tvBlendModeFunctions;
 }
 
-std::string Compose(const char* main, int blendMode = 0, bool iso = false)
+std::string Compose(const char* main, int blendMode = 0, bool iso = false, bool shade = false)
 {
   // The defines of tvModes.h and the shared mesh and integration GLSL, with the tables of the
   // PreIntegrated and PartialPreIntegrated modes (tvOpenGLIntegrationTables), then the
@@ -46,15 +47,16 @@ std::string Compose(const char* main, int blendMode = 0, bool iso = false)
   vtkShaderProgram::Substitute(s, "//TV::RayCommon", tvRayCastCommon);
   vtkShaderProgram::Substitute(s, "//TV::BVH", tvRayCastBVH);
   vtkShaderProgram::Substitute(s, "//TV::BlendModes", BlendModeGLSL(blendMode));
+  tvOpenGLShading::Compose(s, shade);
   vtkShaderProgram::Substitute(s, "//TV::IsoSurface", iso ? tvIsoSurfaceFS : "");
   tvOpenGLClipPlanes::Compose(s);
   return s;
 }
 }
 
-std::string tvRayCastPrograms::WalkSource(int blendMode, bool iso)
+std::string tvRayCastPrograms::WalkSource(int blendMode, bool iso, bool shade)
 {
-  return Compose(tvRayCastWalkFS, blendMode, iso);
+  return Compose(tvRayCastWalkFS, blendMode, iso, shade);
 }
 
 std::string tvRayCastPrograms::ResolveSource(int blendMode)
@@ -63,9 +65,9 @@ std::string tvRayCastPrograms::ResolveSource(int blendMode)
 }
 
 bool tvRayCastPrograms::Ready(
-  vtkOpenGLRenderWindow* window, std::string& error, int blendMode, bool iso)
+  vtkOpenGLRenderWindow* window, std::string& error, int blendMode, bool iso, bool shade)
 {
-  if (blendMode != this->BlendMode || iso != this->Iso)
+  if (blendMode != this->BlendMode || iso != this->Iso || shade != this->Shade)
   {
     for (auto* q : { &this->Walk, &this->Resolve })
     {
@@ -77,6 +79,7 @@ bool tvRayCastPrograms::Ready(
     }
     this->BlendMode = blendMode;
     this->Iso = iso;
+    this->Shade = shade;
   }
   if (this->SpareUnitBase < 0)
   {
@@ -106,7 +109,7 @@ bool tvRayCastPrograms::Ready(
   {
     return false;
   }
-  return tv::ReadyQuad(window, this->Walk, WalkSource(blendMode, iso), "walk", error) &&
+  return tv::ReadyQuad(window, this->Walk, WalkSource(blendMode, iso, shade), "walk", error) &&
     tv::ReadyQuad(window, this->Count, tv::WithShaderDefines(tvRayCastCountFS), "count", error);
 }
 

@@ -11,7 +11,7 @@
  * Depth:  full-screen tvRayCastDepthFS (isosurfaces: the depth of the opaque ones)
  * The walk and resolve programs are composed for one blend mode (TV_BLEND_MODE, from
  * tv::blend::Mode), the walk with or without the isosurfaces (tvIsoSurfaceFS, composite
- * only), and rebuilt when either changes.
+ * only) and the volume's shading (tvShadingFS, composite only), and rebuilt when one changes.
  * The pieces are joined by substitution at the //TV:: markers; the programs are kept by
  * VTK's shader cache and rebuilt only after ReleaseGraphicsResources.
  */
@@ -33,11 +33,11 @@ public:
   ~tvRayCastPrograms();
 
   /**
-   * Compile what is missing for `blendMode` and, with `iso`, the isosurfaces; false with
-   * `error` when a program does not build.
+   * Compile what is missing for `blendMode` and, with `iso`, the isosurfaces, with `shade`
+   * the volume's shading; false with `error` when a program does not build.
    */
-  bool Ready(
-    vtkOpenGLRenderWindow* window, std::string& error, int blendMode = 0, bool iso = false);
+  bool Ready(vtkOpenGLRenderWindow* window, std::string& error, int blendMode = 0, bool iso = false,
+    bool shade = false);
 
   /**
    * Give the samplers a pass does not use their own texture units (GL forbids two sampler
@@ -48,7 +48,7 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window);
 
   /// The walk's fragment shader source (for the tests of its composition).
-  static std::string WalkSource(int blendMode = 0, bool iso = false);
+  static std::string WalkSource(int blendMode = 0, bool iso = false, bool shade = false);
 
   /// The resolve pass's fragment shader source for `blendMode`.
   static std::string ResolveSource(int blendMode);
@@ -63,8 +63,9 @@ private:
   tvRayCastPrograms(const tvRayCastPrograms&) = delete;
   void operator=(const tvRayCastPrograms&) = delete;
   int SpareUnitBase = -1;
-  int BlendMode = 0; // the mode Walk and Resolve were composed for
-  bool Iso = false;  // whether Walk was composed with the isosurfaces
+  int BlendMode = 0;  // the mode Walk and Resolve were composed for
+  bool Iso = false;   // whether Walk was composed with the isosurfaces
+  bool Shade = false; // whether Walk was composed with the volume's shading
 };
 
 #endif

@@ -12,6 +12,7 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -67,9 +68,11 @@ double vtkOpenGLCellProjectionMapper::GetGPUBytesPerTet() const
   {
     return 0.0;
   }
-  // The mesh (points, tets, cell scalars), the per-frame order and categorical colours.
+  // The mesh (points, tets, cell scalars), the per-frame order, categorical colours and,
+  // while shading, the normals.
   return static_cast<double>(this->Resources->Mesh.GetGPUBytes() +
-           this->Resources->GetOrderBytes() + this->Resources->GetCellColorBytes()) /
+           this->Resources->GetOrderBytes() + this->Resources->GetCellColorBytes() +
+           this->Resources->Shading.GetBytes()) /
     static_cast<double>(nt);
 }
 
@@ -320,10 +323,20 @@ void vtkOpenGLCellProjectionMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // The clipping planes in eye space, where the fragments' rays are.
   vtkNew<vtkMatrix4x4> eyeToWorld;
   vtkMatrix4x4::Invert(ren->GetActiveCamera()->GetModelViewTransformMatrix(), eyeToWorld);
-  if (!this->GetClipPlanes(&eyeToWorld->Element[0][0], frame.Clip))
+  if (!this->GetClipPlanes(&eyeToWorld->Element[0][0], frame.Clip) ||
+    !this->GetShading(ren, vol, frame.Camera.MeshToWorld, "Cell projection", frame.Shade))
   {
     return;
   }
+  if (!res.Shading.Update(window, this->Mesh, frame.Shade, error))
+  {
+    this->ReportError("Cannot upload the normals: " + error + ".");
+    return;
+  }
+  // The normals and the lights are in the mesh's frame, the fragments' rays in eye space.
+  const double* mv = frame.Camera.MeshToView;
+  const double meshToEye[9] = { mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10] };
+  vtkMatrix3x3::Invert(meshToEye, frame.EyeToMesh);
 
   if (!res.Render(window, frame, this->CaptureFloatImage ? &this->CapturedImage : nullptr, error))
   {

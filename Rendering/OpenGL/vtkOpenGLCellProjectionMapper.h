@@ -81,6 +81,21 @@
  *    Point scalars only: a cell scalar is constant in a tet and crosses no
  *    isovalue.
  *
+ * 8. Shading (the property's Shade, composite only; SupportsShading): the model of
+ *    vtkTetraReferenceRenderer and tvShading.h (Blinn-Phong, the scalar gradient as the
+ *    normal, two-sided; the headlight and directional lights, at most 8, with colour and
+ *    intensity; a positional light is an error and nothing is drawn), the fragment shader
+ *    composed with shaders/tvShadingFS.glsl. Flat normals (nearest interpolation): the
+ *    fragment's integral (rgb, alpha), in any integration mode, becomes
+ *    (A rgb + S alpha, alpha) at the tet's gradient, exactly. Smooth (linear): the points'
+ *    volume-weighted gradients interpolated with the barycentric coordinates of the
+ *    segment's ends, the segment split into the reference's 8 pieces shaded at their
+ *    midpoints. The volume between isosurfaces is lit the same way; categorical cells have
+ *    no gradient (every cosine 1, as the reference's zero normal). The gradients are
+ *    uploaded (16 bytes per tet, flat, or per point, smooth; in GetGPUBytesPerTet) only
+ *    while shading; the lights are in the mesh's frame, the fragment's ray direction is
+ *    taken there from eye space.
+ *
  * Cost: per frame one sort, 12 vertex invocations per drawn tet (the full per-tet setup
  * only on each triangle's provoking vertex) and one fragment per tet per covered pixel.
  * On Mesa's llvmpipe the fragment stage's transfer-function lookups (buffer-texture
@@ -138,6 +153,9 @@ public:
    * pass. Not with isosurfaces or categorical cell data (an error; nothing is drawn).
    */
   bool SupportsBlendMode(int mode) const override;
+
+  /// The volume is shaded as the reference shades it (tvShading.h; see above).
+  bool SupportsShading() const override { return true; }
 
   ///@{
   /// Last frame: tets drawn, seconds spent sorting, and whether the pre-integration

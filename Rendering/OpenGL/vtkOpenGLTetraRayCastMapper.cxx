@@ -208,9 +208,14 @@ bool vtkOpenGLTetraRayCastMapper::SetUpFrame(
     return false;
   }
   f.Camera.Compute(ren, vol->GetMatrix(), I.Passes.Mesh.GetShift());
-  if (!this->GetClipPlanes(f.Camera.MeshToWorld, f.Clip))
+  if (!this->GetClipPlanes(f.Camera.MeshToWorld, f.Clip) ||
+    !this->GetShading(ren, vol, f.Camera.MeshToWorld, "The GPU ray caster", f.Shade))
   {
-    return false; // GetClipPlanes reported why
+    return false; // GetClipPlanes or GetShading reported why
+  }
+  if (!I.Passes.Shading.Update(f.Window, this->Mesh, f.Shade, error))
+  {
+    return false;
   }
   if (!I.Passes.Prepare(f, error))
   {

@@ -80,6 +80,17 @@
  * another blend mode with isosurfaces is an error saying "unsupported". Cell
  * scalars are constant in a tet and cross no isovalue: they draw no surfaces.
  *
+ * Shading (the property's Shade, composite only; SupportsShading): the model of
+ * vtkTetraReferenceRenderer and tvShading.h (Blinn-Phong with the scalar gradient as the
+ * normal, two-sided; the headlight and directional lights, at most 8, with colour and
+ * intensity; a positional light is an error and nothing is drawn), the walk composed with
+ * shaders/tvShadingFS.glsl. Flat normals (nearest interpolation): each segment's integral
+ * (rgb, alpha), in any integration mode, becomes (A rgb + S alpha, alpha) at the tet's
+ * gradient, exactly. Smooth (linear): the points' volume-weighted gradients interpolated
+ * along the segment, which is split into the reference's 8 pieces shaded at their
+ * midpoints. The volume between isosurfaces is lit the same way. The gradients are uploaded
+ * (16 bytes per tet, flat, or per point, smooth; in GetGPUBytesPerTet) only while shading.
+ *
  * Robustness. Face planes and the barycentric scalar on a face are computed
  * from the face's vertices in increasing id order, so both tets of a face get
  * the same crossing bit for bit; ties on edges and vertices go to a face the
@@ -248,6 +259,9 @@ public:
    * tvBlendModes.h); early termination and empty-space skipping are off in those modes.
    */
   bool SupportsBlendMode(int mode) const override;
+
+  /// The volume is shaded as the reference shades it (tvShading.h; see above).
+  bool SupportsShading() const override { return true; }
 
   /// Whether this GL can run the ray caster (texture buffers, float targets, GL >= 3.3).
   static bool IsSupported(vtkRenderWindow* window, std::string& why);

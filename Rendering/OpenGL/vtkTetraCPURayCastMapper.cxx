@@ -242,14 +242,8 @@ bool vtkTetraCPURayCastMapper::SetShading(
   vtkRenderer* ren, vtkVolume* vol, const double meshToWorld[16])
 {
   tv::shade::Model model;
-  tv::shade::FromProperty(vol->GetProperty(), model);
-  model.Active = model.Active && this->BlendMode == tv::blend::Composite;
-  std::string error;
-  if (model.Active &&
-    (!tv::shade::FromLights(ren->GetLights(), ren->GetActiveCamera(), model, error) ||
-      !tv::shade::ToMeshFrame(meshToWorld, model, error)))
+  if (!this->GetShading(ren, vol, meshToWorld, "The CPU ray caster", model))
   {
-    this->ReportError("The CPU ray caster cannot shade: " + error + "; nothing is drawn.");
     return false;
   }
   this->Kernel->SetShading(model, this->Mesh);

@@ -6,6 +6,7 @@
 #include "tvModes.h"
 #include "tvPrintFields.h"
 #include "tvScalarRangeOverride.h"
+#include "tvShading.h"
 
 #include "vtkTetraIntegrationModeSelector.h"
 #include "vtkTetraMesh.h"
@@ -14,6 +15,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -98,7 +100,7 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
   {
     vtkWarningMacro("Shading the volume (vtkVolumeProperty::ShadeOn) is unsupported by "
       << this->GetClassName()
-      << "; the volume is drawn unshaded (vtkTetraCPURayCastMapper shades it).");
+      << "; the volume is drawn unshaded.");
     this->WarnedShading = true;
   }
   this->Mesh->SetScalarMode(this->ScalarMode);
@@ -262,6 +264,23 @@ bool vtkTetraGPUVolumeMapper::GetClipPlanes(const double frameToWorld[16], tv::c
     return false;
   }
   planes = tv::clip::Transform(world, frameToWorld);
+  return true;
+}
+
+bool vtkTetraGPUVolumeMapper::GetShading(vtkRenderer* ren, vtkVolume* vol,
+  const double meshToWorld[16], const char* who, tv::shade::Model& model)
+{
+  model = tv::shade::Model();
+  tv::shade::FromProperty(vol ? vol->GetProperty() : nullptr, model);
+  model.Active = model.Active && this->BlendMode == tv::blend::Composite;
+  std::string error;
+  if (model.Active &&
+    (!tv::shade::FromLights(ren->GetLights(), ren->GetActiveCamera(), model, error) ||
+      !tv::shade::ToMeshFrame(meshToWorld, model, error)))
+  {
+    this->ReportError(std::string(who) + " cannot shade: " + error + "; nothing is drawn.");
+    return false;
+  }
   return true;
 }
 

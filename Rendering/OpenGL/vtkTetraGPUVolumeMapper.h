@@ -37,6 +37,10 @@ namespace clip
 {
 struct Planes;
 }
+namespace shade
+{
+struct Model;
+}
 }
 
 class VTKTETRAVOLUMEOPENGL_EXPORT vtkTetraGPUVolumeMapper : public vtkUnstructuredGridVolumeMapper
@@ -138,7 +142,8 @@ public:
   /**
    * Whether this method shades the volume (vtkVolumeProperty::ShadeOn with the composite
    * blend; the model is tvShading.h's). One that does not draws the volume unshaded and
-   * warns once (vtkTetraCPURayCastMapper shades it). Default: false.
+   * warns once. Default: false; cell projection, the GPU ray caster and the CPU ray caster
+   * all shade (GetShading gives them the frame's model).
    */
   virtual bool SupportsShading() const { return false; }
 
@@ -194,6 +199,16 @@ protected:
    * for more planes than that or a degenerate plane.
    */
   bool GetClipPlanes(const double frameToWorld[16], tv::clip::Planes& planes);
+
+  /**
+   * This frame's volume shading (tvShading.h): the property's Shade (composite blend only),
+   * its coefficients and the renderer's lights, moved into the frame of a method's normals
+   * (meshToWorld, row-major 4x4: that frame's points to the world). False, with the error
+   * reported ("`who` cannot shade: ..."), for a positional light, more than
+   * tv::shade::MaxLights lights or a matrix that is not a similarity.
+   */
+  bool GetShading(vtkRenderer* ren, vtkVolume* vol, const double meshToWorld[16], const char* who,
+    tv::shade::Model& model);
   /// Report an error once per distinct message (a mapper renders every frame).
   void ReportError(const std::string& message);
 

@@ -213,8 +213,9 @@ TEST_P(IsoSurfaceGPU, TorusExact)
     GetParam(), "torus-iso", vtkTetraGPUVolumeMapper::Exact, SceneBound(GetParam(), 1e-4, 2e-2));
 }
 
-// The slab of tvIsoSlab.h against its closed form: a translucent shaded surface, unshaded,
-// alone; an opaque one hiding the back. Measured max deviation 1.7e-6 (cell projection) and
+// The slab of tvIsoSlab.h against its closed form: a translucent shaded surface (the volume
+// around it lit too, as the reference lights it), unshaded, alone; an opaque one hiding the
+// back. Measured max deviation 1.7e-6 (cell projection) and
 // 5.0e-7 (the ray caster): float rounding; bound 1e-5 per channel.
 TEST_P(IsoSurfaceGPU, SlabMatchesTheClosedForm)
 {
@@ -234,7 +235,8 @@ TEST_P(IsoSurfaceGPU, SlabMatchesTheClosedForm)
     v.Window->Render();
     ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
     double err = 0.0;
-    EXPECT_GT(Check(cam, tvtest::Capture(m), iso, tau, a, shade, volume, err), W * H / 3) << what;
+    EXPECT_GT(Check(cam, tvtest::Capture(m), iso, tau, a, shade, volume, err, shade), W * H / 3)
+      << what;
     std::cout << MethodName(GetParam()) << " slab, " << what << ": max deviation " << err
               << std::endl;
     EXPECT_LT(err, 1e-5) << what;

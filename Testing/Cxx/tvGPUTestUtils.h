@@ -16,6 +16,7 @@
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
@@ -93,10 +94,12 @@ std::vector<float> Capture(const MapperPointer& m)
 
 /// The exact image (premultiplied RGBA float); with `isoSurfaceMode` (vtkTetraReferenceRenderer::
 /// IsoSurfaceModes) the property's isosurfaces, and with `depth` the window depth of the first
-/// opaque surface per pixel (1 where none).
+/// opaque surface per pixel (1 where none); with the property's Shade the volume is lit with
+/// `lights` (null: the default headlight) unless `shadeVolume` is false.
 inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string& array, bool cells,
   vtkVolumeProperty* property, vtkCamera* camera, int w = Size, int h = Size,
-  int isoSurfaceMode = 0, std::vector<float>* depth = nullptr, bool shadeVolume = false)
+  int isoSurfaceMode = 0, std::vector<float>* depth = nullptr, bool shadeVolume = true,
+  vtkLightCollection* lights = nullptr)
 {
   vtkNew<vtkTetraMesh> mesh;
   mesh->SetScalarMode(
@@ -110,9 +113,8 @@ inline std::vector<float> Reference(vtkUnstructuredGrid* grid, const std::string
   ref->SetCamera(camera);
   ref->SetSize(w, h);
   ref->SetIsoSurfaceMode(isoSurfaceMode);
-  // The GPU mappers shade the isosurfaces and not the volume yet (they warn): compare with that
-  // by default.
   ref->SetShadeVolume(shadeVolume);
+  ref->SetLights(lights);
   EXPECT_TRUE(ref->Render());
   EXPECT_EQ(ref->GetBrokenWalks(), 0);
   auto* a = vtkFloatArray::SafeDownCast(ref->GetOutput()->GetPointData()->GetScalars());

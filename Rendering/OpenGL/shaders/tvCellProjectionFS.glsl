@@ -12,12 +12,17 @@
 // With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl) the segment is split at the surfaces
 // it crosses, and output 1 gets the window depth of the first opaque surface (1: none),
 // blended with MIN so that the float target keeps the nearest per pixel.
+// With the volume shaded (TV_SHADING, tvShadingFS.glsl, composite only) the segment's
+// integral goes through the shading's affine map at the tet's normal (flat) or is split into
+// pieces shaded at their midpoints' interpolated normals (smooth), in the mesh's frame
+// (tvShadeRayToNormals takes the eye-space ray there), as the reference does.
 // With a blend mode other than composite (TV_BLEND_MODE, tvBlendModeFunctions.glsl) the
 // fragment outputs its segment's share of the pixel's accumulator instead (tvBlendFragment),
 // combined in any order by the blend equation.
 //TV::Mesh
 //TV::Integration
 //TV::BlendModes
+//TV::Shading
 //TV::IsoSurface
 //TV::ClipPlanes
 uniform mat4 tvInvVCDC;    // clip -> eye
@@ -35,6 +40,7 @@ flat in vec4 vPlane2;
 flat in vec4 vPlane3;
 flat in vec4 vScalars;
 flat in vec4 vCellColor;
+flat in int vTet;
 in vec3 vEye;
 uniform int tvCategorical;
 //VTK::Output::Dec
@@ -137,6 +143,12 @@ void main()
     // segment, integrated in closed form.
     float alpha = 1.0 - exp(-max(vCellColor.a, 0.0) * (tOut - tIn));
     gl_FragData[0] = vec4(vCellColor.rgb * alpha, alpha);
+#ifdef TV_SHADING
+    // A cell value has no gradient: the zero normal, which faces every light.
+    vec3 A, S;
+    tvShadeTerms(vec3(0.0), tvShadeRayToNormals * d, A, S);
+    gl_FragData[0] = tvShadeApply(A, S, gl_FragData[0]);
+#endif
 #ifdef TV_ISOSURFACES
     gl_FragData[1] = vec4(1.0);
 #endif
@@ -147,6 +159,11 @@ void main()
   vec4 lOut = A + B * tOut;
   float sf = dot(lIn, vScalars) / max(dot(lIn, vec4(1.0)), 1e-30);
   float sb = dot(lOut, vScalars) / max(dot(lOut, vec4(1.0)), 1e-30);
+#ifdef TV_SHADING
+  // The normals at the segment's ends, from their barycentric coordinates.
+  tvShadeBegin(vTet, tvTetPoints(vTet), lIn / max(dot(lIn, vec4(1.0)), 1e-30),
+    lOut / max(dot(lOut, vec4(1.0)), 1e-30), d);
+#endif
 #if defined(TV_BLEND_MODE)
   gl_FragData[0] = tvBlendFragment(sf, sb, tOut - tIn);
 #elif defined(TV_ISOSURFACES)
@@ -164,6 +181,8 @@ void main()
     hitDepth = clamp(0.5 * c.z / c.w + 0.5, 0.0, 1.0);
   }
   gl_FragData[1] = vec4(hitDepth);
+#elif defined(TV_SHADING)
+  gl_FragData[0] = tvShadedVolume(sf, sb, sf, sb, tOut - tIn);
 #else
   gl_FragData[0] = tvIntegrate(sf, sb, tOut - tIn);
 #endif

@@ -19,6 +19,7 @@ flat out vec4 vPlane2;
 flat out vec4 vPlane3;
 flat out vec4 vScalars;
 flat out vec4 vCellColor;
+flat out int vTet; // the tet (its normals when the volume is shaded)
 out vec3 vEye; // eye-space position on the face: the fragment's exit point
 
 vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
@@ -53,6 +54,7 @@ void main()
     // so only its position is computed.
     gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
     vPlane0 = vPlane1 = vPlane2 = vPlane3 = vScalars = vCellColor = vec4(0.0);
+    vTet = 0;
     return;
   }
   vec4 q0 = tvPoint(ids.x);
@@ -71,5 +73,6 @@ void main()
   vScalars = tvUseCellScalars != 0 ? vec4(texelFetch(tvCellScalars, tet).r)
                                    : vec4(q0.w, q1.w, q2.w, q3.w);
   vCellColor = tvCategorical != 0 ? texelFetch(tvCellColors, tet) : vec4(0.0);
+  vTet = tet;
   gl_Position = tvClipPosition(tvPoint(ids[v]).xyz);
 }

@@ -4,7 +4,8 @@
 // GLSL mirror of Rendering/Core/tvIsoSurface.h (tv::iso::ShadeSurface,
 // tv::iso::IntegrateWithSurfaces), which the exact reference uses: the two must match.
 // Needs tvIntegrate and tvCompositeFrontToBack (tvIntegration.glsl); TV_MAX_ISOSURFACES is
-// tv::iso::MaxSurfaces (tvModes.h).
+// tv::iso::MaxSurfaces (tvModes.h). With the volume shaded (TV_SHADING, tvShadingFS.glsl,
+// included before this) the volume between the surfaces is lit as the reference lights it.
 #define TV_ISOSURFACES 1
 uniform int tvNumIso;                          // isovalues in use
 uniform float tvIsoValues[TV_MAX_ISOSURFACES]; // increasing
@@ -22,6 +23,17 @@ vec3 tvIsoShadeColor(vec3 c, float k)
   }
   float spec = k > 0.0 ? pow(k, tvIsoLight.w) : 0.0;
   return clamp(c * (tvIsoLight.x + tvIsoLight.y * k) + vec3(tvIsoLight.z * spec), 0.0, 1.0);
+}
+
+// The piece of the segment (sf -> sb) from scalar a to b over length l: the volume, shaded
+// with the normals the caller set (tvShadeBegin) when TV_SHADING is on.
+vec4 tvIsoVolume(float sf, float sb, float a, float b, float l)
+{
+#ifdef TV_SHADING
+  return tvShadedVolume(sf, sb, a, b, l);
+#else
+  return tvIntegrate(a, b, l);
+#endif
 }
 
 bool tvIsoCrosses(float sf, float sb, float v)
@@ -57,7 +69,7 @@ vec4 tvIntegrateWithSurfaces(float sf, float sb, float L, float k, out float tHi
     float t = min(max((v - sf) / ds * L, t0), L);
     if (tvIsoOnly == 0 && t > t0)
     {
-      acc = tvCompositeFrontToBack(acc, tvIntegrate(s0, v, t - t0));
+      acc = tvCompositeFrontToBack(acc, tvIsoVolume(sf, sb, s0, v, t - t0));
     }
     vec4 c = tvIsoColors[i];
     acc = tvCompositeFrontToBack(acc, vec4(tvIsoShadeColor(c.rgb, k) * c.a, c.a));
@@ -71,7 +83,7 @@ vec4 tvIntegrateWithSurfaces(float sf, float sb, float L, float k, out float tHi
   }
   if (tvIsoOnly == 0 && L > t0)
   {
-    acc = tvCompositeFrontToBack(acc, tvIntegrate(s0, sb, L - t0));
+    acc = tvCompositeFrontToBack(acc, tvIsoVolume(sf, sb, s0, sb, L - t0));
   }
   return acc;
 }

@@ -21,6 +21,9 @@
 // (through the faces the ray enters by) to the tet that holds the near-plane point, then on.
 // Clipping planes (tvClipPlanesFS.glsl) end the ray at t_out, as the far plane does, and cut
 // the segments before t_in (the walk goes through them).
+// With the volume shaded (TV_SHADING, tvShadingFS.glsl, composite only) each segment's
+// integral goes through the shading's affine map at the tet's normal (flat) or is split into
+// pieces shaded at their midpoints' interpolated normals (smooth), as the reference does.
 // With isovalues (TV_ISOSURFACES, tvIsoSurfaceFS.glsl, composite only) each segment is split
 // at the surfaces it crosses, in tets the transfer function makes transparent too; an opaque
 // surface ends the ray (status TV_WALK_SURFACE, t_exit at the surface, the state's last
@@ -30,6 +33,7 @@
 // statistics (steps, integrated steps, summed segment length, backward steps).
 //TV::Mesh
 //TV::Integration
+//TV::Shading
 //TV::IsoSurface
 //TV::RayCommon
 //TV::BVH
@@ -72,20 +76,26 @@ float tvOpaqueT(ivec2 px)
   return clamp((zn * c0.w - c0.z) / den, 0.0, 1.0);
 }
 
-// Scalar at point X inside the tet (barycentric from signed volumes).
-float tvTetScalar(vec4 p[4], vec3 X)
+// Barycentric coordinates of point X in the tet (from signed volumes; 1/4 each in a tet of
+// no volume).
+vec4 tvBarycentric(vec4 p[4], vec3 X)
 {
   vec3 a = p[0].xyz, b = p[1].xyz, c = p[2].xyz, d = p[3].xyz;
   float v = dot(b - a, cross(c - a, d - a));
   if (!(abs(v) > 0.0))
   {
-    return 0.25 * (p[0].w + p[1].w + p[2].w + p[3].w);
+    return vec4(0.25);
   }
   float w0 = dot(b - X, cross(c - X, d - X)) / v;
   float w1 = dot(X - a, cross(c - a, d - a)) / v;
   float w2 = dot(b - a, cross(X - a, d - a)) / v;
-  float w3 = 1.0 - w0 - w1 - w2;
-  vec4 w = clamp(vec4(w0, w1, w2, w3), 0.0, 1.0);
+  return vec4(w0, w1, w2, 1.0 - w0 - w1 - w2);
+}
+
+// Scalar at point X inside the tet.
+float tvTetScalar(vec4 p[4], vec3 X)
+{
+  vec4 w = clamp(tvBarycentric(p, X), 0.0, 1.0);
   w /= max(w.x + w.y + w.z + w.w, 1e-30);
   return dot(w, vec4(p[0].w, p[1].w, p[2].w, p[3].w));
 }
@@ -131,6 +141,21 @@ bool tvIsoCrossesAny(float sf, float sb)
     }
   }
   return false;
+}
+#endif
+
+#ifdef TV_SHADING
+// The normals of the segment [tFront, tBack] of the tet (tvShadeBegin, tvShadingFS.glsl): the
+// barycentric coordinates of its ends for smooth normals.
+void tvWalkShadeBegin(int tet, ivec4 ids, vec4 p[4], float tFront, float tBack)
+{
+  vec4 w0 = vec4(0.25), w1 = vec4(0.25);
+  if (tvShadeSmooth != 0)
+  {
+    w0 = tvBarycentric(p, tvRayOrigin + tFront * tvRayDir);
+    w1 = tvBarycentric(p, tvRayOrigin + tBack * tvRayDir);
+  }
+  tvShadeBegin(tet, ids, w0, w1, tvRayDir);
 }
 #endif
 
@@ -416,6 +441,9 @@ float tvWalkLayer(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec4 n
     // A transparent tet may hold a surface; an opaque one ends the ray at the surface.
     if (visible || tvIsoCrossesAny(sFront, sBack))
     {
+#ifdef TV_SHADING
+      tvWalkShadeBegin(tet, ids, p, tFront, tBack);
+#endif
       float tHit;
       layer = tvCompositeFrontToBack(
         layer, tvIntegrateWithSurfaces(sFront, sBack, L, tvIsoCosine(p), tHit));
@@ -431,7 +459,12 @@ float tvWalkLayer(inout int tet, inout ivec4 ids, inout vec4 p[4], inout ivec4 n
 #else
     if (visible)
     {
+#ifdef TV_SHADING
+      tvWalkShadeBegin(tet, ids, p, tFront, tBack);
+      layer = tvCompositeFrontToBack(layer, tvShadedVolume(sFront, sBack, sFront, sBack, L));
+#else
       layer = tvCompositeFrontToBack(layer, tvIntegrate(sFront, sBack, L));
+#endif
       ++integrated;
     }
 #endif
