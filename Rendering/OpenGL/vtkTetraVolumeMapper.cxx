@@ -249,7 +249,7 @@ std::string vtkTetraVolumeMapper::CPUCannotRender(vtkUnstructuredGridBase* grid)
 }
 
 bool vtkTetraVolumeMapper::ChooseCPU(
-  vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid, int& code, std::string& why)
+  vtkRenderer* ren, vtkUnstructuredGridBase* grid, int& code, std::string& why)
 {
   this->TimeThisGPUFrame = false;
   this->LastCPUDeclinedReason.clear();
@@ -268,15 +268,6 @@ bool vtkTetraVolumeMapper::ChooseCPU(
   const GLubyte* name = glGetString(GL_RENDERER);
   this->LastGLRenderer = name ? reinterpret_cast<const char*>(name) : "";
   const std::string cannot = this->CPUCannotRender(grid);
-  vtkVolumeProperty* property = vol ? vol->GetProperty() : nullptr;
-  if (property && property->GetShade(0) && this->BlendMode == tv::blend::Composite &&
-    cannot.empty())
-  {
-    code = Shading;
-    why = "shading was asked for (vtkVolumeProperty::ShadeOn), which only the CPU ray caster "
-          "draws";
-    return true;
-  }
   if (!this->TreatGLAsHardwareForTesting && IsSoftwareGLRenderer(this->LastGLRenderer))
   {
     const std::string gl =
@@ -331,7 +322,7 @@ bool vtkTetraVolumeMapper::RenderCPUIfChosen(
 {
   int code = NoFallback;
   std::string why;
-  if (!this->ChooseCPU(ren, vol, grid, code, why))
+  if (!this->ChooseCPU(ren, grid, code, why))
   {
     return false;
   }

@@ -49,10 +49,8 @@
  *    keeps the GPU methods; so it does for a mesh the caster refused (vtkTetraCPURayCastMapper::
  *    GetLastError) or whose walk broke on more than 1/1000 of a frame's rays. Why auto did not take
  * the caster on a software GL is logged once and kept (GetLastCPUDeclinedReason).
- *    With the property's Shade on (composite blend), Auto takes the CPU caster, the one
- *    method that shades the volume (code Shading, logged once), unless the caster cannot
- *    render the input (isosurfaces, pre-integration, a refused mesh): then the GPU method
- *    draws the volume unshaded and warns.
+ *    The property's Shade changes no choice: every method shades the volume with the
+ *    reference's model (tvShading.h).
  * 4. Integration (SetIntegrationMode, passed to the GPU mappers and the CPU caster): Auto
  *    (default) resolves to Constant when the transfer function is constant
  *    over the data range and Exact otherwise; with SetIntegrationTolerance(t > 0),
@@ -119,7 +117,7 @@ public:
     SoftwareGL = 7,        ///< the GL is a software rasterizer: the CPU ray caster drew
     MeasuredFaster = 8,    ///< the CPU ray caster was measured faster on the first frames
     Timing = 9,            ///< a first frame of a mesh timing the CPU ray caster
-    Shading = 10           ///< shading was asked for, which only the CPU ray caster draws
+    Shading = 10           ///< no longer given: every method shades the volume
   };
 
   ///@{
@@ -259,8 +257,7 @@ protected:
   /// The CPU ray caster's turn: true when it drew this frame.
   bool RenderCPUIfChosen(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
   /// Whether Auto takes the CPU caster on this frame, and why (code and reason).
-  bool ChooseCPU(
-    vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid, int& code, std::string& why);
+  bool ChooseCPU(vtkRenderer* ren, vtkUnstructuredGridBase* grid, int& code, std::string& why);
   /// Render with the GPU method the rules pick (GPU ray casting, else cell projection).
   void RenderGPU(vtkRenderer* ren, vtkVolume* vol, vtkUnstructuredGridBase* grid);
   /// Keep why Auto did not take the CPU caster on a software GL (and warn once, if `warn`).

@@ -60,12 +60,8 @@ public:
     return true;
   }
 
-  bool SupportsShading(std::string& reason) const override
-  {
-    // vtkTetraVolumeMapper shades by the CPU ray caster (it takes it for ShadeOn).
-    reason = "the GPU ray caster does not shade the volume yet (it would draw it unshaded)";
-    return this->Automatic;
-  }
+  // The ray caster shades the volume (and vtkTetraVolumeMapper passes Shade to every method).
+  bool SupportsShading(std::string&) const override { return true; }
 
   bool SupportsBlendMode(int mode, std::string& reason) const override
   {

@@ -2,9 +2,9 @@
 // Volume shading (vtkVolumeProperty::ShadeOn, tvShading.h) in vtkTetraCPURayCastMapper through
 // a real render window (Xvfb), against the shaded reference given the renderer's lights: the
 // shaded scene variants (flat torus, smooth loxpost) with the renderer's headlight, coloured
-// scene and camera lights, and a rotated volume; vtkTetraVolumeMapper takes the CPU caster for
-// ShadeOn; the GPU mappers, which do not shade the volume, warn once; a positional light is
-// an error.
+// scene and camera lights, and a rotated volume; vtkTetraVolumeMapper chooses its method with
+// ShadeOn as without it (every method shades; the GPU mappers' shading is TestShadingGPU's),
+// and cell projection shades without a warning; a positional light is an error.
 #include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
 #include "tvScenes.h"
@@ -153,27 +153,31 @@ TEST(ShadingCPU, ColouredDirectionalLightsAndARotatedVolume)
   EXPECT_LE(r.RMSE, 1.0 / 255.0);
 }
 
-TEST(ShadingCPU, VolumeMapperTakesTheCPUCasterForShading)
+TEST(ShadingCPU, VolumeMapperChoosesAsWithoutShading)
 {
-  tv::Scene s;
-  std::string error;
-  ASSERT_TRUE(tv::MakeScene("torus-shade", s, error)) << error;
-  vtkNew<vtkTetraVolumeMapper> m;
-  m->SetInputData(s.Grid);
-  tv::SelectSceneArray(s, m);
-  m->SetTreatGLAsHardwareForTesting(true); // not the software-GL rule: the shading one
-  tvtest::Viewer v(m, s.Property);
-  v.Render(s.Pose(0));
-  EXPECT_EQ(m->GetLastMethod(), vtkTetraVolumeMapper::CPURayCast);
-  EXPECT_EQ(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::Shading);
-  EXPECT_NE(m->GetLastFallbackReason().find("ShadeOn"), std::string::npos);
-  // Shading off: the rules without it (here the first-frame timing on the GPU method).
-  s.Property->ShadeOff();
-  v.Render(s.Pose(0));
-  EXPECT_NE(m->GetLastFallbackReasonCode(), vtkTetraVolumeMapper::Shading);
+  int method[2], code[2];
+  for (int shade = 0; shade < 2; ++shade)
+  {
+    tv::Scene s;
+    std::string error;
+    ASSERT_TRUE(tv::MakeScene("torus-shade", s, error)) << error;
+    s.Property->SetShade(shade);
+    vtkNew<vtkTetraVolumeMapper> m;
+    m->SetInputData(s.Grid);
+    tv::SelectSceneArray(s, m);
+    m->SetTreatGLAsHardwareForTesting(true); // not the software-GL rule: the rules of a GPU
+    tvtest::Viewer v(m, s.Property);
+    v.Render(s.Pose(0));
+    method[shade] = m->GetLastMethod();
+    code[shade] = m->GetLastFallbackReasonCode();
+    EXPECT_NE(code[shade], vtkTetraVolumeMapper::Shading);
+  }
+  // Here the first frame of the mesh times the GPU method, shaded or not.
+  EXPECT_EQ(method[1], method[0]);
+  EXPECT_EQ(code[1], code[0]);
 }
 
-TEST(ShadingCPU, CellProjectionWarnsOnceThatItDoesNotShade)
+TEST(ShadingCPU, CellProjectionShadesWithoutAWarning)
 {
   tv::Scene s;
   std::string error;
@@ -186,13 +190,8 @@ TEST(ShadingCPU, CellProjectionWarnsOnceThatItDoesNotShade)
   tvtest::Viewer v(m, s.Property);
   v.Render(s.Pose(0));
   v.Render(s.Pose(1));
-  int count = 0;
-  for (const std::string& w : errors->Warnings)
-  {
-    count +=
-      w.find("Shading the volume (vtkVolumeProperty::ShadeOn) is unsupported") != std::string::npos;
-  }
-  EXPECT_EQ(count, 1) << tv::Text(errors->Warnings);
+  EXPECT_TRUE(m->SupportsShading());
+  EXPECT_TRUE(errors->Warnings.empty()) << tv::Text(errors->Warnings);
   EXPECT_TRUE(m->GetLastError().empty()) << m->GetLastError();
 }
 
