@@ -79,8 +79,8 @@
         <Documentation>
           Light the volume (vtkVolumeProperty::ShadeOn): the scalar gradient is the normal,
           flat per cell with Interpolation Nearest, smooth with Linear; the view's lights and
-          the Ambient, Diffuse, Specular and Specular Power of the Lighting group. Auto and
-          CPU Ray Cast shade; Ray Cast and Cell Projection draw the volume unshaded and warn.
+          the Ambient, Diffuse, Specular and Specular Power of the Lighting group. Every Method
+          shades, with the same model (positional lights are refused).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1"

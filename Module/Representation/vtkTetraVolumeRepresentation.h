@@ -94,7 +94,7 @@ public:
   ///@{
   /// Shading of the volume (vtkVolumeProperty::SetShade and its lighting coefficients, as
   /// ParaView's Volume representation of image data has them): forwarded to the volume's
-  /// property. vtkTetraVolumeMapper draws a shaded volume with the CPU ray caster.
+  /// property. Every method of vtkTetraVolumeMapper shades the volume.
   void SetShade(int shade);
   int GetShade();
   void SetAmbient(double v);

@@ -17,7 +17,8 @@ Serial (the default):
     mapper, changes the image, and Ray Cast, Cell Projection and CPU Ray Cast (three
     implementations of the same exact per-cell model) draw it alike (AGREE_MAX, AGREE_BAD);
     a value outside the enumeration is refused;
- 7. Shade: the volume's property is lit, Auto draws it with the CPU ray caster, Specular
+ 7. Shade: the volume's property is lit (Auto on a software GL draws it with the CPU ray
+    caster), Ray Cast and Cell Projection draw it alike (AGREE_MAX, AGREE_BAD), Specular
     (shared with the surface's Lighting group) brightens it, and Shade off restores it;
  8. a grid of voxels (non-tetrahedral cells) renders through the representation's
     tetrahedralization, as ParaView's 'Volume' does.
@@ -222,17 +223,33 @@ def serial(args):
 
 
 def shading(view, rep, obj, args):
-    """Shade through the representation: the volume's property is lit, Auto draws it with the
-    CPU ray caster, and the lighting coefficients (shared with the surface's) change it."""
+    """Shade through the representation: the volume's property is lit, every method draws it
+    alike, and the lighting coefficients (shared with the surface's) change it."""
     rep.Method = "Auto"
     plain = screenshot(view, args.out + ".unshaded.png")
     rep.Shade = 1
     rep.Ambient, rep.Diffuse, rep.Specular = 0.2, 0.8, 0.0
     lit = screenshot(view, args.out + ".shaded.png")
     text = str(obj)
-    check("LastMethod: 3" in text, "Shade: Auto draws the shaded volume with the CPU ray caster")
+    if view_software_gl(view):
+        check("LastMethod: 3" in text,
+              "Shade: Auto on a software GL draws the shaded volume with the CPU ray caster")
     change = abs(lit - plain).mean()
     check(change > 2.0 / 255.0, "Shade changes the image (mean %.4f)" % change)
+    rep.Method = "CPU Ray Cast"
+    cpu = screenshot(view, args.out + ".shaded-cpu.png")
+    for method, code in (("Ray Cast", 1), ("Cell Projection", 2)):
+        rep.Method = method
+        img = screenshot(view, args.out + ".shaded-" + method.replace(" ", "-") + ".png")
+        check("LastMethod: %d" % code in str(obj), "Shade: %s drew" % method)
+        d = abs(img - cpu)
+        bad = (d.max(axis=2) > 2.0 / 255.0).mean()
+        print("Shade: %s vs CPU Ray Cast max %d/255, %.4f of pixels off by > 2/255"
+              % (method, round(d.max() * 255), bad))
+        check(d.max() <= AGREE_MAX and bad <= AGREE_BAD,
+              "Shade: %s and CPU Ray Cast agree (max <= %d/255, <= %.1f%% off by > 2/255)"
+              % (method, round(AGREE_MAX * 255), AGREE_BAD * 100))
+    rep.Method = "Auto"
     rep.Specular, rep.SpecularPower = 0.6, 10.0
     spec = screenshot(view, args.out + ".specular.png")
     d = abs(spec - lit)
