@@ -2,9 +2,9 @@
 // Scene variants with isosurfaces (Scene::IsoSurfaceMode, the model of tvIsoSurface.h): the
 // base scene's mesh, array and camera path, with a translucent (opacity 0.35) and an opaque
 // (opacity 1) surface at 35% and 65% of the scalar range, the opacity nodes there shaping the
-// volume too, drawn with the volume. Shade stays off: with Shade on the volume is lit too
-// (tvShading.h), which the GPU methods do not draw yet; the shaded surfaces are in ctest
-// (TestIsoSurface*).
+// volume too, drawn with the volume. Shade stays off (the bench's shaded variants are
+// loxpost-shade and torus-shade); the shaded surfaces, with the volume lit around them
+// (tvShading.h), are in ctest (TestIsoSurface*).
 #include "tvSceneBuilders.h"
 
 #include "tvModes.h"
