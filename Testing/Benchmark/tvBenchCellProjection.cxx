@@ -86,7 +86,8 @@ public:
   {
     return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
       this->Mapper->GetGPUBytesPerTet(),
-      "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated" };
+      "points + tets (+ cell scalars, + the normals with Shade) buffer textures and the order "
+      "buffer, as allocated" };
   }
 
   BytesFigure HostBytesPerTet() const override

@@ -170,7 +170,8 @@ public:
     f.Known = true;
     f.BytesPerTet = rc->GetGPUBytesPerTet();
     f.Note = "allocated mesh buffers: points (16 B each), tets and neighbours (16 + 16 B), "
-             "boundary faces (4 B each), visibility flags (1 B); per-pixel targets not counted";
+             "boundary faces (4 B each), visibility flags (1 B), with Shade the normals (16 B per "
+             "tet, flat, or per point, smooth); per-pixel targets not counted";
     return f;
   }
 
