@@ -99,8 +99,7 @@ bool vtkTetraGPUVolumeMapper::PrepareInput(vtkVolume* volume)
     !this->SupportsShading() && !this->WarnedShading)
   {
     vtkWarningMacro("Shading the volume (vtkVolumeProperty::ShadeOn) is unsupported by "
-      << this->GetClassName()
-      << "; the volume is drawn unshaded.");
+      << this->GetClassName() << "; the volume is drawn unshaded.");
     this->WarnedShading = true;
   }
   this->Mesh->SetScalarMode(this->ScalarMode);
