@@ -4,8 +4,8 @@
 // (re-entry from the BVH in one pass, and the per-layer peel): the slab of TestShadingReference
 // against its closed form (the renderer's headlight, a coloured directional light at an angle,
 // ambient only, specular only), every integration mode shaded (the affine map of its own
-// unshaded image), the shaded scene variants (flat torus, smooth loxpost) and coloured scene
-// and camera lights on a rotated volume against the reference, a positional light refused,
+// unshaded image), the shaded torus (flat and smooth normals) and coloured scene and camera
+// lights on a rotated volume against the reference, a positional light refused,
 // and the normals' buffer in the memory report only while shading.
 #include "tvErrorCapture.h"
 #include "tvGPUTestUtils.h"
@@ -311,19 +311,6 @@ TEST_P(ShadingGPU, NormalsOnTheGPUOnlyWhileShading)
 
 namespace
 {
-// The shaded reference of a scene at pose 0 with the default headlight, made once for the
-// three methods (the smooth loxpost takes seconds).
-const Image& SceneReference(const tv::Scene& s, vtkCamera* camera)
-{
-  static std::map<std::string, Image> made;
-  Image& ref = made[s.Name];
-  if (ref.empty())
-  {
-    ref = tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, camera);
-  }
-  return ref;
-}
-
 // A scene's float image by `method` against `ref`, and against the same mapper's unshaded
 // image (shading must change the image by far more than the difference).
 void CheckScene(int method, const tv::Scene& s, tvtest::Viewer& v, vtkTetraGPUVolumeMapper* m,
@@ -356,34 +343,43 @@ tv::Scene LoadScene(const char* name)
   return s;
 }
 
-// A shaded scene variant at 128 x 128, pose 0, with the renderer's headlight.
-void CheckShadedScene(int method, const char* name, double bound)
+// A shaded scene variant at 128 x 128, pose 0, with the renderer's headlight; `smooth`: with
+// linear interpolation (smooth normals).
+void CheckShadedScene(int method, const char* name, bool smooth, double bound)
 {
   tv::Scene s = LoadScene(name);
+  if (smooth)
+  {
+    s.Property->SetInterpolationTypeToLinear();
+  }
   auto m = MakeMapper(method);
   m->SetInputData(s.Grid);
   tv::SelectSceneArray(s, m);
   tvtest::Viewer v(m, s.Property);
   v.Render(s.Pose(0));
-  CheckScene(method, s, v, m, SceneReference(s, v.Renderer->GetActiveCamera()), name, bound);
+  const Image ref =
+    tvtest::Reference(s.Grid, s.Array, s.CellScalars, s.Property, v.Renderer->GetActiveCamera());
+  CheckScene(method, s, v, m, ref, std::string(name) + (smooth ? " smooth" : ""), bound);
 }
 }
 
-// The shaded scene variants against the reference. Required: rmse <= 1/255; measured on Mesa
-// llvmpipe (GL 4.5), the ray caster's two walks alike:
-//   torus-shade (flat)      cell projection rmse 1.4e-5 (max_abs 2.1e-3), ray caster 1.9e-7
-//   loxpost-shade (smooth)  cell projection rmse 1.4e-5 (max_abs 9.4e-4), ray caster 8.0e-6
+// The shaded torus against the reference, flat (the scene variant) and smooth (the mesh of
+// loxpost-shade's kind at a fraction of its reference's cost; loxpost-shade itself is in the
+// benchmark: rmse 5.2e-5 by cp-exact and 8.0e-6 by rc-exact at 256 x 256). Required: rmse
+// <= 1/255; measured on Mesa llvmpipe (GL 4.5), the ray caster's two walks alike:
+//   flat    cell projection rmse 1.4e-5 (max_abs 2.1e-3), ray caster 1.9e-7
+//   smooth  cell projection rmse 1.4e-5 (max_abs 2.1e-3), ray caster 1.8e-6
 // Cell projection's max_abs is at silhouettes (its float eye-space planes); the ray caster's
-// smooth error is the float interpolation of the vertex gradients in the 8 pieces. Bounds:
-// about 4x the measured rmse.
+// smooth error is the float barycentric interpolation of the vertex gradients (design.md
+// section 12). Bounds: about 4x the measured rmse.
 TEST_P(ShadingGPU, TorusFlatMatchesTheReference)
 {
-  CheckShadedScene(GetParam(), "torus-shade", GetParam() == CellProjection ? 6e-5 : 1e-6);
+  CheckShadedScene(GetParam(), "torus-shade", false, GetParam() == CellProjection ? 6e-5 : 1e-6);
 }
 
-TEST_P(ShadingGPU, LoxpostSmoothMatchesTheReference)
+TEST_P(ShadingGPU, TorusSmoothMatchesTheReference)
 {
-  CheckShadedScene(GetParam(), "loxpost-shade", GetParam() == CellProjection ? 6e-5 : 3e-5);
+  CheckShadedScene(GetParam(), "torus-shade", true, GetParam() == CellProjection ? 6e-5 : 1e-5);
 }
 
 // Smooth normals on the torus with a coloured scene light and a camera light, the volume
