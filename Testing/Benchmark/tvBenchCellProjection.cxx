@@ -86,8 +86,9 @@ public:
   {
     return BytesFigure{ this->Mapper->GetMesh()->GetNumberOfTets() > 0,
       this->Mapper->GetGPUBytesPerTet(),
-      "points + tets (+ cell scalars) buffer textures and the order buffer, as allocated; for "
-      "a mesh with overlapping tets also the neighbours and the per-pixel fragment pool" };
+      "points + tets (+ cell scalars, + the normals with Shade) buffer textures and the order "
+      "buffer, as allocated; for a mesh with overlapping tets also the neighbours and the "
+      "per-pixel fragment pool" };
   }
 
   BytesFigure HostBytesPerTet() const override

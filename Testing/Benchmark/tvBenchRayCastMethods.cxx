@@ -60,12 +60,8 @@ public:
     return true;
   }
 
-  bool SupportsShading(std::string& reason) const override
-  {
-    // vtkTetraVolumeMapper shades by the CPU ray caster (it takes it for ShadeOn).
-    reason = "the GPU ray caster does not shade the volume yet (it would draw it unshaded)";
-    return this->Automatic;
-  }
+  // The ray caster shades the volume (and vtkTetraVolumeMapper passes Shade to every method).
+  bool SupportsShading(std::string&) const override { return true; }
 
   bool SupportsBlendMode(int mode, std::string& reason) const override
   {
@@ -174,7 +170,8 @@ public:
     f.Known = true;
     f.BytesPerTet = rc->GetGPUBytesPerTet();
     f.Note = "allocated mesh buffers: points (16 B each), tets and neighbours (16 + 16 B), "
-             "boundary faces (4 B each), visibility flags (1 B); per-pixel targets not counted";
+             "boundary faces (4 B each), visibility flags (1 B), with Shade the normals (16 B per "
+             "tet, flat, or per point, smooth); per-pixel targets not counted";
     return f;
   }
 

@@ -19,7 +19,7 @@ flat out vec4 vPlane2;
 flat out vec4 vPlane3;
 flat out vec4 vScalars;
 flat out vec4 vCellColor;
-flat out int vTet; // the tet's id (the fragment list of overlapping meshes)
+flat out int vTet; // the tet (the fragment list of overlapping meshes; its normals when shaded)
 out vec3 vEye; // eye-space position on the face: the fragment's exit point
 
 vec4 tvBarycentricPlane(vec3 a, vec3 b, vec3 c, vec3 opposite)
