@@ -24,6 +24,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <limits>
 
 tvCellProjectionResources::tvCellProjectionResources() = default;
@@ -55,6 +56,18 @@ bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, 
 
 namespace
 {
+// How far (pixels) the projection pass moves each face's edges out: a 32nd of a pixel, or
+// two of the rasterizer's subpixel steps where they are coarser (GL_SUBPIXEL_BITS, at least 4
+// by the GL specification); snapping a face's corners to that grid moves its edges by less
+// than a step.
+float FaceDilation()
+{
+  GLint bits = 0;
+  glGetIntegerv(GL_SUBPIXEL_BITS, &bits);
+  bits = std::min(std::max(bits, 4), 16);
+  return std::max(1.0f / 32.0f, 2.0f / static_cast<float>(1 << bits));
+}
+
 // A float colour target of `components` (1 or 4) with nearest sampling.
 bool AllocateTarget(
   vtkOpenGLRenderWindow* window, vtkTextureObject* t, const int size[2], int components)
@@ -247,6 +260,7 @@ bool tvCellProjectionResources::Project(
   const float viewport[2] = { static_cast<float>(frame.Size[0]),
     static_cast<float>(frame.Size[1]) };
   program->SetUniform2f("tvViewportSize", viewport);
+  program->SetUniformf("tvDilation", FaceDilation());
   program->SetUniformi("tvParallel", cam.Parallel ? 1 : 0);
   program->SetUniform3f("tvRayDir", rayDir);
   const float clipRange[2] = { static_cast<float>(cam.ClipRange[0]),
@@ -271,8 +285,9 @@ bool tvCellProjectionResources::Project(
     glBlendEquationi(1, GL_MIN);
     glBlendFunci(1, GL_ONE, GL_ONE);
   }
-  state->vtkglEnable(GL_CULL_FACE);
-  state->vtkglCullFace(GL_FRONT);
+  // No face culling: the vertex stage leaves out the faces rays clearly enter through, and the
+  // fragment stage keeps one fragment per tet and pixel (tvCellProjectionVS.glsl).
+  state->vtkglDisable(GL_CULL_FACE);
   glEnable(GL_DEPTH_CLAMP);
   glProvokingVertex(GL_LAST_VERTEX_CONVENTION); // the VS fills the flat outputs of corner 2 only
   this->VAO->Bind();
@@ -286,8 +301,6 @@ bool tvCellProjectionResources::Project(
     glBlendEquationi(1, GL_FUNC_ADD);
     glBlendFuncSeparatei(1, GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
-  state->vtkglCullFace(GL_BACK);
-  state->vtkglDisable(GL_CULL_FACE);
   this->CellColorTexels.Unbind();
   depth->Deactivate();
   this->OrderTexels.Unbind();

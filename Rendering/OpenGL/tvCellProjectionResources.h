@@ -8,7 +8,7 @@
  * - the RGBA32F target and a depth texture holding a copy of the scene's
  *   depth (the opaque geometry drawn before the volume);
  * - the projection pass (tvCellProjectionVS/FS: 12 attribute-less vertices
- *   per tet, front faces culled, depth clamp, back-to-front premultiplied
+ *   per tet, faces dilated and kept on the exit face, depth clamp, back-to-front premultiplied
  *   blending), the readback of the float image, and the final blend onto the
  *   window with a full-screen quad;
  * - with isosurfaces only (Frame::Iso.Active()): the fragment shader variant

@@ -1,7 +1,9 @@
 //VTK::System::Dec
 // TetraVolume cell projection, fragment stage (one fragment per pixel of a tet's
-// projection, on its exit face). The ray runs from the near plane (t = 0) through the pixel
-// centre. Along it lambda_i(t) = A_i + B_i t; the entry is the largest root of the planes
+// projection, on its exit face: the vertex stage draws the back faces dilated, and a face's
+// fragment is kept where its plane is the one the ray leaves through, so that neither the
+// rasterizer's subpixel snapping nor its tie rule decides which rays meet the tet). The ray
+// runs from the near plane (t = 0) through the pixel centre. Along it lambda_i(t) = A_i + B_i t; the entry is the largest root of the planes
 // the ray enters (B_i > 0) and never before the near plane, the exit the smallest root of
 // the planes it leaves, clipped at the far plane and at the opaque scene's depth. The
 // scalars follow from the barycentric coordinates at both ends, and the segment
@@ -33,9 +35,10 @@ flat in vec4 vPlane0;
 flat in vec4 vPlane1;
 flat in vec4 vPlane2;
 flat in vec4 vPlane3;
+flat in vec3 vBase;
 flat in vec4 vScalars;
 flat in vec4 vCellColor;
-in vec3 vEye;
+flat in int vFace;
 uniform int tvCategorical;
 //VTK::Output::Dec
 
@@ -66,31 +69,61 @@ float tvEyeZ(vec2 ndc, float depth)
     dot(vec4(tvInvVCDC[0][3], tvInvVCDC[1][3], tvInvVCDC[2][3], tvInvVCDC[3][3]), c);
 }
 
+// Whether the tet keeps a ray that runs within 1e-5 rad of the plane of one of its faces
+// (n: lambda's gradient there, pointing into the tet; l: lambda at the segment's middle,
+// at distance t from the near plane). Farther than 2e-6 t from the plane (the float noise of
+// the ray's position, a few ulps of t) the side decides; closer, the ray runs along the face
+// shared with the neighbour, and exactly one of the two keeps it: the one whose n has a
+// positive largest component (the neighbour's n points the other way). This is the tie rule
+// that the rasterizer applied to a pixel centre on the shared edge of two projections.
+bool tvInPlaneKeeps(vec3 n, float l, float t)
+{
+  float dist = l / length(n);
+  float eps = 2e-6 * abs(t);
+  if (abs(dist) > eps)
+  {
+    return dist > 0.0;
+  }
+  vec3 m = abs(n);
+  float major = m.x >= m.y && m.x >= m.z ? n.x : (m.y >= m.z ? n.y : n.z);
+  return major > 0.0;
+}
+
 void main()
 {
-  // The ray through the pixel centre: this fragment's point on the (exit) face, the eye
-  // (perspective) or the direction of projection (parallel); t = 0 on the near plane.
-  vec3 d = tvParallel != 0 ? tvRayDir : normalize(vEye);
-  vec3 o = vEye + ((-tvClipRange.x - vEye.z) / d.z) * d;
+  // The ray through the pixel centre, from the pixel alone (every face of every tet at this
+  // pixel computes the same one): its point on the near plane, the eye (perspective) or the
+  // direction of projection (parallel); t = 0 on the near plane.
+  vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
+  vec4 nearPoint = tvInvVCDC * vec4(ndc, -1.0, 1.0);
+  vec3 o = nearPoint.xyz / nearPoint.w;
+  vec3 d = tvParallel != 0 ? tvRayDir : normalize(o);
+  o += ((-tvClipRange.x - o.z) / d.z) * d;
   float tOut = (-tvClipRange.y - o.z) / d.z;
   float depth = texelFetch(tvDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (depth < 1.0)
   {
-    vec2 ndc = gl_FragCoord.xy / tvViewportSize * 2.0 - 1.0;
     tOut = min(tOut, (tvEyeZ(ndc, depth) - o.z) / d.z);
   }
-  vec4 A = vec4(dot(vPlane0.xyz, o) + vPlane0.w, dot(vPlane1.xyz, o) + vPlane1.w,
-    dot(vPlane2.xyz, o) + vPlane2.w, dot(vPlane3.xyz, o) + vPlane3.w);
+  // From here on the ray is parameterized from its point nearest the tet's corner 0:
+  // o + t d = oc + u d with u = t - tc, and lambda_i(u) = A_i + B_i u, A_i from the small
+  // offset r = oc - vBase (vPlane*.w: lambda_i at vBase); tIn and tOut are u values below.
+  float tc = dot(vBase - o, d);
+  vec3 oc = o + tc * d;
+  vec3 r = oc - vBase;
+  float tIn = -tc; // the near plane
+  tOut -= tc;
+  vec4 A = vec4(dot(vPlane0.xyz, r) + vPlane0.w, dot(vPlane1.xyz, r) + vPlane1.w,
+    dot(vPlane2.xyz, r) + vPlane2.w, dot(vPlane3.xyz, r) + vPlane3.w);
   vec4 B = vec4(dot(vPlane0.xyz, d), dot(vPlane1.xyz, d), dot(vPlane2.xyz, d),
     dot(vPlane3.xyz, d));
   // A ray within 1e-5 rad of a face's plane (|B_i| <= 1e-5 |n_i|) does not bound the segment
-  // through that face: its root is noise. The face decides afterwards, at the segment's
-  // middle: outside it (lambda_i < -1e-5) the ray misses the tet. A ray in the face itself
-  // (|lambda_i| <= 1e-5) runs along the boundary of the tet's projection, which is also
-  // the boundary of its neighbour's: the rasterizer's tie rule (a pixel centre on an edge
-  // belongs to one side) has already given the pixel to one of them, so it is kept.
+  // through that face: its root is noise. The face decides afterwards (tvInPlaneKeeps).
+  // The exit face is the plane of the smallest root among those the ray leaves (the lowest
+  // index on a tie): only its fragment is kept, as the dilated faces overlap near their edges.
   vec4 P[4] = vec4[4](vPlane0, vPlane1, vPlane2, vPlane3);
-  float tIn = 0.0;
+  float tExit = 3.4e38;
+  int exitFace = -1;
   int inPlane = 0;
   for (int i = 0; i < 4; ++i)
   {
@@ -101,24 +134,29 @@ void main()
     }
     else if (B[i] < -tol)
     {
-      tOut = min(tOut, -A[i] / B[i]);
+      float root = -A[i] / B[i];
+      if (root < tExit)
+      {
+        tExit = root;
+        exitFace = i;
+      }
     }
     else
     {
       inPlane |= 1 << i;
     }
   }
-  if (!(tOut > tIn))
+  tOut = min(tOut, tExit);
+  if (exitFace != vFace || !(tOut > tIn))
   {
     discard;
   }
   if (inPlane != 0)
   {
-    float tMid = 0.5 * (tIn + tOut);
+    float uMid = 0.5 * (tIn + tOut);
     for (int i = 0; i < 4; ++i)
     {
-      float l = A[i] + B[i] * tMid;
-      if (((inPlane >> i) & 1) != 0 && l < -1e-5)
+      if (((inPlane >> i) & 1) != 0 && !tvInPlaneKeeps(P[i].xyz, A[i] + B[i] * uMid, tc + uMid))
       {
         discard;
       }
@@ -126,7 +164,7 @@ void main()
   }
   // Clipping planes (tvClipPlanesFS.glsl, in eye space): the segment is cut to the ray's kept
   // interval; the barycentric coordinates, hence the scalars, are linear along it.
-  if (!tvClipRay(o, d, tIn, tOut))
+  if (!tvClipRay(oc, d, tIn, tOut))
   {
     discard;
   }
@@ -160,7 +198,7 @@ void main()
   float hitDepth = 1.0;
   if (tHit >= 0.0)
   {
-    vec4 c = tvVCDC * vec4(o + (tIn + tHit) * d, 1.0);
+    vec4 c = tvVCDC * vec4(oc + (tIn + tHit) * d, 1.0);
     hitDepth = clamp(0.5 * c.z / c.w + 0.5, 0.0, 1.0);
   }
   gl_FragData[1] = vec4(hitDepth);
