@@ -12,10 +12,14 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkTetraVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
@@ -438,6 +442,89 @@ TEST(BlendCellProjection, DrawsTheTetsTheTFCulls)
     const bool integral = mode == tv::blend::Average || mode == tv::blend::Additive;
     EXPECT_LT(tvtest::MaxAbs(ref, tvtest::Capture(m)), integral ? 1e-3 : 2e-4)
       << tv::blend::ModeName(mode);
+  }
+}
+
+// Rays that pass a tet's silhouette edge closer than a step of the rasterizer's subpixel grid:
+// the fragment stage, not where the rasterizer snapped the edge, decides whether they meet the
+// tet. One tet under a parallel view of one world unit per pixel; its lower edge crosses row 4
+// (pixel centres y = 4.5) at distances from -0.0013 to +0.0051 pixel, its end points 1e-5
+// above the middle of a 1/256 pixel step so that a rasterizer that rounds them to that grid
+// moves the edge up by 0.0019 pixel. Maximum intensity: a ray that meets the tet takes
+// s ~ 1 near that edge (opacity s); composite: a grazing segment of length 2/3 of the
+// distance (c and d are 3 pixels above the edge, at z = +-1).
+// Pixel centres within 2e-4 pixel of the edge (float) are not checked.
+TEST(BlendCellProjection, SilhouetteRaysWithinASubpixelStep)
+{
+  const double ya = 4.5 + 1.0 / 512 + 1e-5, yb = 4.5 - 3.0 / 512 + 1e-5;
+  const double x0 = 0.25, x1 = 63.75;
+  const double corners[4][3] = { { x0, ya, 0.0 }, { x1, yb, 0.0 }, { 32.0, 7.5, 1.0 },
+    { 32.0, 7.5, -1.0 } };
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> sc;
+  sc->SetName("s");
+  for (int k = 0; k < 4; ++k)
+  {
+    pts->InsertNextPoint(corners[k]);
+    sc->InsertNextValue(k < 2 ? 1.0 : 0.0);
+  }
+  vtkNew<vtkUnstructuredGrid> g;
+  g->SetPoints(pts);
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  g->InsertNextCell(VTK_TETRA, 4, ids);
+  g->GetPointData()->SetScalars(sc);
+  auto prop = RampProperty(0.0, 1.0, 0.0, 1.0);
+  const int w = 64, h = 8;
+  for (int mode : { tv::blend::Composite, tv::blend::Maximum })
+  {
+    vtkNew<vtkOpenGLCellProjectionMapper> m;
+    m->SetInputData(g);
+    m->SetBlendMode(mode);
+    m->CaptureFloatImageOn();
+    tvtest::Viewer v(m, prop, w, h);
+    vtkCamera* cam = v.Renderer->GetActiveCamera();
+    cam->ParallelProjectionOn();
+    cam->SetParallelScale(0.5 * h);
+    cam->SetPosition(0.5 * w, 0.5 * h, 10.0);
+    cam->SetFocalPoint(0.5 * w, 0.5 * h, 0.0);
+    cam->SetViewUp(0, 1, 0);
+    cam->SetClippingRange(1.0, 20.0);
+    v.Window->Render();
+    ASSERT_TRUE(m->GetLastError().empty()) << m->GetLastError();
+    const std::vector<float> img = tvtest::Capture(m);
+    ASSERT_EQ(img.size(), static_cast<size_t>(4 * w * h));
+    int inside = 0, outside = 0;
+    for (int i = 2; i < w - 2; ++i)
+    {
+      const double x = i + 0.5;
+      const double dist = 4.5 - (ya + (yb - ya) * (x - x0) / (x1 - x0)); // > 0: inside
+      const float a = img[4 * (4 * w + i) + 3];
+      if (dist > 2e-4)
+      {
+        ++inside;
+        if (mode == tv::blend::Maximum)
+        {
+          // s = 1 - lambda_c - lambda_d, constant along the ray: 1 - dist / (height of the
+          // midpoint of c and d above the edge); the opacity ramp maps it to itself.
+          const double height = 7.5 - (ya + (yb - ya) * (32.0 - x0) / (x1 - x0));
+          EXPECT_NEAR(a, 1.0 - dist / height, 1e-5) << "pixel " << i << " inside by " << dist;
+        }
+        else
+        {
+          const double expected = 1.0 - std::exp(-2.0 / 3.0 * dist); // opacity ~1, unit 1
+          EXPECT_NEAR(a, expected, 0.05 * expected) << "pixel " << i << " inside by " << dist;
+        }
+      }
+      else if (dist < -2e-4)
+      {
+        ++outside;
+        EXPECT_EQ(a, 0.0f) << tv::blend::ModeName(mode) << " pixel " << i << " outside by "
+                           << -dist;
+      }
+    }
+    EXPECT_GT(inside, 40);
+    EXPECT_GT(outside, 5);
   }
 }
 
