@@ -56,16 +56,20 @@ bool tvCellProjectionResources::UploadCellColors(vtkOpenGLRenderWindow* window, 
 
 namespace
 {
-// How far (pixels) the projection pass moves each face's edges out: a 32nd of a pixel, or
+// How far (pixels) the projection pass moves each face's edges out: a 20th of a pixel, or
 // two of the rasterizer's subpixel steps where they are coarser (GL_SUBPIXEL_BITS, at least 4
 // by the GL specification); snapping a face's corners to that grid moves its edges by less
-// than a step.
+// than a step. Measured on llvmpipe (8 bits) against the reference: 1/128 pixel left pixels
+// of grid16 and bluntfin without the segment of a needle-shaped exit face and 1/32 one pixel
+// of torus-clip at 512x512 (3.4/255); with 1/25 to 1/16 one pixel of loxpost at 256x256 is
+// about 1/255 darker (0.8/255 with 1/20; none with 1/32), which is not understood: a larger
+// dilation draws a superset of the fragments, and the fragment stage keeps the same one.
 float FaceDilation()
 {
   GLint bits = 0;
   glGetIntegerv(GL_SUBPIXEL_BITS, &bits);
   bits = std::min(std::max(bits, 4), 16);
-  return std::max(1.0f / 32.0f, 2.0f / static_cast<float>(1 << bits));
+  return std::max(1.0f / 20.0f, 2.0f / static_cast<float>(1 << bits));
 }
 
 // A float colour target of `components` (1 or 4) with nearest sampling.
