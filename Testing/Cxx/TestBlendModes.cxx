@@ -19,8 +19,8 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkUnstructuredGrid.h"
 #include "vtkTetraVolumeMapper.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkVolumeProperty.h"
 
 #include <gtest/gtest.h>
