@@ -30,6 +30,8 @@
 
 namespace
 {
+using tvtest::slab::Lighting;
+using tvtest::slab::Ramp;
 using Image = std::vector<float>;
 
 enum Method
@@ -59,32 +61,6 @@ vtkSmartPointer<vtkTetraGPUVolumeMapper> MakeMapper(int method)
   }
   m->CaptureFloatImageOn();
   return m;
-}
-
-// A colour and opacity ramp over the slab's scalars (TestShadingReference's).
-vtkSmartPointer<vtkVolumeProperty> Ramp()
-{
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  vtkNew<vtkColorTransferFunction> ctf;
-  ctf->AddRGBPoint(-0.5, 0.1, 0.3, 0.9);
-  ctf->AddRGBPoint(2.0, 0.9, 0.6, 0.1);
-  vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->AddPoint(-0.5, 0.2);
-  pwf->AddPoint(2.0, 0.9);
-  p->SetColor(ctf);
-  p->SetScalarOpacity(pwf);
-  p->SetScalarOpacityUnitDistance(1.0);
-  p->SetInterpolationTypeToNearest(); // flat normals
-  return p;
-}
-
-void Lighting(vtkVolumeProperty* p, double ka, double kd, double ks, double power)
-{
-  p->ShadeOn();
-  p->SetAmbient(ka);
-  p->SetDiffuse(kd);
-  p->SetSpecular(ks);
-  p->SetSpecularPower(power);
 }
 
 // Per channel the shaded emission's affine map (A, S) of the slab's constant normal.

@@ -22,37 +22,14 @@
 
 namespace
 {
+using tvtest::slab::Lighting;
+using tvtest::slab::Ramp;
 constexpr int W = 40, H = 40;
 
 // s = z + 0.5 x over the unit cube: gradient (0.5, 0, 1) everywhere.
 double Field(const double* x)
 {
   return x[2] + 0.5 * x[0];
-}
-
-vtkSmartPointer<vtkVolumeProperty> Ramp()
-{
-  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
-  vtkNew<vtkColorTransferFunction> ctf;
-  ctf->AddRGBPoint(-0.5, 0.1, 0.3, 0.9);
-  ctf->AddRGBPoint(2.0, 0.9, 0.6, 0.1);
-  vtkNew<vtkPiecewiseFunction> pwf;
-  pwf->AddPoint(-0.5, 0.2);
-  pwf->AddPoint(2.0, 0.9);
-  p->SetColor(ctf);
-  p->SetScalarOpacity(pwf);
-  p->SetScalarOpacityUnitDistance(1.0);
-  p->SetInterpolationTypeToNearest(); // flat normals
-  return p;
-}
-
-void Lighting(vtkVolumeProperty* p, double ka, double kd, double ks, double power)
-{
-  p->ShadeOn();
-  p->SetAmbient(ka);
-  p->SetDiffuse(kd);
-  p->SetSpecular(ks);
-  p->SetSpecularPower(power);
 }
 
 struct Slab

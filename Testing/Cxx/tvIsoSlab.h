@@ -8,6 +8,10 @@
 #include "tvReferenceTestUtils.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -21,14 +25,37 @@ namespace slab
 constexpr int W = 48, H = 48;
 const double Color[3] = { 0.2, 0.5, 0.8 };
 
-// Shading on, with the lighting coefficients of these tests.
-inline void ShadeOn(vtkVolumeProperty* p)
+// Shading on with the given coefficients (the volume-shading tests' slab).
+inline void Lighting(vtkVolumeProperty* p, double ka, double kd, double ks, double power)
 {
   p->ShadeOn();
-  p->SetAmbient(0.2);
-  p->SetDiffuse(0.7);
-  p->SetSpecular(0.3);
-  p->SetSpecularPower(10.0);
+  p->SetAmbient(ka);
+  p->SetDiffuse(kd);
+  p->SetSpecular(ks);
+  p->SetSpecularPower(power);
+}
+
+// Shading on, with the lighting coefficients of the isosurface tests.
+inline void ShadeOn(vtkVolumeProperty* p)
+{
+  Lighting(p, 0.2, 0.7, 0.3, 10.0);
+}
+
+// The volume-shading tests' colour and opacity ramp over the slab's scalars, flat normals.
+inline vtkSmartPointer<vtkVolumeProperty> Ramp()
+{
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkNew<vtkColorTransferFunction> ctf;
+  ctf->AddRGBPoint(-0.5, 0.1, 0.3, 0.9);
+  ctf->AddRGBPoint(2.0, 0.9, 0.6, 0.1);
+  vtkNew<vtkPiecewiseFunction> pwf;
+  pwf->AddPoint(-0.5, 0.2);
+  pwf->AddPoint(2.0, 0.9);
+  p->SetColor(ctf);
+  p->SetScalarOpacity(pwf);
+  p->SetScalarOpacityUnitDistance(1.0);
+  p->SetInterpolationTypeToNearest(); // flat normals
+  return p;
 }
 
 // s = z + 0.5 x over the unit cube: a parallel view down -z enters at z = 1 and crosses
