@@ -39,29 +39,7 @@ namespace
 using tvtest::Size;
 using Image = std::vector<float>;
 
-/// The GPU methods under test.
-enum Method
-{
-  CellProjection = 0,
-  RayCastBVH = 1, // re-entry in the walk, from the boundary faces' BVH
-  RayCastPeel = 2 // the entry pass and one peel pass per layer
-};
-
-const char* MethodName(int m)
-{
-  return m == CellProjection ? "CellProjection" : (m == RayCastBVH ? "RayCastBVH" : "RayCastPeel");
-}
-
-vtkSmartPointer<vtkTetraGPUVolumeMapper> MakeMapper(int method)
-{
-  if (method == CellProjection)
-  {
-    return vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
-  }
-  auto rc = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
-  rc->SetBVHReentry(method == RayCastBVH);
-  return rc;
-}
+using namespace tvtest::gpu;
 
 // Both mappers' IsoSurfaceModes mirror tv::iso::Modes.
 void SetIsoSurfaceMode(vtkTetraGPUVolumeMapper* m, int mode)

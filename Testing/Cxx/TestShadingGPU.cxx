@@ -34,31 +34,12 @@ using tvtest::slab::Lighting;
 using tvtest::slab::Ramp;
 using Image = std::vector<float>;
 
-enum Method
-{
-  CellProjection = 0,
-  RayCastBVH = 1, // re-entry in the walk, from the boundary faces' BVH
-  RayCastPeel = 2 // the entry pass and one peel pass per layer
-};
+using namespace tvtest::gpu;
 
-const char* MethodName(int m)
+// A mapper of `method` that keeps its float image.
+vtkSmartPointer<vtkTetraGPUVolumeMapper> CapturingMapper(int method)
 {
-  return m == CellProjection ? "CellProjection" : (m == RayCastBVH ? "RayCastBVH" : "RayCastPeel");
-}
-
-vtkSmartPointer<vtkTetraGPUVolumeMapper> MakeMapper(int method)
-{
-  vtkSmartPointer<vtkTetraGPUVolumeMapper> m;
-  if (method == CellProjection)
-  {
-    m = vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
-  }
-  else
-  {
-    auto rc = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
-    rc->SetBVHReentry(method == RayCastBVH);
-    m = rc;
-  }
+  vtkSmartPointer<vtkTetraGPUVolumeMapper> m = MakeMapper(method);
   m->CaptureFloatImageOn();
   return m;
 }
@@ -76,7 +57,7 @@ class ShadingGPU : public ::testing::TestWithParam<int>
 protected:
   void SetUp() override
   {
-    this->Mapper = MakeMapper(this->GetParam());
+    this->Mapper = CapturingMapper(this->GetParam());
     this->Grid = tvtest::slab::Grid();
     this->Mapper->SetInputData(this->Grid);
     this->V.reset(new tvtest::Viewer(this->Mapper, this->Prop, tvtest::slab::W, tvtest::slab::H));
@@ -328,7 +309,7 @@ void CheckShadedScene(int method, const char* name, bool smooth, double bound)
   {
     s.Property->SetInterpolationTypeToLinear();
   }
-  auto m = MakeMapper(method);
+  auto m = CapturingMapper(method);
   m->SetInputData(s.Grid);
   tv::SelectSceneArray(s, m);
   tvtest::Viewer v(m, s.Property);
@@ -364,7 +345,7 @@ TEST_P(ShadingGPU, ColouredLightsOnARotatedVolume)
 {
   tv::Scene s = LoadScene("torus-shade");
   s.Property->SetInterpolationTypeToLinear();
-  auto m = MakeMapper(GetParam());
+  auto m = CapturingMapper(GetParam());
   m->SetInputData(s.Grid);
   tv::SelectSceneArray(s, m);
   tvtest::Viewer v(m, s.Property);

@@ -5,6 +5,8 @@
 #define tvGPUTestUtils_h
 
 #include "tvScenes.h"
+#include "vtkOpenGLCellProjectionMapper.h"
+#include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraGPUVolumeMapper.h"
 #include "vtkTetraImageMetrics.h"
 #include "vtkTetraMesh.h"
@@ -35,6 +37,34 @@ namespace tvtest
 {
 /// Image size of the GPU image tests.
 constexpr int Size = 128;
+
+/// The GPU methods of the TEST_P suites that run each case for all of them.
+namespace gpu
+{
+enum Method
+{
+  CellProjection = 0,
+  RayCastBVH = 1, // re-entry in the walk, from the boundary faces' BVH
+  RayCastPeel = 2 // the entry pass and one peel pass per layer
+};
+
+inline const char* MethodName(int m)
+{
+  return m == CellProjection ? "CellProjection" : (m == RayCastBVH ? "RayCastBVH" : "RayCastPeel");
+}
+
+/// A new mapper of `method` (defaults otherwise).
+inline vtkSmartPointer<vtkTetraGPUVolumeMapper> MakeMapper(int method)
+{
+  if (method == CellProjection)
+  {
+    return vtkSmartPointer<vtkOpenGLCellProjectionMapper>::New();
+  }
+  auto rc = vtkSmartPointer<vtkOpenGLTetraRayCastMapper>::New();
+  rc->SetBVHReentry(method == RayCastBVH);
+  return rc;
+}
+} // namespace gpu
 
 // One window, renderer and volume around a mapper; renders a pose and returns the float image.
 struct Viewer
