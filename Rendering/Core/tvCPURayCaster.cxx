@@ -32,10 +32,16 @@ void CPURayCaster::SetClipPlanes(const tv::clip::Planes& planes)
 }
 
 bool CPURayCaster::TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,
-  std::vector<Segment>* segments, double rgba[4], int mode)
+  std::vector<Segment>* segments, double rgba[4], int mode, bool emptySpaceSkipping)
 {
   this->PrepareInside();
-  cpu::RayWalker w(*this->I);
+  Impl& I = *this->I;
+  if (emptySpaceSkipping && I.SkipDirty)
+  {
+    I.BuildEmptySpace();
+  }
+  cpu::RayWalker w(I);
+  w.Skip = emptySpaceSkipping && I.RaysSkip(); // as Render's rays (TraceSkipping)
   float c[4];
   const bool ok = w.Trace(origin, dir, tmin, tmax, mode, 2.0, segments, c);
   for (int k = 0; k < 4; ++k)

@@ -165,10 +165,13 @@ public:
    * One ray origin + t dir, t in [tmin, tmax] (the reference's TraceRay): segments (may be
    * null) and the premultiplied RGBA with integration `mode`, with no early termination.
    * Returns false when the walk broke. The tets' BVH must exist when origin + tmin dir may
-   * lie inside the mesh (PrepareInside).
+   * lie inside the mesh (PrepareInside). With `emptySpaceSkipping` the ray jumps the runs of
+   * transparent tets as Render's rays do (where the mesh and blend mode allow it), and the
+   * segments are those of the tets it walks.
    */
   bool TraceRay(const double origin[3], const double dir[3], double tmin, double tmax,
-    std::vector<Segment>* segments, double rgba[4], int mode = Exact);
+    std::vector<Segment>* segments, double rgba[4], int mode = Exact,
+    bool emptySpaceSkipping = false);
 
   /// Build the tets' BVH (used when a ray starts inside the mesh); done once per mesh.
   void PrepareInside();

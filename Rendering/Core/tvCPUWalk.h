@@ -89,6 +89,8 @@ struct CPURayCaster::Impl
   static int32_t NSkipped(int32_t n) { return -2 - n; }
   /// The neighbour entry n (neighbour * 4 + face back, or -1), whether skipped or not.
   static int32_t NAny(int32_t n) { return n < -1 ? NSkipped(n) : n; }
+  /// Whether a ray may jump the skipped tets (not in the other blend modes, nor with overlaps).
+  bool RaysSkip() const { return this->SkipActive && !this->Blending() && !this->Overlaps; }
   bool IsSkipped(int64_t t) const
   {
     return this->SkipActive && ((this->Skipped[t >> 6] >> (t & 63)) & 1u);
@@ -305,7 +307,7 @@ struct RayWalker
   bool TraceSkipping(const double origin[3], const double dir[3], double tmin, double tmax,
     int mode, double termination, float rgba[4])
   {
-    this->Skip = C.SkipActive && !C.Blending() && !C.Overlaps;
+    this->Skip = C.RaysSkip();
     const bool ok = this->Trace(origin, dir, tmin, tmax, mode, termination, nullptr, rgba);
     this->Skip = false;
     return ok;

@@ -49,11 +49,33 @@ namespace walk
 {
 constexpr int MaxChain = 96; // tets visited at one ray parameter (around a vertex)
 
-/// The tets visited at the current ray parameter (zero-length steps around an edge or vertex).
+constexpr int RecentTets = 16; // the last tets walked, never re-entered from the boundary
+
+/**
+ * The tets visited at the current ray parameter (zero-length steps around an edge or vertex),
+ * and the last RecentTets tets walked whatever their segments' lengths: a line meets a convex
+ * tet in one interval, so NextEntry never re-enters one of those through a face that its
+ * tolerance (Eps) accepts just behind the exit, such as the face that tet was entered by.
+ */
 struct Chain
 {
   vtkIdType T[MaxChain];
   int N = 0;
+  vtkIdType Recent[RecentTets];
+  unsigned NRecent = 0; // tets pushed, kept below 2 RecentTets once the ring is full
+
+  bool WalkedRecently(vtkIdType t) const
+  {
+    const int n = static_cast<int>(std::min(this->NRecent, static_cast<unsigned>(RecentTets)));
+    for (int i = 0; i < n; ++i)
+    {
+      if (this->Recent[i] == t)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
 
   bool Has(vtkIdType t) const
   {
@@ -75,6 +97,8 @@ struct Chain
       this->N = 0;
     }
     this->T[this->N++] = t;
+    this->Recent[this->NRecent++ % RecentTets] = t;
+    this->NRecent = this->NRecent >= 2 * RecentTets ? this->NRecent - RecentTets : this->NRecent;
   }
 };
 
@@ -289,7 +313,7 @@ bool NextEntry(const G& g, const Chain& chain, double zlo, double zhi, vtkIdType
           return;
         }
       }
-      else if (zf < zlo - g.Eps || zf >= best || chain.Has(t))
+      else if (zf < zlo - g.Eps || zf >= best || chain.Has(t) || chain.WalkedRecently(t))
       {
         return;
       }
@@ -358,6 +382,7 @@ bool Walk(const G& g, Chain& chain, double zmin, double zmax, Visit&& visit)
   using Real = typename G::Real;
   bool ok = true;
   chain.N = 0;
+  chain.NRecent = 0;
   State<Real> st;
   st.Z = zmin;
   // Start: inside the mesh at the near point, or the first boundary face entered.

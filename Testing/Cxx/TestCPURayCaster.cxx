@@ -452,3 +452,85 @@ TEST(CPURayCaster, EmptySpaceSkippingKeepsTheImage)
   cam->SetClippingRange(0.1, 20.0);
   check(blocks, prop, cam, "non-convex blocks");
 }
+
+// A skipping ray leaves a thin tet into the skipped space just behind the face it entered the
+// tet before by: NextEntry's tolerance must not take that face again (combustion, pose 7,
+// pixel (185, 225) at 512x512 walked backwards through 96 tets at one parameter and broke).
+// Over every pixel of those views: no tet walked twice, the walk unbroken, the colour of the
+// walk without skipping and of the reference.
+TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
+{
+  SceneSetup st("combustion");
+  vtkNew<vtkTetraTransferFunction> tf;
+  ASSERT_TRUE(tf->Build(st.Scene.Property, st.Mesh->GetScalarRange()));
+  tv::CPURayCaster rc;
+  std::string err;
+  ASSERT_TRUE(rc.SetMesh(st.Mesh, err)) << err;
+  rc.SetTransferFunction(*tf);
+  vtkNew<vtkTetraReferenceRenderer> ref;
+  ref->SetMesh(st.Mesh);
+  ref->SetProperty(st.Scene.Property);
+  struct Pixel
+  {
+    int Pose, W, I, J;
+  };
+  std::vector<Pixel> pixels = { { 7, 512, 185, 225 }, { 8, 512, 29, 375 } };
+  for (int pose : { 7, 8 })
+  {
+    for (int j = 0; j < 48; ++j)
+    {
+      for (int i = 0; i < 48; ++i)
+      {
+        pixels.push_back({ pose, 48, i, j });
+      }
+    }
+  }
+  int checked = 0, reentered = 0, skippedSome = 0;
+  for (const Pixel& px : pixels)
+  {
+    st.Pose(px.Pose);
+    vtkNew<vtkMatrix4x4> inv;
+    vtkMatrix4x4::Invert(st.Camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0), inv);
+    auto unproject = [&](double x, double y, double z, double p[3])
+    {
+      const double in[4] = { x, y, z, 1.0 };
+      double q[4];
+      inv->MultiplyPoint(in, q);
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = q[k] / q[3];
+      }
+    };
+    const double x = 2.0 * (px.I + 0.5) / px.W - 1.0, y = 2.0 * (px.J + 0.5) / px.W - 1.0;
+    double o[3], far[3];
+    unproject(x, y, -1.0, o);
+    unproject(x, y, 1.0, far);
+    const double d[3] = { far[0] - o[0], far[1] - o[1], far[2] - o[2] };
+    const std::string what = "pose " + std::to_string(px.Pose) + " pixel (" + std::to_string(px.I) +
+      ", " + std::to_string(px.J) + ") of " + std::to_string(px.W);
+    KSegments skip, walk;
+    double cs[4], cw[4], cr[4];
+    ASSERT_TRUE(rc.TraceRay(o, d, 0.0, 1.0, &skip, cs, tv::CPURayCaster::Exact, true)) << what;
+    ASSERT_TRUE(rc.TraceRay(o, d, 0.0, 1.0, &walk, cw)) << what;
+    ASSERT_TRUE(ref->TraceRay(o, d, 0.0, 1.0, nullptr, cr)) << what;
+    std::vector<vtkIdType> tets;
+    for (const auto& s : skip)
+    {
+      tets.push_back(s.Tet);
+    }
+    std::sort(tets.begin(), tets.end());
+    const bool twice = std::adjacent_find(tets.begin(), tets.end()) != tets.end();
+    reentered += twice ? 1 : 0;
+    EXPECT_FALSE(twice) << what << ": a tet walked twice";
+    skippedSome += skip.size() < walk.size() ? 1 : 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      EXPECT_NEAR(cs[k], cw[k], 1e-6) << what << " channel " << k;
+      EXPECT_NEAR(cs[k], cr[k], 1e-5) << what << " channel " << k << " (reference)";
+    }
+    ++checked;
+  }
+  EXPECT_GT(skippedSome, 100) << "the rays should jump transparent tets";
+  std::cout << checked << " rays, " << skippedSome << " skipping some tets, " << reentered
+            << " re-entering a walked tet\n";
+}
