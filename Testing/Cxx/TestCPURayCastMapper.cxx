@@ -3,6 +3,7 @@
 // window's pixels against the reference on grid16 and torus, and an opaque sphere inside the
 // volume: the window must show the volume up to the sphere's depth composited over the sphere
 // (the expected pixels from the reference's TraceRay ending at the sphere's depth).
+#include "tvCPUTestUtils.h"
 #include "tvGPUTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetraCPURayCastMapper.h"
@@ -131,19 +132,7 @@ TEST(CPURayCastMapper, OpaqueSphereInsideTheVolume)
   vtkNew<vtkTetraReferenceRenderer> ref;
   ref->SetMesh(mesh);
   ref->SetProperty(s.Property);
-  vtkNew<vtkMatrix4x4> fwd, inv;
-  fwd->DeepCopy(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
-  vtkMatrix4x4::Invert(fwd, inv);
-  auto unproject = [&](double x, double y, double z, double p[3])
-  {
-    const double in[4] = { x, y, z, 1.0 };
-    double q[4];
-    inv->MultiplyPoint(in, q);
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = q[k] / q[3];
-    }
-  };
+  const tvtest::Unprojector unproject(ren->GetActiveCamera(), 1.0);
   double sum2 = 0.0, worst = 0.0;
   double volumeInFront = 0.0;
   for (int j = 0; j < n; ++j)

@@ -489,18 +489,7 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
   for (const Pixel& px : pixels)
   {
     st.Pose(px.Pose);
-    vtkNew<vtkMatrix4x4> inv;
-    vtkMatrix4x4::Invert(st.Camera->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0), inv);
-    auto unproject = [&](double x, double y, double z, double p[3])
-    {
-      const double in[4] = { x, y, z, 1.0 };
-      double q[4];
-      inv->MultiplyPoint(in, q);
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = q[k] / q[3];
-      }
-    };
+    const Unprojector unproject(st.Camera, 1.0);
     const double x = 2.0 * (px.I + 0.5) / px.W - 1.0, y = 2.0 * (px.J + 0.5) / px.W - 1.0;
     double o[3], far[3];
     unproject(x, y, -1.0, o);
