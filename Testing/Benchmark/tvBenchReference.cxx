@@ -33,7 +33,9 @@ namespace tv
 {
 namespace
 {
-const char* CacheVersion = "tvref-1";
+// Bumped whenever the reference can draw a pixel differently (tvref-2: the walk never
+// re-enters a tet it has just walked, tvWalk.h).
+const char* CacheVersion = "tvref-2";
 
 struct Hasher
 {
