@@ -3,8 +3,8 @@
 // window's pixels against the reference on grid16 and torus, and an opaque sphere inside the
 // volume: the window must show the volume up to the sphere's depth composited over the sphere
 // (the expected pixels from the reference's TraceRay ending at the sphere's depth).
-#include "tvCPUTestUtils.h"
 #include "tvGPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
 #include "tvScenes.h"
 #include "vtkTetraCPURayCastMapper.h"
 #include "vtkTetraImageMetrics.h"
@@ -14,7 +14,6 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"

@@ -485,16 +485,12 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
       }
     }
   }
-  int checked = 0, reentered = 0, skippedSome = 0;
+  int checked = 0, skippedSome = 0;
   for (const Pixel& px : pixels)
   {
     st.Pose(px.Pose);
-    const Unprojector unproject(st.Camera, 1.0);
-    const double x = 2.0 * (px.I + 0.5) / px.W - 1.0, y = 2.0 * (px.J + 0.5) / px.W - 1.0;
-    double o[3], far[3];
-    unproject(x, y, -1.0, o);
-    unproject(x, y, 1.0, far);
-    const double d[3] = { far[0] - o[0], far[1] - o[1], far[2] - o[2] };
+    double o[3], d[3];
+    NearFarRay(st.Camera, px.W, px.W, px.I, px.J, o, d);
     const std::string what = "pose " + std::to_string(px.Pose) + " pixel (" + std::to_string(px.I) +
       ", " + std::to_string(px.J) + ") of " + std::to_string(px.W);
     KSegments skip, walk;
@@ -502,15 +498,8 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
     ASSERT_TRUE(rc.TraceRay(o, d, 0.0, 1.0, &skip, cs, tv::CPURayCaster::Exact, true)) << what;
     ASSERT_TRUE(rc.TraceRay(o, d, 0.0, 1.0, &walk, cw)) << what;
     ASSERT_TRUE(ref->TraceRay(o, d, 0.0, 1.0, nullptr, cr)) << what;
-    std::vector<vtkIdType> tets;
-    for (const auto& s : skip)
-    {
-      tets.push_back(s.Tet);
-    }
-    std::sort(tets.begin(), tets.end());
-    const bool twice = std::adjacent_find(tets.begin(), tets.end()) != tets.end();
-    reentered += twice ? 1 : 0;
-    EXPECT_FALSE(twice) << what << ": a tet walked twice";
+    // No tet twice, increasing, each midpoint in its tet (gaps where the ray skipped).
+    CheckWalk(st.Mesh, skip, o, d, false, what, FloatWalk);
     skippedSome += skip.size() < walk.size() ? 1 : 0;
     for (int k = 0; k < 4; ++k)
     {
@@ -520,6 +509,5 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
     ++checked;
   }
   EXPECT_GT(skippedSome, 100) << "the rays should jump transparent tets";
-  std::cout << checked << " rays, " << skippedSome << " skipping some tets, " << reentered
-            << " re-entering a walked tet\n";
+  std::cout << checked << " rays, " << skippedSome << " skipping some tets\n";
 }

@@ -5,6 +5,7 @@
 // form; and the fragment pool's overflow paths (a pool grown from a tiny first capacity, and
 // an image drawn in bands under a tiny bound) giving the image the default pool gives.
 #include "tvGPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkTetraImageMetrics.h"
@@ -17,7 +18,6 @@
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -103,23 +103,6 @@ bool Clip(const double p[4][3], const double o[3], const double d[3], double& t0
   return t1 > t0;
 }
 
-void PixelRay(vtkCamera* cam, int i, int j, double o[3], double d[3])
-{
-  vtkMatrix4x4* mat = cam->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
-  vtkNew<vtkMatrix4x4> inv;
-  vtkMatrix4x4::Invert(mat, inv);
-  double a[4] = { (i + 0.5) / Size * 2 - 1, (j + 0.5) / Size * 2 - 1, -1, 1 },
-         b[4] = { a[0], a[1], 1, 1 };
-  double pa[4], pb[4];
-  inv->MultiplyPoint(a, pa);
-  inv->MultiplyPoint(b, pb);
-  for (int c = 0; c < 3; ++c)
-  {
-    o[c] = pa[c] / pa[3];
-    d[c] = pb[c] / pb[3] - o[c];
-  }
-}
-
 vtkSmartPointer<vtkVolumeProperty> RedBlue()
 {
   vtkNew<vtkColorTransferFunction> ctf;
@@ -176,7 +159,7 @@ TEST(CellProjectionOverlaps, InterpenetratingTetsInLayerOrder)
     for (int i = 0; i < Size; ++i)
     {
       double o[3], d[3], a0, a1, b0, b1;
-      PixelRay(vl.Renderer->GetActiveCamera(), i, j, o, d);
+      tvtest::NearFarRay(vl.Renderer->GetActiveCamera(), Size, Size, i, j, o, d);
       const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const bool inA = Clip(TetA, o, d, a0, a1), inB = Clip(TetB, o, d, b0, b1);
       const double la = inA ? (a1 - a0) * len : 0.0, lb = inB ? (b1 - b0) * len : 0.0;

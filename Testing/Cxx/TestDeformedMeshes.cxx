@@ -7,6 +7,7 @@
 // (its summed segment length equals the reference's, multiplicity included) and goes on
 // past MaxLayers instead of cutting the image.
 #include "tvGPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLCellProjectionMapper.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
@@ -19,7 +20,6 @@
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDoubleArray.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -55,24 +55,6 @@ tv::Scene Make(const char* name)
   std::string e;
   EXPECT_TRUE(tv::MakeScene(name, s, e)) << e;
   return s;
-}
-
-// The ray of pixel (i, j) of an n x n image of `cam`: origin on the near plane, dir to far.
-void PixelRay(vtkCamera* cam, int i, int j, int n, double o[3], double d[3])
-{
-  vtkMatrix4x4* mat = cam->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
-  vtkNew<vtkMatrix4x4> inv;
-  vtkMatrix4x4::Invert(mat, inv);
-  double a[4] = { (i + 0.5) / n * 2 - 1, (j + 0.5) / n * 2 - 1, -1, 1 },
-         b[4] = { a[0], a[1], 1, 1 };
-  double pa[4], pb[4];
-  inv->MultiplyPoint(a, pa);
-  inv->MultiplyPoint(b, pb);
-  for (int c = 0; c < 3; ++c)
-  {
-    o[c] = pa[c] / pa[3];
-    d[c] = pb[c] / pb[3] - o[c];
-  }
 }
 
 // Boundary layers a ray enters: runs of the reference's segments that start where no
@@ -122,7 +104,7 @@ TEST(DeformedMeshes, ScenesHaveTheirDefects)
   vtkNew<vtkCamera> cam;
   tv::ApplyPose(s.Pose(0), cam);
   double o[3], d[3];
-  PixelRay(cam, Size / 2, Size / 2, Size, o, d);
+  tvtest::NearFarRay(cam, Size, Size, Size / 2, Size / 2, o, d);
   vtkNew<vtkOpenGLTetraRayCastMapper> rc;
   const int layers = LayersAlong(ref, o, d);
   std::cout << "layers100: " << layers << " layers on the centre ray, MaxLayers "
@@ -236,7 +218,7 @@ std::vector<double> ReferenceLengths(const tv::Scene& s, vtkCamera* cam)
     for (int i = 0; i < Size; ++i)
     {
       double o[3], d[3], rgba[4];
-      PixelRay(cam, i, j, Size, o, d);
+      tvtest::NearFarRay(cam, Size, Size, i, j, o, d);
       std::vector<vtkTetraReferenceRenderer::RaySegment> segs;
       ref->TraceRay(o, d, 0.0, 1.0, &segs, rgba);
       const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);

@@ -3,6 +3,7 @@
 // invariants: watertight on a convex mesh, re-entry into a non-convex one, a camera inside
 // the mesh, a transfer-function edit, empty-space skipping that changes nothing.
 #include "tvGPUTestUtils.h"
+#include "tvReferenceTestUtils.h"
 #include "tvScenes.h"
 #include "vtkOpenGLTetraRayCastMapper.h"
 #include "vtkTetraImageMetrics.h"
@@ -17,7 +18,6 @@
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
-#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
@@ -329,9 +329,6 @@ TEST(RayCastMapper, WalkIsWatertight)
     const tv::CameraPose p = k == 0 ? pose : s.Pose(1);
     v.Render(p);
     vtkCamera* cam = v.Renderer->GetActiveCamera();
-    vtkMatrix4x4* mat = cam->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
-    vtkNew<vtkMatrix4x4> inv;
-    vtkMatrix4x4::Invert(mat, inv);
     const auto& len = m->GetLastSegmentLengths();
     ASSERT_EQ(len.size(), size_t(Size * Size));
     double worst = 0.0;
@@ -340,17 +337,8 @@ TEST(RayCastMapper, WalkIsWatertight)
     {
       for (int i = 0; i < Size; ++i)
       {
-        double a[4] = { (i + 0.5) / Size * 2 - 1, (j + 0.5) / Size * 2 - 1, -1, 1 },
-               b[4] = { a[0], a[1], 1, 1 };
-        double pa[4], pb[4];
-        inv->MultiplyPoint(a, pa);
-        inv->MultiplyPoint(b, pb);
         double o[3], d[3];
-        for (int c = 0; c < 3; ++c)
-        {
-          o[c] = pa[c] / pa[3];
-          d[c] = pb[c] / pb[3] - o[c];
-        }
+        tvtest::NearFarRay(cam, Size, Size, i, j, o, d);
         double t0 = 0.0, t1 = 1.0;
         for (int c = 0; c < 3; ++c)
         {

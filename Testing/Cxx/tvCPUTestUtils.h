@@ -40,28 +40,6 @@ struct KernelOptions
   float* SurfaceT = nullptr;  // out: the first opaque isosurface per pixel (Frame::SurfaceT)
 };
 
-// Normalized device coordinates (x, y, z) to world coordinates through the inverse of a
-// camera's composite projection at `aspect`: the ends of a pixel's ray as Render casts it.
-struct Unprojector
-{
-  vtkNew<vtkMatrix4x4> Inverse;
-  Unprojector(vtkCamera* cam, double aspect)
-  {
-    vtkMatrix4x4::Invert(
-      cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0), this->Inverse);
-  }
-  void operator()(double x, double y, double z, double p[3]) const
-  {
-    const double in[4] = { x, y, z, 1.0 };
-    double q[4];
-    this->Inverse->MultiplyPoint(in, q);
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = q[k] / q[3];
-    }
-  }
-};
-
 // Render with the kernel; false on a setup failure.
 inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProperty* prop,
   vtkCamera* cam, int w, int h, std::vector<float>& out, const KernelOptions& opt = {})

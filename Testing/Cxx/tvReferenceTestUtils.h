@@ -18,6 +18,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -462,6 +463,43 @@ private:
   std::uniform_real_distribution<double> U{ 0.0, 1.0 };
   std::set<std::pair<int32_t, int32_t>> Edges;
 };
+
+// Normalized device coordinates (x, y, z) to world coordinates through the inverse of a
+// camera's composite projection at `aspect`: the ends of a pixel's ray as Render casts it.
+struct Unprojector
+{
+  vtkNew<vtkMatrix4x4> Inverse;
+  Unprojector(vtkCamera* cam, double aspect)
+  {
+    vtkMatrix4x4::Invert(
+      cam->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0), this->Inverse);
+  }
+  void operator()(double x, double y, double z, double p[3]) const
+  {
+    const double in[4] = { x, y, z, 1.0 };
+    double q[4];
+    this->Inverse->MultiplyPoint(in, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = q[k] / q[3];
+    }
+  }
+};
+
+// The ray of pixel (i, j) of a w x h image as the renderers cast it, from the camera's
+// matrices: o on the near plane, o + d on the far plane.
+inline void NearFarRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], double d[3])
+{
+  const Unprojector unproject(cam, static_cast<double>(w) / h);
+  const double x = 2.0 * (i + 0.5) / w - 1.0, y = 2.0 * (j + 0.5) / h - 1.0;
+  double far[3];
+  unproject(x, y, -1.0, o);
+  unproject(x, y, 1.0, far);
+  for (int c = 0; c < 3; ++c)
+  {
+    d[c] = far[c] - o[c];
+  }
+}
 
 // The ray of pixel (i, j) from the camera's geometry (not its matrices).
 inline void PixelRay(vtkCamera* cam, int w, int h, int i, int j, double o[3], double d[3])
