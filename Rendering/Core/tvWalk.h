@@ -61,13 +61,14 @@ struct Chain
 {
   vtkIdType T[MaxChain];
   int N = 0;
-  vtkIdType Recent[RecentTets];
-  unsigned NRecent = 0; // tets pushed, kept below 2 RecentTets once the ring is full
+  vtkIdType Recent[RecentTets]; // a ring, -1 in the slots not yet used (ClearRecent)
+  unsigned NextRecent = 0;      // the slot of the next tet pushed (wraps harmlessly)
+
+  void ClearRecent() { std::fill(this->Recent, this->Recent + RecentTets, vtkIdType(-1)); }
 
   bool WalkedRecently(vtkIdType t) const
   {
-    const int n = static_cast<int>(std::min(this->NRecent, static_cast<unsigned>(RecentTets)));
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < RecentTets; ++i)
     {
       if (this->Recent[i] == t)
       {
@@ -97,8 +98,7 @@ struct Chain
       this->N = 0;
     }
     this->T[this->N++] = t;
-    this->Recent[this->NRecent++ % RecentTets] = t;
-    this->NRecent = this->NRecent >= 2 * RecentTets ? this->NRecent - RecentTets : this->NRecent;
+    this->Recent[this->NextRecent++ % RecentTets] = t;
   }
 };
 
@@ -382,7 +382,7 @@ bool Walk(const G& g, Chain& chain, double zmin, double zmax, Visit&& visit)
   using Real = typename G::Real;
   bool ok = true;
   chain.N = 0;
-  chain.NRecent = 0;
+  chain.ClearRecent();
   State<Real> st;
   st.Z = zmin;
   // Start: inside the mesh at the near point, or the first boundary face entered.
