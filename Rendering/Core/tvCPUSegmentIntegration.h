@@ -18,10 +18,18 @@
  * - Constant: colour and attenuation averaged at the segment's ends, no split
  *   (vtkTetraTransferFunction::IntegrateSegmentConstant).
  *
+ * The TF is read through one record per interval (its values at the start, their slopes and
+ * its end node's values, in a Float4 of colour and attenuation), so a lookup is one
+ * multiply-add with no branch on the interval's kind. Each piece is composited behind the
+ * ray's colour as it is integrated; a piece with zero attenuation at both ends is skipped, and
+ * a segment that integrated nothing reports it (the walk's early termination needs no test).
+ * The 4 Gauss-Legendre nodes are evaluated as one vector.
+ *
  * Empty space: Transparent(lo, hi) is true only when the attenuation is zero over the whole
  * scalar range [lo, hi] (a 256-bin occupancy of the nodes' range built from
  * vtkTetraTransferFunction::MaxAttenuation, widened by a bin on each side, plus the clamped
- * ends), so a skipped segment never had anything to integrate.
+ * ends), so a skipped segment never had anything to integrate (empty-space skipping, and the
+ * Constant mode's test before it averages the ends).
  */
 #ifndef tvCPUSegmentIntegration_h
 #define tvCPUSegmentIntegration_h
@@ -33,6 +41,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #if defined(__GNUC__)
@@ -47,10 +56,73 @@ namespace cpu
 {
 constexpr int OccupancyBins = 256;
 
+#if defined(__GNUC__)
+/// Four floats as one vector (GCC's and Clang's vector extension: SSE on x86-64, NEON on ARM):
+/// colour and attenuation, or the four nodes of a quadrature.
+typedef float Float4 __attribute__((vector_size(16)));
+#else
+struct Float4
+{
+  float V[4];
+  float& operator[](int i) { return this->V[i]; }
+  float operator[](int i) const { return this->V[i]; }
+};
+inline Float4 operator+(Float4 a, Float4 b)
+{
+  return { { a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3] } };
+}
+inline Float4 operator-(Float4 a, Float4 b)
+{
+  return { { a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3] } };
+}
+inline Float4 operator*(Float4 a, Float4 b)
+{
+  return { { a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3] } };
+}
+inline Float4 operator+(Float4 a, float b)
+{
+  return a + Float4{ { b, b, b, b } };
+}
+inline Float4 operator-(Float4 a, float b)
+{
+  return a - Float4{ { b, b, b, b } };
+}
+inline Float4 operator*(Float4 a, float b)
+{
+  return a * Float4{ { b, b, b, b } };
+}
+inline Float4 operator+(float a, Float4 b)
+{
+  return Float4{ { a, a, a, a } } + b;
+}
+inline Float4 operator-(float a, Float4 b)
+{
+  return Float4{ { a, a, a, a } } - b;
+}
+inline Float4 operator*(float a, Float4 b)
+{
+  return Float4{ { a, a, a, a } } * b;
+}
+#endif
+
+/// (a, a, a, a).
+inline Float4 Splat(float a)
+{
+  return Float4{ a, a, a, a };
+}
+
 struct TransferFunction
 {
   std::vector<float> S, RGB, Tau;
-  std::vector<float> Slope; // per interval i: d(r, g, b, tau) / ds (0 on a zero-width interval)
+  /// Per interval i = -1 .. n - 1 (at i + 1; -1 and n - 1 the clamped or zero ends): the values
+  /// (r, g, b, tau) at its start S0 and their slope, and the node values End where s == SEnd
+  /// (its end node; NaN, never equal, on a zero-width interval and below the nodes).
+  struct Interval
+  {
+    Float4 Start, Slope, End;
+    float S0, SEnd;
+  };
+  std::vector<Interval> Intervals;
   bool ClampLow = true, ClampHigh = true;
   bool LowOpaque = false, HighOpaque = false;
   float BinScale = 0.0f;
@@ -66,7 +138,7 @@ struct TransferFunction
     this->ClampLow = tf.GetClampLow();
     this->ClampHigh = tf.GetClampHigh();
     this->Prefix.assign(OccupancyBins + 1, 0);
-    this->Slope.clear();
+    this->Intervals.clear();
     if (n == 0)
     {
       return;
@@ -82,17 +154,47 @@ struct TransferFunction
       this->Prefix[b + 1] = this->Prefix[b] + (tf.MaxAttenuation(a, c) > 0.0 ? 1 : 0);
     }
     this->PsiTable = vtkPartialPreIntegrationTable::GetSharedTable();
-    this->Slope.assign(4 * static_cast<size_t>(std::max(n - 1, 0)), 0.0f);
+    this->BuildIntervals();
+  }
+
+  /// The interval records (At's semantics written out per interval: no branch per lookup).
+  void BuildIntervals()
+  {
+    const int n = static_cast<int>(this->S.size());
+    const float never = std::numeric_limits<float>::quiet_NaN();
+    this->Intervals.assign(static_cast<size_t>(n) + 1, Interval());
+    auto node = [this](int k, bool keep)
+    {
+      return Float4{ this->RGB[3 * k], this->RGB[3 * k + 1], this->RGB[3 * k + 2],
+        keep ? this->Tau[k] : 0.0f };
+    };
+    Interval& low = this->Intervals[0];
+    low.Start = node(0, this->ClampLow);
+    low.Slope = Splat(0.0f);
+    low.End = low.Start;
+    low.S0 = this->S[0];
+    low.SEnd = never; // below the first node: s < S[0]
     for (int i = 0; i + 1 < n; ++i)
     {
+      Interval& r = this->Intervals[i + 1];
+      r.Start = node(i, true);
+      r.End = node(i + 1, true);
       const double width = static_cast<double>(this->S[i + 1]) - this->S[i];
       for (int c = 0; c < 4; ++c)
       {
-        const double a = c < 3 ? this->RGB[3 * i + c] : this->Tau[i];
-        const double b = c < 3 ? this->RGB[3 * i + 3 + c] : this->Tau[i + 1];
-        this->Slope[4 * i + c] = width > 0.0 ? static_cast<float>((b - a) / width) : 0.0f;
+        r.Slope[c] = width > 0.0
+          ? static_cast<float>((static_cast<double>(r.End[c]) - r.Start[c]) / width)
+          : 0.0f;
       }
+      r.S0 = this->S[i];
+      r.SEnd = width > 0.0 ? this->S[i + 1] : never;
     }
+    Interval& high = this->Intervals[n];
+    high.Start = node(n - 1, this->ClampHigh);
+    high.Slope = Splat(0.0f);
+    high.End = node(n - 1, true); // on the last node its own values, clamped or not
+    high.S0 = this->S[n - 1];
+    high.SEnd = this->S[n - 1];
   }
 
   /// True when the attenuation is zero over the whole range [lo, hi] (or a scalar is NaN).
@@ -137,44 +239,22 @@ struct TransferFunction
     return this->FindInterval(s);
   }
 
-  // Colour and attenuation at s on interval i (vtkTetraTransferFunction's semantics).
-  void At(int i, float s, float rgb[3], float& tau) const
+  /// Colour and attenuation (r, g, b, tau) at s on interval i (FindInterval's, -1 .. n - 1),
+  /// vtkTetraTransferFunction's semantics: linear between nodes, a node's own values on it,
+  /// clamped or zero beyond the nodes.
+  Float4 At(int i, float s) const
   {
-    const int n = static_cast<int>(this->S.size());
-    if (i < 0 || i >= n - 1)
-    {
-      const int k = i < 0 ? 0 : n - 1;
-      const bool keep = i < 0 ? this->ClampLow : this->ClampHigh;
-      const bool onNode = (i >= n - 1 && s == this->S[n - 1]);
-      for (int c = 0; c < 3; ++c)
-      {
-        rgb[c] = this->RGB[3 * k + c];
-      }
-      tau = (keep || onNode) ? this->Tau[k] : 0.0f;
-      return;
-    }
-    if (s == this->S[i + 1] && this->S[i + 1] > this->S[i])
-    {
-      this->AtNode(i + 1, rgb, tau); // the interval's end exactly (its start: d = 0 below)
-      return;
-    }
-    const float d = s - this->S[i];
-    const float* k = this->Slope.data() + 4 * i;
-    for (int c = 0; c < 3; ++c)
-    {
-      rgb[c] = this->RGB[3 * i + c] + d * k[c];
-    }
-    tau = this->Tau[i] + d * k[3];
+    const Interval& r = this->Intervals[i + 1];
+    return s == r.SEnd ? r.End : r.Start + (s - r.S0) * r.Slope;
   }
 
-  /// At(i, S[node]) for node i or i + 1 of an interior interval i: the node's own values.
-  void AtNode(int node, float rgb[3], float& tau) const
+  void At(int i, float s, float rgb[3], float& tau) const
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      rgb[c] = this->RGB[3 * node + c];
-    }
-    tau = this->Tau[node];
+    const Float4 v = this->At(i, s);
+    rgb[0] = v[0];
+    rgb[1] = v[1];
+    rgb[2] = v[2];
+    tau = v[3];
   }
 
   void Evaluate(float s, float rgb[3], float& tau) const
@@ -203,13 +283,15 @@ struct TransferFunction
 
 /// 1 - exp(-x) for 0 <= x <= 0.25: Taylor to x^7 (relative error < x^7 / 40320 < 1.6e-9),
 /// in place of expm1f where optical depths are small (most segments of most scenes). Estrin's
-/// scheme: x (c0 + c1 x + ... + c6 x^6) in 4 dependent steps rather than Horner's 7.
-inline float OneMinusExpSmall(float x)
+/// scheme: x (c0 + c1 x + ... + c6 x^6) in 4 dependent steps rather than Horner's 7. T is
+/// float or a vector of floats (the 4 nodes of OneMinusPsi at once).
+template <class T>
+inline T OneMinusExpSmall(T x)
 {
-  const float x2 = x * x, x4 = x2 * x2;
-  const float p01 = 1.0f - x * (1.0f / 2), p23 = 1.0f / 6 - x * (1.0f / 24);
-  const float p45 = 1.0f / 120 - x * (1.0f / 720);
-  const float p = p01 + x2 * p23 + x4 * (p45 + x2 * (1.0f / 5040));
+  const T x2 = x * x, x4 = x2 * x2;
+  const T p01 = 1.0f - x * (1.0f / 2), p23 = 1.0f / 6 - x * (1.0f / 24);
+  const T p45 = 1.0f / 120 - x * (1.0f / 720);
+  const T p = p01 + x2 * p23 + x4 * (p45 + x2 * (1.0f / 5040));
   return x * p;
 }
 
@@ -240,15 +322,25 @@ TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
     static const float wt[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
       0.1739274225687269f };
     // The exponent Df u + q u^2 / 2 lies in [0, m] on [0, 1].
-    float s = 0.0f;
     if (m <= SmallDepth)
     {
+#if defined(__GNUC__)
+      // The four nodes in one vector (GCC's and Clang's vector extension: SSE, NEON).
+      typedef float v4 __attribute__((vector_size(16)));
+      const v4 uv = { u[0], u[1], u[2], u[3] }, wv = { wt[0], wt[1], wt[2], wt[3] };
+      const v4 x = Df * uv + (0.5f * q) * (uv * uv);
+      const v4 p = wv * OneMinusExpSmall(x);
+      return (p[0] + p[3]) + (p[1] + p[2]);
+#else
+      float s = 0.0f;
       for (int k = 0; k < 4; ++k)
       {
         s += wt[k] * OneMinusExpSmall(Df * u[k] + 0.5f * q * u[k] * u[k]);
       }
       return s;
+#endif
     }
+    float s = 0.0f;
     for (int k = 0; k < 4; ++k)
     {
       s -= wt[k] * std::expm1(-(Df * u[k] + 0.5f * q * u[k] * u[k]));
@@ -258,71 +350,81 @@ TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
   return static_cast<float>(1.0 - tv::Psi(Df, Db));
 }
 
-/// One linear piece, premultiplied (front values first).
-TV_CPU_INLINE void IntegratePiece(const TransferFunction& tf, bool table, const float cf[3],
-  const float cb[3], float tauf, float taub, float length, float out[4])
+/// One linear piece, premultiplied: front and back (r, g, b, tau).
+TV_CPU_INLINE Float4 IntegratePiece(
+  const TransferFunction& tf, bool table, Float4 front, Float4 back, float length)
 {
-  const float Df = std::max(tauf, 0.0f) * length;
-  const float Db = std::max(taub, 0.0f) * length;
+  const float Df = std::max(front[3], 0.0f) * length;
+  const float Db = std::max(back[3], 0.0f) * length;
   const float x = 0.5f * (Df + Db);
   // 1 - zeta; below 1e-3 (most pieces of thin media) Taylor to x^4 (relative error < 1e-14).
   const float alpha =
     x < 1e-3f ? x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24)))) : OneMinusExp(x);
   const float a = table ? 1.0f - tf.TablePsi(Df, Db) : OneMinusPsi(Df, Db);
   const float b = alpha - a; // psi - zeta
-  for (int i = 0; i < 3; ++i)
-  {
-    out[i] = cf[i] * a + cb[i] * b;
-  }
+  Float4 out = front * a + back * b;
   out[3] = alpha;
+  return out;
 }
 
-inline void Composite(float acc[4], const float seg[4])
+/// piece composited behind acc (premultiplied, front to back), lane by lane: acc is stored
+/// and read back float by float.
+TV_CPU_INLINE void Composite(float acc[4], Float4 piece)
 {
   const float t = 1.0f - acc[3];
   for (int i = 0; i < 4; ++i)
   {
-    acc[i] += t * seg[i];
+    acc[i] += t * piece[i];
   }
+}
+
+/// The same with the piece as four floats.
+inline void Composite(float acc[4], const float piece[4])
+{
+  Composite(acc, Float4{ piece[0], piece[1], piece[2], piece[3] });
 }
 
 /**
  * The segment sf -> sb of length L in mode (tv::CPURayCaster::Modes values: 1 Constant,
- * 3 PartialPreIntegrated, 4 Exact). False (out untouched) when it is transparent. hint: the
- * TF interval of sf if known (FindInterval's), updated to that of sb (-2: unknown).
+ * 3 PartialPreIntegrated, 4 Exact) composited behind acc (premultiplied, front to back), its
+ * pieces one by one. False (acc untouched) when nothing was integrated: the attenuation is zero
+ * over the segment, or a scalar is NaN. hint: the TF interval of sf if known (FindInterval's),
+ * updated to that of sb (-2: unknown).
  */
-TV_CPU_INLINE bool IntegrateSegment(
-  const TransferFunction& tf, int mode, float sf, float sb, float length, float out[4], int& hint)
+TV_CPU_INLINE bool IntegrateAndComposite(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4], int& hint)
 {
-  if (!(length > 0.0f) || tf.Transparent(std::min(sf, sb), std::max(sf, sb)))
+  if (!(length > 0.0f) || std::isnan(sf) || std::isnan(sb) || tf.S.empty())
   {
     return false;
   }
   if (mode == integration::Constant)
   {
-    float cf[3], cb[3], tf0, tb0;
-    tf.Evaluate(sf, cf, tf0);
-    tf.Evaluate(sb, cb, tb0);
-    const float tau = 0.5f * (std::max(tf0, 0.0f) + std::max(tb0, 0.0f));
-    const float alpha = OneMinusExp(tau * length);
-    for (int i = 0; i < 3; ++i)
+    if (tf.Transparent(std::min(sf, sb), std::max(sf, sb)))
     {
-      out[i] = 0.5f * (cf[i] + cb[i]) * alpha;
+      return false;
     }
-    out[3] = alpha;
+    const Float4 f = tf.At(tf.FindInterval(sf), sf), b = tf.At(tf.FindInterval(sb), sb);
+    const float tau = 0.5f * (std::max(f[3], 0.0f) + std::max(b[3], 0.0f));
+    const float alpha = OneMinusExp(tau * length);
+    Float4 piece = (0.5f * alpha) * (f + b);
+    piece[3] = alpha;
+    Composite(acc, piece);
     return true;
   }
   const bool table = mode == integration::PartialPreIntegrated;
-  out[0] = out[1] = out[2] = out[3] = 0.0f;
   const int n = static_cast<int>(tf.S.size());
   const float ds = sb - sf;
   int i = tf.FindInterval(sf, hint);
   if (ds == 0.0f)
   {
-    float c[3], tau;
-    tf.At(i, sf, c, tau);
-    IntegratePiece(tf, table, c, c, tau, tau, length, out);
+    const Float4 c = tf.At(i, sf);
     hint = i;
+    if (!(c[3] > 0.0f))
+    {
+      return false;
+    }
+    Composite(acc, IntegratePiece(tf, table, c, c, length));
     return true;
   }
   const float perScalar = length / std::fabs(ds);
@@ -331,6 +433,7 @@ TV_CPU_INLINE bool IntegrateSegment(
   {
     --i;
   }
+  bool any = false;
   float s0 = sf;
   for (int guard = 0; guard <= n + 1; ++guard)
   {
@@ -342,13 +445,11 @@ TV_CPU_INLINE bool IntegrateSegment(
     const float pieceLength = std::fabs(edge - s0) * perScalar;
     if (pieceLength > 0.0f)
     {
-      float cf[3], cb[3], t0, t1, piece[4];
-      tf.At(i, s0, cf, t0);
-      tf.At(i, edge, cb, t1);
-      if (t0 > 0.0f || t1 > 0.0f)
+      const Float4 f = tf.At(i, s0), b = tf.At(i, edge);
+      if (f[3] > 0.0f || b[3] > 0.0f)
       {
-        IntegratePiece(tf, table, cf, cb, t0, t1, pieceLength, piece);
-        Composite(out, piece);
+        Composite(acc, IntegratePiece(tf, table, f, b, pieceLength));
+        any = true;
       }
     }
     if (edge == sb)
@@ -359,6 +460,20 @@ TV_CPU_INLINE bool IntegrateSegment(
     i += dir;
   }
   hint = i;
+  return any;
+}
+
+/// The segment integrated alone (IntegrateAndComposite behind nothing) into out; false (out
+/// untouched) when nothing was integrated. hint as IntegrateAndComposite's.
+TV_CPU_INLINE bool IntegrateSegment(
+  const TransferFunction& tf, int mode, float sf, float sb, float length, float out[4], int& hint)
+{
+  float acc[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  if (!IntegrateAndComposite(tf, mode, sf, sb, length, acc, hint))
+  {
+    return false;
+  }
+  std::copy(acc, acc + 4, out);
   return true;
 }
 
@@ -368,22 +483,6 @@ inline bool IntegrateSegment(
 {
   int hint = -2;
   return IntegrateSegment(tf, mode, sf, sb, length, out, hint);
-}
-
-/**
- * The segment integrated as IntegrateSegment and composited behind acc (premultiplied,
- * front to back). False (acc untouched) when the segment is transparent.
- */
-TV_CPU_INLINE bool IntegrateAndComposite(
-  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4], int& hint)
-{
-  float piece[4];
-  if (!IntegrateSegment(tf, mode, sf, sb, length, piece, hint))
-  {
-    return false;
-  }
-  Composite(acc, piece);
-  return true;
 }
 } // namespace cpu
 } // namespace tv
