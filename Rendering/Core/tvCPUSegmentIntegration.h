@@ -9,10 +9,9 @@
  *
  * - Exact: the segment split at every node it crosses, each piece in closed form
  *   (tvSegmentIntegration.h) with psi by 4-point Gauss-Legendre on [0, 1] where the piece's
- *   optical depth is <= 2 (error bound 5.6e-10 D^8 <= 1.5e-7), a second-order series below
- *   1e-3, tv::Psi (double, adaptive) beyond 2. 1 - psi is summed from 1 - exp (a degree-7
- *   Taylor polynomial where the exponent is <= 0.25, expm1 beyond) so that thin pieces keep
- *   their relative precision.
+ *   optical depth is <= 2 (error bound 5.6e-10 D^8 <= 1.5e-7), tv::Psi (double, adaptive)
+ *   beyond 2. 1 - psi is summed from 1 - exp (a degree-7 Taylor polynomial where the exponent
+ *   is <= 0.25, expm1 beyond) so that thin pieces keep their relative precision.
  * - PartialPreIntegrated: the same split, psi from vtkPartialPreIntegrationTable's shared table
  *   (bilinear, as vtkPartialPreIntegrationTable::Psi).
  * - Constant: colour and attenuation averaged at the segment's ends, no split
@@ -308,12 +307,6 @@ TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
 {
   const float q = Db - Df;
   const float m = std::max(Df, Db);
-  if (m < 1e-3f)
-  {
-    const float m1 = Df / 2.0f + q / 6.0f;
-    const float m2 = Df * Df / 3.0f + Df * q / 4.0f + q * q / 20.0f;
-    return m1 - 0.5f * m2;
-  }
   if (m <= 2.0f)
   {
     // 4-point Gauss-Legendre on [0, 1]: nodes (1 +- x) / 2, weights w / 2.
@@ -357,9 +350,9 @@ TV_CPU_INLINE Float4 IntegratePiece(
   const float Df = std::max(front[3], 0.0f) * length;
   const float Db = std::max(back[3], 0.0f) * length;
   const float x = 0.5f * (Df + Db);
-  // 1 - zeta; below 1e-3 (most pieces of thin media) Taylor to x^4 (relative error < 1e-14).
-  const float alpha =
-    x < 1e-3f ? x * (1.0f - x * (0.5f - x * (1.0f / 6 - x * (1.0f / 24)))) : OneMinusExp(x);
+  // 1 - zeta. Thin pieces take the same polynomial as the others (no branch on the depth's
+  // size: a mispredicted branch costs more than the polynomial).
+  const float alpha = OneMinusExp(x);
   const float a = table ? 1.0f - tf.TablePsi(Df, Db) : OneMinusPsi(Df, Db);
   const float b = alpha - a; // psi - zeta
   Float4 out = front * a + back * b;

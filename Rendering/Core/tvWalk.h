@@ -214,7 +214,12 @@ TV_WALK_INLINE int ExitFace(
     {
       mask &= ~(1u << entry);
     }
+    // The lowest face of the mask (3 for none), without a branch on which face it is.
+#if defined(__GNUC__)
+    const int only = __builtin_ctz(mask | 8u);
+#else
     const int only = (mask & 1u) ? 0 : ((mask & 2u) ? 1 : ((mask & 4u) ? 2 : 3));
+#endif
     if (mask != 0 && (mask & (mask - 1)) == 0 && (nb[only] < 0 || !chain.Has(nb[only])))
     {
       FaceSides(side, only, e);
