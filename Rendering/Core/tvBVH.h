@@ -177,6 +177,8 @@ private:
   static bool Hit(const Node& nd, const double O[3], const double D[3], const double inv[3],
     double tlo, double thi, double& tenter)
   {
+    // The slabs' intervals met with min and max and one test at the end: no branch on the
+    // data but the direction's zero components (the same for every node of a ray).
     double tn = tlo, tf = thi;
     for (int k = 0; k < 3; ++k)
     {
@@ -188,18 +190,14 @@ private:
         }
         continue;
       }
-      double a = (nd.Min[k] - O[k]) * inv[k];
-      double b = (nd.Max[k] - O[k]) * inv[k];
-      if (a > b)
-      {
-        std::swap(a, b);
-      }
-      tn = std::max(tn, a);
-      tf = std::min(tf, b);
-      if (tn > tf)
-      {
-        return false;
-      }
+      const double a = (nd.Min[k] - O[k]) * inv[k];
+      const double b = (nd.Max[k] - O[k]) * inv[k];
+      tn = std::max(tn, std::min(a, b));
+      tf = std::min(tf, std::max(a, b));
+    }
+    if (tn > tf)
+    {
+      return false;
     }
     tenter = tn;
     return true;
