@@ -25,8 +25,10 @@
  * - Integration per segment: Exact (split at every TF node; psi by 4-point Gauss-Legendre
  *   where the piece's optical depth is <= 2, relative error < 2e-7, tv::Psi beyond), Constant
  *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
- *   the shared vtkPartialPreIntegrationTable). A segment over which the TF's attenuation is zero
- *   is walked through and not integrated (a conservative 256-bin occupancy of the TF); runs
+ *   the shared vtkPartialPreIntegrationTable), the TF read through one record per interval
+ *   and each piece composited as it is integrated (tvCPUSegmentIntegration.h). A TF piece
+ *   with zero attenuation at both ends is walked through and not integrated; tets that a
+ *   conservative 256-bin occupancy of the TF makes transparent mark the empty space: runs
  *   of at least 64 transparent tets are jumped where they hold at least two tets per face
  *   around them, the walk re-entering the visible tets through a BVH of those faces
  *   (tvCPUEmptySpace.cxx). The boundary-face BVHs are split by the surface area heuristic.
