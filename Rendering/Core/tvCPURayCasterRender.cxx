@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 
@@ -42,6 +43,31 @@ struct Unprojector
 bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unproject, int w, int h)
 {
   const double pad = 1e-6 * I.Diag;
+  // The pixels' near points lie in the quad of the corner pixels' ones (the unprojection maps
+  // the pixel rectangle projectively, onto a convex quad): none is in the box when that quad's
+  // bounds miss it, the usual view from outside, and no pixel need be unprojected.
+  double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  for (int c = 0; c < 4; ++c)
+  {
+    const int i = (c & 1) ? w - 1 : 0, j = (c & 2) ? h - 1 : 0;
+    double p[3];
+    unproject(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k] - I.Center[k]);
+      hi[k] = std::max(hi[k], p[k] - I.Center[k]);
+    }
+  }
+  bool overlap = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    // NaN bounds (a degenerate camera) keep overlap true: every pixel is checked below.
+    overlap = overlap && !(hi[k] < I.Bounds[2 * k] - pad || lo[k] > I.Bounds[2 * k + 1] + pad);
+  }
+  if (!overlap)
+  {
+    return false;
+  }
   for (int j = 0; j < h; ++j)
   {
     for (int i = 0; i < w; ++i)

@@ -82,6 +82,17 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   const bool iso = !blending && C.Iso.Active(); // isosurfaces: composite only
   this->Acc = tv::blend::Accumulator();
   int hint = -2; // the TF interval of the last segment's end
+  if (!segs && !blending && !iso && !C.Shading() && !(zmin < zkeep))
+  {
+    // The plain volume (most frames): the one call per segment, no test of the features.
+    return tv::walk::Walk(*this, this->Chain, zmin, zmax,
+      [&](vtkIdType, double z0, double z1, float s0, float s1)
+      {
+        return cpu::IntegrateAndComposite(
+                 C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
+          rgba[3] >= stop;
+      });
+  }
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1)
     {
