@@ -39,6 +39,12 @@ struct Unprojector
   }
 };
 
+// Pixel i's centre of an n-pixel row (or column) in normalized device coordinates.
+double PixelNdc(int i, int n)
+{
+  return 2.0 * (i + 0.5) / n - 1.0;
+}
+
 // Does a pixel's near point lie in the mesh's box? Then rays may start inside the mesh.
 bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unproject, int w, int h)
 {
@@ -51,7 +57,7 @@ bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unprojec
   {
     const int i = (c & 1) ? w - 1 : 0, j = (c & 2) ? h - 1 : 0;
     double p[3];
-    unproject(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, p);
+    unproject(PixelNdc(i, w), PixelNdc(j, h), -1.0, p);
     for (int k = 0; k < 3; ++k)
     {
       lo[k] = std::min(lo[k], p[k] - I.Center[k]);
@@ -73,7 +79,7 @@ bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unprojec
     for (int i = 0; i < w; ++i)
     {
       double p[3];
-      unproject(2.0 * (i + 0.5) / w - 1.0, 2.0 * (j + 0.5) / h - 1.0, -1.0, p);
+      unproject(PixelNdc(i, w), PixelNdc(j, h), -1.0, p);
       bool in = true;
       for (int k = 0; k < 3; ++k)
       {
@@ -95,8 +101,7 @@ bool TracePixel(
 {
   const int w = fr.Width, h = fr.Height;
   const size_t pix = static_cast<size_t>(j) * w + i;
-  const double x = 2.0 * (i + 0.5) / w - 1.0;
-  const double y = 2.0 * (j + 0.5) / h - 1.0;
+  const double x = PixelNdc(i, w), y = PixelNdc(j, h);
   double p0[3], p1[3];
   unproject(x, y, -1.0, p0);
   unproject(x, y, 1.0, p1);

@@ -247,23 +247,14 @@ struct TransferFunction
     return s == r.SEnd ? r.End : r.Start + (s - r.S0) * r.Slope;
   }
 
-  void At(int i, float s, float rgb[3], float& tau) const
-  {
-    const Float4 v = this->At(i, s);
-    rgb[0] = v[0];
-    rgb[1] = v[1];
-    rgb[2] = v[2];
-    tau = v[3];
-  }
-
-  void Evaluate(float s, float rgb[3], float& tau) const
+  /// Colour and attenuation at s (zero for NaN or no nodes).
+  Float4 Evaluate(float s) const
   {
     if (std::isnan(s) || this->S.empty())
     {
-      rgb[0] = rgb[1] = rgb[2] = tau = 0.0f;
-      return;
+      return Splat(0.0f);
     }
-    this->At(this->FindInterval(s), s, rgb, tau);
+    return this->At(this->FindInterval(s), s);
   }
 
   // psi from the table (bilinear in gamma = D / (1 + D)).
@@ -317,21 +308,11 @@ TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
     // The exponent Df u + q u^2 / 2 lies in [0, m] on [0, 1].
     if (m <= SmallDepth)
     {
-#if defined(__GNUC__)
-      // The four nodes in one vector (GCC's and Clang's vector extension: SSE, NEON).
-      typedef float v4 __attribute__((vector_size(16)));
-      const v4 uv = { u[0], u[1], u[2], u[3] }, wv = { wt[0], wt[1], wt[2], wt[3] };
-      const v4 x = Df * uv + (0.5f * q) * (uv * uv);
-      const v4 p = wv * OneMinusExpSmall(x);
+      // The four nodes in one vector.
+      const Float4 uv = { u[0], u[1], u[2], u[3] }, wv = { wt[0], wt[1], wt[2], wt[3] };
+      const Float4 x = Df * uv + (0.5f * q) * (uv * uv);
+      const Float4 p = wv * OneMinusExpSmall(x);
       return (p[0] + p[3]) + (p[1] + p[2]);
-#else
-      float s = 0.0f;
-      for (int k = 0; k < 4; ++k)
-      {
-        s += wt[k] * OneMinusExpSmall(Df * u[k] + 0.5f * q * u[k] * u[k]);
-      }
-      return s;
-#endif
     }
     float s = 0.0f;
     for (int k = 0; k < 4; ++k)
@@ -397,7 +378,7 @@ TV_CPU_INLINE bool IntegrateAndComposite(
     {
       return false;
     }
-    const Float4 f = tf.At(tf.FindInterval(sf), sf), b = tf.At(tf.FindInterval(sb), sb);
+    const Float4 f = tf.Evaluate(sf), b = tf.Evaluate(sb);
     const float tau = 0.5f * (std::max(f[3], 0.0f) + std::max(b[3], 0.0f));
     const float alpha = OneMinusExp(tau * length);
     Float4 piece = (0.5f * alpha) * (f + b);

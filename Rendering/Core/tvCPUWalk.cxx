@@ -82,16 +82,19 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   const bool iso = !blending && C.Iso.Active(); // isosurfaces: composite only
   this->Acc = tv::blend::Accumulator();
   int hint = -2; // the TF interval of the last segment's end
+  // The segment's integration and its compositing: the one call per segment of the volume.
+  auto integrate = [&](double z0, double z1, float s0, float s1)
+  {
+    return cpu::IntegrateAndComposite(
+             C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
+      rgba[3] >= stop;
+  };
   if (!segs && !blending && !iso && !C.Shading() && !(zmin < zkeep))
   {
-    // The plain volume (most frames): the one call per segment, no test of the features.
+    // The plain volume (most frames): no test of the features per segment.
     return tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
-      {
-        return cpu::IntegrateAndComposite(
-                 C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
-          rgba[3] >= stop;
-      });
+      { return integrate(z0, z1, s0, s1); });
   }
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1)
@@ -123,10 +126,7 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
       {
         return this->ShadeAndComposite(cur, z0, z1, s0, s1, mode, rgba, hint) && rgba[3] >= stop;
       }
-      // The segment's integration and its compositing: the one call per segment.
-      return cpu::IntegrateAndComposite(
-               C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
-        rgba[3] >= stop;
+      return integrate(z0, z1, s0, s1);
     });
   if (blending)
   {
