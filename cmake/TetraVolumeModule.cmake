@@ -34,5 +34,11 @@ function (tetravolume_add_module module)
     HEADERS ${_headers}
     PRIVATE_HEADERS ${_private_headers})
   vtk_module_compile_options(${module} PRIVATE -Wall -Wextra)
+  # No fused multiply-adds where the build's flags would allow them (-march=native, say): the
+  # CPU ray caster's walk relies on a vertex being transformed alike in every inlined copy
+  # (tvCPUWalk.h), which a compiler free to fuse does not promise.
+  if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    vtk_module_compile_options(${module} PRIVATE -ffp-contract=off)
+  endif ()
   vtk_module_link_options(${module} PRIVATE "LINKER:--no-undefined")
 endfunction ()

@@ -104,6 +104,10 @@ public:
     int Threads = 0; // <= 0: all cores
     // Jump the long runs of TF-transparent tets (tvCPUEmptySpace.cxx; the same image).
     bool EmptySpaceSkipping = true;
+    // Find the rays' entry faces by projecting the faces onto the image once per frame
+    // (tvCPUScreenEntries.h; the same image), where the camera allows it; false: a BVH query
+    // per entry always.
+    bool ScreenEntries = true;
   };
 
   struct Segment
@@ -180,6 +184,10 @@ public:
 
   /// Bytes held for the mesh (topology, points, scalars, trees).
   size_t GetHostBytes() const;
+
+  /// Whether the last frame's rays found their entries among the faces projected onto the
+  /// image (Frame::ScreenEntries), rather than by BVH queries.
+  bool GetLastScreenEntries() const;
 
   /// Tets that the last frame's empty-space skipping jumps (0: none, or no skipping).
   vtkIdType GetSkippedTets() const;

@@ -182,12 +182,17 @@ void CPURayCaster::PrepareInside()
   I.HaveTetTree = true;
 }
 
+bool CPURayCaster::GetLastScreenEntries() const
+{
+  return this->I->Screen.Active;
+}
+
 size_t CPURayCaster::GetHostBytes() const
 {
   const Impl& I = *this->I;
   return I.Tets.capacity() * sizeof(TetRecord) + I.P.capacity() * sizeof(float) +
     I.S.capacity() * sizeof(float) + I.Boundary.capacity() * sizeof(int64_t) +
     I.BoundaryTree.GetBytes() + I.Skipped.capacity() * sizeof(uint64_t) + I.VisibleTree.GetBytes() +
-    (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0);
+    (I.HaveTetTree.load() ? I.TetTree.GetBytes() : 0) + I.Screen.GetBytes();
 }
 } // namespace tv

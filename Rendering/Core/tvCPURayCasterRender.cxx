@@ -167,19 +167,42 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
     I.BuildEmptySpace(); // once per transfer function and scalars
   }
   const int tx = (w + Tile - 1) / Tile, ty = (h + Tile - 1) / Tile;
+  // The entry faces per tile (the set the rays' NextEntry searches).
+  const bool skipping = fr.EmptySpaceSkipping && I.RaysSkip();
+  const int32_t* tets = I.Tets.front().V;
+  constexpr int stride = sizeof(TetRecord) / sizeof(int32_t);
+  static_assert(sizeof(TetRecord) == stride * sizeof(int32_t), "TetRecord: int32 fields only");
+  I.Screen.Active = false;
+  const bool screen = fr.ScreenEntries &&
+    I.Screen.Build(fr.InverseComposite, w, h, Tile, I.P.data(),
+      static_cast<int64_t>(I.P.size() / 3), I.Center, tets, stride,
+      skipping ? I.VisibleTree.Items : I.Boundary);
   std::atomic<vtkIdType> broken{ 0 };
   auto tiles = [&](vtkIdType t0, vtkIdType t1)
   {
     cpu::RayWalker walker(I);
+    std::vector<cpu::ScreenEntries::Candidate> cand;
+    std::vector<int32_t> start;
+    std::vector<std::pair<int32_t, cpu::ScreenEntries::Candidate>> scratch;
     vtkIdType localBroken = 0;
     for (vtkIdType t = t0; t < t1; ++t)
     {
       const int i0 = static_cast<int>(t % tx) * Tile, j0 = static_cast<int>(t / tx) * Tile;
       const int i1 = std::min(i0 + Tile, w), j1 = std::min(j0 + Tile, h);
+      if (screen)
+      {
+        I.Screen.Gather(static_cast<int>(t), i0, j0, i1, j1, tets, stride, cand, start, scratch);
+      }
       for (int j = j0; j < j1; ++j)
       {
         for (int i = i0; i < i1; ++i)
         {
+          if (screen)
+          {
+            const int k = (j - j0) * (i1 - i0) + (i - i0);
+            walker.Cand = cand.data() + start[k];
+            walker.NCand = start[k + 1] - start[k];
+          }
           localBroken += TracePixel(walker, fr, unproject, i, j) ? 0 : 1;
         }
       }

@@ -16,6 +16,7 @@
 #define tvCPUWalk_h
 
 #include "tvCPURayCaster.h"
+#include "tvCPUScreenEntries.h"
 #include "tvCPUSegmentIntegration.h"
 #include "tvIsoSurface.h"
 #include "tvWalk.h"
@@ -58,6 +59,8 @@ struct CPURayCaster::Impl
   vtkIdType SkippedTets = 0;
   std::vector<uint64_t> Skipped;
   tv::BVH VisibleTree;
+  // The frame's entry faces per tile of pixels (tvCPUScreenEntries.h), built by Render.
+  cpu::ScreenEntries Screen;
   // Transfer function.
   cpu::TransferFunction TF;
   // Blend mode (tvBlendModes.h): its kernels read the exact TF (SetTransferFunction's).
@@ -144,6 +147,9 @@ struct RayWalker
   double Eps = 0.0, ZeroStep = 0.0, RecoverStep = 0.0;
   bool Overlaps = false, PointScalars = true;
   bool Skip = false; // this ray jumps the skipped tets (empty-space skipping)
+  // The pixel's entry candidates (tvCPUScreenEntries.h), NCand of them; -1: the BVH's query.
+  const ScreenEntries::Candidate* Cand = nullptr;
+  int NCand = -1;
   vtkIdType MaxSteps = 0;
   double Tc = 0.0, Len = 1.0; // ray parameter t = Tc + z / Len
   tv::walk::Chain Chain;
@@ -161,6 +167,9 @@ struct RayWalker
   {
   }
 
+  // A vertex must have one frame position per ray, in every inlined copy (LoadTet's and
+  // BoundaryFaces'): the module is compiled with -ffp-contract=off (cmake), since a compiler
+  // free to fuse these sums into multiply-adds may fuse them differently at each copy.
   void ToFrame(int32_t id, float x[3]) const
   {
     const float* p = C.Pt(id);
@@ -247,27 +256,59 @@ struct RayWalker
   template <class Leaf>
   void BoundaryFaces(double lo, double& hi, Leaf&& leaf) const
   {
+    // Face bf (tet * 4 + face) tested in the ray's frame.
+    auto face = [&](int64_t bf, double& h)
+    {
+      const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
+      const int f = static_cast<int>(bf & 3);
+      const int32_t* v = C.Tets[t].V;
+      const int* fv = vtkTetraMesh::FaceVertex[f];
+      const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
+      float X[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        this->ToFrame(ids[k], X[k]);
+      }
+      const double e[3] = { Side(X[0], X[1]), Side(X[1], X[2]), Side(X[2], X[0]) };
+      const double zv[3] = { X[0][2], X[1][2], X[2][2] };
+      leaf(t, f, ids, e, zv, h);
+    };
+    if (this->NCand >= 0)
+    {
+      // The faces projected onto the pixel (a superset of those the ray crosses), by least
+      // depth: those wholly before lo skipped, the scan ended at the first beyond hi.
+      const double* r = C.Screen.DepthRow;
+      const double k0 = r[3] + r[0] * (this->Od[0] + C.Center[0]) +
+        r[1] * (this->Od[1] + C.Center[1]) + r[2] * (this->Od[2] + C.Center[2]);
+      const double k1 = r[0] * this->Dd[0] + r[1] * this->Dd[1] + r[2] * this->Dd[2];
+      // (Depth increases along the ray, k1 > 0, for every camera that has near and far
+      // points in front of the eye; the general case is kept for safety.)
+      const double tol = C.Screen.DepthTolerance;
+      const double a = k0 + k1 * lo;
+      for (int k = 0; k < this->NCand; ++k)
+      {
+        const ScreenEntries::Candidate& c = this->Cand[k];
+        const double b = k0 + k1 * hi;
+        if (c.DepthMin > std::max(a, b) + tol)
+        {
+          if (k1 >= 0.0)
+          {
+            break;
+          }
+          continue;
+        }
+        if (c.DepthMax >= std::min(a, b) - tol)
+        {
+          face(c.Face, hi);
+        }
+      }
+      return;
+    }
     // The visible boundary's tree holds the faces themselves (tvCPUEmptySpace.cxx).
     const bool skip = this->Skip;
     const tv::BVH& tree = skip ? C.VisibleTree : C.BoundaryTree;
     tree.Ray(this->Od, this->Dd, lo, hi,
-      [&](int64_t item, double& h)
-      {
-        const int64_t bf = skip ? item : C.Boundary[item];
-        const vtkIdType t = static_cast<vtkIdType>(bf >> 2);
-        const int f = static_cast<int>(bf & 3);
-        const int32_t* v = C.Tets[t].V;
-        const int* fv = vtkTetraMesh::FaceVertex[f];
-        const int32_t ids[3] = { v[fv[0]], v[fv[1]], v[fv[2]] };
-        float X[3][3];
-        for (int k = 0; k < 3; ++k)
-        {
-          this->ToFrame(ids[k], X[k]);
-        }
-        const double e[3] = { Side(X[0], X[1]), Side(X[1], X[2]), Side(X[2], X[0]) };
-        const double zv[3] = { X[0][2], X[1][2], X[2][2] };
-        leaf(t, f, ids, e, zv, h);
-      });
+      [&](int64_t item, double& h) { face(skip ? item : C.Boundary[item], h); });
   }
 
   /**

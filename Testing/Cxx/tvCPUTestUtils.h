@@ -36,6 +36,7 @@ struct KernelOptions
   const float* Depth = nullptr;
   int BlendMode = 0; // tv::blend::Mode
   bool EmptySpaceSkipping = true;
+  bool ScreenEntries = true;  // Frame::ScreenEntries
   int IsoMode = tv::iso::Off; // the property's isovalues (tv::iso::Modes)
   float* SurfaceT = nullptr;  // out: the first opaque isosurface per pixel (Frame::SurfaceT)
 };
@@ -91,6 +92,7 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
   f.Threads = opt.Threads;
   f.WindowDepth = opt.Depth;
   f.EmptySpaceSkipping = opt.EmptySpaceSkipping;
+  f.ScreenEntries = opt.ScreenEntries;
   f.SurfaceT = opt.SurfaceT;
   EXPECT_EQ(rc.Render(f), 0) << "broken walks";
   return true;

@@ -1,0 +1,228 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tvCPUScreenEntries.h"
+
+#include "vtkMatrix4x4.h"
+#include "vtkTetraMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace tv
+{
+namespace cpu
+{
+namespace
+{
+// The projected vertices of face bf (pixel coordinates and depth).
+void FaceXY(const ScreenEntries& se, const int32_t* tets, int stride, int64_t bf, float q[3][3])
+{
+  const int32_t* v = tets + static_cast<size_t>(bf >> 2) * stride;
+  const int* fv = vtkTetraMesh::FaceVertex[bf & 3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const float* p = se.XY.data() + 3 * static_cast<size_t>(v[fv[k]]);
+    q[k][0] = p[0];
+    q[k][1] = p[1];
+    q[k][2] = p[2];
+  }
+}
+} // namespace
+
+bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, int tile,
+  const float* points, int64_t numPoints, const double center[3], const int32_t* tets,
+  int tetStride, const std::vector<int64_t>& faces)
+{
+  this->Active = false;
+  double m[16];
+  if (width <= 0 || height <= 0 || tile <= 0 || vtkMatrix4x4::Determinant(clipToMesh) == 0.0)
+  {
+    return false;
+  }
+  vtkMatrix4x4::Invert(clipToMesh, m); // mesh -> clip
+  this->Width = width;
+  this->Height = height;
+  this->Tile = tile;
+  this->TilesX = (width + tile - 1) / tile;
+  this->TilesY = (height + tile - 1) / tile;
+  // Depth: clip w (perspective), else clip z (parallel: w is constant).
+  const bool parallel = m[12] == 0.0 && m[13] == 0.0 && m[14] == 0.0;
+  std::copy(m + (parallel ? 8 : 12), m + (parallel ? 12 : 16), this->DepthRow);
+  // 1. The points in pixel coordinates; none may lie at or behind the eye plane.
+  this->XY.resize(3 * static_cast<size_t>(numPoints));
+  double wmax = 0.0, dlo = HUGE_VAL, dhi = -HUGE_VAL;
+  for (int64_t i = 0; i < numPoints; ++i)
+  {
+    const double x[3] = { points[3 * i] + center[0], points[3 * i + 1] + center[1],
+      points[3 * i + 2] + center[2] };
+    double c[4];
+    for (int r = 0; r < 4; ++r)
+    {
+      c[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+    }
+    wmax = std::max(wmax, std::fabs(c[3]));
+    if (!(c[3] > 1e-9 * wmax) || !std::isfinite(c[0]) || !std::isfinite(c[1]))
+    {
+      return false;
+    }
+    const double px = (c[0] / c[3] + 1.0) * 0.5 * width - 0.5;
+    const double py = (c[1] / c[3] + 1.0) * 0.5 * height - 0.5;
+    // Far outside the image (more than the image's size away) the float pixel coordinates
+    // would lose the margin's precision: the BVH then.
+    if (!(std::fabs(px) < 1e6 && std::fabs(py) < 1e6))
+    {
+      return false;
+    }
+    const double depth = parallel ? c[2] : c[3];
+    dlo = std::min(dlo, depth);
+    dhi = std::max(dhi, depth);
+    this->XY[3 * i] = static_cast<float>(px);
+    this->XY[3 * i + 1] = static_cast<float>(py);
+    this->XY[3 * i + 2] = static_cast<float>(depth);
+  }
+  this->DepthTolerance = 1e-4 * (dhi - dlo) + 1e-5 * std::max(std::fabs(dlo), std::fabs(dhi));
+  // 2. Each face's tiles (its grown bounds), counted then filled.
+  const int ntiles = this->TilesX * this->TilesY;
+  this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
+  this->FaceTiles.resize(4 * faces.size());
+  for (size_t k = 0; k < faces.size(); ++k)
+  {
+    float q[3][3];
+    FaceXY(*this, tets, tetStride, faces[k], q);
+    const float x0 = std::min(q[0][0], std::min(q[1][0], q[2][0])) - Margin;
+    const float x1 = std::max(q[0][0], std::max(q[1][0], q[2][0])) + Margin;
+    const float y0 = std::min(q[0][1], std::min(q[1][1], q[2][1])) - Margin;
+    const float y1 = std::max(q[0][1], std::max(q[1][1], q[2][1])) + Margin;
+    int32_t* ft = &this->FaceTiles[4 * k];
+    // The pixels whose centres (integers) lie in [x0, x1] x [y0, y1], within the image.
+    const int i0 = std::max(0, static_cast<int>(std::ceil(x0)));
+    const int i1 = std::min(width - 1, static_cast<int>(std::floor(x1)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil(y0)));
+    const int j1 = std::min(height - 1, static_cast<int>(std::floor(y1)));
+    if (i0 > i1 || j0 > j1)
+    {
+      ft[0] = -1;
+      continue;
+    }
+    ft[0] = i0 / tile;
+    ft[1] = i1 / tile;
+    ft[2] = j0 / tile;
+    ft[3] = j1 / tile;
+    for (int ty = ft[2]; ty <= ft[3]; ++ty)
+    {
+      for (int tx = ft[0]; tx <= ft[1]; ++tx)
+      {
+        ++this->TileStart[ty * this->TilesX + tx + 1];
+      }
+    }
+  }
+  for (int t = 0; t < ntiles; ++t)
+  {
+    this->TileStart[t + 1] += this->TileStart[t];
+  }
+  this->TileFaces.resize(static_cast<size_t>(this->TileStart[ntiles]));
+  std::vector<int32_t> next(this->TileStart.begin(), this->TileStart.end() - 1);
+  for (size_t k = 0; k < faces.size(); ++k)
+  {
+    const int32_t* ft = &this->FaceTiles[4 * k];
+    if (ft[0] < 0)
+    {
+      continue;
+    }
+    for (int ty = ft[2]; ty <= ft[3]; ++ty)
+    {
+      for (int tx = ft[0]; tx <= ft[1]; ++tx)
+      {
+        this->TileFaces[next[ty * this->TilesX + tx]++] = faces[k];
+      }
+    }
+  }
+  this->Active = true;
+  return true;
+}
+
+void ScreenEntries::Gather(int t, int i0, int j0, int i1, int j1, const int32_t* tets,
+  int tetStride, std::vector<Candidate>& cand, std::vector<int32_t>& start,
+  std::vector<std::pair<int32_t, Candidate>>& scratch) const
+{
+  const int tw = i1 - i0, npix = tw * (j1 - j0);
+  start.assign(static_cast<size_t>(npix) + 1, 0);
+  scratch.clear();
+  for (int32_t k = this->TileStart[t]; k < this->TileStart[t + 1]; ++k)
+  {
+    const int64_t bf = this->TileFaces[k];
+    float q[3][3];
+    FaceXY(*this, tets, tetStride, bf, q);
+    const Candidate c{ bf, std::min(q[0][2], std::min(q[1][2], q[2][2])),
+      std::max(q[0][2], std::max(q[1][2], q[2][2])) };
+    const float x0 = std::min(q[0][0], std::min(q[1][0], q[2][0])) - Margin;
+    const float x1 = std::max(q[0][0], std::max(q[1][0], q[2][0])) + Margin;
+    const float y0 = std::min(q[0][1], std::min(q[1][1], q[2][1])) - Margin;
+    const float y1 = std::max(q[0][1], std::max(q[1][1], q[2][1])) + Margin;
+    const int a0 = std::max(i0, static_cast<int>(std::ceil(x0)));
+    const int a1 = std::min(i1 - 1, static_cast<int>(std::floor(x1)));
+    const int b0 = std::max(j0, static_cast<int>(std::ceil(y0)));
+    const int b1 = std::min(j1 - 1, static_cast<int>(std::floor(y1)));
+    // The edges' lines, oriented so that the triangle's inside is positive, in double; a
+    // pixel is a candidate when no edge has it further than Margin outside. A triangle too
+    // thin to orient keeps its grown bounds.
+    double ex[3], ey[3], ec[3], len[3];
+    const double area = (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
+      (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
+    const double sgn = area >= 0.0 ? 1.0 : -1.0;
+    double perimeter = 0.0;
+    for (int e = 0; e < 3; ++e)
+    {
+      const float* p = q[e];
+      const float* r = q[(e + 1) % 3];
+      // sgn * cross(r - p, x - p) = ex * x + ey * y + ec.
+      ex[e] = -sgn * (static_cast<double>(r[1]) - p[1]);
+      ey[e] = sgn * (static_cast<double>(r[0]) - p[0]);
+      ec[e] = -(ex[e] * p[0] + ey[e] * p[1]);
+      len[e] = std::sqrt(ex[e] * ex[e] + ey[e] * ey[e]);
+      perimeter += len[e];
+    }
+    const bool thin = !(std::fabs(area) > 1e-3 * perimeter);
+    for (int j = b0; j <= b1; ++j)
+    {
+      for (int i = a0; i <= a1; ++i)
+      {
+        bool in = true;
+        for (int e = 0; e < 3 && !thin; ++e)
+        {
+          in = in && ex[e] * i + ey[e] * j + ec[e] >= -Margin * len[e];
+        }
+        if (in)
+        {
+          const int32_t pix = (j - j0) * tw + (i - i0);
+          scratch.emplace_back(pix, c);
+          ++start[pix + 1];
+        }
+      }
+    }
+  }
+  for (int p = 0; p < npix; ++p)
+  {
+    start[p + 1] += start[p];
+  }
+  cand.resize(scratch.size());
+  // Counting sort by pixel: a running offset per pixel, the starts restored after.
+  for (const auto& e : scratch)
+  {
+    cand[start[e.first]++] = e.second;
+  }
+  for (int p = npix; p > 0; --p)
+  {
+    start[p] = start[p - 1];
+  }
+  start[0] = 0;
+  // Each pixel's by least depth (the queries stop at the first beyond their bound).
+  for (int p = 0; p < npix; ++p)
+  {
+    std::sort(cand.begin() + start[p], cand.begin() + start[p + 1],
+      [](const Candidate& a, const Candidate& b)
+      { return a.DepthMin < b.DepthMin || (a.DepthMin == b.DepthMin && a.Face < b.Face); });
+  }
+}
+} // namespace cpu
+} // namespace tv
