@@ -352,6 +352,12 @@ TV_CPU_INLINE void Composite(float acc[4], Float4 piece)
   }
 }
 
+/// piece composited behind acc held as a vector (in registers along a ray's walk).
+TV_CPU_INLINE void Composite(Float4& acc, Float4 piece)
+{
+  acc = acc + Splat(1.0f - acc[3]) * piece;
+}
+
 /// The same with the piece as four floats.
 inline void Composite(float acc[4], const float piece[4])
 {
@@ -360,13 +366,14 @@ inline void Composite(float acc[4], const float piece[4])
 
 /**
  * The segment sf -> sb of length L in mode (tv::CPURayCaster::Modes values: 1 Constant,
- * 3 PartialPreIntegrated, 4 Exact) composited behind acc (premultiplied, front to back), its
- * pieces one by one. False (acc untouched) when nothing was integrated: the attenuation is zero
- * over the segment, or a scalar is NaN. hint: the TF interval of sf if known (FindInterval's),
- * updated to that of sb (-2: unknown).
+ * 3 PartialPreIntegrated, 4 Exact) composited behind acc (premultiplied, front to back; four
+ * floats in memory, or a Float4), its pieces one by one. False (acc untouched) when nothing was
+ * integrated: the attenuation is zero over the segment, or a scalar is NaN. hint: the TF
+ * interval of sf if known (FindInterval's), updated to that of sb (-2: unknown).
  */
+template <class Acc>
 TV_CPU_INLINE bool IntegrateAndComposite(
-  const TransferFunction& tf, int mode, float sf, float sb, float length, float acc[4], int& hint)
+  const TransferFunction& tf, int mode, float sf, float sb, float length, Acc&& acc, int& hint)
 {
   if (!(length > 0.0f) || std::isnan(sf) || std::isnan(sb) || tf.S.empty())
   {

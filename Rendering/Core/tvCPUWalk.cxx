@@ -91,10 +91,21 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   };
   if (!segs && !blending && !iso && !C.Shading() && !(zmin < zkeep))
   {
-    // The plain volume (most frames): no test of the features per segment.
-    return tv::walk::Walk(*this, this->Chain, zmin, zmax,
+    // The plain volume (most frames): no test of the features per segment, the colour in
+    // registers until the ray ends.
+    cpu::Float4 acc = cpu::Splat(0.0f);
+    const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
-      { return integrate(z0, z1, s0, s1); });
+      {
+        return cpu::IntegrateAndComposite(
+                 C.TF, mode, s0, s1, static_cast<float>(z1 - z0), acc, hint) &&
+          acc[3] >= stop;
+      });
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = acc[k];
+    }
+    return ok;
   }
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1)
