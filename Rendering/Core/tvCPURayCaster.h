@@ -13,6 +13,11 @@
  *   centre, and a BVH over the boundary faces. The scalars live apart (float, per point or
  *   per tet) so that a new scalar array on the same cells only replaces them. The tets' BVH
  *   (camera inside the mesh) is built only when a frame's near plane meets the mesh.
+ * - Entries: the faces the rays enter by (the boundary's, or with empty-space skipping those
+ *   around the walked tets) are projected onto the image once per frame and binned per tile;
+ *   each pixel's ray tests only the faces whose projected triangle holds its centre
+ *   (tvCPUScreenEntries.h), a superset of those it crosses, so its entries are those of a
+ *   BVH query. A camera with a point at or behind its eye plane queries the BVH.
  * - Walk in a ray frame: every vertex is transformed once per visit to (x, y) across the ray
  *   and z along it (float). The Plücker side of an edge a -> b is the 2D cross product
  *   a.x b.y - a.y b.x evaluated in double from the float coordinates: both products are exact

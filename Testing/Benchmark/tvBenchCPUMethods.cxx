@@ -95,8 +95,9 @@ public:
     os.precision(3);
     os << std::fixed << "vtkTetraMesh model " << model << " B plus the caster's "
        << f.BytesPerTet - model << " B per tet: its per-tet records (32 B), float points and "
-       << "scalars, boundary-face BVH, the BVH of the faces around the skipped empty space "
-       << "(and the tets' BVH when the camera is inside)";
+       << "scalars, boundary-face BVH, the BVH of the faces around the skipped empty space, "
+       << "the last frame's entry faces binned per tile (and the tets' BVH when the camera is "
+       << "inside)";
     f.Note = os.str();
     return f;
   }
