@@ -74,6 +74,10 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
       return false;
     }
     const double depth = parallel ? c[2] : c[3];
+    if (!std::isfinite(depth))
+    {
+      return false;
+    }
     dlo = std::min(dlo, depth);
     dhi = std::max(dhi, depth);
     this->XY[3 * i] = static_cast<float>(px);
@@ -85,6 +89,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
   this->FaceTiles.resize(4 * faces.size());
+  int64_t total = 0;
   for (size_t k = 0; k < faces.size(); ++k)
   {
     float q[3][3];
@@ -114,6 +119,18 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
       {
         ++this->TileStart[ty * this->TilesX + tx + 1];
       }
+    }
+    total += static_cast<int64_t>(ft[1] - ft[0] + 1) * (ft[3] - ft[2] + 1);
+    if (total > MaxEntries)
+    {
+      return false; // faces far larger than the tiles (a coarse mesh close up): the BVH
+    }
+  }
+  for (int t = 0; t < ntiles; ++t)
+  {
+    if (this->TileStart[t + 1] > MaxTileFaces)
+    {
+      return false; // so many layers over one tile that its candidates would not fit
     }
   }
   for (int t = 0; t < ntiles; ++t)

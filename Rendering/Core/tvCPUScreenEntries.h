@@ -11,8 +11,9 @@
  *
  * 1. Build (once per frame): every point projected to pixel coordinates (pixel i's centre at
  *    i); each face's bounds, grown by Margin pixels, binned into the image's tiles. A camera
- *    with a point at or behind its eye plane (w <= 0) leaves the bins inactive: the rays then
- *    query the BVH.
+ *    with a point at or behind its eye plane (w <= 0), or bins beyond MaxEntries or
+ *    MaxTileFaces (faces far larger than a tile), leave them inactive: the rays then query
+ *    the BVH.
  * 2. Gather (per tile): for each pixel of the tile the faces of its tile's bin whose projected
  *    triangle, grown by Margin pixels, holds the pixel's centre: the pixel's candidates.
  *    They are sorted by their least depth (below), with their depth bounds.
@@ -43,6 +44,10 @@ namespace cpu
 struct ScreenEntries
 {
   static constexpr float Margin = 0.25f; // pixels
+  // Bounds on the bins (beyond them the rays query the BVH): entries over all tiles, and
+  // faces in one tile (its candidates, at most that times its pixels, stay 32-bit).
+  int64_t MaxEntries = int64_t(1) << 26;
+  int32_t MaxTileFaces = 1 << 16;
 
   /// A pixel's candidate: the face and its vertices' least and greatest depth.
   struct Candidate

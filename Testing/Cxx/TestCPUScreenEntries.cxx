@@ -199,6 +199,38 @@ TEST(CPUScreenEntries, InactiveWhenTheEyePlaneCutsTheMesh)
   EXPECT_LE(vtkTetraImageMetrics::Compare(img.data(), ref.data(), 32 * 32).RMSE, 1.0 / 255.0);
 }
 
+// The bins' bounds: beyond either, Build leaves them inactive (the rays query the BVH).
+TEST(CPUScreenEntries, InactiveBeyondTheirBounds)
+{
+  SceneSetup torus("torus");
+  torus.Pose(0);
+  const int64_t np = torus.Mesh->GetNumberOfPoints();
+  const double center[3] = { 0, 0, 0 };
+  std::vector<float> pts(torus.Mesh->GetPoints(), torus.Mesh->GetPoints() + 3 * np);
+  double m[16];
+  InverseComposite(torus.Camera, 64, 64, m);
+  const std::vector<int64_t>& faces = torus.Mesh->GetBoundaryFaces();
+  tv::cpu::ScreenEntries se;
+  ASSERT_TRUE(se.Build(m, 64, 64, 16, pts.data(), np, center, torus.Mesh->GetTets(), 4, faces));
+  const int64_t entries = se.TileStart.back();
+  int32_t most = 0;
+  for (size_t t = 0; t + 1 < se.TileStart.size(); ++t)
+  {
+    most = std::max(most, se.TileStart[t + 1] - se.TileStart[t]);
+  }
+  se.MaxEntries = entries;
+  EXPECT_TRUE(se.Build(m, 64, 64, 16, pts.data(), np, center, torus.Mesh->GetTets(), 4, faces));
+  se.MaxEntries = entries - 1;
+  EXPECT_FALSE(se.Build(m, 64, 64, 16, pts.data(), np, center, torus.Mesh->GetTets(), 4, faces));
+  EXPECT_FALSE(se.Active);
+  se.MaxEntries = entries;
+  se.MaxTileFaces = most;
+  EXPECT_TRUE(se.Build(m, 64, 64, 16, pts.data(), np, center, torus.Mesh->GetTets(), 4, faces));
+  se.MaxTileFaces = most - 1;
+  EXPECT_FALSE(se.Build(m, 64, 64, 16, pts.data(), np, center, torus.Mesh->GetTets(), 4, faces));
+  std::cout << "torus 64x64: " << entries << " entries, at most " << most << " faces a tile\n";
+}
+
 TEST(CPUScreenEntries, ImagesAreTheBVHs)
 {
   for (const char* name : { "torus", "bluntfin", "combustion", "cavity", "disjoint", "tangled" })
