@@ -27,6 +27,41 @@ void FaceXY(const ScreenEntries& se, const int32_t* tets, int stride, int64_t bf
     q[k][2] = p[2];
   }
 }
+
+// The pixels [b0, b1] x [b2, b3] within [i0, i1] x [j0, j1] (inclusive) whose centres lie in
+// the bounds of the projected face q grown by Margin; false when there are none.
+bool PixelBounds(const float q[3][3], int i0, int i1, int j0, int j1, int b[4])
+{
+  const float m = ScreenEntries::Margin;
+  const float x0 = std::min(q[0][0], std::min(q[1][0], q[2][0])) - m;
+  const float x1 = std::max(q[0][0], std::max(q[1][0], q[2][0])) + m;
+  const float y0 = std::min(q[0][1], std::min(q[1][1], q[2][1])) - m;
+  const float y1 = std::max(q[0][1], std::max(q[1][1], q[2][1])) + m;
+  b[0] = std::max(i0, static_cast<int>(std::ceil(x0)));
+  b[1] = std::min(i1, static_cast<int>(std::floor(x1)));
+  b[2] = std::max(j0, static_cast<int>(std::ceil(y0)));
+  b[3] = std::min(j1, static_cast<int>(std::floor(y1)));
+  return b[0] <= b[1] && b[2] <= b[3];
+}
+
+// The tiles [t0, t1] x [t2, t3] that face bf's grown bounds meet; false when it is off the
+// image.
+bool FaceTileRange(const ScreenEntries& se, const int32_t* tets, int stride, int64_t bf, int width,
+  int height, int tile, int t[4])
+{
+  float q[3][3];
+  FaceXY(se, tets, stride, bf, q);
+  int b[4];
+  if (!PixelBounds(q, 0, width - 1, 0, height - 1, b))
+  {
+    return false;
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    t[k] = b[k] / tile;
+  }
+  return true;
+}
 } // namespace
 
 bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, int tile,
@@ -40,9 +75,6 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
     return false;
   }
   vtkMatrix4x4::Invert(clipToMesh, m); // mesh -> clip
-  this->Width = width;
-  this->Height = height;
-  this->Tile = tile;
   this->TilesX = (width + tile - 1) / tile;
   this->TilesY = (height + tile - 1) / tile;
   // Depth: clip w (perspective), else clip z (parallel: w is constant).
@@ -88,31 +120,14 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   // 2. Each face's tiles (its grown bounds), counted then filled.
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
-  this->FaceTiles.resize(4 * faces.size());
   int64_t total = 0;
-  for (size_t k = 0; k < faces.size(); ++k)
+  for (const int64_t bf : faces)
   {
-    float q[3][3];
-    FaceXY(*this, tets, tetStride, faces[k], q);
-    const float x0 = std::min(q[0][0], std::min(q[1][0], q[2][0])) - Margin;
-    const float x1 = std::max(q[0][0], std::max(q[1][0], q[2][0])) + Margin;
-    const float y0 = std::min(q[0][1], std::min(q[1][1], q[2][1])) - Margin;
-    const float y1 = std::max(q[0][1], std::max(q[1][1], q[2][1])) + Margin;
-    int32_t* ft = &this->FaceTiles[4 * k];
-    // The pixels whose centres (integers) lie in [x0, x1] x [y0, y1], within the image.
-    const int i0 = std::max(0, static_cast<int>(std::ceil(x0)));
-    const int i1 = std::min(width - 1, static_cast<int>(std::floor(x1)));
-    const int j0 = std::max(0, static_cast<int>(std::ceil(y0)));
-    const int j1 = std::min(height - 1, static_cast<int>(std::floor(y1)));
-    if (i0 > i1 || j0 > j1)
+    int ft[4];
+    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, ft))
     {
-      ft[0] = -1;
       continue;
     }
-    ft[0] = i0 / tile;
-    ft[1] = i1 / tile;
-    ft[2] = j0 / tile;
-    ft[3] = j1 / tile;
     for (int ty = ft[2]; ty <= ft[3]; ++ty)
     {
       for (int tx = ft[0]; tx <= ft[1]; ++tx)
@@ -121,14 +136,14 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
       }
     }
     total += static_cast<int64_t>(ft[1] - ft[0] + 1) * (ft[3] - ft[2] + 1);
-    if (total > MaxEntries)
+    if (total > this->MaxEntries)
     {
       return false; // faces far larger than the tiles (a coarse mesh close up): the BVH
     }
   }
   for (int t = 0; t < ntiles; ++t)
   {
-    if (this->TileStart[t + 1] > MaxTileFaces)
+    if (this->TileStart[t + 1] > this->MaxTileFaces)
     {
       return false; // so many layers over one tile that its candidates would not fit
     }
@@ -139,10 +154,10 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   }
   this->TileFaces.resize(static_cast<size_t>(this->TileStart[ntiles]));
   std::vector<int32_t> next(this->TileStart.begin(), this->TileStart.end() - 1);
-  for (size_t k = 0; k < faces.size(); ++k)
+  for (const int64_t bf : faces)
   {
-    const int32_t* ft = &this->FaceTiles[4 * k];
-    if (ft[0] < 0)
+    int ft[4];
+    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, ft))
     {
       continue;
     }
@@ -150,7 +165,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
     {
       for (int tx = ft[0]; tx <= ft[1]; ++tx)
       {
-        this->TileFaces[next[ty * this->TilesX + tx]++] = faces[k];
+        this->TileFaces[next[ty * this->TilesX + tx]++] = bf;
       }
     }
   }
@@ -172,14 +187,12 @@ void ScreenEntries::Gather(int t, int i0, int j0, int i1, int j1, const int32_t*
     FaceXY(*this, tets, tetStride, bf, q);
     const Candidate c{ bf, std::min(q[0][2], std::min(q[1][2], q[2][2])),
       std::max(q[0][2], std::max(q[1][2], q[2][2])) };
-    const float x0 = std::min(q[0][0], std::min(q[1][0], q[2][0])) - Margin;
-    const float x1 = std::max(q[0][0], std::max(q[1][0], q[2][0])) + Margin;
-    const float y0 = std::min(q[0][1], std::min(q[1][1], q[2][1])) - Margin;
-    const float y1 = std::max(q[0][1], std::max(q[1][1], q[2][1])) + Margin;
-    const int a0 = std::max(i0, static_cast<int>(std::ceil(x0)));
-    const int a1 = std::min(i1 - 1, static_cast<int>(std::floor(x1)));
-    const int b0 = std::max(j0, static_cast<int>(std::ceil(y0)));
-    const int b1 = std::min(j1 - 1, static_cast<int>(std::floor(y1)));
+    int pb[4];
+    if (!PixelBounds(q, i0, i1 - 1, j0, j1 - 1, pb))
+    {
+      continue;
+    }
+    const int a0 = pb[0], a1 = pb[1], b0 = pb[2], b1 = pb[3];
     // The edges' lines, oriented so that the triangle's inside is positive, in double; a
     // pixel is a candidate when no edge has it further than Margin outside. A triangle too
     // thin to orient keeps its grown bounds.

@@ -59,11 +59,10 @@ struct ScreenEntries
   bool Active = false;
   double DepthRow[4] = { 0, 0, 0, 0 }; // depth = DepthRow . (x, y, z, 1), mesh coordinates
   double DepthTolerance = 0.0;
-  int Width = 0, Height = 0, Tile = 16, TilesX = 0, TilesY = 0;
+  int TilesX = 0, TilesY = 0;
   std::vector<float> XY;          // 3 per point: pixel coordinates and depth
   std::vector<int32_t> TileStart; // TilesX * TilesY + 1 offsets into TileFaces
   std::vector<int64_t> TileFaces; // faces (tet * 4 + face), by tile
-  std::vector<int32_t> FaceTiles; // scratch: 4 per face (tile bounds, or -1)
 
   /**
    * Bin `faces` (tet * 4 + face of `tets`' vertices V, 4 int32 per tet at a stride of
@@ -86,7 +85,7 @@ struct ScreenEntries
   size_t GetBytes() const
   {
     return this->XY.capacity() * sizeof(float) + this->TileStart.capacity() * sizeof(int32_t) +
-      this->TileFaces.capacity() * sizeof(int64_t) + this->FaceTiles.capacity() * sizeof(int32_t);
+      this->TileFaces.capacity() * sizeof(int64_t);
   }
 };
 } // namespace cpu
