@@ -92,7 +92,8 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   if (!segs && !blending && !iso && !C.Shading() && !(zmin < zkeep))
   {
     // The plain volume (most frames): no test of the features per segment, the colour in
-    // registers until the ray ends.
+    // registers until the ray ends. (`integrate` made generic over the accumulator and
+    // called here, even forced inline, was about 5% slower on torus and combustion.)
     cpu::Float4 acc = cpu::Splat(0.0f);
     const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
