@@ -120,22 +120,31 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   // 2. Each face's tiles (its grown bounds), counted then filled.
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
-  int64_t total = 0;
-  for (const int64_t bf : faces)
+  // visit(tile) for each tile of face bf.
+  auto eachTile = [&](int64_t bf, auto&& visit)
   {
     int ft[4];
     if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, ft))
     {
-      continue;
+      return;
     }
     for (int ty = ft[2]; ty <= ft[3]; ++ty)
     {
       for (int tx = ft[0]; tx <= ft[1]; ++tx)
       {
-        ++this->TileStart[ty * this->TilesX + tx + 1];
+        visit(ty * this->TilesX + tx);
       }
     }
-    total += static_cast<int64_t>(ft[1] - ft[0] + 1) * (ft[3] - ft[2] + 1);
+  };
+  int64_t total = 0;
+  for (const int64_t bf : faces)
+  {
+    eachTile(bf,
+      [&](int t)
+      {
+        ++this->TileStart[t + 1];
+        ++total;
+      });
     if (total > this->MaxEntries)
     {
       return false; // faces far larger than the tiles (a coarse mesh close up): the BVH
@@ -156,18 +165,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   std::vector<int32_t> next(this->TileStart.begin(), this->TileStart.end() - 1);
   for (const int64_t bf : faces)
   {
-    int ft[4];
-    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, ft))
-    {
-      continue;
-    }
-    for (int ty = ft[2]; ty <= ft[3]; ++ty)
-    {
-      for (int tx = ft[0]; tx <= ft[1]; ++tx)
-      {
-        this->TileFaces[next[ty * this->TilesX + tx]++] = bf;
-      }
-    }
+    eachTile(bf, [&](int t) { this->TileFaces[next[t]++] = bf; });
   }
   this->Active = true;
   return true;
