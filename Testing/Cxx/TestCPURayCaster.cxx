@@ -37,21 +37,6 @@ bool BuildWith(vtkDataSet* g, const std::string& array, bool cells, vtkTetraMesh
   return m->Build(g);
 }
 
-struct SceneSetup
-{
-  tv::Scene Scene;
-  vtkNew<vtkTetraMesh> Mesh;
-  vtkNew<vtkCamera> Camera;
-  explicit SceneSetup(const std::string& name, int size = 96)
-  {
-    std::string err;
-    EXPECT_TRUE(tv::MakeScene(name, this->Scene, err)) << err;
-    EXPECT_TRUE(tv::BuildSceneMesh(this->Scene, this->Mesh));
-    this->Scene.Width = this->Scene.Height = size;
-  }
-  void Pose(int k) { tv::ApplyPose(this->Scene.Pose(k), this->Camera); }
-};
-
 void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera* cam, int w, int h,
   const std::string& what, double rmseBound = 1.0 / 255.0, int mode = tv::CPURayCaster::Exact)
 {

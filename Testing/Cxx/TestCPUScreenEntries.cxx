@@ -19,40 +19,12 @@ using namespace tvtest;
 
 namespace
 {
-struct SceneSetup
-{
-  tv::Scene Scene;
-  vtkNew<vtkTetraMesh> Mesh;
-  vtkNew<vtkCamera> Camera;
-  explicit SceneSetup(const std::string& name)
-  {
-    std::string err;
-    EXPECT_TRUE(tv::MakeScene(name, this->Scene, err)) << err;
-    EXPECT_TRUE(tv::BuildSceneMesh(this->Scene, this->Mesh));
-  }
-  void Pose(int k) { tv::ApplyPose(this->Scene.Pose(k), this->Camera); }
-};
-
 double Diagonal(vtkTetraMesh* mesh)
 {
   double b[6];
   mesh->GetBounds(b);
   return std::sqrt(
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-}
-
-void InverseComposite(vtkCamera* cam, int w, int h, double m[16])
-{
-  vtkNew<vtkMatrix4x4> fwd, inv;
-  fwd->DeepCopy(cam->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
-  vtkMatrix4x4::Invert(fwd, inv);
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      m[4 * r + c] = inv->GetElement(r, c);
-    }
-  }
 }
 
 // Does the line o + t d cross the closed triangle (a, b, c)? Plücker sides in double.

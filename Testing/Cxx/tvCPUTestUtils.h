@@ -41,6 +41,38 @@ struct KernelOptions
   float* SurfaceT = nullptr;  // out: the first opaque isosurface per pixel (Frame::SurfaceT)
 };
 
+// A scene of tvScenes.h, its mesh built, and a camera to pose (size: the scene's image).
+struct SceneSetup
+{
+  tv::Scene Scene;
+  vtkNew<vtkTetraMesh> Mesh;
+  vtkNew<vtkCamera> Camera;
+  explicit SceneSetup(const std::string& name, int size = 96)
+  {
+    std::string err;
+    EXPECT_TRUE(tv::MakeScene(name, this->Scene, err)) << err;
+    EXPECT_TRUE(tv::BuildSceneMesh(this->Scene, this->Mesh));
+    this->Scene.Width = this->Scene.Height = size;
+  }
+  void Pose(int k) { tv::ApplyPose(this->Scene.Pose(k), this->Camera); }
+};
+
+// The inverse of cam's composite projection for a w x h image, row-major (Frame's
+// InverseComposite).
+inline void InverseComposite(vtkCamera* cam, int w, int h, double m[16])
+{
+  vtkNew<vtkMatrix4x4> fwd, inv;
+  fwd->DeepCopy(cam->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
+  vtkMatrix4x4::Invert(fwd, inv);
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      m[4 * r + c] = inv->GetElement(r, c);
+    }
+  }
+}
+
 // Render with the kernel; false on a setup failure.
 inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProperty* prop,
   vtkCamera* cam, int w, int h, std::vector<float>& out, const KernelOptions& opt = {})
@@ -70,17 +102,8 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
     return false;
   }
   rc.SetIsoSurfaces(iso);
-  vtkNew<vtkMatrix4x4> fwd, inv;
-  fwd->DeepCopy(cam->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1.0, 1.0));
-  vtkMatrix4x4::Invert(fwd, inv);
   double m[16];
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      m[4 * r + c] = inv->GetElement(r, c);
-    }
-  }
+  InverseComposite(cam, w, h, m);
   out.assign(static_cast<size_t>(w) * h * 4, -1.0f);
   tv::CPURayCaster::Frame f;
   f.InverseComposite = m;
