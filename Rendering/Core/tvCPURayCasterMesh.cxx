@@ -36,7 +36,7 @@ bool SameTopology(const CPURayCaster::Impl& I, vtkTetraMesh* mesh, const double 
   const int32_t* N = mesh->GetNeighbors();
   const double* P = mesh->GetPoints();
   bool same = static_cast<vtkIdType>(I.Tets.size()) == nt &&
-    static_cast<vtkIdType>(I.P.size()) == 3 * np && std::equal(center, center + 3, I.Center);
+    static_cast<vtkIdType>(I.P.size()) == 3 * np + 1 && std::equal(center, center + 3, I.Center);
   for (vtkIdType t = 0; same && t < nt; ++t)
   {
     for (int k = 0; k < 4; ++k)
@@ -85,7 +85,8 @@ void BuildTopology(
   const vtkIdType np = mesh->GetNumberOfPoints();
   const double* P = mesh->GetPoints();
   std::copy(center, center + 3, I.Center);
-  I.P.resize(3 * static_cast<size_t>(np));
+  // One float past the last point: the walk loads a point as a vector of four (tvCPUWalk.h).
+  I.P.assign(3 * static_cast<size_t>(np) + 1, 0.0f);
   for (vtkIdType i = 0; i < 3 * np; ++i)
   {
     I.P[i] = static_cast<float>(P[i] - center[i % 3]);

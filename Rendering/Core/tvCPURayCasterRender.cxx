@@ -177,6 +177,10 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
     I.Screen.Build(fr.InverseComposite, w, h, Tile, I.P.data(),
       static_cast<int64_t>(I.P.size() / 3), I.Center, tets, stride,
       skipping ? I.VisibleTree.Items : I.Boundary);
+  // A pixel with no entry candidate and no ray that may start inside the mesh (no tets' tree:
+  // the near plane misses the mesh, no clipping plane) draws nothing in the composite blend
+  // mode: its ray is not set up at all.
+  const bool emptyIsClear = screen && !I.HaveTetTree.load() && !I.Blending();
   std::atomic<vtkIdType> broken{ 0 };
   auto tiles = [&](vtkIdType t0, vtkIdType t1)
   {
@@ -202,6 +206,16 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
             const int k = (j - j0) * (i1 - i0) + (i - i0);
             walker.Cand = cand.data() + start[k];
             walker.NCand = start[k + 1] - start[k];
+            if (walker.NCand == 0 && emptyIsClear)
+            {
+              const size_t pix = static_cast<size_t>(j) * w + i;
+              std::fill(fr.RGBA + 4 * pix, fr.RGBA + 4 * pix + 4, 0.0f);
+              if (fr.SurfaceT)
+              {
+                fr.SurfaceT[pix] = -1.0f;
+              }
+              continue;
+            }
           }
           localBroken += TracePixel(walker, fr, unproject, i, j) ? 0 : 1;
         }

@@ -56,6 +56,7 @@ bool RayWalker::SetRay(
     this->E[2][k] = static_cast<float>(d[k]);
     this->Dd[k] = this->E[2][k];
   }
+  this->SetVectors();
   zmin = (tmin - this->Tc) * this->Len;
   zmax = (tmax - this->Tc) * this->Len;
   return true;

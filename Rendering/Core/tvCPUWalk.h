@@ -25,9 +25,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 
 #include <mutex>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace tv
 {
@@ -35,7 +40,7 @@ struct CPURayCaster::Impl
 {
   // Topology (per mesh).
   std::vector<TetRecord> Tets;
-  std::vector<float> P; // 3 per point, relative to Center
+  std::vector<float> P; // 3 per point, relative to Center, and one unused float (ToFrame4)
   double Center[3] = { 0, 0, 0 };
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; // relative to Center
   double Diag = 1.0;
@@ -169,7 +174,44 @@ struct RayWalker
 
   // A vertex must have one frame position per ray, in every inlined copy (LoadTet's and
   // BoundaryFaces'): the module is compiled with -ffp-contract=off (cmake), since a compiler
-  // free to fuse these sums into multiply-adds may fuse them differently at each copy.
+  // free to fuse these sums into multiply-adds may fuse them differently at each copy. Each
+  // coordinate is (a e_0 + b e_1) + c e_2 in float, in this order, on SSE2 as one vector
+  // (lane k the frame's axis k) and elsewhere lane by lane: the same operations either way.
+#if defined(__SSE2__)
+  __m128 O4, EC[3]; // the origin, and the frame's axes as columns (lane k: E[k][c])
+
+  /// Set O4 and EC from O and E (SetRay).
+  void SetVectors()
+  {
+    this->O4 = _mm_setr_ps(this->O[0], this->O[1], this->O[2], 0.0f);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->EC[c] = _mm_setr_ps(this->E[0][c], this->E[1][c], this->E[2][c], 0.0f);
+    }
+  }
+
+  /// Point id in the frame: lanes (x, y, z, unused). P holds one float past its last point.
+  __m128 ToFrame4(int32_t id) const
+  {
+    const __m128 d = _mm_sub_ps(_mm_loadu_ps(C.Pt(id)), this->O4);
+    const __m128 a = _mm_shuffle_ps(d, d, _MM_SHUFFLE(0, 0, 0, 0));
+    const __m128 b = _mm_shuffle_ps(d, d, _MM_SHUFFLE(1, 1, 1, 1));
+    const __m128 c = _mm_shuffle_ps(d, d, _MM_SHUFFLE(2, 2, 2, 2));
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a, this->EC[0]), _mm_mul_ps(b, this->EC[1])),
+      _mm_mul_ps(c, this->EC[2]));
+  }
+
+  void ToFrame(int32_t id, float x[3]) const
+  {
+    alignas(16) float v[4];
+    _mm_store_ps(v, this->ToFrame4(id));
+    x[0] = v[0];
+    x[1] = v[1];
+    x[2] = v[2];
+  }
+#else
+  void SetVectors() {}
+
   void ToFrame(int32_t id, float x[3]) const
   {
     const float* p = C.Pt(id);
@@ -178,11 +220,21 @@ struct RayWalker
     x[1] = a * E[1][0] + b * E[1][1] + c * E[1][2];
     x[2] = a * E[2][0] + b * E[2][1] + c * E[2][2];
   }
+#endif
 
   // tv::walk geometry.
-  const int32_t* Vertices(vtkIdType t) const { return C.Tets[t].V; }
-  int Back(vtkIdType t, int f) const { return CPURayCaster::Impl::NAny(C.Tets[t].N[f]) & 3; }
-  float CellScalar(vtkIdType t) const { return C.S[t]; }
+  const int32_t* Vertices(vtkIdType t) const
+  {
+    return C.Tets[t].V;
+  }
+  int Back(vtkIdType t, int f) const
+  {
+    return CPURayCaster::Impl::NAny(C.Tets[t].N[f]) & 3;
+  }
+  float CellScalar(vtkIdType t) const
+  {
+    return C.S[t];
+  }
   float ScalarAt(vtkIdType tet, const int32_t* ids, const double* w, int n) const
   {
     if (!this->PointScalars)
@@ -200,35 +252,78 @@ struct RayWalker
   // Every vertex is transformed on every visit (no cache of the last tet's vertices: its
   // lookup cost more in mispredicted branches than the transform); ToFrame is deterministic,
   // so a vertex has the same frame coordinates in every tet and boundary face.
-  void LoadTet(vtkIdType t, double side[4][4], double z[4], int32_t nb[4]) const
+  unsigned LoadTet(vtkIdType t, double fs[4][3], double z[4], int32_t nb[4]) const
   {
     const CPURayCaster::TetRecord& r = C.Tets[t];
 #if defined(__GNUC__)
     // The next tet is one of the neighbours: fetch their records while this one is worked
-    // on (the walk is a chain of dependent loads otherwise).
+    // on (the walk is a chain of dependent loads otherwise). A boundary's or a skipped
+    // neighbour's entry (< 0) fetches an unused address, which a prefetch may.
+    const char* base = reinterpret_cast<const char*>(C.Tets.data());
     for (int k = 0; k < 4; ++k)
     {
-      __builtin_prefetch(C.Tets.data() + (r.N[k] >= 0 ? (r.N[k] >> 2) : t));
+      __builtin_prefetch(base + (static_cast<intptr_t>(r.N[k]) >> 2) * sizeof(r));
     }
 #endif
+    for (int k = 0; k < 4; ++k)
+    {
+      // A skipped neighbour is a boundary for a skipping ray, a neighbour for the others.
+      const int32_t n = this->Skip ? r.N[k] : CPURayCaster::Impl::NAny(r.N[k]);
+      nb[k] = n >= 0 ? (n >> 2) : -1;
+    }
+    // The six edge sides s = (01, 02, 03, 12, 13, 23).
+    double s[6];
+#if defined(__SSE2__)
+    // Per vertex (x, y) in double; two sides per vector: x_i y_j - y_i x_j, the products exact
+    // and the difference rounded once, as Side.
+    __m128d X[4], Y[4]; // (x, y) and (y, x)
+    for (int k = 0; k < 4; ++k)
+    {
+      const __m128 v = this->ToFrame4(r.V[k]);
+      X[k] = _mm_cvtps_pd(v);
+      Y[k] = _mm_shuffle_pd(X[k], X[k], 1);
+      z[k] = _mm_cvtss_f32(_mm_shuffle_ps(v, v, _MM_SHUFFLE(2, 2, 2, 2)));
+    }
+    auto pair = [](__m128d a, __m128d b)
+    {
+      // a = (x_i y_j, y_i x_j), b = (x_k y_l, y_k x_l): (side ij, side kl).
+      return _mm_sub_pd(_mm_unpacklo_pd(a, b), _mm_unpackhi_pd(a, b));
+    };
+    const __m128d s0 = pair(_mm_mul_pd(X[0], Y[1]), _mm_mul_pd(X[0], Y[2])); // 01, 02
+    const __m128d s1 = pair(_mm_mul_pd(X[0], Y[3]), _mm_mul_pd(X[1], Y[2])); // 03, 12
+    const __m128d s2 = pair(_mm_mul_pd(X[1], Y[3]), _mm_mul_pd(X[2], Y[3])); // 13, 23
+    _mm_storeu_pd(s, s0);
+    _mm_storeu_pd(s + 2, s1);
+    _mm_storeu_pd(s + 4, s2);
+    tv::walk::FaceSides(s, fs);
+    // The signs from the registers (the next tet's id waits on them, not on a store's
+    // round trip through memory).
+    const __m128d zero = _mm_setzero_pd();
+    auto bits = [&](__m128d (*cmp)(__m128d, __m128d))
+    {
+      return static_cast<unsigned>(_mm_movemask_pd(cmp(s0, zero))) |
+        (static_cast<unsigned>(_mm_movemask_pd(cmp(s1, zero))) << 2) |
+        (static_cast<unsigned>(_mm_movemask_pd(cmp(s2, zero))) << 4);
+    };
+    return tv::walk::LeavingFaces(bits(_mm_cmpgt_pd), bits(_mm_cmplt_pd));
+#else
     float X[4][3];
     for (int k = 0; k < 4; ++k)
     {
       this->ToFrame(r.V[k], X[k]);
       z[k] = X[k][2];
-      // A skipped neighbour is a boundary for a skipping ray, a neighbour for the others.
-      const int32_t n = this->Skip ? r.N[k] : CPURayCaster::Impl::NAny(r.N[k]);
-      nb[k] = n >= 0 ? (n >> 2) : -1;
     }
+    int e = 0;
     for (int i = 0; i < 4; ++i)
     {
-      side[i][i] = 0.0;
       for (int j = i + 1; j < 4; ++j)
       {
-        side[i][j] = Side(X[i], X[j]);
-        side[j][i] = -side[i][j];
+        s[e++] = Side(X[i], X[j]);
       }
     }
+    tv::walk::FaceSides(s, fs);
+    return tv::walk::LeavingFaces(s);
+#endif
   }
 
   vtkIdType Locate(double z, bool start, float& s) const

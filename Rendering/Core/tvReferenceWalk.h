@@ -153,21 +153,23 @@ struct Walker
     return -1;
   }
 
-  void LoadTet(vtkIdType t, double side[4][4], double z[4], int32_t nb[4]) const
+  unsigned LoadTet(vtkIdType t, double fs[4][3], double z[4], int32_t nb[4]) const
   {
     const int32_t* v = C.T + 4 * t;
     const double* p[4] = { C.Pt(v[0]), C.Pt(v[1]), C.Pt(v[2]), C.Pt(v[3]) };
+    double s[6];
+    int e = 0;
     for (int i = 0; i < 4; ++i)
     {
-      side[i][i] = 0.0;
       for (int j = i + 1; j < 4; ++j)
       {
-        side[i][j] = tv::Side(R, v[i], p[i], v[j], p[j]);
-        side[j][i] = -side[i][j];
+        s[e++] = tv::Side(R, v[i], p[i], v[j], p[j]);
       }
       z[i] = this->U(p[i]);
       nb[i] = C.N[4 * t + i];
     }
+    tv::walk::FaceSides(s, fs);
+    return tv::walk::LeavingFaces(s);
   }
 
   vtkIdType Locate(double u, bool start, double& s) const

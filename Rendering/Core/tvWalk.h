@@ -12,8 +12,9 @@
  * - `using Real`: the scalar type of the mesh's scalars (float or double);
  * - `Eps`, `ZeroStep`, `RecoverStep` (ray-parameter tolerances), `Overlaps`, `MaxSteps`,
  *   `PointScalars`;
- * - `LoadTet(t, side[4][4], z[4], nb[4])`: the antisymmetric sides of the tet's edges
- *   (i -> j), the ray parameters of its vertices and its neighbours' tet ids (-1: boundary);
+ * - `LoadTet(t, fs[4][3], z[4], nb[4])`: the sides of each face's edges in its winding
+ *   (FaceSides: from the six edge sides, one evaluation per edge), the ray parameters of its
+ *   vertices and its neighbours' tet ids (-1: boundary); it returns LeavingFaces(fs);
  * - `Vertices(t)`, `Back(t, f)` (the neighbour's face back to t), `ScalarAt(t, ids, w, n)`,
  *   `CellScalar(t)`;
  * - `Locate(z, boxCheck, tet, s)`: the tet containing the ray's point at z (-1: none);
@@ -169,31 +170,68 @@ vtkIdType Locate(const tv::BVH& tree, const double x[3], double floor, double go
   return best;
 }
 
-/// The sides of face f's edges in its winding.
-TV_WALK_INLINE void FaceSides(const double side[4][4], int f, double e[3])
+/**
+ * The sides of each face's edges in its winding (FaceVertex: face 0 is (1, 2, 3), 1 is
+ * (0, 3, 2), 2 is (0, 1, 3), 3 is (0, 2, 1)) from the six edge sides s = (01, 02, 03, 12, 13,
+ * 23), each edge evaluated once: the reverse direction is its exact negation.
+ */
+TV_WALK_INLINE void FaceSides(const double s[6], double fs[4][3])
 {
-  const int* fv = vtkTetraMesh::FaceVertex[f];
-  e[0] = side[fv[0]][fv[1]];
-  e[1] = side[fv[1]][fv[2]];
-  e[2] = side[fv[2]][fv[0]];
+  fs[0][0] = s[3];
+  fs[0][1] = s[5];
+  fs[0][2] = -s[4];
+  fs[1][0] = s[2];
+  fs[1][1] = -s[5];
+  fs[1][2] = -s[1];
+  fs[2][0] = s[0];
+  fs[2][1] = s[4];
+  fs[2][2] = -s[2];
+  fs[3][0] = s[1];
+  fs[3][1] = -s[3];
+  fs[3][2] = -s[0];
+}
+
+/**
+ * The faces (bit f) whose three sides are all > 0, left through their interior, from the
+ * signs of the six edge sides (bit e of pos: s[e] > 0; of neg: s[e] < 0; FaceSides' order).
+ */
+TV_WALK_INLINE unsigned LeavingFaces(unsigned pos, unsigned neg)
+{
+  const unsigned f0 = (pos >> 3) & (pos >> 5) & (neg >> 4);
+  const unsigned f1 = (pos >> 2) & (neg >> 5) & (neg >> 1);
+  const unsigned f2 = pos & (pos >> 4) & (neg >> 2);
+  const unsigned f3 = (pos >> 1) & (neg >> 3) & neg;
+  return (f0 & 1u) | ((f1 & 1u) << 1) | ((f2 & 1u) << 2) | ((f3 & 1u) << 3);
+}
+
+/// The same from the six edge sides.
+TV_WALK_INLINE unsigned LeavingFaces(const double s[6])
+{
+  unsigned pos = 0, neg = 0;
+  for (int e = 0; e < 6; ++e)
+  {
+    pos |= static_cast<unsigned>(s[e] > 0.0) << e;
+    neg |= static_cast<unsigned>(s[e] < 0.0) << e;
+  }
+  return LeavingFaces(pos, neg);
 }
 
 /**
  * The face through which the ray leaves a tet entered through `entry` (-1: none), with the
  * crossing's barycentric weights w (of the face's vertices in FaceVertex order); -1 when
- * every way out leads back into the chain. nb: the neighbours' tet ids (-1: boundary).
+ * every way out leads back into the chain. fs: the faces' sides (FaceSides), leaving their
+ * LeavingFaces; nb: the neighbours' tet ids (-1: boundary).
  */
-TV_WALK_INLINE int ExitFace(
-  const double side[4][4], int entry, const int32_t nb[4], const Chain& chain, double w[3])
+TV_WALK_INLINE int ExitFace(const double fs[4][3], unsigned leaving, int entry, const int32_t nb[4],
+  const Chain& chain, double w[3])
 {
   // The ray leaves through the other layer of faces than the one it entered by: for a
   // positively oriented tet the entry is Entering and the exit Leaving; a flat or inverted
   // tet has its windings reversed, so the entry face's own class decides.
   tv::Crossing out = tv::Crossing::Leaving;
-  double e[3];
   if (entry >= 0)
   {
-    FaceSides(side, entry, e);
+    const double* e = fs[entry];
     if (tv::Classify(e[0], e[1], e[2]) == tv::Crossing::Leaving)
     {
       out = tv::Crossing::Entering;
@@ -204,12 +242,7 @@ TV_WALK_INLINE int ExitFace(
   if (out == tv::Crossing::Leaving)
   {
     // The faces left through their interior, as a bit mask (no data-dependent branches).
-    unsigned mask = 0;
-    for (int f = 0; f < 4; ++f)
-    {
-      FaceSides(side, f, e);
-      mask |= static_cast<unsigned>((e[0] > 0.0) & (e[1] > 0.0) & (e[2] > 0.0)) << f;
-    }
+    unsigned mask = leaving;
     if (entry >= 0)
     {
       mask &= ~(1u << entry);
@@ -222,7 +255,7 @@ TV_WALK_INLINE int ExitFace(
 #endif
     if (mask != 0 && (mask & (mask - 1)) == 0 && (nb[only] < 0 || !chain.Has(nb[only])))
     {
-      FaceSides(side, only, e);
+      const double* e = fs[only];
       tv::CrossingWeights(e[0], e[1], e[2], w);
       return only;
     }
@@ -236,7 +269,7 @@ TV_WALK_INLINE int ExitFace(
     {
       continue;
     }
-    FaceSides(side, f, e);
+    const double* e = fs[f];
     const tv::Crossing cr = tv::Classify(e[0], e[1], e[2]);
     const double mn = std::min(e[0], std::min(e[1], e[2]));
     const double mx = std::max(e[0], std::max(e[1], e[2]));
@@ -352,9 +385,9 @@ TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::
   double zmax, double& ze, typename G::Real& se, bool& last, int32_t nb[4])
 {
   using Real = typename G::Real;
-  double side[4][4], zv[4], w[3];
-  g.LoadTet(st.Tet, side, zv, nb);
-  const int f = ExitFace(side, st.Entry, nb, chain, w);
+  double fs[4][3], zv[4], w[3];
+  const unsigned leaving = g.LoadTet(st.Tet, fs, zv, nb);
+  const int f = ExitFace(fs, leaving, st.Entry, nb, chain, w);
   if (f < 0)
   {
     return -1;

@@ -7,6 +7,7 @@
 // and the topology kept across a new scalar array; empty-space skipping keeps the image.
 #include "tvCPUSegmentIntegration.h"
 #include "tvCPUTestUtils.h"
+#include "tvCPUWalk.h"
 #include "tvReferenceTestUtils.h"
 #include "tvReferenceWalk.h"
 
@@ -495,4 +496,138 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
   }
   EXPECT_GT(skippedSome, 100) << "the rays should jump transparent tets";
   std::cout << checked << " rays, " << skippedSome << " skipping some tets\n";
+}
+
+// The exit test's mask (tv::walk::LeavingFaces, from the six edge sides' signs) is the set of
+// faces whose three sides in their winding (FaceSides) are all > 0, for every sign pattern of
+// the six sides, zeros of both signs included.
+TEST(CPURayCaster, LeavingFacesAreTheFacesWithThreePositiveSides)
+{
+  const double values[4] = { -1.0, -0.0, 0.0, 1.0 };
+  int patterns = 0;
+  for (int code = 0; code < 4096; ++code)
+  {
+    double s[6];
+    for (int e = 0; e < 6; ++e)
+    {
+      s[e] = values[(code >> (2 * e)) & 3];
+    }
+    double fs[4][3];
+    tv::walk::FaceSides(s, fs);
+    unsigned expected = 0;
+    for (int f = 0; f < 4; ++f)
+    {
+      expected |= (fs[f][0] > 0.0 && fs[f][1] > 0.0 && fs[f][2] > 0.0 ? 1u : 0u) << f;
+    }
+    ASSERT_EQ(tv::walk::LeavingFaces(s), expected) << "sign pattern " << code;
+    patterns += expected != 0 ? 1 : 0;
+  }
+  EXPECT_GT(patterns, 0); // some patterns do leave through a face
+  // FaceSides: each face's sides are those of its edges in FaceVertex's winding.
+  const double s[6] = { 1, 2, 3, 4, 5, 6 }; // 01, 02, 03, 12, 13, 23
+  auto edge = [&](int a, int b)
+  {
+    const int lo = std::min(a, b), hi = std::max(a, b);
+    const int index[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
+    return (a < b ? 1.0 : -1.0) * s[index[lo][hi]];
+  };
+  double fs[4][3];
+  tv::walk::FaceSides(s, fs);
+  for (int f = 0; f < 4; ++f)
+  {
+    const int* v = vtkTetraMesh::FaceVertex[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(fs[f][k], edge(v[k], v[(k + 1) % 3])) << "face " << f << " edge " << k;
+    }
+  }
+}
+
+// The walker's tet load (vector arithmetic where SSE2 is there) gives bit for bit the frame
+// positions, the edge sides and the exit mask of the scalar definitions: (a e_0 + b e_1) + c e_2
+// in float per coordinate, x_i y_j - y_i x_j in double per edge. Random tets and rays, and rays
+// through a vertex (sides exactly zero).
+TEST(CPURayCaster, TetLoadIsTheScalarDefinition)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  tv::CPURayCaster::Impl impl;
+  impl.Diag = 4.0;
+  impl.Tets.resize(1);
+  for (int k = 0; k < 4; ++k)
+  {
+    impl.Tets[0].V[k] = k;
+    impl.Tets[0].N[k] = -1;
+  }
+  int zeros = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    impl.P.assign(13, 0.0f); // 4 points and the unused float past them
+    for (int i = 0; i < 12; ++i)
+    {
+      impl.P[i] = static_cast<float>(u(rng));
+    }
+    tv::cpu::RayWalker walker(impl);
+    double origin[3], dir[3], zmin, zmax;
+    for (int k = 0; k < 3; ++k)
+    {
+      dir[k] = u(rng);
+      origin[k] = 3.0 * u(rng);
+    }
+    if (trial % 4 == 0)
+    {
+      // Every fourth ray runs along an axis through vertex 1: its frame is exact, the vertex
+      // lies on the ray (its edges' sides are exactly 0).
+      const int a = trial / 4 % 3;
+      for (int k = 0; k < 3; ++k)
+      {
+        dir[k] = k == a ? 1.0 : 0.0;
+        origin[k] = k == a ? -3.0 : impl.P[3 + k];
+      }
+    }
+    ASSERT_TRUE(walker.SetRay(origin, dir, 0.0, 10.0, zmin, zmax));
+    float X[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      const float* p = impl.Pt(k);
+      const float a = p[0] - walker.O[0], b = p[1] - walker.O[1], c = p[2] - walker.O[2];
+      for (int r = 0; r < 3; ++r)
+      {
+        const float ab = a * walker.E[r][0] + b * walker.E[r][1];
+        X[k][r] = ab + c * walker.E[r][2];
+      }
+      float x[3];
+      walker.ToFrame(k, x);
+      for (int r = 0; r < 3; ++r)
+      {
+        ASSERT_EQ(x[r], X[k][r]) << "trial " << trial << " vertex " << k << " axis " << r;
+      }
+    }
+    double s[6];
+    int e = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        s[e++] = static_cast<double>(X[i][0]) * X[j][1] - static_cast<double>(X[i][1]) * X[j][0];
+      }
+    }
+    double expected[4][3], fs[4][3], z[4];
+    int32_t nb[4];
+    tv::walk::FaceSides(s, expected);
+    const unsigned mask = walker.LoadTet(0, fs, z, nb);
+    ASSERT_EQ(mask, tv::walk::LeavingFaces(s)) << "trial " << trial;
+    for (int f = 0; f < 4; ++f)
+    {
+      ASSERT_EQ(nb[f], -1);
+      ASSERT_EQ(z[f], static_cast<double>(X[f][2])) << "trial " << trial << " vertex " << f;
+      for (int k = 0; k < 3; ++k)
+      {
+        ASSERT_EQ(std::signbit(fs[f][k]), std::signbit(expected[f][k]));
+        ASSERT_EQ(fs[f][k], expected[f][k]) << "trial " << trial << " face " << f << " edge " << k;
+        zeros += fs[f][k] == 0.0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(zeros, 0); // the rays through a vertex did give exact zeros
 }
