@@ -94,15 +94,47 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
   {
     // The plain volume (most frames): no test of the features per segment, the colour in
     // registers until the ray ends. (`integrate` made generic over the accumulator and
-    // called here, even forced inline, was about 5% slower on torus and combustion.)
+    // called here, even forced inline, was about 5% slower on torus and combustion.) The
+    // segments are integrated Batch at a time, after the walk has found them: a step's
+    // exit test and a segment's integration are each a long chain of dependent operations,
+    // and apart the processor overlaps the next segments' integrations, where interleaved it
+    // overlapped little of either (8% to 9% less time on torus and combustion). The image is
+    // the same: the same segments are composited in the same order up to the one that makes
+    // the ray opaque; the walk may only have gone up to Batch - 1 segments further.
     cpu::Float4 acc = cpu::Splat(0.0f);
+    struct Piece
+    {
+      float S0, S1, Length;
+    };
+    constexpr int Batch = 16;
+    Piece batch[Batch];
+    int n = 0;
+    auto flush = [&]()
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        const Piece& p = batch[k];
+        if (cpu::IntegrateAndComposite(C.TF, mode, p.S0, p.S1, p.Length, acc, hint) &&
+          acc[3] >= stop)
+        {
+          n = 0;
+          return true;
+        }
+      }
+      n = 0;
+      return false;
+    };
+    bool opaque = false;
     const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
       {
-        return cpu::IntegrateAndComposite(
-                 C.TF, mode, s0, s1, static_cast<float>(z1 - z0), acc, hint) &&
-          acc[3] >= stop;
+        batch[n++] = { s0, s1, static_cast<float>(z1 - z0) };
+        return n == Batch && (opaque = flush());
       });
+    if (!opaque)
+    {
+      flush();
+    }
     for (int k = 0; k < 4; ++k)
     {
       rgba[k] = acc[k];
