@@ -21,14 +21,15 @@
  *   no candidate, where no ray may start inside the mesh, is cleared without a ray.
  * - Walk in a ray frame: every vertex is transformed once per visit to (x, y) across the ray
  *   and z along it (float; on SSE2 a vertex is one vector, and a tet's six edge sides are
- *   formed two per vector with the same operations as the scalar definition). The Plücker side of an edge a -> b is the 2D cross product
- *   a.x b.y - a.y b.x evaluated in double from the float coordinates: both products are exact
- *   in double, so the sign is the exact sign of the projected configuration. Every tet sees
- *   the same projected vertices, so the sides are exactly antisymmetric and realisable by a
- *   real line: the walk is watertight (no segment lost or doubled at edges or vertices) with
- *   no id ordering and no exact-arithmetic fallback. The tie rules for rays through edges and
- *   vertices, flat and inverted tets, the chain of tets visited at one parameter, re-entry of
- *   non-convex meshes and the entry-order re-entry of overlapping meshes are the reference's.
+ *   formed two per vector with the same operations as the scalar definition). The Plücker
+ *   side of an edge a -> b is the 2D cross product a.x b.y - a.y b.x evaluated in double from
+ *   the float coordinates: both products are exact in double, so the sign is the exact sign
+ *   of the projected configuration. Every tet sees the same projected vertices, so the sides
+ *   are exactly antisymmetric and realisable by a real line: the walk is watertight (no
+ *   segment lost or doubled at edges or vertices) with no id ordering and no exact-arithmetic
+ *   fallback. The tie rules for rays through edges and vertices, flat and inverted tets, the
+ *   chain of tets visited at one parameter, re-entry of non-convex meshes and the entry-order
+ *   re-entry of overlapping meshes are the reference's.
  * - Integration per segment: Exact (split at every TF node; psi by 4-point Gauss-Legendre
  *   where the piece's optical depth is <= 2, relative error < 2e-7, tv::Psi beyond), Constant
  *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
