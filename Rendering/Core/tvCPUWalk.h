@@ -299,13 +299,17 @@ struct RayWalker
     // The signs from the registers (the next tet's id waits on them, not on a store's
     // round trip through memory).
     const __m128d zero = _mm_setzero_pd();
-    auto bits = [&](__m128d (*cmp)(__m128d, __m128d))
+    auto bits = [](__m128d m0, __m128d m1, __m128d m2)
     {
-      return static_cast<unsigned>(_mm_movemask_pd(cmp(s0, zero))) |
-        (static_cast<unsigned>(_mm_movemask_pd(cmp(s1, zero))) << 2) |
-        (static_cast<unsigned>(_mm_movemask_pd(cmp(s2, zero))) << 4);
+      return static_cast<unsigned>(_mm_movemask_pd(m0)) |
+        (static_cast<unsigned>(_mm_movemask_pd(m1)) << 2) |
+        (static_cast<unsigned>(_mm_movemask_pd(m2)) << 4);
     };
-    return tv::walk::LeavingFaces(bits(_mm_cmpgt_pd), bits(_mm_cmplt_pd));
+    const unsigned pos =
+      bits(_mm_cmpgt_pd(s0, zero), _mm_cmpgt_pd(s1, zero), _mm_cmpgt_pd(s2, zero));
+    const unsigned neg =
+      bits(_mm_cmplt_pd(s0, zero), _mm_cmplt_pd(s1, zero), _mm_cmplt_pd(s2, zero));
+    return tv::walk::LeavingFaces(pos, neg);
 #else
     float X[4][3];
     for (int k = 0; k < 4; ++k)
