@@ -109,32 +109,29 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
     constexpr int Batch = 16;
     Piece batch[Batch];
     int n = 0;
+    // The pending segments composited and the batch emptied; true once the ray is opaque.
     auto flush = [&]()
     {
-      for (int k = 0; k < n; ++k)
+      const int pending = n;
+      n = 0;
+      for (int k = 0; k < pending; ++k)
       {
         const Piece& p = batch[k];
         if (cpu::IntegrateAndComposite(C.TF, mode, p.S0, p.S1, p.Length, acc, hint) &&
           acc[3] >= stop)
         {
-          n = 0;
           return true;
         }
       }
-      n = 0;
       return false;
     };
-    bool opaque = false;
     const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
       {
         batch[n++] = { s0, s1, static_cast<float>(z1 - z0) };
-        return n == Batch && (opaque = flush());
+        return n == Batch && flush();
       });
-    if (!opaque)
-    {
-      flush();
-    }
+    flush(); // the last segments (none left when an opaque batch ended the walk)
     for (int k = 0; k < 4; ++k)
     {
       rgba[k] = acc[k];

@@ -14,7 +14,8 @@
  *   `PointScalars`;
  * - `LoadTet(t, fs[4][3], z[4], nb[4])`: the sides of each face's edges in its winding
  *   (FaceSides: from the six edge sides, one evaluation per edge), the ray parameters of its
- *   vertices and its neighbours' tet ids (-1: boundary); it returns LeavingFaces(fs);
+ *   vertices and its neighbours' tet ids (-1: boundary); it returns the faces left through
+ *   their interior (LeavingFaces of the six edge sides);
  * - `Vertices(t)`, `Back(t, f)` (the neighbour's face back to t), `ScalarAt(t, ids, w, n)`,
  *   `CellScalar(t)`;
  * - `Locate(z, boxCheck, tet, s)`: the tet containing the ray's point at z (-1: none);
@@ -219,8 +220,8 @@ TV_WALK_INLINE unsigned LeavingFaces(const double s[6])
 /**
  * The face through which the ray leaves a tet entered through `entry` (-1: none), with the
  * crossing's barycentric weights w (of the face's vertices in FaceVertex order); -1 when
- * every way out leads back into the chain. fs: the faces' sides (FaceSides), leaving their
- * LeavingFaces; nb: the neighbours' tet ids (-1: boundary).
+ * every way out leads back into the chain. fs: the faces' sides (FaceSides); leaving: the
+ * faces whose three sides are > 0 (LeavingFaces); nb: the neighbours' tet ids (-1: boundary).
  */
 TV_WALK_INLINE int ExitFace(const double fs[4][3], unsigned leaving, int entry, const int32_t nb[4],
   const Chain& chain, double w[3])
