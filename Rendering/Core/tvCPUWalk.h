@@ -255,24 +255,36 @@ struct RayWalker
   unsigned LoadTet(vtkIdType t, double fs[4][3], double z[4], int32_t nb[4]) const
   {
     const CPURayCaster::TetRecord& r = C.Tets[t];
-#if defined(__GNUC__)
-    // The next tet is one of the neighbours: fetch their records while this one is worked
-    // on (the walk is a chain of dependent loads otherwise). A boundary's or a skipped
-    // neighbour's entry (< 0) fetches an unused address, which a prefetch may.
-    const char* base = reinterpret_cast<const char*>(C.Tets.data());
-    for (int k = 0; k < 4; ++k)
-    {
-      __builtin_prefetch(base + (static_cast<intptr_t>(r.N[k]) >> 2) * sizeof(r));
-    }
-#endif
+#if defined(__SSE2__)
+    // The neighbours' ids, four at a time: NAny (for a ray that does not skip), then
+    // n >= 0 ? n >> 2 : -1.
+    const __m128i raw = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r.N));
+    const __m128i minus1 = _mm_set1_epi32(-1);
+    const __m128i skipped =
+      this->Skip ? _mm_setzero_si128() : _mm_cmplt_epi32(raw, minus1); // NAny's n < -1
+    const __m128i n = _mm_or_si128(_mm_and_si128(skipped, _mm_sub_epi32(_mm_set1_epi32(-2), raw)),
+      _mm_andnot_si128(skipped, raw));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(nb),
+      _mm_or_si128(_mm_srai_epi32(n, 2), _mm_cmplt_epi32(n, _mm_setzero_si128())));
+#else
     for (int k = 0; k < 4; ++k)
     {
       // A skipped neighbour is a boundary for a skipping ray, a neighbour for the others.
       const int32_t n = this->Skip ? r.N[k] : CPURayCaster::Impl::NAny(r.N[k]);
       nb[k] = n >= 0 ? (n >> 2) : -1;
     }
+#endif
+#if defined(__GNUC__)
+    // The next tet is one of the neighbours: fetch their records while this one is worked
+    // on (the walk is a chain of dependent loads otherwise). A boundary (-1) fetches the
+    // record before the first, which a prefetch may.
+    const char* base = reinterpret_cast<const char*>(C.Tets.data());
+    for (int k = 0; k < 4; ++k)
+    {
+      __builtin_prefetch(base + static_cast<intptr_t>(nb[k]) * static_cast<intptr_t>(sizeof(r)));
+    }
+#endif
     // The six edge sides s = (01, 02, 03, 12, 13, 23).
-    double s[6];
 #if defined(__SSE2__)
     // Per vertex (x, y) in double; two sides per vector: x_i y_j - y_i x_j, the products exact
     // and the difference rounded once, as Side.
@@ -292,10 +304,17 @@ struct RayWalker
     const __m128d s0 = pair(_mm_mul_pd(X[0], Y[1]), _mm_mul_pd(X[0], Y[2])); // 01, 02
     const __m128d s1 = pair(_mm_mul_pd(X[0], Y[3]), _mm_mul_pd(X[1], Y[2])); // 03, 12
     const __m128d s2 = pair(_mm_mul_pd(X[1], Y[3]), _mm_mul_pd(X[2], Y[3])); // 13, 23
-    _mm_storeu_pd(s, s0);
-    _mm_storeu_pd(s + 2, s1);
-    _mm_storeu_pd(s + 4, s2);
-    tv::walk::FaceSides(s, fs);
+    // FaceSides as six pairs of its twelve sides: (12, 23), (-13, 03), (-23, -02), (01, 13),
+    // (-03, 02), (-12, -01) (the negations exact sign flips, as FaceSides').
+    const __m128d sign = _mm_set1_pd(-0.0);
+    const __m128d n0 = _mm_xor_pd(s0, sign), n1 = _mm_xor_pd(s1, sign), n2 = _mm_xor_pd(s2, sign);
+    double* f = fs[0];
+    _mm_storeu_pd(f, _mm_unpackhi_pd(s1, s2));
+    _mm_storeu_pd(f + 2, _mm_shuffle_pd(n2, s1, 0));
+    _mm_storeu_pd(f + 4, _mm_unpackhi_pd(n2, n0));
+    _mm_storeu_pd(f + 6, _mm_unpacklo_pd(s0, s2));
+    _mm_storeu_pd(f + 8, _mm_shuffle_pd(n1, s0, 2));
+    _mm_storeu_pd(f + 10, _mm_shuffle_pd(n1, n0, 1));
     // The signs from the registers (the next tet's id waits on them, not on a store's
     // round trip through memory).
     const __m128d zero = _mm_setzero_pd();
@@ -309,8 +328,9 @@ struct RayWalker
       bits(_mm_cmpgt_pd(s0, zero), _mm_cmpgt_pd(s1, zero), _mm_cmpgt_pd(s2, zero));
     const unsigned neg =
       bits(_mm_cmplt_pd(s0, zero), _mm_cmplt_pd(s1, zero), _mm_cmplt_pd(s2, zero));
-    return tv::walk::LeavingFaces(pos, neg);
+    return tv::walk::FaceClasses(pos, neg);
 #else
+    double s[6];
     float X[4][3];
     for (int k = 0; k < 4; ++k)
     {
@@ -326,7 +346,7 @@ struct RayWalker
       }
     }
     tv::walk::FaceSides(s, fs);
-    return tv::walk::LeavingFaces(s);
+    return tv::walk::FaceClasses(s);
 #endif
   }
 

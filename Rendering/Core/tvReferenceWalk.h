@@ -169,7 +169,7 @@ struct Walker
       nb[i] = C.N[4 * t + i];
     }
     tv::walk::FaceSides(s, fs);
-    return tv::walk::LeavingFaces(s);
+    return tv::walk::FaceClasses(s);
   }
 
   vtkIdType Locate(double u, bool start, double& s) const

@@ -14,8 +14,8 @@
  *   `PointScalars`;
  * - `LoadTet(t, fs[4][3], z[4], nb[4])`: the sides of each face's edges in its winding
  *   (FaceSides: from the six edge sides, one evaluation per edge), the ray parameters of its
- *   vertices and its neighbours' tet ids (-1: boundary); it returns the faces left through
- *   their interior (LeavingFaces of the six edge sides);
+ *   vertices and its neighbours' tet ids (-1: boundary); it returns the faces' classes
+ *   (FaceClasses of the six edge sides);
  * - `Vertices(t)`, `Back(t, f)` (the neighbour's face back to t), `ScalarAt(t, ids, w, n)`,
  *   `CellScalar(t)`;
  * - `Locate(z, boxCheck, tet, s)`: the tet containing the ray's point at z (-1: none);
@@ -192,21 +192,61 @@ TV_WALK_INLINE void FaceSides(const double s[6], double fs[4][3])
   fs[3][2] = -s[0];
 }
 
+/// FaceSides' windings: face f's k-th side is s[FaceEdge[f][k]], negated where
+/// FaceEdgeNegated[f][k].
+constexpr int FaceEdge[4][3] = { { 3, 5, 4 }, { 2, 5, 1 }, { 0, 4, 2 }, { 1, 3, 0 } };
+constexpr bool FaceEdgeNegated[4][3] = { { false, false, true }, { false, true, true },
+  { false, false, true }, { false, true, true } };
+
 /**
- * The faces (bit f) whose three sides are all > 0, left through their interior, from the
- * signs of the six edge sides (bit e of pos: s[e] > 0; of neg: s[e] < 0; FaceSides' order).
+ * The classes of the four faces from the signs of the six edge sides (bit e of pos: s[e] > 0;
+ * of neg: s[e] < 0; FaceSides' order): bit f (0 to 3) when face f's three sides in its winding
+ * are all > 0 (left through its interior), bit 4 + f when Classify finds it Leaving (all >= 0,
+ * one > 0).
  */
-TV_WALK_INLINE unsigned LeavingFaces(unsigned pos, unsigned neg)
+constexpr unsigned FaceClassesOf(unsigned pos, unsigned neg)
 {
-  const unsigned f0 = (pos >> 3) & (pos >> 5) & (neg >> 4);
-  const unsigned f1 = (pos >> 2) & (neg >> 5) & (neg >> 1);
-  const unsigned f2 = pos & (pos >> 4) & (neg >> 2);
-  const unsigned f3 = (pos >> 1) & (neg >> 3) & neg;
-  return (f0 & 1u) | ((f1 & 1u) << 1) | ((f2 & 1u) << 2) | ((f3 & 1u) << 3);
+  unsigned code = 0;
+  for (int f = 0; f < 4; ++f)
+  {
+    bool allPositive = true, noneNegative = true, onePositive = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const unsigned e = static_cast<unsigned>(FaceEdge[f][k]);
+      const bool positive = ((FaceEdgeNegated[f][k] ? neg : pos) >> e) & 1u;
+      const bool negative = ((FaceEdgeNegated[f][k] ? pos : neg) >> e) & 1u;
+      allPositive = allPositive && positive;
+      noneNegative = noneNegative && !negative;
+      onePositive = onePositive || positive;
+    }
+    code |= (allPositive ? 1u : 0u) << f;
+    code |= (noneNegative && onePositive ? 1u : 0u) << (4 + f);
+  }
+  return code;
+}
+
+/// FaceClassesOf for every (pos, neg), indexed by pos | neg << 6 (4 KiB: one load per step).
+struct FaceClassTable
+{
+  unsigned char Code[4096] = {};
+  constexpr FaceClassTable()
+  {
+    for (unsigned i = 0; i < 4096; ++i)
+    {
+      this->Code[i] = static_cast<unsigned char>(FaceClassesOf(i & 63u, i >> 6));
+    }
+  }
+};
+inline constexpr FaceClassTable FaceClassCodes{};
+
+/// FaceClassesOf(pos, neg) from the table.
+TV_WALK_INLINE unsigned FaceClasses(unsigned pos, unsigned neg)
+{
+  return FaceClassCodes.Code[pos | (neg << 6)];
 }
 
 /// The same from the six edge sides.
-TV_WALK_INLINE unsigned LeavingFaces(const double s[6])
+TV_WALK_INLINE unsigned FaceClasses(const double s[6])
 {
   unsigned pos = 0, neg = 0;
   for (int e = 0; e < 6; ++e)
@@ -214,36 +254,32 @@ TV_WALK_INLINE unsigned LeavingFaces(const double s[6])
     pos |= static_cast<unsigned>(s[e] > 0.0) << e;
     neg |= static_cast<unsigned>(s[e] < 0.0) << e;
   }
-  return LeavingFaces(pos, neg);
+  return FaceClasses(pos, neg);
 }
 
 /**
  * The face through which the ray leaves a tet entered through `entry` (-1: none), with the
  * crossing's barycentric weights w (of the face's vertices in FaceVertex order); -1 when
- * every way out leads back into the chain. fs: the faces' sides (FaceSides); leaving: the
- * faces whose three sides are > 0 (LeavingFaces); nb: the neighbours' tet ids (-1: boundary).
+ * every way out leads back into the chain. fs: the faces' sides (FaceSides); classes: their
+ * classes (FaceClasses); nb: the neighbours' tet ids (-1: boundary).
  */
-TV_WALK_INLINE int ExitFace(const double fs[4][3], unsigned leaving, int entry, const int32_t nb[4],
+TV_WALK_INLINE int ExitFace(const double fs[4][3], unsigned classes, int entry, const int32_t nb[4],
   const Chain& chain, double w[3])
 {
   // The ray leaves through the other layer of faces than the one it entered by: for a
   // positively oriented tet the entry is Entering and the exit Leaving; a flat or inverted
-  // tet has its windings reversed, so the entry face's own class decides.
+  // tet has its windings reversed, so the entry face's own class (Classify's) decides.
   tv::Crossing out = tv::Crossing::Leaving;
-  if (entry >= 0)
+  if (entry >= 0 && ((classes >> (4 + entry)) & 1u))
   {
-    const double* e = fs[entry];
-    if (tv::Classify(e[0], e[1], e[2]) == tv::Crossing::Leaving)
-    {
-      out = tv::Crossing::Entering;
-    }
+    out = tv::Crossing::Entering;
   }
   // Fast path: one face whose interior the ray leaves through, into a tet not in the chain
   // (the unique best key of the rules below).
   if (out == tv::Crossing::Leaving)
   {
     // The faces left through their interior, as a bit mask (no data-dependent branches).
-    unsigned mask = leaving;
+    unsigned mask = classes & 15u;
     if (entry >= 0)
     {
       mask &= ~(1u << entry);
@@ -387,8 +423,8 @@ TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::
 {
   using Real = typename G::Real;
   double fs[4][3], zv[4], w[3];
-  const unsigned leaving = g.LoadTet(st.Tet, fs, zv, nb);
-  const int f = ExitFace(fs, leaving, st.Entry, nb, chain, w);
+  const unsigned classes = g.LoadTet(st.Tet, fs, zv, nb);
+  const int f = ExitFace(fs, classes, st.Entry, nb, chain, w);
   if (f < 0)
   {
     return -1;

@@ -498,13 +498,14 @@ TEST(CPURayCaster, SkippingRaysNeverReenterAWalkedTet)
   std::cout << checked << " rays, " << skippedSome << " skipping some tets\n";
 }
 
-// The exit test's mask (tv::walk::LeavingFaces, from the six edge sides' signs) is the set of
-// faces whose three sides in their winding (FaceSides) are all > 0, for every sign pattern of
-// the six sides, zeros of both signs included.
-TEST(CPURayCaster, LeavingFacesAreTheFacesWithThreePositiveSides)
+// The exit test's face classes (tv::walk::FaceClasses, a table of the six edge sides' signs):
+// bit f when face f's three sides in its winding (FaceSides) are all > 0, bit 4 + f when
+// Classify finds it Leaving, for every sign pattern of the six sides, zeros of both signs
+// included.
+TEST(CPURayCaster, FaceClassesAreTheFacesSidesSigns)
 {
   const double values[4] = { -1.0, -0.0, 0.0, 1.0 };
-  int patterns = 0;
+  int patterns = 0, weak = 0;
   for (int code = 0; code < 4096; ++code)
   {
     double s[6];
@@ -518,10 +519,15 @@ TEST(CPURayCaster, LeavingFacesAreTheFacesWithThreePositiveSides)
     for (int f = 0; f < 4; ++f)
     {
       expected |= (fs[f][0] > 0.0 && fs[f][1] > 0.0 && fs[f][2] > 0.0 ? 1u : 0u) << f;
+      const bool leaving = tv::Classify(fs[f][0], fs[f][1], fs[f][2]) == tv::Crossing::Leaving;
+      expected |= (leaving ? 1u : 0u) << (4 + f);
     }
-    ASSERT_EQ(tv::walk::LeavingFaces(s), expected) << "sign pattern " << code;
-    patterns += expected != 0 ? 1 : 0;
+    ASSERT_EQ(tv::walk::FaceClasses(s), expected) << "sign pattern " << code;
+    patterns += (expected & 15u) != 0 ? 1 : 0;
+    weak += (expected >> 4) != (expected & 15u) ? 1 : 0;
   }
+  EXPECT_GT(patterns, 0); // some patterns do leave through a face's interior
+  EXPECT_GT(weak, 0);     // and some through its edge only (a side exactly zero)
   EXPECT_GT(patterns, 0); // some patterns do leave through a face
   // FaceSides: each face's sides are those of its edges in FaceVertex's winding.
   const double s[6] = { 1, 2, 3, 4, 5, 6 }; // 01, 02, 03, 12, 13, 23
@@ -539,14 +545,17 @@ TEST(CPURayCaster, LeavingFacesAreTheFacesWithThreePositiveSides)
     for (int k = 0; k < 3; ++k)
     {
       EXPECT_EQ(fs[f][k], edge(v[k], v[(k + 1) % 3])) << "face " << f << " edge " << k;
+      // The table's windings (FaceEdge) are FaceSides'.
+      const double sign = tv::walk::FaceEdgeNegated[f][k] ? -1.0 : 1.0;
+      EXPECT_EQ(fs[f][k], sign * s[tv::walk::FaceEdge[f][k]]) << "face " << f << " edge " << k;
     }
   }
 }
 
 // The walker's tet load (vector arithmetic where SSE2 is there) gives bit for bit the frame
-// positions, the edge sides and the exit mask of the scalar definitions: (a e_0 + b e_1) + c e_2
+// positions, the edge sides and the face classes of the scalar definitions: (a e_0 + b e_1) + c e_2
 // in float per coordinate, x_i y_j - y_i x_j in double per edge. Random tets and rays, and rays
-// through a vertex (sides exactly zero).
+// through a vertex (sides exactly zero); the neighbours' ids as the records' entries define them.
 TEST(CPURayCaster, TetLoadIsTheScalarDefinition)
 {
   std::mt19937 rng(7);
@@ -612,14 +621,26 @@ TEST(CPURayCaster, TetLoadIsTheScalarDefinition)
         s[e++] = static_cast<double>(X[i][0]) * X[j][1] - static_cast<double>(X[i][1]) * X[j][0];
       }
     }
+    // Neighbour entries: a boundary, a neighbour (tet * 4 + face back) or a skipped one.
+    int32_t entry[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const int32_t n = static_cast<int32_t>(rng() % 1000000);
+      const int kind = static_cast<int>(rng() % 3);
+      entry[k] = kind == 0 ? -1 : (kind == 1 ? n : tv::CPURayCaster::Impl::NSkipped(n));
+      impl.Tets[0].N[k] = entry[k];
+    }
+    walker.Skip = trial % 2 == 1;
     double expected[4][3], fs[4][3], z[4];
     int32_t nb[4];
     tv::walk::FaceSides(s, expected);
     const unsigned mask = walker.LoadTet(0, fs, z, nb);
-    ASSERT_EQ(mask, tv::walk::LeavingFaces(s)) << "trial " << trial;
+    ASSERT_EQ(mask, tv::walk::FaceClasses(s)) << "trial " << trial;
     for (int f = 0; f < 4; ++f)
     {
-      ASSERT_EQ(nb[f], -1);
+      // A skipped neighbour is a boundary for a skipping ray, a neighbour for the others.
+      const int32_t n = walker.Skip ? entry[f] : tv::CPURayCaster::Impl::NAny(entry[f]);
+      ASSERT_EQ(nb[f], n >= 0 ? n >> 2 : -1) << "trial " << trial << " entry " << entry[f];
       ASSERT_EQ(z[f], static_cast<double>(X[f][2])) << "trial " << trial << " vertex " << f;
       for (int k = 0; k < 3; ++k)
       {
