@@ -40,8 +40,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 #if defined(__GNUC__)
 #define TV_CPU_INLINE inline __attribute__((always_inline)) // the per-segment hot path
@@ -115,11 +120,14 @@ struct TransferFunction
   std::vector<float> S, RGB, Tau;
   /// Per interval i = -1 .. n - 1 (at i + 1; -1 and n - 1 the clamped or zero ends): the values
   /// (r, g, b, tau) at its start S0 and their slope, and the node values End where s == SEnd
-  /// (its end node; NaN, never equal, on a zero-width interval and below the nodes).
+  /// (its end node; NaN, never equal, on a zero-width interval and below the nodes). Its open
+  /// range (OpenLo, OpenHi): S[i] to S[i + 1], infinite beyond the nodes, empty when the nodes
+  /// coincide.
   struct Interval
   {
     Float4 Start, Slope, End;
     float S0, SEnd;
+    float OpenLo, OpenHi;
   };
   std::vector<Interval> Intervals;
   bool ClampLow = true, ClampHigh = true;
@@ -161,7 +169,14 @@ struct TransferFunction
   {
     const int n = static_cast<int>(this->S.size());
     const float never = std::numeric_limits<float>::quiet_NaN();
+    const float inf = std::numeric_limits<float>::infinity();
     this->Intervals.assign(static_cast<size_t>(n) + 1, Interval());
+    for (int i = -1; i < n; ++i)
+    {
+      Interval& r = this->Intervals[i + 1];
+      r.OpenLo = i < 0 ? -inf : this->S[i];
+      r.OpenHi = i + 1 < n ? this->S[i + 1] : inf;
+    }
     auto node = [this](int k, bool keep)
     {
       return Float4{ this->RGB[3 * k], this->RGB[3 * k + 1], this->RGB[3 * k + 2],
@@ -341,6 +356,115 @@ TV_CPU_INLINE Float4 IntegratePiece(
   return out;
 }
 
+/// Four floats from memory.
+inline Float4 Load4(const float* p)
+{
+  Float4 v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+
+/// std::max(x, 0.0f) lane by lane (x itself unless x < 0).
+inline Float4 Max0(Float4 x)
+{
+#if defined(__GNUC__)
+  typedef int Int4 __attribute__((vector_size(16)));
+  return reinterpret_cast<Float4>(reinterpret_cast<Int4>(x) & ~(x < Splat(0.0f)));
+#else
+  for (int k = 0; k < 4; ++k)
+  {
+    x[k] = std::max(x[k], 0.0f);
+  }
+  return x;
+#endif
+}
+
+/// Whether a lane of a or of b is > c (max(a, b) > c for numbers).
+inline bool AnyAbove(Float4 a, Float4 b, float c)
+{
+#if defined(__SSE__)
+  return _mm_movemask_ps(
+           _mm_or_ps(_mm_cmpgt_ps(a, _mm_set1_ps(c)), _mm_cmpgt_ps(b, _mm_set1_ps(c)))) != 0;
+#else
+  bool any = false;
+  for (int k = 0; k < 4; ++k)
+  {
+    any = any || a[k] > c || b[k] > c;
+  }
+  return any;
+#endif
+}
+
+/// OneMinusPsi of four pieces at once (lane k: Df[k], Db[k]), bit for bit for numbers: where
+/// every lane is in OneMinusPsi's vector case its operations transposed (one vector per
+/// quadrature node, the same float operations per lane in the same order), else OneMinusPsi
+/// lane by lane for the lanes beyond it.
+TV_CPU_INLINE Float4 OneMinusPsi4(Float4 Df, Float4 Db)
+{
+  static const float u[4] = { 0.0694318442029737f, 0.3300094782075719f, 0.6699905217924281f,
+    0.9305681557970263f };
+  static const float wt[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
+    0.1739274225687269f };
+  const Float4 hq = 0.5f * (Db - Df);
+  Float4 p[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    p[k] = wt[k] * OneMinusExpSmall(Df * u[k] + hq * (u[k] * u[k]));
+  }
+  Float4 r = (p[0] + p[3]) + (p[1] + p[2]);
+  if (AnyAbove(Df, Db, SmallDepth))
+  {
+    for (int l = 0; l < 4; ++l)
+    {
+      if (std::max(Df[l], Db[l]) > SmallDepth)
+      {
+        r[l] = OneMinusPsi(Df[l], Db[l]);
+      }
+    }
+  }
+  return r;
+}
+
+/// IntegratePiece of four pieces at once, bit for bit for numbers: out[k] for front[k],
+/// back[k] and length[k]; tauFront and tauBack hold the four fronts' and backs' attenuations
+/// (lane 3 of front and back).
+TV_CPU_INLINE void IntegratePieces4(const TransferFunction& tf, bool table, const Float4 front[4],
+  const Float4 back[4], Float4 tauFront, Float4 tauBack, Float4 length, Float4 out[4])
+{
+  const Float4 Df = Max0(tauFront) * length;
+  const Float4 Db = Max0(tauBack) * length;
+  const Float4 x = 0.5f * (Df + Db);
+  Float4 alpha = OneMinusExpSmall(x);
+  if (AnyAbove(x, x, SmallDepth))
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      if (!(x[k] <= SmallDepth))
+      {
+        alpha[k] = OneMinusExp(x[k]);
+      }
+    }
+  }
+  Float4 a;
+  if (table)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      a[k] = 1.0f - tf.TablePsi(Df[k], Db[k]);
+    }
+  }
+  else
+  {
+    a = OneMinusPsi4(Df, Db);
+  }
+  const Float4 b = alpha - a;
+  for (int k = 0; k < 4; ++k)
+  {
+    out[k] = front[k] * a[k] + back[k] * b[k];
+    out[k][3] = alpha[k];
+  }
+}
+
 /// piece composited behind acc (premultiplied, front to back), lane by lane: acc is stored
 /// and read back float by float.
 TV_CPU_INLINE void Composite(float acc[4], Float4 piece)
@@ -362,6 +486,94 @@ TV_CPU_INLINE void Composite(Float4& acc, Float4 piece)
 inline void Composite(float acc[4], const float piece[4])
 {
   Composite(acc, Float4{ piece[0], piece[1], piece[2], piece[3] });
+}
+
+/**
+ * The linear pieces of the segment sf -> sb of length L (sf != NaN, sb != NaN, L > 0): the
+ * segment split at every TF node it crosses, visit(front, back, pieceLength) called for each
+ * piece with attenuation at either end, in order along the ray (front and back: the TF's
+ * (r, g, b, tau) at the piece's ends). False when no piece had any. hint as
+ * IntegrateAndComposite's.
+ */
+template <class Visit>
+TV_CPU_INLINE bool ForEachPiece(
+  const TransferFunction& tf, float sf, float sb, float length, int& hint, Visit&& visit)
+{
+  const int n = static_cast<int>(tf.S.size());
+  const float ds = sb - sf;
+  if (hint >= -1 && hint < n)
+  {
+    // Both ends inside the open range of the last segment's interval (most segments): one
+    // piece, At's values off the end node, the general path's arithmetic.
+    const TransferFunction::Interval& r = tf.Intervals[hint + 1];
+    if (r.OpenLo < std::min(sf, sb) && std::max(sf, sb) < r.OpenHi)
+    {
+      const Float4 f = r.Start + (sf - r.S0) * r.Slope;
+      if (ds == 0.0f)
+      {
+        if (!(f[3] > 0.0f))
+        {
+          return false;
+        }
+        visit(f, f, length);
+        return true;
+      }
+      const float pieceLength = std::fabs(ds) * (length / std::fabs(ds));
+      const Float4 b = r.Start + (sb - r.S0) * r.Slope;
+      if (pieceLength > 0.0f && (f[3] > 0.0f || b[3] > 0.0f))
+      {
+        visit(f, b, pieceLength);
+        return true;
+      }
+      return false;
+    }
+  }
+  int i = tf.FindInterval(sf, hint);
+  if (ds == 0.0f)
+  {
+    const Float4 c = tf.At(i, sf);
+    hint = i;
+    if (!(c[3] > 0.0f))
+    {
+      return false;
+    }
+    visit(c, c, length);
+    return true;
+  }
+  const float perScalar = length / std::fabs(ds);
+  const int dir = ds > 0 ? 1 : -1;
+  if (dir < 0 && i >= 0 && tf.S[i] == sf)
+  {
+    --i;
+  }
+  bool any = false;
+  float s0 = sf;
+  for (int guard = 0; guard <= n + 1; ++guard)
+  {
+    // The piece's end: the interval's node in the walk's direction, or sb.
+    const int node = dir > 0 ? i + 1 : i;
+    const bool inside = node >= 0 && node < n;
+    const float edge =
+      !inside ? sb : (dir > 0 ? std::min(tf.S[node], sb) : std::max(tf.S[node], sb));
+    const float pieceLength = std::fabs(edge - s0) * perScalar;
+    if (pieceLength > 0.0f)
+    {
+      const Float4 f = tf.At(i, s0), b = tf.At(i, edge);
+      if (f[3] > 0.0f || b[3] > 0.0f)
+      {
+        visit(f, b, pieceLength);
+        any = true;
+      }
+    }
+    if (edge == sb)
+    {
+      break;
+    }
+    s0 = edge;
+    i += dir;
+  }
+  hint = i;
+  return any;
 }
 
 /**
@@ -394,54 +606,9 @@ TV_CPU_INLINE bool IntegrateAndComposite(
     return true;
   }
   const bool table = mode == integration::PartialPreIntegrated;
-  const int n = static_cast<int>(tf.S.size());
-  const float ds = sb - sf;
-  int i = tf.FindInterval(sf, hint);
-  if (ds == 0.0f)
-  {
-    const Float4 c = tf.At(i, sf);
-    hint = i;
-    if (!(c[3] > 0.0f))
-    {
-      return false;
-    }
-    Composite(acc, IntegratePiece(tf, table, c, c, length));
-    return true;
-  }
-  const float perScalar = length / std::fabs(ds);
-  const int dir = ds > 0 ? 1 : -1;
-  if (dir < 0 && i >= 0 && tf.S[i] == sf)
-  {
-    --i;
-  }
-  bool any = false;
-  float s0 = sf;
-  for (int guard = 0; guard <= n + 1; ++guard)
-  {
-    // The piece's end: the interval's node in the walk's direction, or sb.
-    const int node = dir > 0 ? i + 1 : i;
-    const bool inside = node >= 0 && node < n;
-    const float edge =
-      !inside ? sb : (dir > 0 ? std::min(tf.S[node], sb) : std::max(tf.S[node], sb));
-    const float pieceLength = std::fabs(edge - s0) * perScalar;
-    if (pieceLength > 0.0f)
-    {
-      const Float4 f = tf.At(i, s0), b = tf.At(i, edge);
-      if (f[3] > 0.0f || b[3] > 0.0f)
-      {
-        Composite(acc, IntegratePiece(tf, table, f, b, pieceLength));
-        any = true;
-      }
-    }
-    if (edge == sb)
-    {
-      break;
-    }
-    s0 = edge;
-    i += dir;
-  }
-  hint = i;
-  return any;
+  return ForEachPiece(tf, sf, sb, length, hint,
+    [&](Float4 f, Float4 b, float pieceLength)
+    { Composite(acc, IntegratePiece(tf, table, f, b, pieceLength)); });
 }
 
 /// The segment integrated alone (IntegrateAndComposite behind nothing) into out; false (out

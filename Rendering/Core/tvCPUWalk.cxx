@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tvCPUWalk.h"
+#include "tvCPUSegmentBatch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,43 +96,19 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
     // The plain volume (most frames): no test of the features per segment, the colour in
     // registers until the ray ends. (`integrate` made generic over the accumulator and
     // called here, even forced inline, was about 5% slower on torus and combustion.) The
-    // segments are integrated Batch at a time, after the walk has found them: a step's
-    // exit test and a segment's integration are each a long chain of dependent operations,
-    // and apart the processor overlaps the next segments' integrations, where interleaved it
-    // overlapped little of either (8% to 9% less time on torus and combustion). The image is
+    // segments are integrated SegmentBatch::Batch at a time, after the walk has found them
+    // (tvCPUSegmentBatch.h): a step's exit test and a segment's integration are each a long
+    // chain of dependent operations, and apart the processor overlaps the next segments'
+    // integrations, where interleaved it overlapped little of either (8% to 9% less time on
+    // torus and combustion); the batch's pieces are integrated four at a time. The image is
     // the same: the same segments are composited in the same order up to the one that makes
     // the ray opaque; the walk may only have gone up to Batch - 1 segments further.
     cpu::Float4 acc = cpu::Splat(0.0f);
-    struct Piece
-    {
-      float S0, S1, Length;
-    };
-    constexpr int Batch = 16;
-    Piece batch[Batch];
-    int n = 0;
-    // The pending segments composited and the batch emptied; true once the ray is opaque.
-    auto flush = [&]()
-    {
-      const int pending = n;
-      n = 0;
-      for (int k = 0; k < pending; ++k)
-      {
-        const Piece& p = batch[k];
-        if (cpu::IntegrateAndComposite(C.TF, mode, p.S0, p.S1, p.Length, acc, hint) &&
-          acc[3] >= stop)
-        {
-          return true;
-        }
-      }
-      return false;
-    };
+    cpu::SegmentBatch batch(C.TF, mode, stop, acc);
     const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
       [&](vtkIdType, double z0, double z1, float s0, float s1)
-      {
-        batch[n++] = { s0, s1, static_cast<float>(z1 - z0) };
-        return n == Batch && flush();
-      });
-    flush(); // the last segments (none left when an opaque batch ended the walk)
+      { return batch.Add(s0, s1, static_cast<float>(z1 - z0)); });
+    batch.Flush(); // the last segments (none left when an opaque batch ended the walk)
     for (int k = 0; k < 4; ++k)
     {
       rgba[k] = acc[k];
