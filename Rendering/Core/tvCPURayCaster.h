@@ -118,6 +118,9 @@ public:
     // (tvCPUScreenEntries.h; the same image), where the camera allows it; false: a BVH query
     // per entry always.
     bool ScreenEntries = true;
+    // Trace the plain volume's rays two at a time, their walks advanced in turn (the same
+    // image; tvCPUWalk.h's TracePair); false: one at a time.
+    bool RayPairs = true;
   };
 
   struct Segment

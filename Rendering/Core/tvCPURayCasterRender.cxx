@@ -95,18 +95,22 @@ bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unprojec
   return false;
 }
 
-// Pixel (i, j)'s ray through the frame; false when its walk broke.
-bool TracePixel(
-  cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unprojector& unproject, int i, int j)
+// Pixel (i, j)'s ray through the frame: origin p0, direction d, t over [0, tmax] (the
+// window's depth ends it).
+void PixelRay(const CPURayCaster::Frame& fr, const Unprojector& unproject, int i, int j,
+  double p0[3], double d[3], double& tmax)
 {
   const int w = fr.Width, h = fr.Height;
   const size_t pix = static_cast<size_t>(j) * w + i;
   const double x = PixelNdc(i, w), y = PixelNdc(j, h);
-  double p0[3], p1[3];
+  double p1[3];
   unproject(x, y, -1.0, p0);
   unproject(x, y, 1.0, p1);
-  const double d[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-  double tmax = 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = p1[k] - p0[k];
+  }
+  tmax = 1.0;
   if (fr.WindowDepth && fr.WindowDepth[pix] < 1.0f)
   {
     double q[3];
@@ -114,6 +118,15 @@ bool TracePixel(
     const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     tmax = ((q[0] - p0[0]) * d[0] + (q[1] - p0[1]) * d[1] + (q[2] - p0[2]) * d[2]) / dd;
   }
+}
+
+// Pixel (i, j)'s ray through the frame; false when its walk broke.
+bool TracePixel(
+  cpu::RayWalker& walker, const CPURayCaster::Frame& fr, const Unprojector& unproject, int i, int j)
+{
+  const size_t pix = static_cast<size_t>(j) * fr.Width + i;
+  double p0[3], d[3], tmax;
+  PixelRay(fr, unproject, i, j, p0, d, tmax);
   const bool ok = fr.EmptySpaceSkipping
     ? walker.TraceSkipping(p0, d, 0.0, tmax, fr.Mode, fr.Termination, fr.RGBA + 4 * pix)
     : walker.Trace(p0, d, 0.0, tmax, fr.Mode, fr.Termination, nullptr, fr.RGBA + 4 * pix);
@@ -122,6 +135,36 @@ bool TracePixel(
     fr.SurfaceT[pix] = static_cast<float>(walker.OpaqueHit);
   }
   return ok;
+}
+
+// Pixels (i[k], j[k]) traced by walkers w[k] as TracePixel traces each, their walks in turn
+// (cpu::TracePair); the number of broken walks.
+int TracePixelPair(cpu::RayWalker* w[2], const CPURayCaster::Frame& fr,
+  const Unprojector& unproject, const int i[2], const int j[2])
+{
+  double p0[2][3], d[2][3], tmax[2];
+  float* rgba[2];
+  size_t pix[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    pix[k] = static_cast<size_t>(j[k]) * fr.Width + i[k];
+    PixelRay(fr, unproject, i[k], j[k], p0[k], d[k], tmax[k]);
+    rgba[k] = fr.RGBA + 4 * pix[k];
+    w[k]->Skip = fr.EmptySpaceSkipping && w[k]->C.RaysSkip(); // as TraceSkipping
+  }
+  const double* origin[2] = { p0[0], p0[1] };
+  const double* dir[2] = { d[0], d[1] };
+  bool ok[2];
+  cpu::TracePair(w, origin, dir, tmax, fr.Mode, fr.Termination, rgba, ok);
+  for (int k = 0; k < 2; ++k)
+  {
+    w[k]->Skip = false;
+    if (fr.SurfaceT)
+    {
+      fr.SurfaceT[pix[k]] = static_cast<float>(w[k]->OpaqueHit);
+    }
+  }
+  return (ok[0] ? 0 : 1) + (ok[1] ? 0 : 1);
 }
 
 // Run work on `threads` threads (<= 0: all cores) of vtkSMPTools' threaded backend.
@@ -182,9 +225,12 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
   // mode: its ray is not set up at all.
   const bool emptyIsClear = screen && !I.HaveTetTree.load() && !I.Blending();
   std::atomic<vtkIdType> broken{ 0 };
+  // The plain volume's rays are traced two at a time, their walks in turn (cpu::TracePair).
+  const bool pairs = fr.RayPairs && !I.Blending() && !I.Iso.Active() && !I.Shading();
   auto tiles = [&](vtkIdType t0, vtkIdType t1)
   {
-    cpu::RayWalker walker(I);
+    cpu::RayWalker first(I), second(I);
+    cpu::RayWalker* walkers[2] = { &first, &second };
     std::vector<cpu::ScreenEntries::Candidate> cand;
     std::vector<int32_t> start;
     std::vector<std::pair<int32_t, cpu::ScreenEntries::Candidate>> scratch;
@@ -197,10 +243,12 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
       {
         I.Screen.Gather(static_cast<int>(t), i0, j0, i1, j1, tets, stride, cand, start, scratch);
       }
+      int pi[2], pj[2], pending = 0; // the pixels waiting for a pair
       for (int j = j0; j < j1; ++j)
       {
         for (int i = i0; i < i1; ++i)
         {
+          cpu::RayWalker& walker = *walkers[pending];
           if (screen)
           {
             const int k = (j - j0) * (i1 - i0) + (i - i0);
@@ -217,8 +265,23 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
               continue;
             }
           }
-          localBroken += TracePixel(walker, fr, unproject, i, j) ? 0 : 1;
+          if (!pairs)
+          {
+            localBroken += TracePixel(walker, fr, unproject, i, j) ? 0 : 1;
+            continue;
+          }
+          pi[pending] = i;
+          pj[pending] = j;
+          if (++pending == 2)
+          {
+            localBroken += TracePixelPair(walkers, fr, unproject, pi, pj);
+            pending = 0;
+          }
         }
+      }
+      if (pending == 1)
+      {
+        localBroken += TracePixel(first, fr, unproject, pi[0], pj[0]) ? 0 : 1; // the tile's last
       }
     }
     broken += localBroken;

@@ -63,23 +63,122 @@ bool RayWalker::SetRay(
   return true;
 }
 
-bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, double tmax,
-  int mode, double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
+bool RayWalker::Begin(const double origin[3], const double dir[3], double tmin, double tmax,
+  float rgba[4], double& zmin, double& zmax, double& zkeep)
 {
   rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0f;
   this->OpaqueHit = -1.0;
   double tkeep = tmin; // clipping planes: segments before tkeep are cut (tvClipPlanes.h)
   if (C.Clip.Active() && !tv::clip::WalkRange(C.Clip, origin, dir, C.Overlaps, tmin, tmax, tkeep))
   {
-    return true; // nothing of the ray is kept
+    return false; // nothing of the ray is kept
   }
-  double zmin, zmax;
   if (!this->SetRay(origin, dir, tmin, tmax, zmin, zmax))
+  {
+    return false;
+  }
+  zkeep = (tkeep - this->Tc) * this->Len;
+  return true;
+}
+
+namespace
+{
+// The plain volume's walk of one ray (RayWalker::Trace's path for most frames): its segments
+// batched (SegmentBatch), its walk a tv::walk::Walker that a pair of rays advances in turn.
+struct PlainRay
+{
+  Float4 Acc;
+  SegmentBatch Batch;
+  tv::walk::Walker<RayWalker> Walk;
+
+  PlainRay(RayWalker& w, int mode, float stop, double zmax)
+    : Acc(Splat(0.0f))
+    , Batch(w.C.TF, mode, stop, Acc)
+    , Walk(w, w.Chain, zmax)
+  {
+  }
+
+  auto Visit()
+  {
+    return [this](vtkIdType, double z0, double z1, float s0, float s1)
+    { return this->Batch.Add(s0, s1, static_cast<float>(z1 - z0)); };
+  }
+
+  /// The last segments composited (none left when an opaque batch ended the walk) into rgba;
+  /// the walk's result.
+  bool Finish(float rgba[4])
+  {
+    this->Batch.Flush();
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = this->Acc[k];
+    }
+    return this->Walk.Result;
+  }
+};
+
+float Stop(double termination)
+{
+  return static_cast<float>(std::min(termination, 2.0));
+}
+} // namespace
+
+bool RayWalker::Plain(bool segments, double zmin, double zkeep) const
+{
+  return !segments && !C.Blending() && !C.Iso.Active() && !C.Shading() && !(zmin < zkeep);
+}
+
+void TracePair(RayWalker* w[2], const double* origin[2], const double* dir[2], const double tmax[2],
+  int mode, double termination, float* rgba[2], bool ok[2])
+{
+  double zmin[2], zmax[2], zkeep[2];
+  bool live[2], plain = true;
+  for (int k = 0; k < 2; ++k)
+  {
+    live[k] = w[k]->Begin(origin[k], dir[k], 0.0, tmax[k], rgba[k], zmin[k], zmax[k], zkeep[k]);
+    plain = plain && (!live[k] || w[k]->Plain(false, zmin[k], zkeep[k]));
+  }
+  if (!plain)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      ok[k] = w[k]->Trace(origin[k], dir[k], 0.0, tmax[k], mode, termination, nullptr, rgba[k]);
+    }
+    return;
+  }
+  const float stop = Stop(termination);
+  PlainRay a(*w[0], mode, stop, zmax[0]), b(*w[1], mode, stop, zmax[1]);
+  auto va = a.Visit();
+  auto vb = b.Visit();
+  bool ga = live[0] && a.Walk.Start(zmin[0]);
+  bool gb = live[1] && b.Walk.Start(zmin[1]);
+  // The two walks in turn while both go on: one step of each per turn.
+  while (ga && gb)
+  {
+    ga = a.Walk.Advance(va);
+    gb = b.Walk.Advance(vb);
+  }
+  while (ga)
+  {
+    ga = a.Walk.Advance(va);
+  }
+  while (gb)
+  {
+    gb = b.Walk.Advance(vb);
+  }
+  ok[0] = live[0] ? a.Finish(rgba[0]) : true;
+  ok[1] = live[1] ? b.Finish(rgba[1]) : true;
+}
+
+bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, double tmax,
+  int mode, double termination, std::vector<CPURayCaster::Segment>* segs, float rgba[4])
+{
+  double zmin, zmax, zkeep;
+  if (!this->Begin(origin, dir, tmin, tmax, rgba, zmin, zmax, zkeep))
   {
     return true;
   }
-  const double zkeep = (tkeep - this->Tc) * this->Len;
-  const float stop = static_cast<float>(std::min(termination, 2.0));
+  const float stop = Stop(termination);
   const bool blending = C.Blending();
   const bool iso = !blending && C.Iso.Active(); // isosurfaces: composite only
   this->Acc = tv::blend::Accumulator();
@@ -91,7 +190,7 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
              C.TF, mode, s0, s1, static_cast<float>(z1 - z0), rgba, hint) &&
       rgba[3] >= stop;
   };
-  if (!segs && !blending && !iso && !C.Shading() && !(zmin < zkeep))
+  if (this->Plain(segs != nullptr, zmin, zkeep))
   {
     // The plain volume (most frames): no test of the features per segment, the colour in
     // registers until the ray ends. (`integrate` made generic over the accumulator and
@@ -103,17 +202,15 @@ bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, 
     // torus and combustion); the batch's pieces are integrated four at a time. The image is
     // the same: the same segments are composited in the same order up to the one that makes
     // the ray opaque; the walk may only have gone up to Batch - 1 segments further.
-    cpu::Float4 acc = cpu::Splat(0.0f);
-    cpu::SegmentBatch batch(C.TF, mode, stop, acc);
-    const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
-      [&](vtkIdType, double z0, double z1, float s0, float s1)
-      { return batch.Add(s0, s1, static_cast<float>(z1 - z0)); });
-    batch.Flush(); // the last segments (none left when an opaque batch ended the walk)
-    for (int k = 0; k < 4; ++k)
+    PlainRay ray(*this, mode, stop, zmax);
+    if (ray.Walk.Start(zmin))
     {
-      rgba[k] = acc[k];
+      auto visit = ray.Visit();
+      while (ray.Walk.Advance(visit))
+      {
+      }
     }
-    return ok;
+    return ray.Finish(rgba);
   }
   const bool ok = tv::walk::Walk(*this, this->Chain, zmin, zmax,
     [&](vtkIdType cur, double z0, double z1, float s0, float s1)

@@ -443,6 +443,18 @@ struct RayWalker
     double& zmax);
 
   /**
+   * Trace's setup of the ray origin + t dir over [tmin, tmax]: rgba cleared, the frame set,
+   * [zmin, zmax] the walk's range and zkeep where the clipping planes let segments begin.
+   * False when nothing of the ray is walked.
+   */
+  bool Begin(const double origin[3], const double dir[3], double tmin, double tmax, float rgba[4],
+    double& zmin, double& zmax, double& zkeep);
+
+  /// Whether Trace takes the plain volume's path (no segments recorded, composite, no
+  /// isosurface, no shading, no clipping plane cutting the ray's start).
+  bool Plain(bool segments, double zmin, double zkeep) const;
+
+  /**
    * Trace origin + t dir over [tmin, tmax]. rgba: premultiplied, front to back; stops once
    * alpha >= termination (> 1: never). segs: the segments (tests).
    */
@@ -473,6 +485,16 @@ struct RayWalker
     return ok;
   }
 };
+
+/**
+ * Two rays traced as RayWalker::Trace traces each (tmin 0, no segments): w[k] traces
+ * origin[k] + t dir[k] over [0, tmax[k]] into rgba[k], ok[k] its return. Where both take the
+ * plain volume's path their walks advance in turn, a step of each (their steps are
+ * independent chains of dependent loads, which the processor overlaps); the images are the
+ * same.
+ */
+void TracePair(RayWalker* w[2], const double* origin[2], const double* dir[2], const double tmax[2],
+  int mode, double termination, float* rgba[2], bool ok[2]);
 } // namespace cpu
 } // namespace tv
 

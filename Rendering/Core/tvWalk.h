@@ -448,99 +448,158 @@ TV_WALK_INLINE int Step(const G& g, const Chain& chain, const State<typename G::
 }
 
 /**
- * Walk the ray over [zmin, zmax]: visit(tet, z0, z1, s0, s1) for every segment of positive
- * length in order (true: stop). Returns false when the walk broke (lost, step bound).
+ * One ray's walk over [zmin, zmax] as a state machine: Start, then Advance until it returns
+ * false; Result is then Walk's return. A caller may advance several rays' walks in turn (their
+ * steps are independent chains of dependent loads, which the processor overlaps).
  */
-template <class G, class Visit>
-bool Walk(const G& g, Chain& chain, double zmin, double zmax, Visit&& visit)
+template <class G>
+struct Walker
 {
   using Real = typename G::Real;
-  bool ok = true;
-  chain.N = 0;
-  chain.ClearRecent();
+  const G& g;
+  Chain& chain;
+  double zmax;
   State<Real> st;
-  st.Z = zmin;
-  // Start: inside the mesh at the near point, or the first boundary face entered.
-  if ((st.Tet = g.Locate(zmin, true, st.S)) < 0 &&
-    !NextEntry(g, chain, zmin, zmax, st.Tet, st.Entry, st.Z, st.S, g.Overlaps))
+  double layerZ = 0.0;     // the current layer's entry (overlaps: the next layer is the next
+  vtkIdType layerTet = -1; // entry after it)
+  int recoveries = 0;
+  vtkIdType step = 0;
+  bool ok = true;
+  bool Result = true; // Walk's return once Advance returned false
+
+  Walker(const G& geometry, Chain& c, double zhi)
+    : g(geometry)
+    , chain(c)
+    , zmax(zhi)
   {
+  }
+
+  /// Start inside the mesh at the near point, or at the first boundary face entered; false
+  /// (Result true) when the ray meets nothing.
+  bool Start(double zmin)
+  {
+    this->chain.N = 0;
+    this->chain.ClearRecent();
+    this->st.Z = zmin;
+    if ((this->st.Tet = g.Locate(zmin, true, this->st.S)) < 0 &&
+      !NextEntry(g, this->chain, zmin, this->zmax, this->st.Tet, this->st.Entry, this->st.Z,
+        this->st.S, g.Overlaps))
+    {
+      this->Result = true;
+      return false;
+    }
+    this->layerZ = this->st.Z;
+    this->layerTet = this->st.Tet;
     return true;
   }
-  // The current layer's entry (overlaps: the next layer is the next entry after it).
-  double layerZ = st.Z;
-  vtkIdType layerTet = st.Tet;
-  int recoveries = 0;
-  for (vtkIdType step = 0; step < g.MaxSteps; ++step)
+
+  /// The walk's end: Result set, false returned.
+  bool End(bool result)
   {
+    this->Result = result;
+    return false;
+  }
+
+  /**
+   * One step: visit(tet, z0, z1, s0, s1) for its segment if of positive length (true: stop).
+   * False when the walk is over (Result: false when it broke, lost or at the step bound).
+   */
+  template <class Visit>
+  TV_WALK_INLINE bool Advance(Visit&& visit)
+  {
+    if (this->step >= g.MaxSteps)
+    {
+      return this->End(false); // the step bound
+    }
+    ++this->step;
+    State<Real>& s = this->st;
     double ze;
     Real se;
     bool last;
     int32_t nb[4];
-    const int f = Step(g, chain, st, zmax, ze, se, last, nb);
+    const int f = Step(g, this->chain, s, this->zmax, ze, se, last, nb);
     if (f < 0)
     {
       // Lost: recover just ahead.
-      ok = false;
-      if (++recoveries > 8)
+      this->ok = false;
+      if (++this->recoveries > 8)
       {
-        return false;
+        return this->End(false);
       }
-      chain.N = 0;
-      st.Entry = -1;
-      st.Z += g.RecoverStep;
-      if ((st.Tet = g.Locate(st.Z, false, st.S)) < 0 &&
-        !NextEntry(g, chain, st.Z, zmax, st.Tet, st.Entry, st.Z, st.S))
+      this->chain.N = 0;
+      s.Entry = -1;
+      s.Z += g.RecoverStep;
+      if ((s.Tet = g.Locate(s.Z, false, s.S)) < 0 &&
+        !NextEntry(g, this->chain, s.Z, this->zmax, s.Tet, s.Entry, s.Z, s.S))
       {
-        return false;
+        return this->End(false);
       }
-      continue;
+      return true;
     }
-    if (ze > st.Z)
+    if (ze > s.Z)
     {
-      if (visit(st.Tet, st.Z, ze, st.S, se))
+      if (visit(s.Tet, s.Z, ze, s.S, se))
       {
-        return ok;
+        return this->End(this->ok);
       }
-      chain.N = 0;
+      this->chain.N = 0;
     }
     if (last && !g.Overlaps)
     {
-      return ok;
+      return this->End(this->ok);
     }
-    chain.Push(st.Tet, ok);
+    this->chain.Push(s.Tet, this->ok);
     const int32_t next = last ? -1 : nb[f];
     if (next >= 0)
     {
-      st.Entry = g.Back(st.Tet, f);
-      st.Tet = next;
-      st.Z = ze;
-      st.S = g.PointScalars ? se : g.CellScalar(next);
-      continue;
+      s.Entry = g.Back(s.Tet, f);
+      s.Tet = next;
+      s.Z = ze;
+      s.S = g.PointScalars ? se : g.CellScalar(next);
+      return true;
     }
     // Left the mesh: the next boundary face entered, at the same point or further on;
     // with overlaps, the next entry after this layer's own (it may lie before the exit).
     double zn;
     if (g.Overlaps)
     {
-      if (!NextEntry(g, chain, layerZ, zmax, st.Tet, st.Entry, zn, st.S, true, layerTet))
+      if (!NextEntry(g, this->chain, this->layerZ, this->zmax, s.Tet, s.Entry, zn, s.S, true,
+            this->layerTet))
       {
-        return ok;
+        return this->End(this->ok);
       }
-      chain.N = 0;
-      layerZ = zn;
-      layerTet = st.Tet;
+      this->chain.N = 0;
+      this->layerZ = zn;
+      this->layerTet = s.Tet;
     }
-    else if (!NextEntry(g, chain, ze, zmax, st.Tet, st.Entry, zn, st.S))
+    else if (!NextEntry(g, this->chain, ze, this->zmax, s.Tet, s.Entry, zn, s.S))
     {
-      return ok;
+      return this->End(this->ok);
     }
     if (zn > ze + g.Eps)
     {
-      chain.N = 0;
+      this->chain.N = 0;
     }
-    st.Z = zn;
+    s.Z = zn;
+    return true;
   }
-  return false; // the step bound
+};
+
+/**
+ * Walk the ray over [zmin, zmax]: visit(tet, z0, z1, s0, s1) for every segment of positive
+ * length in order (true: stop). Returns false when the walk broke (lost, step bound).
+ */
+template <class G, class Visit>
+bool Walk(const G& g, Chain& chain, double zmin, double zmax, Visit&& visit)
+{
+  Walker<G> w(g, chain, zmax);
+  if (w.Start(zmin))
+  {
+    while (w.Advance(visit))
+    {
+    }
+  }
+  return w.Result;
 }
 } // namespace walk
 } // namespace tv

@@ -18,6 +18,7 @@
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyData.h"
 
+#include <cstring>
 #include <random>
 
 using namespace tvtest;
@@ -437,6 +438,81 @@ TEST(CPURayCaster, EmptySpaceSkippingKeepsTheImage)
   cam->SetViewAngle(40);
   cam->SetClippingRange(0.1, 20.0);
   check(blocks, prop, cam, "non-convex blocks");
+}
+
+// Rays traced two at a time, their walks in turn (Frame::RayPairs), give bit for bit the image
+// of rays traced one at a time: a non-convex mesh (torus: rays leave and re-enter), a camera
+// inside, opaque depths ending rays, early termination, both entry searches, with and without
+// empty-space skipping, in the three modes; odd image sizes leave a tile's last ray unpaired.
+TEST(CPURayCaster, RayPairsKeepTheImage)
+{
+  int compared = 0;
+  for (const char* name : { "torus", "bluntfin" })
+  {
+    SceneSetup st(name);
+    for (int pose : { 0, 1 })
+    {
+      st.Pose(pose);
+      for (int variant = 0; variant < 6; ++variant)
+      {
+        const int size = variant % 2 == 0 ? 67 : 50;
+        KernelOptions opt;
+        opt.Mode = variant < 2
+          ? tv::CPURayCaster::Exact
+          : (variant < 4 ? tv::CPURayCaster::PartialPreIntegrated : tv::CPURayCaster::Constant);
+        opt.Termination = variant % 3 == 0 ? 0.5 : 0.998;
+        opt.EmptySpaceSkipping = variant % 2 == 0;
+        opt.ScreenEntries = variant != 3;
+        std::vector<float> depth(static_cast<size_t>(size) * size, 1.0f);
+        for (size_t k = 0; k < depth.size(); k += 7)
+        {
+          depth[k] = 0.5f + 0.5f * static_cast<float>(k % 13) / 13.0f; // some rays end early
+        }
+        opt.Depth = variant >= 4 ? depth.data() : nullptr;
+        const std::string what = std::string(name) + " pose " + std::to_string(pose) + " variant " +
+          std::to_string(variant);
+        tv::CPURayCaster rc;
+        std::vector<float> paired, single;
+        ASSERT_TRUE(
+          RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, size, size, paired, opt))
+          << what;
+        opt.RayPairs = false;
+        ASSERT_TRUE(
+          RenderKernel(rc, st.Mesh, st.Scene.Property, st.Camera, size, size, single, opt))
+          << what;
+        ASSERT_EQ(paired.size(), single.size());
+        EXPECT_GT(Coverage(single), 0.02) << what << ": the view should show the volume";
+        EXPECT_EQ(std::memcmp(paired.data(), single.data(), paired.size() * sizeof(float)), 0)
+          << what << ": max_abs " << MaxAbs(paired, single);
+        ++compared;
+      }
+    }
+  }
+  // The camera inside bluntfin (rays start in a tet, located).
+  SceneSetup st("bluntfin");
+  double b[6];
+  st.Mesh->GetBounds(b);
+  vtkNew<vtkCamera> inside;
+  inside->SetPosition(0.5 * (b[0] + b[1]), b[2] + 0.3 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
+  inside->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
+  inside->SetViewUp(0, 0, 1);
+  inside->SetViewAngle(70);
+  inside->SetClippingRange(1e-3 * (b[3] - b[2]), 10.0 * (b[3] - b[2]));
+  for (const bool skipping : { true, false })
+  {
+    KernelOptions opt;
+    opt.EmptySpaceSkipping = skipping;
+    tv::CPURayCaster rc;
+    std::vector<float> paired, single;
+    ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, inside, 61, 61, paired, opt));
+    opt.RayPairs = false;
+    ASSERT_TRUE(RenderKernel(rc, st.Mesh, st.Scene.Property, inside, 61, 61, single, opt));
+    EXPECT_GT(Coverage(single), 0.02) << "inside: the view should show the volume";
+    EXPECT_EQ(std::memcmp(paired.data(), single.data(), paired.size() * sizeof(float)), 0)
+      << "inside, skipping " << skipping << ": max_abs " << MaxAbs(paired, single);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 26);
 }
 
 // A skipping ray leaves a thin tet into the skipped space just behind the face it entered the

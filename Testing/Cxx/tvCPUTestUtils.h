@@ -37,6 +37,7 @@ struct KernelOptions
   int BlendMode = 0; // tv::blend::Mode
   bool EmptySpaceSkipping = true;
   bool ScreenEntries = true;  // Frame::ScreenEntries
+  bool RayPairs = true;       // Frame::RayPairs
   int IsoMode = tv::iso::Off; // the property's isovalues (tv::iso::Modes)
   float* SurfaceT = nullptr;  // out: the first opaque isosurface per pixel (Frame::SurfaceT)
 };
@@ -115,6 +116,7 @@ inline bool RenderKernel(tv::CPURayCaster& rc, vtkTetraMesh* mesh, vtkVolumeProp
   f.Threads = opt.Threads;
   f.WindowDepth = opt.Depth;
   f.EmptySpaceSkipping = opt.EmptySpaceSkipping;
+  f.RayPairs = opt.RayPairs;
   f.ScreenEntries = opt.ScreenEntries;
   f.SurfaceT = opt.SurfaceT;
   EXPECT_EQ(rc.Render(f), 0) << "broken walks";
