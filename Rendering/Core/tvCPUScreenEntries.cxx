@@ -44,13 +44,40 @@ bool PixelBounds(const float q[3][3], int i0, int i1, int j0, int j1, int b[4])
   return b[0] <= b[1] && b[2] <= b[3];
 }
 
+// Twice the signed area of the projected triangle q (positive: counter-clockwise, pixel x to
+// the right and y up), and the bound on its rounding (the float pixel coordinates' errors
+// along the perimeter, with a wide margin).
+void ProjectedArea(const float q[3][3], double& area, double& tolerance)
+{
+  area = (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
+    (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
+  double perimeter = 0.0, extent = 0.0;
+  for (int e = 0; e < 3; ++e)
+  {
+    const float* a = q[e];
+    const float* b = q[(e + 1) % 3];
+    perimeter += std::hypot(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1]);
+    extent = std::max(extent, static_cast<double>(std::max(std::fabs(a[0]), std::fabs(a[1]))));
+  }
+  tolerance = perimeter * (1e-3 + 1e-6 * extent);
+}
+
 // The tiles [t0, t1] x [t2, t3] that face bf's grown bounds meet; false when it is off the
-// image.
+// image, or wound against the entered faces (side: EntrySide) by more than its rounding.
 bool FaceTileRange(const ScreenEntries& se, const int32_t* tets, int stride, int64_t bf, int width,
-  int height, int tile, int t[4])
+  int height, int tile, int side, int t[4])
 {
   float q[3][3];
   FaceXY(se, tets, stride, bf, q);
+  if (side != 0)
+  {
+    double area, tolerance;
+    ProjectedArea(q, area, tolerance);
+    if (side * area < -tolerance)
+    {
+      return false; // a face the rays can only leave by
+    }
+  }
   int b[4];
   if (!PixelBounds(q, 0, width - 1, 0, height - 1, b))
   {
@@ -117,6 +144,33 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
     this->XY[3 * i + 2] = static_cast<float>(depth);
   }
   this->DepthTolerance = 1e-4 * (dhi - dlo) + 1e-5 * std::max(std::fabs(dlo), std::fabs(dhi));
+  // The winding of the entered faces on the image, from the triangle given as entered.
+  this->EntrySide = 0;
+  if (this->Entered)
+  {
+    float q[3][3];
+    bool ok = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      double c[4];
+      for (int r = 0; r < 4; ++r)
+      {
+        c[r] = m[4 * r] * (this->Entered[k][0] + center[0]) +
+          m[4 * r + 1] * (this->Entered[k][1] + center[1]) +
+          m[4 * r + 2] * (this->Entered[k][2] + center[2]) + m[4 * r + 3];
+      }
+      ok = ok && c[3] > 0.0;
+      q[k][0] = static_cast<float>((c[0] / c[3] + 1.0) * 0.5 * width - 0.5);
+      q[k][1] = static_cast<float>((c[1] / c[3] + 1.0) * 0.5 * height - 0.5);
+      q[k][2] = 0.0f;
+    }
+    double area, tolerance;
+    ProjectedArea(q, area, tolerance);
+    if (ok && std::fabs(area) > 100.0 * tolerance)
+    {
+      this->EntrySide = area > 0.0 ? 1 : -1;
+    }
+  }
   // 2. Each face's tiles (its grown bounds), counted then filled.
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
@@ -124,7 +178,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   auto eachTile = [&](int64_t bf, auto&& visit)
   {
     int ft[4];
-    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, ft))
+    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, this->EntrySide, ft))
     {
       return;
     }

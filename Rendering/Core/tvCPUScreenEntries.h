@@ -10,7 +10,10 @@
  * frame instead, in the manner of a rasterizer:
  *
  * 1. Build (once per frame): every point projected to pixel coordinates (pixel i's centre at
- *    i); each face's bounds, grown by Margin pixels, binned into the image's tiles. A camera
+ *    i); each face's bounds, grown by Margin pixels, binned into the image's tiles, but for
+ *    the faces the rays can only leave by (back faces: their projection wound against the
+ *    entered faces' by more than its rounding; the rays enter through a face from the side
+ *    its winding faces, the same for every ray from one eye or along one direction). A camera
  *    with a point at or behind its eye plane (w <= 0), or bins beyond MaxEntries or
  *    MaxTileFaces (faces far larger than a tile), leave them inactive: the rays then query
  *    the BVH.
@@ -57,6 +60,12 @@ struct ScreenEntries
   };
 
   bool Active = false;
+  // Optional: a triangle the rays enter by (the walk's test finds it Entering), in the points'
+  // frame (relative to `center`). Its winding on the image (EntrySide: +1 counter-clockwise,
+  // -1 clockwise, 0 unknown) is that of every face the rays enter by; Build leaves out the
+  // faces wound the other way by more than their rounding, which the rays can only leave by.
+  const double (*Entered)[3] = nullptr;
+  int EntrySide = 0;
   double DepthRow[4] = { 0, 0, 0, 0 }; // depth = DepthRow . (x, y, z, 1), mesh coordinates
   double DepthTolerance = 0.0;
   int TilesX = 0, TilesY = 0;

@@ -2,7 +2,8 @@
 // The CPU ray caster's entry faces found by projecting them onto the image
 // (tvCPUScreenEntries.h), GL-free: every boundary face a pixel's ray crosses (a double
 // Plücker test over all faces, by brute force) is among the pixel's candidates, for
-// perspective and parallel cameras and a non-convex mesh; a camera whose eye plane cuts the
+// perspective and parallel cameras and a non-convex mesh, and with the back faces left out the
+// faces entered (a mirroring camera too); a camera whose eye plane cuts the
 // mesh leaves them inactive; and the images rendered with them are those rendered with a BVH
 // query per entry (non-convex, skipping, overlapping meshes, a camera inside).
 #include "tvCPUScreenEntries.h"
@@ -27,8 +28,10 @@ double Diagonal(vtkTetraMesh* mesh)
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
 }
 
-// Does the line o + t d cross the closed triangle (a, b, c)? Plücker sides in double.
-bool Crosses(
+// How the line o + t d crosses the closed triangle (a, b, c), Plücker sides in double: bit 1
+// when its three sides are <= 0 (entered, the walk's Entering; or touched), bit 2 when >= 0
+// (left; or touched); 0 when it misses.
+int Crossing(
   const double o[3], const double d[3], const double* a, const double* b, const double* c)
 {
   auto side = [&](const double* p, const double* q)
@@ -40,12 +43,50 @@ bool Crosses(
       (u[0] * v[1] - u[1] * v[0]) * d[2];
   };
   const double s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
-  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+  return (s0 <= 0 && s1 <= 0 && s2 <= 0 ? 1 : 0) | (s0 >= 0 && s1 >= 0 && s2 >= 0 ? 2 : 0);
+}
+
+// A triangle entered by the central pixel's ray (its three sides < 0), around that ray at the
+// mesh's centre, relative to the centre (ScreenEntries::Entered, as the render makes it).
+void EnteredTriangle(
+  vtkCamera* cam, int w, int h, const double center[3], double r, double tri[3][3])
+{
+  double o[3], d[3];
+  NearFarRay(cam, w, h, w / 2, h / 2, o, d);
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const double t =
+    ((center[0] - o[0]) * d[0] + (center[1] - o[1]) * d[1] + (center[2] - o[2]) * d[2]) / dd;
+  const double n = std::sqrt(dd), u[3] = { d[0] / n, d[1] / n, d[2] / n };
+  // e1 perpendicular to u, e2 = u x e1 (a right-handed frame e1, e2, u).
+  const double ax[3] = { std::fabs(u[0]) < 0.6 ? 1.0 : 0.0, std::fabs(u[0]) < 0.6 ? 0.0 : 1.0, 0 };
+  double e1[3] = { ax[1] * u[2] - ax[2] * u[1], ax[2] * u[0] - ax[0] * u[2],
+    ax[0] * u[1] - ax[1] * u[0] };
+  const double m = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  for (double& x : e1)
+  {
+    x /= m;
+  }
+  const double e2[3] = { u[1] * e1[2] - u[2] * e1[1], u[2] * e1[0] - u[0] * e1[2],
+    u[0] * e1[1] - u[1] * e1[0] };
+  const double xy[3][2] = { { r, 0 }, { -0.5 * r, -0.866 * r }, { -0.5 * r, 0.866 * r } };
+  double abs[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      abs[k][c] = o[c] + t * d[c] + xy[k][0] * e1[c] + xy[k][1] * e2[c];
+      tri[k][c] = abs[k][c] - center[c];
+    }
+  }
+  EXPECT_EQ(Crossing(o, d, abs[0], abs[1], abs[2]), 1) << "the probe should be entered";
 }
 
 // Build the entries of mesh's boundary faces for cam at w x h, and check every pixel: the
 // faces its ray crosses are among its candidates. Returns false when inactive.
-bool CheckSuperset(vtkTetraMesh* mesh, vtkCamera* cam, int w, int h, const std::string& what)
+// With `cull`, the faces wound as the rays leave them are left out (ScreenEntries::Entered):
+// the faces entered (or touched) are still candidates, and some faces left are not.
+bool CheckSuperset(
+  vtkTetraMesh* mesh, vtkCamera* cam, int w, int h, const std::string& what, bool cull = false)
 {
   const int64_t np = mesh->GetNumberOfPoints();
   double b[6];
@@ -61,15 +102,22 @@ bool CheckSuperset(vtkTetraMesh* mesh, vtkCamera* cam, int w, int h, const std::
   double m[16];
   InverseComposite(cam, w, h, m);
   tv::cpu::ScreenEntries se;
+  double entered[3][3];
+  if (cull)
+  {
+    EnteredTriangle(cam, w, h, center, 0.1 * Diagonal(mesh), entered);
+    se.Entered = entered;
+  }
   const std::vector<int64_t>& faces = mesh->GetBoundaryFaces();
   if (!se.Build(m, w, h, 16, pts.data(), np, center, mesh->GetTets(), 4, faces))
   {
     return false;
   }
+  EXPECT_EQ(se.EntrySide != 0, cull) << what;
   std::vector<tv::cpu::ScreenEntries::Candidate> cand;
   std::vector<int32_t> start;
   std::vector<std::pair<int32_t, tv::cpu::ScreenEntries::Candidate>> scratch;
-  long long crossed = 0, candidates = 0, missing = 0;
+  long long crossed = 0, candidates = 0, missing = 0, leftOut = 0;
   for (int t = 0; t < se.TilesX * se.TilesY; ++t)
   {
     const int i0 = (t % se.TilesX) * 16, j0 = (t / se.TilesX) * 16;
@@ -94,7 +142,13 @@ bool CheckSuperset(vtkTetraMesh* mesh, vtkCamera* cam, int w, int h, const std::
         {
           const int32_t* v = mesh->GetTets() + 4 * (bf >> 2);
           const int* fv = vtkTetraMesh::FaceVertex[bf & 3];
-          if (Crosses(o, d, &used[3 * v[fv[0]]], &used[3 * v[fv[1]]], &used[3 * v[fv[2]]]))
+          const int c =
+            Crossing(o, d, &used[3 * v[fv[0]]], &used[3 * v[fv[1]]], &used[3 * v[fv[2]]]);
+          if (c == 2 && cull && !in.count(bf))
+          {
+            ++leftOut; // left only: may be left out
+          }
+          else if (c != 0)
           {
             ++crossed;
             if (!in.count(bf))
@@ -110,7 +164,12 @@ bool CheckSuperset(vtkTetraMesh* mesh, vtkCamera* cam, int w, int h, const std::
   }
   EXPECT_EQ(missing, 0) << what;
   EXPECT_GT(crossed, 0) << what << ": the view should show the mesh";
-  std::cout << what << ": " << crossed << " crossings, " << candidates << " candidates\n";
+  if (cull)
+  {
+    EXPECT_GT(leftOut, crossed / 2) << what << ": the faces left should be left out";
+  }
+  std::cout << what << ": " << crossed << " crossings, " << candidates << " candidates, " << leftOut
+            << " left out (entry side " << se.EntrySide << ")\n";
   return true;
 }
 
@@ -149,6 +208,22 @@ TEST(CPUScreenEntries, CandidatesHoldEveryCrossedFace)
   SceneSetup torus("torus");
   torus.Pose(1);
   EXPECT_TRUE(CheckSuperset(torus.Mesh, torus.Camera, 24, 24, "torus pose 1"));
+  // The back faces left out: the same for the faces entered.
+  for (int pose : { 0, 1 })
+  {
+    grid.Pose(pose);
+    grid.Camera->ParallelProjectionOff();
+    EXPECT_TRUE(CheckSuperset(
+      grid.Mesh, grid.Camera, 48, 40, "grid16 culled pose " + std::to_string(pose), true));
+  }
+  grid.Camera->ParallelProjectionOn();
+  EXPECT_TRUE(CheckSuperset(grid.Mesh, grid.Camera, 40, 48, "grid16 culled parallel", true));
+  EXPECT_TRUE(CheckSuperset(torus.Mesh, torus.Camera, 24, 24, "torus culled pose 1", true));
+  // A mirroring model transform flips the faces' winding on the image.
+  vtkNew<vtkMatrix4x4> mirror;
+  mirror->SetElement(0, 0, -1.0);
+  torus.Camera->SetModelTransformMatrix(mirror);
+  EXPECT_TRUE(CheckSuperset(torus.Mesh, torus.Camera, 24, 24, "torus culled mirrored", true));
 }
 
 TEST(CPUScreenEntries, InactiveWhenTheEyePlaneCutsTheMesh)
@@ -225,4 +300,12 @@ TEST(CPUScreenEntries, ImagesAreTheBVHs)
   torus.Camera->ParallelProjectionOn();
   torus.Camera->SetParallelScale(0.6 * Diagonal(torus.Mesh));
   CheckSameImage(torus.Mesh, torus.Scene.Property, torus.Camera, 64, "torus parallel");
+  // A mirroring model transform (the faces wound the other way on the image).
+  vtkNew<vtkMatrix4x4> mirror;
+  mirror->SetElement(1, 1, -1.0);
+  torus.Camera->ParallelProjectionOff();
+  torus.Camera->SetModelTransformMatrix(mirror);
+  CheckSameImage(torus.Mesh, torus.Scene.Property, torus.Camera, 64, "torus mirrored");
+  comb.Camera->SetModelTransformMatrix(mirror);
+  CheckSameImage(comb.Mesh, comb.Scene.Property, comb.Camera, 96, "combustion pose 7 mirrored");
 }
