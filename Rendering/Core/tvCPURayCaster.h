@@ -17,11 +17,14 @@
  *   around the walked tets) are projected onto the image once per frame and binned per tile;
  *   each pixel's ray tests only the faces whose projected triangle holds its centre
  *   (tvCPUScreenEntries.h), a superset of those it crosses, so its entries are those of a
- *   BVH query. A camera with a point at or behind its eye plane queries the BVH. A pixel with
- *   no candidate, where no ray may start inside the mesh, is cleared without a ray.
+ *   BVH query. The back faces (wound on the image against the faces the rays enter by) are
+ *   left out: the rays can only leave by them. A camera with a point at or behind its eye
+ *   plane queries the BVH. A pixel with no candidate, where no ray may start inside the mesh,
+ *   is cleared without a ray.
  * - Walk in a ray frame: every vertex is transformed once per visit to (x, y) across the ray
  *   and z along it (float; on SSE2 a vertex is one vector, and a tet's six edge sides are
- *   formed two per vector with the same operations as the scalar definition). The Plücker
+ *   formed two per vector with the same operations as the scalar definition; the faces'
+ *   classes are one table lookup of the sides' signs). The Plücker
  *   side of an edge a -> b is the 2D cross product a.x b.y - a.y b.x evaluated in double from
  *   the float coordinates: both products are exact in double, so the sign is the exact sign
  *   of the projected configuration. Every tet sees the same projected vertices, so the sides
@@ -34,9 +37,12 @@
  *   where the piece's optical depth is <= 2, relative error < 2e-7, tv::Psi beyond), Constant
  *   (colour and attenuation averaged at the segment's ends) or PartialPreIntegrated (psi from
  *   the shared vtkPartialPreIntegrationTable), the TF read through one record per interval
- *   and each piece composited as it is integrated (tvCPUSegmentIntegration.h). The plain
+ *   and each piece composited as it is integrated (tvCPUSegmentIntegration.h); a segment
+ *   inside the last one's TF interval is one piece without the split's loop. The plain
  *   volume's segments are integrated 16 at a time once the walk has found them (the two
- *   chains of dependent operations then overlap), in their order. A TF piece
+ *   chains of dependent operations then overlap), their pieces four at a time, in their order
+ *   (tvCPUSegmentBatch.h), and its rays are walked two at a time, a step of each in turn (two
+ *   independent chains of dependent loads; tv::cpu::TracePair). A TF piece
  *   with zero attenuation at both ends is walked through and not integrated; tets that a
  *   conservative 256-bin occupancy of the TF makes transparent mark the empty space: runs
  *   of at least 64 transparent tets are jumped where they hold at least two tets per face

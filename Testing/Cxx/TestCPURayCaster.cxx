@@ -56,6 +56,18 @@ void CompareWithReference(vtkTetraMesh* mesh, vtkVolumeProperty* prop, vtkCamera
   std::cout << what << ": rmse " << r.RMSE << " max_abs " << r.MaxAbs << " bad " << r.BadPixels
             << "\n";
 }
+// A camera inside the mesh's box: at `along` of its y extent on its centre line, looking along
+// +y (70 degrees).
+void InsideAlongY(vtkTetraMesh* mesh, double along, vtkCamera* cam)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  cam->SetPosition(0.5 * (b[0] + b[1]), b[2] + along * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
+  cam->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
+  cam->SetViewUp(0, 0, 1);
+  cam->SetViewAngle(70);
+  cam->SetClippingRange(1e-3 * (b[3] - b[2]), 10.0 * (b[3] - b[2]));
+}
 } // namespace
 
 TEST(CPURayCaster, WalkIsWatertight)
@@ -402,14 +414,8 @@ TEST(CPURayCaster, EmptySpaceSkippingKeepsTheImage)
     check(cellMesh, st.Scene.Property, st.Camera, "bluntfin cells pose " + std::to_string(pose));
   }
   // The camera inside the mesh, in the transparent space around the fin.
-  double b[6];
-  st.Mesh->GetBounds(b);
   vtkNew<vtkCamera> inside;
-  inside->SetPosition(0.5 * (b[0] + b[1]), b[2] + 0.05 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
-  inside->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
-  inside->SetViewUp(0, 0, 1);
-  inside->SetViewAngle(70);
-  inside->SetClippingRange(1e-3 * (b[3] - b[2]), 10.0 * (b[3] - b[2]));
+  InsideAlongY(st.Mesh, 0.05, inside);
   check(st.Mesh, st.Scene.Property, inside, "bluntfin inside");
   // A non-convex mesh: blocks around a hole, the TF opaque only at one end of the scalar.
   auto f = [](const double* x) { return x[0] + x[2]; };
@@ -490,14 +496,8 @@ TEST(CPURayCaster, RayPairsKeepTheImage)
   }
   // The camera inside bluntfin (rays start in a tet, located).
   SceneSetup st("bluntfin");
-  double b[6];
-  st.Mesh->GetBounds(b);
   vtkNew<vtkCamera> inside;
-  inside->SetPosition(0.5 * (b[0] + b[1]), b[2] + 0.3 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
-  inside->SetFocalPoint(0.5 * (b[0] + b[1]), b[3], 0.5 * (b[4] + b[5]));
-  inside->SetViewUp(0, 0, 1);
-  inside->SetViewAngle(70);
-  inside->SetClippingRange(1e-3 * (b[3] - b[2]), 10.0 * (b[3] - b[2]));
+  InsideAlongY(st.Mesh, 0.3, inside);
   for (const bool skipping : { true, false })
   {
     KernelOptions opt;

@@ -168,35 +168,46 @@ std::vector<Case> Cases()
   cases.push_back(step);
   return cases;
 }
+
+// visit(case, tf) for each case's TF in the caster's float form.
+template <class Visit>
+void ForEachTF(Visit&& visit)
+{
+  for (const Case& c : Cases())
+  {
+    tv::cpu::TransferFunction tf;
+    tf.Build(*c.TF);
+    visit(c, tf);
+  }
+}
 } // namespace
 
 TEST(CPUSegmentBatch, BatchIsTheSegmentsOneByOne)
 {
   std::mt19937 rng(11);
   int opaqueRays = 0, rays = 0;
-  for (const Case& c : Cases())
-  {
-    tv::cpu::TransferFunction tf;
-    tf.Build(*c.TF);
-    for (const int mode : { 4, 3, 1 })
+  ForEachTF(
+    [&](const Case& c, const tv::cpu::TransferFunction& tf)
     {
-      for (const float stop : { 0.99f, 0.5f, 2.0f })
+      for (const int mode : { 4, 3, 1 })
       {
-        for (int r = 0; r < 400; ++r)
+        for (const float stop : { 0.99f, 0.5f, 2.0f })
         {
-          const std::vector<Seg> ray = RandomRay(rng, tf.S, c.Lo, c.Hi, c.Unit);
-          const tv::cpu::Float4 want = OneByOne(tf, mode, stop, ray, true);
-          const tv::cpu::Float4 got = Batched(tf, mode, stop, ray);
-          ASSERT_TRUE(SameBits(got, want))
-            << c.Name << " mode " << mode << " stop " << stop << " ray " << r << ": (" << got[0]
-            << ", " << got[1] << ", " << got[2] << ", " << got[3] << ") against (" << want[0]
-            << ", " << want[1] << ", " << want[2] << ", " << want[3] << ")";
-          opaqueRays += stop < 1.0f && want[3] >= stop ? 1 : 0;
-          ++rays;
+          for (int r = 0; r < 400; ++r)
+          {
+            const std::vector<Seg> ray = RandomRay(rng, tf.S, c.Lo, c.Hi, c.Unit);
+            const tv::cpu::Float4 want = OneByOne(tf, mode, stop, ray, true);
+            const tv::cpu::Float4 got = Batched(tf, mode, stop, ray);
+            ASSERT_TRUE(SameBits(got, want))
+              << c.Name << " mode " << mode << " stop " << stop << " ray " << r << ": (" << got[0]
+              << ", " << got[1] << ", " << got[2] << ", " << got[3] << ") against (" << want[0]
+              << ", " << want[1] << ", " << want[2] << ", " << want[3] << ")";
+            opaqueRays += stop < 1.0f && want[3] >= stop ? 1 : 0;
+            ++rays;
+          }
         }
       }
-    }
-  }
+    });
   EXPECT_GT(opaqueRays, rays / 20) << "some rays should end at the termination threshold";
   std::cout << rays << " rays, " << opaqueRays << " ended by termination\n";
 }
@@ -244,35 +255,34 @@ TEST(CPUSegmentBatch, IntervalHintKeepsTheResult)
 {
   std::mt19937 rng(5);
   int segments = 0, integrated = 0;
-  for (const Case& c : Cases())
-  {
-    tv::cpu::TransferFunction tf;
-    tf.Build(*c.TF);
-    for (const int mode : { 4, 3 })
+  ForEachTF(
+    [&](const Case& c, const tv::cpu::TransferFunction& tf)
     {
-      for (int r = 0; r < 1000; ++r)
+      for (const int mode : { 4, 3 })
       {
-        int hint = -2;
-        for (const Seg& g : RandomRay(rng, tf.S, c.Lo, c.Hi, c.Unit))
+        for (int r = 0; r < 1000; ++r)
         {
-          float hinted[4] = { 0, 0, 0, 0 }, plain[4] = { 0, 0, 0, 0 };
-          int none = -2;
-          const bool a = tv::cpu::IntegrateSegment(tf, mode, g.S0, g.S1, g.Length, hinted, hint);
-          const bool b = tv::cpu::IntegrateSegment(tf, mode, g.S0, g.S1, g.Length, plain, none);
-          ASSERT_EQ(a, b) << c.Name << " mode " << mode << " ray " << r;
-          ASSERT_EQ(std::memcmp(hinted, plain, sizeof(plain)), 0)
-            << c.Name << " mode " << mode << " ray " << r << " segment " << g.S0 << " -> " << g.S1
-            << " length " << g.Length;
-          if (!std::isnan(g.S0) && !std::isnan(g.S1) && g.Length > 0.0f)
+          int hint = -2;
+          for (const Seg& g : RandomRay(rng, tf.S, c.Lo, c.Hi, c.Unit))
           {
-            ASSERT_EQ(hint, none) << "the next segment's hint";
+            float hinted[4] = { 0, 0, 0, 0 }, plain[4] = { 0, 0, 0, 0 };
+            int none = -2;
+            const bool a = tv::cpu::IntegrateSegment(tf, mode, g.S0, g.S1, g.Length, hinted, hint);
+            const bool b = tv::cpu::IntegrateSegment(tf, mode, g.S0, g.S1, g.Length, plain, none);
+            ASSERT_EQ(a, b) << c.Name << " mode " << mode << " ray " << r;
+            ASSERT_EQ(std::memcmp(hinted, plain, sizeof(plain)), 0)
+              << c.Name << " mode " << mode << " ray " << r << " segment " << g.S0 << " -> " << g.S1
+              << " length " << g.Length;
+            if (!std::isnan(g.S0) && !std::isnan(g.S1) && g.Length > 0.0f)
+            {
+              ASSERT_EQ(hint, none) << "the next segment's hint";
+            }
+            ++segments;
+            integrated += a ? 1 : 0;
           }
-          ++segments;
-          integrated += a ? 1 : 0;
         }
       }
-    }
-  }
+    });
   EXPECT_GT(integrated, segments / 4);
   std::cout << segments << " segments, " << integrated << " integrated something\n";
 }
