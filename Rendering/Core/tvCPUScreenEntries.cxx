@@ -51,12 +51,13 @@ void ProjectedArea(const float q[3][3], double& area, double& tolerance)
 {
   area = (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
     (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
-  double perimeter = 0.0, extent = 0.0;
+  double perimeter = 0.0, extent = 0.0; // perimeter: the edges' |dx| + |dy| (>= their lengths)
   for (int e = 0; e < 3; ++e)
   {
     const float* a = q[e];
     const float* b = q[(e + 1) % 3];
-    perimeter += std::hypot(static_cast<double>(b[0]) - a[0], static_cast<double>(b[1]) - a[1]);
+    perimeter +=
+      std::fabs(static_cast<double>(b[0]) - a[0]) + std::fabs(static_cast<double>(b[1]) - a[1]);
     extent = std::max(extent, static_cast<double>(std::max(std::fabs(a[0]), std::fabs(a[1]))));
   }
   tolerance = perimeter * (1e-3 + 1e-6 * extent);
@@ -174,31 +175,26 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   // 2. Each face's tiles (its grown bounds), counted then filled.
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
-  // visit(tile) for each tile of face bf.
-  auto eachTile = [&](int64_t bf, auto&& visit)
-  {
-    int ft[4];
-    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, this->EntrySide, ft))
-    {
-      return;
-    }
-    for (int ty = ft[2]; ty <= ft[3]; ++ty)
-    {
-      for (int tx = ft[0]; tx <= ft[1]; ++tx)
-      {
-        visit(ty * this->TilesX + tx);
-      }
-    }
-  };
+  // Each face's tiles once (its range kept for the fill), counted per tile.
+  this->Kept.clear();
   int64_t total = 0;
   for (const int64_t bf : faces)
   {
-    eachTile(bf,
-      [&](int t)
+    FaceTiles k;
+    if (!FaceTileRange(*this, tets, tetStride, bf, width, height, tile, this->EntrySide, k.T))
+    {
+      continue;
+    }
+    k.Face = bf;
+    this->Kept.push_back(k);
+    for (int ty = k.T[2]; ty <= k.T[3]; ++ty)
+    {
+      for (int tx = k.T[0]; tx <= k.T[1]; ++tx)
       {
-        ++this->TileStart[t + 1];
-        ++total;
-      });
+        ++this->TileStart[ty * this->TilesX + tx + 1];
+      }
+    }
+    total += static_cast<int64_t>(k.T[1] - k.T[0] + 1) * (k.T[3] - k.T[2] + 1);
     if (total > this->MaxEntries)
     {
       return false; // faces far larger than the tiles (a coarse mesh close up): the BVH
@@ -217,9 +213,15 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   }
   this->TileFaces.resize(static_cast<size_t>(this->TileStart[ntiles]));
   std::vector<int32_t> next(this->TileStart.begin(), this->TileStart.end() - 1);
-  for (const int64_t bf : faces)
+  for (const FaceTiles& k : this->Kept)
   {
-    eachTile(bf, [&](int t) { this->TileFaces[next[t]++] = bf; });
+    for (int ty = k.T[2]; ty <= k.T[3]; ++ty)
+    {
+      for (int tx = k.T[0]; tx <= k.T[1]; ++tx)
+      {
+        this->TileFaces[next[ty * this->TilesX + tx]++] = k.Face;
+      }
+    }
   }
   this->Active = true;
   return true;

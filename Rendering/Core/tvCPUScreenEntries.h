@@ -72,6 +72,13 @@ struct ScreenEntries
   std::vector<float> XY;          // 3 per point: pixel coordinates and depth
   std::vector<int32_t> TileStart; // TilesX * TilesY + 1 offsets into TileFaces
   std::vector<int64_t> TileFaces; // faces (tet * 4 + face), by tile
+  /// A binned face and its tiles [T0, T1] x [T2, T3] (Build's scratch).
+  struct FaceTiles
+  {
+    int64_t Face;
+    int T[4];
+  };
+  std::vector<FaceTiles> Kept;
 
   /**
    * Bin `faces` (tet * 4 + face of `tets`' vertices V, 4 int32 per tet at a stride of
@@ -94,7 +101,7 @@ struct ScreenEntries
   size_t GetBytes() const
   {
     return this->XY.capacity() * sizeof(float) + this->TileStart.capacity() * sizeof(int32_t) +
-      this->TileFaces.capacity() * sizeof(int64_t);
+      this->TileFaces.capacity() * sizeof(int64_t) + this->Kept.capacity() * sizeof(FaceTiles);
   }
 };
 } // namespace cpu

@@ -89,10 +89,11 @@ public:
    * and its StillUpdateRate, 0.0001, once it stops), rays are cast at the image sample
    * distance ImageSampleDistance * sqrt(last full ray-casting time * DesiredUpdateRate), the
    * distance whose frame fits in 1 / DesiredUpdateRate seconds, clamped to
-   * [MinimumInteractiveSampleDistance, MaximumImageSampleDistance] (defaults 2.5 and 8: a
-   * moving frame is always reduced, as ParaView's, to at most 1 / 2.5^2 = 0.16 of the rays,
-   * so that with the per-frame costs that do not shrink with it (the window's depth read
-   * back, the image drawn) it stays under a quarter of the full frame). When still, every frame is
+   * [MinimumInteractiveSampleDistance, MaximumImageSampleDistance] (defaults 3 and 8: a
+   * moving frame is always reduced, as ParaView's, to at most 1 / 3^2 = 0.11 of the rays,
+   * so that with the per-frame costs that do not shrink with it (the entry faces projected,
+   * the window's depth read back, the image drawn) and the sparser rays' poorer reuse of the
+   * cache it stays under a quarter of the full frame). When still, every frame is
    * cast at ImageSampleDistance: the full image comes back with the interactor's still render. On
    * by default.
    */
@@ -147,7 +148,7 @@ protected:
   double ImageSampleDistance = 1.0;
   vtkTypeBool AutoAdjustSampleDistances = 1;
   double InteractiveUpdateRate = 1.0;
-  double MinimumInteractiveSampleDistance = 2.5;
+  double MinimumInteractiveSampleDistance = 3.0;
   double MaximumImageSampleDistance = 8.0;
   double LastImageSampleDistance = 1.0;
   bool LastFrameInteractive = false;
