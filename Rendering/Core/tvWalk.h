@@ -171,32 +171,28 @@ vtkIdType Locate(const tv::BVH& tree, const double x[3], double floor, double go
   return best;
 }
 
-/**
- * The sides of each face's edges in its winding (FaceVertex: face 0 is (1, 2, 3), 1 is
- * (0, 3, 2), 2 is (0, 1, 3), 3 is (0, 2, 1)) from the six edge sides s = (01, 02, 03, 12, 13,
- * 23), each edge evaluated once: the reverse direction is its exact negation.
- */
-TV_WALK_INLINE void FaceSides(const double s[6], double fs[4][3])
-{
-  fs[0][0] = s[3];
-  fs[0][1] = s[5];
-  fs[0][2] = -s[4];
-  fs[1][0] = s[2];
-  fs[1][1] = -s[5];
-  fs[1][2] = -s[1];
-  fs[2][0] = s[0];
-  fs[2][1] = s[4];
-  fs[2][2] = -s[2];
-  fs[3][0] = s[1];
-  fs[3][1] = -s[3];
-  fs[3][2] = -s[0];
-}
-
-/// FaceSides' windings: face f's k-th side is s[FaceEdge[f][k]], negated where
-/// FaceEdgeNegated[f][k].
+/// The windings of FaceVertex (face 0 is (1, 2, 3), 1 is (0, 3, 2), 2 is (0, 1, 3), 3 is
+/// (0, 2, 1)) over the six edge sides s = (01, 02, 03, 12, 13, 23): face f's k-th side is
+/// s[FaceEdge[f][k]], negated where FaceEdgeNegated[f][k] (the edge run backwards).
 constexpr int FaceEdge[4][3] = { { 3, 5, 4 }, { 2, 5, 1 }, { 0, 4, 2 }, { 1, 3, 0 } };
 constexpr bool FaceEdgeNegated[4][3] = { { false, false, true }, { false, true, true },
   { false, false, true }, { false, true, true } };
+
+/**
+ * The sides of each face's edges in its winding from the six edge sides, each edge evaluated
+ * once: the reverse direction is its exact negation.
+ */
+TV_WALK_INLINE void FaceSides(const double s[6], double fs[4][3])
+{
+  for (int f = 0; f < 4; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double e = s[FaceEdge[f][k]];
+      fs[f][k] = FaceEdgeNegated[f][k] ? -e : e;
+    }
+  }
+}
 
 /**
  * The classes of the four faces from the signs of the six edge sides (bit e of pos: s[e] > 0;

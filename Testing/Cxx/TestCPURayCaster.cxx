@@ -621,7 +621,8 @@ TEST(CPURayCaster, FaceClassesAreTheFacesSidesSigns)
     for (int k = 0; k < 3; ++k)
     {
       EXPECT_EQ(fs[f][k], edge(v[k], v[(k + 1) % 3])) << "face " << f << " edge " << k;
-      // The table's windings (FaceEdge) are FaceSides'.
+      // FaceEdge, from which FaceSides and the classes table are built (checked against
+      // FaceVertex above).
       const double sign = tv::walk::FaceEdgeNegated[f][k] ? -1.0 : 1.0;
       EXPECT_EQ(fs[f][k], sign * s[tv::walk::FaceEdge[f][k]]) << "face " << f << " edge " << k;
     }
