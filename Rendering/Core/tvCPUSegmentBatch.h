@@ -80,9 +80,9 @@ public:
     for (int k = 0; k < pending && !opaque; ++k)
     {
       const Segment& g = this->Segments[k];
-      if (!(g.Length > 0.0f) || std::isnan(g.S0) || std::isnan(g.S1) || this->TF.S.empty())
+      if (!Integrable(this->TF, g.S0, g.S1, g.Length))
       {
-        continue; // nothing to integrate (IntegrateAndComposite's first test)
+        continue; // nothing to integrate
       }
       const bool any = ForEachPiece(this->TF, g.S0, g.S1, g.Length, this->Hint,
         [&](Float4 f, Float4 b, float pieceLength)

@@ -308,6 +308,13 @@ inline float OneMinusExp(float x)
   return x <= SmallDepth ? OneMinusExpSmall(x) : -std::expm1(-x);
 }
 
+/// 4-point Gauss-Legendre on [0, 1]: nodes (1 +- x) / 2, weights w / 2 (OneMinusPsi's
+/// quadrature, OneMinusPsi4's the same).
+constexpr float GaussNodes[4] = { 0.0694318442029737f, 0.3300094782075719f, 0.6699905217924281f,
+  0.9305681557970263f };
+constexpr float GaussWeights[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
+  0.1739274225687269f };
+
 /// 1 - psi(D_f, D_b) (D >= 0).
 TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
 {
@@ -315,11 +322,8 @@ TV_CPU_INLINE float OneMinusPsi(float Df, float Db)
   const float m = std::max(Df, Db);
   if (m <= 2.0f)
   {
-    // 4-point Gauss-Legendre on [0, 1]: nodes (1 +- x) / 2, weights w / 2.
-    static const float u[4] = { 0.0694318442029737f, 0.3300094782075719f, 0.6699905217924281f,
-      0.9305681557970263f };
-    static const float wt[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
-      0.1739274225687269f };
+    const float* u = GaussNodes;
+    const float* wt = GaussWeights;
     // The exponent Df u + q u^2 / 2 lies in [0, m] on [0, 1].
     if (m <= SmallDepth)
     {
@@ -401,10 +405,8 @@ inline bool AnyAbove(Float4 a, Float4 b, float c)
 /// lane by lane for the lanes beyond it.
 TV_CPU_INLINE Float4 OneMinusPsi4(Float4 Df, Float4 Db)
 {
-  static const float u[4] = { 0.0694318442029737f, 0.3300094782075719f, 0.6699905217924281f,
-    0.9305681557970263f };
-  static const float wt[4] = { 0.1739274225687269f, 0.3260725774312731f, 0.3260725774312731f,
-    0.1739274225687269f };
+  const float* u = GaussNodes;
+  const float* wt = GaussWeights;
   const Float4 hq = 0.5f * (Db - Df);
   Float4 p[4];
   for (int k = 0; k < 4; ++k)
@@ -583,11 +585,18 @@ TV_CPU_INLINE bool ForEachPiece(
  * integrated: the attenuation is zero over the segment, or a scalar is NaN. hint: the TF
  * interval of sf if known (FindInterval's), updated to that of sb (-2: unknown).
  */
+/// Whether the segment sf -> sb of length L may integrate anything: L > 0, no NaN scalar, a TF
+/// with nodes (IntegrateAndComposite's first test, ForEachPiece's precondition).
+inline bool Integrable(const TransferFunction& tf, float sf, float sb, float length)
+{
+  return length > 0.0f && !std::isnan(sf) && !std::isnan(sb) && !tf.S.empty();
+}
+
 template <class Acc>
 TV_CPU_INLINE bool IntegrateAndComposite(
   const TransferFunction& tf, int mode, float sf, float sb, float length, Acc&& acc, int& hint)
 {
-  if (!(length > 0.0f) || std::isnan(sf) || std::isnan(sb) || tf.S.empty())
+  if (!Integrable(tf, sf, sb, length))
   {
     return false;
   }
