@@ -45,12 +45,18 @@ bool PixelBounds(const float q[3][3], int i0, int i1, int j0, int j1, int b[4])
 }
 
 // Twice the signed area of the projected triangle q (positive: counter-clockwise, pixel x to
-// the right and y up), and the bound on its rounding (the float pixel coordinates' errors
-// along the perimeter, with a wide margin).
+// the right and y up), in double.
+double TwiceArea(const float q[3][3])
+{
+  return (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
+    (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
+}
+
+// TwiceArea(q), and the bound on its rounding (the float pixel coordinates' errors along the
+// perimeter, with a wide margin).
 void ProjectedArea(const float q[3][3], double& area, double& tolerance)
 {
-  area = (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
-    (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
+  area = TwiceArea(q);
   double perimeter = 0.0, extent = 0.0; // perimeter: the edges' |dx| + |dy| (>= their lengths)
   for (int e = 0; e < 3; ++e)
   {
@@ -90,6 +96,19 @@ bool FaceTileRange(const ScreenEntries& se, const int32_t* tets, int stride, int
   }
   return true;
 }
+// Mesh point x (relative to `center`) through mesh -> clip m: its clip coordinates c and its
+// pixel coordinates (pixel i's centre at i) in a width x height image.
+void Project(const double m[16], const double x[3], const double center[3], int width, int height,
+  double c[4], double& px, double& py)
+{
+  const double p[3] = { x[0] + center[0], x[1] + center[1], x[2] + center[2] };
+  for (int r = 0; r < 4; ++r)
+  {
+    c[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+  }
+  px = (c[0] / c[3] + 1.0) * 0.5 * width - 0.5;
+  py = (c[1] / c[3] + 1.0) * 0.5 * height - 0.5;
+}
 } // namespace
 
 bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, int tile,
@@ -113,20 +132,14 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   double wmax = 0.0, dlo = HUGE_VAL, dhi = -HUGE_VAL;
   for (int64_t i = 0; i < numPoints; ++i)
   {
-    const double x[3] = { points[3 * i] + center[0], points[3 * i + 1] + center[1],
-      points[3 * i + 2] + center[2] };
-    double c[4];
-    for (int r = 0; r < 4; ++r)
-    {
-      c[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
-    }
+    const double x[3] = { points[3 * i], points[3 * i + 1], points[3 * i + 2] };
+    double c[4], px, py;
+    Project(m, x, center, width, height, c, px, py);
     wmax = std::max(wmax, std::fabs(c[3]));
     if (!(c[3] > 1e-9 * wmax) || !std::isfinite(c[0]) || !std::isfinite(c[1]))
     {
       return false;
     }
-    const double px = (c[0] / c[3] + 1.0) * 0.5 * width - 0.5;
-    const double py = (c[1] / c[3] + 1.0) * 0.5 * height - 0.5;
     // Far outside the image (more than the image's size away) the float pixel coordinates
     // would lose the margin's precision: the BVH then.
     if (!(std::fabs(px) < 1e6 && std::fabs(py) < 1e6))
@@ -153,16 +166,11 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
     bool ok = true;
     for (int k = 0; k < 3; ++k)
     {
-      double c[4];
-      for (int r = 0; r < 4; ++r)
-      {
-        c[r] = m[4 * r] * (this->Entered[k][0] + center[0]) +
-          m[4 * r + 1] * (this->Entered[k][1] + center[1]) +
-          m[4 * r + 2] * (this->Entered[k][2] + center[2]) + m[4 * r + 3];
-      }
+      double c[4], px, py;
+      Project(m, this->Entered[k], center, width, height, c, px, py);
       ok = ok && c[3] > 0.0;
-      q[k][0] = static_cast<float>((c[0] / c[3] + 1.0) * 0.5 * width - 0.5);
-      q[k][1] = static_cast<float>((c[1] / c[3] + 1.0) * 0.5 * height - 0.5);
+      q[k][0] = static_cast<float>(px);
+      q[k][1] = static_cast<float>(py);
       q[k][2] = 0.0f;
     }
     double area, tolerance;
@@ -175,6 +183,17 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   // 2. Each face's tiles (its grown bounds), counted then filled.
   const int ntiles = this->TilesX * this->TilesY;
   this->TileStart.assign(static_cast<size_t>(ntiles) + 1, 0);
+  // visit(tile) for each tile of a kept face.
+  auto eachTile = [this](const FaceTiles& k, auto&& visit)
+  {
+    for (int ty = k.T[2]; ty <= k.T[3]; ++ty)
+    {
+      for (int tx = k.T[0]; tx <= k.T[1]; ++tx)
+      {
+        visit(ty * this->TilesX + tx);
+      }
+    }
+  };
   // Each face's tiles once (its range kept for the fill), counted per tile.
   this->Kept.clear();
   int64_t total = 0;
@@ -187,13 +206,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
     }
     k.Face = bf;
     this->Kept.push_back(k);
-    for (int ty = k.T[2]; ty <= k.T[3]; ++ty)
-    {
-      for (int tx = k.T[0]; tx <= k.T[1]; ++tx)
-      {
-        ++this->TileStart[ty * this->TilesX + tx + 1];
-      }
-    }
+    eachTile(k, [this](int t) { ++this->TileStart[t + 1]; });
     total += static_cast<int64_t>(k.T[1] - k.T[0] + 1) * (k.T[3] - k.T[2] + 1);
     if (total > this->MaxEntries)
     {
@@ -215,13 +228,7 @@ bool ScreenEntries::Build(const double clipToMesh[16], int width, int height, in
   std::vector<int32_t> next(this->TileStart.begin(), this->TileStart.end() - 1);
   for (const FaceTiles& k : this->Kept)
   {
-    for (int ty = k.T[2]; ty <= k.T[3]; ++ty)
-    {
-      for (int tx = k.T[0]; tx <= k.T[1]; ++tx)
-      {
-        this->TileFaces[next[ty * this->TilesX + tx]++] = k.Face;
-      }
-    }
+    eachTile(k, [&](int t) { this->TileFaces[next[t]++] = k.Face; });
   }
   this->Active = true;
   return true;
@@ -251,8 +258,7 @@ void ScreenEntries::Gather(int t, int i0, int j0, int i1, int j1, const int32_t*
     // pixel is a candidate when no edge has it further than Margin outside. A triangle too
     // thin to orient keeps its grown bounds.
     double ex[3], ey[3], ec[3], len[3];
-    const double area = (static_cast<double>(q[1][0]) - q[0][0]) * (q[2][1] - q[0][1]) -
-      (static_cast<double>(q[1][1]) - q[0][1]) * (q[2][0] - q[0][0]);
+    const double area = TwiceArea(q);
     const double sgn = area >= 0.0 ? 1.0 : -1.0;
     double perimeter = 0.0;
     for (int e = 0; e < 3; ++e)
