@@ -95,37 +95,6 @@ bool NearPlaneMeetsMesh(const CPURayCaster::Impl& I, const Unprojector& unprojec
   return false;
 }
 
-// A triangle the rays enter by (ScreenEntries::Entered), relative to the mesh's centre: around
-// the central pixel's ray in the walker's frame of that ray, wound so that its three Plücker
-// sides are negative (the walk's Entering). False for a degenerate camera.
-bool EnteredTriangle(
-  const CPURayCaster::Impl& I, const Unprojector& unproject, int w, int h, double tri[3][3])
-{
-  cpu::RayWalker probe(I);
-  double p0[3], p1[3], d[3], zmin, zmax;
-  unproject(PixelNdc(w / 2, w), PixelNdc(h / 2, h), -1.0, p0);
-  unproject(PixelNdc(w / 2, w), PixelNdc(h / 2, h), 1.0, p1);
-  for (int k = 0; k < 3; ++k)
-  {
-    d[k] = p1[k] - p0[k];
-  }
-  if (!probe.SetRay(p0, d, 0.0, 1.0, zmin, zmax))
-  {
-    return false;
-  }
-  // Clockwise in the frame's (x, y): x_a y_b - y_a x_b < 0 for each edge a -> b.
-  const double r = 0.1 * I.Diag, c = 0.8660254037844386 * r;
-  const double xy[3][2] = { { r, 0.0 }, { -0.5 * r, -c }, { -0.5 * r, c } };
-  for (int k = 0; k < 3; ++k)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      tri[k][a] = probe.O[a] + xy[k][0] * probe.E[0][a] + xy[k][1] * probe.E[1][a];
-    }
-  }
-  return true;
-}
-
 // Pixel (i, j)'s ray through the frame: origin p0, direction d, t over [0, tmax] (the
 // window's depth ends it).
 void PixelRay(const CPURayCaster::Frame& fr, const Unprojector& unproject, int i, int j,
@@ -149,6 +118,32 @@ void PixelRay(const CPURayCaster::Frame& fr, const Unprojector& unproject, int i
     const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     tmax = ((q[0] - p0[0]) * d[0] + (q[1] - p0[1]) * d[1] + (q[2] - p0[2]) * d[2]) / dd;
   }
+}
+
+// A triangle the rays enter by (ScreenEntries::Entered), relative to the mesh's centre: around
+// the central pixel's ray in the walker's frame of that ray, wound so that its three Plücker
+// sides are negative (the walk's Entering). False for a degenerate camera.
+bool EnteredTriangle(const CPURayCaster::Impl& I, const CPURayCaster::Frame& fr,
+  const Unprojector& unproject, double tri[3][3])
+{
+  cpu::RayWalker probe(I);
+  double p0[3], d[3], tmax, zmin, zmax;
+  PixelRay(fr, unproject, fr.Width / 2, fr.Height / 2, p0, d, tmax);
+  if (!probe.SetRay(p0, d, 0.0, 1.0, zmin, zmax))
+  {
+    return false;
+  }
+  // Clockwise in the frame's (x, y): x_a y_b - y_a x_b < 0 for each edge a -> b.
+  const double r = 0.1 * I.Diag, c = 0.8660254037844386 * r;
+  const double xy[3][2] = { { r, 0.0 }, { -0.5 * r, -c }, { -0.5 * r, c } };
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      tri[k][a] = probe.O[a] + xy[k][0] * probe.E[0][a] + xy[k][1] * probe.E[1][a];
+    }
+  }
+  return true;
 }
 
 // Pixel (i, j)'s ray through the frame; false when its walk broke.
@@ -181,15 +176,13 @@ int TracePixelPair(cpu::RayWalker* w[2], const CPURayCaster::Frame& fr,
     pix[k] = static_cast<size_t>(j[k]) * fr.Width + i[k];
     PixelRay(fr, unproject, i[k], j[k], p0[k], d[k], tmax[k]);
     rgba[k] = fr.RGBA + 4 * pix[k];
-    w[k]->Skip = fr.EmptySpaceSkipping && w[k]->C.RaysSkip(); // as TraceSkipping
   }
   const double* origin[2] = { p0[0], p0[1] };
   const double* dir[2] = { d[0], d[1] };
   bool ok[2];
-  cpu::TracePair(w, origin, dir, tmax, fr.Mode, fr.Termination, rgba, ok);
+  cpu::TracePair(w, origin, dir, tmax, fr.Mode, fr.Termination, fr.EmptySpaceSkipping, rgba, ok);
   for (int k = 0; k < 2; ++k)
   {
-    w[k]->Skip = false;
     if (fr.SurfaceT)
     {
       fr.SurfaceT[pix[k]] = static_cast<float>(w[k]->OpaqueHit);
@@ -248,7 +241,7 @@ vtkIdType CPURayCaster::Render(const Frame& fr)
   static_assert(sizeof(TetRecord) == stride * sizeof(int32_t), "TetRecord: int32 fields only");
   I.Screen.Active = false;
   double entered[3][3];
-  I.Screen.Entered = EnteredTriangle(I, unproject, w, h, entered) ? entered : nullptr;
+  I.Screen.Entered = EnteredTriangle(I, fr, unproject, entered) ? entered : nullptr;
   const bool screen = fr.ScreenEntries &&
     I.Screen.Build(fr.InverseComposite, w, h, Tile, I.P.data(),
       static_cast<int64_t>(I.P.size() / 3), I.Center, tets, stride,

@@ -129,12 +129,13 @@ bool RayWalker::Plain(bool segments, double zmin, double zkeep) const
 }
 
 void TracePair(RayWalker* w[2], const double* origin[2], const double* dir[2], const double tmax[2],
-  int mode, double termination, float* rgba[2], bool ok[2])
+  int mode, double termination, bool emptySpaceSkipping, float* rgba[2], bool ok[2])
 {
   double zmin[2], zmax[2], zkeep[2];
   bool live[2], plain = true;
   for (int k = 0; k < 2; ++k)
   {
+    w[k]->Skip = emptySpaceSkipping && w[k]->C.RaysSkip(); // as TraceSkipping
     live[k] = w[k]->Begin(origin[k], dir[k], 0.0, tmax[k], rgba[k], zmin[k], zmax[k], zkeep[k]);
     plain = plain && (!live[k] || w[k]->Plain(false, zmin[k], zkeep[k]));
   }
@@ -144,30 +145,36 @@ void TracePair(RayWalker* w[2], const double* origin[2], const double* dir[2], c
     {
       ok[k] = w[k]->Trace(origin[k], dir[k], 0.0, tmax[k], mode, termination, nullptr, rgba[k]);
     }
-    return;
   }
-  const float stop = Stop(termination);
-  PlainRay a(*w[0], mode, stop, zmax[0]), b(*w[1], mode, stop, zmax[1]);
-  auto va = a.Visit();
-  auto vb = b.Visit();
-  bool ga = live[0] && a.Walk.Start(zmin[0]);
-  bool gb = live[1] && b.Walk.Start(zmin[1]);
-  // The two walks in turn while both go on: one step of each per turn.
-  while (ga && gb)
+  else
   {
-    ga = a.Walk.Advance(va);
-    gb = b.Walk.Advance(vb);
+    const float stop = Stop(termination);
+    PlainRay a(*w[0], mode, stop, zmax[0]), b(*w[1], mode, stop, zmax[1]);
+    auto va = a.Visit();
+    auto vb = b.Visit();
+    bool ga = live[0] && a.Walk.Start(zmin[0]);
+    bool gb = live[1] && b.Walk.Start(zmin[1]);
+    // The two walks in turn while both go on: one step of each per turn.
+    while (ga && gb)
+    {
+      ga = a.Walk.Advance(va);
+      gb = b.Walk.Advance(vb);
+    }
+    while (ga)
+    {
+      ga = a.Walk.Advance(va);
+    }
+    while (gb)
+    {
+      gb = b.Walk.Advance(vb);
+    }
+    ok[0] = live[0] ? a.Finish(rgba[0]) : true;
+    ok[1] = live[1] ? b.Finish(rgba[1]) : true;
   }
-  while (ga)
+  for (int k = 0; k < 2; ++k)
   {
-    ga = a.Walk.Advance(va);
+    w[k]->Skip = false;
   }
-  while (gb)
-  {
-    gb = b.Walk.Advance(vb);
-  }
-  ok[0] = live[0] ? a.Finish(rgba[0]) : true;
-  ok[1] = live[1] ? b.Finish(rgba[1]) : true;
 }
 
 bool RayWalker::Trace(const double origin[3], const double dir[3], double tmin, double tmax,

@@ -487,14 +487,15 @@ struct RayWalker
 };
 
 /**
- * Two rays traced as RayWalker::Trace traces each (tmin 0, no segments): w[k] traces
- * origin[k] + t dir[k] over [0, tmax[k]] into rgba[k], ok[k] its return. Where both take the
+ * Two rays traced as RayWalker::Trace traces each (tmin 0, no segments; with
+ * emptySpaceSkipping as TraceSkipping): w[k] traces origin[k] + t dir[k] over [0, tmax[k]]
+ * into rgba[k], ok[k] its return. Where both take the
  * plain volume's path their walks advance in turn, a step of each (their steps are
  * independent chains of dependent loads, which the processor overlaps); the images are the
  * same.
  */
 void TracePair(RayWalker* w[2], const double* origin[2], const double* dir[2], const double tmax[2],
-  int mode, double termination, float* rgba[2], bool ok[2]);
+  int mode, double termination, bool emptySpaceSkipping, float* rgba[2], bool ok[2]);
 } // namespace cpu
 } // namespace tv
 
